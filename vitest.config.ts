@@ -1,0 +1,13 @@
+import { defineConfig } from 'vitest/config';
+
+// Unit and property tests run in Node; the browser (tests/e2e) and TeX (tests/tex)
+// suites start Chromium, TeX and Ghostscript themselves and need longer timeouts.
+export default defineConfig({
+  test: {
+    include: ['tests/**/*.test.ts'],
+    exclude: ['tests/bench/**', 'node_modules/**'],
+    testTimeout: 60_000,
+    hookTimeout: 120_000,
+    pool: 'forks',
+  },
+});
