@@ -3,14 +3,65 @@
  * decimals (correctly, from the exact value of the double, ties away from zero), trailing zeros
  * and a trailing dot dropped, never exponent notation (TeX cannot read it), never `-0`.
  *
+ * Speed matters here (export time is mostly number printing), so the common case avoids
+ * `toFixed`: the double is scaled by 10^precision, and when the scaled value is provably not
+ * within rounding error of a tie, rounding it gives the correctly rounded integer. Only the
+ * near-ties and the huge values go to the exact (and slow) `toFixed` / BigInt path.
+ *
  * @example formatNumber(1.2619047, 5) === '1.2619'; formatNumber(-0.000001, 3) === '0'
  */
 export function formatNumber(x: number, precision = 5): string {
-  if (!Number.isFinite(x)) throw new RangeError(`formatNumber: x must be finite, got ${x}`);
+  if (precision !== 5) checkPrecision(precision);
+  if (x === 0 || x !== x || x === Infinity || x === -Infinity) {
+    if (x === 0) return '0';
+    throw new RangeError(`formatNumber: x must be finite, got ${x}`);
+  }
+  const neg = x < 0;
+  const a = neg ? -x : x;
+  const scale = POW10[precision];
+  const s = a * scale;
+  // The product is 10^p (exact up to p = 22) times a, rounded once: |s - exact| <= s * 2^-53.
+  // Below 2^50 that error is under 1/4, so only a fractional part within it of 1/2 is in doubt.
+  if (s < 1125899906842624) {
+    let n = Math.floor(s);
+    const d = s - n - 0.5;
+    const tol = s * 2.3e-16;
+    if (d > tol) n += 1;
+    else if (d >= -tol) return slowFormat(x, precision);
+    if (n === 0) return '0';
+    const ip = Math.floor(n / scale);
+    let f = n - ip * scale;
+    const sign = neg ? '-' : '';
+    if (f === 0) return sign + ip;
+    let digits = precision;
+    while (f % 10 === 0) {
+      f /= 10;
+      digits--;
+    }
+    const fs = '' + f;
+    return sign + ip + '.' + ZEROS[digits - fs.length] + fs;
+  }
+  return slowFormat(x, precision);
+}
+
+/** @internal Powers of ten, exact as doubles up to 10^22. */
+export const POW10: readonly number[] = Array.from({ length: 23 }, (_, i) => Number('1e' + i));
+const ZEROS: readonly string[] = Array.from({ length: 23 }, (_, i) => '0'.repeat(i));
+
+/** @internal Throws a RangeError unless `precision` is an integer from 0 to 20. */
+export function checkPrecision(precision: number): void {
   if (!Number.isInteger(precision) || precision < 0 || precision > 20) {
     throw new RangeError(`formatNumber: precision must be an integer from 0 to 20, got ${precision}`);
   }
-  // toFixed falls back to exponent notation from 1e21; such doubles are integers.
+}
+
+/**
+ * @internal The exact path: `toFixed` rounds the exact value of the double (ECMAScript
+ * Number.prototype.toFixed, step "n / 10^f - x is as close to zero as possible", ties to the
+ * larger n, applied to |x|); from 1e21 on it would use exponent notation, but such doubles are
+ * integers and BigInt prints them exactly.
+ */
+export function slowFormat(x: number, precision: number): string {
   let s = Math.abs(x) >= 1e21 ? BigInt(x).toString() : x.toFixed(precision);
   if (s.indexOf('.') >= 0) {
     let end = s.length;
