@@ -1,0 +1,130 @@
+/**
+ * Readable plain text from the TeX of a label, for the SVG export and the editor's display:
+ * math shifts dropped, Greek letters and common symbols as Unicode, `x^2` as x², spacing and
+ * font commands dropped, escapes as their characters. A rendering for eyes, not a TeX engine.
+ */
+
+const SYMBOLS: Record<string, string> = {
+  alpha: 'α', beta: 'β', gamma: 'γ', delta: 'δ', epsilon: 'ε', varepsilon: 'ε', zeta: 'ζ',
+  eta: 'η', theta: 'θ', vartheta: 'ϑ', iota: 'ι', kappa: 'κ', lambda: 'λ', mu: 'μ', nu: 'ν',
+  xi: 'ξ', pi: 'π', varpi: 'ϖ', rho: 'ρ', varrho: 'ϱ', sigma: 'σ', varsigma: 'ς', tau: 'τ',
+  upsilon: 'υ', phi: 'φ', varphi: 'φ', chi: 'χ', psi: 'ψ', omega: 'ω',
+  Gamma: 'Γ', Delta: 'Δ', Theta: 'Θ', Lambda: 'Λ', Xi: 'Ξ', Pi: 'Π', Sigma: 'Σ',
+  Upsilon: 'Υ', Phi: 'Φ', Psi: 'Ψ', Omega: 'Ω',
+  infty: '∞', pm: '±', mp: '∓', times: '×', cdot: '·', div: '÷', le: '≤', leq: '≤', ge: '≥',
+  geq: '≥', ne: '≠', neq: '≠', approx: '≈', equiv: '≡', sim: '∼', to: '→', rightarrow: '→',
+  leftarrow: '←', Rightarrow: '⇒', Leftarrow: '⇐', leftrightarrow: '↔', mapsto: '↦',
+  ldots: '…', dots: '…', cdots: '⋯', partial: '∂', nabla: '∇', sum: '∑', prod: '∏',
+  int: '∫', sqrt: '√', in: '∈', notin: '∉', subset: '⊂', supset: '⊃', subseteq: '⊆',
+  cup: '∪', cap: '∩', emptyset: '∅', forall: '∀', exists: '∃', neg: '¬', wedge: '∧',
+  vee: '∨', circ: '∘', bullet: '•', star: '⋆', ell: 'ℓ', hbar: 'ℏ', prime: '′', deg: '°',
+  langle: '⟨', rangle: '⟩', lbrace: '{', rbrace: '}', backslash: '\\', S: '§', P: '¶',
+  copyright: '©', dag: '†', ddag: '‡', ss: 'ß', ae: 'æ', oe: 'œ', aa: 'å', o: 'ø', l: 'ł',
+  AE: 'Æ', OE: 'Œ', AA: 'Å', O: 'Ø', L: 'Ł', i: 'ı', j: 'ȷ', TeX: 'TeX', LaTeX: 'LaTeX',
+  quad: ' ', qquad: '  ', enspace: ' ', thinspace: ' ', space: ' ', sin: 'sin', cos: 'cos',
+  tan: 'tan', log: 'log', ln: 'ln', exp: 'exp', lim: 'lim', max: 'max', min: 'min',
+};
+
+/** Commands dropped with nothing in their place (their argument, if any, is kept). */
+const DROPPED = new Set([
+  'sl', 'it', 'bf', 'rm', 'tt', 'sf', 'sc', 'em', 'cal', 'mit', 'tiny', 'scriptsize',
+  'footnotesize', 'small', 'normalsize', 'large', 'Large', 'LARGE', 'huge', 'Huge', 'hss',
+  'hfil', 'hfill', 'hfilneg', 'relax', 'displaystyle', 'textstyle', 'scriptstyle', 'strut',
+  'null', 'left', 'right', 'big', 'Big', 'bigg', 'Bigg', 'mathrm', 'mathit', 'mathbf',
+  'mathsf', 'mathtt', 'mathcal', 'mathbb', 'textrm', 'textit', 'textbf', 'textsl', 'textsf',
+  'texttt', 'emph', 'mbox', 'hbox', 'text', 'operatorname', 'raise', 'lower', 'kern',
+  'hskip', 'vskip', 'vphantom', 'phantom', 'hphantom', 'smash', 'noindent', 'ignorespaces',
+]);
+
+const SUP: Record<string, string> = {
+  '0': '⁰', '1': '¹', '2': '²', '3': '³', '4': '⁴', '5': '⁵', '6': '⁶', '7': '⁷', '8': '⁸',
+  '9': '⁹', '+': '⁺', '-': '⁻', '=': '⁼', '(': '⁽', ')': '⁾', n: 'ⁿ', i: 'ⁱ', '′': '′',
+};
+const SUB: Record<string, string> = {
+  '0': '₀', '1': '₁', '2': '₂', '3': '₃', '4': '₄', '5': '₅', '6': '₆', '7': '₇', '8': '₈',
+  '9': '₉', '+': '₊', '-': '₋', '=': '₌', '(': '₍', ')': '₎', a: 'ₐ', e: 'ₑ', o: 'ₒ',
+  x: 'ₓ', i: 'ᵢ', j: 'ⱼ', k: 'ₖ', n: 'ₙ', m: 'ₘ', t: 'ₜ', r: 'ᵣ', s: 'ₛ', p: 'ₚ', l: 'ₗ',
+};
+
+/**
+ * Plain text for the TeX material of a label.
+ *
+ * @example texToText('$x^2$\\hss') === 'x²'
+ * @example texToText('\\hss \\sl Square\\hss') === 'Square'
+ * @example texToText('$\\alpha_1 = 5\\$$') === 'α₁ = 5$'
+ */
+export function texToText(tex: string): string {
+  if (typeof tex !== 'string') throw new TypeError(`texToText: tex must be a string, got ${typeof tex}`);
+  const [text] = convert(tex, 0, false);
+  return text.replace(/\s+/g, ' ').trim();
+}
+
+/** @internal converts from `i` to the end, or to the `}` closing a group when `inGroup` */
+function convert(s: string, i: number, inGroup: boolean): [string, number] {
+  let out = '';
+  // groups are walked with an explicit stack, so deep nesting cannot overflow
+  const stack: string[] = [];
+  while (i < s.length) {
+    const c = s[i];
+    if (c === '\\') {
+      const m = /^[A-Za-z]+/.exec(s.slice(i + 1, i + 40));
+      if (m) {
+        const name = m[0];
+        i += 1 + name.length;
+        if (name === 'frac') {
+          const [a, j] = readArg(s, i);
+          const [b, k] = readArg(s, j);
+          out += `${a}/${b}`;
+          i = k;
+        } else if (name in SYMBOLS) out += SYMBOLS[name];
+        else if (!DROPPED.has(name)) out += '';
+        while (i < s.length && s[i] === ' ') i++;
+      } else {
+        const e = s[i + 1] ?? '';
+        out += e === ',' || e === ';' || e === ':' || e === '!' || e === ' ' || e === '/' ? (e === '!' || e === '/' ? '' : ' ') : e;
+        i += 2;
+      }
+    } else if (c === '$' || c === '&') i++;
+    else if (c === '%') { while (i < s.length && s[i] !== '\n') i++; }
+    else if (c === '~') { out += ' '; i++; }
+    else if (c === '{') { stack.push(out); out = ''; i++; }
+    else if (c === '}') {
+      if (stack.length) out = stack.pop() + out;
+      else if (inGroup) return [out, i + 1];
+      i++;
+    } else if (c === '^' || c === '_') {
+      const [arg, j] = readArg(s, i + 1);
+      out += script(arg, c === '^' ? SUP : SUB, c);
+      i = j;
+    } else if (c === '-' && s.startsWith('---', i)) { out += '—'; i += 3; }
+    else if (c === '-' && s.startsWith('--', i)) { out += '–'; i += 2; }
+    else if (c === '`' && s.startsWith('``', i)) { out += '“'; i += 2; }
+    else if (c === "'" && s.startsWith("''", i)) { out += '”'; i += 2; }
+    else { out += c; i++; }
+  }
+  while (stack.length) out = stack.pop() + out;
+  return [out, i];
+}
+
+/** @internal one argument: a `{group}`, a control word, or one character; converted */
+function readArg(s: string, i: number): [string, number] {
+  while (i < s.length && s[i] === ' ') i++;
+  if (s[i] === '{') return convert(s, i + 1, true);
+  if (s[i] === '\\') {
+    const m = /^[A-Za-z]+/.exec(s.slice(i + 1, i + 40));
+    const len = m ? m[0].length : 1;
+    const [t] = convert(s.slice(i, i + 1 + len), 0, false);
+    return [t, i + 1 + len];
+  }
+  return [s[i] ?? '', i + 1];
+}
+
+function script(arg: string, table: Record<string, string>, mark: string): string {
+  let out = '';
+  for (const ch of arg) {
+    const t = table[ch];
+    if (t === undefined) return arg.length === 1 ? mark + arg : `${mark}(${arg})`;
+    out += t;
+  }
+  return out;
+}
