@@ -1,0 +1,14 @@
+/**
+ * pspictures/spline: exact cubic splines through points (natural, closed, directed, parabolic;
+ * uniform, chordal or centripetal knots) as Bezier paths, and Bezier path utilities.
+ * Imports nothing outside this folder. The equations are derived in open-system.ts.
+ */
+export type { BezierPath, Parameterization, SplineKind, SplineOptions } from './types.js';
+export { spline } from './spline.js';
+export { solveNatural } from './natural.js';
+export { solveClosed } from './closed.js';
+export { solveDirected } from './directed.js';
+export { solveParabolic } from './parabolic.js';
+export { splineBufferSizes, MIN_POINTS } from './buffers.js';
+export { computeKnotIntervals, KNOT_FLOOR } from './knots.js';
+export { checkCoordinates, readSplineOptions, MAX_COORDINATE } from './validate.js';
