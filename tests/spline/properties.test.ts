@@ -1,0 +1,94 @@
+import { describe, it, expect } from 'vitest';
+import { spline } from '../../src/spline/index.js';
+import type { SplineKind } from '../../src/spline/index.js';
+import { d1, d2, knots, mulberry32, randomPoints, referenceSpline, segment, type Param } from './helpers.js';
+
+const KINDS: SplineKind[] = ['natural', 'closed', 'directed', 'parabolic'];
+const PARAMS: Param[] = ['uniform', 'chordal', 'centripetal'];
+const CASES = 300;
+
+/** |p - q| <= tol * scale, componentwise. */
+function near(p: [number, number], q: [number, number], scale: number, tol: number): boolean {
+  return Math.abs(p[0] - q[0]) <= tol * scale && Math.abs(p[1] - q[1]) <= tol * scale;
+}
+const norm = (p: [number, number]) => Math.hypot(p[0], p[1]);
+
+describe.each(KINDS)('%s spline, property tests', (kind) => {
+  describe.each(PARAMS)('%s knots', (param) => {
+    it(`passes through every point, is C1 and C2 in the knot parameter, meets its end conditions (${CASES} seeded cases)`, () => {
+      const rand = mulberry32(kind.length * 1000 + param.length);
+      let failures = 0;
+      for (let c = 0; c < CASES; c++) {
+        const n = 2 + Math.floor(rand() * 20) + (kind === 'directed' ? 2 : 0);
+        const input = randomPoints(rand, n, 1 + 10 * rand(), 5 * rand());
+        const { data, closed } = spline(input, { kind, parameterization: param });
+        expect(closed).toBe(kind === 'closed');
+        const pts = kind === 'directed' ? input.slice(2, -2) : input;
+        const np = pts.length / 2;
+        const m = closed ? np : np - 1;
+        expect(data.length).toBe(2 + 6 * m);
+        // Interpolation: exact (the points are copied).
+        for (let i = 0; i <= m; i++) {
+          const j = i % np;
+          if (data[6 * i] !== pts[2 * j] || data[6 * i + 1] !== pts[2 * j + 1]) failures++;
+        }
+        const h = knots(pts, closed, param);
+        const segs = Array.from({ length: m }, (_, k) => segment(data, k));
+        // Scale of derivatives in the knot parameter, for relative comparison.
+        let s1 = 0;
+        let s2 = 0;
+        for (let k = 0; k < m; k++) {
+          for (const t of [0, 1] as const) {
+            s1 = Math.max(s1, norm(d1(segs[k], t)) / h[k]);
+            s2 = Math.max(s2, norm(d2(segs[k], t)) / h[k] ** 2);
+          }
+        }
+        const scale1 = Math.max(s1, 1e-300);
+        // A straight segment has second derivative 0 up to rounding: s1 / min h bounds that noise.
+        const scale2 = Math.max(s2, s1 / Math.min(...h), 1e-300);
+        const knotsToCheck = closed ? m : m - 1;
+        for (let j = 0; j < knotsToCheck; j++) {
+          const p = closed ? (j - 1 + m) % m : j; // segment ending at the knot
+          const q = closed ? j : j + 1; // segment starting there
+          const dp = d1(segs[p], 1).map((v) => v / h[p]) as [number, number];
+          const dq = d1(segs[q], 0).map((v) => v / h[q]) as [number, number];
+          if (!near(dp, dq, scale1, 1e-9)) failures++;
+          const ep = d2(segs[p], 1).map((v) => v / h[p] ** 2) as [number, number];
+          const eq = d2(segs[q], 0).map((v) => v / h[q] ** 2) as [number, number];
+          if (!near(ep, eq, scale2, 1e-9)) failures++;
+        }
+        const L = m - 1;
+        if (kind === 'natural' || (kind === 'parabolic' && np === 2)) {
+          if (!near(d2(segs[0], 0), [0, 0], scale2 * h[0] ** 2, 1e-9)) failures++;
+          if (!near(d2(segs[L], 1), [0, 0], scale2 * h[L] ** 2, 1e-9)) failures++;
+        } else if (kind === 'parabolic') {
+          if (!near(d2(segs[0], 0), d2(segs[0], 1), scale2 * h[0] ** 2, 1e-9)) failures++;
+          if (!near(d2(segs[L], 0), d2(segs[L], 1), scale2 * h[L] ** 2, 1e-9)) failures++;
+        } else if (kind === 'directed') {
+          const sc = Math.max(...input.map(Math.abs));
+          if (!near([data[2], data[3]], [2 * input[2] - input[0], 2 * input[3] - input[1]], sc, 1e-12)) failures++;
+          const e = data.length;
+          const k = input.length;
+          const w: [number, number] = [2 * input[k - 4] - input[k - 2], 2 * input[k - 3] - input[k - 1]];
+          if (!near([data[e - 4], data[e - 3]], w, sc, 1e-12)) failures++;
+        }
+      }
+      expect(failures).toBe(0);
+    });
+
+    it('agrees with an independent dense solve of the full C1/C2 system to 1e-12 relative', () => {
+      const rand = mulberry32(77 + kind.length * 31 + param.length);
+      let worst = 0;
+      for (let c = 0; c < 200; c++) {
+        const n = 2 + Math.floor(rand() * 16) + (kind === 'directed' ? 2 : 0);
+        const input = randomPoints(rand, n, 1 + 10 * rand(), 5 * rand());
+        const { data } = spline(input, { kind, parameterization: param });
+        const ref = referenceSpline(input, kind, param);
+        expect(data.length).toBe(ref.length);
+        const scale = Math.max(...ref.map(Math.abs));
+        for (let i = 0; i < ref.length; i++) worst = Math.max(worst, Math.abs(data[i] - ref[i]) / scale);
+      }
+      expect(worst).toBeLessThan(1e-12);
+    });
+  });
+});
