@@ -1,0 +1,197 @@
+/**
+ * Every user command as an action object (as in Excalidraw): toolbar buttons, keyboard
+ * shortcuts, menus and the inspector all dispatch these, so each has one implementation.
+ */
+import type { Dimen, Figure, Item, LabelItem, Parameterization, SplineKind, Style } from '../figure/types.js';
+import type { Editor } from './editor.js';
+import { deleteSelection, duplicate, moveSelection, selectedItems, setKind, setParameterization, setStyle, updateItem } from './ops.js';
+import { setHandle, itemOffset } from './items.js';
+import { EXPORT_FORMATS, TOOL_NAMES } from './state.js';
+import type { ToolName } from './state.js';
+import type { KeyInput } from './tools/tool.js';
+import { newFigure } from './lib.js';
+
+export interface Action {
+  name: string;
+  label: string;
+  /** The shortcut as shown to the user, if any. */
+  keys?: string;
+  /** Group for the shortcut list. */
+  group: 'Tools' | 'Curve' | 'Edit' | 'View' | 'File';
+  perform(ed: Editor, arg?: unknown): void;
+  keyTest?(k: KeyInput, ed: Editor): boolean;
+  /** For toggles: whether it is on now. */
+  checked?(ed: Editor): boolean;
+  enabled?(ed: Editor): boolean;
+}
+
+const mod = (k: KeyInput) => !!(k.ctrlKey || k.metaKey);
+const plain = (k: KeyInput, key: string) => !mod(k) && !k.altKey && k.key.toLowerCase() === key;
+
+const TOOL_KEYS: Record<ToolName, string> = {
+  select: 'v', spline: 's', polyline: 'l', polygon: 'p', circle: 'o', arc: 'a', arrow: 'r', label: 't', marks: 'm',
+};
+const TOOL_LABELS: Record<ToolName, string> = {
+  select: 'Select', spline: 'Spline', polyline: 'Polyline', polygon: 'Polygon', circle: 'Circle',
+  arc: 'Arc', arrow: 'Arrow', label: 'Label', marks: 'Marks',
+};
+
+const toolActions: Action[] = TOOL_NAMES.map((t) => ({
+  name: `tool.${t}`,
+  label: TOOL_LABELS[t],
+  keys: TOOL_KEYS[t].toUpperCase(),
+  group: 'Tools',
+  perform: (ed) => ed.setTool(t),
+  keyTest: (k) => plain(k, TOOL_KEYS[t]) && !k.shiftKey,
+  checked: (ed) => ed.ui.tool === t,
+}));
+
+const KINDS: [SplineKind, string][] = [['natural', 'Natural'], ['closed', 'Closed'], ['directed', 'Directed'], ['parabolic', 'Parabolic']];
+
+/** The selected splines, or none. */
+export function selectedSplines(ed: Editor): number[] {
+  return selectedItems(ed.ui.selection).filter((i) => ed.figure.items[i]?.type === 'spline');
+}
+
+const kindActions: Action[] = KINDS.map(([kind, label], n) => ({
+  name: `kind.${kind}`,
+  label,
+  keys: String(n + 1),
+  group: 'Curve',
+  perform: (ed) => {
+    const sel = selectedSplines(ed);
+    ed.set({ kind }, { chrome: true });
+    if (sel.length) {
+      ed.setFigure(setKind(ed.figure, sel, kind));
+      ed.setMessage(`${label} spline`);
+    } else ed.setMessage(`New splines will be ${label.toLowerCase()}`);
+  },
+  keyTest: (k) => !mod(k) && !k.altKey && k.key === String(n + 1),
+  checked: (ed) => {
+    const sel = selectedSplines(ed);
+    if (!sel.length) return ed.ui.kind === kind;
+    return sel.every((i) => (ed.figure.items[i] as { kind: SplineKind }).kind === kind);
+  },
+}));
+
+function nudge(ed: Editor, k: KeyInput): void {
+  const step = (k.shiftKey ? 10 : 1) * ed.ui.grid.step;
+  const dx = k.key === 'ArrowLeft' ? -step : k.key === 'ArrowRight' ? step : 0;
+  const dy = k.key === 'ArrowDown' ? -step : k.key === 'ArrowUp' ? step : 0;
+  ed.setFigure(moveSelection(ed.figure, ed.ui.selection, dx, dy));
+}
+
+const hasSelection = (ed: Editor) => ed.ui.selection.items.length > 0 || ed.ui.selection.handles.length > 0;
+
+/** Apply a style patch to the selection, or to the style of new items when nothing is selected. */
+function applyStyle(ed: Editor, patch: Partial<Style>): void {
+  ed.set({ style: { ...ed.ui.style, ...patch } }, { chrome: true });
+  const items = selectedItems(ed.ui.selection);
+  if (items.length) ed.setFigure(setStyle(ed.figure, items, patch));
+}
+
+const editActions: Action[] = [
+  { name: 'undo', label: 'Undo', keys: 'Ctrl+Z', group: 'Edit', perform: (ed) => { ed.tool.cancel(ed); ed.store.undo(); },
+    keyTest: (k) => mod(k) && !k.shiftKey && k.key.toLowerCase() === 'z', enabled: (ed) => ed.store.canUndo },
+  { name: 'redo', label: 'Redo', keys: 'Ctrl+Shift+Z', group: 'Edit', perform: (ed) => { ed.store.redo(); },
+    keyTest: (k) => mod(k) && ((k.shiftKey && k.key.toLowerCase() === 'z') || k.key.toLowerCase() === 'y'), enabled: (ed) => ed.store.canRedo },
+  { name: 'delete', label: 'Delete', keys: 'Delete', group: 'Edit', enabled: hasSelection,
+    perform: (ed) => {
+      const r = deleteSelection(ed.figure, ed.ui.selection);
+      ed.setFigure(r.figure);
+      ed.select(r.selection);
+    },
+    keyTest: (k) => !mod(k) && (k.key === 'Delete' || k.key === 'Backspace') },
+  { name: 'selectAll', label: 'Select all', keys: 'Ctrl+A', group: 'Edit',
+    perform: (ed) => ed.select({ items: ed.figure.items.map((_, i) => i), handles: [] }),
+    keyTest: (k) => mod(k) && k.key.toLowerCase() === 'a' },
+  { name: 'deselect', label: 'Select nothing', keys: 'Escape', group: 'Edit',
+    perform: (ed) => { if (ed.ui.tool !== 'select') ed.setTool('select'); else ed.select({ items: [], handles: [] }); },
+    keyTest: (k) => k.key === 'Escape' },
+  { name: 'duplicate', label: 'Duplicate', keys: 'Ctrl+D', group: 'Edit', enabled: hasSelection,
+    perform: (ed) => { const s = ed.ui.grid.step * 2; const r = duplicate(ed.figure, ed.ui.selection, s, -s); ed.setFigure(r.figure); ed.select(r.selection); },
+    keyTest: (k) => mod(k) && k.key.toLowerCase() === 'd' },
+  { name: 'nudge', label: 'Nudge (Shift: 10 steps)', keys: 'Arrows', group: 'Edit', enabled: hasSelection,
+    perform: (ed, k) => nudge(ed, k as KeyInput),
+    keyTest: (k) => !mod(k) && k.key.startsWith('Arrow') },
+  { name: 'style', label: 'Set style', group: 'Edit', perform: (ed, patch) => applyStyle(ed, patch as Partial<Style>) },
+  { name: 'parameterization', label: 'Parameterization', group: 'Curve',
+    perform: (ed, p) => {
+      ed.set({ parameterization: p as Parameterization }, { chrome: true });
+      const sel = selectedSplines(ed);
+      if (sel.length) ed.setFigure(setParameterization(ed.figure, sel, p as Parameterization));
+    } },
+  { name: 'point.set', label: 'Set a point', group: 'Edit',
+    perform: (ed, a) => {
+      const { item, h, x, y } = a as { item: number; h: number; x: number; y: number };
+      const it = ed.figure.items[item];
+      if (!it || !Number.isFinite(x) || !Number.isFinite(y)) return;
+      const [ox, oy] = itemOffset(ed.figure, it);
+      ed.setFigure(updateItem(ed.figure, item, (i) => setHandle(i, h, x + ox, y + oy)));
+    } },
+  { name: 'item.set', label: 'Change an item', group: 'Edit',
+    perform: (ed, a) => {
+      const { item, patch } = a as { item: number; patch: Partial<Item> | Partial<LabelItem> };
+      if (!ed.figure.items[item]) return;
+      if ('text' in patch && typeof patch.text === 'string') ed.lastLabelText = patch.text;
+      ed.setFigure(updateItem(ed.figure, item, (i) => ({ ...i, ...patch }) as Item));
+    } },
+  { name: 'picture', label: 'Picture size, unit and origin', group: 'Edit',
+    perform: (ed, patch) => {
+      const p = patch as Partial<Pick<Figure, 'width' | 'height' | 'unit' | 'origin'>>;
+      ed.setFigure({ ...ed.figure, ...p });
+    } },
+];
+
+const view = (name: string, label: string, keys: string, key: string, field: 'showControlPolygon' | 'showComb'): Action => ({
+  name, label, keys, group: 'View',
+  perform: (ed) => ed.set({ [field]: !ed.ui[field] }, { overlay: true, chrome: true }),
+  keyTest: (k) => plain(k, key) && !k.shiftKey,
+  checked: (ed) => ed.ui[field],
+});
+
+const viewActions: Action[] = [
+  { name: 'zoomFit', label: 'Fit', keys: 'F', group: 'View', perform: (ed) => ed.fit(), keyTest: (k) => plain(k, 'f') },
+  { name: 'zoomIn', label: 'Zoom in', keys: '+', group: 'View', perform: (ed) => ed.zoomBy(1.25), keyTest: (k) => !mod(k) && (k.key === '+' || k.key === '=') },
+  { name: 'zoomOut', label: 'Zoom out', keys: '-', group: 'View', perform: (ed) => ed.zoomBy(0.8), keyTest: (k) => !mod(k) && k.key === '-' },
+  { name: 'zoomActual', label: 'Actual size', keys: '0', group: 'View',
+    perform: (ed) => ed.zoomBy((ed.scene.unitBp * 96) / 72 / ed.ui.camera.zoom), keyTest: (k) => !mod(k) && k.key === '0' },
+  { name: 'grid', label: 'Show grid', keys: 'G', group: 'View', perform: (ed) => ed.set({ grid: { ...ed.ui.grid, show: !ed.ui.grid.show } }),
+    keyTest: (k) => plain(k, 'g') && !k.shiftKey, checked: (ed) => ed.ui.grid.show },
+  { name: 'snap', label: 'Snap to grid (Alt bypasses)', keys: 'Shift+G', group: 'View', perform: (ed) => ed.set({ grid: { ...ed.ui.grid, snap: !ed.ui.grid.snap } }, { chrome: true }),
+    keyTest: (k) => plain(k, 'g') && !!k.shiftKey, checked: (ed) => ed.ui.grid.snap },
+  { name: 'gridStep', label: 'Grid step', group: 'View',
+    perform: (ed, s) => { const step = Number(s); if (step > 0 && Number.isFinite(step)) ed.set({ grid: { ...ed.ui.grid, step } }); } },
+  view('controlPolygon', 'Control polygon', 'H', 'h', 'showControlPolygon'),
+  view('comb', 'Curvature comb', 'K', 'k', 'showComb'),
+];
+
+const fileActions: Action[] = [
+  { name: 'new', label: 'New', group: 'File',
+    perform: (ed) => {
+      if (ed.figure.items.length && !ed.host.confirm('Discard the current figure and start a new one? (Undo brings it back.)')) return;
+      ed.replaceFigure(newFigure());
+      ed.setMessage('New figure');
+    } },
+  { name: 'import', label: 'Import', keys: 'Ctrl+O', group: 'File', perform: (ed) => ed.host.openImport(), keyTest: (k) => mod(k) && k.key.toLowerCase() === 'o' },
+  { name: 'share', label: 'Share link', group: 'File', perform: (ed) => ed.host.share() },
+  { name: 'copy', label: 'Copy', keys: 'Ctrl+Shift+C', group: 'File',
+    perform: (ed) => { ed.host.copyText(ed.exportText()); ed.setMessage('Copied to the clipboard'); },
+    keyTest: (k) => mod(k) && !!k.shiftKey && k.key.toLowerCase() === 'c' },
+  { name: 'download', label: 'Download', keys: 'Ctrl+S', group: 'File',
+    perform: (ed) => {
+      const f = EXPORT_FORMATS.find((x) => x.id === ed.ui.exportFormat)!;
+      const name = ed.ui.exportFormat === 'tikz' ? 'figure-tikz' : 'figure';
+      ed.host.download(`${name}.${f.ext}`, ed.exportText(), f.mime);
+    },
+    keyTest: (k) => mod(k) && k.key.toLowerCase() === 's' },
+  { name: 'format', label: 'Export format', group: 'File',
+    perform: (ed, f) => { if (EXPORT_FORMATS.some((x) => x.id === f)) ed.set({ exportFormat: f as never }, { chrome: true, doc: true }); } },
+  { name: 'precision', label: 'Precision', group: 'File',
+    perform: (ed, p) => { const n = Number(p); if (Number.isInteger(n) && n >= 0 && n <= 10) ed.set({ precision: n }, { chrome: true, doc: true }); } },
+  { name: 'help', label: 'Keyboard shortcuts', keys: '?', group: 'View', perform: (ed) => ed.host.showHelp(), keyTest: (k) => k.key === '?' },
+];
+
+export const ACTIONS: readonly Action[] = [...toolActions, ...kindActions, ...editActions, ...viewActions, ...fileActions];
+
+export type { Dimen };

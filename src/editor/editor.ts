@@ -1,0 +1,370 @@
+/**
+ * The headless editor: document store, UI state, tools and actions, fed with synthetic or real
+ * pointer and key events. No DOM here: the browser page (main.ts) and the tests drive it alike.
+ */
+import type { Figure } from '../figure/types.js';
+import type { Scene } from '../figure/scene.js';
+import { fitCamera, panBy, screenPoint, snapTo, toDoc, toScreen, zoomAbout, docPoint } from './coords.js';
+import type { Camera, DocPoint, ScreenPoint } from './coords.js';
+import { DocStore } from './store.js';
+import { hitHandle, hitItem } from './hit.js';
+import { defaultStyle, newFigure, resolveFigure, unitInBp } from './lib.js';
+import { EMPTY_SELECTION } from './state.js';
+import type { Dirty, HandleRef, Selection, ToolName, UiState } from './state.js';
+import { ACTIONS } from './actions.js';
+import type { Action } from './actions.js';
+import { createTools } from './tools/index.js';
+import type { KeyInput, PointerInput, Tool, ToolEvent } from './tools/tool.js';
+import { exportText, importTeX } from './io.js';
+import type { ImportResult } from './io.js';
+import type { ExportFormat } from './state.js';
+import type { EditorHost } from './host.js';
+import { headlessHost } from './host.js';
+
+export interface EditorOptions {
+  figure?: Figure;
+  host?: EditorHost;
+  viewport?: { width: number; height: number };
+}
+
+export type EditorListener = (dirty: Dirty) => void;
+
+/** A grid step near `bp` big points, on the 1-2-5 scale, in picture units. */
+export function defaultGridStep(unitBp: number, bp = 5): number {
+  const raw = bp / unitBp;
+  const p = Math.pow(10, Math.floor(Math.log10(raw)));
+  const m = raw / p;
+  return snapTo((m < 1.5 ? 1 : m < 3.5 ? 2 : m < 7.5 ? 5 : 10) * p, p / 100);
+}
+
+export class Editor {
+  readonly store: DocStore;
+  readonly tools: Record<ToolName, Tool>;
+  readonly actions: readonly Action[] = ACTIONS;
+  host: EditorHost;
+  ui: UiState;
+  lastLabelText = '$x$';
+  private listeners = new Set<EditorListener>();
+  private sceneFor: Figure | null = null;
+  private sceneCache: Scene | null = null;
+  private pan: { id: number; last: ScreenPoint } | null = null;
+  private touches = new Map<number, ScreenPoint>();
+  private pinch: { dist: number; mid: ScreenPoint } | null = null;
+  private toolPointer: number | null = null;
+
+  constructor(opts: EditorOptions = {}) {
+    const figure = opts.figure ?? newFigure();
+    this.store = new DocStore(figure);
+    this.host = opts.host ?? headlessHost();
+    this.tools = createTools();
+    const viewport = opts.viewport ?? { width: 800, height: 600 };
+    this.ui = {
+      tool: 'select',
+      selection: EMPTY_SELECTION,
+      camera: { x: 0, y: 0, zoom: 1 },
+      viewport,
+      grid: { show: true, snap: true, step: defaultGridStep(unitInBp(figure.unit)) },
+      showControlPolygon: true,
+      showComb: false,
+      exportFormat: 'tex',
+      precision: 4,
+      style: defaultStyle(),
+      kind: 'natural',
+      parameterization: 'uniform',
+      hover: null,
+      pointer: null,
+      message: '',
+      spaceDown: false,
+    };
+    this.store.subscribe(() => {
+      this.validateSelection();
+      this.invalidate({ figure: true, overlay: true, chrome: true, doc: true });
+    });
+    this.fit();
+  }
+
+  // ---- document -------------------------------------------------------------------------
+
+  get figure(): Figure {
+    return this.store.figure;
+  }
+
+  /** The Scene of the current figure (resolved once per figure). */
+  get scene(): Scene {
+    const f = this.store.figure;
+    if (this.sceneFor !== f || !this.sceneCache) {
+      this.sceneCache = resolveFigure(f);
+      this.sceneFor = f;
+    }
+    return this.sceneCache;
+  }
+
+  setFigure(f: Figure): void { this.store.set(f); }
+  mark(): void { this.store.mark(); }
+  commit(): boolean { const c = this.store.commit(); this.invalidate({ chrome: true }); return c; }
+  cancelTransaction(): void { this.store.cancel(); this.invalidate({ chrome: true, overlay: true }); }
+
+  /** Replace the whole figure as one undo step (New, Import, a shared link) and fit the view. */
+  replaceFigure(f: Figure): void {
+    this.tool.cancel(this);
+    this.ui.selection = EMPTY_SELECTION;
+    this.store.set(f);
+    this.ui.grid = { ...this.ui.grid, step: defaultGridStep(unitInBp(f.unit)) };
+    this.fit();
+  }
+
+  // ---- UI state -------------------------------------------------------------------------
+
+  get tool(): Tool {
+    return this.tools[this.ui.tool];
+  }
+
+  setTool(name: ToolName): void {
+    if (name === this.ui.tool) return;
+    this.tool.exit?.(this);
+    this.ui.tool = name;
+    this.tool.enter?.(this);
+    this.invalidate({ overlay: true, chrome: true });
+  }
+
+  select(sel: Selection, quiet = false): void {
+    this.ui.selection = sel;
+    this.invalidate(quiet ? { overlay: true, chrome: true } : { overlay: true, chrome: true });
+  }
+
+  setMessage(message: string): void {
+    this.ui.message = message;
+    this.invalidate({ chrome: true });
+  }
+
+  setCamera(camera: Camera): void {
+    this.ui.camera = camera;
+    this.invalidate({ figure: true, overlay: true, chrome: true });
+  }
+
+  setViewport(width: number, height: number): void {
+    const first = this.ui.viewport.width === 0;
+    this.ui.viewport = { width, height };
+    if (first) this.fit();
+    else this.invalidate({ figure: true, overlay: true });
+  }
+
+  /** Show the picture box (and anything drawn outside it) in the viewport. */
+  fit(): void {
+    const b = this.scene.box;
+    this.setCamera(fitCamera(b, this.ui.viewport, 48));
+  }
+
+  zoomBy(factor: number, about?: ScreenPoint): void {
+    const c = about ?? screenPoint(this.ui.viewport.width / 2, this.ui.viewport.height / 2);
+    this.setCamera(zoomAbout(this.ui.camera, c, factor));
+  }
+
+  set(patch: Partial<UiState>, dirty: Dirty = { figure: true, overlay: true, chrome: true }): void {
+    Object.assign(this.ui, patch);
+    this.invalidate(dirty);
+  }
+
+  subscribe(fn: EditorListener): () => void {
+    this.listeners.add(fn);
+    return () => this.listeners.delete(fn);
+  }
+
+  invalidate(d: Dirty): void {
+    for (const fn of this.listeners) fn(d);
+  }
+
+  private validateSelection(): void {
+    const n = this.figure.items.length;
+    const s = this.ui.selection;
+    if (s.items.every((i) => i < n) && s.handles.every((h) => h.item < n)) return;
+    this.ui.selection = { items: s.items.filter((i) => i < n), handles: s.handles.filter((h) => h.item < n) };
+  }
+
+  // ---- geometry helpers for tools --------------------------------------------------------
+
+  toDoc(p: ScreenPoint): DocPoint { return toDoc(this.ui.camera, p); }
+  docToScreen(x: number, y: number): ScreenPoint { return toScreen(this.ui.camera, docPoint(x, y)); }
+
+  /** Hit tolerance in document units (fingers get more room than a mouse). */
+  tolerance(e?: PointerInput, px = 7): number {
+    return (e?.pointerType === 'touch' ? px * 2 : px) / this.ui.camera.zoom;
+  }
+
+  /** The label font size (10pt) in document units. */
+  get labelEm(): number {
+    return (10 * 72) / 72.27 / this.scene.unitBp;
+  }
+
+  /** A point snapped to the grid, unless snapping is off or Alt is held. */
+  snapXY(x: number, y: number, e?: PointerInput): [number, number] {
+    const g = this.ui.grid;
+    if (!g.snap || e?.altKey) return [Number(x.toFixed(4)) + 0, Number(y.toFixed(4)) + 0];
+    return [snapTo(x, g.step), snapTo(y, g.step)];
+  }
+
+  hitHandle(p: ScreenPoint, e?: PointerInput): HandleRef | null {
+    const d = this.toDoc(p);
+    return hitHandle(this.figure, this.ui.selection, d.x, d.y, this.tolerance(e));
+  }
+
+  hitItem(p: ScreenPoint, e?: PointerInput): number {
+    const d = this.toDoc(p);
+    return hitItem(this.scene, d.x, d.y, this.tolerance(e, 5), this.labelEm);
+  }
+
+  /** Update the hover handle and the coordinate readout. */
+  hover(e: ToolEvent): void {
+    const h = this.ui.tool === 'select' ? this.hitHandle(e.screen, e) : null;
+    const old = this.ui.hover;
+    this.ui.pointer = e.doc;
+    if ((old?.item ?? -1) !== (h?.item ?? -1) || (old?.h ?? 0) !== (h?.h ?? 0)) {
+      this.ui.hover = h;
+      this.invalidate({ overlay: true, chrome: true });
+    } else this.invalidate({ chrome: true });
+  }
+
+  // ---- events ---------------------------------------------------------------------------
+
+  private event(e: PointerInput): ToolEvent {
+    const screen = screenPoint(e.x, e.y);
+    return { ...e, screen, doc: this.toDoc(screen) };
+  }
+
+  pointerDown(e: PointerInput): void {
+    const id = e.pointerId ?? 1;
+    const screen = screenPoint(e.x, e.y);
+    if (e.pointerType === 'touch') {
+      this.touches.set(id, screen);
+      if (this.touches.size === 2) {
+        // A second finger: abandon what the first one started and pinch instead.
+        this.tool.cancel(this);
+        this.toolPointer = null;
+        this.pinch = this.pinchState();
+        return;
+      }
+    }
+    if (e.button === 1 || this.ui.spaceDown) {
+      this.pan = { id, last: screen };
+      return;
+    }
+    if (this.toolPointer !== null && this.toolPointer !== id) return;
+    if (e.button === 2) return;
+    this.toolPointer = id;
+    this.tool.down(this, this.event(e));
+  }
+
+  pointerMove(e: PointerInput): void {
+    const id = e.pointerId ?? 1;
+    const screen = screenPoint(e.x, e.y);
+    if (this.touches.has(id)) this.touches.set(id, screen);
+    if (this.pinch) {
+      const now = this.pinchState();
+      if (now) {
+        let cam = panBy(this.ui.camera, now.mid.x - this.pinch.mid.x, now.mid.y - this.pinch.mid.y);
+        cam = zoomAbout(cam, now.mid, now.dist / this.pinch.dist);
+        this.pinch = now;
+        this.setCamera(cam);
+      }
+      return;
+    }
+    if (this.pan && this.pan.id === id) {
+      this.setCamera(panBy(this.ui.camera, screen.x - this.pan.last.x, screen.y - this.pan.last.y));
+      this.pan.last = screen;
+      return;
+    }
+    if (this.toolPointer !== null && this.toolPointer !== id) return;
+    this.tool.move(this, this.event(e));
+  }
+
+  pointerUp(e: PointerInput): void {
+    const id = e.pointerId ?? 1;
+    this.touches.delete(id);
+    if (this.pinch) {
+      if (this.touches.size < 2) this.pinch = null;
+      return;
+    }
+    if (this.pan && this.pan.id === id) { this.pan = null; return; }
+    if (this.toolPointer !== id) return;
+    this.toolPointer = null;
+    this.tool.up(this, this.event(e));
+  }
+
+  /** The pointer left the canvas: drop the readout and hover. */
+  pointerLeave(): void {
+    this.ui.pointer = null;
+    this.ui.hover = null;
+    this.invalidate({ overlay: true, chrome: true });
+  }
+
+  doubleClick(e: PointerInput): void {
+    this.tool.doubleClick?.(this, this.event(e));
+  }
+
+  /** Zoom with the wheel (and trackpad pinch, which arrives as a wheel with Ctrl). */
+  wheel(e: { x: number; y: number; deltaY: number; deltaX?: number; ctrlKey?: boolean; shiftKey?: boolean }): void {
+    const k = e.ctrlKey ? 0.01 : 0.0015;
+    this.setCamera(zoomAbout(this.ui.camera, screenPoint(e.x, e.y), Math.exp(-e.deltaY * k)));
+  }
+
+  /** Returns true when the key did something (the page then prevents its default). */
+  keyDown(k: KeyInput): boolean {
+    if (k.key === ' ' || k.code === 'Space') {
+      this.ui.spaceDown = true;
+      this.invalidate({ chrome: true });
+      return true;
+    }
+    if (k.key === 'Escape') {
+      if (this.tool.cancel(this)) return true;
+    }
+    if (this.tool.key?.(this, k)) return true;
+    for (const a of this.actions) {
+      if (a.keyTest?.(k, this) && (a.enabled?.(this) ?? true)) {
+        a.perform(this, k);
+        return true;
+      }
+    }
+    return false;
+  }
+
+  keyUp(k: KeyInput): void {
+    if (k.key === ' ' || k.code === 'Space') {
+      this.ui.spaceDown = false;
+      this.invalidate({ chrome: true });
+    }
+  }
+
+  /** Run an action by name (buttons and menus call this). */
+  dispatch(name: string, arg?: unknown): void {
+    const a = this.actions.find((x) => x.name === name);
+    if (!a) throw new RangeError(`dispatch: no action named "${name}"`);
+    if (a.enabled?.(this) ?? true) a.perform(this, arg);
+  }
+
+  action(name: string): Action | undefined {
+    return this.actions.find((x) => x.name === name);
+  }
+
+  // ---- import and export ----------------------------------------------------------------
+
+  /** Import PSpicture TeX; on any error the figure stays as it is. */
+  importTeX(source: string, picture = 0): ImportResult {
+    const r = importTeX(source, picture);
+    if (r.figure) {
+      this.replaceFigure(r.figure);
+      this.setMessage(r.count > 1 ? `Imported picture ${picture + 1} of ${r.count}` : 'Imported');
+    } else this.setMessage(r.diagnostics[0] ? `Import failed: line ${r.diagnostics[0].line}: ${r.diagnostics[0].message}` : 'Import failed');
+    return r;
+  }
+
+  /** The export text in a format (default: the panel's), at the panel's precision. */
+  exportText(format: ExportFormat = this.ui.exportFormat, precision = this.ui.precision): string {
+    return exportText(this.figure, this.scene, format, precision);
+  }
+
+  private pinchState(): { dist: number; mid: ScreenPoint } | null {
+    const [a, b] = [...this.touches.values()];
+    if (!a || !b) return null;
+    return { dist: Math.max(1, Math.hypot(a.x - b.x, a.y - b.y)), mid: screenPoint((a.x + b.x) / 2, (a.y + b.y) / 2) };
+  }
+}

@@ -1,0 +1,181 @@
+/**
+ * Hit testing in document coordinates: handles (points) and item bodies (paths, labels).
+ * Paths are flattened once per Scene (cached) so a click on a 10,000-point curve stays cheap.
+ */
+import type { Figure } from '../figure/types.js';
+import type { Scene, ScenePath } from '../figure/scene.js';
+import { Verb } from '../figure/scene.js';
+import { handleCoords } from './items.js';
+import type { HandleRef, Selection } from './state.js';
+
+/** Squared distance from (px, py) to the segment (ax, ay)-(bx, by), and the parameter there. */
+export function segmentDistance2(px: number, py: number, ax: number, ay: number, bx: number, by: number): [number, number] {
+  const dx = bx - ax, dy = by - ay;
+  const l2 = dx * dx + dy * dy;
+  let t = l2 > 0 ? ((px - ax) * dx + (py - ay) * dy) / l2 : 0;
+  t = t < 0 ? 0 : t > 1 ? 1 : t;
+  const ex = ax + t * dx - px, ey = ay + t * dy - py;
+  return [ex * ex + ey * ey, t];
+}
+
+/** A path flattened into polylines (one per subpath), in scene coordinates. */
+export type Flat = Float64Array[];
+
+const CURVE_STEPS = 12;
+
+/** Flattens a ScenePath's verbs into polylines. */
+export function flattenPath(p: ScenePath): Flat {
+  const out: Float64Array[] = [];
+  let cur: number[] = [];
+  let sx = 0, sy = 0, x = 0, y = 0, has = false;
+  const flush = () => { if (cur.length >= 4) out.push(Float64Array.from(cur)); cur = []; };
+  const c = p.coords;
+  let k = 0;
+  for (let v = 0; v < p.verbs.length; v++) {
+    switch (p.verbs[v]) {
+      case Verb.Move:
+        flush();
+        x = sx = c[k]; y = sy = c[k + 1]; k += 2; has = true;
+        cur.push(x, y);
+        break;
+      case Verb.Line:
+        if (!has) { cur.push(c[k], c[k + 1]); has = true; }
+        x = c[k]; y = c[k + 1]; k += 2;
+        cur.push(x, y);
+        break;
+      case Verb.Curve: {
+        const x1 = c[k], y1 = c[k + 1], x2 = c[k + 2], y2 = c[k + 3], x3 = c[k + 4], y3 = c[k + 5];
+        k += 6;
+        if (!has) { cur.push(x, y); has = true; }
+        for (let i = 1; i <= CURVE_STEPS; i++) {
+          const t = i / CURVE_STEPS, u = 1 - t;
+          const a = u * u * u, b = 3 * u * u * t, d = 3 * u * t * t, e = t * t * t;
+          cur.push(a * x + b * x1 + d * x2 + e * x3, a * y + b * y1 + d * y2 + e * y3);
+        }
+        x = x3; y = y3;
+        break;
+      }
+      case Verb.Close:
+        cur.push(sx, sy);
+        x = sx; y = sy;
+        flush();
+        has = false;
+        break;
+      case Verb.Arc:
+      case Verb.ArcN: {
+        const cx = c[k], cy = c[k + 1], r = c[k + 2];
+        const a1 = c[k + 3];
+        let a2 = c[k + 4];
+        k += 5;
+        if (p.verbs[v] === Verb.Arc) while (a2 < a1) a2 += 360;
+        else while (a2 > a1) a2 -= 360;
+        const n = Math.max(4, Math.ceil(Math.abs(a2 - a1) / 10));
+        for (let i = 0; i <= n; i++) {
+          const a = ((a1 + ((a2 - a1) * i) / n) * Math.PI) / 180;
+          cur.push(cx + r * Math.cos(a), cy + r * Math.sin(a));
+        }
+        has = true;
+        x = cur[cur.length - 2]; y = cur[cur.length - 1];
+        break;
+      }
+    }
+  }
+  flush();
+  return out;
+}
+
+const flatCache = new WeakMap<ScenePath, Flat>();
+
+function flatOf(p: ScenePath): Flat {
+  let f = flatCache.get(p);
+  if (!f) { f = flattenPath(p); flatCache.set(p, f); }
+  return f;
+}
+
+function inside(flat: Flat, px: number, py: number): boolean {
+  let odd = false;
+  for (const poly of flat) {
+    const n = poly.length / 2;
+    for (let i = 0, j = n - 1; i < n; j = i++) {
+      const xi = poly[2 * i], yi = poly[2 * i + 1], xj = poly[2 * j], yj = poly[2 * j + 1];
+      if ((yi > py) !== (yj > py) && px < ((xj - xi) * (py - yi)) / (yj - yi) + xi) odd = !odd;
+    }
+  }
+  return odd;
+}
+
+/** Distance from a point to a scene path, or 0 inside its fill. */
+export function pathDistance(p: ScenePath, px: number, py: number): number {
+  const flat = flatOf(p);
+  let best = Infinity;
+  for (const poly of flat) {
+    for (let i = 0; i + 3 < poly.length; i += 2) {
+      const [d2] = segmentDistance2(px, py, poly[i], poly[i + 1], poly[i + 2], poly[i + 3]);
+      if (d2 < best) best = d2;
+    }
+  }
+  if (p.fill && inside(flat, px, py)) return 0;
+  return Math.sqrt(best);
+}
+
+/** Rough box of a label's text, in document units, for a font of `em` document units. */
+export function labelBox(x: number, y: number, text: string, anchor: string, em: number) {
+  const w = Math.max(1, text.length) * em * 0.55;
+  const x0 = anchor === 'start' ? x : anchor === 'middle' ? x - w / 2 : x - w;
+  return { x0, y0: y - em * 0.6, x1: x0 + w, y1: y + em * 0.6 };
+}
+
+/**
+ * The topmost item whose drawing passes within `tol` of (px, py), or -1.
+ * `em` is the label font size in document units.
+ */
+export function hitItem(scene: Scene, px: number, py: number, tol: number, em: number): number {
+  for (let i = scene.elements.length - 1; i >= 0; i--) {
+    const el = scene.elements[i];
+    if (el.type === 'path') {
+      const w = el.stroke ? el.stroke.width / 2 : 0;
+      if (pathDistance(el, px, py) <= tol + w) return el.item;
+    } else if (el.type === 'label') {
+      const b = labelBox(el.x, el.y, el.text, el.anchor, em);
+      if (px >= b.x0 - tol && px <= b.x1 + tol && py >= b.y0 - tol && py <= b.y1 + tol) return el.item;
+    }
+  }
+  return -1;
+}
+
+/**
+ * The handle nearest to (px, py) within `tol`: the handles of selected items win over others,
+ * later items over earlier ones.
+ */
+export function hitHandle(figure: Figure, sel: Selection, px: number, py: number, tol: number): HandleRef | null {
+  const order: number[] = [...sel.items];
+  for (let i = figure.items.length - 1; i >= 0; i--) if (!sel.items.includes(i)) order.push(i);
+  const tol2 = tol * tol;
+  for (const i of order) {
+    const item = figure.items[i];
+    if (!item) continue;
+    const { hs, xy } = handleCoords(figure, item);
+    let best = -1, bestD = tol2;
+    for (let k = 0; k < hs.length; k++) {
+      const dx = xy[2 * k] - px, dy = xy[2 * k + 1] - py;
+      const d = dx * dx + dy * dy;
+      if (d <= bestD) { bestD = d; best = k; }
+    }
+    if (best >= 0) return { item: i, h: hs[best] };
+  }
+  return null;
+}
+
+/** All handles inside a document rectangle. */
+export function handlesInRect(figure: Figure, x0: number, y0: number, x1: number, y1: number): HandleRef[] {
+  const lx = Math.min(x0, x1), hx = Math.max(x0, x1), ly = Math.min(y0, y1), hy = Math.max(y0, y1);
+  const out: HandleRef[] = [];
+  figure.items.forEach((item, i) => {
+    const { hs, xy } = handleCoords(figure, item);
+    for (let k = 0; k < hs.length; k++) {
+      const x = xy[2 * k], y = xy[2 * k + 1];
+      if (x >= lx && x <= hx && y >= ly && y <= hy) out.push({ item: i, h: hs[k] });
+    }
+  });
+  return out;
+}

@@ -1,0 +1,34 @@
+/**
+ * What the editor asks of the page it runs in: dialogs, the clipboard, downloads. The browser
+ * page implements it with the DOM; tests use `headlessHost()`, which records the calls.
+ */
+export interface EditorHost {
+  /** Ask a yes/no question (New asks before discarding the figure). */
+  confirm(message: string): boolean;
+  copyText(text: string): void;
+  download(filename: string, text: string, mime: string): void;
+  /** Open the import dialog. */
+  openImport(): void;
+  /** Put the share link in the address bar and on the clipboard. */
+  share(): void;
+  showHelp(): void;
+  /** Focus the text of label item `item` for editing. */
+  editLabel(item: number): void;
+}
+
+/** A host for tests: answers `confirm` with `answer` and records every call. */
+export function headlessHost(answer = true): EditorHost & { calls: string[]; copied: string[]; downloads: { filename: string; text: string }[] } {
+  const calls: string[] = [];
+  const copied: string[] = [];
+  const downloads: { filename: string; text: string }[] = [];
+  return {
+    calls, copied, downloads,
+    confirm: (m) => { calls.push(`confirm:${m}`); return answer; },
+    copyText: (t) => { calls.push('copy'); copied.push(t); },
+    download: (filename, text) => { calls.push(`download:${filename}`); downloads.push({ filename, text }); },
+    openImport: () => { calls.push('import'); },
+    share: () => { calls.push('share'); },
+    showHelp: () => { calls.push('help'); },
+    editLabel: (i) => { calls.push(`editLabel:${i}`); },
+  };
+}
