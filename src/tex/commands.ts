@@ -1,0 +1,213 @@
+/**
+ * The picture commands of the manual ("The Macros"), each reading its arguments with the
+ * package's own checks and adding an item or changing the state.
+ */
+import type { Dimen, Figure, Item, LabelItem } from '../figure/types.js';
+import type { Reader, ReaderState } from './parser.js';
+
+/** An item as read, before the reader gives it the style in force. */
+export type BareItem = Item extends infer T ? (T extends Item ? Omit<T, 'style'> & { style?: T['style'] } : never) : never;
+
+/** The picture being read. */
+export interface Picture {
+  figure: Figure;
+  /** Offset of its `\PSpicture`. */
+  start: number;
+  /** Depth of the group stack at `\PSpicture`: braces inside must not go below it. */
+  base: number;
+  /** The state to restore at `\endPSpicture` (the picture is a TeX group). */
+  outer: ReaderState;
+  /** The `\llcoords` in force. */
+  origin: [number, number];
+  /** Guide points from a `%pspictures-guides` line, for the next spline. */
+  pendingGuides: [number, number, number, number] | null;
+}
+
+/** Reads one command whose name ended at `j` (spaces after it skipped); returns where to go on. */
+export type Handler = (r: Reader, pic: Picture, i: number, j: number) => number;
+
+function pointList(kind: 'spline' | 'cspline' | 'dspline'): Handler {
+  return (r, _pic, i, j) => {
+    const { nums, ok, next } = r.readNumbers(j, kind);
+    if (!ok) return next;
+    const min = kind === 'dspline' ? 4 : 3;
+    if (!countOk(r, kind, nums, min, i)) return next;
+    if (kind === 'dspline') {
+      const m = nums.length;
+      r.addItem({
+        type: 'spline', kind: 'directed', parameterization: 'uniform', points: nums.slice(2, m - 2),
+        guides: [nums[0], nums[1], nums[m - 2], nums[m - 1]],
+      });
+    } else {
+      r.addItem({ type: 'spline', kind: kind === 'spline' ? 'natural' : 'closed', parameterization: 'uniform', points: nums });
+    }
+    return next;
+  };
+}
+
+function countOk(r: Reader, cmd: string, nums: number[], minPoints: number, at: number): boolean {
+  if (nums.length % 2 !== 0) {
+    r.error(`\\${cmd} needs an even number of coordinates (x y pairs), got ${nums.length}`, at);
+    return false;
+  }
+  if (nums.length < 2 * minPoints) {
+    r.error(`\\${cmd} needs at least ${minPoints} point${minPoints > 1 ? 's' : ''} (${2 * minPoints} coordinates), got ${nums.length / 2}`, at);
+    return false;
+  }
+  return true;
+}
+
+function exactly(r: Reader, cmd: string, nums: number[], count: number, at: number, what: string): boolean {
+  if (nums.length !== count) {
+    r.error(`\\${cmd} needs ${count} numbers (${what}), got ${nums.length}`, at);
+    return false;
+  }
+  return true;
+}
+
+function polyline(closed: boolean): Handler {
+  const cmd = closed ? 'PScline' : 'PSline';
+  return (r, _pic, i, j) => {
+    const { nums, ok, next } = r.readNumbers(j, cmd);
+    if (ok && countOk(r, cmd, nums, 2, i)) r.addItem({ type: 'polyline', closed, points: nums });
+    return next;
+  };
+}
+
+function marks(mark: 'ps' | 'tex'): Handler {
+  const cmd = mark === 'ps' ? 'PSmark' : 'TeXmark';
+  return (r, _pic, i, j) => {
+    const { nums, ok, next } = r.readNumbers(j, cmd);
+    if (ok && countOk(r, cmd, nums, 1, i)) r.addItem({ type: 'marks', mark, points: nums });
+    return next;
+  };
+}
+
+function label(align: LabelItem['align'], cmd: string): Handler {
+  return (r, _pic, i, j) => {
+    let angle: number | undefined;
+    let k = j;
+    if (align === 'rotate') {
+      const a = r.readNumbers(k, cmd, 'angle');
+      if (!a.ok) return a.next;
+      if (!exactly(r, cmd, a.nums, 1, i, 'an angle')) return a.next;
+      angle = a.nums[0];
+      k = a.next;
+    }
+    const g = r.readGroup(k, cmd, 'TeX material');
+    if (typeof g === 'number') return g;
+    const p = r.readNumbers(g.next, cmd, 'point');
+    if (!p.ok || !exactly(r, cmd, p.nums, 2, i, 'x y')) return p.next;
+    const item: BareItem = { type: 'label', align, text: r.src.slice(g.start, g.end), x: p.nums[0], y: p.nums[1] };
+    if (angle !== undefined) item.angle = angle;
+    r.addItem(item);
+    return p.next;
+  };
+}
+
+function dimenSetter(cmd: string, apply: (r: Reader, d: Dimen, raw: { value: number; unit: string }) => void): Handler {
+  return (r, _pic, _i, j) => {
+    const g = r.readGroup(j, cmd, 'dimen');
+    if (typeof g === 'number') return g;
+    const d = r.dimenIn(g.start, g.end, cmd);
+    if (d) apply(r, d, rawDimen(r.src.slice(g.start, g.end)));
+    return g.next;
+  };
+}
+
+/** The dimension as written, to recognise `10\PSlinewidth`. */
+function rawDimen(text: string): { value: number; unit: string } {
+  const t = text.replace(/\s+/g, '');
+  const m = /^([-+]?[\d.]*)(\\?[A-Za-z]+)$/.exec(t);
+  if (!m) return { value: NaN, unit: '' };
+  return { value: m[1] === '' ? 1 : Number(m[1]), unit: m[2] };
+}
+
+function set(patch: Partial<ReaderState>): Handler {
+  return (r, _pic, _i, j) => {
+    r.state = { ...r.state, ...patch };
+    return j;
+  };
+}
+
+/** Every command the picture environment knows, by name. */
+export const PICTURE_COMMANDS: Readonly<Record<string, Handler>> = {
+  spline: pointList('spline'),
+  cspline: pointList('cspline'),
+  dspline: pointList('dspline'),
+  PSline: polyline(false),
+  PScline: polyline(true),
+  PSmark: marks('ps'),
+  TeXmark: marks('tex'),
+  LTX: label('left', 'LTX'),
+  RTX: label('right', 'RTX'),
+  CTX: label('center', 'CTX'),
+  TX: label('zero', 'TX'),
+  rotateRTX: label('rotate', 'rotateRTX'),
+  PScircle(r, _pic, i, j) {
+    const { nums, ok, next } = r.readNumbers(j, 'PScircle');
+    if (!ok || !exactly(r, 'PScircle', nums, 3, i, 'x y radius')) return next;
+    if (nums[2] < 0) r.error(`\\PScircle: the radius must not be negative, got ${nums[2]}`, i);
+    else r.addItem({ type: 'circle', x: nums[0], y: nums[1], r: nums[2] });
+    return next;
+  },
+  PSarc(r, _pic, i, j) {
+    const a = r.readNumbers(j, 'PSarc', 'angles');
+    if (!a.ok) return a.next;
+    const c = r.readNumbers(a.next, 'PSarc', 'circle');
+    if (!c.ok) return c.next;
+    if (!exactly(r, 'PSarc', a.nums, 2, i, 'angle1 angle2') || !exactly(r, 'PSarc', c.nums, 3, i, 'x y radius')) return c.next;
+    if (c.nums[2] < 0) r.error(`\\PSarc: the radius must not be negative, got ${c.nums[2]}`, i);
+    else r.addItem({ type: 'arc', x: c.nums[0], y: c.nums[1], r: c.nums[2], start: a.nums[0], end: a.nums[1] });
+    return c.next;
+  },
+  PSarrow(r, _pic, i, j) {
+    const { nums, ok, next } = r.readNumbers(j, 'PSarrow');
+    if (!ok || !exactly(r, 'PSarrow', nums, 4, i, 'x1 y1 x2 y2')) return next;
+    if (nums[0] === nums[2] && nums[1] === nums[3]) {
+      r.error('\\PSarrow: the two points must differ (the direction of the arrowhead is undefined)', i);
+    } else {
+      r.addItem({ type: 'arrow', points: [nums[0], nums[1], nums[2], nums[3]] });
+    }
+    return next;
+  },
+  PS(r, _pic, _i, j) {
+    const g = r.readGroup(j, 'PS', 'PostScript');
+    if (typeof g === 'number') return g;
+    r.addItem({ type: 'ps', code: r.src.slice(g.start, g.end) });
+    return g.next;
+  },
+  llcoords(r, pic, i, j) {
+    const { nums, ok, next } = r.readNumbers(j, 'llcoords', 'point');
+    if (!ok || !exactly(r, 'llcoords', nums, 2, i, 'x y')) return next;
+    pic.origin = [nums[0], nums[1]];
+    if (pic.figure.items.length === 0) pic.figure.origin = [nums[0], nums[1]];
+    return next;
+  },
+  longpath(r, _pic, i, j) {
+    const { nums, ok, next } = r.readNumbers(j, 'longpath', 'point');
+    if (!ok || !exactly(r, 'longpath', nums, 2, i, 'x y')) return next;
+    r.addItem({ type: 'longpath', x: nums[0], y: nums[1] });
+    r.state = { ...r.state, connect: true };
+    return next;
+  },
+  putPSmarks: set({ marks: 'ps' }),
+  putTeXmarks: set({ marks: 'tex' }),
+  nomarks: set({ marks: 'none' }),
+  nodashes: set({ dash: null }),
+  subpaths: set({ newpath: false, stroke: false, fill: null }),
+  shortpaths: set({ connect: false }),
+  normalpaths: set({ newpath: true, stroke: true, fill: null, connect: false }),
+  setPSlinewidth: dimenSetter('setPSlinewidth', (r, d) => {
+    r.state = { ...r.state, lineWidth: d };
+  }),
+  setdash: dimenSetter('setdash', (r, d) => {
+    r.state = { ...r.state, dash: d };
+  }),
+  setPSarrowheadlength: dimenSetter('setPSarrowheadlength', (r, d, raw) => {
+    // "As a default, the length of the arrow head is equal to 10 times the \PSlinewidth":
+    // the writer returns to the default with exactly this, so it reads back as the default
+    const isDefault = raw.value === 10 && raw.unit === '\\PSlinewidth';
+    r.state = { ...r.state, arrowheadLength: isDefault ? null : d };
+  }),
+};

@@ -1,0 +1,5 @@
+/** PSpicture TeX: the reader (`parse`) and the writer (`write`). */
+export { parse, parseFirst, parseFigure } from './parser.js';
+export type { ParseResult } from './parser.js';
+export type { Diagnostic } from './diagnostics.js';
+export { MAX_DIAGNOSTICS } from './diagnostics.js';

@@ -1,0 +1,399 @@
+/**
+ * The PSpicture reader: `parse(source)` finds every `\PSpicture ... \endPSpicture` in a TeX
+ * source and reads its commands (the manual's "The Macros") into Figures, with diagnostics.
+ * It keeps TeX's grouping for the registers and macros it tracks (`\PSunit`, `\PSlinewidth`,
+ * `\PSmarkradius`, `\stroke`, `\newpath`): braces outside and inside pictures save and restore
+ * them, and a picture is a group of its own.
+ */
+import { FIGURE_VERSION } from '../figure/types.js';
+import type { Dimen, Figure, Item, MarkStyle } from '../figure/types.js';
+import { resolveRegister, scanDimen } from '../figure/dimen.js';
+import type { Diagnostic } from './diagnostics.js';
+import { BACKSLASH, LBRACE, PERCENT, RBRACE, Scanner, isLetter, isSpace } from './scanner.js';
+import { readNewpathBody, readStrokeBody, strokeCode } from './idioms.js';
+import { readBlock } from './parse-block.js';
+import { PICTURE_COMMANDS } from './commands.js';
+import type { BareItem, Handler, Picture } from './commands.js';
+
+/** What `parse` returns: the pictures in source order, and every problem found. */
+export interface ParseResult {
+  figures: Figure[];
+  diagnostics: Diagnostic[];
+}
+
+/** The state TeX groups save and restore. Replaced, never mutated, so a group saves a pointer. */
+export interface ReaderState {
+  unit: Dimen;
+  lineWidth: Dimen;
+  markRadius: Dimen;
+  dash: Dimen | null;
+  marks: MarkStyle;
+  arrowheadLength: Dimen | null;
+  fill: number | null;
+  stroke: boolean;
+  newpath: boolean;
+  connect: boolean;
+}
+
+const INITIAL: ReaderState = {
+  unit: { value: 1, unit: 'bp' },
+  lineWidth: { value: 0.5, unit: 'pt' },
+  markRadius: { value: 1, unit: 'pt' },
+  dash: null,
+  marks: 'none',
+  arrowheadLength: null,
+  fill: null,
+  stroke: true,
+  newpath: true,
+  connect: false,
+};
+
+/**
+ * Reads every PSpicture of a TeX source. Never throws on any input: faults become diagnostics
+ * (with 1-based line and column) and reading goes on after them.
+ *
+ * @example parse('\\PSpicture{10pt}{10pt}\\PSline{0 0 10 10}\\endPSpicture').figures[0].items[0].type === 'polyline'
+ */
+export function parse(source: string): ParseResult {
+  if (typeof source !== 'string') throw new TypeError(`parse: source must be a string, got ${typeof source}`);
+  const r = new Reader(source);
+  r.run();
+  return { figures: r.figures, diagnostics: r.diags.finish() };
+}
+
+/**
+ * The first picture of a source (and all diagnostics), or null when there is none.
+ * @example parseFirst(tex).figure?.items.length
+ */
+export function parseFirst(source: string): { figure: Figure | null; diagnostics: Diagnostic[] } {
+  const { figures, diagnostics } = parse(source);
+  return { figure: figures[0] ?? null, diagnostics };
+}
+
+/**
+ * The one picture of a source, for callers that want an exception: throws a SyntaxError
+ * quoting the first error (with line and column) or saying that there is no picture.
+ */
+export function parseFigure(source: string): Figure {
+  const { figures, diagnostics } = parse(source);
+  const err = diagnostics.find((d) => d.severity === 'error');
+  if (err) throw new SyntaxError(`parseFigure: line ${err.line}, column ${err.column}: ${err.message}`);
+  if (figures.length === 0) throw new SyntaxError('parseFigure: no \\PSpicture in the source');
+  return figures[0];
+}
+
+/** @internal the reader: one pass over the source */
+export class Reader extends Scanner {
+  readonly figures: Figure[] = [];
+  state: ReaderState = INITIAL;
+  readonly stack: ReaderState[] = [];
+  pic: Picture | null = null;
+
+  run(): void {
+    const s = this.src;
+    const n = this.n;
+    let i = 0;
+    while (i < n) {
+      const c = s.charCodeAt(i);
+      if (c === BACKSLASH) i = this.command(i);
+      else if (c === LBRACE) { this.stack.push(this.state); i++; }
+      else if (c === RBRACE) i = this.closeGroup(i);
+      else if (c === PERCENT) i = this.comment(i);
+      else if (this.pic) i = this.strayText(i);
+      else {
+        // text around the pictures: skip to the next character that matters
+        i++;
+        while (i < n) {
+          const d = s.charCodeAt(i);
+          if (d === BACKSLASH || d === LBRACE || d === RBRACE || d === PERCENT) break;
+          i++;
+        }
+      }
+    }
+    if (this.pic) {
+      this.error('\\PSpicture is never closed: missing \\endPSpicture', this.pic.start);
+      this.endPicture();
+    }
+  }
+
+  private closeGroup(i: number): number {
+    const pic = this.pic;
+    if (pic && this.stack.length === pic.base) {
+      this.error('missing \\endPSpicture before this } (the } closes a group opened before \\PSpicture)', i);
+      this.endPicture();
+    }
+    if (this.stack.length === 0) {
+      (this.pic ? this.error : this.warn).call(this, 'unbalanced }: no { to close', i);
+    } else {
+      this.state = this.stack.pop()!;
+    }
+    return i + 1;
+  }
+
+  private comment(i: number): number {
+    const e = this.src.indexOf('\n', i);
+    const end = e < 0 ? this.n : e;
+    if (this.pic && this.src.startsWith('%pspictures-', i)) {
+      const next = readBlock(this, i, end);
+      if (next >= 0) return next;
+    }
+    return end < this.n ? end + 1 : end;
+  }
+
+  private strayText(i: number): number {
+    const s = this.src;
+    const start = i;
+    let text = false;
+    while (i < this.n) {
+      const c = s.charCodeAt(i);
+      if (c === BACKSLASH || c === LBRACE || c === RBRACE || c === PERCENT) break;
+      if (!isSpace(c)) text = true;
+      i++;
+    }
+    if (text) {
+      const at = this.skipSpaces(start);
+      this.warn(`text "${s.slice(at, Math.min(i, at + 20)).trim()}" in the picture is not a picture command; ignored`, at);
+    }
+    return i;
+  }
+
+  private command(i: number): number {
+    const s = this.src;
+    const e = this.nameEnd(i);
+    const name = s.slice(i + 1, e);
+    const letters = e > i + 1 && isLetter(s.charCodeAt(i + 1));
+    const j = letters ? this.skipSpaces(e) : e;
+    if (!letters) return j; // control symbols (\\, \{, \%, \ ...) are text
+    switch (name) {
+      case 'PSpicture':
+        return this.beginPicture(i, j);
+      case 'endPSpicture':
+        if (!this.pic) {
+          this.warn('\\endPSpicture without \\PSpicture', i);
+          return j;
+        }
+        if (this.stack.length > this.pic.base) {
+          this.error(`${this.stack.length - this.pic.base} group(s) opened in the picture are not closed at \\endPSpicture`, i);
+          this.stack.length = this.pic.base;
+        }
+        this.endPicture();
+        return j;
+      case 'PSunit':
+      case 'PSlinewidth':
+      case 'PSmarkradius':
+        return this.assign(i, name, j);
+      case 'def': case 'gdef': case 'edef': case 'xdef':
+        return this.define(i, name, j);
+      case 'let':
+        return this.let(i, j);
+    }
+    const handler: Handler | undefined = Object.prototype.hasOwnProperty.call(PICTURE_COMMANDS, name) ? PICTURE_COMMANDS[name] : undefined;
+    if (this.pic) {
+      if (handler) return handler(this, this.pic, i, j);
+      if (name === 'newpath' || name === 'stroke') {
+        const code = name === 'newpath' ? (this.state.newpath ? 'newpath' : '') : strokeCode(this.state.fill, this.state.stroke);
+        if (code) this.addItem({ type: 'ps', code });
+        return j;
+      }
+      if (name === 'relax' || name === 'par' || name === 'ignorespaces') return j;
+      this.warn(`unknown command \\${name} in the picture; ignored`, i);
+      // its arguments, if any, go with it
+      let k = j;
+      while (k < this.n && s.charCodeAt(this.skipWs(k)) === LBRACE) {
+        const g = this.readGroup(k, name);
+        if (typeof g === 'number') return g;
+        k = g.next;
+      }
+      return k;
+    }
+    if (handler) {
+      this.warn(`\\${name} is a picture command; outside \\PSpicture it is ignored`, i);
+    }
+    return j;
+  }
+
+  private beginPicture(i: number, j: number): number {
+    if (this.pic) {
+      this.error('\\PSpicture inside a picture; ignored', i);
+      const a = this.readGroup(j, 'PSpicture', 'xdimen');
+      if (typeof a === 'number') return a;
+      const b = this.readGroup(a.next, 'PSpicture', 'ydimen');
+      return typeof b === 'number' ? b : b.next;
+    }
+    const width = this.dimenArg(j, 'PSpicture', 'xdimen');
+    const height = this.dimenArg(width.next, 'PSpicture', 'ydimen');
+    const figure: Figure = {
+      version: FIGURE_VERSION,
+      width: width.dimen,
+      height: height.dimen,
+      unit: { ...this.state.unit },
+      origin: [0, 0],
+      items: [],
+    };
+    this.pic = { figure, start: i, base: this.stack.length, outer: this.state, origin: [0, 0], pendingGuides: null };
+    this.stopAtEnd = true;
+    this.state = { ...this.state, dash: null, marks: 'none', arrowheadLength: null, connect: false };
+    return height.next;
+  }
+
+  endPicture(): void {
+    const pic = this.pic!;
+    this.figures.push(pic.figure);
+    this.state = pic.outer;
+    this.pic = null;
+    this.stopAtEnd = false;
+  }
+
+  /** Reads `{dimen}`; a fault is reported and gives 0pt. */
+  dimenArg(i: number, cmd: string, what: string): { dimen: Dimen; next: number; ok: boolean } {
+    const g = this.readGroup(i, cmd, what);
+    if (typeof g === 'number') return { dimen: { value: 0, unit: 'pt' }, next: g, ok: false };
+    const d = this.dimenIn(g.start, g.end, cmd);
+    return { dimen: d ?? { value: 0, unit: 'pt' }, next: g.next, ok: d !== null };
+  }
+
+  /** A dimension filling `[start, end)`, registers resolved; null (reported) on a fault. */
+  dimenIn(start: number, end: number, cmd: string): Dimen | null {
+    const r = scanDimen(this.src, start, end);
+    if ('error' in r) {
+      this.error(`\\${cmd}: ${r.error}`, r.at);
+      return null;
+    }
+    const rest = this.skipWs(r.end);
+    if (rest < end) {
+      this.error(`\\${cmd}: unexpected "${this.src.slice(rest, Math.min(end, rest + 20))}" after the dimension`, rest);
+      return null;
+    }
+    return this.resolve(r, start, cmd);
+  }
+
+  private resolve(r: { value: number; unit: Dimen['unit'] | 'PSlinewidth' | 'PSmarkradius' }, at: number, cmd: string): Dimen | null {
+    const d = resolveRegister(r, this.state);
+    if (typeof d === 'string') {
+      this.error(`\\${cmd}: ${d}`, at);
+      return null;
+    }
+    return d;
+  }
+
+  /** `\PSunit=dimen` and the like, with or without `=`. */
+  private assign(i: number, name: string, j: number): number {
+    const s = this.src;
+    let k = j;
+    if (s.charCodeAt(k) === 61 /* = */) k = this.skipSpaces(k + 1);
+    const r = scanDimen(s, k);
+    if ('error' in r) {
+      this.error(`\\${name}=: ${r.error}`, r.at);
+      return Math.max(k, r.at);
+    }
+    let d = this.resolve(r, k, name);
+    if (!d) return r.end;
+    if (d.unit === 'PSunit') {
+      const u = this.state.unit;
+      d = { value: d.value * u.value, unit: u.unit };
+    }
+    if (name === 'PSunit') this.setUnit(d, i);
+    else if (name === 'PSlinewidth') this.state = { ...this.state, lineWidth: d };
+    else this.state = { ...this.state, markRadius: d };
+    return r.end;
+  }
+
+  private setUnit(d: Dimen, at: number): void {
+    const pic = this.pic;
+    if (pic) {
+      if (pic.figure.items.length > 0) {
+        this.warn('\\PSunit changed inside the picture after its first item; a figure has one unit, so this is ignored', at);
+        return;
+      }
+      // the box was measured with the unit in force at \PSpicture
+      const old = pic.figure.unit;
+      for (const key of ['width', 'height'] as const) {
+        const w = pic.figure[key];
+        if (w.unit === 'PSunit') pic.figure[key] = { value: w.value * old.value, unit: old.unit };
+      }
+      pic.figure.unit = { ...d };
+    }
+    this.state = { ...this.state, unit: d };
+  }
+
+  /** `\def\cs<parameters>{body}`: `\stroke` and `\newpath` are understood, others skipped. */
+  private define(i: number, kind: string, j: number): number {
+    const s = this.src;
+    if (s.charCodeAt(j) !== BACKSLASH) {
+      this.warn(`\\${kind} without a control sequence to define`, i);
+      return j;
+    }
+    const e = this.nameEnd(j);
+    const name = s.slice(j + 1, e);
+    let k = e;
+    while (k < this.n && s.charCodeAt(k) !== LBRACE && s.charCodeAt(k) !== RBRACE) k++;
+    const params = s.slice(e, k).trim();
+    const g = this.readGroup(k, `${kind}\\${name}`, 'definition');
+    if (typeof g === 'number') return g;
+    const body = s.slice(g.start, g.end);
+    if ((name === 'stroke' || name === 'newpath') && params === '') {
+      if (name === 'stroke') {
+        const m = readStrokeBody(body);
+        if (m) this.state = { ...this.state, fill: m.fill, stroke: m.stroke };
+        else this.warn(`\\${kind}\\stroke{${body.trim()}} is not one of the fill and stroke idioms; the curves are drawn as before`, i);
+      } else {
+        const m = readNewpathBody(body);
+        if (m !== null) this.state = { ...this.state, newpath: m };
+        else this.warn(`\\${kind}\\newpath{${body.trim()}} is not understood; ignored`, i);
+      }
+    } else if (this.pic) {
+      this.warn(`the definition of \\${name} inside the picture is ignored${name === 'markbox' ? ' (TeX marks keep their default shape)' : ''}`, i);
+    }
+    return g.next;
+  }
+
+  /** `\let\newpath=\relax`, `\let\stroke=\relax`. */
+  private let(i: number, j: number): number {
+    const s = this.src;
+    if (s.charCodeAt(j) !== BACKSLASH) return j;
+    const e = this.nameEnd(j);
+    const name = s.slice(j + 1, e);
+    let k = this.skipSpaces(e);
+    if (s.charCodeAt(k) === 61) k = this.skipSpaces(k + 1);
+    if (s.charCodeAt(k) !== BACKSLASH) {
+      if (name === 'stroke' || name === 'newpath') this.warn(`\\let\\${name} to something other than \\relax is not understood; ignored`, i);
+      return k;
+    }
+    const e2 = this.nameEnd(k);
+    const target = s.slice(k + 1, e2);
+    const next = isLetter(s.charCodeAt(k + 1)) ? this.skipSpaces(e2) : e2;
+    if (name === 'stroke' || name === 'newpath') {
+      if (target === 'relax') {
+        this.state = name === 'stroke' ? { ...this.state, fill: null, stroke: false } : { ...this.state, newpath: false };
+      } else {
+        this.warn(`\\let\\${name}=\\${target} is not understood (only \\relax is); ignored`, i);
+      }
+    }
+    return next;
+  }
+
+  /** Adds an item with the current style and origin to the picture. */
+  addItem(bare: BareItem): void {
+    const item = bare as Item;
+    const pic = this.pic!;
+    const st = this.state;
+    item.style = {
+      lineWidth: { ...st.lineWidth },
+      dash: st.dash && { ...st.dash },
+      marks: st.marks,
+      markRadius: { ...st.markRadius },
+      arrowheadLength: st.arrowheadLength && { ...st.arrowheadLength },
+      fill: st.fill,
+      stroke: st.stroke,
+      newpath: st.newpath,
+      connect: st.connect,
+    };
+    const fo = pic.figure.origin;
+    if (pic.origin[0] !== fo[0] || pic.origin[1] !== fo[1]) item.origin = [pic.origin[0], pic.origin[1]];
+    if (pic.pendingGuides) {
+      if (item.type === 'spline' && !item.guides) item.guides = pic.pendingGuides;
+      pic.pendingGuides = null;
+    }
+    pic.figure.items.push(item);
+  }
+}

@@ -1,0 +1,218 @@
+/**
+ * The character-level reading under the parser: control sequences, brace groups, point lists.
+ * Hand-written over char codes (no regular expressions per token) and without recursion, so
+ * the reader is linear in the input and deep nesting cannot overflow the stack.
+ */
+import { DiagnosticSink } from './diagnostics.js';
+import { MAX_COORDINATE } from '../figure/validate.js';
+
+export const BACKSLASH = 92;
+export const LBRACE = 123;
+export const RBRACE = 125;
+export const PERCENT = 37;
+export const NEWLINE = 10;
+
+/** A brace group read: its content is `src.slice(start, end)`, reading goes on at `next`. */
+export interface Group {
+  start: number;
+  end: number;
+  next: number;
+}
+
+/** A point list read; `ok` is false when it held a fault (already reported). */
+export interface Numbers {
+  nums: number[];
+  ok: boolean;
+  next: number;
+}
+
+const END_PICTURE = 'endPSpicture';
+
+export function isLetter(c: number): boolean {
+  return (c >= 65 && c <= 90) || (c >= 97 && c <= 122);
+}
+export function isSpace(c: number): boolean {
+  return c === 32 || c === 9 || c === 10 || c === 13 || c === 12;
+}
+function isDigit(c: number): boolean {
+  return c >= 48 && c <= 57;
+}
+
+/** @internal */
+export class Scanner {
+  readonly n: number;
+  readonly diags: DiagnosticSink;
+  /** Whether a runaway group stops at `\endPSpicture` (true inside a picture). */
+  protected stopAtEnd = false;
+
+  constructor(readonly src: string) {
+    this.n = src.length;
+    this.diags = new DiagnosticSink(src);
+  }
+
+  error(message: string, offset: number): void {
+    this.diags.add('error', message, offset);
+  }
+  warn(message: string, offset: number): void {
+    this.diags.add('warning', message, offset);
+  }
+
+  /** The end of the control sequence name starting after the backslash at `i`. */
+  nameEnd(i: number): number {
+    const s = this.src;
+    let j = i + 1;
+    if (j < this.n && isLetter(s.charCodeAt(j))) {
+      while (j < this.n && isLetter(s.charCodeAt(j))) j++;
+      return j;
+    }
+    return Math.min(j + 1, this.n);
+  }
+
+  /** Skips spaces, line breaks and `%` comments. */
+  skipWs(i: number): number {
+    const s = this.src;
+    while (i < this.n) {
+      const c = s.charCodeAt(i);
+      if (isSpace(c)) i++;
+      else if (c === PERCENT) {
+        const e = s.indexOf('\n', i);
+        i = e < 0 ? this.n : e + 1;
+      } else break;
+    }
+    return i;
+  }
+
+  /** Skips spaces only (TeX skips them after a control word). */
+  skipSpaces(i: number): number {
+    const s = this.src;
+    while (i < this.n && isSpace(s.charCodeAt(i))) i++;
+    return i;
+  }
+
+  /** Whether `\endPSpicture` (not followed by a letter) starts at the backslash `i`. */
+  isEndPicture(i: number): boolean {
+    const s = this.src;
+    return (
+      s.startsWith(END_PICTURE, i + 1) &&
+      !(i + 1 + END_PICTURE.length < this.n && isLetter(s.charCodeAt(i + 1 + END_PICTURE.length)))
+    );
+  }
+
+  /**
+   * Reads the brace group at `i` (after spaces and comments) as the argument `what` of `cmd`.
+   * On a fault it reports it and returns the offset to go on from.
+   */
+  readGroup(i: number, cmd: string, what = 'argument'): Group | number {
+    const s = this.src;
+    const open = this.skipWs(i);
+    if (open >= this.n || s.charCodeAt(open) !== LBRACE) {
+      this.error(`\\${cmd}: expected {${what}}`, open);
+      return open;
+    }
+    const close = this.matchBrace(open + 1);
+    if (close < 0) {
+      const at = -close - 1;
+      this.error(
+        `\\${cmd}: runaway ${what}: no } before ${at >= this.n ? 'the end of the input' : '\\endPSpicture'}`,
+        open,
+      );
+      return at;
+    }
+    return { start: open + 1, end: close, next: close + 1 };
+  }
+
+  /**
+   * The offset of the `}` closing a group whose content starts at `i`; or `-(stop + 1)` where
+   * `stop` is the `\endPSpicture` (inside a picture) or the end of input reached first.
+   * `\{`, `\}` and comments do not count. Depth is a counter: no recursion.
+   */
+  matchBrace(i: number): number {
+    const s = this.src;
+    let depth = 1;
+    while (i < this.n) {
+      const c = s.charCodeAt(i);
+      if (c === RBRACE) {
+        if (--depth === 0) return i;
+        i++;
+      } else if (c === LBRACE) {
+        depth++;
+        i++;
+      } else if (c === BACKSLASH) {
+        if (this.stopAtEnd && this.isEndPicture(i)) return -(i + 1);
+        i += 2;
+      } else if (c === PERCENT) {
+        const e = s.indexOf('\n', i);
+        i = e < 0 ? this.n : e + 1;
+      } else i++;
+    }
+    return -(this.n + 1);
+  }
+
+  /**
+   * Reads a point list `{x y x y ...}` at `i` for `cmd`: decimal numbers separated by spaces,
+   * line breaks and comments, each at most 2^15 - 1 in size.
+   */
+  readNumbers(i: number, cmd: string, what = 'point list'): Numbers {
+    const s = this.src;
+    const nums: number[] = [];
+    const open = this.skipWs(i);
+    if (open >= this.n || s.charCodeAt(open) !== LBRACE) {
+      this.error(`\\${cmd}: expected {${what}}`, open);
+      return { nums, ok: false, next: open };
+    }
+    let ok = true;
+    let j = open + 1;
+    for (;;) {
+      j = this.skipWs(j);
+      if (j >= this.n) {
+        this.error(`\\${cmd}: runaway ${what}: no } before the end of the input`, open);
+        return { nums, ok: false, next: j };
+      }
+      const c = s.charCodeAt(j);
+      if (c === RBRACE) return { nums, ok, next: j + 1 };
+      const k = this.numberEnd(j);
+      if (k > j) {
+        const v = Number(s.slice(j, k));
+        if (!(Math.abs(v) <= MAX_COORDINATE)) {
+          this.error(`\\${cmd}: ${s.slice(j, k)} is beyond the largest coordinate 2^15 - 1 = ${MAX_COORDINATE}`, j);
+          ok = false;
+        }
+        nums.push(v === 0 ? 0 : v);
+        j = k;
+        continue;
+      }
+      if (c === BACKSLASH) {
+        this.error(`\\${cmd}: missing } at the end of the ${what}`, j);
+        return { nums, ok: false, next: j };
+      }
+      this.error(`\\${cmd}: expected a number in the ${what}, got "${snippet(s, j)}"`, j);
+      const close = this.matchBrace(j);
+      return { nums, ok: false, next: close < 0 ? -close - 1 : close + 1 };
+    }
+  }
+
+  /** The end of a decimal number at `j` (`-1.5`, `.5`, `+3`, `2.`), or `j` if none. */
+  numberEnd(j: number): number {
+    const s = this.src;
+    let k = j;
+    let c = s.charCodeAt(k);
+    if (c === 45 || c === 43) c = s.charCodeAt(++k);
+    let digits = 0;
+    while (isDigit(c)) { digits++; c = s.charCodeAt(++k); }
+    if (c === 46) {
+      c = s.charCodeAt(++k);
+      while (isDigit(c)) { digits++; c = s.charCodeAt(++k); }
+    }
+    if (digits === 0) return j;
+    // a number ends at a space, a comment or the closing brace
+    if (k < this.n && !(isSpace(c) || c === RBRACE || c === PERCENT)) return j;
+    return k;
+  }
+}
+
+/** A short quote of the source at `i` for a message. */
+export function snippet(s: string, i: number): string {
+  let e = i;
+  while (e < s.length && e - i < 20 && !isSpace(s.charCodeAt(e))) e++;
+  return s.slice(i, Math.max(e, i + 1));
+}
