@@ -14,7 +14,8 @@ export class TextBuffer {
   private buf: Uint8Array;
   private len = 0;
   private readonly scale: number;
-  private readonly precision: number;
+  /** The decimals `num` prints. */
+  readonly precision: number;
 
   constructor(precision = 5, capacity = 1 << 14) {
     checkPrecision(precision);

@@ -11,20 +11,24 @@
 /**
  * Path verbs, one per entry of `ScenePath.verbs`; each takes `VERB_ARITY[verb]` coords:
  * - `Move` x y; `Line` x y; `Curve` c1x c1y c2x c2y x y; `Close` (none);
- * - `Arc` cx cy r a1 a2: PostScript `arc` (counter-clockwise, degrees); like PostScript, it
- *   draws a line from the current point to the arc's start when there is a current point.
+ * - `Arc` cx cy r a1 a2: PostScript `arc` (counter-clockwise, degrees; a2 below a1 is raised
+ *   by multiples of 360); like PostScript, it draws a line from the current point to the arc's
+ *   start when there is a current point, and otherwise starts a subpath there;
+ * - `ArcN` cx cy r a1 a2: PostScript `arcn`, the same clockwise (a2 above a1 is lowered by 360s).
  */
-export const Verb = { Move: 0, Line: 1, Curve: 2, Close: 3, Arc: 4 } as const;
+export const Verb = { Move: 0, Line: 1, Curve: 2, Close: 3, Arc: 4, ArcN: 5 } as const;
 export type Verb = (typeof Verb)[keyof typeof Verb];
 
 /** Number of coordinates each verb consumes. */
-export const VERB_ARITY: readonly number[] = [2, 2, 6, 0, 5];
+export const VERB_ARITY: readonly number[] = [2, 2, 6, 0, 5, 5];
 
 export interface SceneStroke {
   /** Line width in picture units. */
   width: number;
   /** Dash pattern in picture units (PostScript `setdash` array), or null for solid. */
   dash: number[] | null;
+  /** The `setdash` offset in picture units (absent means 0). */
+  dashOffset?: number;
   /** Gray level, 0 black ... 1 white. */
   gray: number;
 }

@@ -1,0 +1,164 @@
+/**
+ * PostScript and EPS: the program the package ships in its `\special`, readable like the
+ * manual's "dirty trick" listing (`newpath x y moveto ... curveto stroke`), so a user can copy
+ * curves from it into `\PS{...}`; and a complete EPS file around the same program.
+ */
+import { Verb } from '../figure/scene.js';
+import type { Scene, ScenePath, SceneStroke } from '../figure/scene.js';
+import { TextBuffer } from './buffer.js';
+import { checkScene, resolveOptions, type ExportOptions } from './options.js';
+import { writeEpsLabels } from './postscript-labels.js';
+
+/**
+ * The PostScript program of a Scene, as the package would ship it: user space at the picture
+ * box's lower-left corner, `\PSunit` as the unit (`U U scale`, then a `translate` for
+ * `\llcoords`), the paths, and the labels as comments (TeX sets them).
+ *
+ * @example toPostScript(resolve(figure), { precision: 5 })
+ */
+export function toPostScript(scene: Scene, options?: ExportOptions): string {
+  checkScene(scene, 'toPostScript');
+  const { precision, scale } = resolveOptions(options, 'toPostScript');
+  const b = new TextBuffer(precision);
+  b.ascii('% pspictures: the PostScript of a PSpicture, as the package ships it in its \\special\n');
+  b.ascii('% (origin at the picture box\'s lower-left corner, in units of \\PSunit)\n');
+  writeSetup(scene, b, scale, 0);
+  writeBody(scene, b, true);
+  return b.toString();
+}
+
+/**
+ * A complete Encapsulated PostScript file of a Scene: DSC header with `%%BoundingBox` and
+ * `%%HiResBoundingBox` of the picture box (plus the margin), the program of `toPostScript`,
+ * and the labels set in Times-Roman (an approximation of the TeX).
+ *
+ * @example toEPS(resolve(figure), { margin: 0.2 })
+ */
+export function toEPS(scene: Scene, options?: ExportOptions & { title?: string }): string {
+  checkScene(scene, 'toEPS');
+  const { precision, scale, margin } = resolveOptions(options, 'toEPS');
+  const { box } = scene;
+  const s = scene.unitBp * scale;
+  const w = (box.width + 2 * margin) * s;
+  const h = (box.height + 2 * margin) * s;
+  const b = new TextBuffer(precision);
+  const title = (options?.title ?? 'PSpicture').replace(/[\r\n]+/g, ' ');
+  b.ascii('%!PS-Adobe-3.0 EPSF-3.0\n');
+  b.ascii(`%%BoundingBox: 0 0 ${Math.ceil(w - 1e-9)} ${Math.ceil(h - 1e-9)}\n`);
+  b.ascii('%%HiResBoundingBox: 0 0 ').pair(w, h).ascii('\n');
+  b.ascii('%%Creator: pspictures\n%%Title: ').text(title).ascii('\n');
+  b.ascii('%%LanguageLevel: 1\n%%DocumentNeededResources: font Times-Roman\n%%EndComments\n');
+  b.ascii('% The labels are set in Times-Roman: an approximation of the TeX that sets them in the document.\n');
+  b.ascii('%%BeginProlog\n%%EndProlog\n%%BeginSetup\n%%EndSetup\n');
+  b.ascii('gsave\n');
+  writeSetup(scene, b, scale, margin);
+  writeBody(scene, b, false);
+  writeEpsLabels(scene, b);
+  b.ascii('grestore\nshowpage\n%%Trailer\n%%EOF\n');
+  return b.toString();
+}
+
+/** `U U scale` and the translate that puts the box's lower-left corner (less the margin) at 0 0. */
+function writeSetup(scene: Scene, b: TextBuffer, scale: number, margin: number): void {
+  const s = scene.unitBp * scale;
+  if (s !== 1) b.pair(s, s).ascii(' scale\n');
+  const tx = margin - scene.box.x;
+  const ty = margin - scene.box.y;
+  if (tx !== 0 || ty !== 0) b.pair(tx, ty).ascii(' translate\n');
+}
+
+/** The paths and raw code, tracking the graphics state so each setting is written when it changes. */
+function writeBody(scene: Scene, b: TextBuffer, labelComments: boolean): void {
+  let width = NaN;
+  let dash = '[] 0';
+  let gray = 0;
+  const setGray = (g: number) => {
+    if (g !== gray) b.num(g).ascii(' setgray\n');
+    gray = g;
+  };
+  for (const e of scene.elements) {
+    if (e.type === 'raw') {
+      const moved = e.dx !== 0 || e.dy !== 0;
+      if (moved) b.pair(e.dx, e.dy).ascii(' translate\n');
+      b.text(e.code).ascii('\n');
+      if (moved) b.pair(-e.dx, -e.dy).ascii(' translate\n');
+      // The raw code may have changed the state: write everything again.
+      width = NaN;
+      dash = '?';
+      gray = NaN;
+      continue;
+    }
+    if (e.type === 'label') {
+      if (labelComments) {
+        b.ascii('% label at ').pair(e.x, e.y).ascii(': ').text(e.tex.replace(/[\r\n]+/g, ' ')).ascii('\n');
+      }
+      continue;
+    }
+    if (e.stroke) {
+      if (e.stroke.width !== width) b.num((width = e.stroke.width)).ascii(' setlinewidth\n');
+      const d = dashCode(e.stroke, b);
+      if (d !== dash) b.ascii(d).ascii(' setdash\n');
+      dash = d;
+    }
+    const fill = e.fill;
+    const stroke = e.stroke;
+    if (stroke) setGray(stroke.gray);
+    else if (fill) setGray(fill.gray);
+    b.ascii('newpath ');
+    writePathCode(e, b);
+    const fillOp = fill?.rule === 'evenodd' ? 'eofill' : 'fill';
+    if (fill && stroke) {
+      if (fill.gray !== gray) b.ascii('gsave ').num(fill.gray).ascii(` setgray ${fillOp} grestore stroke\n`);
+      else b.ascii(`gsave ${fillOp} grestore stroke\n`);
+    } else if (fill) b.ascii(fillOp).ascii('\n');
+    else if (stroke) b.ascii('stroke\n');
+  }
+}
+
+/** `[d1 d2] offset` of a stroke (or `[] 0`), numbers printed at the buffer's precision. */
+function dashCode(s: SceneStroke, b: TextBuffer): string {
+  if (!s.dash || s.dash.length === 0) return '[] 0';
+  const t = new TextBuffer(b.precision);
+  t.ascii('[');
+  s.dash.forEach((d, i) => (i ? t.char(32) : t).num(d));
+  t.ascii('] ').num(s.dashOffset ?? 0);
+  return t.toString();
+}
+
+/**
+ * The construction of one path: `x y moveto`, `x y lineto`, `c1x c1y c2x c2y x y curveto`,
+ * `closepath`, `x y r a1 a2 arc` / `arcn`, one segment a line as in the manual's listing.
+ */
+export function writePathCode(p: ScenePath, b: TextBuffer): void {
+  const { verbs, coords } = p;
+  let k = 0;
+  for (let i = 0; i < verbs.length; i++) {
+    switch (verbs[i]) {
+      case Verb.Move:
+        b.num(coords[k]).char(32).num(coords[k + 1]).ascii(' moveto\n');
+        k += 2;
+        break;
+      case Verb.Line:
+        b.num(coords[k]).char(32).num(coords[k + 1]).ascii(' lineto\n');
+        k += 2;
+        break;
+      case Verb.Curve:
+        b.num(coords[k]).char(32).num(coords[k + 1]).char(32).num(coords[k + 2]).char(32)
+          .num(coords[k + 3]).char(32).num(coords[k + 4]).char(32).num(coords[k + 5]).ascii(' curveto\n');
+        k += 6;
+        break;
+      case Verb.Close:
+        b.ascii('closepath\n');
+        break;
+      case Verb.Arc:
+      case Verb.ArcN:
+        b.num(coords[k]).char(32).num(coords[k + 1]).char(32).num(coords[k + 2]).char(32)
+          .num(coords[k + 3]).char(32).num(coords[k + 4]).ascii(verbs[i] === Verb.Arc ? ' arc\n' : ' arcn\n');
+        k += 5;
+        break;
+      default:
+        throw new RangeError(`writePathCode: unknown verb ${verbs[i]}`);
+    }
+  }
+}
+

@@ -1,0 +1,116 @@
+/**
+ * SVG: a standalone document whose `viewBox` is the picture box, y pointing up as in the
+ * picture (the drawing sits in a `scale(1,-1)` group, so path numbers are the Scene's), with
+ * stroke widths, dashes, fills, arrowheads and marks as paths, and labels as `<text>`.
+ */
+import type { Scene, ScenePath } from '../figure/scene.js';
+import { TextBuffer } from './buffer.js';
+import { checkScene, labelBaselineShift, labelFontSize, resolveOptions, type ExportOptions } from './options.js';
+import { writeSvgPathData } from './svg-path.js';
+
+/** Options of `toSVG`. */
+export interface SVGOptions extends ExportOptions {
+  /** Only the `<path>` elements (in picture coordinates, y up), no document around them. */
+  bare?: boolean;
+}
+
+/**
+ * The SVG of a Scene. Its size is the picture's in `pt` (PostScript points) times `scale`.
+ * Raw PostScript cannot be drawn: it is left out, with a comment.
+ *
+ * @example toSVG(resolve(figure), { margin: 0.5 })
+ */
+export function toSVG(scene: Scene, options?: SVGOptions): string {
+  checkScene(scene, 'toSVG');
+  const { precision, scale, margin } = resolveOptions(options, 'toSVG');
+  const b = new TextBuffer(precision);
+  if (options?.bare) {
+    for (const e of scene.elements) if (e.type === 'path') writePath(e, b);
+    return b.toString();
+  }
+  const { box } = scene;
+  const w = box.width + 2 * margin;
+  const h = box.height + 2 * margin;
+  const s = scene.unitBp * scale;
+  b.ascii('<?xml version="1.0" encoding="UTF-8"?>\n');
+  b.ascii('<svg xmlns="http://www.w3.org/2000/svg" version="1.1" width="').num(w * s).ascii('pt" height="').num(h * s);
+  // The viewBox is the picture box (plus margin) seen through the y flip of the drawing group.
+  b.ascii('pt" viewBox="').pair(box.x - margin, -(box.y + box.height + margin)).char(32).pair(w, h).ascii('">\n');
+  b.ascii('<!-- pspictures: y points up inside the group, as in the picture; units are \\PSunit -->\n');
+  b.ascii('<g transform="scale(1,-1)" stroke-linecap="butt" stroke-linejoin="miter" stroke-miterlimit="10">\n');
+  for (const e of scene.elements) {
+    if (e.type === 'path') writePath(e, b);
+    else if (e.type === 'raw') b.ascii('<!-- raw PostScript (item ').num(e.item).ascii(') is not drawn in SVG -->\n');
+  }
+  b.ascii('</g>\n');
+  writeLabels(scene, b);
+  b.ascii('</svg>\n');
+  return b.toString();
+}
+
+/** The `d` of every path in the Scene, one after the other (for embedding or testing). */
+export function svgPathData(scene: Scene, options?: Pick<ExportOptions, 'precision'>): string {
+  checkScene(scene, 'svgPathData');
+  const { precision } = resolveOptions(options, 'svgPathData');
+  const b = new TextBuffer(precision);
+  for (const e of scene.elements) if (e.type === 'path') writeSvgPathData(e, b);
+  return b.toString();
+}
+
+/** `#rrggbb` of a PostScript gray level. */
+export function grayColor(g: number): string {
+  const v = Math.round(Math.min(1, Math.max(0, g)) * 255).toString(16).padStart(2, '0');
+  return '#' + v + v + v;
+}
+
+function writePath(p: ScenePath, b: TextBuffer): void {
+  b.ascii('<path d="');
+  writeSvgPathData(p, b);
+  b.ascii('" fill="');
+  if (p.fill) {
+    b.ascii(grayColor(p.fill.gray));
+    if (p.fill.rule === 'evenodd') b.ascii('" fill-rule="evenodd');
+  } else b.ascii('none');
+  if (p.stroke) {
+    b.ascii('" stroke="').ascii(grayColor(p.stroke.gray)).ascii('" stroke-width="').num(p.stroke.width);
+    if (p.stroke.dash && p.stroke.dash.length > 0) {
+      b.ascii('" stroke-dasharray="');
+      p.stroke.dash.forEach((d, i) => (i ? b.char(32) : b).num(d));
+      if (p.stroke.dashOffset) b.ascii('" stroke-dashoffset="').num(p.stroke.dashOffset);
+    }
+  }
+  b.ascii('"/>\n');
+}
+
+function writeLabels(scene: Scene, b: TextBuffer): void {
+  const labels = scene.elements.filter((e) => e.type === 'label');
+  if (labels.length === 0) return;
+  const fs = labelFontSize(scene);
+  b.ascii('<g font-family="Times, \'Times New Roman\', serif" font-size="').num(fs).ascii('" fill="#000000">\n');
+  for (const l of labels) {
+    // Outside the flipped group: y is negated; SVG's rotate() turns clockwise on screen.
+    const x = l.x;
+    const y = -l.y;
+    b.ascii('<text x="').num(x).ascii('" y="').num(y).ascii('" text-anchor="').ascii(l.anchor);
+    const shift = -labelBaselineShift(l, fs);
+    if (shift !== 0) b.ascii('" dy="').num(shift);
+    if (l.rotate !== 0) b.ascii('" transform="rotate(').num(l.rotate).char(32).pair(x, y).ascii(')');
+    b.ascii('">').text(escapeXml(l.text)).ascii('</text>\n');
+  }
+  b.ascii('</g>\n');
+}
+
+/**
+ * Text escaped for XML content and attributes; characters XML 1.0 forbids are dropped.
+ *
+ * @example escapeXml('a < b & "c"') === 'a &lt; b &amp; &quot;c&quot;'
+ */
+export function escapeXml(s: string): string {
+  return s
+    .replace(/[^\t\n\r\u0020-\uD7FF\uE000-\uFFFD\u{10000}-\u{10FFFF}]/gu, '')
+    .replace(/&/g, '&amp;')
+    .replace(/</g, '&lt;')
+    .replace(/>/g, '&gt;')
+    .replace(/"/g, '&quot;')
+    .replace(/'/g, '&apos;');
+}

@@ -1,0 +1,136 @@
+/**
+ * TikZ: a `tikzpicture` with `x` and `y` set to `\PSunit`, so its coordinates are the Scene's
+ * numbers: curves as `.. controls .. and ..`, arcs as `arc[...]`, the styles as options, and
+ * the labels as nodes anchored as the package sets them, with their TeX verbatim.
+ */
+import { Verb } from '../figure/scene.js';
+import type { Scene, ScenePath, SceneLabel } from '../figure/scene.js';
+import { labelBody } from '../figure/resolve-labels.js';
+import { TextBuffer } from './buffer.js';
+import { arcSweep, checkScene, resolveOptions, type ExportOptions } from './options.js';
+
+const DEG = Math.PI / 180;
+
+/**
+ * The TikZ code of a Scene (needs `\usepackage{tikz}`). Line widths and dashes are in `bp`
+ * (times `scale`); raw PostScript is left out with a comment.
+ *
+ * @example toTikZ(resolve(figure))
+ */
+export function toTikZ(scene: Scene, options?: ExportOptions): string {
+  checkScene(scene, 'toTikZ');
+  const { precision, scale, margin } = resolveOptions(options, 'toTikZ');
+  const b = new TextBuffer(precision);
+  const s = scene.unitBp * scale;
+  const { box } = scene;
+  b.ascii('% pspictures: TikZ of a PSpicture (needs \\usepackage{tikz}); 1 unit = \\PSunit\n');
+  b.ascii('\\begin{tikzpicture}[x=').num(s).ascii('bp,y=').num(s).ascii('bp,line cap=butt,line join=miter,miter limit=10]\n');
+  const grays = new Map<number, string>();
+  for (const e of scene.elements) {
+    if (e.type !== 'path') continue;
+    for (const g of [e.fill?.gray, e.stroke?.gray]) {
+      if (g !== undefined && g !== 0 && !grays.has(g)) {
+        const name = `pspgray${grays.size + 1}`;
+        grays.set(g, name);
+        b.ascii(`\\definecolor{${name}}{gray}{`).num(g).ascii('}\n');
+      }
+    }
+  }
+  b.ascii('\\useasboundingbox (').num(box.x - margin).char(44).num(box.y - margin).ascii(') rectangle (')
+    .num(box.x + box.width + margin).char(44).num(box.y + box.height + margin).ascii(');\n');
+  const color = (g: number) => (g === 0 ? 'black' : grays.get(g)!);
+  for (const e of scene.elements) {
+    if (e.type === 'path') writePath(e, b, s, color);
+    else if (e.type === 'label') writeNode(e, b);
+    else b.ascii('% raw PostScript (item ').num(e.item).ascii(') is not drawn in TikZ\n');
+  }
+  b.ascii('\\end{tikzpicture}\n');
+  return b.toString();
+}
+
+function writePath(p: ScenePath, b: TextBuffer, s: number, color: (g: number) => string): void {
+  b.ascii('\\path[');
+  if (p.fill) {
+    b.ascii('fill=').ascii(color(p.fill.gray));
+    if (p.fill.rule === 'evenodd') b.ascii(',even odd rule');
+  }
+  if (p.stroke) {
+    if (p.fill) b.char(44);
+    b.ascii('draw=').ascii(color(p.stroke.gray)).ascii(',line width=').num(p.stroke.width * s).ascii('bp');
+    const dash = p.stroke.dash;
+    if (dash && dash.length > 0) {
+      b.ascii(',dash pattern=');
+      for (let i = 0; i < dash.length; i++) {
+        b.ascii(i % 2 === 0 ? (i ? ' on ' : 'on ') : ' off ').num(dash[i] * s).ascii('bp');
+      }
+      if (dash.length % 2 === 1) b.ascii(' off ').num(dash[0] * s).ascii('bp'); // PostScript repeats an odd array
+      if (p.stroke.dashOffset) b.ascii(',dash phase=').num(p.stroke.dashOffset * s).ascii('bp');
+    }
+  }
+  b.ascii(']');
+  writePathData(p, b);
+  b.ascii(';\n');
+}
+
+/** ` (x,y) -- (x,y) .. controls (x,y) and (x,y) .. (x,y) -- cycle`, arcs as `arc[...]`. */
+export function writePathData(p: ScenePath, b: TextBuffer): void {
+  const { verbs, coords } = p;
+  let k = 0;
+  let current = false;
+  const pt = (x: number, y: number) => b.char(40).num(x).char(44).num(y).char(41);
+  for (let i = 0; i < verbs.length; i++) {
+    switch (verbs[i]) {
+      case Verb.Move:
+        b.char(32);
+        pt(coords[k], coords[k + 1]);
+        k += 2;
+        current = true;
+        break;
+      case Verb.Line:
+        b.ascii(' -- ');
+        pt(coords[k], coords[k + 1]);
+        k += 2;
+        break;
+      case Verb.Curve:
+        b.ascii(' .. controls ');
+        pt(coords[k], coords[k + 1]);
+        b.ascii(' and ');
+        pt(coords[k + 2], coords[k + 3]);
+        b.ascii(' .. ');
+        pt(coords[k + 4], coords[k + 5]);
+        k += 6;
+        break;
+      case Verb.Close:
+        b.ascii(' -- cycle');
+        break;
+      case Verb.Arc:
+      case Verb.ArcN: {
+        const [cx, cy, r, a1, a2] = [coords[k], coords[k + 1], coords[k + 2], coords[k + 3], coords[k + 4]];
+        k += 5;
+        b.ascii(current ? ' -- ' : ' ');
+        pt(cx + r * Math.cos(a1 * DEG), cy + r * Math.sin(a1 * DEG));
+        current = true;
+        let sweep = arcSweep(a1, a2, verbs[i] === Verb.ArcN);
+        if (Math.abs(sweep) > 360) sweep = Math.sign(sweep) * 360;
+        b.ascii(' arc[start angle=').num(a1).ascii(',end angle=').num(a1 + sweep).ascii(',radius=').num(r).ascii(']');
+        break;
+      }
+      default:
+        throw new RangeError(`toTikZ: unknown verb ${verbs[i]}`);
+    }
+  }
+}
+
+const ANCHORS: Record<SceneLabel['baseline'], Record<SceneLabel['anchor'], string>> = {
+  middle: { start: 'west', middle: 'center', end: 'east' },
+  baseline: { start: 'base west', middle: 'base', end: 'base east' },
+};
+
+function writeNode(l: SceneLabel, b: TextBuffer): void {
+  const body = labelBody(l.tex);
+  b.ascii('\\node[anchor=').ascii(ANCHORS[l.baseline][l.anchor]).ascii(',inner sep=0pt,outer sep=0pt');
+  if (l.rotate !== 0) b.ascii(',rotate=').num(-l.rotate); // TikZ turns counter-clockwise
+  b.ascii('] at (').num(l.x).char(44).num(l.y).ascii(') {').text(body);
+  // A `%` in the TeX comments out the rest of its line: close the node on a line of its own.
+  b.ascii(/%/.test(body) ? '\n};\n' : '};\n');
+}
