@@ -193,13 +193,18 @@ function checkPair(v: unknown, p: string, add: Add): void {
   checkNumber(v[1], `${p}[1]`, add);
 }
 
-/** Whether the braces of TeX material balance (`\{`, `\}` and `%` comments do not count). */
+/**
+ * Whether TeX material can be written as a macro argument: its braces balance (`\{`, `\}` and
+ * `%` comments do not count), it does not end in a backslash and holds no `\endPSpicture`.
+ */
 export function bracesBalanced(s: string): boolean {
   let depth = 0;
   for (let i = 0; i < s.length; i++) {
     const c = s.charCodeAt(i);
-    if (c === 92 /* \ */) i++;
-    else if (c === 37 /* % */) { while (i < s.length && s.charCodeAt(i) !== 10) i++; }
+    if (c === 92 /* \ */) {
+      if (++i >= s.length) return false; // a final backslash would escape the closing brace
+      if (s.startsWith('endPSpicture', i)) return false; // it would end the picture
+    } else if (c === 37 /* % */) { while (i < s.length && s.charCodeAt(i) !== 10) i++; }
     else if (c === 123) depth++;
     else if (c === 125 && --depth < 0) return false;
   }

@@ -19,6 +19,8 @@ export interface Picture {
   outer: ReaderState;
   /** The `\llcoords` in force. */
   origin: [number, number];
+  /** Whether the figure's origin was set by a `\llcoords` before the first item. */
+  originSet: boolean;
   /** Guide points from a `%pspictures-guides` line, for the next spline. */
   pendingGuides: [number, number, number, number] | null;
 }
@@ -181,7 +183,11 @@ export const PICTURE_COMMANDS: Readonly<Record<string, Handler>> = {
     const { nums, ok, next } = r.readNumbers(j, 'llcoords', 'point');
     if (!ok || !exactly(r, 'llcoords', nums, 2, i, 'x y')) return next;
     pic.origin = [nums[0], nums[1]];
-    if (pic.figure.items.length === 0) pic.figure.origin = [nums[0], nums[1]];
+    // the figure's own coordinates are those of the first \llcoords, if it precedes every item
+    if (pic.figure.items.length === 0 && !pic.originSet) {
+      pic.figure.origin = [nums[0], nums[1]];
+      pic.originSet = true;
+    }
     return next;
   },
   longpath(r, _pic, i, j) {

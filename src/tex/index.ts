@@ -3,3 +3,5 @@ export { parse, parseFirst, parseFigure } from './parser.js';
 export type { ParseResult } from './parser.js';
 export type { Diagnostic } from './diagnostics.js';
 export { MAX_DIAGNOSTICS } from './diagnostics.js';
+export { write, DEFAULT_MAX_SPLINE_POINTS } from './writer.js';
+export type { WriteOptions } from './writer.js';

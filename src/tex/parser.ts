@@ -230,7 +230,7 @@ export class Reader extends Scanner {
       origin: [0, 0],
       items: [],
     };
-    this.pic = { figure, start: i, base: this.stack.length, outer: this.state, origin: [0, 0], pendingGuides: null };
+    this.pic = { figure, start: i, base: this.stack.length, outer: this.state, origin: [0, 0], originSet: false, pendingGuides: null };
     this.stopAtEnd = true;
     this.state = { ...this.state, dash: null, marks: 'none', arrowheadLength: null, connect: false };
     return height.next;
