@@ -61,11 +61,11 @@ export function validateFigure(x: unknown): Problem[] {
     checkStyle(item.style, `${p}.style`, add, unit);
     if (item.origin !== undefined) checkPair(item.origin, `${p}.origin`, add);
     const style = isObject(item.style) ? item.style : {};
-    if (item.type === 'longpath') connectable = true;
-    else if (style.connect === true && !connectable) {
+    if (style.connect === true && !connectable) {
       add(`${p}.style.connect`, 'is true but no \\longpath item starts the subpath it joins');
     }
-    if (style.connect !== true && item.type !== 'longpath') connectable = false;
+    if (item.type === 'longpath') connectable = true;
+    else if (style.connect !== true) connectable = false;
     checkItem(item, p, add);
   });
   return out;

@@ -26,7 +26,8 @@ export function pushPrecomputed(out: string[], item: SplineItem, precision: numb
   }
   out[out.length - 1] += path.closed ? ' closepath}\\stroke' : '}\\stroke';
   if (item.style.marks !== 'none') {
-    pushList(out, item.style.marks === 'ps' ? '\\PSmark{' : '\\TeXmark{', points, '}', precision, wrap);
+    // the marks \dspline would set: every point of its list, the guides included
+    pushList(out, item.style.marks === 'ps' ? '\\PSmark{' : '\\TeXmark{', coords, '}', precision, wrap);
   }
   out.push(BLOCK_END);
 }
