@@ -1,0 +1,90 @@
+/**
+ * Command-line argument parsing for `pspictures`: options with and without values
+ * (`--to svg`, `--to=svg`, `-o out.svg`, `--help`), `--` ending the options, `-` as a file.
+ * @internal
+ */
+
+/** One option a command accepts. */
+export interface OptionSpec {
+  /** Long name without dashes: `to`. */
+  name: string;
+  /** One-letter alias without the dash: `o`. */
+  short?: string;
+  /** Whether it takes a value. */
+  value: boolean;
+}
+
+/** The arguments read, or what was wrong with them. */
+export type ParsedArgs =
+  | { ok: true; positionals: string[]; options: Map<string, string | true> }
+  | { ok: false; error: string };
+
+/**
+ * Reads `argv` (without the command name) against the options of a command.
+ *
+ * @example parseArgs(['a.tex', '--to', 'svg'], [{ name: 'to', value: true }])
+ */
+export function parseArgs(argv: readonly string[], specs: readonly OptionSpec[]): ParsedArgs {
+  const positionals: string[] = [];
+  const options = new Map<string, string | true>();
+  let onlyPositionals = false;
+  for (let i = 0; i < argv.length; i++) {
+    const arg = argv[i];
+    if (onlyPositionals || arg === '-' || !arg.startsWith('-')) {
+      positionals.push(arg);
+      continue;
+    }
+    if (arg === '--') {
+      onlyPositionals = true;
+      continue;
+    }
+    let name: string;
+    let inline: string | undefined;
+    let spec: OptionSpec | undefined;
+    if (arg.startsWith('--')) {
+      const eq = arg.indexOf('=');
+      name = eq >= 0 ? arg.slice(2, eq) : arg.slice(2);
+      inline = eq >= 0 ? arg.slice(eq + 1) : undefined;
+      spec = specs.find((s) => s.name === name);
+    } else {
+      name = arg.slice(1, 2);
+      inline = arg.length > 2 ? arg.slice(2).replace(/^=/, '') : undefined;
+      spec = specs.find((s) => s.short === name);
+    }
+    if (!spec) return { ok: false, error: `unknown option ${arg.startsWith('--') ? '--' + name : '-' + name}` };
+    if (options.has(spec.name)) return { ok: false, error: `option --${spec.name} given twice` };
+    if (!spec.value) {
+      if (inline !== undefined) return { ok: false, error: `option --${spec.name} takes no value` };
+      options.set(spec.name, true);
+      continue;
+    }
+    let value = inline;
+    if (value === undefined) {
+      if (i + 1 >= argv.length) return { ok: false, error: `option --${spec.name} needs a value` };
+      value = argv[++i];
+    }
+    options.set(spec.name, value);
+  }
+  return { ok: true, positionals, options };
+}
+
+/**
+ * A whole number from `min` to `max` given to an option, or an error message.
+ *
+ * @example parseInteger('5', 'precision', 0, 20) === 5
+ */
+export function parseInteger(text: string, option: string, min: number, max: number): number | string {
+  if (!/^\d+$/.test(text)) return `--${option} needs a whole number from ${min} to ${max}, got "${text}"`;
+  const n = Number(text);
+  if (n < min || n > max) return `--${option} needs a whole number from ${min} to ${max}, got ${n}`;
+  return n;
+}
+
+/** A finite number (at least `min`) given to an option, or an error message. */
+export function parseDecimal(text: string, option: string, min: number, strict: boolean): number | string {
+  const n = Number(text);
+  if (text.trim() === '' || !Number.isFinite(n) || (strict ? n <= min : n < min)) {
+    return `--${option} needs a number ${strict ? 'above' : 'of at least'} ${min}, got "${text}"`;
+  }
+  return n;
+}

@@ -1,0 +1,58 @@
+/**
+ * pspictures export: one Scene, every back end. `exportFigure` dispatches by format name:
+ * `ps`, `eps`, `svg`, `tikz` draw `resolve(figure)`; `tex` is the PSpicture TeX writer.
+ */
+import type { Figure } from '../figure/types.js';
+import type { Scene } from '../figure/scene.js';
+import { resolve } from '../figure/resolve.js';
+import { write } from '../tex/index.js';
+import { toEPS, toPostScript } from './postscript.js';
+import { toSVG, svgPathData, grayColor, escapeXml } from './svg.js';
+import { toTikZ } from './tikz.js';
+import type { ExportOptions } from './options.js';
+import type { SVGOptions } from './svg.js';
+
+export { toPostScript, toEPS, toSVG, svgPathData, grayColor, escapeXml, toTikZ };
+export { TextBuffer } from './buffer.js';
+export { labelFontSize, labelBaselineShift } from './options.js';
+export type { ExportOptions, SVGOptions };
+
+/** The format names `exportFigure` knows. */
+export const EXPORT_FORMATS = ['ps', 'eps', 'svg', 'tikz', 'tex'] as const;
+export type ExportFormat = (typeof EXPORT_FORMATS)[number];
+
+/** The usual file extension of each format. */
+export const FORMAT_EXTENSIONS: Readonly<Record<ExportFormat, string>> = {
+  ps: '.ps', eps: '.eps', svg: '.svg', tikz: '.tikz', tex: '.tex',
+};
+
+/**
+ * A Scene in one of the drawing formats (`ps`, `eps`, `svg`, `tikz`).
+ *
+ * @throws RangeError for an unknown format (or `tex`, which needs the Figure)
+ * @example exportScene(resolve(figure), 'svg', { precision: 3 })
+ */
+export function exportScene(scene: Scene, format: Exclude<ExportFormat, 'tex'>, options?: ExportOptions): string {
+  switch (format) {
+    case 'ps': return toPostScript(scene, options);
+    case 'eps': return toEPS(scene, options);
+    case 'svg': return toSVG(scene, options);
+    case 'tikz': return toTikZ(scene, options);
+    default:
+      throw new RangeError(`exportScene: format must be one of ps, eps, svg, tikz, got ${JSON.stringify(format)}`);
+  }
+}
+
+/**
+ * A Figure in any format: `tex` through the TeX writer (with `precision`), the others through
+ * `resolve()` and their back end.
+ *
+ * @example exportFigure(figure, 'tikz')
+ */
+export function exportFigure(figure: Figure, format: ExportFormat, options?: ExportOptions): string {
+  if (format === 'tex') return write(figure, { precision: options?.precision ?? 5 });
+  if (!(EXPORT_FORMATS as readonly string[]).includes(format)) {
+    throw new RangeError(`exportFigure: format must be one of ${EXPORT_FORMATS.join(', ')}, got ${JSON.stringify(format)}`);
+  }
+  return exportScene(resolve(figure), format, options);
+}
