@@ -83,7 +83,7 @@ export const EXAMPLES: Record<string, Figure> = {
   ]),
   // labels of every kind, an arrow with its own head length, and a dashed circle
   labels: figure(6, 4, { value: 1, unit: 'cm' }, [0, 0], [
-    { type: 'label', align: 'left', text: 'left & <b>', x: 2, y: 3, style: style() },
+    { type: 'label', align: 'left', text: 'left \\& <b>', x: 2, y: 3, style: style() },
     { type: 'label', align: 'right', text: '$\\alpha^2$', x: 2, y: 2, style: style() },
     { type: 'label', align: 'center', text: '\\it centre "q"', x: 3, y: 1, style: style() },
     { type: 'label', align: 'rotate', text: 'turned', x: 4, y: 3, angle: 30, style: style() },

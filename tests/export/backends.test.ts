@@ -1,0 +1,189 @@
+import { describe, it, expect } from 'vitest';
+import { resolve } from '../../src/figure/resolve.js';
+import { formatNumber } from '../../src/figure/number.js';
+import { spline } from '../../src/spline/index.js';
+import type { Scene } from '../../src/figure/scene.js';
+import {
+  toPostScript, toEPS, toSVG, toTikZ, svgPathData, escapeXml, exportFigure, exportScene, EXPORT_FORMATS,
+} from '../../src/export/index.js';
+import { parse } from '../../src/tex/index.js';
+import { EXAMPLES } from './examples.js';
+import { randomFigure } from './random-figures.js';
+import { mulberry32 } from './exact-number.js';
+import { checkXml } from './xml.js';
+import { hasArc, psPathNumbers, scenePathNumbers, svgPathNumbers, tikzPathNumbers } from './numbers.js';
+
+const withoutArcs = (s: Scene): Scene => ({ ...s, elements: s.elements.filter((e) => e.type !== 'path' || !hasArc(e)) });
+
+describe('back ends agree on geometry to the last digit', () => {
+  it('the manual\'s examples: PS, EPS, SVG and TikZ print the Scene\'s control points', () => {
+    for (const [name, figure] of Object.entries(EXAMPLES)) {
+      const scene = withoutArcs(resolve(figure));
+      const want = scenePathNumbers(scene);
+      expect(want.length, name).toBeGreaterThan(0);
+      expect(psPathNumbers(toPostScript(scene)), name).toEqual(want);
+      expect(psPathNumbers(toEPS(scene)), name).toEqual(want);
+      expect(svgPathNumbers(toSVG(scene)), name).toEqual(want);
+      expect(tikzPathNumbers(toTikZ(scene)), name).toEqual(want);
+    }
+  });
+
+  it('300 seeded random figures, at precisions 0 to 8, and the numbers are spline()\'s', () => {
+    const rnd = mulberry32(7);
+    for (let n = 0; n < 300; n++) {
+      const figure = randomFigure(rnd);
+      const precision = n % 9;
+      const scene = withoutArcs(resolve(figure));
+      const want = scenePathNumbers(scene, precision);
+      const o = { precision };
+      expect(psPathNumbers(toPostScript(scene, o))).toEqual(want);
+      expect(svgPathNumbers(toSVG(scene, o))).toEqual(want);
+      expect(tikzPathNumbers(toTikZ(scene, o))).toEqual(want);
+      // the first stroked plain spline's printed numbers are spline() of its points
+      const i = figure.items.findIndex((it) => it.type === 'spline' && it.kind !== 'directed' && !it.origin && it.style.newpath && !it.style.connect);
+      if (i < 0) continue;
+      const item = figure.items[i] as Extract<(typeof figure.items)[number], { type: 'spline' }>;
+      const data = spline(item.points, { kind: item.kind, parameterization: item.parameterization }).data;
+      const printed = svgPathData({ ...scene, elements: scene.elements.filter((e) => e.item === i && e.type === 'path' && e.role === 'curve') }, o);
+      expect(printed.match(/-?\d+(?:\.\d+)?/g)).toEqual(Array.from(data, (v) => formatNumber(v, precision)));
+    }
+  });
+
+  it('arcs: SVG and TikZ start where PostScript\'s arc starts, and SVG ends where it ends', () => {
+    const scene = resolve(EXAMPLES.lines);
+    const svg = toSVG(scene);
+    const tikz = toTikZ(scene);
+    const ps = toPostScript(scene);
+    expect(ps).toContain('newpath 2 0 1 -60 60 arc\nstroke');
+    const sx = formatNumber(2 + Math.cos(-Math.PI / 3)), sy = formatNumber(Math.sin(-Math.PI / 3));
+    const ey = formatNumber(Math.sin(Math.PI / 3));
+    expect(svg).toContain(`M${sx} ${sy}A1 1 0 0 1 ${sx} ${ey}"`);
+    expect(tikz).toContain(`(${sx},${sy}) arc[start angle=-60,end angle=60,radius=1]`);
+    // a full circle: two half arcs in SVG, 0 to 360 in TikZ
+    expect(svg).toContain('M3.5 0A0.5 0.5 0 0 1 2.5 0A0.5 0.5 0 0 1 3.5 0');
+    expect(tikz).toContain('(3.5,0) arc[start angle=0,end angle=360,radius=0.5]');
+  });
+});
+
+describe('SVG', () => {
+  it('is well-formed XML for every example and random figure, with a viewBox equal to the picture box', () => {
+    const rnd = mulberry32(99);
+    const figures = [...Object.values(EXAMPLES), ...Array.from({ length: 100 }, () => randomFigure(rnd))];
+    for (const f of figures) {
+      const svg = toSVG(resolve(f));
+      const { problems, elements } = checkXml(svg);
+      expect(problems).toEqual([]);
+      expect(elements[0]).toBe('svg');
+    }
+    const scene = resolve(EXAMPLES.closedSplines);
+    const s = toSVG(scene);
+    expect(s).toMatch(/viewBox="-1 -1 6 2"/); // box (-1,-1) 6x2, flipped: y from -(-1+2) = -1
+    expect(s).toContain(`width="${formatNumber(6 * scene.unitBp)}pt" height="${formatNumber(2 * scene.unitBp)}pt"`);
+    expect(s).toContain('transform="scale(1,-1)"');
+  });
+
+  it('escapes all text, and sets labels with their anchor and rotation', () => {
+    const svg = toSVG(resolve(EXAMPLES.labels));
+    expect(svg).toContain('<text x="2" y="-3" text-anchor="end" dy="0.10544">left &amp; &lt;b&gt;</text>');
+    expect(svg).toContain('>centre &quot;q&quot;</text>');
+    expect(svg).toMatch(/text-anchor="start" transform="rotate\(30 4 -3\)">turned<\/text>/);
+    expect(escapeXml('a<b>&"\'\u0001')).toBe('a&lt;b&gt;&amp;&quot;&apos;');
+  });
+
+  it('draws strokes, dashes and fills with their widths and grays', () => {
+    const svg = toSVG(resolve(EXAMPLES.subpaths));
+    expect(svg).toContain('fill="#808080" fill-rule="evenodd" stroke="#000000" stroke-width="2" stroke-dasharray="0.1 0.05"');
+    const w = toSVG(resolve(EXAMPLES.whiteCover));
+    expect(w).toContain('fill="#ffffff"/>');
+    expect(w).toContain('fill="#cccccc" stroke="#000000"');
+  });
+
+  it('bare: only the path elements; margin and scale grow the document', () => {
+    const scene = resolve(EXAMPLES.dirtyTrick);
+    const bare = toSVG(scene, { bare: true });
+    expect(bare.startsWith('<path d="M3 2C3.47609')).toBe(true);
+    expect(bare).not.toContain('<svg');
+    expect(bare.split('\n').filter(Boolean)).toHaveLength(3);
+    const m = toSVG(scene, { margin: 1, scale: 2 });
+    expect(m).toContain('viewBox="-1 -6 12 7"');
+    expect(m).toContain(`width="${formatNumber(12 * scene.unitBp * 2)}pt"`);
+  });
+});
+
+describe('PostScript and EPS', () => {
+  it('PostScript reads like the manual\'s listing', () => {
+    const ps = toPostScript(resolve(EXAMPLES.dirtyTrick));
+    expect(ps).toContain('newpath 3 2 moveto\n3.47609 2.988 3.16669 4.95839 4 5 curveto\n');
+    expect(ps).toContain('newpath 0 1 moveto\n1.2619 1.00595 2.52381 1.0119 3 2 curveto\n');
+    expect(ps).toMatch(/\n14\.17\d* 14\.17\d* scale\n/);
+    expect(ps).toMatch(/0\.03515 setlinewidth/);
+    expect(ps.match(/stroke\n/g)).toHaveLength(2);
+    const sub = toPostScript(resolve(EXAMPLES.subpaths));
+    expect(sub).toContain('gsave 0.5 setgray eofill grestore stroke\n(hello) show\n');
+    expect(sub).toContain('[0.1 0.05] 0 setdash');
+    const sine = toPostScript(resolve(EXAMPLES.sine));
+    expect(sine).toContain('0 1.2 translate');
+    expect(sine).toContain('% label at 0 1: $x$\\hss');
+  });
+
+  it('EPS has a complete DSC header and the bounding box of the picture (and margin)', () => {
+    const scene = resolve(EXAMPLES.closedSplines);
+    const eps = toEPS(scene, { margin: 0.5 });
+    const lines = eps.split('\n');
+    expect(lines[0]).toBe('%!PS-Adobe-3.0 EPSF-3.0');
+    const w = 7 * scene.unitBp, h = 3 * scene.unitBp;
+    expect(eps).toContain(`%%BoundingBox: 0 0 ${Math.ceil(w)} ${Math.ceil(h)}\n`);
+    expect(eps).toContain(`%%HiResBoundingBox: 0 0 ${formatNumber(w)} ${formatNumber(h)}\n`);
+    for (const c of ['%%Creator: pspictures', '%%EndComments', '%%EOF', 'showpage']) expect(eps).toContain(c);
+    expect(eps).toContain('1.5 1.5 translate'); // margin - box corner
+    const labels = toEPS(resolve(EXAMPLES.labels));
+    expect(labels).toContain('approximation of the TeX');
+    expect(labels).toContain('(left & <b>) dup stringwidth pop -1 mul');
+    expect(labels).toContain('-30 rotate (turned)');
+    expect(labels).toContain('(?\\262)'); // α is not in Latin-1; ² is
+  });
+});
+
+describe('TikZ', () => {
+  it('sets x and y to the unit, and labels as anchored nodes with their TeX', () => {
+    const t = toTikZ(resolve(EXAMPLES.labels));
+    expect(t).toMatch(/^\\begin\{tikzpicture\}\[x=28\.34644bp,y=28\.34644bp,/m);
+    expect(t).toContain('\\node[anchor=east,inner sep=0pt,outer sep=0pt] at (2,3) {left \\& <b>};');
+    expect(t).toContain('\\node[anchor=base west,inner sep=0pt,outer sep=0pt,rotate=-30] at (4,3) {turned};');
+    expect(t).toContain('dash pattern=on 2.98879bp off 2.98879bp');
+    const sq = toTikZ(resolve(EXAMPLES.square));
+    expect(sq).toContain('{\\sl Square};');
+    expect(sq).toContain('\\useasboundingbox (0,0) rectangle (4.5,4);');
+    const w = toTikZ(resolve(EXAMPLES.whiteCover));
+    expect(w).toContain('\\definecolor{pspgray1}{gray}{1}');
+    expect(w).toContain('\\path[fill=pspgray1]');
+  });
+});
+
+describe('dispatch and options', () => {
+  it('exportFigure knows every format, tex through the writer that parse() reads back', () => {
+    for (const format of EXPORT_FORMATS) expect(exportFigure(EXAMPLES.square, format).length).toBeGreaterThan(50);
+    const tex = exportFigure(EXAMPLES.square, 'tex');
+    const back = parse(tex);
+    expect(back.diagnostics.filter((d) => d.severity === 'error')).toEqual([]);
+    expect(back.figures[0].items[0]).toMatchObject({ type: 'polyline', points: [0, 0, 4, 0, 4.5, 4, 0.5, 4] });
+    expect(() => exportFigure(EXAMPLES.square, 'pdf' as never)).toThrow(RangeError);
+    expect(() => exportScene(resolve(EXAMPLES.square), 'tex' as never)).toThrow(/format/);
+  });
+
+  it('bad options are answered with a RangeError naming them', () => {
+    const scene = resolve(EXAMPLES.square);
+    expect(() => toSVG(scene, { precision: 21 })).toThrow(/precision/);
+    expect(() => toEPS(scene, { scale: 0 })).toThrow(/scale/);
+    expect(() => toTikZ(scene, { margin: -1 })).toThrow(/margin/);
+    expect(() => toPostScript({} as Scene)).toThrow(TypeError);
+  });
+
+  it('the manual\'s examples through parse() give the same Scene as the Figures built by hand', () => {
+    const src = String.raw`\PSunit=1truecm \PSpicture{6\PSunit}{2\PSunit} \putPSmarks \llcoords{-1 -1}
+      \cspline{1 0 0 1 -1 0 0 -1} \llcoords{-4 -1} \putTeXmarks
+      \cspline{1 0 0.5 0.8660 -0.5 0.8660 -1 0 -0.5 -0.8660 0.5 -0.8660} \endPSpicture`;
+    const { figures } = parse(src);
+    expect(toSVG(resolve(figures[0]))).toBe(toSVG(resolve(EXAMPLES.closedSplines)));
+  });
+});
