@@ -68,9 +68,9 @@ export function write(figure: Figure, options: WriteOptions = {}): string {
   const num = (x: number) => formatNumber(x, precision);
   const dim = (d: Dimen) => formatDimen(d, precision);
   if (header) {
-    out.push(`% PSpicture written by pspictures. It needs the PSpictures macros of ${pkg}`);
-    out.push(`% (plain TeX: \\input ${pkg}; LaTeX: \\usepackage{${pkg.replace(/\.sty$/, '')}}),`);
-    out.push('% and tex or latex followed by dvips (pdfTeX in PDF mode does not draw it).');
+    out.push(`% PSpicture written by pspictures; needs the macros of ${pkg}`);
+    out.push(`% (plain TeX: \\input ${pkg}; LaTeX: \\usepackage{${pkg.replace(/\.sty$/, '')}})`);
+    out.push('% and tex or latex, then dvips (pdfTeX in PDF mode does not draw it).');
   }
   out.push(`{\\PSunit=${dim(figure.unit)}`);
   out.push(`\\PSpicture{${dim(figure.width)}}{${dim(figure.height)}}`);
