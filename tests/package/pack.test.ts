@@ -1,0 +1,80 @@
+// The npm package as a user gets it: packed by `npm pack`, installed into an empty folder,
+// imported from Node and type-checked from TypeScript.
+import { describe, it, expect, beforeAll } from 'vitest';
+import { execFileSync } from 'node:child_process';
+import { readFileSync, writeFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { ROOT, installTarball, packTarball, run } from './tarball.js';
+
+let tarball = '';
+let project = '';
+
+beforeAll(() => {
+  tarball = packTarball();
+  project = installTarball(tarball);
+}, 240_000);
+
+const node = (code: string) =>
+  execFileSync(process.execPath, ['--input-type=module', '-e', code], { cwd: project, encoding: 'utf8' });
+
+describe('the packed npm package', () => {
+  it('ships the built library, the macro package and the README, and no sources or tests', () => {
+    const files = run('tar', ['tzf', tarball], ROOT).split('\n').filter(Boolean);
+    expect(files).toContain('package/dist/lib/index.js');
+    expect(files).toContain('package/dist/lib/index.d.ts');
+    expect(files).toContain('package/dist/lib/spline/index.js');
+    expect(files).toContain('package/README.md');
+    expect(files).toContain('package/package.json');
+    expect(files.some((f) => f.startsWith('package/src/') || f.startsWith('package/tests/'))).toBe(false);
+    expect(files.some((f) => f.includes('/editor/'))).toBe(false);
+  });
+
+  it('has no runtime dependencies', () => {
+    const pkg = JSON.parse(readFileSync(join(project, 'node_modules/pspictures/package.json'), 'utf8'));
+    expect(pkg.dependencies ?? {}).toEqual({});
+    expect(pkg.type).toBe('module');
+    expect(pkg.sideEffects).toBe(false);
+  });
+
+  it('imports from Node and solves the manual\'s worked example', () => {
+    const out = node(`import { spline } from 'pspictures';
+      const p = spline([0, 1, 3, 2, 4, 5, 8, 2, 10, 0]);
+      console.log(JSON.stringify({ closed: p.closed, data: Array.from(p.data) }));`);
+    const { closed, data } = JSON.parse(out);
+    expect(closed).toBe(false);
+    // The manual prints: 0.0 1.0 moveto 1.26195 1.006 2.52391 1.012 3.0 2.0 curveto ...
+    const printed = [0, 1, 1.26195, 1.006, 2.52391, 1.012, 3, 2, 3.47609, 2.988, 3.16669, 4.95839, 4, 5,
+      4.83331, 5.04161, 6.80963, 3.15477, 8, 2, 9.19037, 0.84523, 9.59546, 0.42259, 10, 0];
+    expect(data).toHaveLength(printed.length);
+    data.forEach((v: number, i: number) => expect(Math.abs(v - printed[i])).toBeLessThan(3e-4));
+  });
+
+  it('offers the solver alone as pspictures/spline', () => {
+    const out = node(`import { spline } from 'pspictures/spline';
+      console.log(spline([1, 0, 0, 1, -1, 0, 0, -1], { kind: 'closed' }).data.length);`);
+    expect(Number(out)).toBe(2 + 6 * 4);
+  });
+
+  it('type-checks a TypeScript user of the package', () => {
+    const src = join(project, 'use.ts');
+    writeFileSync(src, `import { spline, type BezierPath } from 'pspictures';
+const p: BezierPath = spline([0, 0, 1, 1, 2, 0], { kind: 'natural', parameterization: 'chordal' });
+const n: number = p.data[0];
+// @ts-expect-error: an unknown kind is a type error
+spline([0, 0, 1, 1, 2, 0], { kind: 'wobbly' });
+export { n };
+`);
+    writeFileSync(join(project, 'tsconfig.json'), JSON.stringify({
+      compilerOptions: { strict: true, module: 'NodeNext', moduleResolution: 'NodeNext', target: 'ES2022', noEmit: true, types: [] },
+      files: ['use.ts'],
+    }));
+    const tsc = join(ROOT, 'node_modules/typescript/bin/tsc');
+    let output = '';
+    try {
+      output = execFileSync(process.execPath, [tsc, '-p', project], { cwd: project, encoding: 'utf8' });
+    } catch (e) {
+      output = String((e as { stdout?: string }).stdout ?? e);
+    }
+    expect(output).toBe('');
+  });
+});
