@@ -4,14 +4,12 @@
  */
 import type { Figure } from '../figure/types.js';
 import type { Scene } from '../figure/scene.js';
+import { parse, write } from '../tex/index.js';
+import type { Diagnostic } from '../tex/index.js';
+import { exportScene } from '../export/index.js';
 import type { ExportFormat } from './state.js';
 
-export interface Diagnostic {
-  line: number;
-  column: number;
-  message: string;
-  severity: 'error' | 'warning';
-}
+export type { Diagnostic };
 
 export interface ImportResult {
   /** The imported figure, or null when the source had errors or no picture. */
@@ -21,12 +19,32 @@ export interface ImportResult {
   count: number;
 }
 
-export function importTeX(_source: string, _picture = 0): ImportResult {
-  // TEMPORARY until src/tex lands.
-  return { figure: null, diagnostics: [{ line: 1, column: 1, message: 'the TeX reader is not available yet', severity: 'error' }], count: 0 };
+/**
+ * Reads a TeX source; returns picture number `picture` (0-based) unless the source has errors.
+ * Warnings do not stop an import; errors do, and are listed with their line numbers.
+ */
+export function importTeX(source: string, picture = 0): ImportResult {
+  let r: ReturnType<typeof parse>;
+  try {
+    r = parse(source);
+  } catch (e) {
+    return { figure: null, diagnostics: [{ severity: 'error', message: (e as Error).message, line: 1, column: 1, offset: 0 }], count: 0 };
+  }
+  const diagnostics = r.diagnostics;
+  const count = r.figures.length;
+  if (diagnostics.some((d) => d.severity === 'error')) return { figure: null, diagnostics, count };
+  if (!count) {
+    return { figure: null, diagnostics: [...diagnostics, { severity: 'error', message: 'no \\PSpicture ... \\endPSpicture found', line: 1, column: 1, offset: 0 }], count };
+  }
+  return { figure: r.figures[Math.min(Math.max(0, picture), count - 1)], diagnostics, count };
 }
 
-export function exportText(_figure: Figure, _scene: Scene, format: ExportFormat, _precision: number): string {
-  // TEMPORARY until src/tex and src/export land.
-  return `% ${format} export not available yet\n`;
+let cache: { figure: Figure; format: ExportFormat; precision: number; text: string } | null = null;
+
+/** The export text of a figure (the TeX writer for `tex`, a back end of the Scene otherwise). */
+export function exportText(figure: Figure, scene: Scene, format: ExportFormat, precision: number): string {
+  if (cache && cache.figure === figure && cache.format === format && cache.precision === precision) return cache.text;
+  const text = format === 'tex' ? write(figure, { precision }) : exportScene(scene, format, { precision });
+  cache = { figure, format, precision, text };
+  return text;
 }

@@ -54,3 +54,8 @@ export function nearestOnPath(path: BezierPath, x: number, y: number): { segment
   }
   return { segment: seg, t: bt, x: bx, y: by };
 }
+
+/** The natural spline through a draft's points (the spline tool's preview). */
+export function draftPath(coords: number[], closed = false): BezierPath {
+  return spline(coords, { kind: closed ? 'closed' : 'natural' });
+}

@@ -43,6 +43,8 @@ export class PointsTool implements Tool {
     if (this.state === 'idle') {
       this.state = 'drawing';
       this.points = [];
+      const old = ed.figure.items[this.target];
+      this.closedDraft = this.name === 'polygon' || (this.name === 'spline' && (old && old.type === 'spline' ? old.kind === 'closed' : ed.ui.kind === 'closed'));
       const item = ed.figure.items[this.target];
       if (this.target >= 0 && item && 'points' in item) {
         const [ox, oy] = itemOffset(ed.figure, item);
@@ -93,10 +95,12 @@ export class PointsTool implements Tool {
     if (this.state === 'drawing') this.finish(ed);
   }
 
+  private closedDraft = false;
+
   overlay(): ToolOverlay | null {
     if (this.state !== 'drawing') return null;
     const type = this.name === 'spline' ? 'spline' : 'polyline';
-    return { draft: { type, points: this.points, closed: this.name === 'polygon', cursor: this.cursorAt } };
+    return { draft: { type, points: this.points, closed: this.closedDraft, cursor: this.cursorAt } };
   }
 
   /** End the curve: create it, or replace the extended one, as one undo step. */

@@ -1,0 +1,174 @@
+/**
+ * The browser page: builds the chrome around the headless editor, connects the canvases,
+ * keyboard, clipboard, file drops, autosave and share links. `window.pspictures` exposes the
+ * editor and view to the end-to-end tests and the benchmark.
+ */
+import { Editor } from './editor.js';
+import { sineExample } from './example.js';
+import type { EditorHost } from './host.js';
+import { decodeShare, deserialize, encodeShare, serialize, STORAGE_KEY } from './persist.js';
+import { CanvasView } from './view/canvas-view.js';
+import { Toolbar } from './ui/toolbar.js';
+import { Inspector } from './ui/inspector.js';
+import { ExportPanel } from './ui/export-panel.js';
+import { StatusLine } from './ui/status.js';
+import { helpDialog, ImportDialog } from './ui/dialogs.js';
+import { examplesMenu } from './ui/examples.js';
+import { h, typingInto } from './ui/dom.js';
+import styUrl from '../../public/pspictures.sty?url';
+
+declare global {
+  interface Window { pspictures?: { editor: Editor; view: CanvasView; exportPanel: ExportPanel } }
+}
+
+function restore(): { figure: ReturnType<typeof sineExample>; saved: ReturnType<typeof deserialize> | null; note: string } {
+  try {
+    const text = localStorage.getItem(STORAGE_KEY);
+    if (text) {
+      const saved = deserialize(text);
+      return { figure: saved.figure, saved, note: 'Restored your last figure' };
+    }
+  } catch (e) {
+    return { figure: sineExample(), saved: null, note: `Could not restore the saved figure (${(e as Error).message}); showing the example` };
+  }
+  return { figure: sineExample(), saved: null, note: 'The manual\u2019s sine curve: drag a point, or press ? for the shortcuts' };
+}
+
+function start(): void {
+  const { figure, saved, note } = restore();
+  let importDialog: ImportDialog | null = null;
+  let help: HTMLDialogElement | null = null;
+  let inspector: Inspector;
+  const host: EditorHost = {
+    confirm: (m) => window.confirm(m),
+    copyText: (t) => {
+      navigator.clipboard?.writeText(t).catch(() => {
+        exportPanel.text.select();
+        document.execCommand('copy');
+      });
+    },
+    download: (name, text, mime) => {
+      const url = URL.createObjectURL(new Blob([text], { type: mime }));
+      const a = h('a', { href: url, download: name });
+      document.body.append(a);
+      a.click();
+      a.remove();
+      setTimeout(() => URL.revokeObjectURL(url), 1000);
+    },
+    openImport: () => (importDialog ??= new ImportDialog(editor)).open(),
+    share: async () => {
+      const hash = await encodeShare(editor.figure);
+      history.replaceState(null, '', `${location.pathname}${location.search}${hash}`);
+      try { await navigator.clipboard.writeText(location.href); editor.setMessage('Share link copied (and in the address bar)'); }
+      catch { editor.setMessage('Share link in the address bar'); }
+    },
+    showHelp: () => (help ??= helpDialog(editor)).showModal(),
+    editLabel: () => inspector.focusLabel(),
+  };
+
+  const editor = new Editor({ figure, host, viewport: { width: 0, height: 0 } });
+  if (saved) {
+    editor.set({
+      exportFormat: saved.exportFormat ?? 'tex', precision: saved.precision ?? 4,
+      grid: { ...editor.ui.grid, step: saved.gridStep ?? editor.ui.grid.step, snap: saved.snap ?? true },
+    });
+  }
+  editor.setMessage(note);
+
+  const toolbar = new Toolbar(editor, { examples: examplesMenu(editor) });
+  inspector = new Inspector(editor);
+  const exportPanel = new ExportPanel(editor, styUrl);
+  const status = new StatusLine(editor);
+  const surface = h('div', { class: 'surface' });
+  const stage = h('main', { class: 'stage' }, surface);
+  const side = h('aside', { class: 'side' }, inspector.el, exportPanel.el);
+  const app = document.getElementById('app')!;
+  app.replaceChildren(toolbar.el, h('div', { class: 'body' }, stage, side), status.el);
+
+  const view = new CanvasView(surface, editor);
+  const canvas = view.overlayCanvas;
+  canvas.tabIndex = 0;
+  canvas.setAttribute('role', 'img');
+  canvas.setAttribute('aria-label', 'Figure');
+  canvas.setAttribute('aria-roledescription', 'drawing surface');
+  view.onFrame = () => inspector.refreshTable();
+
+  // Chrome updates are batched into one animation frame too.
+  let chromeRaf = 0;
+  let lastFormat = editor.ui.exportFormat, lastPrecision = editor.ui.precision;
+  let saveTimer = 0;
+  editor.subscribe((d) => {
+    if (d.chrome && !chromeRaf) {
+      chromeRaf = requestAnimationFrame(() => {
+        chromeRaf = 0;
+        toolbar.sync();
+        inspector.update();
+        status.update();
+        exportPanel.syncTabs();
+        if (editor.ui.exportFormat !== lastFormat || editor.ui.precision !== lastPrecision) {
+          lastFormat = editor.ui.exportFormat; lastPrecision = editor.ui.precision;
+          exportPanel.recompute();
+        }
+      });
+    }
+    if (d.doc) {
+      exportPanel.schedule();
+      clearTimeout(saveTimer);
+      saveTimer = window.setTimeout(save, 400);
+    }
+  });
+  function save(): void {
+    if (editor.store.inTransaction) { saveTimer = window.setTimeout(save, 400); return; }
+    try {
+      localStorage.setItem(STORAGE_KEY, serialize({
+        figure: editor.figure, exportFormat: editor.ui.exportFormat, precision: editor.ui.precision,
+        gridStep: editor.ui.grid.step, snap: editor.ui.grid.snap,
+      }));
+    } catch (e) {
+      editor.setMessage(`Autosave failed: ${(e as Error).message}`);
+    }
+  }
+  addEventListener('pagehide', save);
+
+  addEventListener('keydown', (e) => {
+    if (typingInto(e.target)) {
+      if (e.key === 'Escape') (e.target as HTMLElement).blur();
+      return;
+    }
+    if ((e.target as HTMLElement).closest?.('dialog')) return;
+    if (editor.keyDown({ key: e.key, code: e.code, shiftKey: e.shiftKey, altKey: e.altKey, ctrlKey: e.ctrlKey, metaKey: e.metaKey, repeat: e.repeat })) {
+      e.preventDefault();
+    }
+  });
+  addEventListener('keyup', (e) => editor.keyUp({ key: e.key, code: e.code }));
+  addEventListener('blur', () => editor.keyUp({ key: ' ', code: 'Space' }));
+
+  // Drop a .tex file anywhere on the page.
+  addEventListener('dragover', (e) => { e.preventDefault(); document.body.classList.add('dropping'); });
+  addEventListener('dragleave', (e) => { if (!e.relatedTarget) document.body.classList.remove('dropping'); });
+  addEventListener('drop', async (e) => {
+    e.preventDefault();
+    document.body.classList.remove('dropping');
+    const file = e.dataTransfer?.files?.[0];
+    const text = file ? await file.text() : e.dataTransfer?.getData('text/plain');
+    if (!text) return;
+    const r = editor.importTeX(text);
+    if (!r.figure || r.count > 1) (importDialog ??= new ImportDialog(editor)).open(text, r.diagnostics);
+  });
+
+  // A share link wins over the autosave (which stays one Undo away).
+  if (location.hash) {
+    decodeShare(location.hash).then((f) => {
+      if (f) { editor.replaceFigure(f); editor.setMessage('Opened the shared figure'); }
+    }).catch((e) => editor.setMessage(`The link's figure could not be read: ${(e as Error).message}`));
+  }
+
+  window.pspictures = { editor, view, exportPanel };
+  view.frame();
+  toolbar.sync();
+  inspector.update();
+  status.update();
+  document.documentElement.dataset.ready = 'true';
+}
+
+start();

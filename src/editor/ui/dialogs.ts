@@ -1,0 +1,102 @@
+/**
+ * The dialogs: keyboard shortcuts (`?`), and Import (paste TeX or choose a .tex file; errors
+ * listed with their line numbers; the figure is replaced only by a successful import).
+ */
+import type { Editor } from '../editor.js';
+import type { Diagnostic } from '../io.js';
+import { h } from './dom.js';
+
+function dialog(title: string, ...body: HTMLElement[]): HTMLDialogElement {
+  const d = h('dialog', { class: 'dialog', 'aria-label': title },
+    h('form', { method: 'dialog', class: 'dialog-head' }, h('h2', {}, title), h('button', { class: 'close', 'aria-label': 'Close', value: 'close' }, '\u00d7')),
+    ...body);
+  d.addEventListener('click', (e) => { if (e.target === d) d.close(); });
+  document.body.append(d);
+  return d;
+}
+
+export function helpDialog(ed: Editor): HTMLDialogElement {
+  const groups = new Map<string, HTMLElement>();
+  for (const a of ed.actions) {
+    if (!a.keys) continue;
+    let g = groups.get(a.group);
+    if (!g) groups.set(a.group, (g = h('dl', { class: 'keys' })));
+    g.append(h('dt', {}, ...a.keys.split('+').map((k) => h('kbd', {}, k))), h('dd', {}, a.label));
+  }
+  const more = h('dl', { class: 'keys' },
+    h('dt', {}, h('kbd', {}, 'Space'), ' + drag'), h('dd', {}, 'Pan (or the middle button)'),
+    h('dt', {}, 'Wheel'), h('dd', {}, 'Zoom (pinch on touch screens)'),
+    h('dt', {}, h('kbd', {}, 'Shift'), ' + click'), h('dd', {}, 'Add to the selection'),
+    h('dt', {}, h('kbd', {}, 'Alt'), ' + drag'), h('dd', {}, 'Move without snapping'),
+    h('dt', {}, 'Double-click'), h('dd', {}, 'Insert a point on a curve; end a curve being drawn'),
+    h('dt', {}, h('kbd', {}, 'Enter')), h('dd', {}, 'End the curve being drawn'),
+    h('dt', {}, h('kbd', {}, 'Escape')), h('dd', {}, 'Cancel a drag or a curve being drawn'));
+  const cols = h('div', { class: 'key-cols' },
+    ...[...groups].map(([name, dl]) => h('section', {}, h('h3', {}, name), dl)),
+    h('section', {}, h('h3', {}, 'Pointer'), more));
+  return dialog('Keyboard shortcuts', cols);
+}
+
+export class ImportDialog {
+  readonly el: HTMLDialogElement;
+  private source: HTMLTextAreaElement;
+  private list: HTMLElement;
+  private picture: HTMLSelectElement;
+
+  constructor(private ed: Editor) {
+    this.source = h('textarea', { class: 'import-source', rows: 12, spellcheck: false, 'aria-label': 'TeX source', placeholder: '\\PSunit=1truecm\n\\PSpicture{6\\PSunit}{2\\PSunit}\n  \\spline{0 0 1 1 2 0 3 1}\n\\endPSpicture' });
+    const file = h('input', { type: 'file', accept: '.tex,.ltx,.txt,text/x-tex,text/plain', 'aria-label': 'TeX file' });
+    file.addEventListener('change', async () => {
+      const f = file.files?.[0];
+      if (f) { this.source.value = await f.text(); this.preview(); }
+    });
+    this.source.addEventListener('input', () => this.preview());
+    this.list = h('ul', { class: 'diagnostics', 'aria-live': 'polite' });
+    this.picture = h('select', { 'aria-label': 'Picture', class: 'picture-pick', hidden: true });
+    this.el = dialog('Import PSpicture TeX',
+      h('p', { class: 'hint' }, 'Paste TeX holding a \\PSpicture, choose a .tex file, or drop one anywhere on the page. The current figure is replaced (Undo brings it back).'),
+      this.source,
+      h('div', { class: 'dialog-row' }, file, this.picture, h('span', { class: 'tb-spacer' }),
+        h('button', { type: 'button', class: 'btn primary', onclick: () => this.run() }, 'Import picture')),
+      this.list);
+  }
+
+  open(text?: string, diagnostics?: Diagnostic[]): void {
+    if (text !== undefined) this.source.value = text;
+    if (diagnostics) this.show(diagnostics);
+    else this.preview();
+    if (!this.el.open) this.el.showModal();
+    this.source.focus();
+  }
+
+  /** Count the pictures as the user types, so the picker is ready. */
+  private preview(): void {
+    this.list.replaceChildren();
+    this.picture.hidden = true;
+  }
+
+  private show(diags: Diagnostic[]): void {
+    this.list.replaceChildren(...diags.map((d) => h('li', { class: d.severity },
+      h('button', { type: 'button', class: 'diag-link', onclick: () => this.goto(d) }, `Line ${d.line}:${d.column}`), ` ${d.severity}: ${d.message}`)));
+  }
+
+  private goto(d: Diagnostic): void {
+    const s = this.source;
+    s.focus();
+    s.setSelectionRange(d.offset, Math.min(s.value.length, d.offset + 1));
+  }
+
+  private run(): void {
+    const pick = this.picture.hidden ? 0 : Number(this.picture.value);
+    const r = this.ed.importTeX(this.source.value, pick);
+    if (r.figure) {
+      if (r.count > 1 && this.picture.hidden) {
+        this.picture.replaceChildren(...Array.from({ length: r.count }, (_, i) => h('option', { value: i }, `Picture ${i + 1} of ${r.count}`)));
+        this.picture.hidden = false;
+      }
+      const warnings = r.diagnostics.filter((d) => d.severity === 'warning');
+      if (warnings.length) this.show(warnings);
+      else this.el.close();
+    } else this.show(r.diagnostics);
+  }
+}

@@ -1,0 +1,33 @@
+/**
+ * The examples menu: the built-in sine curve and the manual's other figures as TeX, loaded
+ * through the importer (so they are exactly what a user could paste).
+ */
+import type { Editor } from '../editor.js';
+import { sineExample } from '../example.js';
+import { h } from './dom.js';
+import circles from '../../../public/examples/circles.tex?raw';
+import cosine from '../../../public/examples/cosine-directed.tex?raw';
+import square from '../../../public/examples/square.tex?raw';
+import trick from '../../../public/examples/dirty-trick.tex?raw';
+
+const EXAMPLES: [string, string | null][] = [
+  ['Sine curve (natural spline)', null],
+  ['Closed splines on circles', circles],
+  ['Cosine, natural and directed', cosine],
+  ['Square with a label', square],
+  ['The dirty trick (shaded region)', trick],
+];
+
+export function examplesMenu(ed: Editor): HTMLElement {
+  const sel = h('select', { class: 'examples', 'aria-label': 'Examples', title: 'Open an example' },
+    h('option', { value: '' }, 'Examples\u2026'), ...EXAMPLES.map(([name], i) => h('option', { value: i }, name)));
+  sel.addEventListener('change', () => {
+    const ex = EXAMPLES[Number(sel.value)];
+    sel.value = '';
+    if (!ex) return;
+    if (ed.figure.items.length && !ed.host.confirm('Replace the current figure with the example? (Undo brings it back.)')) return;
+    if (ex[1] === null) { ed.replaceFigure(sineExample()); ed.setMessage('The sine example'); }
+    else ed.importTeX(ex[1]);
+  });
+  return sel;
+}

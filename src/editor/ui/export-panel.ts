@@ -1,0 +1,103 @@
+/**
+ * The export panel: format tabs, the live text (recomputed off the per-frame path: after the
+ * edits pause, in idle time), Copy, Download, the precision, and the macro package to download
+ * next to the TeX tab.
+ */
+import type { Editor } from '../editor.js';
+import { EXPORT_FORMATS } from '../state.js';
+import type { ExportFormat } from '../state.js';
+import { h } from './dom.js';
+
+/** Milliseconds the edits must pause before the export text is recomputed. */
+export const EXPORT_DELAY = 120;
+
+export class ExportPanel {
+  readonly el: HTMLElement;
+  readonly text: HTMLTextAreaElement;
+  private tabs = new Map<ExportFormat, HTMLButtonElement>();
+  private timer = 0;
+  private shownFor: unknown = null;
+  private info: HTMLElement;
+  private precision: HTMLInputElement;
+  /** How many times the text was recomputed (the benchmark checks it stays off the frame path). */
+  updates = 0;
+
+  constructor(private ed: Editor, styUrl: string) {
+    const tablist = h('div', { class: 'tabs', role: 'tablist', 'aria-label': 'Export format' });
+    for (const f of EXPORT_FORMATS) {
+      const tab = h('button', {
+        type: 'button', role: 'tab', id: `tab-${f.id}`, 'aria-controls': 'export-text', class: 'tab',
+        onclick: () => ed.dispatch('format', f.id),
+      }, f.label);
+      tab.addEventListener('keydown', (e) => {
+        const i = EXPORT_FORMATS.findIndex((x) => x.id === ed.ui.exportFormat);
+        const d = e.key === 'ArrowRight' ? 1 : e.key === 'ArrowLeft' ? -1 : 0;
+        if (!d) return;
+        e.preventDefault();
+        const next = EXPORT_FORMATS[(i + d + EXPORT_FORMATS.length) % EXPORT_FORMATS.length];
+        ed.dispatch('format', next.id);
+        this.tabs.get(next.id)?.focus();
+      });
+      this.tabs.set(f.id, tab);
+      tablist.append(tab);
+    }
+    this.text = h('textarea', { id: 'export-text', class: 'export-text', readOnly: true, spellcheck: false, 'aria-label': 'Export', role: 'textbox', wrap: 'off' });
+    this.text.setAttribute('aria-readonly', 'true');
+    this.precision = h('input', { type: 'number', min: 0, max: 10, step: 1, class: 'num small', id: 'precision' });
+    this.precision.value = String(ed.ui.precision);
+    this.precision.addEventListener('change', () => ed.dispatch('precision', this.precision.value));
+    this.info = h('span', { class: 'export-info' });
+    const sty = h('a', { href: styUrl, download: 'pspictures.sty', class: 'sty-link', title: 'The TeX macro package the PSpicture TeX needs (use tex/latex, then dvips)' }, 'pspictures.sty');
+    this.el = h('section', { class: 'export', 'aria-label': 'Export' },
+      h('div', { class: 'export-head' }, tablist),
+      h('div', { class: 'tab-panel', role: 'tabpanel', 'aria-labelledby': 'tab-tex' }, this.text),
+      h('div', { class: 'export-actions' },
+        h('button', { type: 'button', class: 'btn primary', onclick: () => ed.dispatch('copy') }, 'Copy'),
+        h('button', { type: 'button', class: 'btn', onclick: () => ed.dispatch('download') }, 'Download'),
+        h('label', { for: 'precision', class: 'prec-label' }, 'Digits'), this.precision,
+        h('span', { class: 'tb-spacer' }), sty),
+      this.info,
+    );
+    this.syncTabs();
+    this.recompute();
+  }
+
+  /** The document or the format changed: recompute when the edits pause. */
+  schedule(): void {
+    clearTimeout(this.timer);
+    this.timer = window.setTimeout(() => {
+      const ric = (window as { requestIdleCallback?: (f: () => void, o?: object) => number }).requestIdleCallback;
+      if (ric) ric(() => this.recompute(), { timeout: 300 });
+      else this.recompute();
+    }, EXPORT_DELAY);
+  }
+
+  /** Recompute now (also used before Copy and Download, which read the editor directly). */
+  recompute(): void {
+    const ed = this.ed;
+    const key = `${ed.ui.exportFormat}:${ed.ui.precision}`;
+    if (this.shownFor === ed.figure && this.text.dataset.key === key) return;
+    let text: string;
+    try {
+      text = ed.exportText();
+      this.info.textContent = ed.scene.warnings.length ? `${ed.scene.warnings.length} warning(s): ${ed.scene.warnings[0].message}` : '';
+    } catch (e) {
+      text = '';
+      this.info.textContent = `Cannot export: ${(e as Error).message}`;
+    }
+    this.updates++;
+    this.shownFor = ed.figure;
+    this.text.dataset.key = key;
+    if (this.text.value !== text) this.text.value = text;
+  }
+
+  syncTabs(): void {
+    for (const [id, tab] of this.tabs) {
+      const on = id === this.ed.ui.exportFormat;
+      tab.setAttribute('aria-selected', String(on));
+      tab.tabIndex = on ? 0 : -1;
+    }
+    this.el.querySelector('.tab-panel')?.setAttribute('aria-labelledby', `tab-${this.ed.ui.exportFormat}`);
+    if (document.activeElement !== this.precision) this.precision.value = String(this.ed.ui.precision);
+  }
+}

@@ -1,0 +1,149 @@
+/**
+ * The figure layer: the surround, the white paper, the grid, the picture box and the Scene,
+ * black on white as it will print (dark mode changes only the surround).
+ */
+import type { Scene, SceneLabel } from '../../figure/scene.js';
+import type { Camera } from '../coords.js';
+import type { GridState } from '../state.js';
+import { traceScenePath } from './trace.js';
+
+export interface Palette {
+  surround: string;
+  paper: string;
+  grid: string;
+  gridMajor: string;
+  box: string;
+}
+
+export const LIGHT: Palette = { surround: '#eceef1', paper: '#ffffff', grid: 'rgba(40,60,90,0.07)', gridMajor: 'rgba(40,60,90,0.16)', box: '#8a93a3' };
+export const DARK: Palette = { surround: '#26282c', paper: '#ffffff', grid: 'rgba(40,60,90,0.09)', gridMajor: 'rgba(40,60,90,0.2)', box: '#8a93a3' };
+
+export const LABEL_FONT = '"Latin Modern Roman", "CMU Serif", "Computer Modern", "Times New Roman", Times, serif';
+
+const boundsCache = new WeakMap<Scene, { x0: number; y0: number; x1: number; y1: number }>();
+
+/** The box and everything drawn, in scene coordinates (cached per Scene). */
+export function sceneBounds(scene: Scene) {
+  let b = boundsCache.get(scene);
+  if (b) return b;
+  const bx = scene.box;
+  let x0 = bx.x, y0 = bx.y, x1 = bx.x + bx.width, y1 = bx.y + bx.height;
+  for (const el of scene.elements) {
+    if (el.type === 'path') {
+      const c = el.coords;
+      // Arc verbs hold a radius and angles, not points: widen by the radius instead.
+      for (let i = 0; i + 1 < c.length; i += 2) {
+        const x = c[i], y = c[i + 1];
+        if (x < x0) x0 = x; if (x > x1) x1 = x; if (y < y0) y0 = y; if (y > y1) y1 = y;
+      }
+    } else if (el.type === 'label') {
+      if (el.x < x0) x0 = el.x; if (el.x > x1) x1 = el.x; if (el.y < y0) y0 = el.y; if (el.y > y1) y1 = el.y;
+    }
+  }
+  b = { x0, y0, x1, y1 };
+  boundsCache.set(scene, b);
+  return b;
+}
+
+/** Grid lines every `step`, major lines every few steps, skipped when they would be too dense. */
+function paintGrid(ctx: CanvasRenderingContext2D, cam: Camera, w: number, h: number, grid: GridState, pal: Palette, dpr: number): void {
+  let step = grid.step;
+  while (step * cam.zoom < 8) step *= 5;
+  const m = Math.round(grid.step / Math.pow(10, Math.floor(Math.log10(grid.step))));
+  const majorEvery = m === 5 ? 2 : m === 2 ? 5 : 10;
+  const x0 = cam.x, x1 = cam.x + w / cam.zoom, y1 = cam.y, y0 = cam.y - h / cam.zoom;
+  for (const major of [false, true]) {
+    ctx.beginPath();
+    const s = major ? grid.step * majorEvery : step;
+    if (s * cam.zoom < 8) continue;
+    for (let i = Math.ceil(x0 / s); i * s <= x1; i++) {
+      const X = Math.round((i * s - cam.x) * cam.zoom * dpr) + 0.5;
+      ctx.moveTo(X, 0); ctx.lineTo(X, h * dpr);
+    }
+    for (let i = Math.ceil(y0 / s); i * s <= y1; i++) {
+      const Y = Math.round((cam.y - i * s) * cam.zoom * dpr) + 0.5;
+      ctx.moveTo(0, Y); ctx.lineTo(w * dpr, Y);
+    }
+    ctx.strokeStyle = major ? pal.gridMajor : pal.grid;
+    ctx.lineWidth = 1;
+    ctx.stroke();
+  }
+}
+
+/** Sets the transform that maps scene coordinates to device pixels. */
+export function sceneTransform(ctx: CanvasRenderingContext2D, cam: Camera, dpr: number): void {
+  const z = cam.zoom * dpr;
+  ctx.setTransform(z, 0, 0, -z, -cam.x * z, cam.y * z);
+}
+
+function paintLabel(ctx: CanvasRenderingContext2D, el: SceneLabel, cam: Camera, dpr: number, em: number): void {
+  const x = (el.x - cam.x) * cam.zoom * dpr, y = (cam.y - el.y) * cam.zoom * dpr;
+  ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+  ctx.translate(x / dpr, y / dpr);
+  if (el.rotate) ctx.rotate((el.rotate * Math.PI) / 180);
+  ctx.font = `italic ${Math.max(1, em * cam.zoom)}px ${LABEL_FONT}`;
+  ctx.textAlign = el.anchor === 'start' ? 'left' : el.anchor === 'end' ? 'right' : 'center';
+  ctx.textBaseline = el.baseline === 'middle' ? 'middle' : 'alphabetic';
+  ctx.fillStyle = '#000';
+  ctx.fillText(el.text, 0, 0);
+}
+
+/**
+ * Paints the figure layer. `w`, `h` are CSS pixels; the canvas is `w * dpr` by `h * dpr`.
+ * `em` is the label font size in scene units.
+ */
+export function paintFigure(
+  ctx: CanvasRenderingContext2D, scene: Scene, cam: Camera, w: number, h: number, dpr: number,
+  grid: GridState, pal: Palette, em: number,
+): void {
+  ctx.setTransform(1, 0, 0, 1, 0, 0);
+  ctx.fillStyle = pal.surround;
+  ctx.fillRect(0, 0, w * dpr, h * dpr);
+  const b = sceneBounds(scene);
+  const pad = 12 / cam.zoom;
+  sceneTransform(ctx, cam, dpr);
+  ctx.fillStyle = pal.paper;
+  ctx.shadowColor = 'rgba(0,0,0,0.12)';
+  ctx.shadowBlur = 6 * dpr;
+  ctx.fillRect(b.x0 - pad, b.y0 - pad, b.x1 - b.x0 + 2 * pad, b.y1 - b.y0 + 2 * pad);
+  ctx.shadowColor = 'transparent';
+  ctx.shadowBlur = 0;
+  ctx.setTransform(1, 0, 0, 1, 0, 0);
+  if (grid.show) paintGrid(ctx, cam, w, h, grid, pal, dpr);
+
+  // The picture box: a thin line on the paper, as \PSpicture's box would sit in the text.
+  sceneTransform(ctx, cam, dpr);
+  const box = scene.box;
+  ctx.lineWidth = 1 / (cam.zoom);
+  ctx.setLineDash([4 / cam.zoom, 3 / cam.zoom]);
+  ctx.strokeStyle = pal.box;
+  ctx.strokeRect(box.x, box.y, box.width, box.height);
+  ctx.setLineDash([]);
+
+  ctx.lineCap = 'butt';
+  ctx.lineJoin = 'miter';
+  for (const el of scene.elements) {
+    if (el.type === 'path') {
+      ctx.beginPath();
+      traceScenePath(el, ctx);
+      if (el.fill) {
+        const g = Math.round(el.fill.gray * 255);
+        ctx.fillStyle = `rgb(${g},${g},${g})`;
+        ctx.fill(el.fill.rule);
+      }
+      if (el.stroke) {
+        const g = Math.round(el.stroke.gray * 255);
+        ctx.strokeStyle = `rgb(${g},${g},${g})`;
+        // Never thinner than a device pixel, so hairlines stay visible when zoomed out.
+        ctx.lineWidth = Math.max(el.stroke.width, 0.75 / (cam.zoom * dpr));
+        ctx.setLineDash(el.stroke.dash ?? []);
+        ctx.lineDashOffset = el.stroke.dashOffset ?? 0;
+        ctx.stroke();
+      }
+    } else if (el.type === 'label') {
+      paintLabel(ctx, el, cam, dpr, em);
+      sceneTransform(ctx, cam, dpr);
+    }
+  }
+  ctx.setLineDash([]);
+}

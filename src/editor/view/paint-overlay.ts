@@ -1,0 +1,207 @@
+/**
+ * The overlay layer: what is not the figure. The selection outline, the control polygon and
+ * curvature comb of selected curves, handles (squares for points, diamonds for a directed
+ * spline's guides, the hovered one enlarged), the guide lines, drafts and the marquee.
+ */
+import type { Figure } from '../../figure/types.js';
+import type { Scene, ScenePath } from '../../figure/scene.js';
+import { Verb } from '../../figure/scene.js';
+import type { Camera } from '../coords.js';
+import { GUIDE0, GUIDE1, handleCoords, itemOffset } from '../items.js';
+import { draftPath } from '../lib.js';
+import type { UiState } from '../state.js';
+import type { ToolOverlay } from '../tools/tool.js';
+import { combTeeth } from './comb.js';
+import { sceneTransform } from './paint-figure.js';
+import { traceScenePath } from './trace.js';
+
+export interface OverlayColors {
+  accent: string;
+  accentSoft: string;
+  control: string;
+  comb: string;
+}
+
+export const OVERLAY_COLORS: OverlayColors = { accent: '#2563eb', accentSoft: 'rgba(37,99,235,0.35)', control: 'rgba(37,99,235,0.45)', comb: 'rgba(220,80,40,0.55)' };
+
+const pathsByItem = new WeakMap<Scene, Map<number, ScenePath[]>>();
+
+/** The Scene's paths grouped by the item that drew them (cached per Scene). */
+export function itemPaths(scene: Scene): Map<number, ScenePath[]> {
+  let m = pathsByItem.get(scene);
+  if (m) return m;
+  m = new Map();
+  for (const el of scene.elements) {
+    if (el.type !== 'path') continue;
+    let list = m.get(el.item);
+    if (!list) m.set(el.item, (list = []));
+    list.push(el);
+  }
+  pathsByItem.set(scene, m);
+  return m;
+}
+
+/** Control polygon of a path's Bezier segments: a -> z, w -> b for each. */
+function traceControl(p: ScenePath, ctx: CanvasRenderingContext2D): void {
+  const v = p.verbs, c = p.coords;
+  let k = 0, x = 0, y = 0;
+  for (let i = 0; i < v.length; i++) {
+    switch (v[i]) {
+      case Verb.Move: case Verb.Line: x = c[k]; y = c[k + 1]; k += 2; break;
+      case Verb.Curve:
+        ctx.moveTo(x, y); ctx.lineTo(c[k], c[k + 1]);
+        ctx.moveTo(c[k + 2], c[k + 3]); ctx.lineTo(c[k + 4], c[k + 5]);
+        x = c[k + 4]; y = c[k + 5]; k += 6;
+        break;
+      case Verb.Arc: case Verb.ArcN: k += 5; break;
+    }
+  }
+}
+
+export function paintOverlay(
+  ctx: CanvasRenderingContext2D, figure: Figure, scene: Scene, ui: UiState, tool: ToolOverlay | null,
+  w: number, h: number, dpr: number, col: OverlayColors,
+): void {
+  const cam: Camera = ui.camera;
+  ctx.setTransform(1, 0, 0, 1, 0, 0);
+  ctx.clearRect(0, 0, w * dpr, h * dpr);
+  const px = 1 / cam.zoom; // one CSS pixel in scene units
+  const sel = ui.selection;
+  const items = new Set(sel.items);
+  for (const hnd of sel.handles) items.add(hnd.item);
+  const byItem = itemPaths(scene);
+  sceneTransform(ctx, cam, dpr);
+
+  // Selected items: an accent outline over their curves.
+  ctx.lineJoin = 'round';
+  for (const i of items) {
+    const paths = byItem.get(i);
+    if (!paths) continue;
+    ctx.beginPath();
+    for (const p of paths) if (p.role === 'curve') traceScenePath(p, ctx);
+    ctx.strokeStyle = col.accentSoft;
+    ctx.lineWidth = 4 * px;
+    ctx.stroke();
+    const it = figure.items[i];
+    if (ui.showControlPolygon && it && (it.type === 'spline')) {
+      ctx.beginPath();
+      for (const p of paths) if (p.role === 'curve') traceControl(p, ctx);
+      ctx.strokeStyle = col.control;
+      ctx.lineWidth = px;
+      ctx.stroke();
+    }
+    if (ui.showComb && it && it.type === 'spline') {
+      ctx.beginPath();
+      for (const p of paths) {
+        if (p.role !== 'curve') continue;
+        const teeth = combTeeth(p, 8, () => 40 * px);
+        for (let k = 0; k < teeth.length; k += 4) { ctx.moveTo(teeth[k], teeth[k + 1]); ctx.lineTo(teeth[k + 2], teeth[k + 3]); }
+      }
+      ctx.strokeStyle = col.comb;
+      ctx.lineWidth = px;
+      ctx.stroke();
+    }
+    // A directed spline's guides: dashed lines from the end points out to a_0 and a_{n+1}.
+    if (it && it.type === 'spline' && it.kind === 'directed' && it.guides) {
+      const [ox, oy] = itemOffset(figure, it);
+      const p = it.points, n = p.length / 2, g = it.guides;
+      ctx.beginPath();
+      ctx.moveTo(p[0] - ox, p[1] - oy); ctx.lineTo(g[0] - ox, g[1] - oy);
+      ctx.moveTo(p[2 * n - 2] - ox, p[2 * n - 1] - oy); ctx.lineTo(g[2] - ox, g[3] - oy);
+      ctx.setLineDash([4 * px, 3 * px]);
+      ctx.strokeStyle = col.accent;
+      ctx.lineWidth = px;
+      ctx.stroke();
+      ctx.setLineDash([]);
+    }
+  }
+
+  // Handles of the selected items (culled to the viewport, one path for all).
+  const x0 = cam.x - 10 * px, x1 = cam.x + (w + 10) * px, y1 = cam.y + 10 * px, y0 = cam.y - (h + 10) * px;
+  const selected = new Set(sel.handles.map((hh) => `${hh.item}:${hh.h}`));
+  const plain = new Path2D(), chosen = new Path2D(), guides = new Path2D();
+  for (const i of items) {
+    const it = figure.items[i];
+    if (!it) continue;
+    const { hs, xy } = handleCoords(figure, it);
+    const dense = hs.length > 2000;
+    const r = (dense ? 2 : 3.5) * px;
+    for (let k = 0; k < hs.length; k++) {
+      const x = xy[2 * k], y = xy[2 * k + 1];
+      if (x < x0 || x > x1 || y < y0 || y > y1) continue;
+      const hnum = hs[k];
+      if (hnum === GUIDE0 || hnum === GUIDE1) {
+        const d = 5 * px;
+        guides.moveTo(x, y + d); guides.lineTo(x + d, y); guides.lineTo(x, y - d); guides.lineTo(x - d, y); guides.closePath();
+        if (selected.has(`${i}:${hnum}`)) chosen.rect(x - r, y - r, 2 * r, 2 * r);
+        continue;
+      }
+      (selected.has(`${i}:${hnum}`) ? chosen : plain).rect(x - r, y - r, 2 * r, 2 * r);
+    }
+  }
+  ctx.lineWidth = 1.25 * px;
+  ctx.fillStyle = '#fff';
+  ctx.strokeStyle = col.accent;
+  ctx.fill(plain); ctx.stroke(plain);
+  ctx.fill(guides); ctx.stroke(guides);
+  ctx.fillStyle = col.accent;
+  ctx.fill(chosen); ctx.stroke(chosen);
+
+  // The hovered handle, of any item.
+  if (ui.hover) {
+    const it = figure.items[ui.hover.item];
+    if (it) {
+      const { hs, xy } = handleCoords(figure, it);
+      const k = hs.indexOf(ui.hover.h);
+      if (k >= 0) {
+        ctx.beginPath();
+        ctx.arc(xy[2 * k], xy[2 * k + 1], 6 * px, 0, 2 * Math.PI);
+        ctx.strokeStyle = col.accent;
+        ctx.lineWidth = 1.5 * px;
+        ctx.stroke();
+      }
+    }
+  }
+
+  if (tool?.draft) paintDraft(ctx, tool.draft, px, col);
+  if (tool?.marquee) {
+    const [a, b, c, d] = tool.marquee;
+    ctx.fillStyle = 'rgba(37,99,235,0.08)';
+    ctx.fillRect(Math.min(a, c), Math.min(b, d), Math.abs(c - a), Math.abs(d - b));
+    ctx.strokeStyle = col.accent;
+    ctx.lineWidth = px;
+    ctx.strokeRect(Math.min(a, c), Math.min(b, d), Math.abs(c - a), Math.abs(d - b));
+  }
+}
+
+function paintDraft(ctx: CanvasRenderingContext2D, d: NonNullable<ToolOverlay['draft']>, px: number, col: OverlayColors): void {
+  const pts = d.cursor ? [...d.points, d.cursor[0], d.cursor[1]] : d.points;
+  ctx.beginPath();
+  if (d.type === 'spline' && pts.length >= 6) {
+    const path = draftPath(pts, d.closed);
+    const a = path.data;
+    ctx.moveTo(a[0], a[1]);
+    for (let k = 2; k + 5 < a.length; k += 6) ctx.bezierCurveTo(a[k], a[k + 1], a[k + 2], a[k + 3], a[k + 4], a[k + 5]);
+  } else if (d.type !== 'marks') {
+    for (let k = 0; k + 1 < pts.length; k += 2) (k ? ctx.lineTo(pts[k], pts[k + 1]) : ctx.moveTo(pts[k], pts[k + 1]));
+    if (d.closed) ctx.closePath();
+  }
+  ctx.strokeStyle = '#000';
+  ctx.lineWidth = 1.25 * px;
+  ctx.stroke();
+  if (d.cursor && d.points.length >= 2) {
+    ctx.beginPath();
+    ctx.moveTo(d.points[d.points.length - 2], d.points[d.points.length - 1]);
+    ctx.lineTo(d.cursor[0], d.cursor[1]);
+    ctx.setLineDash([3 * px, 3 * px]);
+    ctx.strokeStyle = col.accent;
+    ctx.lineWidth = px;
+    ctx.stroke();
+    ctx.setLineDash([]);
+  }
+  const p = new Path2D();
+  for (let k = 0; k + 1 < d.points.length; k += 2) p.rect(d.points[k] - 3 * px, d.points[k + 1] - 3 * px, 6 * px, 6 * px);
+  ctx.fillStyle = '#fff';
+  ctx.strokeStyle = col.accent;
+  ctx.fill(p); ctx.stroke(p);
+}
