@@ -119,7 +119,7 @@ describe('PostScript and EPS', () => {
     expect(ps).toMatch(/0\.03515 setlinewidth/);
     expect(ps.match(/stroke\n/g)).toHaveLength(2);
     const sub = toPostScript(resolve(EXAMPLES.subpaths));
-    expect(sub).toContain('gsave 0.5 setgray eofill grestore stroke\n(hello) show\n');
+    expect(sub).toContain('gsave 0.5 setgray eofill grestore stroke\n0.2 0.2 moveto (hello) show\n');
     expect(sub).toContain('[0.1 0.05] 0 setdash');
     const sine = toPostScript(resolve(EXAMPLES.sine));
     expect(sine).toContain('0 1.2 translate');

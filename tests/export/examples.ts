@@ -97,6 +97,6 @@ export const EXAMPLES: Record<string, Figure> = {
     { type: 'spline', kind: 'natural', parameterization: 'uniform', points: [3.5, 1, 2, 2.5, 0.5, 1], style: style({ newpath: false, stroke: false, connect: true }) },
     { type: 'polyline', closed: true, points: [1.5, 1, 2.5, 1, 2, 1.8], style: style({ newpath: false, stroke: false, connect: false }) },
     { type: 'ps', code: 'gsave 0.5 setgray eofill grestore 2 setlinewidth [0.1 0.05] 0 setdash stroke', style: style() },
-    { type: 'ps', code: '(hello) show', style: style() },
+    { type: 'ps', code: '0.2 0.2 moveto (hello) show', style: style() },
   ]),
 };

@@ -3,7 +3,13 @@ import type { Figure, Item, Style } from '../../src/figure/types.js';
 import { style } from './examples.js';
 
 export function randomFigure(rnd: () => number): Figure {
-  const coord = () => Math.round((rnd() * 20 - 5) * 10 ** Math.floor(rnd() * 6)) / 10 ** Math.floor(rnd() * 6);
+  // Coordinates of a real picture (TeX and TikZ cannot go beyond about 16000pt), 0 to 5 decimals
+  // or a full double.
+  const coord = () => {
+    const v = rnd() * 30 - 10;
+    const d = Math.floor(rnd() * 7);
+    return d === 6 ? v : Math.round(v * 10 ** d) / 10 ** d;
+  };
   const pts = (n: number) => Array.from({ length: 2 * n }, coord);
   const items: Item[] = [];
   const count = 1 + Math.floor(rnd() * 6);

@@ -139,7 +139,7 @@ describe('resolve: the path machine', () => {
     expect(p.stroke).toEqual({ width: 2, dash: [0.1, 0.05], gray: 0 });
     expect(p.item).toBe(4);
     const raw = s.elements.find((e) => e.type === 'raw');
-    expect(raw).toMatchObject({ type: 'raw', code: '(hello) show', item: 5 });
+    expect(raw).toMatchObject({ type: 'raw', code: '0.2 0.2 moveto (hello) show', item: 5 });
     expect(s.warnings).toHaveLength(1);
     expect(s.warnings[0].message).toMatch(/PostScript and EPS only/);
   });
