@@ -1,0 +1,16 @@
+/** What the golden files hold: each manual example in each drawing format (default options). */
+import { resolve } from '../../../src/figure/resolve.js';
+import { toEPS, toPostScript, toSVG, toTikZ } from '../../../src/export/index.js';
+import { EXAMPLES } from '../examples.js';
+
+export const GOLDEN_FORMATS = { ps: toPostScript, eps: toEPS, svg: toSVG, tikz: toTikZ } as const;
+
+/** [file name, content] of every golden file. */
+export function renderGolden(): [string, string][] {
+  const out: [string, string][] = [];
+  for (const [name, figure] of Object.entries(EXAMPLES)) {
+    const scene = resolve(figure);
+    for (const [ext, f] of Object.entries(GOLDEN_FORMATS)) out.push([`${name}.${ext}`, f(scene)]);
+  }
+  return out;
+}
