@@ -25,8 +25,11 @@ const SYMBOLS: Record<string, string> = {
   tan: 'tan', log: 'log', ln: 'ln', exp: 'exp', lim: 'lim', max: 'max', min: 'min',
 };
 
-/** Commands dropped with nothing in their place (their argument, if any, is kept). */
-const DROPPED = new Set([
+/**
+ * Commands dropped with nothing in their place (their argument, if any, is kept); unknown
+ * commands are dropped the same way. Listed for the reader of this file.
+ */
+export const DROPPED_COMMANDS: ReadonlySet<string> = new Set([
   'sl', 'it', 'bf', 'rm', 'tt', 'sf', 'sc', 'em', 'cal', 'mit', 'tiny', 'scriptsize',
   'footnotesize', 'small', 'normalsize', 'large', 'Large', 'LARGE', 'huge', 'Huge', 'hss',
   'hfil', 'hfill', 'hfilneg', 'relax', 'displaystyle', 'textstyle', 'scriptstyle', 'strut',
@@ -76,8 +79,8 @@ function convert(s: string, i: number, inGroup: boolean): [string, number] {
           const [b, k] = readArg(s, j);
           out += `${a}/${b}`;
           i = k;
-        } else if (name in SYMBOLS) out += SYMBOLS[name];
-        else if (!DROPPED.has(name)) out += '';
+        } else if (Object.prototype.hasOwnProperty.call(SYMBOLS, name)) out += SYMBOLS[name];
+        // DROPPED_COMMANDS and unknown commands leave nothing (a following group's text stays)
         while (i < s.length && s[i] === ' ') i++;
       } else {
         const e = s[i + 1] ?? '';
