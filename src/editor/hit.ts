@@ -72,7 +72,10 @@ export function flattenPath(p: ScenePath): Flat {
         const n = Math.max(4, Math.ceil(Math.abs(a2 - a1) / 10));
         for (let i = 0; i <= n; i++) {
           const a = ((a1 + ((a2 - a1) * i) / n) * Math.PI) / 180;
-          cur.push(cx + r * Math.cos(a), cy + r * Math.sin(a));
+          const ax = cx + r * Math.cos(a), ay = cy + r * Math.sin(a);
+          // Without a current point the arc starts the subpath (as PostScript's arc does).
+          if (i === 0 && !has) { sx = ax; sy = ay; }
+          cur.push(ax, ay);
         }
         has = true;
         x = cur[cur.length - 2]; y = cur[cur.length - 1];

@@ -1,0 +1,128 @@
+import { describe, it, expect } from 'vitest';
+import { makeEditor, click, dblclick, move, key } from './helpers.js';
+import { sineExample } from '../../src/editor/example.js';
+import type { PolylineItem, SplineItem } from '../../src/figure/types.js';
+import { newFigure } from '../../src/editor/lib.js';
+
+describe('spline tool', () => {
+  it('draws a spline click by click; Enter ends it as one undo step', () => {
+    const { ed } = makeEditor(newFigure());
+    key(ed, 's');
+    expect(ed.ui.tool).toBe('spline');
+    click(ed, 1, 1);
+    click(ed, 2, 3);
+    move(ed, 3, 2);
+    expect(ed.tool.overlay?.()?.draft?.cursor).toEqual([3, 2]);
+    click(ed, 3, 2);
+    click(ed, 4, 4);
+    expect(ed.figure.items.length).toBe(0); // nothing in the document until it ends
+    key(ed, 'Enter');
+    const s = ed.figure.items[0] as SplineItem;
+    expect(s.type).toBe('spline');
+    expect(s.kind).toBe('natural');
+    expect(s.points).toEqual([1, 1, 2, 3, 3, 2, 4, 4]);
+    expect(ed.ui.selection.items).toEqual([0]);
+    expect(ed.store.undoDepth).toBe(1);
+    key(ed, 'z', { ctrlKey: true });
+    expect(ed.figure.items.length).toBe(0);
+    key(ed, 'y', { ctrlKey: true });
+    expect(ed.figure.items.length).toBe(1);
+  });
+
+  it('a double-click ends the curve without a doubled point', () => {
+    const { ed } = makeEditor(newFigure());
+    ed.setTool('spline');
+    click(ed, 1, 1);
+    click(ed, 2, 2);
+    dblclick(ed, 3, 1);
+    expect((ed.figure.items[0] as SplineItem).points).toEqual([1, 1, 2, 2, 3, 1]);
+    expect(ed.tool.state).toBe('idle');
+  });
+
+  it('Escape cancels the curve being drawn', () => {
+    const { ed } = makeEditor(newFigure());
+    ed.setTool('spline');
+    click(ed, 1, 1);
+    click(ed, 2, 2);
+    key(ed, 'Escape');
+    expect(ed.tool.state).toBe('idle');
+    key(ed, 'Enter');
+    expect(ed.figure.items.length).toBe(0);
+    expect(ed.store.undoDepth).toBe(0);
+  });
+
+  it('too few points make no curve and say why', () => {
+    const { ed } = makeEditor(newFigure());
+    ed.setTool('spline');
+    click(ed, 1, 1);
+    click(ed, 2, 2);
+    key(ed, 'Enter');
+    expect(ed.figure.items.length).toBe(0);
+    expect(ed.ui.message).toMatch(/at least 3/);
+  });
+
+  it('extends the selected spline from its end', () => {
+    const { ed } = makeEditor(sineExample());
+    ed.select({ items: [2], handles: [] });
+    ed.setTool('spline');
+    click(ed, 6.8, 0.6);
+    key(ed, 'Enter');
+    const s = ed.figure.items[2] as SplineItem;
+    expect(s.points.length).toBe(22);
+    expect(s.points.slice(-2)).toEqual([6.8, 0.6]);
+    expect(ed.figure.items.length).toBe(6);
+    key(ed, 'z', { ctrlKey: true });
+    expect((ed.figure.items[2] as SplineItem).points.length).toBe(20);
+  });
+
+  it('new splines take the chosen kind', () => {
+    const { ed } = makeEditor(newFigure());
+    key(ed, '2'); // Closed, with nothing selected: the kind of new splines
+    ed.setTool('spline');
+    for (const [x, y] of [[1, 1], [3, 1], [2, 3]]) click(ed, x, y);
+    key(ed, 'Enter');
+    expect((ed.figure.items[0] as SplineItem).kind).toBe('closed');
+  });
+
+  it('switching tools ends the curve being drawn', () => {
+    const { ed } = makeEditor(newFigure());
+    ed.setTool('spline');
+    for (const [x, y] of [[1, 1], [3, 1], [2, 3]]) click(ed, x, y);
+    key(ed, 'v');
+    expect(ed.figure.items.length).toBe(1);
+  });
+});
+
+describe('polyline and polygon tools', () => {
+  it('polyline: open \\PSline', () => {
+    const { ed } = makeEditor(newFigure());
+    key(ed, 'l');
+    click(ed, 1, 1);
+    click(ed, 2, 1);
+    key(ed, 'Enter');
+    const p = ed.figure.items[0] as PolylineItem;
+    expect(p).toMatchObject({ type: 'polyline', closed: false, points: [1, 1, 2, 1] });
+    key(ed, 'z', { ctrlKey: true });
+    expect(ed.figure.items.length).toBe(0);
+  });
+
+  it('polygon: closed \\PScline, Backspace drops the last point while drawing', () => {
+    const { ed } = makeEditor(newFigure());
+    key(ed, 'p');
+    for (const [x, y] of [[1, 1], [4, 1], [9, 9], [4, 4]]) click(ed, x, y);
+    key(ed, 'Backspace');
+    key(ed, 'Enter');
+    expect(ed.figure.items[0]).toMatchObject({ type: 'polyline', closed: true, points: [1, 1, 4, 1, 9, 9] });
+  });
+
+  it('double-click on a polyline inserts a point on its segment', () => {
+    const { ed } = makeEditor(newFigure());
+    key(ed, 'l');
+    click(ed, 1, 1);
+    click(ed, 5, 1);
+    key(ed, 'Enter');
+    key(ed, 'v');
+    dblclick(ed, 3, 1.01);
+    expect((ed.figure.items[0] as PolylineItem).points).toEqual([1, 1, 3, 1, 5, 1]);
+  });
+});

@@ -1,0 +1,97 @@
+import { describe, it, expect } from 'vitest';
+import { makeEditor, click, drag, down, move, key } from './helpers.js';
+import type { ArcItem, CircleItem, LabelItem, MarksItem } from '../../src/figure/types.js';
+import { newFigure } from '../../src/editor/lib.js';
+
+describe('shape tools', () => {
+  it('circle: drag from the centre to the rim', () => {
+    const { ed } = makeEditor(newFigure());
+    key(ed, 'o');
+    drag(ed, 3, 3, 5, 3);
+    expect(ed.figure.items[0]).toMatchObject({ type: 'circle', x: 3, y: 3, r: 2 });
+    expect(ed.store.undoDepth).toBe(1);
+    expect(ed.ui.selection.items).toEqual([0]);
+    key(ed, 'z', { ctrlKey: true });
+    expect(ed.figure.items.length).toBe(0);
+  });
+
+  it('a circle drag cancelled with Escape leaves nothing', () => {
+    const { ed } = makeEditor(newFigure());
+    ed.setTool('circle');
+    down(ed, 3, 3);
+    move(ed, 4, 4);
+    expect(ed.figure.items.length).toBe(1);
+    key(ed, 'Escape');
+    expect(ed.figure.items.length).toBe(0);
+    expect(ed.store.undoDepth).toBe(0);
+  });
+
+  it('a click without a drag makes no circle and gives a hint', () => {
+    const { ed } = makeEditor(newFigure());
+    ed.setTool('circle');
+    click(ed, 3, 3);
+    expect(ed.figure.items.length).toBe(0);
+    expect(ed.ui.message).toMatch(/Drag/);
+  });
+
+  it('arc: drag to the start, then click at the end angle, one undo step', () => {
+    const { ed } = makeEditor(newFigure());
+    key(ed, 'a');
+    drag(ed, 5, 3, 7, 3); // radius 2, start angle 0
+    expect(ed.tool.state).toBe('sweeping');
+    move(ed, 5, 5);
+    click(ed, 5, 5); // 90 degrees
+    const a = ed.figure.items[0] as ArcItem;
+    expect(a).toMatchObject({ type: 'arc', x: 5, y: 3, r: 2, start: 0, end: 90 });
+    expect(ed.store.undoDepth).toBe(1);
+    key(ed, 'z', { ctrlKey: true });
+    expect(ed.figure.items.length).toBe(0);
+  });
+
+  it('arrow: drag from the tail to the tip', () => {
+    const { ed } = makeEditor(newFigure());
+    key(ed, 'r');
+    drag(ed, 1, 1, 4, 2);
+    expect(ed.figure.items[0]).toMatchObject({ type: 'arrow', points: [1, 1, 4, 2] });
+    key(ed, 'z', { ctrlKey: true });
+    expect(ed.figure.items.length).toBe(0);
+  });
+
+  it('label: a click places a label and asks the page to edit its text', () => {
+    const { ed, host } = makeEditor(newFigure());
+    key(ed, 't');
+    click(ed, 2, 2);
+    const l = ed.figure.items[0] as LabelItem;
+    expect(l).toMatchObject({ type: 'label', x: 2, y: 2, text: '$x$' });
+    expect(host.calls).toContain('editLabel:0');
+    ed.dispatch('item.set', { item: 0, patch: { text: '$\\alpha$' } });
+    expect((ed.figure.items[0] as LabelItem).text).toBe('$\\alpha$');
+    key(ed, 'z', { ctrlKey: true });
+    expect((ed.figure.items[0] as LabelItem).text).toBe('$x$');
+  });
+
+  it('marks: clicks in a row make one \\PSmark list; Enter starts a new one', () => {
+    const { ed } = makeEditor(newFigure());
+    key(ed, 'm');
+    click(ed, 1, 1);
+    click(ed, 2, 1);
+    expect((ed.figure.items[0] as MarksItem).points).toEqual([1, 1, 2, 1]);
+    key(ed, 'Enter');
+    click(ed, 3, 3);
+    expect(ed.figure.items.length).toBe(2);
+    key(ed, 'z', { ctrlKey: true });
+    key(ed, 'z', { ctrlKey: true });
+    expect((ed.figure.items[0] as MarksItem).points).toEqual([1, 1]);
+  });
+
+  it('whole items move with the select tool: a circle by its rim', () => {
+    const { ed } = makeEditor(newFigure());
+    ed.setTool('circle');
+    drag(ed, 3, 3, 4, 3);
+    ed.setTool('select');
+    ed.select({ items: [], handles: [] });
+    // Grab the circle's body at its top (not a handle) and move it.
+    drag(ed, 3, 4, 5, 5);
+    expect(ed.figure.items[0]).toMatchObject({ x: 5, y: 4, r: 1 } as Partial<CircleItem>);
+  });
+});
