@@ -176,7 +176,9 @@ function checkCoords(a: unknown, p: string, add: Add, minPoints: number, exact?:
   if (a.length % 2 !== 0) { add(p, `must hold an even number of coordinates, got ${a.length}`); return false; }
   if (a.length < 2 * minPoints) { add(p, `must hold at least ${minPoints} point${minPoints > 1 ? 's' : ''}, got ${a.length / 2}`); return false; }
   for (let i = 0; i < a.length; i++) {
-    if (!checkNumber(a[i], `${p}[${i}]`, add)) return false;
+    const v = a[i];
+    // the path string is built only for a fault: this loop runs over every coordinate
+    if (!(typeof v === 'number' && Math.abs(v) <= MAX_COORDINATE) && !checkNumber(v, `${p}[${i}]`, add)) return false;
   }
   return true;
 }

@@ -59,16 +59,23 @@ export function readCommentNumbers(s: string, start: number, end: number, into: 
     let c = s.charCodeAt(i);
     if (c === 32 || c === 9 || c === 13) { i++; continue; }
     const j = i;
-    if (c === 45 || c === 43) c = s.charCodeAt(++i);
+    let negative = false;
+    if (c === 45 || c === 43) { negative = c === 45; c = s.charCodeAt(++i); }
     let digits = 0;
-    while (c >= 48 && c <= 57) { digits++; c = s.charCodeAt(++i); }
+    let decimals = 0;
+    let mantissa = 0;
+    while (c >= 48 && c <= 57) { mantissa = mantissa * 10 + (c - 48); digits++; c = s.charCodeAt(++i); }
     if (c === 46) {
       c = s.charCodeAt(++i);
-      while (c >= 48 && c <= 57) { digits++; c = s.charCodeAt(++i); }
+      while (c >= 48 && c <= 57) { mantissa = mantissa * 10 + (c - 48); digits++; decimals++; c = s.charCodeAt(++i); }
     }
     if (digits === 0 || (i < end && c !== 32 && c !== 9 && c !== 13)) return false;
-    const v = Number(s.slice(j, i));
+    // mantissa / 10^decimals is one correctly rounded division: it equals Number(text)
+    let v = digits <= 15 ? mantissa / POW10[decimals] : Number(s.slice(j, i));
+    if (negative && digits <= 15) v = -v;
     into.push(v === 0 ? 0 : v);
   }
   return true;
 }
+
+const POW10: readonly number[] = Array.from({ length: 23 }, (_, i) => Number('1e' + i));

@@ -172,7 +172,7 @@ export class Scanner {
       if (c === RBRACE) return { nums, ok, next: j + 1 };
       const k = this.numberEnd(j);
       if (k > j) {
-        const v = Number(s.slice(j, k));
+        const v = this.lastValue;
         if (!(Math.abs(v) <= MAX_COORDINATE)) {
           this.error(`\\${cmd}: ${s.slice(j, k)} is beyond the largest coordinate 2^15 - 1 = ${MAX_COORDINATE}`, j);
           ok = false;
@@ -191,24 +191,41 @@ export class Scanner {
     }
   }
 
-  /** The end of a decimal number at `j` (`-1.5`, `.5`, `+3`, `2.`), or `j` if none. */
+  /** The value of the number `numberEnd` found last. */
+  protected lastValue = 0;
+
+  /**
+   * The end of a decimal number at `j` (`-1.5`, `.5`, `+3`, `2.`), or `j` if none; its value
+   * goes to `lastValue`. Up to 15 digits the value is mantissa / 10^decimals, one correctly
+   * rounded division of exact doubles, so it equals `Number(text)` without making the text.
+   */
   numberEnd(j: number): number {
     const s = this.src;
     let k = j;
     let c = s.charCodeAt(k);
-    if (c === 45 || c === 43) c = s.charCodeAt(++k);
+    let negative = false;
+    if (c === 45 || c === 43) {
+      negative = c === 45;
+      c = s.charCodeAt(++k);
+    }
     let digits = 0;
-    while (isDigit(c)) { digits++; c = s.charCodeAt(++k); }
+    let decimals = 0;
+    let mantissa = 0;
+    while (isDigit(c)) { mantissa = mantissa * 10 + (c - 48); digits++; c = s.charCodeAt(++k); }
     if (c === 46) {
       c = s.charCodeAt(++k);
-      while (isDigit(c)) { digits++; c = s.charCodeAt(++k); }
+      while (isDigit(c)) { mantissa = mantissa * 10 + (c - 48); digits++; decimals++; c = s.charCodeAt(++k); }
     }
     if (digits === 0) return j;
     // a number ends at a space, a comment or the closing brace
     if (k < this.n && !(isSpace(c) || c === RBRACE || c === PERCENT)) return j;
+    const v = digits <= 15 ? mantissa / POW10[decimals] : Number(s.slice(negative || s.charCodeAt(j) === 43 ? j + 1 : j, k));
+    this.lastValue = negative ? -v : v;
     return k;
   }
 }
+
+const POW10: readonly number[] = Array.from({ length: 23 }, (_, i) => Number('1e' + i));
 
 /** A short quote of the source at `i` for a message. */
 export function snippet(s: string, i: number): string {

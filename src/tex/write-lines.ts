@@ -12,21 +12,24 @@ export function pushList(
   out: string[], prefix: string, nums: ArrayLike<number>, suffix: string, precision: number, wrap: number,
   continuation = '  ',
 ): void {
-  let line = prefix;
-  let empty = true;
+  // the numbers of the line being filled, joined once: few intermediate strings
+  const words: string[] = [];
+  let length = prefix.length - 1;
+  let first = prefix;
+  const last = nums.length - 2;
   for (let k = 0; k < nums.length; k += 2) {
-    const tok = k + 1 < nums.length
-      ? formatNumber(nums[k], precision) + ' ' + formatNumber(nums[k + 1], precision)
-      : formatNumber(nums[k], precision);
-    const last = k + 2 >= nums.length;
-    const need = line.length + (empty ? 0 : 1) + tok.length + (last ? suffix.length : 0);
-    if (!empty && need > wrap) {
-      out.push(line);
-      line = continuation + tok;
-    } else {
-      line += (empty ? '' : ' ') + tok;
+    const a = formatNumber(nums[k], precision);
+    const b = k + 1 < nums.length ? formatNumber(nums[k + 1], precision) : null;
+    const len = a.length + (b === null ? 0 : b.length + 1);
+    if (words.length > 0 && length + 1 + len + (k >= last ? suffix.length : 0) > wrap) {
+      out.push(first + words.join(' '));
+      words.length = 0;
+      first = continuation;
+      length = continuation.length - 1;
     }
-    empty = false;
+    words.push(a);
+    if (b !== null) words.push(b);
+    length += 1 + len;
   }
-  out.push(line + suffix);
+  out.push(first + words.join(' ') + suffix);
 }
