@@ -3,31 +3,32 @@ import type { Parameterization, SplineKind } from './types.js';
 /** Fewest points in the coordinate list each kind accepts (directed: the two guides included). */
 export const MIN_POINTS: Readonly<Record<SplineKind, number>> = { natural: 2, closed: 2, directed: 4, parabolic: 2 };
 
-/**
- * Sizes of the buffers a low-level solver needs for a list of `pointCount` points (for
- * `directed` the two guide points included): `output` numbers of Bezier path data
- * (2 + 6 x segments) and `scratch` numbers of working space.
- *
- * @example
- * const { output, scratch } = splineBufferSizes('natural', 5); // { output: 26, scratch: 15 }
- * const out = new Float64Array(output), work = new Float64Array(scratch);
- */
-export function splineBufferSizes(kind: SplineKind, pointCount: number): { output: number; scratch: number } {
-  if (!Number.isInteger(pointCount) || pointCount < 0) {
-    throw new RangeError(`pointCount must be a non-negative integer, got ${String(pointCount)}`);
-  }
-  const min = MIN_POINTS[kind];
-  if (min === undefined) throw new RangeError(`kind must be one of ${KINDS.join(', ')}, got ${describe(kind)}`);
-  if (pointCount < min) return { output: 0, scratch: 0 };
-  const interpolated = kind === 'directed' ? pointCount - 2 : pointCount;
-  const segments = kind === 'closed' ? pointCount : interpolated - 1;
-  return { output: 2 + 6 * segments, scratch: 3 * interpolated };
-}
-
 /** @internal */
 export const KINDS: readonly SplineKind[] = ['natural', 'closed', 'directed', 'parabolic'];
 /** @internal */
 export const PARAMETERIZATIONS: readonly Parameterization[] = ['uniform', 'chordal', 'centripetal'];
+
+/**
+ * Length of the Bezier path data of a spline of `kind` through a list of `pointCount` points
+ * (for `directed` the two guide points included): 2 + 6 x segments, the size of the `out`
+ * buffer a low-level solver needs. 0 when the list is too short for the kind.
+ *
+ * @example
+ * const out = new Float64Array(splineDataLength('natural', 5)); // 26 numbers: 4 segments
+ * splineDataLength('closed', 4); // 26: 4 segments, back to the start
+ */
+export function splineDataLength(kind: SplineKind, pointCount: number): number {
+  if (typeof pointCount !== 'number' || !Number.isInteger(pointCount) || pointCount < 0) {
+    throw new RangeError(`pointCount must be a non-negative integer, got ${describe(pointCount)}`);
+  }
+  const min = MIN_POINTS[kind];
+  if (min === undefined || !Object.hasOwn(MIN_POINTS, kind)) {
+    throw new RangeError(`kind must be one of ${KINDS.join(', ')}, got ${describe(kind)}`);
+  }
+  if (pointCount < min) return 0;
+  const segments = kind === 'closed' ? pointCount : kind === 'directed' ? pointCount - 3 : pointCount - 1;
+  return 2 + 6 * segments;
+}
 
 /** @internal A short description of a bad value for an error message. */
 export function describe(value: unknown): string {
@@ -40,28 +41,22 @@ export function describe(value: unknown): string {
 }
 
 /**
- * Checks what a low-level solver can check in O(1): point count, parameterization and buffer
- * sizes. Returns the number of points. @internal
+ * Checks what a low-level solver can check in O(1): types, point count, parameterization and
+ * buffer size. Returns the parameterization as a number (0 uniform, 1 chordal, 2 centripetal).
+ * @internal
  */
-export function checkSolverArguments(
-  kind: SplineKind,
-  coords: Float64Array,
-  out: Float64Array,
-  scratch: Float64Array,
-  parameterization: Parameterization,
-): number {
+export function checkSolverArguments(kind: SplineKind, coords: Float64Array, out: Float64Array, parameterization: Parameterization): number {
   if (!(coords instanceof Float64Array)) throw new TypeError(`coords must be a Float64Array, got ${describe(coords)}`);
   if (!(out instanceof Float64Array)) throw new TypeError(`out must be a Float64Array, got ${describe(out)}`);
-  if (!(scratch instanceof Float64Array)) throw new TypeError(`scratch must be a Float64Array, got ${describe(scratch)}`);
   if (coords.length % 2 !== 0) throw new RangeError(`coords must hold an even number of coordinates, got ${coords.length}`);
-  if (parameterization !== 'uniform' && parameterization !== 'chordal' && parameterization !== 'centripetal') {
+  const knots = parameterization === 'uniform' ? 0 : parameterization === 'chordal' ? 1 : parameterization === 'centripetal' ? 2 : -1;
+  if (knots < 0) {
     throw new RangeError(`parameterization must be one of ${PARAMETERIZATIONS.join(', ')}, got ${describe(parameterization)}`);
   }
   const n = coords.length / 2;
   const min = MIN_POINTS[kind];
   if (n < min) throw new RangeError(`coords: a ${kind} spline needs at least ${min} points, got ${n}`);
-  const size = splineBufferSizes(kind, n);
-  if (out.length < size.output) throw new RangeError(`out must hold at least ${size.output} numbers, got ${out.length}`);
-  if (scratch.length < size.scratch) throw new RangeError(`scratch must hold at least ${size.scratch} numbers, got ${scratch.length}`);
-  return n;
+  const size = splineDataLength(kind, n);
+  if (out.length < size) throw new RangeError(`out must hold at least ${size} numbers, got ${out.length}`);
+  return knots;
 }

@@ -9,6 +9,6 @@ export { solveNatural } from './natural.js';
 export { solveClosed } from './closed.js';
 export { solveDirected } from './directed.js';
 export { solveParabolic } from './parabolic.js';
-export { splineBufferSizes, MIN_POINTS } from './buffers.js';
+export { splineDataLength, MIN_POINTS } from './buffers.js';
 export { computeKnotIntervals, KNOT_FLOOR } from './knots.js';
-export { checkCoordinates, readSplineOptions, MAX_COORDINATE } from './validate.js';
+export { checkCoordinates, readSplineOptions, SPLINE_COORDINATE_LIMIT } from './validate.js';

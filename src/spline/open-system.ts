@@ -41,109 +41,314 @@
  * so are the natural and directed end rows. The parabolic end rows (1 1) are not, but after
  * eliminating the first one the next pivot is 2h_0 + h_1 > h_0, and every later pivot p_i
  * exceeds h_{i-1}, so the last pivot 1 - h_{n-3}/p_{n-2} is above 1/2: the elimination is stable.
+ *
+ * Speed (the editor solves on every pointer move):
+ * - Uniform knots: the factors c_i = 1/(4 - c_{i-1}) reach their floating-point fixed point
+ *   (2 - sqrt 3) within about 20 rows; from there every c_i is that same double, so the
+ *   divisions stop and the factors are not stored. The result is bit for bit the textbook one.
+ * - Other knots: each row is multiplied by h_{i-1} h_i (no division by h; the chordal h_i^2 is
+ *   the squared chord), and the pivots p_i are carried as ratios Q_i / Q_{i-1} of the
+ *   continuants Q_i = diag_i Q_{i-1} - sub_i sup_{i-1} Q_{i-2}, with the right-hand sides as
+ *   R_i = r_i Q_i = rhs_i Q_{i-1} - sub_i R_{i-1}: no division on the dependency chain, one
+ *   reciprocal 1/Q_i per row beside it. Q and R are rescaled together when Q leaves
+ *   [1e-100, 1e100]. The raw intervals are used while they lie in [1e-30, 1e30] and none is
+ *   below KNOT_FLOOR times their mean; otherwise the solve is redone with intervals normalised
+ *   to mean 1 and floored (knots.ts).
+ * - No scratch memory: the eliminated right-hand sides, factors and intervals live in the
+ *   output buffer, in the slots of z_i, w_i and a_{i+1}, and are read just before each slot
+ *   is overwritten with the final value.
  */
+import { writeKnotIntervals } from './knots.js';
+
+/** End conditions of an open spline. @internal */
+export const END_NATURAL = 0;
+/** @internal */
+export const END_PARABOLIC = 1;
+/** @internal */
+export const END_DIRECTED = 2;
+/** Parameterizations as numbers inside the solvers. @internal */
+export const UNIFORM = 0;
+/** @internal */
+export const CHORDAL = 1;
+/** @internal */
+export const CENTRIPETAL = 2;
+
+/** Raw knot intervals outside this range send the solve to the normalised path. */
+const H_LO = 1e-30;
+const H_HI = 1e30;
+const Q_LO = 1e-100;
+const Q_HI = 1e100;
+
+// Slots in out for point i: r_i at 6i+2, 6i+3; c_i at 6i+4; (closed: g_i at 6i+5); h_i at 6i+6.
 
 /**
- * Solves the open system for n >= 2 points `coords[off ..]` and writes the Bezier path
- * (2 + 6(n - 1) numbers) into `out`. First row `b0 d_0 + c0 d_1 = (r0x, r0y)`, last row
- * `aL d_{n-2} + bL d_{n-1} = (rLx, rLy)`, inner rows (C2). `s` holds the knot intervals at
- * `s[0 .. n-1)` unless `uniform`, and receives the elimination factors at `s[n .. 2n)`.
- * The forward-eliminated right-hand sides are kept in the z slots of `out`.
+ * Solves the open system for the n >= 2 points `coords[off ..]` (for END_DIRECTED the guides
+ * are `coords[off - 2 ..]` and `coords[off + 2n ..]`) and writes the Bezier path (2 + 6(n - 1)
+ * numbers) into `out`. Returns the count written.
  * @internal
  */
-export function solveOpenSystem(
-  coords: Float64Array,
-  off: number,
-  n: number,
-  uniform: boolean,
-  b0: number,
-  c0: number,
-  r0x: number,
-  r0y: number,
-  aL: number,
-  bL: number,
-  rLx: number,
-  rLy: number,
-  out: Float64Array,
-  s: Float64Array,
-): number {
-  const C = n;
-  let inv = 1 / b0;
-  let c = c0 * inv;
-  let rx = r0x * inv;
-  let ry = r0y * inv;
-  s[C] = c;
+export function solveOpenSystem(coords: Float64Array, off: number, n: number, knots: number, end: number, out: Float64Array): number {
+  if (knots === UNIFORM) {
+    const settled = forwardUniform(coords, off, n, end, out);
+    backUniform(coords, off, n, end, out, settled);
+  } else {
+    if (!forwardKnots(coords, off, n, knots, end, out, false)) {
+      writeKnotIntervals(coords, off, n, false, knots, out, 6, 6, true);
+      forwardKnots(coords, off, n, knots, end, out, true);
+    }
+    backKnots(coords, off, n, end, out);
+  }
+  return 2 + 6 * (n - 1);
+}
+
+/** Forward elimination for uniform knots; returns the row from which c_i is constant (not stored). */
+function forwardUniform(coords: Float64Array, off: number, n: number, end: number, out: Float64Array): number {
+  const dx = coords[off + 2] - coords[off];
+  const dy = coords[off + 3] - coords[off + 1];
+  let c: number;
+  let rx: number;
+  let ry: number;
+  if (end === END_NATURAL) {
+    c = 0.5; rx = dx * 0.5; ry = dy * 0.5;
+  } else if (end === END_PARABOLIC) {
+    c = 1; rx = (2 / 3) * dx; ry = (2 / 3) * dy;
+  } else {
+    c = 0; rx = coords[off] - coords[off - 2]; ry = coords[off + 1] - coords[off - 1];
+  }
   out[2] = rx;
   out[3] = ry;
-  if (uniform) {
-    // c_i = 1/(4 - c_{i-1}) reaches its floating-point fixed point (2 - sqrt 3) within about
-    // 20 rows; from there on every c_i is that same double, so the division can stop.
-    let settled = false;
-    for (let i = 1, j = off + 2; i < n - 1; i++, j += 2) {
-      if (!settled) {
-        const next = 1 / (4 - c);
-        settled = next === c;
-        c = next;
-      }
-      rx = (coords[j + 2] - coords[j - 2] - rx) * c;
-      ry = (coords[j + 3] - coords[j - 1] - ry) * c;
-      s[C + i] = c;
-      out[6 * i + 2] = rx;
-      out[6 * i + 3] = ry;
-    }
-  } else {
-    let hp = s[0];
-    let upx = (coords[off + 2] - coords[off]) / hp;
-    let upy = (coords[off + 3] - coords[off + 1]) / hp;
-    for (let i = 1, j = off + 2; i < n - 1; i++, j += 2) {
-      const hn = s[i];
-      const ih = 1 / hn;
-      const unx = (coords[j + 2] - coords[j]) * ih;
-      const uny = (coords[j + 3] - coords[j + 1]) * ih;
-      inv = 1 / (2 * (hp + hn) - hn * c);
-      rx = (hn * (upx - rx) + hp * unx) * inv;
-      ry = (hn * (upy - ry) + hp * uny) * inv;
-      c = hp * inv;
-      s[C + i] = c;
-      out[6 * i + 2] = rx;
-      out[6 * i + 3] = ry;
-      hp = hn;
-      upx = unx;
-      upy = uny;
-    }
+  out[4] = c;
+  let i = 1;
+  let j = off + 2;
+  for (; i < n - 1; i++, j += 2) {
+    const next = 1 / (4 - c);
+    if (next === c) break;
+    c = next;
+    rx = (coords[j + 2] - coords[j - 2] - rx) * c;
+    ry = (coords[j + 3] - coords[j - 1] - ry) * c;
+    const k = 6 * i;
+    out[k + 2] = rx;
+    out[k + 3] = ry;
+    out[k + 4] = c;
   }
-  inv = 1 / (bL - aL * c);
-  let dx = (rLx - aL * rx) * inv;
-  let dy = (rLy - aL * ry) * inv;
+  const settled = i;
+  for (; i < n - 1; i++, j += 2) {
+    rx = (coords[j + 2] - coords[j - 2] - rx) * c;
+    ry = (coords[j + 3] - coords[j - 1] - ry) * c;
+    const k = 6 * i;
+    out[k + 2] = rx;
+    out[k + 3] = ry;
+  }
+  return settled;
+}
 
-  // Back substitution, writing a_i, z_i and w_{i-1} = a_i - h_{i-1} d_i as each d_i is known.
-  const last = n - 1;
-  let j = off + 2 * last;
-  let x = coords[j];
-  let y = coords[j + 1];
-  let k = 6 * last;
-  out[k] = x;
-  out[k + 1] = y;
-  let h = uniform ? 1 : s[last - 1];
-  out[k - 2] = x - h * dx;
-  out[k - 1] = y - h * dy;
-  for (let i = last - 1; i >= 0; i--) {
-    j -= 2;
-    k -= 6;
-    x = coords[j];
-    y = coords[j + 1];
-    const f = s[C + i];
-    dx = out[k + 2] - f * dx;
-    dy = out[k + 3] - f * dy;
-    out[k] = x;
-    out[k + 1] = y;
-    out[k + 2] = x + h * dx;
-    out[k + 3] = y + h * dy;
-    if (i > 0) {
-      h = uniform ? 1 : s[i - 1];
-      out[k - 2] = x - h * dx;
-      out[k - 1] = y - h * dy;
-    }
+/** Back substitution for uniform knots: c_i is stored below `settled`, constant from there. */
+function backUniform(coords: Float64Array, off: number, n: number, end: number, out: Float64Array, settled: number): void {
+  const cs = out[6 * (settled - 1) + 4];
+  const L = n - 1;
+  const kL = 6 * L;
+  const jL = off + 2 * L;
+  const x = coords[jL];
+  const y = coords[jL + 1];
+  // c_i is the constant cs from row settled - 1 on (that is where the iteration stood still).
+  let c = L - 1 >= settled - 1 ? cs : out[kL - 2];
+  const rpx = out[kL - 4];
+  const rpy = out[kL - 3];
+  let dx: number;
+  let dy: number;
+  const ex = x - coords[jL - 2];
+  const ey = y - coords[jL - 1];
+  if (end === END_NATURAL) {
+    // d_{n-2} + 2 d_{n-1} = D_{n-2}
+    const inv = 1 / (2 - c);
+    dx = (ex - rpx) * inv; dy = (ey - rpy) * inv;
+  } else if (end === END_PARABOLIC) {
+    const inv = 1 / (1 - c);
+    dx = ((2 / 3) * ex - rpx) * inv; dy = ((2 / 3) * ey - rpy) * inv;
+  } else {
+    dx = coords[jL + 2] - x; dy = coords[jL + 3] - y;
   }
-  return 2 + 6 * last;
+  out[kL] = x;
+  out[kL + 1] = y;
+  out[kL - 2] = x - dx;
+  out[kL - 1] = y - dy;
+  let i = L - 1;
+  let k = 6 * i;
+  let j = off + 2 * i;
+  // Constant factor part.
+  for (; i >= settled && i > 0; i--, k -= 6, j -= 2) {
+    dx = out[k + 2] - cs * dx;
+    dy = out[k + 3] - cs * dy;
+    const xi = coords[j];
+    const yi = coords[j + 1];
+    out[k] = xi;
+    out[k + 1] = yi;
+    out[k + 2] = xi + dx;
+    out[k + 3] = yi + dy;
+    out[k - 2] = xi - dx;
+    out[k - 1] = yi - dy;
+  }
+  if (i < L - 1) c = cs;
+  for (; i > 0; i--, k -= 6, j -= 2) {
+    dx = out[k + 2] - c * dx;
+    dy = out[k + 3] - c * dy;
+    c = out[k - 2];
+    const xi = coords[j];
+    const yi = coords[j + 1];
+    out[k] = xi;
+    out[k + 1] = yi;
+    out[k + 2] = xi + dx;
+    out[k + 3] = yi + dy;
+    out[k - 2] = xi - dx;
+    out[k - 1] = yi - dy;
+  }
+  // i = 0
+  dx = out[2] - c * dx;
+  dy = out[3] - c * dy;
+  out[0] = coords[off];
+  out[1] = coords[off + 1];
+  out[2] = coords[off] + dx;
+  out[3] = coords[off + 1] + dy;
+}
+
+/**
+ * Forward elimination with knot intervals (computed here unless `pre`, then read from the h
+ * slots). Returns false when the raw intervals are unusable (see the file comment).
+ */
+function forwardKnots(
+  coords: Float64Array, off: number, n: number, knots: number, end: number, out: Float64Array, pre: boolean,
+): boolean {
+  const centripetal = knots === CENTRIPETAL;
+  let dpx = coords[off + 2] - coords[off];
+  let dpy = coords[off + 3] - coords[off + 1];
+  let hp: number;
+  let sp: number;
+  if (pre) {
+    hp = out[6];
+    sp = hp * hp;
+  } else {
+    const s = dpx * dpx + dpy * dpy;
+    if (centripetal) { sp = Math.sqrt(s); hp = Math.sqrt(sp); } else { sp = s; hp = Math.sqrt(s); }
+    if (!(hp > H_LO && hp < H_HI)) return false;
+    out[6] = hp;
+  }
+  let sum = hp;
+  let min = hp;
+  // First row times h_0.
+  let b0: number;
+  let c0: number;
+  let Rx: number;
+  let Ry: number;
+  if (end === END_NATURAL) {
+    b0 = 2 * hp; c0 = hp; Rx = dpx; Ry = dpy;
+  } else if (end === END_PARABOLIC) {
+    b0 = hp; c0 = hp; Rx = (2 / 3) * dpx; Ry = (2 / 3) * dpy;
+  } else {
+    b0 = hp; c0 = 0; Rx = coords[off] - coords[off - 2]; Ry = coords[off + 1] - coords[off - 1];
+  }
+  let Qm = 1;
+  let Q = b0;
+  let supPrev = c0;
+  let inv = 1 / Q;
+  out[2] = Rx * inv;
+  out[3] = Ry * inv;
+  out[4] = c0 * inv;
+  for (let i = 1, j = off + 2, k = 6; i < n - 1; i++, j += 2, k += 6) {
+    const dx = coords[j + 2] - coords[j];
+    const dy = coords[j + 3] - coords[j + 1];
+    let h: number;
+    let s: number;
+    if (pre) {
+      h = out[k + 6];
+      s = h * h;
+    } else {
+      const q = dx * dx + dy * dy;
+      if (centripetal) { s = Math.sqrt(q); h = Math.sqrt(s); } else { s = q; h = Math.sqrt(q); }
+      if (!(h > H_LO && h < H_HI)) return false;
+      out[k + 6] = h;
+      sum += h;
+      if (h < min) min = h;
+    }
+    // Row i times h_{i-1} h_i: sub = h_i^2 h_{i-1}, diag = 2(h_{i-1} + h_i) h_{i-1} h_i,
+    // sup = h_{i-1}^2 h_i, rhs = h_i^2 D_{i-1} + h_{i-1}^2 D_i.
+    const sub = s * hp;
+    const sup = sp * h;
+    const Qn = 2 * (hp + h) * hp * h * Q - sub * supPrev * Qm;
+    Rx = (s * dpx + sp * dx) * Q - sub * Rx;
+    Ry = (s * dpy + sp * dy) * Q - sub * Ry;
+    Qm = Q;
+    Q = Qn;
+    if (!(Q > Q_LO && Q < Q_HI)) {
+      const f = 1 / Q;
+      Qm *= f;
+      Rx *= f;
+      Ry *= f;
+      Q = 1;
+    }
+    inv = 1 / Q;
+    out[k + 2] = Rx * inv;
+    out[k + 3] = Ry * inv;
+    out[k + 4] = sup * Qm * inv;
+    supPrev = sup;
+    hp = h;
+    sp = s;
+    dpx = dx;
+    dpy = dy;
+  }
+  if (!pre && min < (1e-12 * sum) / (n - 1)) return false;
+  return true;
+}
+
+/** Back substitution with the knot intervals in the h slots. */
+function backKnots(coords: Float64Array, off: number, n: number, end: number, out: Float64Array): void {
+  const L = n - 1;
+  const kL = 6 * L;
+  const jL = off + 2 * L;
+  const x = coords[jL];
+  const y = coords[jL + 1];
+  let h = out[kL]; // h_{n-2}
+  let c = out[kL - 2];
+  const rpx = out[kL - 4];
+  const rpy = out[kL - 3];
+  const ex = x - coords[jL - 2];
+  const ey = y - coords[jL - 1];
+  let dx: number;
+  let dy: number;
+  // Last row times h_{n-2}.
+  if (end === END_NATURAL) {
+    const inv = 1 / (h * (2 - c));
+    dx = (ex - h * rpx) * inv; dy = (ey - h * rpy) * inv;
+  } else if (end === END_PARABOLIC) {
+    const inv = 1 / (h * (1 - c));
+    dx = ((2 / 3) * ex - h * rpx) * inv; dy = ((2 / 3) * ey - h * rpy) * inv;
+  } else {
+    dx = (coords[jL + 2] - x) / h; dy = (coords[jL + 3] - y) / h;
+  }
+  out[kL] = x;
+  out[kL + 1] = y;
+  out[kL - 2] = x - h * dx;
+  out[kL - 1] = y - h * dy;
+  let k = kL - 6;
+  let j = jL - 2;
+  for (let i = L - 1; i > 0; i--, k -= 6, j -= 2) {
+    dx = out[k + 2] - c * dx;
+    dy = out[k + 3] - c * dy;
+    const hb = out[k]; // h_{i-1}, in the a_i slot
+    c = out[k - 2];
+    const xi = coords[j];
+    const yi = coords[j + 1];
+    out[k] = xi;
+    out[k + 1] = yi;
+    out[k + 2] = xi + h * dx;
+    out[k + 3] = yi + h * dy;
+    out[k - 2] = xi - hb * dx;
+    out[k - 1] = yi - hb * dy;
+    h = hb;
+  }
+  dx = out[2] - c * dx;
+  dy = out[3] - c * dy;
+  out[0] = coords[off];
+  out[1] = coords[off + 1];
+  out[2] = coords[off] + h * dx;
+  out[3] = coords[off + 1] + h * dy;
 }

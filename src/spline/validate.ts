@@ -5,7 +5,7 @@ import { KINDS, MIN_POINTS, PARAMETERIZATIONS, describe } from './buffers.js';
  * Largest coordinate magnitude `spline()` accepts. Beyond it squared distances and the
  * products inside the solve could overflow; 1e150 leaves a wide margin and no drawing needs more.
  */
-export const MAX_COORDINATE = 1e150;
+export const SPLINE_COORDINATE_LIMIT = 1e150;
 
 /**
  * Reads `spline()`'s options, filling the defaults (`natural`, `uniform`). Throws a TypeError
@@ -35,7 +35,7 @@ export function readSplineOptions(options: SplineOptions | undefined): { kind: S
  * Checks a coordinate list for `kind` and returns it as a Float64Array (the argument itself
  * when it already is one, else a copy). Throws a TypeError when `coords` is not array-like or
  * holds a non-number, a RangeError for an odd count, a NaN, an infinity, a magnitude above
- * `MAX_COORDINATE`, or fewer points than the kind needs (`MIN_POINTS`).
+ * `SPLINE_COORDINATE_LIMIT`, or fewer points than the kind needs (`MIN_POINTS`).
  *
  * @example checkCoordinates([0, 0, 1, 1], 'natural') // Float64Array [0, 0, 1, 1]
  */
@@ -60,11 +60,11 @@ export function checkCoordinates(coords: ArrayLike<number>, kind: SplineKind): F
   for (let i = 0; i < length; i++) {
     const v = coords[i];
     if (typeof v !== 'number') throw new TypeError(`coords[${i}] must be a number, got ${describe(v)}`);
-    if (!(v <= MAX_COORDINATE && v >= -MAX_COORDINATE)) {
+    if (!(v <= SPLINE_COORDINATE_LIMIT && v >= -SPLINE_COORDINATE_LIMIT)) {
       throw new RangeError(
         v !== v || v === Infinity || v === -Infinity
           ? `coords[${i}] must be finite, got ${v}`
-          : `coords[${i}] must be at most ${MAX_COORDINATE} in magnitude, got ${v}`,
+          : `coords[${i}] must be at most ${SPLINE_COORDINATE_LIMIT} in magnitude, got ${v}`,
       );
     }
     if (!typed) result[i] = v;

@@ -1,0 +1,122 @@
+/**
+ * Shared benchmark helpers: warm up, time repeated samples, take medians, compare with a
+ * baseline measured in the same process, print a small table. Benchmarks never assert times.
+ */
+
+export interface MeasureOptions {
+  /** Timed samples; the median is reported. Default 11. */
+  samples?: number;
+  /** Minimum milliseconds per sample: a sample repeats the function that long. Default 20. */
+  minSampleMs?: number;
+  /** Milliseconds of warm-up (untimed calls) before sampling, so the JIT has settled. Default 150. */
+  warmupMs?: number;
+}
+
+export interface Measurement {
+  /** Median time of one call, in nanoseconds. */
+  medianNs: number;
+  /** Fastest and slowest sample (per call), in nanoseconds. */
+  minNs: number;
+  maxNs: number;
+  /** Calls per sample and number of samples. */
+  callsPerSample: number;
+  samples: number;
+}
+
+/** A place for results so that the JIT cannot drop the measured work. */
+export let sink = 0;
+export function consume(x: number): void {
+  sink = (sink + x) % 1e9;
+}
+
+/** The median of a list of numbers. */
+export function median(values: number[]): number {
+  const v = [...values].sort((a, b) => a - b);
+  const m = v.length >> 1;
+  return v.length % 2 ? v[m] : (v[m - 1] + v[m]) / 2;
+}
+
+/**
+ * Times `fn`: warm-up, then `samples` samples of enough calls to fill `minSampleMs` each;
+ * returns the median time per call.
+ *
+ * @example const m = measure(() => solveNatural(coords, out, scratch)); m.medianNs / n // ns per point
+ */
+export function measure(fn: () => void, options: MeasureOptions = {}): Measurement {
+  const { samples = 11, minSampleMs = 20, warmupMs = 150 } = options;
+  // Warm up, and learn how long one call takes.
+  let calls = 0;
+  let t0 = performance.now();
+  let elapsed = 0;
+  do {
+    fn();
+    calls++;
+    elapsed = performance.now() - t0;
+  } while (elapsed < warmupMs || calls < 3);
+  const perCall = elapsed / calls;
+  const callsPerSample = Math.max(1, Math.ceil(minSampleMs / Math.max(perCall, 1e-6)));
+  const times: number[] = [];
+  for (let s = 0; s < samples; s++) {
+    t0 = performance.now();
+    for (let i = 0; i < callsPerSample; i++) fn();
+    times.push(((performance.now() - t0) * 1e6) / callsPerSample);
+  }
+  return {
+    medianNs: median(times),
+    minNs: Math.min(...times),
+    maxNs: Math.max(...times),
+    callsPerSample,
+    samples,
+  };
+}
+
+/**
+ * Measures a baseline and candidates in the same process, interleaving them round by round (so
+ * that a noisy neighbour slows all alike), and returns each one's median per call and its
+ * speed-up over the baseline (baseline median / candidate median).
+ */
+export function compare(
+  baseline: () => void,
+  candidates: Record<string, () => void>,
+  options: MeasureOptions & { rounds?: number } = {},
+): { baseline: Measurement; results: Record<string, Measurement & { speedup: number }> } {
+  const { rounds = 3, ...rest } = options;
+  const per = Math.max(3, Math.ceil((rest.samples ?? 11) / rounds));
+  const base: number[] = [];
+  const cand: Record<string, number[]> = {};
+  let baseM: Measurement | undefined;
+  const candM: Record<string, Measurement> = {};
+  for (let r = 0; r < rounds; r++) {
+    const warm = r === 0 ? rest.warmupMs : 20;
+    baseM = measure(baseline, { ...rest, samples: per, warmupMs: warm });
+    base.push(baseM.medianNs);
+    for (const [name, fn] of Object.entries(candidates)) {
+      const m = measure(fn, { ...rest, samples: per, warmupMs: warm });
+      (cand[name] ??= []).push(m.medianNs);
+      candM[name] = m;
+    }
+  }
+  const baseMedian = median(base);
+  const results: Record<string, Measurement & { speedup: number }> = {};
+  for (const [name, values] of Object.entries(cand)) {
+    const med = median(values);
+    results[name] = { ...candM[name], medianNs: med, speedup: baseMedian / med };
+  }
+  return { baseline: { ...baseM!, medianNs: baseMedian }, results };
+}
+
+/** Prints rows as an aligned text table (first row the header). */
+export function printTable(title: string, rows: (string | number)[][]): void {
+  const cells = rows.map((r) => r.map(String));
+  const widths = cells[0].map((_, c) => Math.max(...cells.map((r) => (r[c] ?? '').length)));
+  console.log(`\n${title}`);
+  cells.forEach((r, i) => {
+    console.log(r.map((v, c) => (c === 0 ? v.padEnd(widths[c]) : v.padStart(widths[c]))).join('  '));
+    if (i === 0) console.log(widths.map((w) => '-'.repeat(w)).join('  '));
+  });
+}
+
+/** A number with `digits` significant-ish decimals for a table cell. */
+export function fmt(x: number, digits = 1): string {
+  return x >= 100 ? x.toFixed(0) : x.toFixed(digits);
+}
