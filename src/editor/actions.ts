@@ -60,7 +60,8 @@ const kindActions: Action[] = KINDS.map(([kind, label], n) => ({
   group: 'Curve',
   perform: (ed) => {
     const sel = selectedSplines(ed);
-    ed.set({ kind }, { chrome: true });
+    // With splines selected the kind is theirs; with none it is the kind of new splines.
+    if (!sel.length) ed.set({ kind }, { chrome: true });
     if (sel.length) {
       ed.setFigure(setKind(ed.figure, sel, kind));
       ed.setMessage(`${label} spline`);
@@ -117,8 +118,8 @@ const editActions: Action[] = [
   { name: 'style', label: 'Set style', group: 'Edit', perform: (ed, patch) => applyStyle(ed, patch as Partial<Style>) },
   { name: 'parameterization', label: 'Parameterization', group: 'Curve',
     perform: (ed, p) => {
-      ed.set({ parameterization: p as Parameterization }, { chrome: true });
       const sel = selectedSplines(ed);
+      if (!sel.length) ed.set({ parameterization: p as Parameterization }, { chrome: true });
       if (sel.length) ed.setFigure(setParameterization(ed.figure, sel, p as Parameterization));
     } },
   { name: 'point.set', label: 'Set a point', group: 'Edit',

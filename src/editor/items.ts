@@ -88,6 +88,9 @@ function withPoint(points: number[], h: number, x: number, y: number): number[] 
   return p;
 }
 
+/** Drops the floating-point dust of a sum. */
+const tidy = (v: number): number => Number(v.toFixed(10)) + 0;
+
 const deg = (rad: number) => Number(((rad * 180) / Math.PI).toFixed(6)) + 0;
 
 /** The item with one handle moved to (x, y). */
@@ -135,7 +138,7 @@ export function setHandle(item: Item, h: number, x: number, y: number): Item {
 
 /** The item moved by (dx, dy). Raw PostScript moves through its `\llcoords`. */
 export function translateItem(item: Item, dx: number, dy: number, figure: Figure): Item {
-  const shift = (p: readonly number[]) => p.map((v, i) => v + (i % 2 === 0 ? dx : dy));
+  const shift = (p: readonly number[]) => p.map((v, i) => tidy(v + (i % 2 === 0 ? dx : dy)));
   switch (item.type) {
     case 'spline': {
       const out: SplineItem = { ...item, points: shift(item.points) };
@@ -147,10 +150,10 @@ export function translateItem(item: Item, dx: number, dy: number, figure: Figure
     case 'arrow':
       return { ...item, points: shift(item.points) as [number, number, number, number] };
     case 'circle': case 'arc': case 'label': case 'longpath':
-      return { ...item, x: item.x + dx, y: item.y + dy };
+      return { ...item, x: tidy(item.x + dx), y: tidy(item.y + dy) };
     case 'ps': {
       const o = item.origin ?? figure.origin;
-      return { ...item, origin: [o[0] - dx, o[1] - dy] };
+      return { ...item, origin: [tidy(o[0] - dx), tidy(o[1] - dy)] };
     }
   }
 }

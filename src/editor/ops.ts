@@ -9,6 +9,9 @@ import { segmentDistance2 } from './hit.js';
 import type { HandleRef, Selection } from './state.js';
 import { EMPTY_SELECTION } from './state.js';
 
+/** Drops the floating-point dust of a sum (0.866 + -0.666 is 0.20000000000000007). */
+export const tidy = (v: number): number => Number(v.toFixed(10)) + 0;
+
 export interface Edit {
   figure: Figure;
   selection: Selection;
@@ -69,7 +72,7 @@ export function moveHandles(start: Figure, handles: readonly HandleRef[], dx: nu
     let item: Item = orig;
     for (const h of all) {
       const [x, y] = handlePos(orig, h);
-      item = setHandle(item, h, x + dx, y + dy);
+      item = setHandle(item, h, tidy(x + dx), tidy(y + dy));
     }
     items[i] = item;
   }

@@ -91,6 +91,11 @@ export class ExportPanel {
     if (this.text.value !== text) this.text.value = text;
   }
 
+  /** Whether the text shown is the current figure's (tests wait for this). */
+  isCurrent(): boolean {
+    return this.shownFor === this.ed.figure && this.text.dataset.key === `${this.ed.ui.exportFormat}:${this.ed.ui.precision}`;
+  }
+
   syncTabs(): void {
     for (const [id, tab] of this.tabs) {
       const on = id === this.ed.ui.exportFormat;

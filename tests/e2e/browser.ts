@@ -1,0 +1,46 @@
+/**
+ * Shared set-up of the browser tests: Debian's Chromium through playwright-core, a fresh user
+ * data dir, and the site built by Vite into a temporary folder and served statically from a
+ * sub-path (so relative asset paths are exercised). Without Chromium the tests skip locally
+ * and fail under CI=true.
+ */
+import { existsSync, mkdtempSync, rmSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { chromium } from 'playwright-core';
+import type { BrowserContext } from 'playwright-core';
+import { serveStatic } from './server.js';
+
+export const CHROMIUM = process.env.CHROMIUM_PATH ?? '/usr/bin/chromium';
+export const HAVE_CHROMIUM = existsSync(CHROMIUM);
+export const ARGS = ['--headless', '--no-sandbox', '--disable-gpu', '--no-first-run', '--disable-background-networking', '--disable-component-update', '--disable-sync'];
+
+/** Whether the browser tests run; under CI a missing browser is a failure, not a skip. */
+export function browserAvailable(): boolean {
+  if (HAVE_CHROMIUM) return true;
+  if (process.env.CI === 'true') throw new Error(`Chromium not found at ${CHROMIUM} (CI=true: browser tests must run)`);
+  console.warn(`Skipping browser tests: Chromium not found at ${CHROMIUM}`);
+  return false;
+}
+
+const root = fileURLToPath(new URL('../..', import.meta.url));
+
+/** Builds the site into a temporary folder and serves it at `<url>sub/`. */
+export async function buildAndServe(): Promise<{ url: string; close: () => Promise<void> }> {
+  const out = mkdtempSync(join(tmpdir(), 'pspictures-site-'));
+  const { build } = await import('vite');
+  await build({ configFile: join(root, 'vite.config.ts'), logLevel: 'warn', build: { outDir: join(out, 'sub'), emptyOutDir: true } });
+  const srv = await serveStatic(out);
+  return { url: `${srv.url}sub/`, close: async () => { await srv.close(); rmSync(out, { recursive: true, force: true }); } };
+}
+
+/** A persistent context (a fresh user data dir: local storage survives reloads within it). */
+export async function launch(opts: { colorScheme?: 'light' | 'dark'; width?: number; height?: number } = {}): Promise<{ context: BrowserContext; close: () => Promise<void> }> {
+  const dir = mkdtempSync(join(tmpdir(), 'pspictures-chromium-'));
+  const context = await chromium.launchPersistentContext(dir, {
+    executablePath: CHROMIUM, args: ARGS, headless: true,
+    viewport: { width: opts.width ?? 1280, height: opts.height ?? 800 }, colorScheme: opts.colorScheme ?? 'light',
+  });
+  return { context, close: async () => { await context.close(); rmSync(dir, { recursive: true, force: true }); } };
+}

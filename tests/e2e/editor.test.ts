@@ -1,0 +1,228 @@
+/**
+ * The editor in real Chromium: the built site from a static server, driven with the mouse and
+ * keyboard through the controls' accessible names.
+ */
+import { describe, it, expect, beforeAll, afterAll } from 'vitest';
+import { readFileSync } from 'node:fs';
+import type { BrowserContext, Page } from 'playwright-core';
+import { browserAvailable, buildAndServe, launch } from './browser.js';
+import { darkestNear, decodePng, lumaAt } from './png.js';
+
+const run = browserAvailable();
+const circles = readFileSync(new URL('../../public/examples/circles.tex', import.meta.url), 'utf8');
+
+/** Page coordinates of a document point. */
+async function pagePoint(page: Page, x: number, y: number): Promise<{ x: number; y: number }> {
+  return page.evaluate(([x, y]) => {
+    const ed = window.pspictures!.editor;
+    const r = window.pspictures!.view.overlayCanvas.getBoundingClientRect();
+    const s = ed.docToScreen(x, y);
+    return { x: r.left + s.x, y: r.top + s.y };
+  }, [x, y] as const);
+}
+
+async function splinePoints(page: Page, item = 2): Promise<number[]> {
+  return page.evaluate((i) => (window.pspictures!.editor.figure.items[i] as { points: number[] }).points.slice(), item);
+}
+
+/** The export text once it has settled (it is recomputed off the frame path). */
+async function exportText(page: Page): Promise<string> {
+  await page.waitForFunction(() => window.pspictures!.exportPanel.isCurrent() && !window.pspictures!.editor.store.inTransaction);
+  return page.getByRole('textbox', { name: 'Export', exact: true }).inputValue();
+}
+
+describe.skipIf(!run)('editor in Chromium', () => {
+  let site: { url: string; close: () => Promise<void> };
+  let browser: { context: BrowserContext; close: () => Promise<void> };
+  let page: Page;
+  const errors: string[] = [];
+
+  beforeAll(async () => {
+    site = await buildAndServe();
+    browser = await launch();
+    await browser.context.grantPermissions(['clipboard-read', 'clipboard-write'], { origin: new URL(site.url).origin });
+    page = browser.context.pages()[0] ?? await browser.context.newPage();
+    page.on('pageerror', (e) => errors.push(e.message));
+    await page.goto(site.url);
+    await page.waitForSelector('html[data-ready]');
+  }, 120_000);
+
+  afterAll(async () => {
+    await browser?.close();
+    await site?.close();
+  });
+
+  it('loads with the sine example, its curve painted where it must be', async () => {
+    await expect(page.getByRole('img', { name: 'Figure' }).isVisible()).resolves.toBe(true);
+    const tex = await exportText(page);
+    expect(tex).toMatch(/\\PSpicture\{7\.2\\PSunit\}\{2\.4\\PSunit\}/);
+    expect(tex).toMatch(/\\spline\{0 0 0\.6981 0\.6428/);
+    expect(await page.getByRole('button', { name: 'Natural', exact: true }).getAttribute('aria-pressed')).toBe('true');
+    for (const name of ['Undo', 'Redo', 'Copy', 'Download', 'Import']) {
+      expect(await page.getByRole('button', { name, exact: true }).count(), name).toBe(1);
+    }
+    for (const name of ['PSpicture TeX', 'PostScript', 'EPS', 'SVG', 'TikZ']) {
+      expect(await page.getByRole('tab', { name, exact: true }).count(), name).toBe(1);
+    }
+    // The curve passes through its points: dark pixels there; the paper between is white.
+    const img = decodePng(await page.screenshot());
+    const p = await splinePoints(page);
+    for (let k = 0; k < p.length; k += 2) {
+      const s = await pagePoint(page, p[k], p[k + 1]);
+      expect(darkestNear(img, s.x, s.y, 2), `point ${k / 2}`).toBeLessThan(90);
+    }
+    // Between the curve's peak and the picture's top edge there is only paper.
+    const blank = await pagePoint(page, 1.0, 1.15);
+    expect(lumaAt(img, blank.x, blank.y)).toBeGreaterThan(200);
+    expect(errors).toEqual([]);
+  });
+
+  it('dragging a point changes the PSpicture TeX, and Undo takes it back', async () => {
+    const before = await splinePoints(page);
+    const a = await pagePoint(page, before[6], before[7]);
+    const b = await pagePoint(page, before[6] + 0.4, before[7] - 0.6);
+    await page.mouse.move(a.x, a.y);
+    await page.mouse.down();
+    for (let i = 1; i <= 8; i++) await page.mouse.move(a.x + ((b.x - a.x) * i) / 8, a.y + ((b.y - a.y) * i) / 8);
+    await page.mouse.up();
+    const after = await splinePoints(page);
+    expect(after[6]).toBeCloseTo(before[6] + 0.4, 0);
+    const tex = await exportText(page);
+    expect(tex).toContain(`${after[6]} ${after[7]}`);
+    expect(tex).not.toContain(`${before[6]} ${before[7]}`);
+    // The curve now passes through the new point on screen (handles hidden: nothing selected).
+    await page.keyboard.press('Escape');
+    await page.waitForTimeout(50);
+    const img = decodePng(await page.screenshot());
+    const s = await pagePoint(page, after[6], after[7]);
+    expect(darkestNear(img, s.x, s.y, 2)).toBeLessThan(90);
+    await page.getByRole('button', { name: 'Undo', exact: true }).click();
+    expect(await splinePoints(page)).toEqual(before);
+    expect(await exportText(page)).toContain(`${before[6]} ${before[7]}`);
+  });
+
+  it('Closed switches the selected curve to \\cspline; Undo returns to \\spline', async () => {
+    const p = await splinePoints(page);
+    const s = await pagePoint(page, p[2], p[3]);
+    await page.mouse.click(s.x, s.y);
+    await page.getByRole('button', { name: 'Closed', exact: true }).click();
+    await page.waitForFunction(() => document.querySelector('button[aria-label=Closed]')?.getAttribute('aria-pressed') === 'true');
+    expect(await exportText(page)).toMatch(/\\cspline\{/);
+    await page.getByRole('button', { name: 'Undo', exact: true }).click();
+    const tex = await exportText(page);
+    expect(tex).toMatch(/\\spline\{/);
+    expect(tex).not.toMatch(/\\cspline/);
+    await page.getByRole('button', { name: 'Redo', exact: true }).click();
+    expect(await exportText(page)).toMatch(/\\cspline\{/);
+    await page.keyboard.press('Control+z');
+    expect(await exportText(page)).not.toMatch(/\\cspline/);
+  });
+
+  it('adds points with the spline tool and deletes one with Delete', async () => {
+    await page.keyboard.press('Escape'); // with a spline selected the tool would extend it
+    await page.getByRole('button', { name: 'Spline', exact: true }).click();
+    for (const [x, y] of [[1, -0.8], [2, -0.2], [3, -0.8], [4, 1]]) {
+      const s = await pagePoint(page, x, y);
+      await page.mouse.click(s.x, s.y);
+    }
+    await page.keyboard.press('Enter');
+    let tex = await exportText(page);
+    expect(tex.match(/\\spline\{/g)).toHaveLength(2);
+    expect(tex).toContain('1 -0.8 2 -0.2 3 -0.8 4 1');
+    await page.keyboard.press('v');
+    const s = await pagePoint(page, 2, -0.2);
+    await page.mouse.click(s.x, s.y);
+    await page.keyboard.press('Delete');
+    tex = await exportText(page);
+    expect(tex).toContain('1 -0.8 3 -0.8 4 1');
+    // Double-click on the sine curve inserts a point.
+    const n = (await splinePoints(page)).length;
+    const q = await splinePoints(page);
+    const mid = await pagePoint(page, (q[8] + q[10]) / 2, (q[9] + q[11]) / 2);
+    // Aim at the curve itself: its midpoint between two points on screen may be off by a few px,
+    // so find the darkest pixel nearby first.
+    const img = decodePng(await page.screenshot());
+    let best = { x: mid.x, y: mid.y, l: 255 };
+    for (let dy = -8; dy <= 8; dy++) { const l = lumaAt(img, mid.x, mid.y + dy); if (l < best.l) best = { x: mid.x, y: mid.y + dy, l }; }
+    await page.mouse.dblclick(best.x, best.y);
+    expect((await splinePoints(page)).length).toBe(n + 2);
+  });
+
+  it('imports a manual example pasted into the Import dialog; a bad one shows line numbers', async () => {
+    await page.getByRole('button', { name: 'Import', exact: true }).click();
+    const source = page.getByRole('textbox', { name: 'TeX source' });
+    await source.fill('\\PSpicture{5\\PSunit}{5\\PSunit}\n\\PSline{1 2}\n\\endPSpicture');
+    const before = await exportText(page);
+    await page.getByRole('button', { name: 'Import picture' }).click();
+    await expect(page.locator('.diagnostics li.error').first().textContent()).resolves.toMatch(/Line 2/);
+    expect(await exportText(page)).toBe(before);
+    await source.fill(circles);
+    await page.getByRole('button', { name: 'Import picture' }).click();
+    const tex = await exportText(page);
+    expect(tex.match(/\\cspline\{/g)).toHaveLength(2);
+    expect(await page.locator('dialog[open]').count()).toBe(0);
+  });
+
+  it('copies the export text to the clipboard', async () => {
+    await page.getByRole('tab', { name: 'SVG', exact: true }).click();
+    await page.waitForFunction(() => document.querySelector('[role=tab][aria-selected=true]')?.textContent === 'SVG');
+    const svg = await exportText(page);
+    expect(svg).toMatch(/<svg/);
+    await page.getByRole('button', { name: 'Copy', exact: true }).click();
+    await page.waitForTimeout(100);
+    expect(await page.evaluate(() => navigator.clipboard.readText())).toBe(svg);
+    await page.getByRole('tab', { name: 'PSpicture TeX', exact: true }).click();
+  });
+
+  it('reload restores the work', async () => {
+    const tex = await exportText(page);
+    await page.waitForTimeout(600); // autosave runs when the edits pause
+    await page.reload();
+    await page.waitForSelector('html[data-ready]');
+    expect(await exportText(page)).toBe(tex);
+    expect(tex.match(/\\cspline\{/g)).toHaveLength(2);
+  });
+
+  it('a share link opens the same figure in a fresh page', async () => {
+    await page.getByRole('button', { name: 'Share link' }).click();
+    await page.waitForFunction(() => location.hash.length > 3);
+    const url = page.url();
+    const tex = await exportText(page);
+    const other = await browser.context.newPage();
+    await other.evaluate(() => localStorage.clear()).catch(() => undefined);
+    await other.goto(url);
+    await other.waitForSelector('html[data-ready]');
+    await other.waitForTimeout(300);
+    expect(await exportText(other)).toBe(tex);
+    await other.close();
+  });
+
+  it('New asks first, and shows the empty state', async () => {
+    page.once('dialog', (d) => d.accept());
+    await page.getByRole('button', { name: 'New', exact: true }).click();
+    await expect(page.getByText('An empty picture').isVisible()).resolves.toBe(true);
+    await page.keyboard.press('Control+z');
+    expect((await exportText(page)).match(/\\cspline\{/g)).toHaveLength(2);
+  });
+});
+
+describe.skipIf(!run)('editor in Chromium, dark mode', () => {
+  it('darkens the chrome and keeps the paper white', async () => {
+    const site = await buildAndServe();
+    const b = await launch({ colorScheme: 'dark' });
+    try {
+      const page = b.context.pages()[0] ?? await b.context.newPage();
+      await page.goto(site.url);
+      await page.waitForSelector('html[data-ready]');
+      await page.waitForTimeout(200);
+      const img = decodePng(await page.screenshot());
+      const paper = await pagePoint(page, 1.0, 1.15);
+      expect(lumaAt(img, paper.x, paper.y)).toBeGreaterThan(200);
+      const side = await page.locator('aside.side').boundingBox();
+      expect(lumaAt(img, side!.x + 5, side!.y + side!.height - 5)).toBeLessThan(80);
+    } finally {
+      await b.close();
+      await site.close();
+    }
+  });
+});
