@@ -205,7 +205,8 @@ export function bracesBalanced(s: string): boolean {
     const c = s.charCodeAt(i);
     if (c === 92 /* \ */) {
       if (++i >= s.length) return false; // a final backslash would escape the closing brace
-      if (s.startsWith('endPSpicture', i)) return false; // it would end the picture
+      // \endPSpicture (not \endPSpicturex) would end the picture
+      if (s.startsWith('endPSpicture', i) && !/[A-Za-z]/.test(s.charAt(i + 12))) return false;
     } else if (c === 37 /* % */) { while (i < s.length && s.charCodeAt(i) !== 10) i++; }
     else if (c === 123) depth++;
     else if (c === 125 && --depth < 0) return false;

@@ -20,11 +20,12 @@ export function pushPrecomputed(out: string[], item: SplineItem, precision: numb
   const path = spline(coords, { kind, parameterization });
   const d = path.data;
   const f = (x: number) => formatNumber(x, precision);
-  out.push(`\\newpath\\PS{${f(d[0])} ${f(d[1])} ${item.style.connect ? 'lineto' : 'moveto'}`);
+  // one segment a line; the code is built as one string (a rope V8 flattens once)
+  let code = `\\newpath\\PS{${f(d[0])} ${f(d[1])} ${item.style.connect ? 'lineto' : 'moveto'}`;
   for (let k = 2; k + 6 <= d.length; k += 6) {
-    out.push(`${f(d[k])} ${f(d[k + 1])} ${f(d[k + 2])} ${f(d[k + 3])} ${f(d[k + 4])} ${f(d[k + 5])} curveto`);
+    code += '\n' + f(d[k]) + ' ' + f(d[k + 1]) + ' ' + f(d[k + 2]) + ' ' + f(d[k + 3]) + ' ' + f(d[k + 4]) + ' ' + f(d[k + 5]) + ' curveto';
   }
-  out[out.length - 1] += path.closed ? ' closepath}\\stroke' : '}\\stroke';
+  out.push(code + (path.closed ? ' closepath}\\stroke' : '}\\stroke'));
   if (item.style.marks !== 'none') {
     // the marks \dspline would set: every point of its list, the guides included
     pushList(out, item.style.marks === 'ps' ? '\\PSmark{' : '\\TeXmark{', coords, '}', precision, wrap);
