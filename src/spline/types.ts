@@ -25,3 +25,36 @@ export interface SplineOptions {
   /** Default `uniform`. */
   parameterization?: Parameterization;
 }
+
+/** A point of the plane, as the Bezier utilities return it. */
+export interface PathPoint {
+  x: number;
+  y: number;
+}
+
+/** An axis-aligned box: the exact bounds of a path. */
+export interface PathBounds {
+  minX: number;
+  minY: number;
+  maxX: number;
+  maxY: number;
+}
+
+/** The point of a path nearest to a given point: segment index, parameter, point and distance. */
+export interface NearestPoint {
+  segment: number;
+  t: number;
+  x: number;
+  y: number;
+  distance: number;
+}
+
+/**
+ * The part of the Canvas API a path is traced into: a `CanvasRenderingContext2D`, a `Path2D`,
+ * d3-path's `path()`, or any object with these methods.
+ */
+export interface PathContext {
+  moveTo(x: number, y: number): void;
+  bezierCurveTo(c1x: number, c1y: number, c2x: number, c2y: number, x: number, y: number): void;
+  closePath(): void;
+}
