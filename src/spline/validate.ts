@@ -40,7 +40,7 @@ export function readSplineOptions(options: SplineOptions | undefined): { kind: S
  * @example checkCoordinates([0, 0, 1, 1], 'natural') // Float64Array [0, 0, 1, 1]
  */
 export function checkCoordinates(coords: ArrayLike<number>, kind: SplineKind): Float64Array {
-  if (coords === null || (typeof coords !== 'object' && typeof coords !== 'function')) {
+  if (coords === null || typeof coords !== 'object') {
     throw new TypeError(`coords must be an array-like of numbers, got ${describe(coords)}`);
   }
   const length = coords.length;
