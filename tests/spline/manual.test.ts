@@ -44,3 +44,93 @@ describe("the manual's worked example", () => {
     for (let i = 0; i < data.length; i++) expect(data[i]).toBeCloseTo(expected[i], 14);
   });
 });
+
+// The manual's algorithms SPLINE, CSPLINE (with f_1 = 1/4, see NOTES.md) and DSPLINE, transcribed
+// literally (1-based, one coordinate at a time), then w_i = 2a_{i+1} - z_{i+1}.
+function manualSpline(a: number[]): number[] {
+  const n = a.length - 1; // a[1..n]
+  const z = new Array(n + 2).fill(0);
+  const f = new Array(n + 2).fill(0);
+  f[1] = 1 / 2; z[1] = a[1] + 2 * a[2];
+  for (let i = 2; i <= n - 1; i++) { z[i] = 4 * a[i] + 2 * a[i + 1] - z[i - 1] * f[i - 1]; f[i] = 1 / (4 - f[i - 1]); }
+  z[n] = 3 * a[n] - z[n - 1] * f[n - 1]; f[n] = 1 / (2 - f[n - 1]);
+  z[n] = z[n] * f[n];
+  for (let i = n - 1; i >= 1; i--) z[i] = (z[i] - z[i + 1]) * f[i];
+  return z;
+}
+function manualCspline(a: number[], f1 = 1 / 4): number[] {
+  const n = a.length - 1;
+  const z = new Array(n + 2).fill(0);
+  const f = new Array(n + 2).fill(0);
+  const q = new Array(n + 2).fill(0);
+  f[1] = f1; q[1] = 1; z[1] = 4 * a[1] + 2 * a[2]; f[n] = 4; z[n] = 4 * a[n] + 2 * a[1];
+  for (let i = 2; i <= n - 1; i++) {
+    z[i] = 4 * a[i] + 2 * a[i + 1] - z[i - 1] * f[i - 1];
+    q[i] = -q[i - 1] * f[i - 1]; f[i] = 1 / (4 - f[i - 1]);
+    f[n] = f[n] + q[i] * q[i - 1]; z[n] = z[n] + q[i] * z[i - 1];
+  }
+  q[n] = -(1 + q[n - 1]) * f[n - 1]; z[n] = z[n] + q[n] * z[n - 1];
+  f[n] = f[n] + q[n] * (1 + q[n - 1]); f[n] = 1 / f[n];
+  z[n] = z[n] * f[n];
+  for (let i = n - 1; i >= 1; i--) z[i] = (z[i] - z[i + 1] - q[i] * z[n]) * f[i];
+  return z;
+}
+function manualDspline(a: number[]): number[] {
+  const n = a.length - 2; // a[0..n+1]
+  const z = new Array(n + 2).fill(0);
+  const f = new Array(n + 2).fill(0);
+  f[2] = 1 / 4; z[1] = 2 * a[1] - a[0]; z[2] = 4 * a[2] + 2 * a[3] - z[1];
+  for (let i = 3; i <= n - 1; i++) { z[i] = 4 * a[i] + 2 * a[i + 1] - z[i - 1] * f[i - 1]; f[i] = 1 / (4 - f[i - 1]); }
+  z[n] = a[n + 1];
+  for (let i = n - 1; i >= 2; i--) z[i] = (z[i] - z[i + 1]) * f[i];
+  return z;
+}
+
+/** Bezier data from the manual's z_i for points a_first .. a_last (one axis each). */
+function fromManual(kind: 'natural' | 'closed' | 'directed', pts: number[]): number[] {
+  const axis = (c: number) => {
+    const a = [NaN, ...pts.filter((_, i) => i % 2 === c)];
+    if (kind === 'directed') a.shift(); // a[0] is the guide
+    return a;
+  };
+  const ax = axis(0), ay = axis(1);
+  const solve = kind === 'natural' ? manualSpline : kind === 'closed' ? manualCspline : manualDspline;
+  const zx = solve(ax), zy = solve(ay);
+  const first = kind === 'directed' ? 1 : 1;
+  const n = kind === 'directed' ? ax.length - 2 : ax.length - 1;
+  const m = kind === 'closed' ? n : n - 1;
+  const out = [ax[first], ay[first]];
+  for (let i = 1; i <= m; i++) {
+    const j = i === n ? 1 : i + 1;
+    out.push(zx[i], zy[i], 2 * ax[j] - zx[j], 2 * ay[j] - zy[j], ax[j], ay[j]);
+  }
+  return out;
+}
+
+describe("uniform knots reproduce the manual's algorithms", () => {
+  it('SPLINE, CSPLINE (f_1 = 1/4) and DSPLINE as printed, to 1e-13 relative, on random points', () => {
+    let a = 7;
+    const rand = () => ((a = (a * 16807) % 2147483647) / 2147483647) * 10 - 5;
+    for (const kind of ['natural', 'closed', 'directed'] as const) {
+      for (let c = 0; c < 50; c++) {
+        const n = (kind === 'directed' ? 5 : 3) + (c % 12);
+        const pts = Array.from({ length: 2 * n }, rand);
+        const want = fromManual(kind, pts);
+        const got = spline(pts, { kind }).data;
+        expect(got.length).toBe(want.length);
+        for (let i = 0; i < want.length; i++) expect(Math.abs(got[i] - want[i])).toBeLessThan(1e-13 * 20);
+      }
+    }
+  });
+  it('CSPLINE with the printed f_1 = 1/2 is wrong (NOTES.md): our closed spline differs from it by order 1', () => {
+    // Four points on the unit circle; the printed algorithm's z_1 lands far from (1, 1/2).
+    const pts = [1, 0, 0, 1, -1, 0, 0, -1];
+    const ours = spline(pts, { kind: 'closed' }).data;
+    expect(ours[2]).toBeCloseTo(1, 14);
+    expect(ours[3]).toBeCloseTo(0.5, 14);
+    const zx = manualCspline([NaN, 1, 0, -1, 0], 1 / 2);
+    const zy = manualCspline([NaN, 0, 1, 0, -1], 1 / 2);
+    expect(Math.hypot(zx[1] - ours[2], zy[1] - ours[3])).toBeGreaterThan(0.1);
+    expect(manualCspline([NaN, 1, 0, -1, 0])[1]).toBeCloseTo(ours[2], 14);
+  });
+});
