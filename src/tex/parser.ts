@@ -35,6 +35,14 @@ export interface ReaderState {
   connect: boolean;
 }
 
+/**
+ * Commands that are plain TeX state in the package, so they work outside a picture and carry
+ * into the next one (their handlers do not use the picture).
+ */
+const OUTSIDE = new Set([
+  'putPSmarks', 'putTeXmarks', 'nomarks', 'setPSarrowheadlength', 'subpaths', 'shortpaths', 'normalpaths',
+]);
+
 const INITIAL: ReaderState = {
   unit: { value: 1, unit: 'bp' },
   lineWidth: { value: 0.5, unit: 'pt' },
@@ -206,6 +214,7 @@ export class Reader extends Scanner {
       }
       return k;
     }
+    if (handler && OUTSIDE.has(name)) return handler(this, null as never, i, j);
     if (handler) {
       this.warn(`\\${name} is a picture command; outside \\PSpicture it is ignored`, i);
     }
@@ -232,7 +241,9 @@ export class Reader extends Scanner {
     };
     this.pic = { figure, start: i, base: this.stack.length, outer: this.state, origin: [0, 0], originSet: false, pendingGuides: null };
     this.stopAtEnd = true;
-    this.state = { ...this.state, dash: null, marks: 'none', arrowheadLength: null, connect: false };
+    // the PostScript starts fresh (no dash) and \\PSpicture ends \\longpath; marks, the arrowhead
+    // length and the path macros are TeX state and carry over, as in the package
+    this.state = { ...this.state, dash: null, connect: false };
     return height.next;
   }
 
@@ -292,28 +303,18 @@ export class Reader extends Scanner {
       const u = this.state.unit;
       d = { value: d.value * u.value, unit: u.unit };
     }
-    if (name === 'PSunit') this.setUnit(d, i);
-    else if (name === 'PSlinewidth') this.state = { ...this.state, lineWidth: d };
-    else this.state = { ...this.state, markRadius: d };
-    return r.end;
-  }
-
-  private setUnit(d: Dimen, at: number): void {
-    const pic = this.pic;
-    if (pic) {
-      if (pic.figure.items.length > 0) {
-        this.warn('\\PSunit changed inside the picture after its first item; a figure has one unit, so this is ignored', at);
-        return;
-      }
-      // the box was measured with the unit in force at \PSpicture
-      const old = pic.figure.unit;
-      for (const key of ['width', 'height'] as const) {
-        const w = pic.figure[key];
-        if (w.unit === 'PSunit') pic.figure[key] = { value: w.value * old.value, unit: old.unit };
-      }
-      pic.figure.unit = { ...d };
+    if (name === 'PSunit') {
+      // \PSpicture copies \PSunit and scales its PostScript by it: a change inside the
+      // picture would not move anything drawn, and the manual resets it outside only
+      if (this.pic) this.warn('\\PSunit changed inside a picture; the picture keeps the unit of its \\PSpicture, so this is ignored', i);
+      else this.state = { ...this.state, unit: d };
+    } else if (name === 'PSlinewidth') {
+      if (this.pic) this.warn('\\PSlinewidth= inside a picture: read as \\setPSlinewidth (the package itself would change the register but not the drawn width)', i);
+      this.state = { ...this.state, lineWidth: d };
+    } else {
+      this.state = { ...this.state, markRadius: d };
     }
-    this.state = { ...this.state, unit: d };
+    return r.end;
   }
 
   /** `\def\cs<parameters>{body}`: `\stroke` and `\newpath` are understood, others skipped. */
