@@ -1,0 +1,101 @@
+/**
+ * Comparing two renderings of the same figure pixel by pixel: for each dark pixel of one
+ * raster, the distance to the nearest dark pixel of the other, both ways. Rasters are aligned
+ * at their top-left corner (where TeX puts the picture); a raster whose picture sits lower (the
+ * EPS, whose box is rounded up to whole bp) is given a row shift. Also: an SVG rendered in
+ * Chromium to a gray raster of a given size.
+ */
+import type { Browser } from 'playwright-core';
+import type { Gray } from './tex-run.js';
+
+/** Dark: below half gray. */
+const DARK = 128;
+
+export interface Comparison {
+  /** Dark pixels of a and b. */
+  darkA: number;
+  darkB: number;
+  /** Largest distance (px, capped at `cap`) from a dark pixel of one to the other's, both ways. */
+  maxDist: number;
+  /** Fraction of dark pixels (of both) farther than 1 px from the other's. */
+  beyond1: number;
+}
+
+/**
+ * Pixel distance from each dark pixel of a to the dark pixels of b and back (Euclidean, capped);
+ * row y of b is row y - shiftB of a.
+ */
+export function compareRasters(a: Gray, b: Gray, shiftB = 0, cap = 6): Comparison {
+  const w = Math.max(a.width, b.width), h = Math.max(a.height, b.height);
+  const mask = (g: Gray, shift: number) => {
+    const m = new Uint8Array(w * h);
+    for (let y = 0; y < g.height; y++) {
+      const ys = y - shift;
+      if (ys < 0 || ys >= h) continue;
+      for (let x = 0; x < g.width; x++) if (g.data[y * g.width + x] < DARK) m[ys * w + x] = 1;
+    }
+    return m;
+  };
+  const ma = mask(a, 0), mb = mask(b, shiftB);
+  const offsets: [number, number, number][] = [];
+  for (let dy = -cap; dy <= cap; dy++) {
+    for (let dx = -cap; dx <= cap; dx++) {
+      const d = Math.hypot(dx, dy);
+      if (d <= cap) offsets.push([dx, dy, d]);
+    }
+  }
+  offsets.sort((p, q) => p[2] - q[2]);
+  let maxDist = 0, far = 0, darkA = 0, darkB = 0;
+  const oneWay = (from: Uint8Array, to: Uint8Array) => {
+    let n = 0;
+    for (let y = 0; y < h; y++) {
+      for (let x = 0; x < w; x++) {
+        if (!from[y * w + x]) continue;
+        n++;
+        let best = cap;
+        for (const [dx, dy, d] of offsets) {
+          const xx = x + dx, yy = y + dy;
+          if (xx >= 0 && yy >= 0 && xx < w && yy < h && to[yy * w + xx]) { best = d; break; }
+        }
+        if (best > 1) far++;
+        if (best > maxDist) maxDist = best;
+      }
+    }
+    return n;
+  };
+  darkA = oneWay(ma, mb);
+  darkB = oneWay(mb, ma);
+  return { darkA, darkB, maxDist, beyond1: far / Math.max(1, darkA + darkB) };
+}
+
+/**
+ * An SVG drawn by Chromium into a `width` x `height` canvas at `pxPerPt` pixels per pt, at its
+ * top-left corner, as a gray raster.
+ */
+export async function renderSvg(browser: Browser, svg: string, wPt: number, hPt: number, width: number, height: number, pxPerPt: number): Promise<Gray> {
+  const page = await browser.newPage();
+  try {
+    await page.setContent('<!doctype html><body style="margin:0"></body>');
+    const b64 = await page.evaluate(async ({ svg, wPt, hPt, width, height, pxPerPt }) => {
+      const img = new Image();
+      img.src = 'data:image/svg+xml;base64,' + btoa(unescape(encodeURIComponent(svg)));
+      await img.decode();
+      const c = document.createElement('canvas');
+      c.width = width; c.height = height;
+      const ctx = c.getContext('2d')!;
+      ctx.fillStyle = '#fff';
+      ctx.fillRect(0, 0, width, height);
+      const dw = wPt * pxPerPt, dh = hPt * pxPerPt;
+      ctx.drawImage(img, 0, 0, dw, dh);
+      const d = ctx.getImageData(0, 0, width, height).data;
+      const g = new Uint8Array(width * height);
+      for (let i = 0; i < g.length; i++) g[i] = Math.round(0.299 * d[4 * i] + 0.587 * d[4 * i + 1] + 0.114 * d[4 * i + 2]);
+      let s = '';
+      for (let i = 0; i < g.length; i += 0x8000) s += String.fromCharCode(...g.subarray(i, i + 0x8000));
+      return btoa(s);
+    }, { svg, wPt, hPt, width, height, pxPerPt });
+    return { width, height, data: new Uint8Array(Buffer.from(b64, 'base64')) };
+  } finally {
+    await page.close();
+  }
+}
