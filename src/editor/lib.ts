@@ -2,7 +2,9 @@
  * The editor's window onto the library (spline/, figure/, tex/, export/): the few functions it
  * calls, in the shapes it calls them. Thin adapters only; the work is done by the library.
  */
-import { spline } from '../spline/index.js';
+import { spline, nearestPoint, tracePath, pointAt, derivativeAt, secondDerivativeAt } from '../spline/index.js';
+
+export { tracePath, pointAt, derivativeAt, secondDerivativeAt };
 import type { BezierPath } from '../spline/types.js';
 import { createFigure, defaultStyle as figureDefaultStyle, dimenToBp, figureFromJSON, figureToJSON } from '../figure/index.js';
 import { resolve } from '../figure/resolve.js';
@@ -40,19 +42,7 @@ export function resolveFigure(f: Figure): Scene {
 
 /** The point of a Bezier path nearest to (x, y): its segment index, parameter and position. */
 export function nearestOnPath(path: BezierPath, x: number, y: number): { segment: number; t: number; x: number; y: number } {
-  // TEMPORARY until src/spline exports its nearest-point utility: coarse sampling.
-  const d = path.data;
-  let best = Infinity, seg = 0, bt = 0, bx = d[0], by = d[1];
-  for (let s = 0, k = 0; k + 7 < d.length; s++, k += 6) {
-    for (let i = 0; i <= 64; i++) {
-      const t = i / 64, u = 1 - t;
-      const px = u * u * u * d[k] + 3 * u * u * t * d[k + 2] + 3 * u * t * t * d[k + 4] + t * t * t * d[k + 6];
-      const py = u * u * u * d[k + 1] + 3 * u * u * t * d[k + 3] + 3 * u * t * t * d[k + 5] + t * t * t * d[k + 7];
-      const e = (px - x) ** 2 + (py - y) ** 2;
-      if (e < best) { best = e; seg = s; bt = t; bx = px; by = py; }
-    }
-  }
-  return { segment: seg, t: bt, x: bx, y: by };
+  return nearestPoint(path, x, y);
 }
 
 /** The natural spline through a draft's points (the spline tool's preview). */

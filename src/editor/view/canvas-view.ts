@@ -1,11 +1,12 @@
 /**
- * The canvas view: two stacked high-DPI canvases (the figure; the overlay of handles and
- * selection), each repainted at most once per animation frame and only when it changed, and
+ * The canvas view: stacked high-DPI canvases (the figure; the overlay of handles and selection;
+ * under them the paper and grid, repainted only when the view changes), each repainted at most
+ * once per animation frame and only when it changed, and
  * the Pointer Events wiring (mouse, pen and touch alike) into the editor.
  */
 import type { Editor } from '../editor.js';
 import type { Dirty } from '../state.js';
-import { DARK, LIGHT, paintFigure } from './paint-figure.js';
+import { backgroundKey, DARK, LIGHT, paintBackground, paintFigure } from './paint-figure.js';
 import { OVERLAY_COLORS, paintOverlay } from './paint-overlay.js';
 
 /** Frame timing the benchmark reads: milliseconds spent painting each layer in the last frame. */
@@ -28,18 +29,25 @@ export class CanvasView {
   private w = 0;
   private h = 0;
   private dark: MediaQueryList;
+  private bctx: CanvasRenderingContext2D;
+  private backgroundFor = '';
+  readonly backgroundCanvas: HTMLCanvasElement;
   readonly stats: FrameStats = { frames: 0, figureMs: 0, overlayMs: 0, lastFrameMs: 0 };
   /** Called after each painted frame (the page uses it for the points table). */
   onFrame: (() => void) | null = null;
 
   constructor(private host: HTMLElement, private ed: Editor) {
+    this.backgroundCanvas = document.createElement('canvas');
+    this.backgroundCanvas.className = 'layer background-layer';
+    this.backgroundCanvas.setAttribute('aria-hidden', 'true');
     this.figureCanvas = document.createElement('canvas');
     this.overlayCanvas = document.createElement('canvas');
     this.figureCanvas.className = 'layer figure-layer';
     this.overlayCanvas.className = 'layer overlay-layer';
     this.figureCanvas.setAttribute('aria-hidden', 'true');
-    host.append(this.figureCanvas, this.overlayCanvas);
-    this.fctx = this.figureCanvas.getContext('2d', { alpha: false })!;
+    host.append(this.backgroundCanvas, this.figureCanvas, this.overlayCanvas);
+    this.bctx = this.backgroundCanvas.getContext('2d', { alpha: false })!;
+    this.fctx = this.figureCanvas.getContext('2d')!;
     this.octx = this.overlayCanvas.getContext('2d')!;
     this.dark = matchMedia('(prefers-color-scheme: dark)');
     this.dark.addEventListener('change', () => this.schedule({ figure: true }));
@@ -63,7 +71,14 @@ export class CanvasView {
     if (this.dirtyFigure) {
       this.dirtyFigure = false;
       const pal = this.dark.matches ? DARK : LIGHT;
-      paintFigure(this.fctx, ed.scene, ed.ui.camera, this.w, this.h, this.dpr, ed.ui.grid, pal, ed.labelEm);
+      const scene = ed.scene, cam = ed.ui.camera;
+      // The background (paper, grid, box) only when the view changed, never during a drag.
+      const key = backgroundKey(scene, cam, this.w, this.h, this.dpr, ed.ui.grid, pal);
+      if (key !== this.backgroundFor) {
+        this.backgroundFor = key;
+        paintBackground(this.bctx, scene, cam, this.w, this.h, this.dpr, ed.ui.grid, pal);
+      }
+      paintFigure(this.fctx, scene, cam, this.w, this.h, this.dpr, ed.labelEm);
     }
     const t1 = performance.now();
     if (this.dirtyOverlay) {
@@ -83,7 +98,8 @@ export class CanvasView {
     this.dpr = Math.max(1, window.devicePixelRatio || 1);
     this.w = Math.max(1, Math.round(r.width));
     this.h = Math.max(1, Math.round(r.height));
-    for (const c of [this.figureCanvas, this.overlayCanvas]) {
+    this.backgroundFor = '';
+    for (const c of [this.backgroundCanvas, this.figureCanvas, this.overlayCanvas]) {
       c.width = Math.round(this.w * this.dpr);
       c.height = Math.round(this.h * this.dpr);
       c.style.width = `${this.w}px`;

@@ -89,43 +89,80 @@ function paintLabel(ctx: CanvasRenderingContext2D, el: SceneLabel, cam: Camera, 
 }
 
 /**
- * Paints the figure layer. `w`, `h` are CSS pixels; the canvas is `w * dpr` by `h * dpr`.
- * `em` is the label font size in scene units.
+ * Paints the background layer: surround, paper, grid and the picture box. It changes only with
+ * the view (camera, grid, box), so a drag never repaints it.
  */
-export function paintFigure(
+export function paintBackground(
   ctx: CanvasRenderingContext2D, scene: Scene, cam: Camera, w: number, h: number, dpr: number,
-  grid: GridState, pal: Palette, em: number,
+  grid: GridState, pal: Palette,
 ): void {
   ctx.setTransform(1, 0, 0, 1, 0, 0);
   ctx.fillStyle = pal.surround;
   ctx.fillRect(0, 0, w * dpr, h * dpr);
   const b = sceneBounds(scene);
   const pad = 12 / cam.zoom;
-  sceneTransform(ctx, cam, dpr);
+  const z = cam.zoom * dpr;
+  const X = (b.x0 - pad - cam.x) * z, Y = (cam.y - b.y1 - pad) * z;
+  const W = (b.x1 - b.x0 + 2 * pad) * z, H = (b.y1 - b.y0 + 2 * pad) * z;
+  // A soft edge drawn as two translucent rectangles (a blurred shadow is slow in software raster).
+  ctx.fillStyle = 'rgba(0,0,0,0.06)';
+  ctx.fillRect(X - dpr, Y, W + 2 * dpr, H + 2 * dpr);
+  ctx.fillStyle = 'rgba(0,0,0,0.05)';
+  ctx.fillRect(X, Y + dpr, W, H + 2 * dpr);
   ctx.fillStyle = pal.paper;
-  ctx.shadowColor = 'rgba(0,0,0,0.12)';
-  ctx.shadowBlur = 6 * dpr;
-  ctx.fillRect(b.x0 - pad, b.y0 - pad, b.x1 - b.x0 + 2 * pad, b.y1 - b.y0 + 2 * pad);
-  ctx.shadowColor = 'transparent';
-  ctx.shadowBlur = 0;
-  ctx.setTransform(1, 0, 0, 1, 0, 0);
+  ctx.fillRect(X, Y, W, H);
   if (grid.show) paintGrid(ctx, cam, w, h, grid, pal, dpr);
-
-  // The picture box: a thin line on the paper, as \PSpicture's box would sit in the text.
+  // The picture box: a thin dashed line on the paper, where \PSpicture's box sits in the text.
   sceneTransform(ctx, cam, dpr);
   const box = scene.box;
-  ctx.lineWidth = 1 / (cam.zoom);
+  ctx.lineWidth = 1 / cam.zoom;
   ctx.setLineDash([4 / cam.zoom, 3 / cam.zoom]);
   ctx.strokeStyle = pal.box;
   ctx.strokeRect(box.x, box.y, box.width, box.height);
   ctx.setLineDash([]);
+}
 
+/** What the background depends on: repaint it when this changes. */
+export function backgroundKey(scene: Scene, cam: Camera, w: number, h: number, dpr: number, grid: GridState, pal: Palette): string {
+  const b = sceneBounds(scene), x = scene.box;
+  return `${cam.x},${cam.y},${cam.zoom},${w},${h},${dpr},${grid.show},${grid.step},${pal.surround},${b.x0},${b.y0},${b.x1},${b.y1},${x.x},${x.y},${x.width},${x.height}`;
+}
+
+/**
+ * Paints the figure layer (transparent, over the background): the Scene, black on white as it
+ * will print. `w`, `h` are CSS pixels; the canvas is `w * dpr` by `h * dpr`; `em` is the label
+ * font size in scene units.
+ */
+export function paintFigure(ctx: CanvasRenderingContext2D, scene: Scene, cam: Camera, w: number, h: number, dpr: number, em: number): void {
+  ctx.setTransform(1, 0, 0, 1, 0, 0);
+  ctx.clearRect(0, 0, w * dpr, h * dpr);
+  sceneTransform(ctx, cam, dpr);
+  const devicePixel = 1 / (cam.zoom * dpr);
   ctx.lineCap = 'butt';
   ctx.lineJoin = 'miter';
-  for (const el of scene.elements) {
+  const els = scene.elements;
+  for (let i = 0; i < els.length; i++) {
+    const el = els[i];
+    if (el.type === 'path' && (el.role === 'psmark' || el.role === 'texmark') && el.fill && !el.stroke) {
+      // Runs of marks of one gray are filled as one path: a 10,000-point curve with marks.
+      const gray = el.fill.gray;
+      ctx.beginPath();
+      let j = i;
+      for (; j < els.length; j++) {
+        const m = els[j];
+        if (m.type !== 'path' || (m.role !== 'psmark' && m.role !== 'texmark') || !m.fill || m.stroke || m.fill.gray !== gray) break;
+        traceScenePath(m, ctx);
+        ctx.closePath();
+      }
+      i = j - 1;
+      const g = Math.round(gray * 255);
+      ctx.fillStyle = `rgb(${g},${g},${g})`;
+      ctx.fill('nonzero');
+      continue;
+    }
     if (el.type === 'path') {
       ctx.beginPath();
-      traceScenePath(el, ctx);
+      traceScenePath(el, ctx, devicePixel);
       if (el.fill) {
         const g = Math.round(el.fill.gray * 255);
         ctx.fillStyle = `rgb(${g},${g},${g})`;

@@ -8,7 +8,7 @@ import type { Scene, ScenePath } from '../../figure/scene.js';
 import { Verb } from '../../figure/scene.js';
 import type { Camera } from '../coords.js';
 import { GUIDE0, GUIDE1, handleCoords, itemOffset } from '../items.js';
-import { draftPath } from '../lib.js';
+import { draftPath, splinePath, tracePath } from '../lib.js';
 import type { UiState } from '../state.js';
 import type { ToolOverlay } from '../tools/tool.js';
 import { combTeeth } from './comb.js';
@@ -41,16 +41,33 @@ export function itemPaths(scene: Scene): Map<number, ScenePath[]> {
   return m;
 }
 
-/** Control polygon of a path's Bezier segments: a -> z, w -> b for each. */
-function traceControl(p: ScenePath, ctx: CanvasRenderingContext2D): void {
+/**
+ * For an item with more points than can be told apart on screen (more than one per 6 pixels
+ * of the viewport's perimeter-ish size), only the points near the selected ones get handles and
+ * control lines: a test on point numbers, or null when every point is shown.
+ */
+function denseWindow(figure: Figure, i: number, handles: readonly { item: number; h: number }[], w: number, h: number, _zoom: number): ((h: number) => boolean) | null {
+  const it = figure.items[i];
+  if (!it || !('points' in it)) return null;
+  const n = it.points.length / 2;
+  if (n <= Math.max(200, (w + h) / 6)) return null;
+  const mine = handles.filter((x) => x.item === i).map((x) => x.h);
+  return (hn: number) => hn < 0 || mine.some((m) => Math.abs(m - hn) <= 3);
+}
+
+/** Control polygon of a path's Bezier segments: a -> z, w -> b for each (segment s joins points s, s+1). */
+function traceControl(p: ScenePath, ctx: CanvasRenderingContext2D, near: ((h: number) => boolean) | null): void {
   const v = p.verbs, c = p.coords;
-  let k = 0, x = 0, y = 0;
+  let k = 0, x = 0, y = 0, seg = 0;
   for (let i = 0; i < v.length; i++) {
     switch (v[i]) {
       case Verb.Move: case Verb.Line: x = c[k]; y = c[k + 1]; k += 2; break;
       case Verb.Curve:
-        ctx.moveTo(x, y); ctx.lineTo(c[k], c[k + 1]);
-        ctx.moveTo(c[k + 2], c[k + 3]); ctx.lineTo(c[k + 4], c[k + 5]);
+        if (!near || near(seg) || near(seg + 1)) {
+          ctx.moveTo(x, y); ctx.lineTo(c[k], c[k + 1]);
+          ctx.moveTo(c[k + 2], c[k + 3]); ctx.lineTo(c[k + 4], c[k + 5]);
+        }
+        seg++;
         x = c[k + 4]; y = c[k + 5]; k += 6;
         break;
       case Verb.Arc: case Verb.ArcN: k += 5; break;
@@ -73,30 +90,29 @@ export function paintOverlay(
   sceneTransform(ctx, cam, dpr);
 
   // Selected items: an accent outline over their curves.
-  ctx.lineJoin = 'round';
+  ctx.lineJoin = 'bevel';
   for (const i of items) {
     const paths = byItem.get(i);
     if (!paths) continue;
     ctx.beginPath();
-    for (const p of paths) if (p.role === 'curve') traceScenePath(p, ctx);
+    for (const p of paths) if (p.role === 'curve') traceScenePath(p, ctx, px / dpr);
     ctx.strokeStyle = col.accentSoft;
-    ctx.lineWidth = 4 * px;
+    ctx.lineWidth = 3 * px;
     ctx.stroke();
     const it = figure.items[i];
+    const near = denseWindow(figure, i, sel.handles, w, h, cam.zoom);
     if (ui.showControlPolygon && it && (it.type === 'spline')) {
       ctx.beginPath();
-      for (const p of paths) if (p.role === 'curve') traceControl(p, ctx);
+      for (const p of paths) if (p.role === 'curve') traceControl(p, ctx, near);
       ctx.strokeStyle = col.control;
       ctx.lineWidth = px;
       ctx.stroke();
     }
     if (ui.showComb && it && it.type === 'spline') {
       ctx.beginPath();
-      for (const p of paths) {
-        if (p.role !== 'curve') continue;
-        const teeth = combTeeth(p, 8, () => 40 * px);
-        for (let k = 0; k < teeth.length; k += 4) { ctx.moveTo(teeth[k], teeth[k + 1]); ctx.lineTo(teeth[k + 2], teeth[k + 3]); }
-      }
+      const [ox, oy] = itemOffset(figure, it);
+      const teeth = combTeeth(splinePath(it), Math.max(1, Math.min(8, Math.floor(8000 / it.points.length))), 40 * px, ox, oy);
+      for (let k = 0; k < teeth.length; k += 4) { ctx.moveTo(teeth[k], teeth[k + 1]); ctx.lineTo(teeth[k + 2], teeth[k + 3]); }
       ctx.strokeStyle = col.comb;
       ctx.lineWidth = px;
       ctx.stroke();
@@ -124,9 +140,10 @@ export function paintOverlay(
     const it = figure.items[i];
     if (!it) continue;
     const { hs, xy } = handleCoords(figure, it);
-    const dense = hs.length > 2000;
-    const r = (dense ? 2 : 3.5) * px;
+    const near = denseWindow(figure, i, sel.handles, w, h, cam.zoom);
+    const r = 3.5 * px;
     for (let k = 0; k < hs.length; k++) {
+      if (near && !near(hs[k])) continue;
       const x = xy[2 * k], y = xy[2 * k + 1];
       if (x < x0 || x > x1 || y < y0 || y > y1) continue;
       const hnum = hs[k];
@@ -178,10 +195,7 @@ function paintDraft(ctx: CanvasRenderingContext2D, d: NonNullable<ToolOverlay['d
   const pts = d.cursor ? [...d.points, d.cursor[0], d.cursor[1]] : d.points;
   ctx.beginPath();
   if (d.type === 'spline' && pts.length >= 6) {
-    const path = draftPath(pts, d.closed);
-    const a = path.data;
-    ctx.moveTo(a[0], a[1]);
-    for (let k = 2; k + 5 < a.length; k += 6) ctx.bezierCurveTo(a[k], a[k + 1], a[k + 2], a[k + 3], a[k + 4], a[k + 5]);
+    tracePath(draftPath(pts, d.closed), ctx);
   } else if (d.type !== 'marks') {
     for (let k = 0; k + 1 < pts.length; k += 2) (k ? ctx.lineTo(pts[k], pts[k + 1]) : ctx.moveTo(pts[k], pts[k + 1]));
     if (d.closed) ctx.closePath();
