@@ -5,7 +5,6 @@
  */
 import { afterAll, describe, expect, it } from 'vitest';
 import { spline } from '../../../src/spline/index.js';
-import type { SplineKind } from '../../../src/spline/index.js';
 import { MANUAL_EXAMPLES, WORKED } from './manual-examples.js';
 import { curveData, curves, latexPage, maxDiff, mulberry32, plainPage, specials, texTolerance } from './special.js';
 import { dvips, runTex, runTexCollectingErrors, toolsAvailable, workDir, type Engine } from './tex-run.js';
@@ -78,7 +77,7 @@ describe.skipIf(!HAVE)('pspictures.sty in real TeX', () => {
 
   it('random natural, closed and directed splines agree with the solver (tex and etex)', async () => {
     const rnd = mulberry32(20261213);
-    const cases: { kind: SplineKind; coords: number[] }[] = [];
+    const cases: { kind: 'natural' | 'closed' | 'directed'; coords: number[] }[] = [];
     for (let i = 0; i < 60; i++) {
       const kind = (['natural', 'closed', 'directed'] as const)[i % 3];
       const n = 3 + Math.floor(rnd() * 30) + (kind === 'directed' ? 2 : 0);
