@@ -9,11 +9,15 @@ import { FIGURE_VERSION } from '../figure/types.js';
 import type { Dimen, Figure, Item, MarkStyle } from '../figure/types.js';
 import { resolveRegister, scanDimen } from '../figure/dimen.js';
 import type { Diagnostic } from './diagnostics.js';
-import { BACKSLASH, LBRACE, PERCENT, RBRACE, Scanner, isLetter, isSpace } from './scanner.js';
-import { readNewpathBody, readStrokeBody, strokeCode } from './idioms.js';
+import { Scanner, isLetter, isSpace } from './scanner.js';
+import { strokeCode } from './idioms.js';
+import { readDefinition, readLet } from './definitions.js';
 import { readBlock } from './parse-block.js';
 import { PICTURE_COMMANDS } from './commands.js';
 import type { BareItem, Handler, Picture } from './commands.js';
+
+// character codes as local constants: hot loops read them (imported bindings can be getters)
+const BACKSLASH = 92, LBRACE = 123, PERCENT = 37, RBRACE = 125;
 
 /** What `parse` returns: the pictures in source order, and every problem found. */
 export interface ParseResult {
@@ -191,9 +195,9 @@ export class Reader extends Scanner {
       case 'PSmarkradius':
         return this.assign(i, name, j);
       case 'def': case 'gdef': case 'edef': case 'xdef':
-        return this.define(i, name, j);
+        return readDefinition(this, i, name, j);
       case 'let':
-        return this.let(i, j);
+        return readLet(this, i, j);
     }
     const handler: Handler | undefined = Object.prototype.hasOwnProperty.call(PICTURE_COMMANDS, name) ? PICTURE_COMMANDS[name] : undefined;
     if (this.pic) {
@@ -315,62 +319,6 @@ export class Reader extends Scanner {
       this.state = { ...this.state, markRadius: d };
     }
     return r.end;
-  }
-
-  /** `\def\cs<parameters>{body}`: `\stroke` and `\newpath` are understood, others skipped. */
-  private define(i: number, kind: string, j: number): number {
-    const s = this.src;
-    if (s.charCodeAt(j) !== BACKSLASH) {
-      this.warn(`\\${kind} without a control sequence to define`, i);
-      return j;
-    }
-    const e = this.nameEnd(j);
-    const name = s.slice(j + 1, e);
-    let k = e;
-    while (k < this.n && s.charCodeAt(k) !== LBRACE && s.charCodeAt(k) !== RBRACE) k++;
-    const params = s.slice(e, k).trim();
-    const g = this.readGroup(k, `${kind}\\${name}`, 'definition');
-    if (typeof g === 'number') return g;
-    const body = s.slice(g.start, g.end);
-    if ((name === 'stroke' || name === 'newpath') && params === '') {
-      if (name === 'stroke') {
-        const m = readStrokeBody(body);
-        if (m) this.state = { ...this.state, fill: m.fill, stroke: m.stroke };
-        else this.warn(`\\${kind}\\stroke{${body.trim()}} is not one of the fill and stroke idioms; the curves are drawn as before`, i);
-      } else {
-        const m = readNewpathBody(body);
-        if (m !== null) this.state = { ...this.state, newpath: m };
-        else this.warn(`\\${kind}\\newpath{${body.trim()}} is not understood; ignored`, i);
-      }
-    } else if (this.pic) {
-      this.warn(`the definition of \\${name} inside the picture is ignored${name === 'markbox' ? ' (TeX marks keep their default shape)' : ''}`, i);
-    }
-    return g.next;
-  }
-
-  /** `\let\newpath=\relax`, `\let\stroke=\relax`. */
-  private let(i: number, j: number): number {
-    const s = this.src;
-    if (s.charCodeAt(j) !== BACKSLASH) return j;
-    const e = this.nameEnd(j);
-    const name = s.slice(j + 1, e);
-    let k = this.skipSpaces(e);
-    if (s.charCodeAt(k) === 61) k = this.skipSpaces(k + 1);
-    if (s.charCodeAt(k) !== BACKSLASH) {
-      if (name === 'stroke' || name === 'newpath') this.warn(`\\let\\${name} to something other than \\relax is not understood; ignored`, i);
-      return k;
-    }
-    const e2 = this.nameEnd(k);
-    const target = s.slice(k + 1, e2);
-    const next = isLetter(s.charCodeAt(k + 1)) ? this.skipSpaces(e2) : e2;
-    if (name === 'stroke' || name === 'newpath') {
-      if (target === 'relax') {
-        this.state = name === 'stroke' ? { ...this.state, fill: null, stroke: false } : { ...this.state, newpath: false };
-      } else {
-        this.warn(`\\let\\${name}=\\${target} is not understood (only \\relax is); ignored`, i);
-      }
-    }
-    return next;
   }
 
   /** Adds an item with the current style and origin to the picture. */

@@ -68,6 +68,20 @@ export class Scanner {
     return Math.min(j + 1, this.n);
   }
 
+  private readonly found = new Map<string, { from: number; at: number }>();
+
+  /**
+   * `src.indexOf(needle, from)`, remembered: a later call from a position between the last
+   * `from` and the match reuses it, so repeated searches stay linear overall.
+   */
+  indexFrom(needle: string, from: number): number {
+    const m = this.found.get(needle);
+    if (m && m.from <= from && (m.at < 0 || m.at >= from)) return m.at;
+    const at = this.src.indexOf(needle, from);
+    this.found.set(needle, { from, at });
+    return at;
+  }
+
   /** Skips spaces, line breaks and `%` comments. */
   skipWs(i: number): number {
     const s = this.src;

@@ -102,6 +102,15 @@ describe('bad input: a diagnostic at its position, and the rest still read', () 
     expect(r.figures[0].items).toHaveLength(1);
   });
 
+  it('repeated broken constructs stay linear (each is read once)', () => {
+    const header = '%pspictures-spline kind=natural parameterization=chordal\n';
+    const r = parse(`${P}\n${header.repeat(50_000)}\\endPSpicture`);
+    expect(r.diagnostics[0]).toMatchObject({ severity: 'error', line: 2, column: 1 });
+    expect(r.diagnostics[0].message).toMatch(/no %pspictures-end before the end of the picture/);
+    expect(parse('\\def\\a'.repeat(200_000)).diagnostics[0].message).toMatch(/no \{definition\} follows/);
+    expect(parse(`${P}${'\\TX{'.repeat(100_000)}`).diagnostics[0].message).toMatch(/runaway/);
+  });
+
   it('a non-string source is a TypeError, not a crash inside', () => {
     expect(() => parse(42 as unknown as string)).toThrow(TypeError);
   });
