@@ -156,6 +156,26 @@ function start(): void {
     if (!r.figure || r.count > 1) (importDialog ??= new ImportDialog(editor)).open(text, r.diagnostics);
   });
 
+  // Paste TeX anywhere outside a text field: its picture is imported.
+  addEventListener('paste', (e) => {
+    if (typingInto(e.target) || (e.target as HTMLElement).closest?.('dialog')) return;
+    const text = e.clipboardData?.getData('text/plain') ?? '';
+    if (!/\\PSpicture/.test(text)) return;
+    e.preventDefault();
+    const r = editor.importTeX(text);
+    if (!r.figure || r.count > 1) (importDialog ??= new ImportDialog(editor)).open(text, r.diagnostics);
+  });
+
+  // The empty state, on the canvas itself.
+  const empty = h('div', { class: 'canvas-empty', 'aria-hidden': 'true' },
+    h('p', { class: 'ce-title' }, 'An empty picture'),
+    h('p', {}, 'Press ', h('kbd', {}, 'S'), ' and click to place the points of a spline, ', h('kbd', {}, 'Enter'), ' to end it.'),
+    h('p', {}, 'Or paste or drop PSpicture TeX here, or open one of the examples.'));
+  stage.append(empty);
+  const syncEmpty = () => { empty.hidden = editor.figure.items.length > 0 || editor.ui.tool !== 'select'; };
+  editor.subscribe((d) => { if (d.doc || d.chrome) syncEmpty(); });
+  syncEmpty();
+
   // A share link wins over the autosave (which stays one Undo away).
   if (location.hash) {
     decodeShare(location.hash).then((f) => {

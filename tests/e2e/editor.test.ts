@@ -200,6 +200,7 @@ describe.skipIf(!run)('editor in Chromium', () => {
   it('New asks first, and shows the empty state', async () => {
     page.once('dialog', (d) => d.accept());
     await page.getByRole('button', { name: 'New', exact: true }).click();
+    await page.waitForFunction(() => !(document.querySelector('.canvas-empty') as HTMLElement).hidden);
     await expect(page.getByText('An empty picture').isVisible()).resolves.toBe(true);
     await page.keyboard.press('Control+z');
     expect((await exportText(page)).match(/\\cspline\{/g)).toHaveLength(2);

@@ -21,7 +21,7 @@ export function helpDialog(ed: Editor): HTMLDialogElement {
     if (!a.keys) continue;
     let g = groups.get(a.group);
     if (!g) groups.set(a.group, (g = h('dl', { class: 'keys' })));
-    g.append(h('dt', {}, ...a.keys.split('+').map((k) => h('kbd', {}, k))), h('dd', {}, a.label));
+    g.append(h('dt', {}, ...(a.keys === '+' ? ['+'] : a.keys.split('+')).map((k) => h('kbd', {}, k))), h('dd', {}, a.label));
   }
   const more = h('dl', { class: 'keys' },
     h('dt', {}, h('kbd', {}, 'Space'), ' + drag'), h('dd', {}, 'Pan (or the middle button)'),

@@ -19,6 +19,7 @@ export class ExportPanel {
   private shownFor: unknown = null;
   private info: HTMLElement;
   private precision: HTMLInputElement;
+  private texNote: HTMLElement;
   /** How many times the text was recomputed (the benchmark checks it stays off the frame path). */
   updates = 0;
 
@@ -47,15 +48,16 @@ export class ExportPanel {
     this.precision.value = String(ed.ui.precision);
     this.precision.addEventListener('change', () => ed.dispatch('precision', this.precision.value));
     this.info = h('span', { class: 'export-info' });
-    const sty = h('a', { href: styUrl, download: 'pspictures.sty', class: 'sty-link', title: 'The TeX macro package the PSpicture TeX needs (use tex/latex, then dvips)' }, 'pspictures.sty');
+    const sty = h('a', { href: styUrl, download: 'pspictures.sty', class: 'sty-link', title: 'The TeX macro package the PSpicture TeX needs' }, 'pspictures.sty');
+    this.texNote = h('p', { class: 'tex-note' }, 'Needs ', sty, ' \u00b7 tex or latex, then dvips');
     this.el = h('section', { class: 'export', 'aria-label': 'Export' },
-      h('div', { class: 'export-head' }, tablist),
+      h('div', { class: 'export-head' }, tablist, this.texNote),
       h('div', { class: 'tab-panel', role: 'tabpanel', 'aria-labelledby': 'tab-tex' }, this.text),
       h('div', { class: 'export-actions' },
         h('button', { type: 'button', class: 'btn primary', onclick: () => ed.dispatch('copy') }, 'Copy'),
         h('button', { type: 'button', class: 'btn', onclick: () => ed.dispatch('download') }, 'Download'),
-        h('label', { for: 'precision', class: 'prec-label' }, 'Digits'), this.precision,
-        h('span', { class: 'tb-spacer' }), sty),
+        h('span', { class: 'tb-spacer' }),
+        h('label', { for: 'precision', class: 'prec-label' }, 'Digits'), this.precision),
       this.info,
     );
     this.syncTabs();
@@ -102,6 +104,7 @@ export class ExportPanel {
       tab.setAttribute('aria-selected', String(on));
       tab.tabIndex = on ? 0 : -1;
     }
+    this.texNote.hidden = this.ed.ui.exportFormat !== 'tex';
     this.el.querySelector('.tab-panel')?.setAttribute('aria-labelledby', `tab-${this.ed.ui.exportFormat}`);
     if (document.activeElement !== this.precision) this.precision.value = String(this.ed.ui.precision);
   }

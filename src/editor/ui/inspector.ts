@@ -79,11 +79,6 @@ export class Inspector {
         add(checkField('Snap to grid (Alt bypasses)', () => ed.ui.grid.snap, () => ed.dispatch('snap'))),
       ));
       sections.push(section('Style of new items', ...this.styleFields(() => ed.ui.style, add, 'all')));
-      if (!ed.figure.items.length) {
-        sections.unshift(h('div', { class: 'empty-state' },
-          h('p', { class: 'empty-title' }, 'An empty picture'),
-          h('p', {}, 'Press S and click to place the points of a spline; Enter ends it. Or import a PSpicture, or open an example.')));
-      }
     } else {
       const first = ed.figure.items[items[0]];
       const many = items.length > 1;
@@ -97,11 +92,11 @@ export class Inspector {
           (v) => ed.dispatch('parameterization', v))));
       }
       sections.push(section(title, ...body));
-      sections.push(section('Style', ...this.styleFields(() => ed.figure.items[items[0]]?.style ?? ed.ui.style, add, many ? 'all' : first.type)));
       if (!many && hasPointList(first)) {
         this.table = new PointsTable(ed, items[0]);
         sections.push(section('Points', this.table.el));
       }
+      sections.push(section('Style', ...this.styleFields(() => ed.figure.items[items[0]]?.style ?? ed.ui.style, add, many ? 'all' : first.type)));
     }
     this.el.replaceChildren(...sections);
   }

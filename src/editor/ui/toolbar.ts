@@ -24,6 +24,8 @@ export class Toolbar {
       const el = h('button', {
         type: 'button', class: `tb ${opts.cls ?? ''}`, title: tip, 'aria-label': opts.name ?? a.label,
         onclick: () => { ed.dispatch(action); },
+        // Keep the keyboard focus on the canvas: Space (pan) and Enter must not re-press the button.
+        onpointerdown: (e: Event) => { if ((e as PointerEvent).pointerType === 'mouse') e.preventDefault(); },
       }, opts.iconName ? icon(ICONS[opts.iconName]) : null, opts.text ? h('span', { class: 'tb-text' }, opts.text) : null);
       if (opts.toggle) el.setAttribute('aria-pressed', 'false');
       this.bound.push({ el, action, toggle: !!opts.toggle });
@@ -39,7 +41,7 @@ export class Toolbar {
       group('View', btn('zoomFit', { iconName: 'fit' }), btn('grid', { iconName: 'grid', toggle: true }), btn('snap', { iconName: 'snap', toggle: true }),
         btn('controlPolygon', { iconName: 'control', toggle: true }), btn('comb', { iconName: 'comb', toggle: true })),
       h('div', { class: 'tb-spacer' }),
-      group('File', btn('new', { iconName: 'new' }), btn('import', { text: 'Import', cls: 'text' }), extra.examples, btn('share', { iconName: 'share' }), btn('help', { iconName: 'help' })),
+      group('File', btn('new', { text: 'New', cls: 'text' }), btn('import', { text: 'Import', cls: 'text' }), extra.examples, btn('share', { iconName: 'share' }), btn('help', { iconName: 'help' })),
     );
     this.sync();
   }
