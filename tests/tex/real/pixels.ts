@@ -8,8 +8,8 @@
 import type { Browser } from 'playwright-core';
 import type { Gray } from './tex-run.js';
 
-/** Dark: below half gray. */
-const DARK = 128;
+/** Dark: below 0.375 gray (so a 0.5 gray fill, 127 or 128 by renderer, is never dark). */
+const DARK = 96;
 
 export interface Comparison {
   /** Dark pixels of a and b. */
@@ -19,6 +19,10 @@ export interface Comparison {
   maxDist: number;
   /** Fraction of dark pixels (of both) farther than 1 px from the other's. */
   beyond1: number;
+  /** Fraction of dark pixels (of both) farther than 2 px from the other's. */
+  beyond2: number;
+  /** A few of the pixels farther than 2 px: [x, y from the top, distance, which: 'a' or 'b']. */
+  worst: [number, number, number, string][];
 }
 
 /**
@@ -45,8 +49,9 @@ export function compareRasters(a: Gray, b: Gray, shiftB = 0, cap = 6): Compariso
     }
   }
   offsets.sort((p, q) => p[2] - q[2]);
-  let maxDist = 0, far = 0, darkA = 0, darkB = 0;
-  const oneWay = (from: Uint8Array, to: Uint8Array) => {
+  let maxDist = 0, far = 0, far2 = 0, darkA = 0, darkB = 0;
+  const worst: [number, number, number, string][] = [];
+  const oneWay = (from: Uint8Array, to: Uint8Array, which: string) => {
     let n = 0;
     for (let y = 0; y < h; y++) {
       for (let x = 0; x < w; x++) {
@@ -58,14 +63,19 @@ export function compareRasters(a: Gray, b: Gray, shiftB = 0, cap = 6): Compariso
           if (xx >= 0 && yy >= 0 && xx < w && yy < h && to[yy * w + xx]) { best = d; break; }
         }
         if (best > 1) far++;
+        if (best > 2) {
+          far2++;
+          if (worst.length < 8) worst.push([x, y, best, which]);
+        }
         if (best > maxDist) maxDist = best;
       }
     }
     return n;
   };
-  darkA = oneWay(ma, mb);
-  darkB = oneWay(mb, ma);
-  return { darkA, darkB, maxDist, beyond1: far / Math.max(1, darkA + darkB) };
+  darkA = oneWay(ma, mb, 'a');
+  darkB = oneWay(mb, ma, 'b');
+  const n = Math.max(1, darkA + darkB);
+  return { darkA, darkB, maxDist, beyond1: far / n, beyond2: far2 / n, worst };
 }
 
 /**
