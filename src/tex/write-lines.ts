@@ -1,10 +1,11 @@
 /** Line-broken output of number lists: TeX aborts on very long input lines. */
-import { formatNumber } from '../figure/number.js';
+import { ByteOut } from './byte-out.js';
 
 /**
- * Appends `prefix` + the numbers (in x y pairs) + `suffix` to `out`, breaking between pairs
- * so that no line is longer than `wrap` characters (a single pair longer than that still gets
- * its own line). Continuation lines start with `continuation` (two spaces).
+ * Appends `prefix` + the numbers (in x y pairs) + `suffix` to `out` (as one entry that may hold
+ * line breaks), breaking between pairs so that no line is longer than `wrap` characters (a
+ * single pair longer than that still gets its own line). Continuation lines start with
+ * `continuation` (two spaces). ASCII only.
  *
  * @internal
  */
@@ -12,24 +13,25 @@ export function pushList(
   out: string[], prefix: string, nums: ArrayLike<number>, suffix: string, precision: number, wrap: number,
   continuation = '  ',
 ): void {
-  // the numbers of the line being filled, joined once: few intermediate strings
-  const words: string[] = [];
-  let length = prefix.length - 1;
-  let first = prefix;
-  const last = nums.length - 2;
+  const b = new ByteOut(precision);
+  b.ascii(prefix);
+  let lineStart = 0;
+  const breakText = '\n' + continuation;
   for (let k = 0; k < nums.length; k += 2) {
-    const a = formatNumber(nums[k], precision);
-    const b = k + 1 < nums.length ? formatNumber(nums[k + 1], precision) : null;
-    const len = a.length + (b === null ? 0 : b.length + 1);
-    if (words.length > 0 && length + 1 + len + (k >= last ? suffix.length : 0) > wrap) {
-      out.push(first + words.join(' '));
-      words.length = 0;
-      first = continuation;
-      length = continuation.length - 1;
+    const mark = b.len;
+    if (k > 0) b.char(32);
+    b.num(nums[k]);
+    if (k + 1 < nums.length) {
+      b.char(32);
+      b.num(nums[k + 1]);
     }
-    words.push(a);
-    if (b !== null) words.push(b);
-    length += 1 + len;
+    const lastPair = k + 2 >= nums.length;
+    if (k > 0 && b.len - lineStart + (lastPair ? suffix.length : 0) > wrap) {
+      // the pair goes to a new line: its leading space becomes the break
+      b.replaceAt(mark, breakText);
+      lineStart = mark + 1;
+    }
   }
-  out.push(first + words.join(' ') + suffix);
+  b.ascii(suffix);
+  out.push(b.toString());
 }

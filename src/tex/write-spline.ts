@@ -2,11 +2,11 @@
  * Splines the macros cannot compute (chordal, centripetal, parabolic, or more points than the
  * package holds), written as the computed Bezier curve inside the comment block of block.ts.
  */
-import { formatNumber } from '../figure/number.js';
 import type { SplineItem } from '../figure/types.js';
 import { spline } from '../spline/index.js';
 import { BLOCK_END, BLOCK_GUIDES, BLOCK_POINTS, BLOCK_START } from './block.js';
 import { pushList } from './write-lines.js';
+import { ByteOut } from './byte-out.js';
 
 /** @internal */
 export function pushPrecomputed(out: string[], item: SplineItem, precision: number, wrap: number): void {
@@ -19,13 +19,23 @@ export function pushPrecomputed(out: string[], item: SplineItem, precision: numb
     : points;
   const path = spline(coords, { kind, parameterization });
   const d = path.data;
-  const f = (x: number) => formatNumber(x, precision);
-  // one segment a line; the code is built as one string (a rope V8 flattens once)
-  let code = `\\newpath\\PS{${f(d[0])} ${f(d[1])} ${item.style.connect ? 'lineto' : 'moveto'}`;
+  // one segment a line, printed into bytes (a 10^5-point spline is 6 * 10^5 numbers)
+  const b = new ByteOut(precision);
+  b.ascii('\\newpath\\PS{');
+  b.num(d[0]);
+  b.char(32);
+  b.num(d[1]);
+  b.ascii(item.style.connect ? ' lineto' : ' moveto');
   for (let k = 2; k + 6 <= d.length; k += 6) {
-    code += '\n' + f(d[k]) + ' ' + f(d[k + 1]) + ' ' + f(d[k + 2]) + ' ' + f(d[k + 3]) + ' ' + f(d[k + 4]) + ' ' + f(d[k + 5]) + ' curveto';
+    b.char(10);
+    for (let m = 0; m < 6; m++) {
+      b.num(d[k + m]);
+      b.char(32);
+    }
+    b.ascii('curveto');
   }
-  out.push(code + (path.closed ? ' closepath}\\stroke' : '}\\stroke'));
+  b.ascii(path.closed ? ' closepath}\\stroke' : '}\\stroke');
+  out.push(b.toString());
   if (item.style.marks !== 'none') {
     // the marks \dspline would set: every point of its list, the guides included
     pushList(out, item.style.marks === 'ps' ? '\\PSmark{' : '\\TeXmark{', coords, '}', precision, wrap);
