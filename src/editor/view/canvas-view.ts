@@ -52,6 +52,11 @@ export class CanvasView {
     this.dark = matchMedia('(prefers-color-scheme: dark)');
     this.dark.addEventListener('change', () => this.schedule({ figure: true }));
     new ResizeObserver(() => this.resize()).observe(host);
+    // A window moved to a screen of another pixel density: resize the backing stores.
+    const watchDpr = () => {
+      matchMedia(`(resolution: ${window.devicePixelRatio || 1}dppx)`).addEventListener('change', () => { this.resize(); watchDpr(); }, { once: true });
+    };
+    watchDpr();
     this.resize();
     ed.subscribe((d) => this.schedule(d));
     this.wire();
