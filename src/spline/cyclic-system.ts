@@ -22,7 +22,7 @@
  * there and back with its control points on the points.
  */
 import { writeKnotIntervals } from './knots.js';
-import { UNIFORM, CENTRIPETAL } from './open-system.js';
+import { UNIFORM, CENTRIPETAL, settleTable } from './open-system.js';
 
 const H_LO = 1e-30;
 const H_HI = 1e30;
@@ -50,97 +50,220 @@ export function solveCyclicSystem(coords: Float64Array, n: number, knots: number
   }
   if (knots === UNIFORM) {
     forwardUniform(coords, n, out);
-  } else if (!forwardKnots(coords, n, knots, out, false)) {
+    backUniform(n, out);
+    return 2 + 6 * n;
+  }
+  if (!forwardKnots(coords, n, knots, out, false)) {
     writeKnotIntervals(coords, 0, n, true, knots, out, 6, 6, true);
     forwardKnots(coords, n, knots, out, true);
   }
-  backSubstitute(coords, n, knots !== UNIFORM, out);
+  backSubstitute(coords, n, true, out);
   return 2 + 6 * n;
 }
 
+const CLOSED_TABLE = settleTable(0.25);
+
+/**
+ * Rows below HEAD carry a nonzero border coefficient g_i (or a nonzero leading coefficient of
+ * row n-1); from HEAD to n-3 both are exactly zero (they decay geometrically and underflow), so
+ * those rows are solved as an open spline's. Exact: a product with zero stays zero.
+ */
+let HEAD = 0;
+
+/** Uniform knots: c_i from the table, a_i written into place, r_i and g_i kept in the z, w slots. */
 function forwardUniform(coords: Float64Array, n: number, out: Float64Array): void {
+  const table = CLOSED_TABLE;
+  const T = table.length;
+  const cs = table[T - 1];
   const L2 = 2 * (n - 1);
   // Row 0: d_{n-1} + 4 d_0 + d_1 = a_1 - a_{n-1}.
   let c = 0.25;
   let g = 0.25;
   let rx = (coords[2] - coords[L2]) * 0.25;
   let ry = (coords[3] - coords[L2 + 1]) * 0.25;
-  out[2] = rx; out[3] = ry; out[4] = c; out[5] = g;
+  out[0] = coords[0]; out[1] = coords[1];
+  out[2] = rx; out[3] = ry; out[5] = g;
   // Row n-1 (d_0 + d_{n-2} + 4 d_{n-1} = a_0 - a_{n-2}), eliminated as we go.
-  let lam = 1;
   let mu = 4 - g;
   let rhox = coords[0] - coords[L2 - 2] - rx;
   let rhoy = coords[1] - coords[L2 - 1] - ry;
-  lam = -c;
-  let settled = false;
-  for (let i = 1, j = 2, k = 6; i < n - 2; i++, j += 2, k += 6) {
-    if (!settled) {
-      const next = 1 / (4 - c);
-      settled = next === c;
-      c = next;
-    }
+  let lam = -c;
+  let i = 1;
+  let j = 2;
+  let k = 6;
+  for (; i < n - 2 && (g !== 0 || lam !== 0); i++, j += 2, k += 6) {
+    c = i < T ? table[i] : cs;
     rx = (coords[j + 2] - coords[j - 2] - rx) * c;
     ry = (coords[j + 3] - coords[j - 1] - ry) * c;
     g = -g * c;
-    out[k + 2] = rx; out[k + 3] = ry; out[k + 4] = c; out[k + 5] = g;
+    out[k] = coords[j]; out[k + 1] = coords[j + 1];
+    out[k + 2] = rx; out[k + 3] = ry; out[k + 5] = g;
     mu -= lam * g;
     rhox -= lam * rx;
     rhoy -= lam * ry;
     lam = -lam * c;
   }
+  HEAD = i;
+  // The body: g = lam = 0, an open spline's rows (two at a time once c is constant).
+  for (; i < n - 2 && i < T; i++, j += 2, k += 6) {
+    c = table[i];
+    rx = (coords[j + 2] - coords[j - 2] - rx) * c;
+    ry = (coords[j + 3] - coords[j - 1] - ry) * c;
+    out[k] = coords[j]; out[k + 1] = coords[j + 1];
+    out[k + 2] = rx; out[k + 3] = ry;
+  }
+  if (i >= T) c = cs;
+  const c2 = c * c;
+  for (; i + 1 < n - 2; i += 2, j += 4, k += 12) {
+    const x0 = coords[j - 2], y0 = coords[j - 1];
+    const x1 = coords[j], y1 = coords[j + 1];
+    const x2 = coords[j + 2], y2 = coords[j + 3];
+    const x3 = coords[j + 4], y3 = coords[j + 5];
+    const tx = c * (x2 - x0);
+    const ty = c * (y2 - y0);
+    const sx = tx - c * rx;
+    const sy = ty - c * ry;
+    rx = (c * (x3 - x1) - c * tx) + c2 * rx;
+    ry = (c * (y3 - y1) - c * ty) + c2 * ry;
+    out[k] = x1; out[k + 1] = y1; out[k + 2] = sx; out[k + 3] = sy;
+    out[k + 6] = x2; out[k + 7] = y2; out[k + 8] = rx; out[k + 9] = ry;
+  }
+  for (; i < n - 2; i++, j += 2, k += 6) {
+    rx = (coords[j + 2] - coords[j - 2] - rx) * c;
+    ry = (coords[j + 3] - coords[j - 1] - ry) * c;
+    out[k] = coords[j]; out[k + 1] = coords[j + 1];
+    out[k + 2] = rx; out[k + 3] = ry;
+  }
   // Row n-2 carries the border coefficient 1; row n-1's d_{n-2} coefficient joins lambda.
   lam += 1;
-  const k = 6 * (n - 2);
-  const j = L2 - 2;
+  k = 6 * (n - 2);
+  j = L2 - 2;
   const inv = 1 / (4 - c);
   rx = (coords[j + 2] - coords[j - 2] - rx) * inv;
   ry = (coords[j + 3] - coords[j - 1] - ry) * inv;
   g = (1 - g) * inv;
+  out[k] = coords[j]; out[k + 1] = coords[j + 1];
   out[k + 2] = rx; out[k + 3] = ry; out[k + 5] = g;
+  out[k + 6] = coords[L2]; out[k + 7] = coords[L2 + 1];
   mu -= lam * g;
   dLastX = (rhox - lam * rx) / mu;
   dLastY = (rhoy - lam * ry) / mu;
 }
 
+/** Back substitution for uniform knots: d_i = r_i - c_i d_{i+1} - g_i d_{n-1}; z_i = a_i + d_i, w_{i-1} = a_i - d_i. */
+function backUniform(n: number, out: Float64Array): void {
+  const table = CLOSED_TABLE;
+  const T = table.length;
+  const cs = table[T - 1];
+  const cs2 = cs * cs;
+  const dlx = dLastX;
+  const dly = dLastY;
+  const kL = 6 * (n - 1);
+  const xl = out[kL];
+  const yl = out[kL + 1];
+  const x0 = out[0];
+  const y0 = out[1];
+  out[kL + 2] = xl + dlx;
+  out[kL + 3] = yl + dly;
+  let k = kL - 6;
+  let dx = out[k + 2] - out[k + 5] * dlx;
+  let dy = out[k + 3] - out[k + 5] * dly;
+  out[kL - 2] = xl - dlx;
+  out[kL - 1] = yl - dly;
+  let i = n - 2;
+  // Body rows (no border term, constant c), two at a time: d_{i-2} = r_{i-2} - c r_{i-1} + c^2 d_i.
+  const low = Math.max(HEAD, T - 1);
+  for (; i - 2 >= low; i -= 2, k -= 12) {
+    const r1x = out[k - 4], r1y = out[k - 3];
+    const r0x = out[k - 10], r0y = out[k - 9];
+    const ax = out[k], ay = out[k + 1];
+    const bx = out[k - 6], by = out[k - 5];
+    const ux = r1x - cs * dx;
+    const uy = r1y - cs * dy;
+    out[k + 2] = ax + dx;
+    out[k + 3] = ay + dy;
+    out[k - 2] = ax - dx;
+    out[k - 1] = ay - dy;
+    out[k - 4] = bx + ux;
+    out[k - 3] = by + uy;
+    out[k - 8] = bx - ux;
+    out[k - 7] = by - uy;
+    dx = (r0x - cs * r1x) + cs2 * dx;
+    dy = (r0y - cs * r1y) + cs2 * dy;
+  }
+  for (; i > 0; i--, k -= 6) {
+    // d = d_i; read g_{i-1} before w_{i-1} overwrites it.
+    const g = i - 1 < HEAD ? out[k - 1] : 0;
+    const c = i - 1 < T ? table[i - 1] : cs;
+    const x = out[k];
+    const y = out[k + 1];
+    out[k + 2] = x + dx;
+    out[k + 3] = y + dy;
+    out[k - 2] = x - dx;
+    out[k - 1] = y - dy;
+    dx = out[k - 4] - c * dx - g * dlx;
+    dy = out[k - 3] - c * dy - g * dly;
+  }
+  out[2] = x0 + dx;
+  out[3] = y0 + dy;
+  out[kL + 4] = x0 - dx;
+  out[kL + 5] = y0 - dy;
+  out[kL + 6] = x0;
+  out[kL + 7] = y0;
+}
+
 function forwardKnots(coords: Float64Array, n: number, knots: number, out: Float64Array, pre: boolean): boolean {
   const centripetal = knots === CENTRIPETAL;
   const L2 = 2 * (n - 1);
-  let sum = 0;
-  let min = Infinity;
-  // h_{n-1}, from a_{n-1} back to a_0.
+  // h_{n-1}, from a_{n-1} back to a_0, and h_0: rows n-1 and 0 need both.
   const Dlx = coords[0] - coords[L2];
   const Dly = coords[1] - coords[L2 + 1];
+  const D0x = coords[2] - coords[0];
+  const D0y = coords[3] - coords[1];
   let hB: number;
   let sB: number;
+  let h0: number;
+  let s0: number;
   if (pre) {
     hB = out[6 * n]; sB = hB * hB;
+    h0 = out[6]; s0 = h0 * h0;
   } else {
-    const q = Dlx * Dlx + Dly * Dly;
-    if (centripetal) { sB = Math.sqrt(q); hB = Math.sqrt(sB); } else { sB = q; hB = Math.sqrt(q); }
-    if (!(hB > H_LO && hB < H_HI)) return false;
+    const qB = Dlx * Dlx + Dly * Dly;
+    const q0 = D0x * D0x + D0y * D0y;
+    if (centripetal) {
+      sB = Math.sqrt(qB); hB = Math.sqrt(sB); s0 = Math.sqrt(q0); h0 = Math.sqrt(s0);
+    } else {
+      sB = qB; hB = Math.sqrt(qB); s0 = q0; h0 = Math.sqrt(q0);
+    }
     out[6 * n] = hB;
-    sum += hB;
-    min = hB;
+    out[6] = h0;
   }
-  let hp = hB;
-  let sp = sB;
-  let dpx = Dlx;
-  let dpy = Dly;
-  let Q = 1;
+  let sum = hB + h0;
+  let min = Math.min(hB, h0);
+  let max = Math.max(hB, h0);
+  // Row 0 times h_{n-1} h_0 (see open-system.ts): the corner h_0^2 h_{n-1} starts the border column.
+  let Q = 2 * (hB + h0) * hB * h0;
   let Qm = 1;
-  let Rx = 0;
-  let Ry = 0;
-  let G = 0;
-  let supPrev = 0;
+  let Rx = s0 * Dlx + sB * D0x;
+  let Ry = s0 * Dly + sB * D0y;
+  let G = s0 * hB;
+  let supPrev = sB * h0;
+  let inv = 1 / Q;
+  let rx = Rx * inv;
+  let ry = Ry * inv;
+  let g = G * inv;
+  let c = supPrev * inv;
+  out[2] = rx; out[3] = ry; out[4] = c; out[5] = g;
   // Row n-1's elimination for a unit leading coefficient: lam, and the sums M and P.
-  let lam = 1;
-  let M = 0;
-  let Px = 0;
-  let Py = 0;
-  let rx = 0;
-  let ry = 0;
-  let g = 0;
-  for (let i = 0, j = 0, k = 0; i < n - 1; i++, j += 2, k += 6) {
+  let M = g;
+  let Px = rx;
+  let Py = ry;
+  let lam = -c;
+  let hp = h0;
+  let sp = s0;
+  let dpx = D0x;
+  let dpy = D0y;
+  for (let i = 1, j = 2, k = 6; i < n - 2; i++, j += 2, k += 6) {
     const dx = coords[j + 2] - coords[j];
     const dy = coords[j + 3] - coords[j + 1];
     let h: number;
@@ -150,51 +273,76 @@ function forwardKnots(coords: Float64Array, n: number, knots: number, out: Float
     } else {
       const q = dx * dx + dy * dy;
       if (centripetal) { s = Math.sqrt(q); h = Math.sqrt(s); } else { s = q; h = Math.sqrt(q); }
-      if (!(h > H_LO && h < H_HI)) return false;
       out[k + 6] = h;
       sum += h;
-      if (h < min) min = h;
+      min = Math.min(min, h);
+      max = Math.max(max, h);
     }
-    // Row i times h_{i-1} h_i (see open-system.ts).
     const sub = s * hp;
     const sup = sp * h;
-    const diag = 2 * (hp + h) * hp * h;
-    const rhsx = s * dpx + sp * dx;
-    const rhsy = s * dpy + sp * dy;
-    if (i === 0) {
-      Q = diag; Rx = rhsx; Ry = rhsy; G = sub;
-    } else {
-      const Qn = diag * Q - sub * supPrev * Qm;
-      Rx = rhsx * Q - sub * Rx;
-      Ry = rhsy * Q - sub * Ry;
-      G = (i === n - 2 ? sup * Q : 0) - sub * G;
-      Qm = Q;
-      Q = Qn;
-      if (!(Q > Q_LO && Q < Q_HI)) {
-        const f = 1 / Q;
-        Qm *= f; Rx *= f; Ry *= f; G *= f;
-        Q = 1;
-      }
+    const Qn = 2 * (hp + h) * hp * h * Q - sub * supPrev * Qm;
+    Rx = (s * dpx + sp * dx) * Q - sub * Rx;
+    Ry = (s * dpy + sp * dy) * Q - sub * Ry;
+    G = -sub * G;
+    Qm = Q;
+    Q = Qn;
+    if (!(Q > Q_LO && Q < Q_HI)) {
+      const f = 1 / Q;
+      Qm *= f; Rx *= f; Ry *= f; G *= f;
+      Q = 1;
     }
-    const inv = 1 / Q;
+    inv = 1 / Q;
     rx = Rx * inv;
     ry = Ry * inv;
     g = G * inv;
-    const c = sup * Qm * inv;
+    c = sup * Qm * inv;
     out[k + 2] = rx; out[k + 3] = ry; out[k + 4] = c; out[k + 5] = g;
-    if (i < n - 2) {
-      M += lam * g;
-      Px += lam * rx;
-      Py += lam * ry;
-      lam = -lam * c;
-    }
+    M += lam * g;
+    Px += lam * rx;
+    Py += lam * ry;
+    lam = -lam * c;
     supPrev = sup;
     hp = h;
     sp = s;
     dpx = dx;
     dpy = dy;
   }
-  if (!pre && min < (1e-12 * sum) / n) return false;
+  // Row n-2 (n >= 3): its d_{n-1} entry h_{n-3}^2 h_{n-2} joins the border column.
+  {
+    const k = 6 * (n - 2);
+    const j = L2 - 2;
+    const dx = coords[j + 2] - coords[j];
+    const dy = coords[j + 3] - coords[j + 1];
+    let h: number;
+    let s: number;
+    if (pre) {
+      h = out[k + 6]; s = h * h;
+    } else {
+      const q = dx * dx + dy * dy;
+      if (centripetal) { s = Math.sqrt(q); h = Math.sqrt(s); } else { s = q; h = Math.sqrt(q); }
+      out[k + 6] = h;
+      sum += h;
+      min = Math.min(min, h);
+      max = Math.max(max, h);
+    }
+    const sub = s * hp;
+    const sup = sp * h;
+    // For n = 3 this row is row 1 and Q, Qm are still those of row 0.
+    const Qn = 2 * (hp + h) * hp * h * Q - sub * supPrev * Qm;
+    Rx = (s * dpx + sp * dx) * Q - sub * Rx;
+    Ry = (s * dpy + sp * dy) * Q - sub * Ry;
+    G = sup * Q - sub * G;
+    inv = 1 / Qn;
+    rx = Rx * inv;
+    ry = Ry * inv;
+    g = G * inv;
+    out[k + 2] = rx; out[k + 3] = ry; out[k + 5] = g;
+    hp = h;
+    sp = s;
+    dpx = dx;
+    dpy = dy;
+  }
+  if (!pre && !(min > H_LO && max < H_HI && min >= (1e-12 * sum) / n)) return false;
   // Row n-1 times h_{n-2} h_{n-1}; here hp = h_{n-2}, dp = D_{n-2}.
   const supL = sp * hB;
   const subL = sB * hp;
