@@ -9,7 +9,7 @@
 import { parse, write } from '../../src/tex/index.js';
 import { defaultStyle } from '../../src/figure/style.js';
 import type { Figure, Item } from '../../src/figure/types.js';
-import { consume, fmt, measure, printTable } from './measure.js';
+import { compare, consume, fmt, printTable } from './measure.js';
 
 const n = Number(process.argv[2] ?? 100_000);
 
@@ -24,7 +24,7 @@ function figureOf(item: Omit<Item, 'style'>): Figure {
   };
 }
 
-const opts = { samples: 7, minSampleMs: 0, warmupMs: 300 };
+const opts = { samples: 9, rounds: 3, minSampleMs: 0, warmupMs: 300 };
 const rows: (string | number)[][] = [['figure', 'op', 'TeX ms', 'JSON ms', 'TeX / JSON', 'chars']];
 for (const [name, item] of [
   [`\\PSline, ${n} points`, { type: 'polyline', closed: false }],
@@ -37,11 +37,12 @@ for (const [name, item] of [
   if (check.diagnostics.length || JSON.stringify(check.figures[0]) !== JSON.stringify(parse(tex).figures[0])) {
     throw new Error('benchmark figure did not read back cleanly');
   }
-  const w = measure(() => consume(write(f).length), opts);
-  const s = measure(() => consume(JSON.stringify(f).length), opts);
-  const p = measure(() => consume(parse(tex).figures.length), opts);
-  const j = measure(() => consume((JSON.parse(json) as Figure).items.length), opts);
-  rows.push([name, 'write / stringify', fmt(w.medianNs / 1e6), fmt(s.medianNs / 1e6), fmt(w.medianNs / s.medianNs, 2), tex.length]);
-  rows.push([name, 'parse / JSON.parse', fmt(p.medianNs / 1e6), fmt(j.medianNs / 1e6), fmt(p.medianNs / j.medianNs, 2), json.length]);
+  // interleaved rounds (compare): a noisy neighbour slows TeX and JSON alike
+  const w = compare(() => consume(JSON.stringify(f).length), { tex: () => consume(write(f).length) }, opts);
+  const p = compare(() => consume((JSON.parse(json) as Figure).items.length), { tex: () => consume(parse(tex).figures.length) }, opts);
+  for (const [op, m] of [['write / stringify', w], ['parse / JSON.parse', p]] as const) {
+    const t = m.results.tex;
+    rows.push([name, op, fmt(t.medianNs / 1e6), fmt(m.baseline.medianNs / 1e6), fmt(1 / t.speedup, 2), op.startsWith('write') ? tex.length : json.length]);
+  }
 }
-printTable(`PSpicture TeX I/O, medians of ${opts.samples} runs (node ${process.version})`, rows);
+printTable(`PSpicture TeX I/O, medians of ${opts.samples} runs in ${opts.rounds} interleaved rounds (node ${process.version})`, rows);
