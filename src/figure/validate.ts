@@ -79,7 +79,11 @@ export function assertFigure(x: unknown): asserts x is Figure {
   const problems = validateFigure(x);
   if (problems.length === 0) return;
   const text = problems.map((q) => `${q.path || '(figure)'}: ${q.message}`).join('; ');
-  const typeFault = problems.some((q) => /must be (an?|one of|true|false)\b/.test(q.message));
+  // a value of the wrong type (a string for a number, nothing for an object) is a TypeError;
+  // a value of the right type out of range (NaN, 40000, an unknown kind) a RangeError
+  const typeFault = problems.some((q) =>
+    /must be (an object|an array|a string|a pair|a style object|a dimension|true or false|a number or null)/.test(q.message) ||
+    (/must be a finite number, got /.test(q.message) && !/got (NaN|-?Infinity)$/.test(q.message)));
   throw new (typeFault ? TypeError : RangeError)(`assertFigure: not a valid Figure: ${text}`);
 }
 

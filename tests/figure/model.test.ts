@@ -70,6 +70,9 @@ describe('validateFigure', () => {
   it('assertFigure throws TypeError for wrong types, RangeError for values out of range', () => {
     expect(() => assertFigure(createFigure())).not.toThrow();
     expect(() => assertFigure(null)).toThrow(TypeError);
+    expect(() => assertFigure(withItem({ type: 'circle', x: '1' as never, y: 0, r: 1 }))).toThrow(TypeError);
+    expect(() => assertFigure(withItem({ type: 'circle', x: NaN, y: 0, r: 1 }))).toThrow(RangeError);
+    expect(() => assertFigure(withItem({ type: 'blob' as never }))).toThrow(RangeError);
     expect(() => assertFigure(withItem({ type: 'polyline', closed: false, points: [0, 0, 40000, 1] }))).toThrow(RangeError);
     expect(() => assertFigure(withItem({ type: 'polyline', closed: false, points: [0, 0, 40000, 1] }))).toThrow(/items\[0\]\.points\[2\]/);
   });
