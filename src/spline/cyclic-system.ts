@@ -263,7 +263,10 @@ function forwardKnots(coords: Float64Array, n: number, knots: number, out: Float
   let sp = s0;
   let dpx = D0x;
   let dpy = D0y;
-  for (let i = 1, j = 2, k = 6; i < n - 2; i++, j += 2, k += 6) {
+  let i = 1;
+  let j = 2;
+  let k = 6;
+  for (; i < n - 2 && (G !== 0 || lam !== 0); i++, j += 2, k += 6) {
     const dx = coords[j + 2] - coords[j];
     const dy = coords[j + 3] - coords[j + 1];
     let h: number;
@@ -301,6 +304,46 @@ function forwardKnots(coords: Float64Array, n: number, knots: number, out: Float
     Px += lam * rx;
     Py += lam * ry;
     lam = -lam * c;
+    supPrev = sup;
+    hp = h;
+    sp = s;
+    dpx = dx;
+    dpy = dy;
+  }
+  HEAD = i;
+  // The body: the border terms are exactly zero, an open spline's rows.
+  for (; i < n - 2; i++, j += 2, k += 6) {
+    const dx = coords[j + 2] - coords[j];
+    const dy = coords[j + 3] - coords[j + 1];
+    let h: number;
+    let s: number;
+    if (pre) {
+      h = out[k + 6]; s = h * h;
+    } else {
+      const q = dx * dx + dy * dy;
+      if (centripetal) { s = Math.sqrt(q); h = Math.sqrt(s); } else { s = q; h = Math.sqrt(q); }
+      out[k + 6] = h;
+      sum += h;
+      min = Math.min(min, h);
+      max = Math.max(max, h);
+    }
+    const sub = s * hp;
+    const sup = sp * h;
+    const Qn = 2 * (hp + h) * hp * h * Q - sub * supPrev * Qm;
+    Rx = (s * dpx + sp * dx) * Q - sub * Rx;
+    Ry = (s * dpy + sp * dy) * Q - sub * Ry;
+    Qm = Q;
+    Q = Qn;
+    if (!(Q > Q_LO && Q < Q_HI)) {
+      const f = 1 / Q;
+      Qm *= f; Rx *= f; Ry *= f;
+      Q = 1;
+    }
+    inv = 1 / Q;
+    rx = Rx * inv;
+    ry = Ry * inv;
+    c = sup * Qm * inv;
+    out[k + 2] = rx; out[k + 3] = ry; out[k + 4] = c;
     supPrev = sup;
     hp = h;
     sp = s;
@@ -378,7 +421,7 @@ function backSubstitute(coords: Float64Array, n: number, hasKnots: boolean, out:
     // Here d = d_i for the point i = k/6; read c_{i-1}, g_{i-1}, h_{i-1} before overwriting.
     const hb = hasKnots ? out[k] : 1;
     c = out[k - 2];
-    g = out[k - 1];
+    g = k - 6 < 6 * HEAD ? out[k - 1] : 0;
     const x = coords[j];
     const y = coords[j + 1];
     out[k] = x;
