@@ -18,7 +18,7 @@ import { h, typingInto } from './ui/dom.js';
 import styUrl from '../../public/pspictures.sty?url';
 
 declare global {
-  interface Window { pspictures?: { editor: Editor; view: CanvasView; exportPanel: ExportPanel } }
+  interface Window { pspictures?: { editor: Editor; view: CanvasView; exportPanel: ExportPanel; syncChrome: () => void } }
 }
 
 function restore(): { figure: ReturnType<typeof sineExample>; saved: ReturnType<typeof deserialize> | null; note: string } {
@@ -91,26 +91,24 @@ function start(): void {
   canvas.setAttribute('role', 'img');
   canvas.setAttribute('aria-label', 'Figure');
   canvas.setAttribute('aria-roledescription', 'drawing surface');
-  view.onFrame = () => inspector.refreshTable();
 
   // Chrome updates are batched into one animation frame too.
   let chromeRaf = 0;
   let lastFormat = editor.ui.exportFormat, lastPrecision = editor.ui.precision;
   let saveTimer = 0;
-  editor.subscribe((d) => {
-    if (d.chrome && !chromeRaf) {
-      chromeRaf = requestAnimationFrame(() => {
-        chromeRaf = 0;
-        toolbar.sync();
-        inspector.update();
-        status.update();
-        exportPanel.syncTabs();
-        if (editor.ui.exportFormat !== lastFormat || editor.ui.precision !== lastPrecision) {
-          lastFormat = editor.ui.exportFormat; lastPrecision = editor.ui.precision;
-          exportPanel.recompute();
-        }
-      });
+  const syncChrome = () => {
+    chromeRaf = 0;
+    toolbar.sync();
+    inspector.update();
+    status.update();
+    exportPanel.syncTabs();
+    if (editor.ui.exportFormat !== lastFormat || editor.ui.precision !== lastPrecision) {
+      lastFormat = editor.ui.exportFormat; lastPrecision = editor.ui.precision;
+      exportPanel.recompute();
     }
+  };
+  editor.subscribe((d) => {
+    if (d.chrome && !chromeRaf) chromeRaf = requestAnimationFrame(syncChrome);
     if (d.doc) {
       exportPanel.schedule();
       clearTimeout(saveTimer);
@@ -183,11 +181,9 @@ function start(): void {
     }).catch((e) => editor.setMessage(`The link's figure could not be read: ${(e as Error).message}`));
   }
 
-  window.pspictures = { editor, view, exportPanel };
+  window.pspictures = { editor, view, exportPanel, syncChrome };
   view.frame();
-  toolbar.sync();
-  inspector.update();
-  status.update();
+  syncChrome();
   document.documentElement.dataset.ready = 'true';
 }
 

@@ -49,7 +49,13 @@ async function pipe(bytes: Uint8Array, stream: CompressionStream | Decompression
 /** The hash of a share link: `#z=` deflated JSON, or `#j=` plain JSON where deflate is missing. */
 export async function encodeShare(figure: Figure): Promise<string> {
   const json = new TextEncoder().encode(figureToJSON(figure));
-  if (typeof CompressionStream === 'function') return `#z=${toBase64Url(await pipe(json, new CompressionStream('deflate-raw')))}`;
+  if (typeof CompressionStream === 'function') {
+    try {
+      return `#z=${toBase64Url(await pipe(json, new CompressionStream('deflate-raw')))}`;
+    } catch {
+      // A browser without deflate-raw: the plain form below.
+    }
+  }
   return `#j=${toBase64Url(json)}`;
 }
 

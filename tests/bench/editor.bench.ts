@@ -40,7 +40,7 @@ interface Row { n: number; median: number; p95: number; workMedian: number; work
 const rows: Row[] = [];
 for (const n of [10, 1000, 10000]) {
   const r = await page.evaluate(({ n, FRAMES }) => {
-    const { editor: ed, view, exportPanel } = window.pspictures!;
+    const { editor: ed, view, exportPanel, syncChrome } = window.pspictures!;
     const pts: number[] = [];
     for (let k = 0; k < n; k++) {
       const t = (k / (n - 1)) * 7;
@@ -65,6 +65,7 @@ for (const n of [10, 1000, 10000]) {
       const t0 = performance.now();
       ed.pointerMove({ x: s.x + 40 * Math.sin(a), y: s.y + 30 * (1 - Math.cos(a)), button: 0, pointerId: 1, pointerType: 'mouse' });
       view.frame();
+      syncChrome(); // toolbar, inspector and status line, as the page's own frame does
       work.push(performance.now() - t0);
       // Then wait for the raster work of both layers (a 1-pixel read), as the baseline does.
       fctx.getImageData(0, 0, 1, 1);
@@ -119,7 +120,7 @@ await site.close();
 
 const f = (v: number) => v.toFixed(2).padStart(8);
 console.log(`\nDrag one point of a natural spline, ${FRAMES} frames each, ms per frame (Chromium --disable-gpu: software raster).`);
-console.log('"work": pointer event, re-solve, Scene, both layers painted, points table. "+raster": then a 1-pixel read of each layer,');
+console.log('"work": pointer event, re-solve, Scene, both layers painted, toolbar/inspector/points table/status. "+raster": then a 1-pixel read of each layer,');
 console.log('which waits for the rasterisation. Baseline: the same curve stroked on a bare canvas, in the same page.');
 console.log('  points | work median    p95 | +raster median    p95 | figure overlay | baseline work  p95 | +raster   p95 | export text once after (updates during drag)');
 for (const r of rows) {

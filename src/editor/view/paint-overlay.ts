@@ -7,7 +7,7 @@ import type { Figure } from '../../figure/types.js';
 import type { Scene, ScenePath } from '../../figure/scene.js';
 import { Verb } from '../../figure/scene.js';
 import type { Camera } from '../coords.js';
-import { GUIDE0, GUIDE1, handleCoords, itemOffset } from '../items.js';
+import { GUIDE0, GUIDE1, handleCoords, handlePos, itemOffset } from '../items.js';
 import { draftPath, splinePath, tracePath } from '../lib.js';
 import type { UiState } from '../state.js';
 import type { ToolOverlay } from '../tools/tool.js';
@@ -53,6 +53,27 @@ function denseWindow(figure: Figure, i: number, handles: readonly { item: number
   if (n <= Math.max(200, (w + h) / 6)) return null;
   const mine = handles.filter((x) => x.item === i).map((x) => x.h);
   return (hn: number) => hn < 0 || mine.some((m) => Math.abs(m - hn) <= 3);
+}
+
+/** The selected handles of item `i` and their neighbours (three each side), with positions. */
+function nearHandles(figure: Figure, i: number, handles: readonly { item: number; h: number }[]): { hs: number[]; xy: number[] } {
+  const it = figure.items[i];
+  const [ox, oy] = itemOffset(figure, it);
+  const n = 'points' in it ? it.points.length / 2 : 0;
+  const want = new Set<number>();
+  for (const s of handles) {
+    if (s.item !== i) continue;
+    if (s.h < 0) { want.add(s.h); continue; }
+    for (let k = Math.max(0, s.h - 3); k <= Math.min(n - 1, s.h + 3); k++) want.add(k);
+  }
+  if (it.type === 'spline' && it.kind === 'directed' && it.guides) { want.add(GUIDE0); want.add(GUIDE1); }
+  const hs = [...want];
+  const xy: number[] = [];
+  for (const hn of hs) {
+    const [x, y] = handlePos(it, hn);
+    xy.push(x - ox, y - oy);
+  }
+  return { hs, xy };
 }
 
 /** Control polygon of a path's Bezier segments: a -> z, w -> b for each (segment s joins points s, s+1). */
@@ -139,11 +160,11 @@ export function paintOverlay(
   for (const i of items) {
     const it = figure.items[i];
     if (!it) continue;
-    const { hs, xy } = handleCoords(figure, it);
     const near = denseWindow(figure, i, sel.handles, w, h, cam.zoom);
+    // A dense curve shows only the handles near its selected points: no need to list them all.
+    const { hs, xy } = near ? nearHandles(figure, i, sel.handles) : handleCoords(figure, it);
     const r = 3.5 * px;
     for (let k = 0; k < hs.length; k++) {
-      if (near && !near(hs[k])) continue;
       const x = xy[2 * k], y = xy[2 * k + 1];
       if (x < x0 || x > x1 || y < y0 || y > y1) continue;
       const hnum = hs[k];
