@@ -1,6 +1,11 @@
 import { POW10, checkPrecision, slowFormat } from '../figure/number.js';
 
 const decoder = new TextDecoder();
+
+/** Node's Buffer when there is one (it is not needed: TextDecoder does the same, slower). */
+const NodeBuffer = (globalThis as unknown as {
+  Buffer?: { from(b: ArrayBufferLike, offset: number, length: number): { latin1Slice(start: number, end: number): string } };
+}).Buffer;
 const encoder = new TextEncoder();
 
 /**
@@ -13,6 +18,8 @@ const encoder = new TextEncoder();
 export class TextBuffer {
   private buf: Uint8Array;
   private len = 0;
+  /** Whether a byte above 127 was written (then the text is decoded as UTF-8). */
+  private wide = false;
   private readonly scale: number;
   /** The decimals `num` prints. */
   readonly precision: number;
@@ -47,7 +54,9 @@ export class TextBuffer {
   /** Appends any string (encoded as UTF-8). */
   text(s: string): this {
     this.reserve(s.length * 3);
+    const start = this.len;
     this.len += encoder.encodeInto(s, this.buf.subarray(this.len)).written;
+    if (!this.wide) for (let i = start; i < this.len; i++) if (this.buf[i] >= 128) this.wide = true;
     return this;
   }
 
@@ -58,32 +67,76 @@ export class TextBuffer {
     return this;
   }
 
-  /** Appends `x` printed as `formatNumber(x, precision)` would print it. */
-  num(x: number): this {
-    this.reserve(48);
+  /**
+   * Appends `x` printed as `formatNumber(x, precision)` would print it, then the character
+   * `after` if one is given (a separator: one call instead of two on the hot path).
+   */
+  num(x: number, after = -1): this {
+    if (this.len + 48 > this.buf.length) this.reserve(48);
     const buf = this.buf;
-    if (x === 0) {
-      buf[this.len++] = 48;
-      return this;
+    let len = this.len;
+    let a = x;
+    if (a < 0) {
+      a = -a;
+      buf[len] = 45; // '-', kept only if the number is not 0
     }
-    if (!Number.isFinite(x)) throw new RangeError(`formatNumber: x must be finite, got ${x}`);
-    const neg = x < 0;
-    const a = neg ? -x : x;
     const scale = this.scale;
     const s = a * scale;
+    // Below 2^31 the whole number fits int32 arithmetic (the common case: coordinates).
+    if (s < 2147483647) {
+      let n = Math.floor(s);
+      const d = s - n - 0.5;
+      const tol = s * 2.3e-16;
+      if (d > tol) n += 1;
+      else if (d >= -tol) return this.slow(x, after);
+      if (n === 0) {
+        buf[this.len++] = 48;
+        if (after >= 0) buf[this.len++] = after;
+        return this;
+      }
+      if (x < 0) len++;
+      n |= 0;
+      const ip = (n / scale) | 0;
+      let f = n - ip * scale;
+      // integer part, right to left
+      let digits = ip < 10 ? 1 : ip < 100 ? 2 : ip < 1000 ? 3 : ip < 10000 ? 4 : ip < 100000 ? 5 : ip < 1000000 ? 6 : ip < 10000000 ? 7 : ip < 100000000 ? 8 : ip < 1000000000 ? 9 : 10;
+      let end = len + digits;
+      for (let i = end - 1, w = ip; i >= len; i--) {
+        const q = (w / 10) | 0;
+        buf[i] = 48 + w - q * 10;
+        w = q;
+      }
+      len = end;
+      if (f !== 0) {
+        digits = this.precision;
+        let q = (f / 10) | 0;
+        while (f - q * 10 === 0) {
+          f = q;
+          q = (f / 10) | 0;
+          digits--;
+        }
+        buf[len++] = 46;
+        end = len + digits;
+        for (let i = end - 1; i >= len; i--) {
+          q = (f / 10) | 0;
+          buf[i] = 48 + f - q * 10;
+          f = q;
+        }
+        len = end;
+      }
+      if (after >= 0) buf[len++] = after;
+      this.len = len;
+      return this;
+    }
+    if (x !== x || a === Infinity) throw new RangeError(`formatNumber: x must be finite, got ${x}`);
     // Same argument as formatNumber: below 2^50 only a near-tie is in doubt.
-    if (s >= 1125899906842624) return this.ascii(slowFormat(x, this.precision));
+    if (s >= 1125899906842624) return this.slow(x, after);
     let n = Math.floor(s);
     const d = s - n - 0.5;
     const tol = s * 2.3e-16;
     if (d > tol) n += 1;
-    else if (d >= -tol) return this.ascii(slowFormat(x, this.precision));
-    if (n === 0) {
-      buf[this.len++] = 48;
-      return this;
-    }
-    let len = this.len;
-    if (neg) buf[len++] = 45;
+    else if (d >= -tol) return this.slow(x, after);
+    if (x < 0) len++;
     const ip = Math.floor(n / scale);
     let f = n - ip * scale;
     len = writeInt(buf, len, ip);
@@ -94,7 +147,6 @@ export class TextBuffer {
         digits--;
       }
       buf[len++] = 46;
-      // The digits of f, right-aligned in `digits` places, leading zeros included.
       const end = len + digits;
       for (let i = end - 1; i >= len; i--) {
         const q = Math.floor(f / 10);
@@ -103,13 +155,19 @@ export class TextBuffer {
       }
       len = end;
     }
+    if (after >= 0) buf[len++] = after;
     this.len = len;
     return this;
   }
 
+  private slow(x: number, after: number): this {
+    this.ascii(slowFormat(x, this.precision));
+    return after >= 0 ? this.char(after) : this;
+  }
+
   /** Appends `x y` (two numbers and a space between). */
   pair(x: number, y: number): this {
-    return this.num(x).char(32).num(y);
+    return this.num(x, 32).num(y);
   }
 
   /** The number of bytes written so far. */
@@ -119,6 +177,8 @@ export class TextBuffer {
 
   /** Everything written, as a string. */
   toString(): string {
+    // Node's Buffer copies one-byte text into a string at memcpy speed; TextDecoder elsewhere.
+    if (!this.wide && NodeBuffer) return NodeBuffer.from(this.buf.buffer, 0, this.len).latin1Slice(0, this.len);
     return decoder.decode(this.buf.subarray(0, this.len));
   }
 }

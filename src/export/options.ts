@@ -56,3 +56,10 @@ export function arcSweep(a1: number, a2: number, clockwise: boolean): number {
   else if (clockwise && end > a1) end -= 360 * Math.ceil((end - a1) / 360);
   return end - a1;
 }
+
+/** @internal a first size for the output buffer: enough for the paths' numbers, so it rarely grows */
+export function capacityFor(scene: Scene, precision: number): number {
+  let n = 0;
+  for (const e of scene.elements) n += e.type === 'path' ? e.coords.length : e.type === 'raw' ? e.code.length : 20;
+  return Math.min(2 ** 30, 4096 + n * (precision + 10));
+}

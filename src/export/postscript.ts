@@ -6,7 +6,7 @@
 import { Verb } from '../figure/scene.js';
 import type { Scene, ScenePath, SceneStroke } from '../figure/scene.js';
 import { TextBuffer } from './buffer.js';
-import { checkScene, resolveOptions, type ExportOptions } from './options.js';
+import { capacityFor, checkScene, resolveOptions, type ExportOptions } from './options.js';
 import { writeEpsLabels } from './postscript-labels.js';
 
 /**
@@ -19,7 +19,7 @@ import { writeEpsLabels } from './postscript-labels.js';
 export function toPostScript(scene: Scene, options?: ExportOptions): string {
   checkScene(scene, 'toPostScript');
   const { precision, scale } = resolveOptions(options, 'toPostScript');
-  const b = new TextBuffer(precision);
+  const b = new TextBuffer(precision, capacityFor(scene, precision));
   b.ascii('% pspictures: the PostScript of a PSpicture, as the package ships it in its \\special\n');
   b.ascii('% (origin at the picture box\'s lower-left corner, in units of \\PSunit)\n');
   writeSetup(scene, b, scale, 0);
@@ -41,7 +41,7 @@ export function toEPS(scene: Scene, options?: ExportOptions & { title?: string }
   const s = scene.unitBp * scale;
   const w = (box.width + 2 * margin) * s;
   const h = (box.height + 2 * margin) * s;
-  const b = new TextBuffer(precision);
+  const b = new TextBuffer(precision, capacityFor(scene, precision));
   const title = (options?.title ?? 'PSpicture').replace(/[\r\n]+/g, ' ');
   b.ascii('%!PS-Adobe-3.0 EPSF-3.0\n');
   b.ascii(`%%BoundingBox: 0 0 ${Math.ceil(w - 1e-9)} ${Math.ceil(h - 1e-9)}\n`);
@@ -135,16 +135,16 @@ export function writePathCode(p: ScenePath, b: TextBuffer): void {
   for (let i = 0; i < verbs.length; i++) {
     switch (verbs[i]) {
       case Verb.Move:
-        b.num(coords[k]).char(32).num(coords[k + 1]).ascii(' moveto\n');
+        b.num(coords[k], 32).num(coords[k + 1]).ascii(' moveto\n');
         k += 2;
         break;
       case Verb.Line:
-        b.num(coords[k]).char(32).num(coords[k + 1]).ascii(' lineto\n');
+        b.num(coords[k], 32).num(coords[k + 1]).ascii(' lineto\n');
         k += 2;
         break;
       case Verb.Curve:
-        b.num(coords[k]).char(32).num(coords[k + 1]).char(32).num(coords[k + 2]).char(32)
-          .num(coords[k + 3]).char(32).num(coords[k + 4]).char(32).num(coords[k + 5]).ascii(' curveto\n');
+        b.num(coords[k], 32).num(coords[k + 1], 32).num(coords[k + 2], 32)
+          .num(coords[k + 3], 32).num(coords[k + 4], 32).num(coords[k + 5]).ascii(' curveto\n');
         k += 6;
         break;
       case Verb.Close:
@@ -152,8 +152,8 @@ export function writePathCode(p: ScenePath, b: TextBuffer): void {
         break;
       case Verb.Arc:
       case Verb.ArcN:
-        b.num(coords[k]).char(32).num(coords[k + 1]).char(32).num(coords[k + 2]).char(32)
-          .num(coords[k + 3]).char(32).num(coords[k + 4]).ascii(verbs[i] === Verb.Arc ? ' arc\n' : ' arcn\n');
+        b.num(coords[k], 32).num(coords[k + 1], 32).num(coords[k + 2], 32)
+          .num(coords[k + 3], 32).num(coords[k + 4]).ascii(verbs[i] === Verb.Arc ? ' arc\n' : ' arcn\n');
         k += 5;
         break;
       default:

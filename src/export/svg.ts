@@ -5,7 +5,7 @@
  */
 import type { Scene, ScenePath } from '../figure/scene.js';
 import { TextBuffer } from './buffer.js';
-import { checkScene, labelBaselineShift, labelFontSize, resolveOptions, type ExportOptions } from './options.js';
+import { capacityFor, checkScene, labelBaselineShift, labelFontSize, resolveOptions, type ExportOptions } from './options.js';
 import { writeSvgPathData } from './svg-path.js';
 
 /** Options of `toSVG`. */
@@ -23,7 +23,7 @@ export interface SVGOptions extends ExportOptions {
 export function toSVG(scene: Scene, options?: SVGOptions): string {
   checkScene(scene, 'toSVG');
   const { precision, scale, margin } = resolveOptions(options, 'toSVG');
-  const b = new TextBuffer(precision);
+  const b = new TextBuffer(precision, capacityFor(scene, precision));
   if (options?.bare) {
     for (const e of scene.elements) if (e.type === 'path') writePath(e, b);
     return b.toString();
@@ -52,7 +52,7 @@ export function toSVG(scene: Scene, options?: SVGOptions): string {
 export function svgPathData(scene: Scene, options?: Pick<ExportOptions, 'precision'>): string {
   checkScene(scene, 'svgPathData');
   const { precision } = resolveOptions(options, 'svgPathData');
-  const b = new TextBuffer(precision);
+  const b = new TextBuffer(precision, capacityFor(scene, precision));
   for (const e of scene.elements) if (e.type === 'path') writeSvgPathData(e, b);
   return b.toString();
 }

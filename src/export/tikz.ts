@@ -7,7 +7,7 @@ import { Verb } from '../figure/scene.js';
 import type { Scene, ScenePath, SceneLabel } from '../figure/scene.js';
 import { labelBody } from '../figure/resolve-labels.js';
 import { TextBuffer } from './buffer.js';
-import { arcSweep, checkScene, resolveOptions, type ExportOptions } from './options.js';
+import { arcSweep, capacityFor, checkScene, resolveOptions, type ExportOptions } from './options.js';
 
 const DEG = Math.PI / 180;
 
@@ -20,7 +20,7 @@ const DEG = Math.PI / 180;
 export function toTikZ(scene: Scene, options?: ExportOptions): string {
   checkScene(scene, 'toTikZ');
   const { precision, scale, margin } = resolveOptions(options, 'toTikZ');
-  const b = new TextBuffer(precision);
+  const b = new TextBuffer(precision, capacityFor(scene, precision));
   const s = scene.unitBp * scale;
   const { box } = scene;
   b.ascii('% pspictures: TikZ of a PSpicture (needs \\usepackage{tikz}); 1 unit = \\PSunit\n');
@@ -36,8 +36,8 @@ export function toTikZ(scene: Scene, options?: ExportOptions): string {
       }
     }
   }
-  b.ascii('\\useasboundingbox (').num(box.x - margin).char(44).num(box.y - margin).ascii(') rectangle (')
-    .num(box.x + box.width + margin).char(44).num(box.y + box.height + margin).ascii(');\n');
+  b.ascii('\\useasboundingbox (').num(box.x - margin, 44).num(box.y - margin).ascii(') rectangle (')
+    .num(box.x + box.width + margin, 44).num(box.y + box.height + margin).ascii(');\n');
   const color = (g: number) => (g === 0 ? 'black' : grays.get(g)!);
   for (const e of scene.elements) {
     if (e.type === 'path') writePath(e, b, s, color);
@@ -77,7 +77,7 @@ export function writePathData(p: ScenePath, b: TextBuffer): void {
   const { verbs, coords } = p;
   let k = 0;
   let current = false;
-  const pt = (x: number, y: number) => b.char(40).num(x).char(44).num(y).char(41);
+  const pt = (x: number, y: number) => b.char(40).num(x, 44).num(y).char(41);
   for (let i = 0; i < verbs.length; i++) {
     switch (verbs[i]) {
       case Verb.Move:
@@ -130,7 +130,7 @@ function writeNode(l: SceneLabel, b: TextBuffer): void {
   const body = labelBody(l.tex);
   b.ascii('\\node[anchor=').ascii(ANCHORS[l.baseline][l.anchor]).ascii(',inner sep=0pt,outer sep=0pt');
   if (l.rotate !== 0) b.ascii(',rotate=').num(-l.rotate); // TikZ turns counter-clockwise
-  b.ascii('] at (').num(l.x).char(44).num(l.y).ascii(') {').text(body);
+  b.ascii('] at (').num(l.x, 44).num(l.y).ascii(') {').text(body);
   // A `%` in the TeX comments out the rest of its line: close the node on a line of its own.
   b.ascii(/%/.test(body) ? '\n};\n' : '};\n');
 }

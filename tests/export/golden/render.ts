@@ -10,6 +10,9 @@ export function renderGolden(): [string, string][] {
   const out: [string, string][] = [];
   for (const [name, figure] of Object.entries(EXAMPLES)) {
     const scene = resolve(figure);
+    // A golden file of a half-drawn picture is worse than none (only \PS show is expected raw).
+    const unexpected = scene.warnings.filter((w) => !w.message.startsWith('\\PS code passed through'));
+    if (unexpected.length > 0) throw new Error(`${name}: ${unexpected.map((w) => w.message).join('; ')}`);
     for (const [ext, f] of Object.entries(GOLDEN_FORMATS)) out.push([`${name}.${ext}`, f(scene)]);
   }
   return out;
