@@ -298,7 +298,8 @@ export class Reader extends Scanner {
     if (s.charCodeAt(k) === 61 /* = */) k = this.skipSpaces(k + 1);
     const r = scanDimen(s, k);
     if ('error' in r) {
-      this.error(`\\${name}=: ${r.error}`, r.at);
+      // outside a picture this may be \the\PSunit or the like in the text: only a warning
+      (this.pic ? this.error : this.warn).call(this, `\\${name}=: ${r.error}`, r.at);
       return Math.max(k, r.at);
     }
     let d = this.resolve(r, k, name);
