@@ -64,10 +64,15 @@ export function solveCyclicSystem(coords: Float64Array, n: number, knots: number
 const CLOSED_TABLE = settleTable(0.25);
 
 /**
- * Rows below HEAD carry a nonzero border coefficient g_i (or a nonzero leading coefficient of
- * row n-1); from HEAD to n-3 both are exactly zero (they decay geometrically and underflow), so
- * those rows are solved as an open spline's. Exact: a product with zero stays zero.
+ * Rows below HEAD carry a border coefficient g_i or a leading coefficient lambda of row n-1;
+ * both decay geometrically (by about 1/4 a row). Once one falls below TINY = 2^-400 (1e-120,
+ * relative to its start at about 1) it is set to zero, and from HEAD on, where both are zero,
+ * the rows are solved as an open spline's. What is dropped lies some hundred orders of
+ * magnitude below the rounding error, and the products never reach the subnormal range, where
+ * this CPU's arithmetic is a hundred times slower.
  */
+const TINY = 2 ** -400;
+
 let HEAD = 0;
 
 /** Uniform knots: c_i from the table, a_i written into place, r_i and g_i kept in the z, w slots. */
@@ -96,12 +101,14 @@ function forwardUniform(coords: Float64Array, n: number, out: Float64Array): voi
     rx = (coords[j + 2] - coords[j - 2] - rx) * c;
     ry = (coords[j + 3] - coords[j - 1] - ry) * c;
     g = -g * c;
+    if (g < TINY && g > -TINY) g = 0;
     out[k] = coords[j]; out[k + 1] = coords[j + 1];
     out[k + 2] = rx; out[k + 3] = ry; out[k + 5] = g;
     mu -= lam * g;
     rhox -= lam * rx;
     rhoy -= lam * ry;
     lam = -lam * c;
+    if (lam < TINY && lam > -TINY) lam = 0;
   }
   HEAD = i;
   // The body: g = lam = 0, an open spline's rows (two at a time once c is constant).
@@ -298,12 +305,14 @@ function forwardKnots(coords: Float64Array, n: number, knots: number, out: Float
     rx = Rx * inv;
     ry = Ry * inv;
     g = G * inv;
+    if (g < TINY && g > -TINY) { g = 0; G = 0; }
     c = sup * Qm * inv;
     out[k + 2] = rx; out[k + 3] = ry; out[k + 4] = c; out[k + 5] = g;
     M += lam * g;
     Px += lam * rx;
     Py += lam * ry;
     lam = -lam * c;
+    if (lam < TINY && lam > -TINY) lam = 0;
     supPrev = sup;
     hp = h;
     sp = s;
