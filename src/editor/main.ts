@@ -63,7 +63,8 @@ function start(): void {
       catch { editor.setMessage('Share link in the address bar'); }
     },
     showHelp: () => (help ??= helpDialog(editor)).showModal(),
-    editLabel: () => inspector.focusLabel(),
+    // After the press that placed the label: the browser focuses the canvas on mousedown.
+    editLabel: () => { setTimeout(() => inspector.focusLabel(), 0); editor.setMessage('Type the label\u2019s TeX, then Enter'); },
   };
 
   const editor = new Editor({ figure, host, viewport: { width: 0, height: 0 } });

@@ -12,6 +12,7 @@ import { draftPath, splinePath, tracePath } from '../lib.js';
 import type { UiState } from '../state.js';
 import type { ToolOverlay } from '../tools/tool.js';
 import { combTeeth } from './comb.js';
+import { labelBox } from '../hit.js';
 import { sceneTransform } from './paint-figure.js';
 import { traceScenePath } from './trace.js';
 
@@ -98,7 +99,7 @@ function traceControl(p: ScenePath, ctx: CanvasRenderingContext2D, near: ((h: nu
 
 export function paintOverlay(
   ctx: CanvasRenderingContext2D, figure: Figure, scene: Scene, ui: UiState, tool: ToolOverlay | null,
-  w: number, h: number, dpr: number, col: OverlayColors,
+  w: number, h: number, dpr: number, col: OverlayColors, em = 0.35,
 ): void {
   const cam: Camera = ui.camera;
   ctx.setTransform(1, 0, 0, 1, 0, 0);
@@ -151,6 +152,17 @@ export function paintOverlay(
       ctx.stroke();
       ctx.setLineDash([]);
     }
+  }
+
+  // Selected labels: a dashed box around their text.
+  for (const el of scene.elements) {
+    if (el.type !== 'label' || !items.has(el.item)) continue;
+    const b = labelBox(el.x, el.y, el.text, el.anchor, em);
+    ctx.setLineDash([3 * px, 2 * px]);
+    ctx.strokeStyle = col.accent;
+    ctx.lineWidth = px;
+    ctx.strokeRect(b.x0 - 2 * px, b.y0 - 2 * px, b.x1 - b.x0 + 4 * px, b.y1 - b.y0 + 4 * px);
+    ctx.setLineDash([]);
   }
 
   // Handles of the selected items (culled to the viewport, one path for all).
