@@ -157,4 +157,30 @@ describe.skipIf(!HAVE)('pspictures.sty in real TeX', () => {
     expect(maxDiff(curveData(c), spline(pts).data)).toBeLessThan(texTolerance(pts));
     expect(norm(code)).toContain('0.0 0.0 moveto 32767.0 100.0 lineto -32767.0 20000.0 lineto 12345.67798 -32000.0 lineto 30000.0 30000.0 lineto stroke');
   });
+
+  it.each(['tex', 'latex'] as const)('the picture is a box of exactly its size, labels or not (%s)', async (engine) => {
+    const pic = `\\PSunit=1cm \\PSpicture{3\\PSunit}{2\\PSunit}\\llcoords{-1 -1}\\LTX{left}{-2 5}\\RTX{right}{0 0}\\CTX{$\\sum$}{1 1}
+\\TX{\\hss x\\hss}{0 -3}\\rotateRTX{30}{turned}{0 0}\\putTeXmarks\\PSline{0 0 1 1}\\TeXmark{-1 -1}\\endPSpicture`;
+    const env = engine === 'latex' ? `\\setbox2=\\hbox{\\begin{PSpicture}{1cm}{1cm}\\PSline{0 0 1 1}\\end{PSpicture}}\\message{[env \\the\\wd2,\\the\\ht2,\\the\\dp2]}` : '';
+    const body = `\\setbox0=\\hbox{${pic}}\\message{[box \\the\\wd0,\\the\\ht0,\\the\\dp0]}${env}\\box0`;
+    const { dir, remove } = workDir();
+    dirs.push(remove);
+    const r = await runTex(engine, dir, 'box', engine === 'latex' ? latexPage(body, 200, 200) : plainPage(body, 200, 200));
+    if (!r.ok) throw new Error(r.errors);
+    expect(r.log.replace(/\n/g, '')).toContain('[box 85.35823pt,56.90549pt,0.0pt]');
+    if (engine === 'latex') expect(r.log.replace(/\n/g, '')).toContain('[env 28.45274pt,28.45274pt,0.0pt]');
+    // the special sits at the box's lower-left corner: the \\llcoords translate comes first
+    const [code] = specials(await dvips(dir, 'box'));
+    expect(norm(code)).toMatch(/setlinewidth 1\.0 1\.0 translate newpath 0\.0 0\.0 moveto 1\.0 1\.0 lineto stroke$/);
+  });
+
+  it('subpaths: \\longpath joins the curves with lineto into one path', async () => {
+    const [code] = await compile('tex', `{\\PSpicture{4bp}{3bp}\\subpaths\\PS{newpath}\\longpath{0.5 0.5}\\PSline{1 0.5 3.5 0.5}
+\\spline{3.5 1 2 2.5 0.5 1}\\PScline{1 2 2 2 2 3}\\shortpaths\\PScline{1.5 1 2.5 1 2 1.8}
+\\PS{gsave 0.5 setgray eofill grestore stroke}\\normalpaths\\PSline{0 0 1 1}\\endPSpicture}`);
+    const c = norm(code);
+    expect(c).toContain('newpath 0.5 0.5 moveto 1.0 0.5 lineto 3.5 0.5 lineto 3.5 1.0 lineto');
+    expect(c).toContain('1.0 2.0 lineto 2.0 2.0 lineto 2.0 3.0 lineto 1.0 2.0 lineto 1.5 1.0 moveto');
+    expect(c).toContain('2.0 1.8 lineto closepath gsave 0.5 setgray eofill grestore stroke newpath 0.0 0.0 moveto 1.0 1.0 lineto stroke');
+  });
 });
