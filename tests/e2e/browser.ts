@@ -32,15 +32,29 @@ export async function buildAndServe(): Promise<{ url: string; close: () => Promi
   const { build } = await import('vite');
   await build({ configFile: join(root, 'vite.config.ts'), logLevel: 'warn', build: { outDir: join(out, 'sub'), emptyOutDir: true } });
   const srv = await serveStatic(out);
-  return { url: `${srv.url}sub/`, close: async () => { await srv.close(); rmSync(out, { recursive: true, force: true }); } };
+  srv.server.unref();
+  return { url: `${srv.url}sub/`, close: async () => { rmSync(out, { recursive: true, force: true }); await srv.close(); } };
+}
+
+let shared: Promise<{ url: string; close: () => Promise<void> }> | null = null;
+
+/** One built site for all the browser tests of a file (built on first use, removed at exit). */
+export function sharedSite(): Promise<{ url: string; close: () => Promise<void> }> {
+  if (!shared) {
+    shared = buildAndServe().then((site) => {
+      process.once('exit', () => { void site.close(); });
+      return { url: site.url, close: async () => {} };
+    });
+  }
+  return shared;
 }
 
 /** A persistent context (a fresh user data dir: local storage survives reloads within it). */
-export async function launch(opts: { colorScheme?: 'light' | 'dark'; width?: number; height?: number } = {}): Promise<{ context: BrowserContext; close: () => Promise<void> }> {
+export async function launch(opts: { colorScheme?: 'light' | 'dark'; width?: number; height?: number; hasTouch?: boolean } = {}): Promise<{ context: BrowserContext; close: () => Promise<void> }> {
   const dir = mkdtempSync(join(tmpdir(), 'pspictures-chromium-'));
   const context = await chromium.launchPersistentContext(dir, {
     executablePath: CHROMIUM, args: ARGS, headless: true,
-    viewport: { width: opts.width ?? 1280, height: opts.height ?? 800 }, colorScheme: opts.colorScheme ?? 'light',
+    viewport: { width: opts.width ?? 1280, height: opts.height ?? 800 }, colorScheme: opts.colorScheme ?? 'light', hasTouch: opts.hasTouch ?? false,
   });
   return { context, close: async () => { await context.close(); rmSync(dir, { recursive: true, force: true }); } };
 }

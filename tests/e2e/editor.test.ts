@@ -5,7 +5,7 @@
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
 import { readFileSync } from 'node:fs';
 import type { BrowserContext, Page } from 'playwright-core';
-import { browserAvailable, buildAndServe, launch } from './browser.js';
+import { browserAvailable, sharedSite, launch } from './browser.js';
 import { darkestNear, decodePng, lumaAt } from './png.js';
 
 const run = browserAvailable();
@@ -38,7 +38,7 @@ describe.skipIf(!run)('editor in Chromium', () => {
   const errors: string[] = [];
 
   beforeAll(async () => {
-    site = await buildAndServe();
+    site = await sharedSite();
     browser = await launch();
     await browser.context.grantPermissions(['clipboard-read', 'clipboard-write'], { origin: new URL(site.url).origin });
     page = browser.context.pages()[0] ?? await browser.context.newPage();
@@ -207,9 +207,53 @@ describe.skipIf(!run)('editor in Chromium', () => {
   });
 });
 
+describe.skipIf(!run)('editor in Chromium, touch and pen', () => {
+  it('a tap selects a point, a pen drags it, two fingers pinch-zoom', async () => {
+    const site = await sharedSite();
+    const b = await launch({ hasTouch: true });
+    try {
+      const page = b.context.pages()[0] ?? await b.context.newPage();
+      await page.goto(site.url);
+      await page.waitForSelector('html[data-ready]');
+      const p = await splinePoints(page);
+      const s = await pagePoint(page, p[4], p[5]);
+      await page.touchscreen.tap(s.x, s.y);
+      await page.waitForFunction(() => window.pspictures!.editor.ui.selection.handles.length === 1);
+      // A pen drag, as the browser delivers it: Pointer Events with pointerType "pen".
+      const t = await pagePoint(page, p[4] + 0.4, p[5] - 0.4);
+      await page.evaluate(([a, b]) => {
+        const el = window.pspictures!.view.overlayCanvas;
+        const ev = (type: string, x: number, y: number) => el.dispatchEvent(new PointerEvent(type, { pointerId: 7, pointerType: 'pen', clientX: x, clientY: y, button: 0, buttons: 1, bubbles: true, isPrimary: true }));
+        ev('pointerdown', a.x, a.y);
+        for (let i = 1; i <= 5; i++) ev('pointermove', a.x + ((b.x - a.x) * i) / 5, a.y + ((b.y - a.y) * i) / 5);
+        ev('pointerup', b.x, b.y);
+      }, [s, t] as const);
+      const q = await splinePoints(page);
+      expect(Math.abs(q[4] - (p[4] + 0.4))).toBeLessThan(0.11); // on the 0.2 grid
+      expect(await page.evaluate(() => window.pspictures!.editor.store.undoDepth)).toBe(1);
+      // Two touch pointers moving apart zoom in about their midpoint.
+      const z0 = await page.evaluate(() => window.pspictures!.editor.ui.camera.zoom);
+      await page.evaluate(() => {
+        const el = window.pspictures!.view.overlayCanvas;
+        const r = el.getBoundingClientRect();
+        const ev = (type: string, id: number, x: number) => el.dispatchEvent(new PointerEvent(type, { pointerId: id, pointerType: 'touch', clientX: r.left + x, clientY: r.top + 300, button: 0, bubbles: true }));
+        ev('pointerdown', 11, 400); ev('pointerdown', 12, 500);
+        ev('pointermove', 12, 550); ev('pointermove', 11, 350);
+        ev('pointerup', 12, 550); ev('pointerup', 11, 350);
+      });
+      const z1 = await page.evaluate(() => window.pspictures!.editor.ui.camera.zoom);
+      expect(z1 / z0).toBeCloseTo(2, 1);
+      expect(await page.evaluate(() => window.pspictures!.editor.store.undoDepth)).toBe(1);
+    } finally {
+      await b.close();
+      await site.close();
+    }
+  });
+});
+
 describe.skipIf(!run)('editor in Chromium, dark mode', () => {
   it('darkens the chrome and keeps the paper white', async () => {
-    const site = await buildAndServe();
+    const site = await sharedSite();
     const b = await launch({ colorScheme: 'dark' });
     try {
       const page = b.context.pages()[0] ?? await b.context.newPage();

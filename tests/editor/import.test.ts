@@ -20,6 +20,25 @@ describe('import', () => {
     expect(ed.figure.items.length).toBe(6);
   });
 
+  it('items under another \\llcoords are edited where they are drawn', () => {
+    const { ed } = makeEditor();
+    ed.importTeX(example('circles.tex'));
+    const k = ed.figure.items.findLastIndex((i) => i.type === 'spline');
+    const path = ed.scene.elements.find((e) => e.type === 'path' && e.item === k && e.role === 'curve');
+    if (!path || path.type !== 'path') throw new Error('no curve');
+    const [x, y] = [path.coords[0], path.coords[1]]; // where a_1 is drawn
+    const s = ed.docToScreen(x, y);
+    expect(ed.hitHandle(s)).toEqual({ item: k, h: 0 });
+    ed.pointerDown({ x: s.x, y: s.y, button: 0 });
+    const t = ed.docToScreen(x + 0.4, y + 0.2);
+    ed.pointerMove({ x: t.x, y: t.y, button: 0 });
+    ed.pointerUp({ x: t.x, y: t.y, button: 0 });
+    const moved = ed.scene.elements.find((e) => e.type === 'path' && e.item === k && e.role === 'curve');
+    if (!moved || moved.type !== 'path') throw new Error('no curve');
+    expect(moved.coords[0]).toBeCloseTo(x + 0.4, 9);
+    expect(moved.coords[1]).toBeCloseTo(y + 0.2, 9);
+  });
+
   it('every bundled example imports without errors and draws something', () => {
     for (const name of ['sine.tex', 'circles.tex', 'cosine-directed.tex', 'square.tex', 'dirty-trick.tex']) {
       const { ed } = makeEditor();

@@ -127,7 +127,7 @@ export class CanvasView {
     });
     el.addEventListener('pointerdown', (e) => {
       el.focus({ preventScroll: true });
-      el.setPointerCapture(e.pointerId);
+      try { el.setPointerCapture(e.pointerId); } catch { /* a synthetic or already released pointer */ }
       if (e.button === 1) e.preventDefault();
       ed.pointerDown(input(e));
       this.cursor();
