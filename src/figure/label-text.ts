@@ -25,6 +25,8 @@ const SYMBOLS: Record<string, string> = {
   tan: 'tan', log: 'log', ln: 'ln', exp: 'exp', lim: 'lim', max: 'max', min: 'min',
 };
 
+const OPERATORS: ReadonlySet<string> = new Set(['sin', 'cos', 'tan', 'log', 'ln', 'exp', 'lim', 'max', 'min']);
+
 /**
  * Commands dropped with nothing in their place (their argument, if any, is kept); unknown
  * commands are dropped the same way. Listed for the reader of this file.
@@ -82,6 +84,8 @@ function convert(s: string, i: number, inGroup: boolean): [string, number] {
         } else if (Object.prototype.hasOwnProperty.call(SYMBOLS, name)) out += SYMBOLS[name];
         // DROPPED_COMMANDS and unknown commands leave nothing (a following group's text stays)
         while (i < s.length && s[i] === ' ') i++;
+        // TeX sets a thin space after an operator name such as \sin before its argument.
+        if (OPERATORS.has(name) && i < s.length && /[A-Za-z0-9\\]/.test(s[i])) out += ' ';
       } else {
         const e = s[i + 1] ?? '';
         out += e === ',' || e === ';' || e === ':' || e === '!' || e === ' ' || e === '/' ? (e === '!' || e === '/' ? '' : ' ') : e;

@@ -19,6 +19,8 @@ describe('texToText', () => {
     ['$2\\pi$', '2π'],
     ['pages 1--2', 'pages 1–2'],
     ['\\unknowncommand x', 'x'],
+    ['$x=\\sin t$\\hss', 'x=sin t'],
+    ['$\\sin\\alpha + \\log(x)$', 'sin α + log(x)'],
     ['', ''],
   ];
   for (const [tex, text] of cases) {
