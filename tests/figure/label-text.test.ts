@@ -20,7 +20,7 @@ describe('texToText', () => {
     ['pages 1--2', 'pages 1–2'],
     ['\\unknowncommand x', 'x'],
     ['$x=\\sin t$\\hss', 'x=sin t'],
-    ['$\\sin\\alpha + \\log(x)$', 'sin α + log(x)'],
+    ['$\\sin\\alpha$ and $\\log x$', 'sin α and log x'],
     ['', ''],
   ];
   for (const [tex, text] of cases) {
