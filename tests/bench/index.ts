@@ -2,6 +2,7 @@
  * Runs the benchmarks: every tests/bench/*.bench.ts in turn, each in its own Node process (so
  * one benchmark's JIT state and heap do not colour the next), or only those named on the
  * command line: `npm run bench -- spline` or `npx tsx tests/bench/index.ts spline.bench.ts`.
+ * Node runs with --expose-gc so that measure() can start each measurement from a collected heap.
  */
 import { spawnSync } from 'node:child_process';
 import { readdirSync } from 'node:fs';
@@ -19,7 +20,7 @@ if (wanted.length > 0 && chosen.length === 0) {
 let failed = 0;
 for (const file of chosen) {
   console.log(`\n=== ${file} ===`);
-  const r = spawnSync(process.execPath, ['--import', 'tsx', join(here, file)], { stdio: 'inherit' });
+  const r = spawnSync(process.execPath, ['--expose-gc', '--import', 'tsx', join(here, file)], { stdio: 'inherit' });
   if (r.status !== 0) {
     failed++;
     console.error(`${file} exited with ${r.status ?? r.signal}`);

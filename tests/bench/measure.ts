@@ -44,6 +44,9 @@ export function median(values: number[]): number {
  */
 export function measure(fn: () => void, options: MeasureOptions = {}): Measurement {
   const { samples = 11, minSampleMs = 20, warmupMs = 150 } = options;
+  // Start from a collected heap when the runner allows it (index.ts passes --expose-gc), so
+  // that one candidate's garbage is not collected on another's time.
+  (globalThis as { gc?: () => void }).gc?.();
   // Warm up, and learn how long one call takes.
   let calls = 0;
   let t0 = performance.now();

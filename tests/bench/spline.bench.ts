@@ -99,7 +99,7 @@ for (const n of NS) {
       consume(p.data[p.data.length - 3]);
     };
   }
-  const { baseline, results } = compare(d3, candidates, { samples: 12, minSampleMs: n >= 1e6 ? 1 : 20 });
+  const { baseline, results } = compare(d3, candidates, { samples: n >= 1e6 ? 9 : 60, minSampleMs: 1, rounds: 3 });
   for (const [kind, param] of CONFIGS) {
     const s = results[`solve ${kind} ${param}`];
     const f = results[`spline ${kind} ${param}`];
