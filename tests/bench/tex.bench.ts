@@ -2,7 +2,8 @@
  * How long TeX takes to solve a spline with our pspictures.sty, against the precomputed form
  * the writer can emit instead (`\newpath\PS{... curveto ...}\stroke`), with an empty picture as
  * the baseline measured in the same run. Each document holds the picture REPEAT times, so the
- * engine's start-up is paid once; the table gives milliseconds per picture above the empty one.
+ * engine's start-up is paid once; the table gives CPU milliseconds per picture above the empty
+ * one (medians of interleaved runs).
  * Run alone: `npx tsx tests/bench/tex.bench.ts`.
  */
 import { spawnSync } from 'node:child_process';
@@ -38,10 +39,12 @@ function times(dir: string, engine: string, pictures: string[]): number[] {
   const t: number[][] = pictures.map(() => []);
   for (let r = 0; r < RUNS + 1; r++) {
     pictures.forEach((_, k) => {
-      const t0 = performance.now();
-      const p = spawnSync(engine, ['-interaction=batchmode', '-halt-on-error', `b${k}.tex`], { cwd: dir });
-      const ms = performance.now() - t0;
+      // CPU time (user + system) of the TeX process, from bash's getrusage: the machine may be
+      // busy with other work, which wall time would count
+      const p = spawnSync('bash', ['-c', `TIMEFORMAT='%3U %3S'; time ${engine} -interaction=batchmode -halt-on-error b${k}.tex >/dev/null`], { cwd: dir, encoding: 'utf8' });
       if (p.status !== 0) throw new Error(`${engine} failed (see ${dir}/b${k}.log)`);
+      const [u, sys] = p.stderr.trim().split(/\s+/).slice(-2).map(Number);
+      const ms = (u + sys) * 1000;
       if (r > 0) t[k].push(ms); // the first round warms the caches
     });
   }
@@ -70,6 +73,6 @@ rmSync(dir, { recursive: true, force: true });
 const head = ['engine', 'points', '\\spline ms/picture', 'precomputed ms/picture', 'empty picture ms', `empty document of ${REPEAT} ms (baseline)`];
 const widths = head.map((h, i) => Math.max(h.length, ...rows.map((r) => r[i].length)));
 const line = (r: string[]) => r.map((c, i) => c.padStart(widths[i])).join('  ');
-console.log(`TeX time per picture above an empty picture (median of ${RUNS} runs, ${REPEAT} pictures a document)`);
+console.log(`TeX CPU time per picture above an empty picture (median of ${RUNS} runs, ${REPEAT} pictures a document)`);
 console.log(line(head));
 for (const r of rows) console.log(line(r));
