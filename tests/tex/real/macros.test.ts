@@ -98,7 +98,16 @@ describe.skipIf(!HAVE)('pspictures.sty in real TeX', () => {
       });
     }
     console.log(`random splines: worst error / tolerance = ${worst.toFixed(3)}`);
-    expect(worst).toBeLessThan(2);
+    expect(worst).toBeLessThan(1);
+    // the original's one-digit factors: within about 4 times the tolerance (documented)
+    const orig = curves((await compile('tex', body.replace('{\\PSpicture', '{\\PSoriginalarithmetic\\PSpicture')))[0]);
+    let worstOrig = 0;
+    cases.forEach((c, i) => {
+      worstOrig = Math.max(worstOrig, maxDiff(curveData(orig[i]), spline(c.coords, { kind: c.kind }).data) / texTolerance(c.coords));
+    });
+    console.log(`random splines, \\PSoriginalarithmetic: worst error / tolerance = ${worstOrig.toFixed(3)}`);
+    expect(worstOrig).toBeGreaterThan(worst);
+    expect(worstOrig).toBeLessThan(6);
   });
 
   it('e-TeX solves a spline of 400 points (etex and latex); Knuth\'s tex says it has no room', async () => {
