@@ -87,7 +87,7 @@ describe.skipIf(!HAVE)('pspictures.sty in real TeX', () => {
     }
     const cmd = { natural: '\\spline', closed: '\\cspline', directed: '\\dspline' } as const;
     const body = `{\\PSpicture{100bp}{100bp}\n${cases.map((c) => `${cmd[c.kind]}{${c.coords.join(' ')}}`).join('\n')}\n\\endPSpicture}`;
-    let worst = 0;
+    let worst = 0, worstAbs = 0, worstRel = 0;
     for (const engine of ['tex', 'etex'] as const) {
       const got = curves((await compile(engine, body))[0]);
       expect(got.length).toBe(cases.length);
@@ -95,9 +95,12 @@ describe.skipIf(!HAVE)('pspictures.sty in real TeX', () => {
         const want = spline(c.coords, { kind: c.kind }).data;
         const err = maxDiff(curveData(got[i]), want);
         worst = Math.max(worst, err / texTolerance(c.coords));
+        const big = Math.max(...c.coords.map(Math.abs));
+        if (big <= 10) worstAbs = Math.max(worstAbs, err);
+        else worstRel = Math.max(worstRel, err / big);
       });
     }
-    console.log(`random splines: worst error / tolerance = ${worst.toFixed(3)}`);
+    console.log(`random splines: worst error / tolerance = ${worst.toFixed(3)}; largest error ${worstAbs.toExponential(2)} (coordinates up to 10), ${worstRel.toExponential(2)} of the largest coordinate (beyond)`);
     expect(worst).toBeLessThan(1);
     // the original's one-digit factors: within about 4 times the tolerance (documented)
     const orig = curves((await compile('tex', body.replace('{\\PSpicture', '{\\PSoriginalarithmetic\\PSpicture')))[0]);
