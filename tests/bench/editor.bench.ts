@@ -84,6 +84,9 @@ for (const n of [10, 1000, 10000]) {
     const c = document.createElement('canvas');
     const src = view.figureCanvas;
     c.width = src.width; c.height = src.height;
+    // In the page like the editor's canvases (a canvas in the document is composited).
+    c.style.cssText = `position:fixed;left:0;top:0;width:${src.style.width};height:${src.style.height};z-index:10;pointer-events:none`;
+    document.body.append(c);
     const ctx = c.getContext('2d')!;
     const scene = ed.scene;
     const path = scene.elements.find((e) => e.type === 'path' && e.role === 'curve') as { coords: Float64Array };
@@ -105,6 +108,7 @@ for (const n of [10, 1000, 10000]) {
       ctx.getImageData(0, 0, 1, 1); // wait for the raster work, as a frame would
       base.push(performance.now() - t0);
     }
+    c.remove();
     return { times, work, fig_, ov, base, baseWork, exportMs, exportUpdatesDuringDrag };
   }, { n, FRAMES });
   const q = (v: number[], p: number) => { const s = [...v].sort((a, b) => a - b); return s[Math.min(s.length - 1, Math.floor(p * s.length))]; };

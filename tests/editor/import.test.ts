@@ -23,7 +23,7 @@ describe('import', () => {
   it('items under another \\llcoords are edited where they are drawn', () => {
     const { ed } = makeEditor();
     ed.importTeX(example('circles.tex'));
-    const k = ed.figure.items.findLastIndex((i) => i.type === 'spline');
+    const k = ed.figure.items.map((i) => i.type).lastIndexOf('spline');
     const path = ed.scene.elements.find((e) => e.type === 'path' && e.item === k && e.role === 'curve');
     if (!path || path.type !== 'path') throw new Error('no curve');
     const [x, y] = [path.coords[0], path.coords[1]]; // where a_1 is drawn

@@ -88,7 +88,7 @@ export class CanvasView {
     const t1 = performance.now();
     if (this.dirtyOverlay) {
       this.dirtyOverlay = false;
-      paintOverlay(this.octx, ed.figure, ed.scene, ed.ui, ed.tool.overlay?.() ?? null, this.w, this.h, this.dpr, OVERLAY_COLORS, ed.labelEm);
+      paintOverlay(this.octx, ed.figure, ed.scene, ed.ui, ed.tool.overlay?.() ?? null, this.w, this.h, this.dpr, OVERLAY_COLORS, ed.labelEm, ed.store.inTransaction);
     }
     const t2 = performance.now();
     this.stats.frames++;

@@ -99,7 +99,7 @@ function traceControl(p: ScenePath, ctx: CanvasRenderingContext2D, near: ((h: nu
 
 export function paintOverlay(
   ctx: CanvasRenderingContext2D, figure: Figure, scene: Scene, ui: UiState, tool: ToolOverlay | null,
-  w: number, h: number, dpr: number, col: OverlayColors, em = 0.35,
+  w: number, h: number, dpr: number, col: OverlayColors, em = 0.35, dragging = false,
 ): void {
   const cam: Camera = ui.camera;
   ctx.setTransform(1, 0, 0, 1, 0, 0);
@@ -116,13 +116,17 @@ export function paintOverlay(
   for (const i of items) {
     const paths = byItem.get(i);
     if (!paths) continue;
-    ctx.beginPath();
-    for (const p of paths) if (p.role === 'curve') traceScenePath(p, ctx, px / dpr);
-    ctx.strokeStyle = col.accentSoft;
-    ctx.lineWidth = 3 * px;
-    ctx.stroke();
     const it = figure.items[i];
     const near = denseWindow(figure, i, sel.handles, w, h, cam.zoom);
+    // The outline of a dense curve is left out while it is dragged: a wide translucent stroke
+    // of thousands of segments is the costliest thing on the overlay, and the curve shows itself.
+    if (!(near && dragging)) {
+      ctx.beginPath();
+      for (const p of paths) if (p.role === 'curve') traceScenePath(p, ctx, px / dpr);
+      ctx.strokeStyle = col.accentSoft;
+      ctx.lineWidth = 3 * px;
+      ctx.stroke();
+    }
     if (ui.showControlPolygon && it && (it.type === 'spline')) {
       ctx.beginPath();
       for (const p of paths) if (p.role === 'curve') traceControl(p, ctx, near);
