@@ -155,9 +155,9 @@ function start(): void {
     if (!r.figure || r.count > 1) (importDialog ??= new ImportDialog(editor)).open(text, r.diagnostics);
   });
 
-  // Paste TeX anywhere outside a text field: its picture is imported.
+  // Paste TeX into the export panel, or anywhere outside a text field: its picture is imported.
   addEventListener('paste', (e) => {
-    if (typingInto(e.target) || (e.target as HTMLElement).closest?.('dialog')) return;
+    if (e.target !== exportPanel.text && (typingInto(e.target) || (e.target as HTMLElement).closest?.('dialog'))) return;
     const text = e.clipboardData?.getData('text/plain') ?? '';
     if (!/\\PSpicture/.test(text)) return;
     e.preventDefault();

@@ -163,6 +163,19 @@ describe.skipIf(!run)('editor in Chromium', () => {
     expect(await page.locator('dialog[open]').count()).toBe(0);
   });
 
+  it('TeX pasted into the export panel is imported', async () => {
+    const square = readFileSync(new URL('../../public/examples/square.tex', import.meta.url), 'utf8');
+    await page.getByRole('textbox', { name: 'Export', exact: true }).focus();
+    await page.evaluate((text) => {
+      const dt = new DataTransfer();
+      dt.setData('text/plain', text);
+      document.activeElement!.dispatchEvent(new ClipboardEvent('paste', { clipboardData: dt, bubbles: true, cancelable: true }));
+    }, square);
+    expect(await exportText(page)).toMatch(/\\PScline\{0 0 4 0 4\.5 4 0\.5 4\}/);
+    await page.getByRole('button', { name: 'Undo', exact: true }).click();
+    expect((await exportText(page)).match(/\\cspline\{/g)).toHaveLength(2);
+  });
+
   it('copies the export text to the clipboard', async () => {
     await page.getByRole('tab', { name: 'SVG', exact: true }).click();
     await page.waitForFunction(() => document.querySelector('[role=tab][aria-selected=true]')?.textContent === 'SVG');
