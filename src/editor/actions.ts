@@ -10,6 +10,7 @@ import { EXPORT_FORMATS, TOOL_NAMES } from './state.js';
 import type { ToolName } from './state.js';
 import type { KeyInput } from './tools/tool.js';
 import { newFigure } from './lib.js';
+import { sineExample } from './example.js';
 
 export interface Action {
   name: string;
@@ -173,6 +174,13 @@ const fileActions: Action[] = [
       if (ed.figure.items.length && !ed.host.confirm('Discard the current figure and start a new one? (Undo brings it back.)')) return;
       ed.replaceFigure(newFigure());
       ed.setMessage('New figure');
+    } },
+  { name: 'example', label: 'Open an example', group: 'File',
+    perform: (ed, a) => {
+      const { name, tex } = a as { name: string; tex: string | null };
+      if (ed.figure.items.length && !ed.host.confirm('Replace the current figure with the example? (Undo brings it back.)')) return;
+      if (tex === null) { ed.replaceFigure(sineExample()); ed.setMessage(`Example: ${name}`); }
+      else if (ed.importTeX(tex).figure) ed.setMessage(`Example: ${name}`);
     } },
   { name: 'import', label: 'Import', keys: 'Ctrl+O', group: 'File', perform: (ed) => ed.host.openImport(), keyTest: (k) => mod(k) && k.key.toLowerCase() === 'o' },
   { name: 'share', label: 'Share link', group: 'File', perform: (ed) => ed.host.share() },

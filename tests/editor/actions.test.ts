@@ -190,6 +190,17 @@ describe('actions', () => {
     expect(host.downloads[1].filename).toBe('figure.tex');
   });
 
+  it('opening an example asks first and is undoable', () => {
+    const { ed, host } = makeEditor(sineExample());
+    ed.dispatch('example', { name: 'square', tex: '\\PSunit=5mm\n\\PSpicture{4.5\\PSunit}{4\\PSunit}\\PScline{0 0 4 0 4.5 4 0.5 4}\\endPSpicture' });
+    expect(host.calls[0]).toMatch(/^confirm:/);
+    expect(ed.figure.items.map((i) => i.type)).toEqual(['polyline']);
+    ed.dispatch('example', { name: 'sine', tex: null });
+    expect(ed.figure.items.length).toBe(6);
+    ed.dispatch('undo');
+    expect(ed.figure.items.map((i) => i.type)).toEqual(['polyline']);
+  });
+
   it('help, import and share go to the page', () => {
     const { ed, host } = makeEditor(sineExample());
     key(ed, '?');

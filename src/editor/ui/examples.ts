@@ -3,7 +3,6 @@
  * through the importer (so they are exactly what a user could paste).
  */
 import type { Editor } from '../editor.js';
-import { sineExample } from '../example.js';
 import { h } from './dom.js';
 import circles from '../../../public/examples/circles.tex?raw';
 import cosine from '../../../public/examples/cosine-directed.tex?raw';
@@ -24,10 +23,7 @@ export function examplesMenu(ed: Editor): HTMLElement {
   sel.addEventListener('change', () => {
     const ex = EXAMPLES[Number(sel.value)];
     sel.value = '';
-    if (!ex) return;
-    if (ed.figure.items.length && !ed.host.confirm('Replace the current figure with the example? (Undo brings it back.)')) return;
-    if (ex[1] === null) { ed.replaceFigure(sineExample()); ed.setMessage('The sine example'); }
-    else ed.importTeX(ex[1]);
+    if (ex) ed.dispatch('example', { name: ex[0], tex: ex[1] });
   });
   return sel;
 }

@@ -145,6 +145,16 @@ export class CanvasView {
       const k = e.deltaMode === 1 ? 16 : e.deltaMode === 2 ? 400 : 1;
       ed.wheel({ ...pos(e), deltaY: e.deltaY * k, deltaX: e.deltaX * k, ctrlKey: e.ctrlKey });
     }, { passive: false });
+    // Safari's trackpad pinch arrives as gesture events, not as wheel events with Ctrl.
+    let gestureScale = 1;
+    el.addEventListener('gesturestart', (e) => { e.preventDefault(); gestureScale = 1; });
+    el.addEventListener('gesturechange', (e) => {
+      e.preventDefault();
+      const g = e as unknown as { scale: number; clientX: number; clientY: number };
+      const r = el.getBoundingClientRect();
+      ed.zoomBy(g.scale / gestureScale, { x: g.clientX - r.left, y: g.clientY - r.top } as never);
+      gestureScale = g.scale;
+    });
     el.addEventListener('contextmenu', (e) => e.preventDefault());
     el.addEventListener('auxclick', (e) => e.preventDefault());
     ed.subscribe((d) => { if (d.chrome) this.cursor(); });
