@@ -7,9 +7,9 @@ import { afterAll, describe, expect, it } from 'vitest';
 import { spline } from '../../../src/spline/index.js';
 import { MANUAL_EXAMPLES, WORKED } from './manual-examples.js';
 import { curveData, curves, latexPage, maxDiff, mulberry32, plainPage, specials, texTolerance } from './special.js';
-import { dvips, runTex, runTexCollectingErrors, toolsAvailable, workDir, type Engine } from './tex-run.js';
+import { dvips, ghostscript, runTex, runTexCollectingErrors, toolsAvailable, workDir, type Engine } from './tex-run.js';
 
-const HAVE = toolsAvailable(['tex', 'etex', 'latex', 'dvips']);
+const HAVE = toolsAvailable(['tex', 'etex', 'latex', 'dvips', 'gs']);
 const dirs: Array<() => void> = [];
 afterAll(() => dirs.forEach((r) => r()));
 
@@ -194,5 +194,44 @@ describe.skipIf(!HAVE)('pspictures.sty in real TeX', () => {
     expect(c).toContain('newpath 0.5 0.5 moveto 1.0 0.5 lineto 3.5 0.5 lineto 3.5 1.0 lineto');
     expect(c).toContain('1.0 2.0 lineto 2.0 2.0 lineto 2.0 3.0 lineto 1.0 2.0 lineto 1.5 1.0 moveto');
     expect(c).toContain('2.0 1.8 lineto closepath gsave 0.5 setgray eofill grestore stroke newpath 0.0 0.0 moveto 1.0 1.0 lineto stroke');
+  });
+
+  it('places \\LTX, \\RTX, \\CTX, \\TX and \\rotateRTX where the manual says (rules as labels, rendered)', async () => {
+    const cm = 72 / 2.54, pt = 72 / 72.27;
+    const rule = '\\vrule width 20pt height 3pt depth 5pt';
+    const p = 2 * cm; // the point (1, 1) after \\llcoords{-1 -1}
+    // expected [x0, x1, y0, y1] in bp from the picture's lower-left corner
+    const cases: [string, number[]][] = [
+      [`\\RTX{${rule}}{1 1}`, [p, p + 20 * pt, p - 4 * pt, p + 4 * pt]],
+      [`\\LTX{${rule}}{1 1}`, [p - 20 * pt, p, p - 4 * pt, p + 4 * pt]],
+      [`\\CTX{${rule}}{1 1}`, [p - 10 * pt, p + 10 * pt, p - 4 * pt, p + 4 * pt]],
+      [`\\TX{${rule}\\hss}{1 1}`, [p, p + 20 * pt, p - 4 * pt, p + 4 * pt]],
+      // turned 90 degrees clockwise about its baseline's left end: up becomes right
+      [`\\rotateRTX{90}{${rule}}{1 1}`, [p - 5 * pt, p + 3 * pt, p - 20 * pt, p]],
+    ];
+    const W = 4 * cm, H = 3 * cm, dpi = 300, s = dpi / 72;
+    await Promise.all(cases.map(async ([label, [x0, x1, y0, y1]]) => {
+      const { dir, remove } = workDir();
+      dirs.push(remove);
+      const body = `{\\PSunit=1cm \\PSpicture{4\\PSunit}{3\\PSunit}\\llcoords{-1 -1}${label}\\endPSpicture}`;
+      const r = await runTex('tex', dir, 'lab', plainPage(body, W, H));
+      if (!r.ok) throw new Error(r.errors);
+      await dvips(dir, 'lab');
+      const g = await ghostscript(dir, 'lab.ps', dpi);
+      let minX = Infinity, maxX = -Infinity, minY = Infinity, maxY = -Infinity;
+      for (let y = 0; y < g.height; y++) {
+        for (let x = 0; x < g.width; x++) {
+          if (g.data[y * g.width + x] < 128) {
+            minX = Math.min(minX, x); maxX = Math.max(maxX, x + 1);
+            minY = Math.min(minY, y); maxY = Math.max(maxY, y + 1);
+          }
+        }
+      }
+      const got = [minX, maxX, g.height - maxY, g.height - minY].map((v) => v / s);
+      // the page may be a fraction of a pixel taller than the picture: rows count from the top
+      const top = g.height / s - H;
+      const want = [x0, x1, y0 + top, y1 + top];
+      got.forEach((v, k) => expect(Math.abs(v - want[k]), `${label}: ${got} vs ${want}`).toBeLessThan(1.5 / s));
+    }));
   });
 });
