@@ -20,6 +20,9 @@ export class TextBuffer {
   private len = 0;
   /** Whether a byte above 127 was written (then the text is decoded as UTF-8). */
   private wide = false;
+  /** Text already decoded from full buffers, and its length in bytes. */
+  private parts: string[] = [];
+  private flushed = 0;
   private readonly scale: number;
   /** The decimals `num` prints. */
   readonly precision: number;
@@ -28,16 +31,33 @@ export class TextBuffer {
     checkPrecision(precision);
     this.precision = precision;
     this.scale = POW10[precision];
-    this.buf = new Uint8Array(capacity);
+    this.buf = new Uint8Array(Math.max(64, Math.min(capacity, 1 << 18)));
   }
 
+  /**
+   * Makes room for n bytes. A full buffer is turned into a string and emptied rather than
+   * grown, so the bytes being written stay in the processor's cache however long the output
+   * (writes are whole numbers or strings, so a UTF-8 character is never cut in two).
+   */
   private reserve(n: number): void {
     if (this.len + n <= this.buf.length) return;
-    let size = this.buf.length * 2;
-    while (size < this.len + n) size *= 2;
-    const next = new Uint8Array(size);
-    next.set(this.buf.subarray(0, this.len));
-    this.buf = next;
+    if (this.len > 0) {
+      this.parts.push(this.decode());
+      this.flushed += this.len;
+      this.len = 0;
+      this.wide = false;
+    }
+    if (n > this.buf.length) {
+      let size = this.buf.length * 2;
+      while (size < n) size *= 2;
+      this.buf = new Uint8Array(size);
+    }
+  }
+
+  private decode(): string {
+    // Node's Buffer copies one-byte text into a string at memcpy speed; TextDecoder elsewhere.
+    if (!this.wide && NodeBuffer) return NodeBuffer.from(this.buf.buffer, 0, this.len).latin1Slice(0, this.len);
+    return decoder.decode(this.buf.subarray(0, this.len));
   }
 
   /** Appends a string made of ASCII characters only (no check: use `text` for anything else). */
@@ -172,14 +192,13 @@ export class TextBuffer {
 
   /** The number of bytes written so far. */
   get length(): number {
-    return this.len;
+    return this.flushed + this.len;
   }
 
   /** Everything written, as a string. */
   toString(): string {
-    // Node's Buffer copies one-byte text into a string at memcpy speed; TextDecoder elsewhere.
-    if (!this.wide && NodeBuffer) return NodeBuffer.from(this.buf.buffer, 0, this.len).latin1Slice(0, this.len);
-    return decoder.decode(this.buf.subarray(0, this.len));
+    const last = this.decode();
+    return this.parts.length === 0 ? last : this.parts.join('') + last;
   }
 }
 
