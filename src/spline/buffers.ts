@@ -1,6 +1,9 @@
 import type { Parameterization, SplineKind } from './types.js';
 
-/** Fewest points in the coordinate list each kind accepts (directed: the two guides included). */
+/**
+ * Fewest points in the coordinate list each kind accepts (directed: the two guides included).
+ * @example MIN_POINTS.directed // 4: a_0, a_1, a_2, a_3 give one guided cubic
+ */
 export const MIN_POINTS: Readonly<Record<SplineKind, number>> = { natural: 2, closed: 2, directed: 4, parabolic: 2 };
 
 /** @internal */

@@ -4,6 +4,7 @@ import type { Parameterization } from './types.js';
  * Relative floor of a knot interval: a chordal or centripetal interval shorter than
  * `KNOT_FLOOR` times the mean interval (a repeated point gives 0) is raised to it, so that no
  * division by zero happens. See `computeKnotIntervals`.
+ * @example spline([0, 0, 1, 1, 1, 1, 2, 0], { parameterization: 'chordal' }) // the repeated point gets 1e-12 x the mean interval
  */
 export const KNOT_FLOOR = 1e-12;
 

@@ -4,6 +4,7 @@ import { KINDS, MIN_POINTS, PARAMETERIZATIONS, describe } from './buffers.js';
 /**
  * Largest coordinate magnitude `spline()` accepts. Beyond it squared distances and the
  * products inside the solve could overflow; 1e150 leaves a wide margin and no drawing needs more.
+ * @example spline([0, 0, 2e150, 0]) // RangeError: coords[2] must be at most 1e+150 in magnitude
  */
 export const SPLINE_COORDINATE_LIMIT = 1e150;
 
@@ -55,19 +56,28 @@ export function checkCoordinates(coords: ArrayLike<number>, kind: SplineKind): F
       `coords: a ${kind} spline needs at least ${min} points${kind === 'directed' ? ' (the two guides included)' : ''}, got ${n}`,
     );
   }
-  const typed = coords instanceof Float64Array;
-  const result = typed ? coords : new Float64Array(length);
+  if (coords instanceof Float64Array) {
+    // The common case, and the one the editor's hot path takes: one comparison pair per number.
+    for (let i = 0; i < length; i++) {
+      const v = coords[i];
+      if (!(v <= SPLINE_COORDINATE_LIMIT && v >= -SPLINE_COORDINATE_LIMIT)) throw badNumber(v, i);
+    }
+    return coords;
+  }
+  const result = new Float64Array(length);
   for (let i = 0; i < length; i++) {
     const v = coords[i];
     if (typeof v !== 'number') throw new TypeError(`coords[${i}] must be a number, got ${describe(v)}`);
-    if (!(v <= SPLINE_COORDINATE_LIMIT && v >= -SPLINE_COORDINATE_LIMIT)) {
-      throw new RangeError(
-        v !== v || v === Infinity || v === -Infinity
-          ? `coords[${i}] must be finite, got ${v}`
-          : `coords[${i}] must be at most ${SPLINE_COORDINATE_LIMIT} in magnitude, got ${v}`,
-      );
-    }
-    if (!typed) result[i] = v;
+    if (!(v <= SPLINE_COORDINATE_LIMIT && v >= -SPLINE_COORDINATE_LIMIT)) throw badNumber(v, i);
+    result[i] = v;
   }
   return result;
+}
+
+function badNumber(v: number, i: number): RangeError {
+  return new RangeError(
+    v !== v || v === Infinity || v === -Infinity
+      ? `coords[${i}] must be finite, got ${v}`
+      : `coords[${i}] must be at most ${SPLINE_COORDINATE_LIMIT} in magnitude, got ${v}`,
+  );
 }

@@ -47,16 +47,26 @@ export function measure(fn: () => void, options: MeasureOptions = {}): Measureme
   // Start from a collected heap when the runner allows it (index.ts passes --expose-gc), so
   // that one candidate's garbage is not collected on another's time.
   (globalThis as { gc?: () => void }).gc?.();
-  // Warm up, and learn how long one call takes.
+  // Warm up (untimed), so that the JIT has settled.
   let calls = 0;
   let t0 = performance.now();
-  let elapsed = 0;
   do {
     fn();
     calls++;
-    elapsed = performance.now() - t0;
-  } while (elapsed < warmupMs || calls < 3);
-  const perCall = elapsed / calls;
+  } while (performance.now() - t0 < warmupMs || calls < 3);
+  // Then learn how long one call takes now, doubling a batch until it lasts a millisecond.
+  let batch = 1;
+  let perCall = 0;
+  for (;;) {
+    t0 = performance.now();
+    for (let i = 0; i < batch; i++) fn();
+    const elapsed = performance.now() - t0;
+    if (elapsed >= 1 || batch >= 1 << 20) {
+      perCall = elapsed / batch;
+      break;
+    }
+    batch *= 2;
+  }
   const callsPerSample = Math.max(1, Math.ceil(minSampleMs / Math.max(perCall, 1e-6)));
   const times: number[] = [];
   for (let s = 0; s < samples; s++) {
