@@ -67,7 +67,7 @@ export class Editor {
       showControlPolygon: true,
       showComb: false,
       exportFormat: 'tex',
-      precision: 4,
+      precision: 5,
       style: defaultStyle(),
       kind: 'natural',
       parameterization: 'uniform',

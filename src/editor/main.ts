@@ -70,7 +70,7 @@ function start(): void {
   const editor = new Editor({ figure, host, viewport: { width: 0, height: 0 } });
   if (saved) {
     editor.set({
-      exportFormat: saved.exportFormat ?? 'tex', precision: saved.precision ?? 4,
+      exportFormat: saved.exportFormat ?? 'tex', precision: saved.precision ?? 5,
       grid: { ...editor.ui.grid, step: saved.gridStep ?? editor.ui.grid.step, snap: saved.snap ?? true },
     });
   }

@@ -23,6 +23,7 @@ export class Inspector {
   private fields: Field[] = [];
   private table: PointsTable | null = null;
   private labelInput: HTMLInputElement | HTMLTextAreaElement | null = null;
+  private revealed = '';
 
   constructor(private ed: Editor) {
     this.el = h('section', { class: 'inspector', 'aria-label': 'Properties' });
@@ -42,6 +43,11 @@ export class Inspector {
     key += `|${styleKey}|${label}`;
     if (key !== this.key) { this.key = key; this.build(items); }
     else { for (const f of this.fields) f.refresh(); this.table?.refresh(); }
+    // Bring a newly selected point's row into view.
+    const hs = ed.ui.selection.handles;
+    const one = hs.length === 1 ? `${hs[0].item}:${hs[0].h}` : '';
+    if (one && one !== this.revealed && this.table) { this.table.reveal(hs[0].h); this.table.render(); }
+    this.revealed = one;
   }
 
   /** Per painted frame during a drag: just the visible table rows. */
