@@ -1,29 +1,84 @@
 /**
  * EPS labels: the TeX of each label shown as plain text in Times-Roman (re-encoded to
- * ISO Latin-1), placed at its anchor and turned by its rotation. An approximation of the TeX.
+ * ISO Latin-1) with Greek letters and common math symbols from the Symbol font, placed at its
+ * anchor and turned by its rotation. An approximation of the TeX, which sets them in the document.
  * @internal
  */
 import type { Scene } from '../figure/scene.js';
 import type { TextBuffer } from './buffer.js';
 import { anchorFraction, labelBaselineShift, labelFontSize } from './options.js';
 
-/** Writes the font set-up and one `show` per label (nothing when there are no labels). */
+/** Writes the fonts, the `pslabel` procedure and one call per label (nothing without labels). */
 export function writeEpsLabels(scene: Scene, b: TextBuffer): void {
   const labels = scene.elements.filter((e) => e.type === 'label');
   if (labels.length === 0) return;
   const fs = labelFontSize(scene);
-  b.ascii('% labels: plain-text renderings of the TeX, in Times-Roman\n');
+  b.ascii('% labels: plain-text renderings of the TeX in Times-Roman and Symbol\n');
+  b.ascii('10 dict begin\n');
   b.ascii('/Times-Roman findfont dup length dict begin\n');
   b.ascii('{ 1 index /FID ne { def } { pop pop } ifelse } forall\n');
   b.ascii('/Encoding ISOLatin1Encoding def currentdict end\n');
-  b.ascii('/Times-Roman-Latin1 exch definefont ').num(fs).ascii(' scalefont setfont\n');
+  b.ascii('/Times-Roman-Latin1 exch definefont pop\n');
+  b.ascii('/psfR /Times-Roman-Latin1 findfont ').num(fs).ascii(' scalefont def\n');
+  b.ascii('/psfS /Symbol findfont ').num(fs).ascii(' scalefont def\n');
+  // [font (text) font (text) ...] fraction-before-anchor baseline-shift pslabel
+  b.ascii('/pslabel { /pl-dy exch def /pl-frac exch def /pl-runs exch def\n');
+  b.ascii('  0 pl-runs { dup type /stringtype eq { stringwidth pop add } { setfont } ifelse } forall\n');
+  b.ascii('  pl-frac mul neg pl-dy moveto\n');
+  b.ascii('  pl-runs { dup type /stringtype eq { show } { setfont } ifelse } forall } def\n');
   b.ascii('0 setgray\n');
   for (const l of labels) {
     b.ascii('gsave ').pair(l.x, l.y).ascii(' translate ');
     if (l.rotate !== 0) b.num(-l.rotate).ascii(' rotate '); // PostScript turns counter-clockwise
-    b.ascii(psString(l.text)).ascii(' dup stringwidth pop ');
-    b.num(-anchorFraction(l.anchor)).ascii(' mul ').num(labelBaselineShift(l, fs)).ascii(' moveto show grestore\n');
+    b.ascii(psRuns(l.text)).char(32).num(anchorFraction(l.anchor)).char(32).num(labelBaselineShift(l, fs));
+    b.ascii(' pslabel grestore\n');
   }
+  b.ascii('end\n');
+}
+
+/** Greek letters and symbols as codes of the Symbol font (Adobe's Symbol encoding). */
+const SYMBOL: Record<string, number> = {};
+'ΑΒΧΔΕΦΓΗΙϑΚΛΜΝΟΠΘΡΣΤΥςΩΞΨΖ'.split('').forEach((c, i) => (SYMBOL[c] = 65 + i));
+'αβχδεφγηιϕκλμνοπθρστυϖωξψζ'.split('').forEach((c, i) => (SYMBOL[c] = 97 + i));
+Object.assign(SYMBOL, {
+  'ϵ': 101, 'φ': 102, 'ϱ': 114, '∞': 0o245, '≤': 0o243, '≥': 0o263, '±': 0o261, '×': 0o264,
+  '→': 0o256, '←': 0o254, '↔': 0o253, '⇒': 0o336, '⇐': 0o334, '≠': 0o271, '≈': 0o273,
+  '≡': 0o272, '∂': 0o266, '∇': 0o321, '∑': 0o345, '∏': 0o325, '∫': 0o362, '√': 0o326,
+  '∈': 0o316, '∉': 0o317, '⊂': 0o314, '⊃': 0o311, '⊆': 0o315, '∪': 0o310, '∩': 0o307,
+  '∅': 0o306, '∀': 0o42, '∃': 0o44, '¬': 0o330, '∧': 0o331, '∨': 0o332, '∘': 0o260,
+  '•': 0o267, '′': 0o242, '…': 0o274, '⋯': 0o274, '∼': 0o176, '⟨': 0o341, '⟩': 0o361,
+  '·': 0o327, '÷': 0o270, '∓': 0o261,
+});
+
+/**
+ * A label's text as alternating font and string: `[psfR (x = ) psfS (a)]`. Latin-1 characters
+ * go to Times-Roman, Greek and math symbols to Symbol, anything else shows as `?`.
+ *
+ * @example psRuns('x²') === '[psfR (x\\262)]'
+ */
+export function psRuns(s: string): string {
+  const runs: [string, string][] = [];
+  for (const ch of s) {
+    const c = ch.codePointAt(0)!;
+    let font = 'psfR';
+    let code = c;
+    if (SYMBOL[ch] !== undefined) {
+      font = 'psfS';
+      code = SYMBOL[ch];
+    } else if (!((c >= 32 && c < 127) || (c >= 160 && c < 256))) code = 63; // '?'
+    const last = runs[runs.length - 1];
+    const piece = escapeByte(code);
+    if (last && last[0] === font) last[1] += piece;
+    else runs.push([font, piece]);
+  }
+  return '[' + runs.map(([f, t]) => `${f} (${t})`).join(' ') + ']';
+}
+
+/** One byte of a PostScript string literal. */
+function escapeByte(c: number): string {
+  if (c === 40 || c === 41 || c === 92) return '\\' + String.fromCharCode(c);
+  if (c >= 32 && c < 127) return String.fromCharCode(c);
+  return '\\' + c.toString(8).padStart(3, '0');
 }
 
 /**
@@ -36,10 +91,7 @@ export function psString(s: string): string {
   let out = '(';
   for (const ch of s) {
     const c = ch.codePointAt(0)!;
-    if (ch === '(' || ch === ')' || ch === '\\') out += '\\' + ch;
-    else if (c >= 32 && c < 127) out += ch;
-    else if (c >= 160 && c < 256) out += '\\' + c.toString(8).padStart(3, '0');
-    else out += '?';
+    out += escapeByte((c >= 32 && c < 127) || (c >= 160 && c < 256) ? c : 63);
   }
   return out + ')';
 }

@@ -8,6 +8,7 @@ import {
 } from '../../src/export/index.js';
 import { parse } from '../../src/tex/index.js';
 import { EXAMPLES } from './examples.js';
+import { psRuns, psString } from '../../src/export/postscript-labels.js';
 import { randomFigure } from './random-figures.js';
 import { mulberry32 } from './exact-number.js';
 import { checkXml } from './xml.js';
@@ -138,9 +139,11 @@ describe('PostScript and EPS', () => {
     expect(eps).toContain('1.5 1.5 translate'); // margin - box corner
     const labels = toEPS(resolve(EXAMPLES.labels));
     expect(labels).toContain('approximation of the TeX');
-    expect(labels).toContain('(left & <b>) dup stringwidth pop -1 mul');
-    expect(labels).toContain('-30 rotate (turned)');
-    expect(labels).toContain('(?\\262)'); // α is not in Latin-1; ² is
+    expect(labels).toContain('gsave 2 3 translate [psfR (left & <b>)] 1 -0.10544 pslabel grestore');
+    expect(labels).toContain('-30 rotate [psfR (turned)] 0 0 pslabel');
+    expect(labels).toContain('[psfS (a) psfR (\\262)]'); // α from Symbol, ² in Latin-1
+    expect(psRuns('∞ ≤ ✓ (x)')).toBe('[psfS (\\245) psfR ( ) psfS (\\243) psfR ( ? \\(x\\))]');
+    expect(psString('a(b)\\é✓')).toBe('(a\\(b\\)\\\\\\351?)');
   });
 });
 
