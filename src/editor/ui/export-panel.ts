@@ -68,11 +68,17 @@ export class ExportPanel {
   schedule(): void {
     clearTimeout(this.timer);
     this.timer = window.setTimeout(() => {
+      // A text that takes long to write (thousands of points) waits for the drag to end, so a
+      // pause in the drag never stalls the pointer.
+      if (this.ed.store.inTransaction && this.lastCostMs > 8) { this.schedule(); return; }
       const ric = (window as { requestIdleCallback?: (f: () => void, o?: object) => number }).requestIdleCallback;
       if (ric) ric(() => this.recompute(), { timeout: 300 });
       else this.recompute();
     }, EXPORT_DELAY);
   }
+
+  /** How long the last recomputation took, in milliseconds. */
+  lastCostMs = 0;
 
   /** Recompute now (also used before Copy and Download, which read the editor directly). */
   recompute(): void {
@@ -80,6 +86,7 @@ export class ExportPanel {
     const key = `${ed.ui.exportFormat}:${ed.ui.precision}`;
     if (this.shownFor === ed.figure && this.text.dataset.key === key) return;
     let text: string;
+    const t0 = performance.now();
     try {
       text = ed.exportText();
       this.info.textContent = ed.scene.warnings.length ? `${ed.scene.warnings.length} warning(s): ${ed.scene.warnings[0].message}` : '';
@@ -88,6 +95,7 @@ export class ExportPanel {
       this.info.textContent = `Cannot export: ${(e as Error).message}`;
     }
     this.updates++;
+    this.lastCostMs = performance.now() - t0;
     this.shownFor = ed.figure;
     this.text.dataset.key = key;
     if (this.text.value !== text) this.text.value = text;
