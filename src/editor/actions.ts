@@ -12,6 +12,7 @@ import type { KeyInput } from './tools/tool.js';
 import { newFigure } from './lib.js';
 import { sineExample } from './example.js';
 
+/** A user command: what buttons, shortcuts and menus dispatch. */
 export interface Action {
   name: string;
   label: string;
@@ -201,6 +202,7 @@ const fileActions: Action[] = [
   { name: 'help', label: 'Keyboard shortcuts', keys: '?', group: 'View', perform: (ed) => ed.host.showHelp(), keyTest: (k) => k.key === '?' },
 ];
 
+/** Every action of the editor, in the order the shortcut list shows them. */
 export const ACTIONS: readonly Action[] = [...toolActions, ...kindActions, ...editActions, ...viewActions, ...fileActions];
 
-export type { Dimen };
+

@@ -6,10 +6,14 @@
  */
 
 declare const space: unique symbol;
+/** A point in CSS pixels of the canvas, y down. */
 export type ScreenPoint = { readonly x: number; readonly y: number; readonly [space]: 'screen' };
+/** A point in picture units, y up. */
 export type DocPoint = { readonly x: number; readonly y: number; readonly [space]: 'doc' };
 
+/** Brands a screen point. */
 export const screenPoint = (x: number, y: number): ScreenPoint => ({ x, y }) as ScreenPoint;
+/** Brands a document point. */
 export const docPoint = (x: number, y: number): DocPoint => ({ x, y }) as DocPoint;
 
 /**
@@ -22,6 +26,7 @@ export interface Camera {
   readonly zoom: number;
 }
 
+/** Zoom limits, CSS pixels per picture unit. */
 export const MIN_ZOOM = 0.05;
 export const MAX_ZOOM = 20000;
 

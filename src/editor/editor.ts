@@ -21,12 +21,14 @@ import type { ExportFormat } from './state.js';
 import type { EditorHost } from './host.js';
 import { headlessHost } from './host.js';
 
+/** Options of `new Editor()`: the figure to open, the page's host, the viewport size. */
 export interface EditorOptions {
   figure?: Figure;
   host?: EditorHost;
   viewport?: { width: number; height: number };
 }
 
+/** Called with what changed, for the view to repaint only that. */
 export type EditorListener = (dirty: Dirty) => void;
 
 /** A grid step near `bp` big points, on the 1-2-5 scale, in picture units. */
@@ -37,6 +39,12 @@ export function defaultGridStep(unitBp: number, bp = 5): number {
   return snapTo((m < 1.5 ? 1 : m < 3.5 ? 2 : m < 7.5 ? 5 : 10) * p, p / 100);
 }
 
+/**
+ * The editor: `store` holds the document and its history; `ui` the state outside undo;
+ * events go to the current tool; `dispatch(name)` runs an action.
+ *
+ * @example const ed = new Editor({ figure }); ed.pointerDown({ x, y }); ed.pointerMove(...); ed.pointerUp(...); ed.dispatch('undo')
+ */
 export class Editor {
   readonly store: DocStore;
   readonly tools: Record<ToolName, Tool>;

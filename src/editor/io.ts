@@ -11,6 +11,7 @@ import type { ExportFormat } from './state.js';
 
 export type { Diagnostic };
 
+/** What an import gives: the figure (or null), the reader's diagnostics, the number of pictures. */
 export interface ImportResult {
   /** The imported figure, or null when the source had errors or no picture. */
   figure: Figure | null;

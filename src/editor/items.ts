@@ -15,6 +15,7 @@ export const GUIDE1 = -2;
 /** The items whose points are a list the user can extend, insert into and edit in the table. */
 export type PointListItem = Extract<Item, { points: number[] }>;
 
+/** Whether an item's geometry is a point list (spline, polyline, marks, arrow). */
 export function hasPointList(item: Item): item is PointListItem {
   return item.type === 'spline' || item.type === 'polyline' || item.type === 'marks' || item.type === 'arrow';
 }

@@ -18,6 +18,7 @@ export function newFigure(): Figure {
   return createFigure({ width: { value: 10, unit: 'PSunit' }, height: { value: 6, unit: 'PSunit' }, unit: { value: 1, unit: 'truecm' } });
 }
 
+/** The manual's default drawing state. */
 export function defaultStyle(): Style {
   return figureDefaultStyle();
 }
@@ -36,6 +37,7 @@ export function splinePath(item: SplineItem): BezierPath {
   return spline(coords, { kind, parameterization: item.parameterization });
 }
 
+/** The Scene of a figure (what the canvas paints). */
 export function resolveFigure(f: Figure): Scene {
   return resolve(f);
 }

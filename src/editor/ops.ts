@@ -12,6 +12,7 @@ import { EMPTY_SELECTION } from './state.js';
 /** Drops the floating-point dust of a sum (0.866 + -0.666 is 0.20000000000000007). */
 export const tidy = (v: number): number => Number(v.toFixed(10)) + 0;
 
+/** A document change with the selection that goes with it. */
 export interface Edit {
   figure: Figure;
   selection: Selection;
@@ -109,6 +110,7 @@ export function setKind(fig: Figure, items: readonly number[], kind: SplineKind)
   return changed ? { ...fig, items: out } : fig;
 }
 
+/** Set the parameterization of the selected splines. */
 export function setParameterization(fig: Figure, items: readonly number[], p: Parameterization): Figure {
   let changed = false;
   const out = fig.items.map((it, i) => {

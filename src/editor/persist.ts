@@ -7,8 +7,10 @@ import type { Figure } from '../figure/types.js';
 import { figureFromJSON, figureToJSON } from './lib.js';
 import type { ExportFormat } from './state.js';
 
+/** The local storage key of the autosave. */
 export const STORAGE_KEY = 'pspictures.editor.v1';
 
+/** What the autosave keeps: the figure and a few settings. */
 export interface Saved {
   figure: Figure;
   exportFormat?: ExportFormat;

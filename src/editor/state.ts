@@ -5,9 +5,11 @@
 import type { Camera, DocPoint } from './coords.js';
 import type { Parameterization, SplineKind, Style } from '../figure/types.js';
 
+/** The tools, by name. */
 export type ToolName =
   | 'select' | 'spline' | 'polyline' | 'polygon' | 'circle' | 'arc' | 'arrow' | 'label' | 'marks';
 
+/** The tools in toolbar order. */
 export const TOOL_NAMES: readonly ToolName[] = [
   'select', 'spline', 'polyline', 'polygon', 'circle', 'arc', 'arrow', 'label', 'marks',
 ];
@@ -24,10 +26,13 @@ export interface Selection {
   readonly handles: readonly HandleRef[];
 }
 
+/** Nothing selected. */
 export const EMPTY_SELECTION: Selection = { items: [], handles: [] };
 
+/** The export panel's formats. */
 export type ExportFormat = 'tex' | 'ps' | 'eps' | 'svg' | 'tikz';
 
+/** The export tabs: id, tab name, file extension and MIME type. */
 export const EXPORT_FORMATS: readonly { id: ExportFormat; label: string; ext: string; mime: string }[] = [
   { id: 'tex', label: 'PSpicture TeX', ext: 'tex', mime: 'application/x-tex' },
   { id: 'ps', label: 'PostScript', ext: 'ps', mime: 'application/postscript' },
@@ -36,6 +41,7 @@ export const EXPORT_FORMATS: readonly { id: ExportFormat; label: string; ext: st
   { id: 'tikz', label: 'TikZ', ext: 'tex', mime: 'application/x-tex' },
 ];
 
+/** The grid: shown, snapped to, and its step. */
 export interface GridState {
   show: boolean;
   snap: boolean;
@@ -43,6 +49,7 @@ export interface GridState {
   step: number;
 }
 
+/** Everything the editor knows that is not the document. */
 export interface UiState {
   tool: ToolName;
   selection: Selection;

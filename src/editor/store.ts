@@ -8,11 +8,13 @@
  */
 import type { Figure } from '../figure/types.js';
 
+/** Called after each change of the document. */
 export type StoreListener = (figure: Figure) => void;
 
 /** How many undo steps are kept. */
 export const HISTORY_LIMIT = 500;
 
+/** The document and its undo history, recorded between marks. */
 export class DocStore {
   private current: Figure;
   private undoStack: Figure[] = [];

@@ -5,6 +5,7 @@ import { SelectTool } from './select.js';
 import { DragShapeTool, LabelTool, MarksTool } from './shapes.js';
 import type { Tool } from './tool.js';
 
+/** A fresh instance of every tool. */
 export function createTools(): Record<ToolName, Tool> {
   return {
     select: new SelectTool(),

@@ -21,6 +21,7 @@ function matches(tool: CurveTool, item: Item | undefined): boolean {
   return item.type === 'polyline' && item.closed === (tool === 'polygon');
 }
 
+/** The spline, polyline and polygon tools (one class, three instances). */
 export class PointsTool implements Tool {
   readonly cursor = 'crosshair';
   state: 'idle' | 'drawing' = 'idle';

@@ -18,6 +18,7 @@ type State = 'idle' | 'pointingHandle' | 'pointingItem' | 'pointingEmpty' | 'dra
 
 const sameHandle = (a: HandleRef, b: HandleRef) => a.item === b.item && a.h === b.h;
 
+/** The select tool (the default). */
 export class SelectTool implements Tool {
   readonly name = 'select' as const;
   readonly cursor = 'default';

@@ -10,6 +10,7 @@ import type { Tool, ToolEvent } from './tool.js';
 
 const round = (v: number) => Number(v.toFixed(4)) + 0;
 
+/** The circle, arc and arrow tools. */
 export class DragShapeTool implements Tool {
   readonly cursor = 'crosshair';
   state: 'idle' | 'pointing' | 'dragging' | 'sweeping' = 'idle';

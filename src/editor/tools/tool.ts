@@ -42,6 +42,7 @@ export interface ToolOverlay {
   marquee?: [number, number, number, number];
 }
 
+/** A tool: a state machine over pointer and key events. */
 export interface Tool {
   readonly name: ToolName;
   /** CSS cursor over the canvas. */
@@ -66,6 +67,7 @@ export interface Tool {
 /** Pixels the pointer must travel before a press becomes a drag. */
 export const DRAG_THRESHOLD = 3;
 
+/** Whether the pointer has moved far enough from its press to be a drag. */
 export function dragged(a: ScreenPoint, b: ScreenPoint): boolean {
   return Math.hypot(a.x - b.x, a.y - b.y) > DRAG_THRESHOLD;
 }

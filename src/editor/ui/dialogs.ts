@@ -15,6 +15,7 @@ function dialog(title: string, ...body: HTMLElement[]): HTMLDialogElement {
   return d;
 }
 
+/** The shortcut list, built from the actions' keys. */
 export function helpDialog(ed: Editor): HTMLDialogElement {
   const groups = new Map<string, HTMLElement>();
   for (const a of ed.actions) {
@@ -37,6 +38,7 @@ export function helpDialog(ed: Editor): HTMLDialogElement {
   return dialog('Keyboard shortcuts', cols);
 }
 
+/** The Import dialog. */
 export class ImportDialog {
   readonly el: HTMLDialogElement;
   private source: HTMLTextAreaElement;

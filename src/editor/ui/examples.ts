@@ -17,6 +17,7 @@ const EXAMPLES: [string, string | null][] = [
   ['The dirty trick (shaded region)', trick],
 ];
 
+/** The Examples select of the toolbar. */
 export function examplesMenu(ed: Editor): HTMLElement {
   const sel = h('select', { class: 'examples', 'aria-label': 'Examples', title: 'Open an example' },
     h('option', { value: '' }, 'Examples\u2026'), ...EXAMPLES.map(([name], i) => h('option', { value: i }, name)));
