@@ -2,7 +2,7 @@
  * Every user command as an action object (as in Excalidraw): toolbar buttons, keyboard
  * shortcuts, menus and the inspector all dispatch these, so each has one implementation.
  */
-import type { Dimen, Figure, Item, LabelItem, Parameterization, SplineKind, Style } from '../figure/types.js';
+import type { Figure, Item, LabelItem, Parameterization, SplineKind, Style } from '../figure/types.js';
 import type { Editor } from './editor.js';
 import { deleteSelection, duplicate, moveSelection, selectedItems, setKind, setParameterization, setStyle, updateItem } from './ops.js';
 import { setHandle, itemOffset } from './items.js';
