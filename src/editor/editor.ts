@@ -131,6 +131,7 @@ export class Editor {
     if (name === this.ui.tool) return;
     this.tool.exit?.(this);
     this.ui.tool = name;
+    if (this.tool.hint) this.ui.message = this.tool.hint;
     this.tool.enter?.(this);
     this.invalidate({ overlay: true, chrome: true });
   }

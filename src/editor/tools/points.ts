@@ -24,6 +24,7 @@ function matches(tool: CurveTool, item: Item | undefined): boolean {
 /** The spline, polyline and polygon tools (one class, three instances). */
 export class PointsTool implements Tool {
   readonly cursor = 'crosshair';
+  readonly hint = 'Click to place points; Enter or a double-click ends; Escape cancels';
   state: 'idle' | 'drawing' = 'idle';
   private points: number[] = [];
   private target = -1;

@@ -22,6 +22,7 @@ const sameHandle = (a: HandleRef, b: HandleRef) => a.item === b.item && a.h === 
 export class SelectTool implements Tool {
   readonly name = 'select' as const;
   readonly cursor = 'default';
+  readonly hint = 'Click a point or a curve; drag to move; double-click a curve to add a point; Shift adds to the selection';
   state: State = 'idle';
   private startScreen: ScreenPoint | null = null;
   private startDoc: DocPoint | null = null;

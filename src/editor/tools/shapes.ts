@@ -18,7 +18,13 @@ export class DragShapeTool implements Tool {
   private startScreen = { x: 0, y: 0 };
   private index = -1;
 
-  constructor(readonly name: 'circle' | 'arrow' | 'arc') {}
+  readonly hint: string;
+
+  constructor(readonly name: 'circle' | 'arrow' | 'arc') {
+    this.hint = name === 'circle' ? 'Drag from the centre to the rim'
+      : name === 'arrow' ? 'Drag from the tail to the tip'
+      : 'Drag from the centre to where the arc starts, then click where it ends';
+  }
 
   down(ed: Editor, e: ToolEvent): void {
     if (e.button && e.button !== 0) return;
@@ -111,6 +117,7 @@ export class DragShapeTool implements Tool {
 export class LabelTool implements Tool {
   readonly name = 'label' as const;
   readonly cursor = 'text';
+  readonly hint = 'Click where the label goes, then type its TeX';
   state: 'idle' = 'idle';
 
   down(ed: Editor, e: ToolEvent): void {
@@ -130,6 +137,7 @@ export class LabelTool implements Tool {
 export class MarksTool implements Tool {
   readonly name = 'marks' as const;
   readonly cursor = 'crosshair';
+  readonly hint = 'Click to set marks (\\PSmark); Enter starts a new list';
   state: 'idle' | 'adding' = 'idle';
   private index = -1;
 

@@ -47,6 +47,8 @@ export interface Tool {
   readonly name: ToolName;
   /** CSS cursor over the canvas. */
   readonly cursor: string;
+  /** What the status line says when the tool is chosen. */
+  readonly hint?: string;
   /** The state machine's state, for tests and the status line. */
   readonly state: string;
   /** Called when the tool becomes active. */
