@@ -4,9 +4,10 @@
  */
 import type { Figure } from '../figure/types.js';
 import type { Scene } from '../figure/scene.js';
-import { fitCamera, panBy, screenPoint, snapTo, toDoc, toScreen, zoomAbout, docPoint } from './coords.js';
+import { fitCamera, screenPoint, snapTo, toDoc, toScreen, zoomAbout, docPoint } from './coords.js';
 import type { Camera, DocPoint, ScreenPoint } from './coords.js';
 import { DocStore } from './store.js';
+import { ViewGestures } from './gestures.js';
 import { hitHandle, hitItem } from './hit.js';
 import { defaultStyle, newFigure, resolveFigure, unitInBp } from './lib.js';
 import { EMPTY_SELECTION } from './state.js';
@@ -55,9 +56,7 @@ export class Editor {
   private listeners = new Set<EditorListener>();
   private sceneFor: Figure | null = null;
   private sceneCache: Scene | null = null;
-  private pan: { id: number; last: ScreenPoint } | null = null;
-  private touches = new Map<number, ScreenPoint>();
-  private pinch: { dist: number; mid: ScreenPoint } | null = null;
+  private gestures = new ViewGestures(() => this.ui.camera, (c) => this.setCamera(c));
   private toolPointer: number | null = null;
 
   constructor(opts: EditorOptions = {}) {
@@ -242,21 +241,13 @@ export class Editor {
 
   pointerDown(e: PointerInput): void {
     const id = e.pointerId ?? 1;
-    const screen = screenPoint(e.x, e.y);
-    if (e.pointerType === 'touch') {
-      this.touches.set(id, screen);
-      if (this.touches.size === 2) {
-        // A second finger: abandon what the first one started and pinch instead.
-        this.tool.cancel(this);
-        this.toolPointer = null;
-        this.pinch = this.pinchState();
-        return;
-      }
+    const g = this.gestures.down(e, this.ui.spaceDown);
+    if (g === 'pinch') {
+      // A second finger: abandon what the first one started and pinch instead.
+      this.tool.cancel(this);
+      this.toolPointer = null;
     }
-    if (e.button === 1 || this.ui.spaceDown) {
-      this.pan = { id, last: screen };
-      return;
-    }
+    if (g) return;
     if (this.toolPointer !== null && this.toolPointer !== id) return;
     if (e.button === 2) return;
     this.toolPointer = id;
@@ -265,35 +256,14 @@ export class Editor {
 
   pointerMove(e: PointerInput): void {
     const id = e.pointerId ?? 1;
-    const screen = screenPoint(e.x, e.y);
-    if (this.touches.has(id)) this.touches.set(id, screen);
-    if (this.pinch) {
-      const now = this.pinchState();
-      if (now) {
-        let cam = panBy(this.ui.camera, now.mid.x - this.pinch.mid.x, now.mid.y - this.pinch.mid.y);
-        cam = zoomAbout(cam, now.mid, now.dist / this.pinch.dist);
-        this.pinch = now;
-        this.setCamera(cam);
-      }
-      return;
-    }
-    if (this.pan && this.pan.id === id) {
-      this.setCamera(panBy(this.ui.camera, screen.x - this.pan.last.x, screen.y - this.pan.last.y));
-      this.pan.last = screen;
-      return;
-    }
+    if (this.gestures.move(e)) return;
     if (this.toolPointer !== null && this.toolPointer !== id) return;
     this.tool.move(this, this.event(e));
   }
 
   pointerUp(e: PointerInput): void {
     const id = e.pointerId ?? 1;
-    this.touches.delete(id);
-    if (this.pinch) {
-      if (this.touches.size < 2) this.pinch = null;
-      return;
-    }
-    if (this.pan && this.pan.id === id) { this.pan = null; return; }
+    if (this.gestures.up(e)) return;
     if (this.toolPointer !== id) return;
     this.toolPointer = null;
     this.tool.up(this, this.event(e));
@@ -369,11 +339,5 @@ export class Editor {
   /** The export text in a format (default: the panel's), at the panel's precision. */
   exportText(format: ExportFormat = this.ui.exportFormat, precision = this.ui.precision): string {
     return exportText(this.figure, this.scene, format, precision);
-  }
-
-  private pinchState(): { dist: number; mid: ScreenPoint } | null {
-    const [a, b] = [...this.touches.values()];
-    if (!a || !b) return null;
-    return { dist: Math.max(1, Math.hypot(a.x - b.x, a.y - b.y)), mid: screenPoint((a.x + b.x) / 2, (a.y + b.y) / 2) };
   }
 }
