@@ -1,8 +1,8 @@
 /**
  * The editor in real Chromium: frame time while dragging one point of a natural spline of 10,
  * 1,000 and 10,000 points (pointer event -> re-solve -> Scene -> paint of both layers -> points
- * table; the export text is off the frame path, timed separately), beside a baseline in the same
- * page: stroking the same Bezier path on a bare canvas. Also page load to first paint, and the
+ * table; the export text is off the frame path, timed separately; after an untimed warm-up drag),
+ * beside a baseline in the same page: stroking the same Bezier path on a bare canvas. Also page load to first paint, and the
  * production bundle size gzipped. Run alone: `npx tsx tests/bench/editor.bench.ts`.
  */
 import { existsSync, readdirSync, readFileSync, statSync } from 'node:fs';
@@ -58,6 +58,18 @@ for (const n of [10, 1000, 10000]) {
     const times: number[] = [], work: number[] = [], fig_: number[] = [], ov: number[] = [];
     const fctx = view.figureCanvas.getContext('2d', { willReadFrequently: false })!;
     const octx = view.overlayCanvas.getContext('2d')!;
+    // Warm-up: one drag of 40 frames, not timed (the first frames of a session compile code).
+    ed.pointerDown({ x: s.x, y: s.y, button: 0, pointerId: 1, pointerType: 'mouse' });
+    for (let f = 0; f < 40; f++) {
+      ed.pointerMove({ x: s.x + f, y: s.y + f / 2, button: 0, pointerId: 1, pointerType: 'mouse' });
+      view.frame();
+      syncChrome();
+    }
+    ed.pointerMove({ x: s.x, y: s.y, button: 0, pointerId: 1, pointerType: 'mouse' });
+    ed.pointerUp({ x: s.x, y: s.y, button: 0, pointerId: 1, pointerType: 'mouse' });
+    ed.store.undo();
+    ed.select({ items: [0], handles: [{ item: 0, h: mid }] });
+    view.frame();
     const updatesBefore = exportPanel.updates;
     ed.pointerDown({ x: s.x, y: s.y, button: 0, pointerId: 1, pointerType: 'mouse' });
     for (let f = 0; f < FRAMES; f++) {
