@@ -24,7 +24,7 @@ export class ExportPanel {
   updates = 0;
 
   constructor(private ed: Editor, styUrl: string) {
-    const tablist = h('div', { class: 'tabs', role: 'tablist', 'aria-label': 'Export format' });
+    const tablist = h('div', { class: 'tabs', role: 'tablist', 'aria-label': 'Formats' });
     for (const f of EXPORT_FORMATS) {
       const tab = h('button', {
         type: 'button', role: 'tab', id: `tab-${f.id}`, 'aria-controls': 'export-text', class: 'tab',
@@ -50,7 +50,7 @@ export class ExportPanel {
     this.info = h('span', { class: 'export-info' });
     const sty = h('a', { href: styUrl, download: 'pspictures.sty', class: 'sty-link', title: 'The TeX macro package the PSpicture TeX needs' }, 'pspictures.sty');
     this.texNote = h('p', { class: 'tex-note' }, 'Needs ', sty, ' \u00b7 tex or latex, then dvips');
-    this.el = h('section', { class: 'export', 'aria-label': 'Export' },
+    this.el = h('section', { class: 'export', 'aria-label': 'Output' },
       h('div', { class: 'export-head' }, tablist, this.texNote),
       h('div', { class: 'tab-panel', role: 'tabpanel', 'aria-labelledby': 'tab-tex' }, this.text),
       h('div', { class: 'export-actions' },
