@@ -112,6 +112,9 @@ for (const n of NS) {
   }
 }
 printTable('Spline solve, median ns per point (d3-shape curveNatural measured in the same run)', rows);
+if (!process.env.MALLOC_TRIM_THRESHOLD_) {
+  console.log('\nnote: run through tests/bench/index.ts (npm run bench) for glibc settings that keep page faults out of spline()');
+}
 console.log(
   `\nworst speed-up over d3: low-level solve ${fmt(worstSolve)}x (target 10x), spline() ${fmt(worstSpline)}x (target 5x)`,
 );
