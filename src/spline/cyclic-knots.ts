@@ -105,6 +105,61 @@ export function forwardKnots(coords: Float64Array, n: number, knots: number, out
   }
   cyclic.head = i;
   // The body: the border terms are exactly zero, an open spline's rows.
+  if (!pre && !centripetal) {
+    // Chordal knots, the common case: two rows a step sharing one division (as open-knots.ts).
+    for (; i + 1 < n - 2; i += 2, j += 4, k += 12) {
+      const x1 = coords[j], y1 = coords[j + 1];
+      const x2 = coords[j + 2], y2 = coords[j + 3];
+      const dx = x2 - x1;
+      const dy = y2 - y1;
+      const s = dx * dx + dy * dy;
+      const h = Math.sqrt(s);
+      const sub = s * hp;
+      const sup = sp * h;
+      let Qa = 2 * (hp + h) * hp * h * Q - sub * supPrev * Qm;
+      let Rax = (s * dpx + sp * dx) * Q - sub * Rx;
+      let Ray = (s * dpy + sp * dy) * Q - sub * Ry;
+      let Qam = Q;
+      const ex = coords[j + 4] - x2;
+      const ey = coords[j + 5] - y2;
+      const t = ex * ex + ey * ey;
+      const hq = Math.sqrt(t);
+      const sub2 = t * h;
+      const sup2 = s * hq;
+      let Qb = 2 * (h + hq) * h * hq * Qa - sub2 * sup * Qam;
+      Rx = (t * dx + s * ex) * Qa - sub2 * Rax;
+      Ry = (t * dy + s * ey) * Qa - sub2 * Ray;
+      if (!(Qb > Q_LO && Qb < Q_HI && Qa > Q_LO && Qa < Q_HI)) {
+        const f = 1 / Qa;
+        Qam *= f; Rax *= f; Ray *= f; Qa = 1; Qb *= f; Rx *= f; Ry *= f;
+        if (!(Qb > Q_LO && Qb < Q_HI)) {
+          const e = 1 / Qb;
+          Qa *= e; Rax *= e; Ray *= e; Qam *= e; Rx *= e; Ry *= e; Qb = 1;
+        }
+      }
+      const w = 1 / (Qa * Qb);
+      const ia = w * Qb;
+      const ib = w * Qa;
+      out[k + 2] = Rax * ia;
+      out[k + 3] = Ray * ia;
+      out[k + 4] = sup * Qam * ia;
+      out[k + 6] = h;
+      out[k + 8] = Rx * ib;
+      out[k + 9] = Ry * ib;
+      out[k + 10] = sup2 * Qa * ib;
+      out[k + 12] = hq;
+      sum += h + hq;
+      min = Math.min(min, h, hq);
+      max = Math.max(max, h, hq);
+      Qm = Qa;
+      Q = Qb;
+      supPrev = sup2;
+      hp = hq;
+      sp = t;
+      dpx = ex;
+      dpy = ey;
+    }
+  }
   for (; i < n - 2; i++, j += 2, k += 6) {
     const dx = coords[j + 2] - coords[j];
     const dy = coords[j + 3] - coords[j + 1];
