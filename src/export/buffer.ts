@@ -2,6 +2,9 @@ import { POW10, checkPrecision, slowFormat } from '../figure/number.js';
 
 const decoder = new TextDecoder();
 
+/** Bytes written before they are turned into a string: small strings are cheap to make. */
+const CHUNK = 1 << 14;
+
 /** Node's Buffer when there is one (it is not needed: TextDecoder does the same, slower). */
 const NodeBuffer = (globalThis as unknown as {
   Buffer?: { from(b: ArrayBufferLike, offset: number, length: number): { latin1Slice(start: number, end: number): string } };
@@ -20,10 +23,14 @@ export class TextBuffer {
   private len = 0;
   /** Whether a byte above 127 was written (then the text is decoded as UTF-8). */
   private wide = false;
-  /** Text already decoded from full buffers, and its length in bytes. */
-  private parts: string[] = [];
+  /**
+   * Text already decoded from full buffers (a rope of small chunks: V8 allocates strings up to
+   * 64 kB quickly and joins them without copying), and its length in bytes.
+   */
+  private head = '';
   private flushed = 0;
   private readonly scale: number;
+  private readonly inverse: number;
   /** The decimals `num` prints. */
   readonly precision: number;
 
@@ -31,18 +38,20 @@ export class TextBuffer {
     checkPrecision(precision);
     this.precision = precision;
     this.scale = POW10[precision];
-    this.buf = new Uint8Array(Math.max(64, Math.min(capacity, 1 << 18)));
+    this.inverse = 1 / this.scale;
+    this.buf = new Uint8Array(Math.max(64, Math.min(capacity, CHUNK)));
   }
 
   /**
    * Makes room for n bytes. A full buffer is turned into a string and emptied rather than
-   * grown, so the bytes being written stay in the processor's cache however long the output
+   * grown, so the bytes being written stay in the processor's cache however long the output,
+   * and no string is large (V8 makes strings over 64 kB several times more slowly)
    * (writes are whole numbers or strings, so a UTF-8 character is never cut in two).
    */
   private reserve(n: number): void {
     if (this.len + n <= this.buf.length) return;
     if (this.len > 0) {
-      this.parts.push(this.decode());
+      this.head += this.decode();
       this.flushed += this.len;
       this.len = 0;
       this.wide = false;
@@ -93,89 +102,9 @@ export class TextBuffer {
    */
   num(x: number, after = -1): this {
     if (this.len + 48 > this.buf.length) this.reserve(48);
-    const buf = this.buf;
-    let len = this.len;
-    let a = x;
-    if (a < 0) {
-      a = -a;
-      buf[len] = 45; // '-', kept only if the number is not 0
-    }
-    const scale = this.scale;
-    const s = a * scale;
-    // Below 2^31 the whole number fits int32 arithmetic (the common case: coordinates).
-    if (s < 2147483647) {
-      let n = Math.floor(s);
-      const d = s - n - 0.5;
-      const tol = s * 2.3e-16;
-      if (d > tol) n += 1;
-      else if (d >= -tol) return this.slow(x, after);
-      if (n === 0) {
-        buf[this.len++] = 48;
-        if (after >= 0) buf[this.len++] = after;
-        return this;
-      }
-      if (x < 0) len++;
-      n |= 0;
-      const ip = (n / scale) | 0;
-      let f = n - ip * scale;
-      // integer part, right to left
-      let digits = ip < 10 ? 1 : ip < 100 ? 2 : ip < 1000 ? 3 : ip < 10000 ? 4 : ip < 100000 ? 5 : ip < 1000000 ? 6 : ip < 10000000 ? 7 : ip < 100000000 ? 8 : ip < 1000000000 ? 9 : 10;
-      let end = len + digits;
-      for (let i = end - 1, w = ip; i >= len; i--) {
-        const q = (w / 10) | 0;
-        buf[i] = 48 + w - q * 10;
-        w = q;
-      }
-      len = end;
-      if (f !== 0) {
-        digits = this.precision;
-        let q = (f / 10) | 0;
-        while (f - q * 10 === 0) {
-          f = q;
-          q = (f / 10) | 0;
-          digits--;
-        }
-        buf[len++] = 46;
-        end = len + digits;
-        for (let i = end - 1; i >= len; i--) {
-          q = (f / 10) | 0;
-          buf[i] = 48 + f - q * 10;
-          f = q;
-        }
-        len = end;
-      }
-      if (after >= 0) buf[len++] = after;
-      this.len = len;
-      return this;
-    }
-    if (x !== x || a === Infinity) throw new RangeError(`formatNumber: x must be finite, got ${x}`);
-    // Same argument as formatNumber: below 2^50 only a near-tie is in doubt.
-    if (s >= 1125899906842624) return this.slow(x, after);
-    let n = Math.floor(s);
-    const d = s - n - 0.5;
-    const tol = s * 2.3e-16;
-    if (d > tol) n += 1;
-    else if (d >= -tol) return this.slow(x, after);
-    if (x < 0) len++;
-    const ip = Math.floor(n / scale);
-    let f = n - ip * scale;
-    len = writeInt(buf, len, ip);
-    if (f !== 0) {
-      let digits = this.precision;
-      while (f % 10 === 0) {
-        f /= 10;
-        digits--;
-      }
-      buf[len++] = 46;
-      const end = len + digits;
-      for (let i = end - 1; i >= len; i--) {
-        const q = Math.floor(f / 10);
-        buf[i] = 48 + (f - q * 10);
-        f = q;
-      }
-      len = end;
-    }
-    if (after >= 0) buf[len++] = after;
+    let len = writeNumber(this.buf, this.len, x, this.scale, this.inverse, this.precision);
+    if (len < 0) return this.slow(x, after);
+    if (after >= 0) this.buf[len++] = after;
     this.len = len;
     return this;
   }
@@ -197,33 +126,84 @@ export class TextBuffer {
 
   /** Everything written, as a string. */
   toString(): string {
-    const last = this.decode();
-    return this.parts.length === 0 ? last : this.parts.join('') + last;
+    return this.head + this.decode();
   }
 }
 
-/** Writes the decimal digits of a non-negative integer below 2^53; returns the new length. */
-function writeInt(buf: Uint8Array, len: number, v: number): number {
-  if (v < 10) {
-    buf[len] = 48 + v;
+/** "00" to "99" as character codes, two per number. */
+const PAIRS = new Uint8Array(200);
+for (let i = 0; i < 100; i++) {
+  PAIRS[2 * i] = 48 + ((i / 10) | 0);
+  PAIRS[2 * i + 1] = 48 + (i % 10);
+}
+
+/** Writes the `digits` last decimal digits of v (int32, zeros in front) ending before `end`; returns end. */
+function writePairs(buf: Uint8Array, end: number, digits: number, v: number): number {
+  let i = end;
+  while (digits >= 2) {
+    const q = (v / 100) | 0;
+    const r = (v - q * 100) << 1;
+    buf[--i] = PAIRS[r + 1];
+    buf[--i] = PAIRS[r];
+    v = q;
+    digits -= 2;
+  }
+  if (digits > 0) buf[--i] = 48 + v;
+  return end;
+}
+
+/**
+ * The fast path of `num` as a plain function (V8 keeps its arguments in registers): writes x
+ * at `len` and returns the new length, or -1 when the exact path must decide (a near-tie, or
+ * |x| * 10^precision of 2^31 or more, or x not finite).
+ */
+function writeNumber(buf: Uint8Array, len: number, x: number, scale: number, inverse: number, precision: number): number {
+  let a = x;
+  if (a < 0) {
+    a = -a;
+    buf[len] = 45; // '-', kept only if the number is not 0
+  }
+  const s = a * scale;
+  if (!(s < 2147483647)) return -1;
+  let n = s | 0; // s >= 0: truncation is floor
+  const d = s - n - 0.5;
+  const tol = s * 2.3e-16;
+  if (d > tol) n += 1;
+  else if (d >= -tol) return -1;
+  if (n === 0) {
+    buf[len] = 48;
     return len + 1;
   }
-  let digits = 1;
-  for (let t = v; t >= 10; t = Math.floor(t / 10)) digits++;
-  const end = len + digits;
-  if (v < 2147483648) {
-    let w = v | 0;
-    for (let i = end - 1; i >= len; i--) {
-      const q = (w / 10) | 0;
-      buf[i] = 48 + (w - q * 10);
-      w = q;
-    }
-  } else {
-    for (let i = end - 1; i >= len; i--) {
-      const q = Math.floor(v / 10);
-      buf[i] = 48 + (v - q * 10);
-      v = q;
-    }
+  if (x < 0) len++;
+  // n / scale by a multiplication, corrected by one where the reciprocal's rounding shows
+  let ip = (n * inverse) | 0;
+  let f = n - ip * scale;
+  if (f < 0) {
+    ip--;
+    f += scale;
+  } else if (f >= scale) {
+    ip++;
+    f -= scale;
   }
-  return end;
+  if (ip < 10) buf[len++] = 48 + ip;
+  else if (ip < 100) {
+    buf[len] = PAIRS[2 * ip];
+    buf[len + 1] = PAIRS[2 * ip + 1];
+    len += 2;
+  } else {
+    const digits = ip < 1000 ? 3 : ip < 10000 ? 4 : ip < 100000 ? 5 : ip < 1000000 ? 6 : ip < 10000000 ? 7 : ip < 100000000 ? 8 : ip < 1000000000 ? 9 : 10;
+    len = writePairs(buf, len + digits, digits, ip);
+  }
+  if (f !== 0) {
+    let digits = precision;
+    let q = (f / 10) | 0;
+    while (f - q * 10 === 0) {
+      f = q;
+      q = (f / 10) | 0;
+      digits--;
+    }
+    buf[len++] = 46;
+    len = writePairs(buf, len + digits, digits, f);
+  }
+  return len;
 }

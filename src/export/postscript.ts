@@ -47,8 +47,11 @@ export function toEPS(scene: Scene, options?: ExportOptions & { title?: string }
   b.ascii(`%%BoundingBox: 0 0 ${Math.ceil(w - 1e-9)} ${Math.ceil(h - 1e-9)}\n`);
   b.ascii('%%HiResBoundingBox: 0 0 ').pair(w, h).ascii('\n');
   b.ascii('%%Creator: pspictures\n%%Title: ').text(title).ascii('\n');
-  b.ascii('%%LanguageLevel: 1\n%%DocumentNeededResources: font Times-Roman\n%%EndComments\n');
-  b.ascii('% The labels are set in Times-Roman: an approximation of the TeX that sets them in the document.\n');
+  // ISOLatin1Encoding, used to show the labels, is LanguageLevel 2.
+  const labels = scene.elements.some((e) => e.type === 'label');
+  b.ascii(labels ? '%%LanguageLevel: 2\n%%DocumentNeededResources: font Times-Roman\n%%+ font Symbol\n' : '%%LanguageLevel: 1\n');
+  b.ascii('%%EndComments\n');
+  if (labels) b.ascii('% The labels are set in Times-Roman and Symbol: an approximation of the TeX that sets them in the document.\n');
   b.ascii('%%BeginProlog\n%%EndProlog\n%%BeginSetup\n%%EndSetup\n');
   b.ascii('gsave\n');
   writeSetup(scene, b, scale, margin);
