@@ -63,7 +63,7 @@ for (const n of [1e5, 1e6]) {
   const d3Numbers = d3.split(/[MC ,]/);
   const differ = ours.split(/[MC ]/).filter((v, i) => v !== d3Numbers[i]).length;
   const big = n >= 1e6;
-  const options = { samples: big ? 5 : 9, minSampleMs: big ? 0 : 20, warmupMs: big ? 0 : 150, rounds: big ? 1 : 3 };
+  const options = { samples: big ? 6 : 9, minSampleMs: big ? 0 : 20, warmupMs: big ? 0 : 150, rounds: 3 };
   const r = compare(() => consume(d3String(data, 5).length), {
     d3plain: () => consume(d3String(data, null).length),
     toFixed: () => consume(toFixedString(data).length),
