@@ -1,16 +1,6 @@
 /** Test helpers for the spline tests: a seeded PRNG, knots, Bezier derivatives, a dense solve. */
 
-/** mulberry32: a small seeded PRNG giving floats in [0, 1). */
-export function mulberry32(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
+export { mulberry32 } from '../seeded-random.js';
 
 /** n random points in [-scale, scale]^2, optionally shifted. */
 export function randomPoints(rand: () => number, n: number, scale = 1, shift = 0): number[] {

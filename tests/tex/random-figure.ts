@@ -2,17 +2,7 @@
 import { defaultStyle } from '../../src/figure/style.js';
 import type { Dimen, Figure, Item, Style } from '../../src/figure/types.js';
 
-/** mulberry32: a small seeded PRNG, uniform in [0, 1). */
-export function mulberry32(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
+export { mulberry32 } from '../seeded-random.js';
 
 const LABELS = ['$x$\\hss', '\\hss \\sl Square\\hss', '$\\alpha_1$', 'a {b} c', ' $t$\\hss', '$x^2+y^2=1$', '\\$5 and 10\\%'];
 const PS_CODE = ['fill', 'newpath 0 1 moveto 2 3 4 5 6 7 curveto stroke', 'gsave 0.8 setgray fill grestore', '0 2 moveto',
