@@ -1,5 +1,6 @@
 import { describe, it, expect } from 'vitest';
 import { resolve } from '../../src/figure/resolve.js';
+import { validateFigure } from '../../src/figure/index.js';
 import { formatNumber } from '../../src/figure/number.js';
 import { spline } from '../../src/spline/index.js';
 import type { Scene } from '../../src/figure/scene.js';
@@ -17,6 +18,12 @@ import { hasArc, psPathNumbers, scenePathNumbers, svgPathNumbers, tikzPathNumber
 const withoutArcs = (s: Scene): Scene => ({ ...s, elements: s.elements.filter((e) => e.type !== 'path' || !hasArc(e)) });
 
 describe('back ends agree on geometry to the last digit', () => {
+  it('the test figures are valid figures (what a user could make), so the tests exercise real input', () => {
+    for (const [name, figure] of Object.entries(EXAMPLES)) expect(validateFigure(figure), name).toEqual([]);
+    const rnd = mulberry32(7);
+    for (let n = 0; n < 300; n++) expect(validateFigure(randomFigure(rnd)), `random figure ${n}`).toEqual([]);
+  });
+
   it('the manual\'s examples: PS, EPS, SVG and TikZ print the Scene\'s control points', () => {
     for (const [name, figure] of Object.entries(EXAMPLES)) {
       const scene = withoutArcs(resolve(figure));

@@ -92,7 +92,7 @@ export const EXAMPLES: Record<string, Figure> = {
   ]),
   // \subpaths ... \longpath{0 0} ... one path filled with eofill, then stroked
   subpaths: figure(4, 3, { value: 1, unit: 'cm' }, [0, 0], [
-    { type: 'longpath', x: 0.5, y: 0.5, style: style({ newpath: true, stroke: false, connect: true }) },
+    { type: 'longpath', x: 0.5, y: 0.5, style: style({ newpath: true, stroke: false, connect: false }) },
     { type: 'polyline', closed: false, points: [1, 0.5, 3.5, 0.5], style: style({ newpath: false, stroke: false, connect: true }) },
     { type: 'spline', kind: 'natural', parameterization: 'uniform', points: [3.5, 1, 2, 2.5, 0.5, 1], style: style({ newpath: false, stroke: false, connect: true }) },
     { type: 'polyline', closed: true, points: [1.5, 1, 2.5, 1, 2, 1.8], style: style({ newpath: false, stroke: false, connect: false }) },

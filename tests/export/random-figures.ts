@@ -35,7 +35,14 @@ export function randomFigure(rnd: () => number): Figure {
     else if (kind === 'arc') item = { type: 'arc', x: coord(), y: coord(), r: 0.1 + rnd() * 3, start: coord(), end: coord(), style: st };
     else if (kind === 'circle') item = { type: 'circle', x: coord(), y: coord(), r: 0.1 + rnd() * 3, style: st };
     else if (kind === 'arrow') item = { type: 'arrow', points: [0, 0, 1 + rnd() * 5, rnd() * 3] as [number, number, number, number], style: st };
-    else item = { type: 'label', align: pick(['left', 'right', 'center', 'zero', 'rotate'] as const), text: pick(['$x$', 'a & b', '<tag>', '"q"']).replace('&', '\\&'), x: coord(), y: coord(), angle: rnd() * 90, style: st };
+    else {
+      const align = pick(['left', 'right', 'center', 'zero', 'rotate'] as const);
+      const text = pick(['$x$', 'a & b', '<tag>', '"q"']).replace('&', '\\&');
+      const x = coord();
+      const y = coord();
+      const angle = rnd() * 90; // drawn for every label, so the seeds give the same figures as before
+      item = align === 'rotate' ? { type: 'label', align, text, x, y, angle, style: st } : { type: 'label', align, text, x, y, style: st };
+    }
     if (origin) item.origin = origin;
     items.push(item);
   }
