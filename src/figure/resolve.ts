@@ -69,7 +69,7 @@ export function resolve(figure: Figure): Scene {
         for (let i = 2; i + 5 < d.length; i += 6) m.curveto(d[i], d[i + 1], d[i + 2], d[i + 3], d[i + 4], d[i + 5]);
         if (path.closed) m.closepath();
         end(style);
-        marks(style, item.points, dx, dy, lw, index);
+        marks(style, coords, dx, dy, lw, index); // every point of the list, a directed spline's guides too (as \putPSmarks says)
         return;
       }
       case 'polyline': {

@@ -67,6 +67,16 @@ describe('resolve: the manual', () => {
     expect(tex[0].coords[0] + tex[0].coords[2]).toBeCloseTo(2 * 4, 12); // centred on x = 1 + 3
   });
 
+  it('\\putPSmarks on a \\dspline marks every point of its list, the two guides included', () => {
+    const s = resolve(one([{
+      type: 'spline', kind: 'directed', parameterization: 'uniform', points: [1, 1, 2, 3, 4, 1],
+      guides: [0, -1, 5, 0], style: style({ marks: 'ps' }),
+    }]));
+    const ps = paths(s).filter((p) => p.role === 'psmark');
+    // list order, as \\dspline{0 -1 1 1 2 3 4 1 5 0} reads it and as pspictures.sty marks it
+    expect(ps.map((p) => [p.coords[0], p.coords[1]])).toEqual([[0, -1], [1, 1], [2, 3], [4, 1], [5, 0]]);
+  });
+
   it('line widths, mark radius and TeX mark size are TeX dimensions in picture units', () => {
     const s = resolve(EXAMPLES.closedSplines);
     const unitPt = 72.27 / 2.54;
