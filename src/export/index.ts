@@ -13,7 +13,7 @@ import type { ExportOptions } from './options.js';
 import type { SVGOptions } from './svg.js';
 
 export { toPostScript, toEPS, toSVG, svgPathData, grayColor, escapeXml, toTikZ };
-export { TextBuffer } from './buffer.js';
+export { TextBuffer } from '../figure/text-buffer.js';
 export { labelFontSize, labelBaselineShift } from './options.js';
 export type { ExportOptions, SVGOptions };
 

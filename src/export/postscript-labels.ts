@@ -5,7 +5,7 @@
  * @internal
  */
 import type { Scene } from '../figure/scene.js';
-import type { TextBuffer } from './buffer.js';
+import type { TextBuffer } from '../figure/text-buffer.js';
 import { anchorFraction, labelBaselineShift, labelFontSize } from './options.js';
 
 /** Writes the fonts, the `pslabel` procedure and one call per label (nothing without labels). */

@@ -5,7 +5,7 @@
  */
 import { Verb } from '../figure/scene.js';
 import type { Scene, ScenePath, SceneStroke } from '../figure/scene.js';
-import { TextBuffer } from './buffer.js';
+import { TextBuffer } from '../figure/text-buffer.js';
 import { capacityFor, checkScene, resolveOptions, type ExportOptions } from './options.js';
 import { writeEpsLabels } from './postscript-labels.js';
 

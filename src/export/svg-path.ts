@@ -4,7 +4,7 @@
  */
 import { Verb } from '../figure/scene.js';
 import type { ScenePath } from '../figure/scene.js';
-import type { TextBuffer } from './buffer.js';
+import type { TextBuffer } from '../figure/text-buffer.js';
 import { arcSweep } from './options.js';
 
 const DEG = Math.PI / 180;

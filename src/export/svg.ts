@@ -4,7 +4,7 @@
  * stroke widths, dashes, fills, arrowheads and marks as paths, and labels as `<text>`.
  */
 import type { Scene, ScenePath } from '../figure/scene.js';
-import { TextBuffer } from './buffer.js';
+import { TextBuffer } from '../figure/text-buffer.js';
 import { capacityFor, checkScene, labelBaselineShift, labelFontSize, resolveOptions, type ExportOptions } from './options.js';
 import { writeSvgPathData } from './svg-path.js';
 

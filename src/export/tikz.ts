@@ -6,7 +6,7 @@
 import { Verb } from '../figure/scene.js';
 import type { Scene, ScenePath, SceneLabel } from '../figure/scene.js';
 import { labelBody } from '../figure/resolve-labels.js';
-import { TextBuffer } from './buffer.js';
+import { TextBuffer } from '../figure/text-buffer.js';
 import { arcSweep, capacityFor, checkScene, resolveOptions, type ExportOptions } from './options.js';
 
 const DEG = Math.PI / 180;

@@ -6,7 +6,7 @@ import type { SplineItem } from '../figure/types.js';
 import { spline } from '../spline/index.js';
 import { BLOCK_END, BLOCK_GUIDES, BLOCK_POINTS, BLOCK_START } from './block.js';
 import { pushList } from './write-lines.js';
-import { ByteOut } from './byte-out.js';
+import { TextBuffer } from '../figure/text-buffer.js';
 
 /** @internal */
 export function pushPrecomputed(out: string[], item: SplineItem, precision: number, wrap: number): void {
@@ -20,18 +20,12 @@ export function pushPrecomputed(out: string[], item: SplineItem, precision: numb
   const path = spline(coords, { kind, parameterization });
   const d = path.data;
   // one segment a line, printed into bytes (a 10^5-point spline is 6 * 10^5 numbers)
-  const b = new ByteOut(precision);
-  b.ascii('\\newpath\\PS{');
-  b.num(d[0]);
-  b.char(32);
-  b.num(d[1]);
+  const b = new TextBuffer(precision);
+  b.ascii('\\newpath\\PS{').num(d[0], 32).num(d[1]);
   b.ascii(item.style.connect ? ' lineto' : ' moveto');
   for (let k = 2; k + 6 <= d.length; k += 6) {
     b.char(10);
-    for (let m = 0; m < 6; m++) {
-      b.num(d[k + m]);
-      b.char(32);
-    }
+    for (let m = 0; m < 6; m++) b.num(d[k + m], 32);
     b.ascii('curveto');
   }
   b.ascii(path.closed ? ' closepath}\\stroke' : '}\\stroke');

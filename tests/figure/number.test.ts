@@ -1,6 +1,6 @@
 import { describe, it, expect } from 'vitest';
 import { formatNumber } from '../../src/figure/number.js';
-import { TextBuffer } from '../../src/export/buffer.js';
+import { TextBuffer } from '../../src/figure/text-buffer.js';
 import { exactFormat, mulberry32, nextDouble } from '../export/exact-number.js';
 
 /** Seeded cases of every kind that trips formatters: near ties, halves, tiny, huge, integers. */

@@ -1,4 +1,4 @@
-import { POW10, checkPrecision, slowFormat } from '../figure/number.js';
+import { POW10, checkPrecision, slowFormat } from './number.js';
 
 const decoder = new TextDecoder();
 
@@ -110,6 +110,7 @@ export class TextBuffer {
   }
 
   private slow(x: number, after: number): this {
+    if (!Number.isFinite(x)) throw new RangeError(`TextBuffer.num: x must be finite, got ${x}`);
     this.ascii(slowFormat(x, this.precision));
     return after >= 0 ? this.char(after) : this;
   }
@@ -117,6 +118,42 @@ export class TextBuffer {
   /** Appends `x y` (two numbers and a space between). */
   pair(x: number, y: number): this {
     return this.num(x, 32).num(y);
+  }
+
+  /**
+   * Makes room for n more bytes now, so that what the next n bytes write stays in the part not
+   * yet turned into text and `replaceAt` can still reach it.
+   */
+  room(n: number): this {
+    this.reserve(n);
+    return this;
+  }
+
+  /**
+   * Replaces the one byte at position `at` (counted as `length` counts) by the ASCII string s,
+   * moving what follows: how a writer turns the space before an item into a line break once it
+   * knows the item's width. Fast when `at` lies in what was written since a `room` that made
+   * space for it; otherwise (the text in between was very long) the text already made is cut
+   * and joined, which needs it to be ASCII, as the writers' output is.
+   */
+  replaceAt(at: number, s: string): this {
+    if (!(at >= 0 && at < this.length)) throw new RangeError(`replaceAt: position ${at} is outside the text (length ${this.length})`);
+    const i = at - this.flushed;
+    if (i < 0) {
+      this.head = this.head.slice(0, at) + s + this.head.slice(at + 1);
+      this.flushed += s.length - 1;
+      return this;
+    }
+    const grow = s.length - 1;
+    if (this.len + grow > this.buf.length) {
+      const next = new Uint8Array(Math.max(2 * this.buf.length, this.len + grow));
+      next.set(this.buf.subarray(0, this.len));
+      this.buf = next;
+    }
+    this.buf.copyWithin(i + s.length, i + 1, this.len);
+    for (let k = 0; k < s.length; k++) this.buf[i + k] = s.charCodeAt(k);
+    this.len += grow;
+    return this;
   }
 
   /** The number of bytes written so far. */

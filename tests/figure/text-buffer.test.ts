@@ -1,0 +1,56 @@
+import { describe, expect, it } from 'vitest';
+import { TextBuffer } from '../../src/figure/text-buffer.js';
+import { formatNumber } from '../../src/figure/number.js';
+import { mulberry32 } from '../seeded-random.js';
+
+describe('TextBuffer', () => {
+  it('num prints exactly what formatNumber prints, at every precision, ties and huge values included', () => {
+    const rand = mulberry32(11);
+    for (const p of [0, 1, 2, 3, 5, 8, 12, 20]) {
+      const b = new TextBuffer(p, 64); // a small buffer: many chunks are turned into text on the way
+      const want: string[] = [];
+      for (let k = 0; k < 20000; k++) {
+        let x = (rand() * 2 - 1) * 10 ** (Math.floor(rand() * 34) - 12);
+        if (k % 4 === 0) x = Math.round(x * 10 ** p) / 10 ** p; // representable
+        if (k % 8 === 0) x += 0.5 / 10 ** p; // a tie, or near one
+        if (k % 97 === 0) x = -0;
+        b.num(x, 32);
+        want.push(formatNumber(x, p));
+      }
+      expect(b.toString()).toBe(want.join(' ') + ' ');
+      expect(b.length).toBe(want.join(' ').length + 1);
+    }
+    expect(() => new TextBuffer(5).num(NaN)).toThrow(RangeError);
+  });
+
+  it('replaceAt turns one byte into a string and moves what follows', () => {
+    const b = new TextBuffer(5);
+    b.ascii('ab cd');
+    b.replaceAt(2, '\n  ');
+    expect(b.toString()).toBe('ab\n  cd');
+    expect(b.length).toBe(7);
+    b.ascii(' e').replaceAt(7, '_');
+    expect(b.toString()).toBe('ab\n  cd_e');
+    expect(() => b.replaceAt(9, 'x')).toThrow(/outside the text/);
+    expect(() => b.replaceAt(-1, 'x')).toThrow(RangeError);
+  });
+
+  it('replaceAt reaches text already turned into a string (after room, and past it)', () => {
+    const b = new TextBuffer(2, 64);
+    const parts: string[] = [];
+    for (let i = 0; i < 200; i++) {
+      b.room(8);
+      const at = b.length;
+      b.char(32).num(i / 4);
+      parts.push(' ' + formatNumber(i / 4, 2));
+      if (i % 10 === 9) {
+        b.replaceAt(at, '\n');
+        parts[parts.length - 1] = '\n' + formatNumber(i / 4, 2);
+      }
+    }
+    b.replaceAt(0, '[').replaceAt(b.length - 1, ']'); // the first byte is long flushed
+    const want = parts.join('');
+    expect(b.toString()).toBe('[' + want.slice(1, -1) + ']');
+    expect(b.length).toBe(want.length);
+  });
+});
