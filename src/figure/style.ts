@@ -2,6 +2,7 @@
  * Defaults of the drawing state and a fresh Figure, as the manual sets them.
  */
 import { FIGURE_VERSION } from './types.js';
+import { assertFigure } from './validate.js';
 import type { Dimen, Figure, Style } from './types.js';
 
 /**
@@ -49,7 +50,7 @@ export function createFigure(options: CreateFigureOptions = {}): Figure {
     unit = { value: 1, unit: 'bp' },
     origin = [0, 0],
   } = options;
-  return {
+  const figure: Figure = {
     version: FIGURE_VERSION,
     width: { ...width },
     height: { ...height },
@@ -57,6 +58,14 @@ export function createFigure(options: CreateFigureOptions = {}): Figure {
     origin: [origin[0], origin[1]],
     items: [],
   };
+  try {
+    assertFigure(figure);
+  } catch (e) {
+    // the same TypeError or RangeError, naming the options: `width: 5` is not `{ value: 5, unit: 'cm' }`
+    (e as Error).message = (e as Error).message.replace('assertFigure: not a valid Figure: ', 'createFigure: bad options: ');
+    throw e;
+  }
+  return figure;
 }
 
 /** Whether two styles are equal field by field (dimensions compared by value and unit). */

@@ -44,6 +44,7 @@ export function validateFigure(x: unknown): Problem[] {
   }
   if (x.version !== FIGURE_VERSION) add('version', `must be ${FIGURE_VERSION}, got ${describe(x.version)}`);
   checkDimen(x.unit, 'unit', add, false);
+  if (isDimenLike(x.unit) && Number.isFinite(x.unit.value) && !(x.unit.value > 0)) add('unit.value', `must be positive (the picture's scale), got ${x.unit.value}`);
   const unit = isDimenLike(x.unit) && x.unit.unit !== 'PSunit' ? x.unit : undefined;
   checkDimen(x.width, 'width', add, true, unit);
   checkDimen(x.height, 'height', add, true, unit);

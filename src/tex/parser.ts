@@ -308,7 +308,10 @@ export class Reader extends Scanner {
       const u = this.state.unit;
       d = { value: d.value * u.value, unit: u.unit };
     }
-    if (name === 'PSunit') {
+    if (name === 'PSunit' && !(d.value > 0)) {
+      // PostScript would scale the picture by zero or mirror it; every back end needs a scale
+      this.error(`\\PSunit must be positive (it is the picture's scale), got ${d.value}${d.unit}; the unit stays ${this.state.unit.value}${this.state.unit.unit}`, i);
+    } else if (name === 'PSunit') {
       // \PSpicture copies \PSunit and scales its PostScript by it: a change inside the
       // picture would not move anything drawn, and the manual resets it outside only
       if (this.pic) this.warn('\\PSunit changed inside a picture; the picture keeps the unit of its \\PSpicture, so this is ignored', i);

@@ -29,6 +29,12 @@ describe('defaults', () => {
     const f = createFigure({ width: { value: 6, unit: 'PSunit' }, unit: { value: 1, unit: 'truecm' }, origin: [-1, -1] });
     expect(f).toMatchObject({ version: 1, width: { value: 6, unit: 'PSunit' }, unit: { value: 1, unit: 'truecm' }, origin: [-1, -1], items: [] });
   });
+
+  it('createFigure names its bad options: a number for a dimension is a TypeError, a zero unit a RangeError', () => {
+    expect(() => createFigure({ width: 5 as never })).toThrow(new TypeError('createFigure: bad options: width: must be a dimension { value, unit }, got an object'));
+    expect(() => createFigure({ unit: { value: 0, unit: 'cm' } })).toThrow(RangeError);
+    expect(() => createFigure({ origin: [NaN, 0] })).toThrow(/createFigure: bad options: origin\[0\]: must be a finite number, got NaN/);
+  });
 });
 
 describe('validateFigure', () => {
@@ -40,6 +46,8 @@ describe('validateFigure', () => {
     ['not an object', 42, '', /must be an object/],
     ['a wrong version', { ...createFigure(), version: 2 }, 'version', /must be 1/],
     ['a unit in PSunit', { ...createFigure(), unit: { value: 1, unit: 'PSunit' } }, 'unit.unit', /physical unit/],
+    ['a unit of zero', { ...createFigure(), unit: { value: 0, unit: 'cm' } }, 'unit.value', /must be positive/],
+    ['a negative unit', { ...createFigure(), unit: { value: -1, unit: 'cm' } }, 'unit.value', /must be positive/],
     ['an unknown unit', { ...createFigure(), width: { value: 1, unit: 'em' } }, 'width.unit', /must be one of/],
     ['a huge width', { ...createFigure(), width: { value: 20000, unit: 'pt' } }, 'width', /too large for TeX/],
     ['a bad origin', { ...createFigure(), origin: [1] }, 'origin', /pair/],

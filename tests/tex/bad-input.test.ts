@@ -37,6 +37,7 @@ const CASES: Case[] = [
   { name: 'a bad line width', src: `${P}\\setPSlinewidth{abc}\\endPSpicture`, severity: 'error', message: /\\setPSlinewidth: expected a number/, line: 1, column: 39 },
   { name: 'an extra } outside pictures', src: 'text } more', severity: 'warning', message: /unbalanced \}/, line: 1, column: 6, figures: 0 },
   { name: 'an unknown \\stroke definition', src: `${P}\\def\\stroke{\\PS{1 0 0 setrgbcolor stroke}}\\endPSpicture`, severity: 'warning', message: /not one of the fill and stroke idioms/, line: 1, column: 23 },
+  { name: 'a \\PSunit of zero', src: `\\PSunit=2pt\n  \\PSunit=0pt ${P}\\PSline{0 0 1 1}\\endPSpicture`, severity: 'error', message: /\\PSunit must be positive.*got 0pt; the unit stays 2pt/, line: 2, column: 3, items: 1 },
   { name: 'a picture command outside a picture', src: '\\spline{0 0 1 1 2 2}', severity: 'warning', message: /\\spline is a picture command; outside \\PSpicture it is ignored/, line: 1, column: 1, figures: 0 },
   { name: 'a broken precomputed block', src: `${P}\n%pspictures-spline kind=natural parameterization=chordal\n%pspictures-points 0 0 1 1\n\\PS{0 0 moveto}\n\\endPSpicture`, severity: 'error', message: /block with no %pspictures-end/, line: 2, column: 1, items: 1 },
   { name: 'stray text in a picture', src: `${P}\nhello \\PSline{0 0 1 1}\\endPSpicture`, severity: 'warning', message: /text "hello" in the picture/, line: 2, column: 1, items: 1 },
