@@ -47,6 +47,27 @@ describe('bad input is refused with an error naming the argument', () => {
     expect(() => spline([0, 0, 1.1e150, 1])).toThrow(/at most 1e\+150/);
     expect(finite(spline([0, 0, 1e150, 1, -1e150, 5e149]).data)).toBe(true);
   });
+  it('coords in a Float64Array: the fast filter accepts and refuses exactly what the limit says, at every position', () => {
+    const values = [1e150, -1e150, 5.2e148, 5.1e148, 1.7e308, -1.7e308, Number.MAX_VALUE, 1.0000000000000002e150, -1.1e150, Infinity, -Infinity, NaN];
+    for (const v of values) {
+      for (const len of [4, 6, 8, 10, 14]) {
+        for (let at = 0; at < len; at++) {
+          const c = new Float64Array(len).map((_, i) => i * 0.25);
+          c[at] = v;
+          if (Math.abs(v) <= 1e150) {
+            expect(finite(spline(c).data)).toBe(true);
+          } else {
+            const word = Number.isFinite(v) ? 'must be at most 1e\\+150' : 'must be finite';
+            expect(() => spline(c)).toThrow(new RegExp(`coords\\[${at}\\] ${word}`));
+          }
+        }
+      }
+    }
+    // Many large but valid numbers (the filter's sums overflow): accepted.
+    expect(finite(spline(new Float64Array(40).map((_, i) => (i % 2 ? -9e149 : 9e149) + i)).data)).toBe(true);
+    // The first bad index is named when there are several.
+    expect(() => spline(new Float64Array([0, 0, 1, 2e150, 3, NaN]))).toThrow(/coords\[3\] must be at most/);
+  });
   it('coords: empty and too short lists are RangeErrors saying how many points are needed', () => {
     for (const kind of KINDS) {
       expect(() => spline([], { kind })).toThrow(RangeError);
