@@ -201,7 +201,7 @@ function writeNumber(buf: Uint8Array, len: number, x: number, scale: number, inv
     buf[len] = 45; // '-', kept only if the number is not 0
   }
   const s = a * scale;
-  if (!(s < 2147483647)) return -1;
+  if (!(s < 2147483647)) return s < 1125899906842624 && precision <= 9 ? writeLarge(buf, len, x, s, scale, precision) : -1;
   let n = s | 0; // s >= 0: truncation is floor
   const d = s - n - 0.5;
   const tol = s * 2.3e-16;
@@ -241,6 +241,50 @@ function writeNumber(buf: Uint8Array, len: number, x: number, scale: number, inv
     }
     buf[len++] = 46;
     len = writePairs(buf, len + digits, digits, f);
+  }
+  return len;
+}
+
+/**
+ * `writeNumber` for 2^31 <= |x| * 10^precision < 2^50 (at 5 decimals: |x| from 21475, which
+ * TeX's coordinates reach), in double arithmetic: below 2^50 the scaled product errs by less
+ * than 1/4, as in formatNumber. The fraction (below 10^precision <= 10^9) fits an int32.
+ */
+function writeLarge(buf: Uint8Array, len: number, x: number, s: number, scale: number, precision: number): number {
+  let n = Math.floor(s);
+  const d = s - n - 0.5;
+  const tol = s * 2.3e-16;
+  if (d > tol) n += 1;
+  else if (d >= -tol) return -1;
+  if (x < 0) len++; // the '-' is already in place
+  let ip = Math.floor(n / scale);
+  let f = n - ip * scale;
+  if (f < 0) {
+    ip--;
+    f += scale;
+  } else if (f >= scale) {
+    ip++;
+    f -= scale;
+  }
+  let digits = 1;
+  for (let t = ip; t >= 10; t = Math.floor(t / 10)) digits++;
+  let v = ip;
+  for (let i = len + digits - 1; i >= len; i--) {
+    const q = Math.floor(v / 10);
+    buf[i] = 48 + (v - q * 10);
+    v = q;
+  }
+  len += digits;
+  if (f !== 0) {
+    let places = precision;
+    let q = (f / 10) | 0;
+    while (f - q * 10 === 0) {
+      f = q;
+      q = (f / 10) | 0;
+      places--;
+    }
+    buf[len++] = 46;
+    len = writePairs(buf, len + places, places, f);
   }
   return len;
 }

@@ -106,6 +106,23 @@ describe('formatNumber', () => {
     }
   }, 60_000);
 
+  it('TextBuffer.num from 2^31 to 2^50 units of the last place (TeX coordinates of 21475 and more at 5 decimals) is exact', () => {
+    const rnd = mulberry32(31);
+    for (const p of [0, 1, 2, 3, 5, 7, 9]) {
+      const buffer = new TextBuffer(p);
+      const want: string[] = [];
+      for (let i = 0; i < 40_000; i++) {
+        const scaled = 2 ** (31 + rnd() * 19); // |x| * 10^p, spread over the whole range
+        let x = (rnd() < 0.5 ? -1 : 1) * scaled / 10 ** p;
+        if (i % 4 === 1) x = nextDouble((Math.floor(scaled) + 0.5) / 10 ** p, Math.floor(rnd() * 7) - 3); // near a tie
+        if (i % 4 === 2) x = Math.floor(rnd() * 32768) + Math.floor(rnd() * 10 ** p) / 10 ** p; // a coordinate
+        buffer.num(x, 32);
+        want.push(exactFormat(x, p) + ' ');
+      }
+      expect(buffer.toString()).toBe(want.join(''));
+    }
+  }, 60_000);
+
   it('never prints an exponent or -0', () => {
     for (const [x, p] of cases(5, 200_000)) {
       const s = formatNumber(x, p);
