@@ -21,6 +21,19 @@ import type { ImportResult } from './io.js';
 import type { ExportFormat } from './state.js';
 import type { EditorHost } from './host.js';
 import { headlessHost } from './host.js';
+import { ScenePatch } from './scene-patch.js';
+
+/** The one item in which `b` differs from `a` (the rest of the figure the same), else -1. */
+function changedItem(a: Figure, b: Figure): number {
+  if (a.items.length !== b.items.length || a.unit !== b.unit || a.origin !== b.origin || a.width !== b.width || a.height !== b.height) return -1;
+  let found = -1;
+  for (let i = 0; i < a.items.length; i++) {
+    if (a.items[i] === b.items[i]) continue;
+    if (found >= 0) return -1;
+    found = i;
+  }
+  return found;
+}
 
 /** Options of `new Editor()`: the figure to open, the page's host, the viewport size. */
 export interface EditorOptions {
@@ -96,20 +109,43 @@ export class Editor {
     return this.store.figure;
   }
 
-  /** The Scene of the current figure (resolved once per figure). */
+  /**
+   * The Scene of the current figure (resolved once per figure). During a drag, a figure that
+   * differs from the last only in one spline's points is patched instead: only that curve is
+   * re-solved (see scene-patch.ts), the rest of the Scene is kept.
+   */
   get scene(): Scene {
     const f = this.store.figure;
     if (this.sceneFor !== f || !this.sceneCache) {
-      this.sceneCache = resolveFigure(f);
+      this.sceneCache = (this.store.inTransaction ? this.patchScene(f) : null) ?? resolveFigure(f);
       this.sceneFor = f;
     }
     return this.sceneCache;
   }
 
+  /** The patch of the drag in progress, and the item that could not be patched (-1: none). */
+  private patch: ScenePatch | null = null;
+  private unpatchable = -1;
+
+  private patchScene(f: Figure): Scene | null {
+    const s = this.patch?.apply(f);
+    if (s) return s;
+    this.patch = null;
+    const from = this.sceneFor, scene = this.sceneCache;
+    if (!from || !scene) return null;
+    const i = changedItem(from, f);
+    if (i < 0 || i === this.unpatchable) return null;
+    this.patch = ScenePatch.prepare(from, scene, i);
+    if (!this.patch) { this.unpatchable = i; return null; }
+    return this.patch.apply(f);
+  }
+
   setFigure(f: Figure): void { this.store.set(f); }
-  mark(): void { this.store.mark(); }
-  commit(): boolean { const c = this.store.commit(); this.invalidate({ chrome: true }); return c; }
-  cancelTransaction(): void { this.store.cancel(); this.invalidate({ chrome: true, overlay: true }); }
+  /** Start a drag's transaction (a patch belongs to one drag: see `scene`). */
+  mark(): void { this.endPatch(); this.store.mark(); }
+  commit(): boolean { const c = this.store.commit(); this.endPatch(); this.invalidate({ chrome: true }); return c; }
+  cancelTransaction(): void { this.store.cancel(); this.endPatch(); this.invalidate({ chrome: true, overlay: true }); }
+  private endPatch(): void { this.patch = null; this.unpatchable = -1; }
 
   /** Replace the whole figure as one undo step (New, Import, a shared link) and fit the view. */
   replaceFigure(f: Figure): void {

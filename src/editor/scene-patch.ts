@@ -1,0 +1,111 @@
+/**
+ * Re-resolving only what a drag changes. Each frame of a drag makes a Figure that differs from
+ * the last in one spline item's points; `resolve()` would rebuild the whole Scene, every item's
+ * paths new (at 10,000 points some 2 MB a frame: the point list copied, the path pushed into
+ * growing arrays and copied again), and the garbage collector's pauses made the drag's 95th
+ * percentile. A ScenePatch keeps the Scene the drag started from and recomputes the dragged
+ * spline's curve with the solver's allocation-free functions, into buffers the drag owns.
+ *
+ * It is used only where it gives exactly what `resolve()` gives: prepared from a Scene that
+ * `resolve()` made, it requires the item to be one stroked path of its own (no marks, no
+ * warning, no `\PS` or `\longpath` item in the figure, which could carry a path or a graphics
+ * state across items) and checks that this path is, bit for bit, what its solver call computes
+ * from the item; a later figure is patched only when nothing but that item's points moved.
+ * Anything else returns null and the caller resolves the whole figure.
+ */
+import { solveClosed, solveDirected, solveNatural, solveParabolic, splineDataLength } from '../spline/index.js';
+import type { Parameterization, SplineKind } from '../spline/index.js';
+import { Verb } from '../figure/scene.js';
+import type { Scene, ScenePath } from '../figure/scene.js';
+import type { Figure, SplineItem } from '../figure/types.js';
+
+type Solver = (coords: Float64Array, out: Float64Array, parameterization: Parameterization) => number;
+const SOLVERS: Record<SplineKind, Solver> = { natural: solveNatural, closed: solveClosed, directed: solveDirected, parabolic: solveParabolic };
+
+/** The checks of `spline()` that the low-level solvers leave to their caller. */
+const LIMIT = 1e150;
+
+/** One dragged spline item, re-solved into reused buffers. @internal */
+export class ScenePatch {
+  private constructor(
+    /** The index of the patched item. */
+    readonly index: number,
+    private readonly base: Figure,
+    private readonly scene: Scene,
+    private readonly at: number,
+    private readonly input: Float64Array,
+    private readonly out: Float64Array,
+  ) {}
+
+  /**
+   * A patch for item `index` of `figure`, whose Scene (made by `resolve()`) is `scene`; null
+   * when the item is not a lone stroked spline path or the solver does not reproduce it.
+   */
+  static prepare(figure: Figure, scene: Scene, index: number): ScenePatch | null {
+    const item = figure.items[index];
+    if (!item || item.type !== 'spline' || item.style.marks !== 'none' || !item.style.stroke) return null;
+    if (item.kind === 'directed' && !item.guides) return null;
+    if (figure.items.some((it) => it.type === 'ps' || it.type === 'longpath')) return null;
+    if (scene.warnings.some((w) => w.item === index)) return null;
+    let at = -1;
+    const els = scene.elements;
+    for (let i = 0; i < els.length; i++) {
+      if (els[i].item !== index) continue;
+      if (at >= 0) return null;
+      at = i;
+    }
+    const el = els[at];
+    if (!el || el.type !== 'path' || el.role !== 'curve' || !el.stroke || (el.fill === null) !== (item.style.fill === null)) return null;
+    const n = (item.points.length >> 1) + (item.kind === 'directed' ? 2 : 0);
+    const size = splineDataLength(item.kind, n);
+    if (size === 0 || el.coords.length !== size) return null;
+    const segments = (size - 2) / 6;
+    const closed = item.kind === 'closed';
+    if (el.verbs.length !== 1 + segments + (closed ? 1 : 0) || el.verbs[0] !== Verb.Move || (closed && el.verbs[el.verbs.length - 1] !== Verb.Close)) return null;
+    for (let i = 1; i <= segments; i++) if (el.verbs[i] !== Verb.Curve) return null;
+    const patch = new ScenePatch(index, figure, scene, at, new Float64Array(2 * n), new Float64Array(size));
+    if (!patch.solve(item)) return null;
+    const c = el.coords, out = patch.out;
+    for (let i = 0; i < size; i++) if (c[i] !== out[i]) return null;
+    return patch;
+  }
+
+  /**
+   * The Scene of `figure`, when it is the prepared figure with only this item's points (and
+   * guides) moved; else null. The returned Scene shares the patch's buffer: the next `apply`
+   * overwrites it, so a patch belongs to one drag, whose Scenes are each current until the next.
+   */
+  apply(figure: Figure): Scene | null {
+    const base = this.base, i = this.index;
+    if (figure.items.length !== base.items.length || figure.unit !== base.unit || figure.origin !== base.origin ||
+      figure.width !== base.width || figure.height !== base.height) return null;
+    for (let k = 0; k < figure.items.length; k++) if (k !== i && figure.items[k] !== base.items[k]) return null;
+    const item = figure.items[i], was = base.items[i] as SplineItem;
+    if (item.type !== 'spline' || item.kind !== was.kind || item.parameterization !== was.parameterization || item.style !== was.style ||
+      item.origin !== was.origin || item.points.length !== was.points.length || !item.guides !== !was.guides) return null;
+    if (!this.solve(item)) return null;
+    const elements = this.scene.elements.slice();
+    elements[this.at] = { ...(elements[this.at] as ScenePath), coords: this.out };
+    return { ...this.scene, elements };
+  }
+
+  /** The item's point list, translated as resolve() does, into `input`; solved into `out`. */
+  private solve(item: SplineItem): boolean {
+    const [ox, oy] = this.base.origin;
+    const dx = item.origin ? ox - item.origin[0] : 0;
+    const dy = item.origin ? oy - item.origin[1] : 0;
+    const input = this.input, p = item.points;
+    let k = 0;
+    const put = (x: number, y: number) => { input[k++] = x + dx; input[k++] = y + dy; };
+    if (item.kind === 'directed') put(item.guides![0], item.guides![1]);
+    for (let j = 0; j + 1 < p.length; j += 2) put(p[j], p[j + 1]);
+    if (item.kind === 'directed') put(item.guides![2], item.guides![3]);
+    if (k !== input.length) return false;
+    for (let j = 0; j < k; j++) {
+      const v = input[j];
+      if (!(Math.abs(v) <= LIMIT)) return false; // NaN, an infinity or a huge number: resolve() reports it
+    }
+    SOLVERS[item.kind](input, this.out, item.parameterization);
+    return true;
+  }
+}
