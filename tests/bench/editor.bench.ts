@@ -9,6 +9,7 @@ import { existsSync, readdirSync, readFileSync, statSync } from 'node:fs';
 import { join } from 'node:path';
 import { gzipSync } from 'node:zlib';
 import { buildAndServe, launch, CHROMIUM } from '../e2e/browser.js';
+import { printTable } from './measure.js';
 
 if (!existsSync(CHROMIUM)) {
   console.log(`editor bench skipped: Chromium not found at ${CHROMIUM}`);
@@ -17,7 +18,7 @@ if (!existsSync(CHROMIUM)) {
 
 const FRAMES = 240;
 
-const site = await buildAndServe();
+const site = await buildAndServe({ isolate: true });
 const b = await launch({ width: 1280, height: 800 });
 const page = b.context.pages()[0] ?? await b.context.newPage();
 
@@ -36,113 +37,152 @@ for (let i = 0; i < 5; i++) {
   await page.evaluate(() => localStorage.clear());
 }
 
-interface Row { n: number; median: number; p95: number; workMedian: number; workP95: number; baseWorkMedian: number; baseWorkP95: number; figure: number; overlay: number; baseMedian: number; baseP95: number; exportMs: number; exportUpdatesDuringDrag: number }
-const rows: Row[] = [];
-for (const n of [10, 1000, 10000]) {
-  const r = await page.evaluate(({ n, FRAMES }) => {
-    const { editor: ed, view, exportPanel, syncChrome } = window.pspictures!;
-    const pts: number[] = [];
-    for (let k = 0; k < n; k++) {
-      const t = (k / (n - 1)) * 7;
-      pts.push(Number(t.toFixed(5)), Number((Math.sin(t * 3) * 0.9 + Math.sin(t * 37) * 0.05).toFixed(5)));
-    }
-    const fig = structuredClone(ed.figure);
-    fig.items = [{ type: 'spline', kind: 'natural', parameterization: 'uniform', points: pts, style: ed.ui.style } as never];
-    ed.replaceFigure(fig);
-    ed.set({ grid: { ...ed.ui.grid, snap: false } });
-    const mid = n >> 1;
-    ed.select({ items: [0], handles: [{ item: 0, h: mid }] });
-    view.frame();
-    exportPanel.recompute();
-    const s = ed.docToScreen(pts[2 * mid], pts[2 * mid + 1]);
-    const times: number[] = [], work: number[] = [], fig_: number[] = [], ov: number[] = [];
-    const fctx = view.figureCanvas.getContext('2d', { willReadFrequently: false })!;
-    const octx = view.overlayCanvas.getContext('2d')!;
-    // Warm-up: one drag of 40 frames, not timed (the first frames of a session compile code).
-    ed.pointerDown({ x: s.x, y: s.y, button: 0, pointerId: 1, pointerType: 'mouse' });
-    for (let f = 0; f < 40; f++) {
-      ed.pointerMove({ x: s.x + f, y: s.y + f / 2, button: 0, pointerId: 1, pointerType: 'mouse' });
+// The drag, measured ROUNDS times (fresh page state each time, the sizes interleaved so that a
+// noisy neighbour slows all alike); each round times FRAMES frames after an untimed warm-up drag.
+const ROUNDS = 3;
+const PHASES = ['input', 'resolve', 'figure', 'overlay', 'chrome', 'layout', 'raster'] as const;
+type Phase = (typeof PHASES)[number];
+interface Round { total: number[]; phase: Record<Phase, number[]>; base: number[]; exportMs: number; exportUpdatesDuringDrag: number }
+const SIZES = [10, 1000, 10000];
+const rounds = new Map<number, Round[]>(SIZES.map((n) => [n, []]));
+// tsx (esbuild, keepNames) wraps named functions in __name(): give the page one.
+await page.evaluate('window.__name = (f) => f');
+for (let round = 0; round < ROUNDS; round++) {
+  for (const n of SIZES) {
+    rounds.get(n)!.push(await page.evaluate(({ n, FRAMES, PHASES }) => {
+      const { editor: ed, view, exportPanel, syncChrome } = window.pspictures!;
+      const pts: number[] = [];
+      for (let k = 0; k < n; k++) {
+        const t = (k / (n - 1)) * 7;
+        pts.push(Number(t.toFixed(5)), Number((Math.sin(t * 3) * 0.9 + Math.sin(t * 37) * 0.05).toFixed(5)));
+      }
+      const fig = structuredClone(ed.figure);
+      fig.items = [{ type: 'spline', kind: 'natural', parameterization: 'uniform', points: pts, style: ed.ui.style } as never];
+      ed.replaceFigure(fig);
+      ed.set({ grid: { ...ed.ui.grid, snap: false } });
+      const mid = n >> 1;
+      ed.select({ items: [0], handles: [{ item: 0, h: mid }] });
       view.frame();
       syncChrome();
-    }
-    ed.pointerMove({ x: s.x, y: s.y, button: 0, pointerId: 1, pointerType: 'mouse' });
-    ed.pointerUp({ x: s.x, y: s.y, button: 0, pointerId: 1, pointerType: 'mouse' });
-    ed.store.undo();
-    ed.select({ items: [0], handles: [{ item: 0, h: mid }] });
-    view.frame();
-    const updatesBefore = exportPanel.updates;
-    ed.pointerDown({ x: s.x, y: s.y, button: 0, pointerId: 1, pointerType: 'mouse' });
-    for (let f = 0; f < FRAMES; f++) {
-      const a = (f / FRAMES) * Math.PI * 4;
-      const t0 = performance.now();
-      ed.pointerMove({ x: s.x + 40 * Math.sin(a), y: s.y + 30 * (1 - Math.cos(a)), button: 0, pointerId: 1, pointerType: 'mouse' });
+      exportPanel.recompute();
+      const s = ed.docToScreen(pts[2 * mid], pts[2 * mid + 1]);
+      const fctx = view.figureCanvas.getContext('2d')!;
+      const octx = view.overlayCanvas.getContext('2d')!;
+      const ptr = (x: number, y: number) => ({ x, y, button: 0, pointerId: 1, pointerType: 'mouse' });
+      // One frame as the page does it: the pointer event (the tool writes the figure), the
+      // Scene resolved, the changed layers painted, the chrome synced (toolbar, inspector with
+      // its points table, status line); then the forced style and layout of the page and a
+      // 1-pixel read of each layer, which waits for the canvases' rasterisation.
+      const phase = Object.fromEntries(PHASES.map((p) => [p, [] as number[]])) as Record<string, number[]>;
+      const total: number[] = [];
+      const frame = (x: number, y: number, record: boolean) => {
+        const t0 = performance.now();
+        ed.pointerMove(ptr(x, y));
+        const t1 = performance.now();
+        void ed.scene;
+        const t2 = performance.now();
+        view.frame();
+        const t3 = performance.now();
+        syncChrome();
+        const t4 = performance.now();
+        void document.body.offsetHeight;
+        const t5 = performance.now();
+        fctx.getImageData(0, 0, 1, 1);
+        octx.getImageData(0, 0, 1, 1);
+        const t6 = performance.now();
+        if (!record) return;
+        total.push(t6 - t0);
+        phase.input.push(t1 - t0); phase.resolve.push(t2 - t1);
+        phase.figure.push(view.stats.figureMs); phase.overlay.push(view.stats.overlayMs);
+        // What view.frame() spent outside the two paints (the points-table hook) counts as chrome.
+        phase.chrome.push(t4 - t3 + Math.max(0, t3 - t2 - view.stats.figureMs - view.stats.overlayMs));
+        phase.layout.push(t5 - t4); phase.raster.push(t6 - t5);
+      };
+      // Warm-up: one drag of 40 frames, not timed (the first frames of a session compile code).
+      ed.pointerDown(ptr(s.x, s.y));
+      for (let f = 0; f < 40; f++) frame(s.x + f, s.y + f / 2, false);
+      frame(s.x, s.y, false);
+      ed.pointerUp(ptr(s.x, s.y));
+      ed.store.undo();
+      ed.select({ items: [0], handles: [{ item: 0, h: mid }] });
       view.frame();
-      syncChrome(); // toolbar, inspector and status line, as the page's own frame does
-      work.push(performance.now() - t0);
-      // Then wait for the raster work of both layers (a 1-pixel read), as the baseline does.
-      fctx.getImageData(0, 0, 1, 1);
-      octx.getImageData(0, 0, 1, 1);
-      times.push(performance.now() - t0);
-      fig_.push(view.stats.figureMs);
-      ov.push(view.stats.overlayMs);
-    }
-    ed.pointerUp({ x: s.x, y: s.y, button: 0, pointerId: 1, pointerType: 'mouse' });
-    const exportUpdatesDuringDrag = exportPanel.updates - updatesBefore;
-    const e0 = performance.now();
-    exportPanel.recompute();
-    const exportMs = performance.now() - e0;
+      syncChrome();
+      const updatesBefore = exportPanel.updates;
+      ed.pointerDown(ptr(s.x, s.y));
+      for (let f = 0; f < FRAMES; f++) {
+        const a = (f / FRAMES) * Math.PI * 4;
+        frame(s.x + 40 * Math.sin(a), s.y + 30 * (1 - Math.cos(a)), true);
+      }
+      ed.pointerUp(ptr(s.x, s.y));
+      const exportUpdatesDuringDrag = exportPanel.updates - updatesBefore;
+      const e0 = performance.now();
+      exportPanel.recompute();
+      const exportMs = performance.now() - e0;
 
-    // Baseline: the same curve stroked on a bare canvas of the same size, nothing else.
-    const c = document.createElement('canvas');
-    const src = view.figureCanvas;
-    c.width = src.width; c.height = src.height;
-    // In the page like the editor's canvases (a canvas in the document is composited).
-    c.style.cssText = `position:fixed;left:0;top:0;width:${src.style.width};height:${src.style.height};z-index:10;pointer-events:none`;
-    document.body.append(c);
-    const ctx = c.getContext('2d')!;
-    const scene = ed.scene;
-    const path = scene.elements.find((e) => e.type === 'path' && e.role === 'curve') as { coords: Float64Array };
-    const z = ed.ui.camera.zoom * devicePixelRatio, cam = ed.ui.camera;
-    const base: number[] = [], baseWork: number[] = [];
-    for (let f = 0; f < FRAMES; f++) {
-      const t0 = performance.now();
-      ctx.setTransform(1, 0, 0, 1, 0, 0);
-      ctx.fillStyle = '#fff';
-      ctx.fillRect(0, 0, c.width, c.height);
-      ctx.setTransform(z, 0, 0, -z, -cam.x * z, cam.y * z);
-      const d = path.coords;
-      ctx.beginPath();
-      ctx.moveTo(d[0], d[1]);
-      for (let k = 2; k + 5 < d.length; k += 6) ctx.bezierCurveTo(d[k], d[k + 1], d[k + 2], d[k + 3], d[k + 4], d[k + 5]);
-      ctx.lineWidth = 0.0176;
-      ctx.stroke();
-      baseWork.push(performance.now() - t0);
-      ctx.getImageData(0, 0, 1, 1); // wait for the raster work, as a frame would
-      base.push(performance.now() - t0);
-    }
-    c.remove();
-    return { times, work, fig_, ov, base, baseWork, exportMs, exportUpdatesDuringDrag };
-  }, { n, FRAMES });
-  const q = (v: number[], p: number) => { const s = [...v].sort((a, b) => a - b); return s[Math.min(s.length - 1, Math.floor(p * s.length))]; };
-  rows.push({
-    n, median: q(r.times, 0.5), p95: q(r.times, 0.95), workMedian: q(r.work, 0.5), workP95: q(r.work, 0.95),
-    baseWorkMedian: q(r.baseWork, 0.5), baseWorkP95: q(r.baseWork, 0.95), figure: q(r.fig_, 0.5), overlay: q(r.ov, 0.5),
-    baseMedian: q(r.base, 0.5), baseP95: q(r.base, 0.95), exportMs: r.exportMs, exportUpdatesDuringDrag: r.exportUpdatesDuringDrag,
-  });
+      // Baseline: the same curve stroked on a bare canvas of the same size, nothing else, and
+      // the same 1-pixel read.
+      const c = document.createElement('canvas');
+      const src = view.figureCanvas;
+      c.width = src.width; c.height = src.height;
+      // In the page like the editor's canvases (a canvas in the document is composited).
+      c.style.cssText = `position:fixed;left:0;top:0;width:${src.style.width};height:${src.style.height};z-index:10;pointer-events:none`;
+      document.body.append(c);
+      const ctx = c.getContext('2d')!;
+      const path = ed.scene.elements.find((e) => e.type === 'path' && e.role === 'curve') as { coords: Float64Array };
+      const z = ed.ui.camera.zoom * devicePixelRatio, cam = ed.ui.camera;
+      const base: number[] = [];
+      for (let f = 0; f < FRAMES; f++) {
+        const t0 = performance.now();
+        ctx.setTransform(1, 0, 0, 1, 0, 0);
+        ctx.clearRect(0, 0, c.width, c.height);
+        ctx.setTransform(z, 0, 0, -z, -cam.x * z, cam.y * z);
+        const d = path.coords;
+        ctx.beginPath();
+        ctx.moveTo(d[0], d[1]);
+        for (let k = 2; k + 5 < d.length; k += 6) ctx.bezierCurveTo(d[k], d[k + 1], d[k + 2], d[k + 3], d[k + 4], d[k + 5]);
+        ctx.lineWidth = 0.0176;
+        ctx.stroke();
+        ctx.getImageData(0, 0, 1, 1);
+        base.push(performance.now() - t0);
+      }
+      c.remove();
+      return { total, phase: phase as Round['phase'], base, exportMs, exportUpdatesDuringDrag };
+    }, { n, FRAMES, PHASES }));
+  }
 }
+const timerResolution = await page.evaluate(() => {
+  let min = Infinity, t = performance.now();
+  for (let i = 0; i < 1e5 && min > 0.001; i++) { const u = performance.now(); if (u > t) { min = Math.min(min, u - t); t = u; } }
+  return { min, isolated: crossOriginIsolated };
+});
 
 await b.close();
 await site.close();
 
-const f = (v: number) => v.toFixed(2).padStart(8);
-console.log(`\nDrag one point of a natural spline, ${FRAMES} frames each, ms per frame (Chromium --disable-gpu: software raster).`);
-console.log('"work": pointer event, re-solve, Scene, both layers painted, toolbar/inspector/points table/status. "+raster": then a 1-pixel read of each layer,');
-console.log('which waits for the rasterisation. Baseline: the same curve stroked on a bare canvas, in the same page.');
-console.log('  points | work median    p95 | +raster median    p95 | figure overlay | baseline work  p95 | +raster   p95 | export text once after (updates during drag)');
-for (const r of rows) {
-  console.log(`${String(r.n).padStart(8)} | ${f(r.workMedian)} ${f(r.workP95)} | ${f(r.median)} ${f(r.p95)} | ${f(r.figure)} ${f(r.overlay)} | ${f(r.baseWorkMedian)} ${f(r.baseWorkP95)} | ${f(r.baseMedian)} ${f(r.baseP95)} | ${f(r.exportMs)} ms (${r.exportUpdatesDuringDrag})`);
-}
+const q = (v: number[], p: number) => { const s = [...v].sort((a, b) => a - b); return s[Math.min(s.length - 1, Math.floor(p * s.length))]; };
 const med = (v: number[]) => [...v].sort((a, b) => a - b)[v.length >> 1];
+/** The median over the rounds of a statistic of each round. */
+const overRounds = (rs: Round[], pick: (r: Round) => number) => med(rs.map(pick));
+const ms = (v: number) => (v < 10 ? v.toFixed(2) : v.toFixed(1));
+const TARGET: Record<number, number> = { 1000: 4, 10000: 16 };
+const frameRows: string[][] = [['points', 'median', 'p95', 'p95 target', '', 'baseline median', 'baseline p95', 'export text after (updates in drag)']];
+for (const n of SIZES) {
+  const rs = rounds.get(n)!;
+  const p95 = overRounds(rs, (r) => q(r.total, 0.95));
+  const t = TARGET[n];
+  frameRows.push([String(n), ms(overRounds(rs, (r) => q(r.total, 0.5))), ms(p95), t ? `< ${t}` : '', t ? (p95 < t ? 'ok' : 'MISS') : '',
+    ms(overRounds(rs, (r) => q(r.base, 0.5))), ms(overRounds(rs, (r) => q(r.base, 0.95))),
+    `${ms(overRounds(rs, (r) => r.exportMs))} (${Math.max(...rs.map((r) => r.exportUpdatesDuringDrag))})`]);
+}
+printTable(`Drag one point of a natural spline: ms per frame, ${FRAMES} frames x ${ROUNDS} rounds, medians over the rounds (Chromium --disable-gpu, software raster; timer ${timerResolution.isolated ? 'cross-origin isolated, ' : ''}${(timerResolution.min * 1000).toFixed(0)} us).
+A frame: pointer event, re-solve, Scene, both layers painted, chrome (inspector, points table, status), page layout, raster (1-pixel read of each layer).
+Baseline: the same curve stroked on a bare canvas in the same page, and the same read. The export text is off the frame path: recomputed once after the drag.`, frameRows);
+const phaseRows: string[][] = [['points', ...PHASES.map((p) => `${p} p50/p95`)]];
+for (const n of SIZES) {
+  const rs = rounds.get(n)!;
+  phaseRows.push([String(n), ...PHASES.map((p) => `${ms(overRounds(rs, (r) => q(r.phase[p], 0.5)))}/${ms(overRounds(rs, (r) => q(r.phase[p], 0.95)))}`)]);
+}
+printTable('Where a frame goes, ms (each phase\'s own median and 95th percentile; they do not add up to the frame\'s p95)', phaseRows);
 console.log(`\nPage load: first contentful paint median ${med(loads.map((l) => l.fcp)).toFixed(0)} ms, DOMContentLoaded ${med(loads.map((l) => l.ready)).toFixed(0)} ms (local static server)`);
 
 // Bundle size: the production site as built by `npm run build:site`.

@@ -26,12 +26,12 @@ export function browserAvailable(): boolean {
 
 const root = fileURLToPath(new URL('../..', import.meta.url));
 
-/** Builds the site into a temporary folder and serves it at `<url>sub/`. */
-export async function buildAndServe(): Promise<{ url: string; close: () => Promise<void> }> {
+/** Builds the site into a temporary folder and serves it at `<url>sub/` (`isolate`: see serveStatic). */
+export async function buildAndServe(opts: { isolate?: boolean } = {}): Promise<{ url: string; close: () => Promise<void> }> {
   const out = mkdtempSync(join(tmpdir(), 'pspictures-site-'));
   const { build } = await import('vite');
   await build({ configFile: join(root, 'vite.config.ts'), logLevel: 'warn', build: { outDir: join(out, 'sub'), emptyOutDir: true } });
-  const srv = await serveStatic(out);
+  const srv = await serveStatic(out, opts);
   srv.server.unref();
   return { url: `${srv.url}sub/`, close: async () => { rmSync(out, { recursive: true, force: true }); await srv.close(); } };
 }

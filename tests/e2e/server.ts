@@ -9,7 +9,14 @@ const TYPES: Record<string, string> = {
   '.sty': 'text/plain; charset=utf-8', '.tex': 'text/plain; charset=utf-8', '.json': 'application/json', '.png': 'image/png',
 };
 
-export async function serveStatic(root: string): Promise<{ url: string; close: () => Promise<void>; server: Server }> {
+/**
+ * `isolate` sends the cross-origin isolation headers (COOP and COEP): the page is then
+ * `crossOriginIsolated`, and Chromium's `performance.now()` resolves 5 us instead of 100 us,
+ * which the benchmark needs to time sub-millisecond frames. The tests serve without them, as an
+ * ordinary static host does.
+ */
+export async function serveStatic(root: string, opts: { isolate?: boolean } = {}): Promise<{ url: string; close: () => Promise<void>; server: Server }> {
+  const isolation = opts.isolate ? { 'cross-origin-opener-policy': 'same-origin', 'cross-origin-embedder-policy': 'require-corp' } : {};
   const server = createServer(async (req, res) => {
     try {
       const path = decodeURIComponent(new URL(req.url ?? '/', 'http://x').pathname);
@@ -17,7 +24,7 @@ export async function serveStatic(root: string): Promise<{ url: string; close: (
       if (!file.startsWith(normalize(root))) { res.writeHead(403).end(); return; }
       if ((await stat(file).catch(() => null))?.isDirectory()) file = join(file, 'index.html');
       const body = await readFile(file);
-      res.writeHead(200, { 'content-type': TYPES[extname(file)] ?? 'application/octet-stream' }).end(body);
+      res.writeHead(200, { 'content-type': TYPES[extname(file)] ?? 'application/octet-stream', ...isolation }).end(body);
     } catch {
       res.writeHead(404).end('not found');
     }
