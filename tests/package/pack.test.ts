@@ -77,4 +77,22 @@ export { n };
     }
     expect(output).toBe('');
   });
+
+  it('runs every JavaScript example of the README\'s library section as it is printed', () => {
+    const readme = readFileSync(join(ROOT, 'README.md'), 'utf8');
+    const library = readme.slice(readme.indexOf('## The library'), readme.indexOf('## The command line'));
+    const blocks = [...library.matchAll(/```js\n([\s\S]*?)```/g)].map((m) => m[1]);
+    expect(blocks.length).toBeGreaterThanOrEqual(5);
+    blocks.forEach((code, i) => {
+      // Node has no Path2D: a stand-in with the three methods tracePath calls, counting them
+      const shim = `globalThis.Path2D = class { constructor() { globalThis.traced = 0; }
+        moveTo() { globalThis.traced++; } bezierCurveTo() { globalThis.traced++; } closePath() {} };`;
+      const file = join(project, `readme-${i}.mjs`);
+      // each example runs as a module of its own, importing the installed package
+      const lines = code.trimEnd().split('\n');
+      writeFileSync(file, `${shim}\n${code}\nconsole.log('ok ${i}');\n`);
+      const out = execFileSync(process.execPath, [file], { cwd: project, encoding: 'utf8' });
+      expect(out.trim(), `README example ${i + 1}:\n${lines.slice(0, 3).join('\n')}`).toBe(`ok ${i}`);
+    });
+  });
 });
