@@ -1,4 +1,5 @@
 /* Open splines with uniform knots: the forward and backward passes (equations in open-system.ts). */
+/* Index arithmetic in the hot loops is written (k + 2) | 0: V8 then adds without an overflow check (see open-system.ts, Speed). */
 import { END_NATURAL, END_PARABOLIC, TABLES } from './solver-constants.js';
 
 /** @internal Forward elimination for uniform knots: r_i = (b_i - r_{i-1}) c_i, b_i = a_{i+1} - a_{i-1}. */
@@ -36,11 +37,12 @@ export function forwardUniform(coords: Float64Array, off: number, n: number, end
   }
   const c = table[T - 1];
   const c2 = c * c;
-  for (; i + 1 < last; i += 2, j += 4, k += 12) {
-    const x0 = coords[j - 2], y0 = coords[j - 1];
-    const x1 = coords[j], y1 = coords[j + 1];
-    const x2 = coords[j + 2], y2 = coords[j + 3];
-    const x3 = coords[j + 4], y3 = coords[j + 5];
+  // The points a_{i-1}, a_i carried from one step to the next: four loads a step, not eight.
+  let x0 = coords[j - 2], y0 = coords[j - 1];
+  let x1 = coords[j], y1 = coords[j + 1];
+  for (; i + 1 < last; i += 2, j = (j + 4) | 0, k = (k + 12) | 0) {
+    const x2 = coords[(j + 2) | 0], y2 = coords[(j + 3) | 0];
+    const x3 = coords[(j + 4) | 0], y3 = coords[(j + 5) | 0];
     const tx = c * (x2 - x0);
     const ty = c * (y2 - y0);
     const sx = tx - c * rx;
@@ -48,13 +50,14 @@ export function forwardUniform(coords: Float64Array, off: number, n: number, end
     rx = (c * (x3 - x1) - c * tx) + c2 * rx;
     ry = (c * (y3 - y1) - c * ty) + c2 * ry;
     out[k] = x1;
-    out[k + 1] = y1;
-    out[k + 2] = sx;
-    out[k + 3] = sy;
-    out[k + 6] = x2;
-    out[k + 7] = y2;
-    out[k + 8] = rx;
-    out[k + 9] = ry;
+    out[(k + 1) | 0] = y1;
+    out[(k + 2) | 0] = sx;
+    out[(k + 3) | 0] = sy;
+    out[(k + 6) | 0] = x2;
+    out[(k + 7) | 0] = y2;
+    out[(k + 8) | 0] = rx;
+    out[(k + 9) | 0] = ry;
+    x0 = x2; y0 = y2; x1 = x3; y1 = y3;
   }
   for (; i < last; i++, j += 2, k += 6) {
     rx = (coords[j + 2] - coords[j - 2] - rx) * c;
@@ -99,36 +102,35 @@ export function backUniform(coords: Float64Array, off: number, n: number, end: n
   out[kL - 1] = y - dy;
   let i = L - 1;
   let k = 6 * i;
-  let j = off + 2 * i;
   const cs2 = cs * cs;
   // Two rows at a time where c is constant: d_{i-1} = r_{i-1} - c r_i + c^2 d_{i+1}.
-  for (; i - 1 >= T && i - 1 >= 1; i -= 2, k -= 12, j -= 4) {
-    const r1x = out[k + 2], r1y = out[k + 3];
-    const r0x = out[k - 4], r0y = out[k - 3];
-    const ax = out[k], ay = out[k + 1];
-    const bx = out[k - 6], by = out[k - 5];
+  for (; i - 1 >= T && i - 1 >= 1; i -= 2, k = (k - 12) | 0) {
+    const r1x = out[(k + 2) | 0], r1y = out[(k + 3) | 0];
+    const r0x = out[(k - 4) | 0], r0y = out[(k - 3) | 0];
+    const ax = out[k], ay = out[(k + 1) | 0];
+    const bx = out[(k - 6) | 0], by = out[(k - 5) | 0];
     const ux = r1x - cs * dx;
     const uy = r1y - cs * dy;
     dx = (r0x - cs * r1x) + cs2 * dx;
     dy = (r0y - cs * r1y) + cs2 * dy;
-    out[k + 2] = ax + ux;
-    out[k + 3] = ay + uy;
-    out[k - 2] = ax - ux;
-    out[k - 1] = ay - uy;
-    out[k - 4] = bx + dx;
-    out[k - 3] = by + dy;
-    out[k - 8] = bx - dx;
-    out[k - 7] = by - dy;
+    out[(k + 2) | 0] = ax + ux;
+    out[(k + 3) | 0] = ay + uy;
+    out[(k - 2) | 0] = ax - ux;
+    out[(k - 1) | 0] = ay - uy;
+    out[(k - 4) | 0] = bx + dx;
+    out[(k - 3) | 0] = by + dy;
+    out[(k - 8) | 0] = bx - dx;
+    out[(k - 7) | 0] = by - dy;
   }
-  for (; i > 0; i--, k -= 6, j -= 2) {
+  for (; i > 0; i--, k = (k - 6) | 0) {
     const c = i < T ? table[i] : cs;
-    dx = out[k + 2] - c * dx;
-    dy = out[k + 3] - c * dy;
-    const ax = out[k], ay = out[k + 1];
-    out[k + 2] = ax + dx;
-    out[k + 3] = ay + dy;
-    out[k - 2] = ax - dx;
-    out[k - 1] = ay - dy;
+    dx = out[(k + 2) | 0] - c * dx;
+    dy = out[(k + 3) | 0] - c * dy;
+    const ax = out[k], ay = out[(k + 1) | 0];
+    out[(k + 2) | 0] = ax + dx;
+    out[(k + 3) | 0] = ay + dy;
+    out[(k - 2) | 0] = ax - dx;
+    out[(k - 1) | 0] = ay - dy;
   }
   dx = out[2] - table[0] * dx;
   dy = out[3] - table[0] * dy;
