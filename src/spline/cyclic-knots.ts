@@ -1,4 +1,5 @@
 /* Closed splines with chordal or centripetal knots: forward and backward passes (the method is in cyclic-system.ts). */
+/* Index arithmetic in the hot loops is written (k + 2) | 0: V8 then adds without an overflow check (see open-system.ts, Speed). */
 import { CENTRIPETAL, H_HI, H_LO, Q_HI, Q_LO } from './solver-constants.js';
 import { cyclic, TINY } from './cyclic-state.js';
 
@@ -57,17 +58,17 @@ export function forwardKnots(coords: Float64Array, n: number, knots: number, out
   let i = 1;
   let j = 2;
   let k = 6;
-  for (; i < n - 2 && (G !== 0 || lam !== 0); i++, j += 2, k += 6) {
-    const dx = coords[j + 2] - coords[j];
-    const dy = coords[j + 3] - coords[j + 1];
+  for (; i < n - 2 && (G !== 0 || lam !== 0); i++, j = (j + 2) | 0, k = (k + 6) | 0) {
+    const dx = coords[(j + 2) | 0] - coords[j];
+    const dy = coords[(j + 3) | 0] - coords[(j + 1) | 0];
     let h: number;
     let s: number;
     if (pre) {
-      h = out[k + 6]; s = h * h;
+      h = out[(k + 6) | 0]; s = h * h;
     } else {
       const q = dx * dx + dy * dy;
       if (centripetal) { s = Math.sqrt(q); h = Math.sqrt(s); } else { s = q; h = Math.sqrt(q); }
-      out[k + 6] = h;
+      out[(k + 6) | 0] = h;
       sum += h;
       min = Math.min(min, h);
       max = Math.max(max, h);
@@ -91,7 +92,7 @@ export function forwardKnots(coords: Float64Array, n: number, knots: number, out
     g = G * inv;
     if (g < TINY && g > -TINY) { g = 0; G = 0; }
     c = sup * Qm * inv;
-    out[k + 2] = rx; out[k + 3] = ry; out[k + 4] = c; out[k + 5] = g;
+    out[(k + 2) | 0] = rx; out[(k + 3) | 0] = ry; out[(k + 4) | 0] = c; out[(k + 5) | 0] = g;
     M += lam * g;
     Px += lam * rx;
     Py += lam * ry;
@@ -107,9 +108,10 @@ export function forwardKnots(coords: Float64Array, n: number, knots: number, out
   // The body: the border terms are exactly zero, an open spline's rows.
   if (!pre && !centripetal) {
     // Chordal knots, the common case: two rows a step sharing one division (as open-knots.ts).
-    for (; i + 1 < n - 2; i += 2, j += 4, k += 12) {
-      const x1 = coords[j], y1 = coords[j + 1];
-      const x2 = coords[j + 2], y2 = coords[j + 3];
+    // a_i carried from one step to the next.
+    let x1 = coords[j], y1 = coords[(j + 1) | 0];
+    for (; i + 1 < n - 2; i += 2, j = (j + 4) | 0, k = (k + 12) | 0) {
+            const x2 = coords[(j + 2) | 0], y2 = coords[(j + 3) | 0];
       const dx = x2 - x1;
       const dy = y2 - y1;
       const s = dx * dx + dy * dy;
@@ -120,8 +122,9 @@ export function forwardKnots(coords: Float64Array, n: number, knots: number, out
       let Rax = (s * dpx + sp * dx) * Q - sub * Rx;
       let Ray = (s * dpy + sp * dy) * Q - sub * Ry;
       let Qam = Q;
-      const ex = coords[j + 4] - x2;
-      const ey = coords[j + 5] - y2;
+      const x3 = coords[(j + 4) | 0], y3 = coords[(j + 5) | 0];
+      const ex = x3 - x2;
+      const ey = y3 - y2;
       const t = ex * ex + ey * ey;
       const hq = Math.sqrt(t);
       const sub2 = t * h;
@@ -140,14 +143,14 @@ export function forwardKnots(coords: Float64Array, n: number, knots: number, out
       const w = 1 / (Qa * Qb);
       const ia = w * Qb;
       const ib = w * Qa;
-      out[k + 2] = Rax * ia;
-      out[k + 3] = Ray * ia;
-      out[k + 4] = sup * Qam * ia;
-      out[k + 6] = h;
-      out[k + 8] = Rx * ib;
-      out[k + 9] = Ry * ib;
-      out[k + 10] = sup2 * Qa * ib;
-      out[k + 12] = hq;
+      out[(k + 2) | 0] = Rax * ia;
+      out[(k + 3) | 0] = Ray * ia;
+      out[(k + 4) | 0] = sup * Qam * ia;
+      out[(k + 6) | 0] = h;
+      out[(k + 8) | 0] = Rx * ib;
+      out[(k + 9) | 0] = Ry * ib;
+      out[(k + 10) | 0] = sup2 * Qa * ib;
+      out[(k + 12) | 0] = hq;
       sum += h + hq;
       min = Math.min(min, h, hq);
       max = Math.max(max, h, hq);
@@ -158,19 +161,21 @@ export function forwardKnots(coords: Float64Array, n: number, knots: number, out
       sp = t;
       dpx = ex;
       dpy = ey;
+      x1 = x3;
+      y1 = y3;
     }
   }
-  for (; i < n - 2; i++, j += 2, k += 6) {
-    const dx = coords[j + 2] - coords[j];
-    const dy = coords[j + 3] - coords[j + 1];
+  for (; i < n - 2; i++, j = (j + 2) | 0, k = (k + 6) | 0) {
+    const dx = coords[(j + 2) | 0] - coords[j];
+    const dy = coords[(j + 3) | 0] - coords[(j + 1) | 0];
     let h: number;
     let s: number;
     if (pre) {
-      h = out[k + 6]; s = h * h;
+      h = out[(k + 6) | 0]; s = h * h;
     } else {
       const q = dx * dx + dy * dy;
       if (centripetal) { s = Math.sqrt(q); h = Math.sqrt(s); } else { s = q; h = Math.sqrt(q); }
-      out[k + 6] = h;
+      out[(k + 6) | 0] = h;
       sum += h;
       min = Math.min(min, h);
       max = Math.max(max, h);
@@ -191,7 +196,7 @@ export function forwardKnots(coords: Float64Array, n: number, knots: number, out
     rx = Rx * inv;
     ry = Ry * inv;
     c = sup * Qm * inv;
-    out[k + 2] = rx; out[k + 3] = ry; out[k + 4] = c;
+    out[(k + 2) | 0] = rx; out[(k + 3) | 0] = ry; out[(k + 4) | 0] = c;
     supPrev = sup;
     hp = h;
     sp = s;
@@ -202,16 +207,16 @@ export function forwardKnots(coords: Float64Array, n: number, knots: number, out
   {
     const k = 6 * (n - 2);
     const j = L2 - 2;
-    const dx = coords[j + 2] - coords[j];
-    const dy = coords[j + 3] - coords[j + 1];
+    const dx = coords[(j + 2) | 0] - coords[j];
+    const dy = coords[(j + 3) | 0] - coords[(j + 1) | 0];
     let h: number;
     let s: number;
     if (pre) {
-      h = out[k + 6]; s = h * h;
+      h = out[(k + 6) | 0]; s = h * h;
     } else {
       const q = dx * dx + dy * dy;
       if (centripetal) { s = Math.sqrt(q); h = Math.sqrt(s); } else { s = q; h = Math.sqrt(q); }
-      out[k + 6] = h;
+      out[(k + 6) | 0] = h;
       sum += h;
       min = Math.min(min, h);
       max = Math.max(max, h);
@@ -227,7 +232,7 @@ export function forwardKnots(coords: Float64Array, n: number, knots: number, out
     rx = Rx * inv;
     ry = Ry * inv;
     g = G * inv;
-    out[k + 2] = rx; out[k + 3] = ry; out[k + 5] = g;
+    out[(k + 2) | 0] = rx; out[(k + 3) | 0] = ry; out[(k + 5) | 0] = g;
     hp = h;
     sp = s;
     dpx = dx;
@@ -262,26 +267,26 @@ export function backSubstitute(coords: Float64Array, n: number, hasKnots: boolea
   out[kL + 2] = xl + hB * dlx;
   out[kL + 3] = yl + hB * dly;
   let k = kL - 6;
-  let dx = out[k + 2] - g * dlx;
-  let dy = out[k + 3] - g * dly;
+  let dx = out[(k + 2) | 0] - g * dlx;
+  let dy = out[(k + 3) | 0] - g * dly;
   out[kL - 2] = xl - h * dlx;
   out[kL - 1] = yl - h * dly;
-  for (let j = 2 * (n - 2); k > 0; k -= 6, j -= 2) {
+  for (let j = 2 * (n - 2); k > 0; k = (k - 6) | 0, j = (j - 2) | 0) {
     // Here d = d_i for the point i = k/6; read c_{i-1}, g_{i-1}, h_{i-1} before overwriting.
     const hb = hasKnots ? out[k] : 1;
-    c = out[k - 2];
-    g = k - 6 < head6 ? out[k - 1] : 0;
+    c = out[(k - 2) | 0];
+    g = k - 6 < head6 ? out[(k - 1) | 0] : 0;
     const x = coords[j];
-    const y = coords[j + 1];
+    const y = coords[(j + 1) | 0];
     out[k] = x;
-    out[k + 1] = y;
-    out[k + 2] = x + h * dx;
-    out[k + 3] = y + h * dy;
-    out[k - 2] = x - hb * dx;
-    out[k - 1] = y - hb * dy;
+    out[(k + 1) | 0] = y;
+    out[(k + 2) | 0] = x + h * dx;
+    out[(k + 3) | 0] = y + h * dy;
+    out[(k - 2) | 0] = x - hb * dx;
+    out[(k - 1) | 0] = y - hb * dy;
     h = hb;
-    dx = out[k - 4] - c * dx - g * dlx;
-    dy = out[k - 3] - c * dy - g * dly;
+    dx = out[(k - 4) | 0] - c * dx - g * dlx;
+    dy = out[(k - 3) | 0] - c * dy - g * dly;
   }
   const x0 = coords[0];
   const y0 = coords[1];

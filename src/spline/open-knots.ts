@@ -1,4 +1,5 @@
 /* Open splines with chordal or centripetal knots: the forward and backward passes (equations in open-system.ts). */
+/* Index arithmetic in the hot loops is written (k + 2) | 0: V8 then adds without an overflow check (see open-system.ts, Speed). */
 import { CENTRIPETAL, END_NATURAL, END_PARABOLIC, H_HI, H_LO, Q_HI, Q_LO } from './solver-constants.js';
 
 /**
@@ -45,20 +46,20 @@ export function forwardKnots(
   out[2] = Rx * inv;
   out[3] = Ry * inv;
   out[4] = c0 * inv;
-  for (let i = 1, j = off + 2, k = 6; i < n - 1; i++, j += 2, k += 6) {
+  for (let i = 1, j = off + 2, k = 6; i < n - 1; i++, j = (j + 2) | 0, k = (k + 6) | 0) {
     const x = coords[j];
-    const y = coords[j + 1];
-    const dx = coords[j + 2] - x;
-    const dy = coords[j + 3] - y;
+    const y = coords[(j + 1) | 0];
+    const dx = coords[(j + 2) | 0] - x;
+    const dy = coords[(j + 3) | 0] - y;
     let h: number;
     let s: number;
     if (pre) {
-      h = out[k + 5];
+      h = out[(k + 5) | 0];
       s = h * h;
     } else {
       const q = dx * dx + dy * dy;
       if (centripetal) { s = Math.sqrt(q); h = Math.sqrt(s); } else { s = q; h = Math.sqrt(q); }
-      out[k + 5] = h;
+      out[(k + 5) | 0] = h;
       sum += h;
       min = Math.min(min, h);
       max = Math.max(max, h);
@@ -81,10 +82,10 @@ export function forwardKnots(
     }
     inv = 1 / Q;
     out[k] = x;
-    out[k + 1] = y;
-    out[k + 2] = Rx * inv;
-    out[k + 3] = Ry * inv;
-    out[k + 4] = sup * Qm * inv;
+    out[(k + 1) | 0] = y;
+    out[(k + 2) | 0] = Rx * inv;
+    out[(k + 3) | 0] = Ry * inv;
+    out[(k + 4) | 0] = sup * Qm * inv;
     supPrev = sup;
     hp = h;
     sp = s;
@@ -134,10 +135,11 @@ export function forwardChordal(coords: Float64Array, off: number, n: number, end
   let i = 1;
   let j = off + 2;
   let k = 6;
-  for (; i + 1 < last; i += 2, j += 4, k += 12) {
+  // a_i carried from one step to the next.
+  let x1 = coords[j], y1 = coords[(j + 1) | 0];
+  for (; i + 1 < last; i += 2, j = (j + 4) | 0, k = (k + 12) | 0) {
     // Row i.
-    const x1 = coords[j], y1 = coords[j + 1];
-    const x2 = coords[j + 2], y2 = coords[j + 3];
+        const x2 = coords[(j + 2) | 0], y2 = coords[(j + 3) | 0];
     const dx = x2 - x1;
     const dy = y2 - y1;
     const s = dx * dx + dy * dy;
@@ -149,8 +151,9 @@ export function forwardChordal(coords: Float64Array, off: number, n: number, end
     let Ray = (s * dpy + sp * dy) * Q - sub * Ry;
     let Qam = Q;
     // Row i + 1.
-    const ex = coords[j + 4] - x2;
-    const ey = coords[j + 5] - y2;
+    const x3 = coords[(j + 4) | 0], y3 = coords[(j + 5) | 0];
+    const ex = x3 - x2;
+    const ey = y3 - y2;
     const t = ex * ex + ey * ey;
     const g = Math.sqrt(t);
     const sub2 = t * h;
@@ -171,17 +174,17 @@ export function forwardChordal(coords: Float64Array, off: number, n: number, end
     const ia = w * Qb;
     const ib = w * Qa;
     out[k] = x1;
-    out[k + 1] = y1;
-    out[k + 2] = Rax * ia;
-    out[k + 3] = Ray * ia;
-    out[k + 4] = sup * Qam * ia;
-    out[k + 5] = h;
-    out[k + 6] = x2;
-    out[k + 7] = y2;
-    out[k + 8] = Rx * ib;
-    out[k + 9] = Ry * ib;
-    out[k + 10] = sup2 * Qa * ib;
-    out[k + 11] = g;
+    out[(k + 1) | 0] = y1;
+    out[(k + 2) | 0] = Rax * ia;
+    out[(k + 3) | 0] = Ray * ia;
+    out[(k + 4) | 0] = sup * Qam * ia;
+    out[(k + 5) | 0] = h;
+    out[(k + 6) | 0] = x2;
+    out[(k + 7) | 0] = y2;
+    out[(k + 8) | 0] = Rx * ib;
+    out[(k + 9) | 0] = Ry * ib;
+    out[(k + 10) | 0] = sup2 * Qa * ib;
+    out[(k + 11) | 0] = g;
     sum += h + g;
     min = Math.min(min, h, g);
     max = Math.max(max, h, g);
@@ -192,12 +195,14 @@ export function forwardChordal(coords: Float64Array, off: number, n: number, end
     sp = t;
     dpx = ex;
     dpy = ey;
+    x1 = x3;
+    y1 = y3;
   }
-  for (; i < last; i++, j += 2, k += 6) {
+  for (; i < last; i++, j = (j + 2) | 0, k = (k + 6) | 0) {
     const x = coords[j];
-    const y = coords[j + 1];
-    const dx = coords[j + 2] - x;
-    const dy = coords[j + 3] - y;
+    const y = coords[(j + 1) | 0];
+    const dx = coords[(j + 2) | 0] - x;
+    const dy = coords[(j + 3) | 0] - y;
     const s = dx * dx + dy * dy;
     const h = Math.sqrt(s);
     sum += h;
@@ -216,11 +221,11 @@ export function forwardChordal(coords: Float64Array, off: number, n: number, end
     }
     const inv = 1 / Q;
     out[k] = x;
-    out[k + 1] = y;
-    out[k + 2] = Rx * inv;
-    out[k + 3] = Ry * inv;
-    out[k + 4] = sup * Qm * inv;
-    out[k + 5] = h;
+    out[(k + 1) | 0] = y;
+    out[(k + 2) | 0] = Rx * inv;
+    out[(k + 3) | 0] = Ry * inv;
+    out[(k + 4) | 0] = sup * Qm * inv;
+    out[(k + 5) | 0] = h;
     supPrev = sup; hp = h; sp = s; dpx = dx; dpy = dy;
   }
   const kL = 6 * last;
@@ -257,17 +262,17 @@ export function backKnots(coords: Float64Array, off: number, n: number, end: num
   }
   out[kL - 2] = x - h * dx;
   out[kL - 1] = y - h * dy;
-  for (let k = kL - 6; k > 0; k -= 6) {
-    dx = out[k + 2] - c * dx;
-    dy = out[k + 3] - c * dy;
-    const hb = out[k - 1]; // h_{i-1}, in the w_{i-1} slot
-    c = out[k - 2];
+  for (let k = kL - 6; k > 0; k = (k - 6) | 0) {
+    dx = out[(k + 2) | 0] - c * dx;
+    dy = out[(k + 3) | 0] - c * dy;
+    const hb = out[(k - 1) | 0]; // h_{i-1}, in the w_{i-1} slot
+    c = out[(k - 2) | 0];
     const xi = out[k];
-    const yi = out[k + 1];
-    out[k + 2] = xi + h * dx;
-    out[k + 3] = yi + h * dy;
-    out[k - 2] = xi - hb * dx;
-    out[k - 1] = yi - hb * dy;
+    const yi = out[(k + 1) | 0];
+    out[(k + 2) | 0] = xi + h * dx;
+    out[(k + 3) | 0] = yi + h * dy;
+    out[(k - 2) | 0] = xi - hb * dx;
+    out[(k - 1) | 0] = yi - hb * dy;
     h = hb;
   }
   dx = out[2] - c * dx;
