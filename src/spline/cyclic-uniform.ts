@@ -1,4 +1,5 @@
 /* Closed splines with uniform knots: forward and backward passes (the method is in cyclic-system.ts). */
+/* Index arithmetic in the hot loops is written (k + 2) | 0: V8 then adds without an overflow check (see open-system.ts, Speed). */
 import { settleTable } from './solver-constants.js';
 import { cyclic, TINY } from './cyclic-state.js';
 
@@ -51,19 +52,21 @@ export function forwardUniform(coords: Float64Array, n: number, out: Float64Arra
   }
   if (i >= T) c = cs;
   const c2 = c * c;
-  for (; i + 1 < n - 2; i += 2, j += 4, k += 12) {
-    const x0 = coords[j - 2], y0 = coords[j - 1];
-    const x1 = coords[j], y1 = coords[j + 1];
-    const x2 = coords[j + 2], y2 = coords[j + 3];
-    const x3 = coords[j + 4], y3 = coords[j + 5];
+  // a_{i-1}, a_i carried from one step to the next: four loads a step, not eight.
+  let x0 = coords[j - 2], y0 = coords[j - 1];
+  let x1 = coords[j], y1 = coords[j + 1];
+  for (; i + 1 < n - 2; i += 2, j = (j + 4) | 0, k = (k + 12) | 0) {
+    const x2 = coords[(j + 2) | 0], y2 = coords[(j + 3) | 0];
+    const x3 = coords[(j + 4) | 0], y3 = coords[(j + 5) | 0];
     const tx = c * (x2 - x0);
     const ty = c * (y2 - y0);
     const sx = tx - c * rx;
     const sy = ty - c * ry;
     rx = (c * (x3 - x1) - c * tx) + c2 * rx;
     ry = (c * (y3 - y1) - c * ty) + c2 * ry;
-    out[k] = x1; out[k + 1] = y1; out[k + 2] = sx; out[k + 3] = sy;
-    out[k + 6] = x2; out[k + 7] = y2; out[k + 8] = rx; out[k + 9] = ry;
+    out[k] = x1; out[(k + 1) | 0] = y1; out[(k + 2) | 0] = sx; out[(k + 3) | 0] = sy;
+    out[(k + 6) | 0] = x2; out[(k + 7) | 0] = y2; out[(k + 8) | 0] = rx; out[(k + 9) | 0] = ry;
+    x0 = x2; y0 = y2; x1 = x3; y1 = y3;
   }
   for (; i < n - 2; i++, j += 2, k += 6) {
     rx = (coords[j + 2] - coords[j - 2] - rx) * c;
@@ -111,21 +114,21 @@ export function backUniform(n: number, out: Float64Array): void {
   // Body rows (no border term, constant c), two at a time: d_{i-2} = r_{i-2} - c r_{i-1} + c^2 d_i.
   const head = cyclic.head;
   const low = Math.max(head, T - 1);
-  for (; i - 2 >= low; i -= 2, k -= 12) {
-    const r1x = out[k - 4], r1y = out[k - 3];
-    const r0x = out[k - 10], r0y = out[k - 9];
-    const ax = out[k], ay = out[k + 1];
-    const bx = out[k - 6], by = out[k - 5];
+  for (; i - 2 >= low; i -= 2, k = (k - 12) | 0) {
+    const r1x = out[(k - 4) | 0], r1y = out[(k - 3) | 0];
+    const r0x = out[(k - 10) | 0], r0y = out[(k - 9) | 0];
+    const ax = out[k], ay = out[(k + 1) | 0];
+    const bx = out[(k - 6) | 0], by = out[(k - 5) | 0];
     const ux = r1x - cs * dx;
     const uy = r1y - cs * dy;
-    out[k + 2] = ax + dx;
-    out[k + 3] = ay + dy;
-    out[k - 2] = ax - dx;
-    out[k - 1] = ay - dy;
-    out[k - 4] = bx + ux;
-    out[k - 3] = by + uy;
-    out[k - 8] = bx - ux;
-    out[k - 7] = by - uy;
+    out[(k + 2) | 0] = ax + dx;
+    out[(k + 3) | 0] = ay + dy;
+    out[(k - 2) | 0] = ax - dx;
+    out[(k - 1) | 0] = ay - dy;
+    out[(k - 4) | 0] = bx + ux;
+    out[(k - 3) | 0] = by + uy;
+    out[(k - 8) | 0] = bx - ux;
+    out[(k - 7) | 0] = by - uy;
     dx = (r0x - cs * r1x) + cs2 * dx;
     dy = (r0y - cs * r1y) + cs2 * dy;
   }
