@@ -1,7 +1,9 @@
 /**
  * Spline solve speed, ns per point, against d3-shape's curveNatural on the same points in the
- * same process. d3 draws into a context that only stores the numbers; our low-level solvers
- * write into reused buffers; spline() allocates its result each call, as users call it.
+ * same process. d3 draws into a context that only stores the numbers (the issue's baseline, a
+ * reused store); our low-level solvers write into reused buffers; spline() allocates its result
+ * each call, as users call it. The last two columns are the like-for-like comparison for
+ * spline(): d3 drawing into a store allocated afresh each call (the same 2 + 6n numbers).
  * Run alone: `npx tsx tests/bench/spline.bench.ts [n ...]`.
  */
 import { curveNatural } from 'd3-shape';
@@ -72,10 +74,11 @@ const CONFIGS: [SplineKind, Parameterization][] = [
 ];
 
 const rows: (string | number)[][] = [
-  ['n', 'kind', 'knots', 'd3 ns/pt', 'solve ns/pt', 'x d3', 'spline() ns/pt', 'x d3'],
+  ['n', 'kind', 'knots', 'd3 ns/pt', 'solve ns/pt', 'x d3', 'spline() ns/pt', 'x d3', 'd3 fresh ns/pt', 'spline() x d3 fresh'],
 ];
 let worstSolve = Infinity;
 let worstSpline = Infinity;
+let worstFresh = Infinity;
 for (const n of NS) {
   const pts = makePoints(n);
   const ctx = new StoringContext(2 + 6 * n);
@@ -87,7 +90,16 @@ for (const n of NS) {
     curve.lineEnd();
     consume(ctx.data[ctx.i - 1]);
   };
-  const candidates: Record<string, () => void> = {};
+  // The same drawing into a store allocated afresh each call, as spline() allocates its result.
+  const d3Fresh = () => {
+    const store = new StoringContext(2 + 6 * n);
+    const curve = curveNatural(store as unknown as CanvasRenderingContext2D);
+    curve.lineStart();
+    for (let i = 0; i < 2 * n; i += 2) curve.point(pts[i], pts[i + 1]);
+    curve.lineEnd();
+    consume(store.data[store.i - 1]);
+  };
+  const candidates: Record<string, () => void> = { 'd3 fresh': d3Fresh };
   for (const [kind, param] of CONFIGS) {
     const out = new Float64Array(splineDataLength(kind, n));
     const solve = kind === 'closed' ? solveClosed : solveNatural;
@@ -100,14 +112,18 @@ for (const n of NS) {
     };
   }
   const { baseline, results } = compare(d3, candidates, { samples: n >= 1e6 ? 9 : 60, minSampleMs: 1, rounds: 3 });
+  const fresh = results['d3 fresh'];
   for (const [kind, param] of CONFIGS) {
     const s = results[`solve ${kind} ${param}`];
     const f = results[`spline ${kind} ${param}`];
     worstSolve = Math.min(worstSolve, s.speedup);
     worstSpline = Math.min(worstSpline, f.speedup);
+    const overFresh = fresh.medianNs / f.medianNs;
+    worstFresh = Math.min(worstFresh, overFresh);
     rows.push([
       String(n), kind, param,
       fmt(baseline.medianNs / n), fmt(s.medianNs / n, 2), fmt(s.speedup), fmt(f.medianNs / n, 2), fmt(f.speedup),
+      fmt(fresh.medianNs / n), fmt(overFresh),
     ]);
   }
 }
@@ -116,5 +132,6 @@ if (!process.env.MALLOC_TRIM_THRESHOLD_) {
   console.log('\nnote: run through tests/bench/index.ts (npm run bench) for glibc settings that keep page faults out of spline()');
 }
 console.log(
-  `\nworst speed-up over d3: low-level solve ${fmt(worstSolve)}x (target 10x), spline() ${fmt(worstSpline)}x (target 5x)`,
+  `\nworst speed-up over d3: low-level solve ${fmt(worstSolve)}x (target 10x), spline() ${fmt(worstSpline)}x (target 5x)` +
+    `; spline() over d3 into a fresh store ${fmt(worstFresh)}x`,
 );
