@@ -59,6 +59,18 @@ export function handlesOf(item: Item): number[] {
   }
 }
 
+/** How many handles an item has: `handlesOf(item).length` without building the list (per frame). */
+export function handleCount(item: Item): number {
+  switch (item.type) {
+    case 'spline': return Math.ceil(item.points.length / 2) + (item.kind === 'directed' && item.guides ? 2 : 0);
+    case 'polyline': case 'marks': case 'arrow': return Math.ceil(item.points.length / 2);
+    case 'circle': return 2;
+    case 'arc': return 3;
+    case 'label': case 'longpath': return 1;
+    case 'ps': return 0;
+  }
+}
+
 /** Where a handle is, in item coordinates. */
 export function handlePos(item: Item, h: number): [number, number] {
   switch (item.type) {

@@ -1,9 +1,18 @@
 /**
  * The editor in real Chromium: frame time while dragging one point of a natural spline of 10,
- * 1,000 and 10,000 points (pointer event -> re-solve -> Scene -> paint of both layers -> points
- * table; the export text is off the frame path, timed separately; after an untimed warm-up drag),
- * beside a baseline in the same page: stroking the same Bezier path on a bare canvas. Also page load to first paint, and the
- * production bundle size gzipped. Run alone: `npx tsx tests/bench/editor.bench.ts`.
+ * 1,000 and 10,000 points, 3 rounds (sizes interleaved), medians over the rounds.
+ * - The frame, timed in the page per phase: the pointer event (the tool writes the figure), the
+ *   re-solve into the Scene, the paint of each layer, the chrome (inspector with its points
+ *   table, status line), the page's style and layout (forced), and the canvases' raster (a
+ *   1-pixel read of each). Beside it a baseline in the same page: the same Bezier path stroked
+ *   on a bare canvas and read back. The export text is off the frame path: the bench counts
+ *   its updates during the drag (0) and times it once after.
+ * - The rendered drag: real mouse events through CDP and the page's own animation frames;
+ *   main-thread time per frame (input to the end of the frame's commit) and long frames. This
+ *   includes what Chromium does beyond the page's code (with --disable-gpu it copies every canvas
+ *   layer on every commit), and CDP's input delivery competing for the same two cores.
+ * Also page load to first paint, and the production bundle size gzipped.
+ * Run alone: `npx tsx tests/bench/editor.bench.ts`.
  */
 import { existsSync, readdirSync, readFileSync, statSync } from 'node:fs';
 import { join } from 'node:path';
@@ -42,7 +51,7 @@ for (let i = 0; i < 5; i++) {
 const ROUNDS = 3;
 const PHASES = ['input', 'resolve', 'figure', 'overlay', 'chrome', 'layout', 'raster'] as const;
 type Phase = (typeof PHASES)[number];
-interface Round { total: number[]; phase: Record<Phase, number[]>; base: number[]; exportMs: number; exportUpdatesDuringDrag: number }
+interface Round { total: number[]; phase: Record<Phase, number[]>; base: number[]; exportMs: number; exportUpdatesDuringDrag: number; rendered: number[]; dropped: number; renderedFrames: number }
 const SIZES = [10, 1000, 10000];
 const rounds = new Map<number, Round[]>(SIZES.map((n) => [n, []]));
 // tsx (esbuild, keepNames) wraps named functions in __name(): give the page one.
@@ -146,8 +155,58 @@ for (let round = 0; round < ROUNDS; round++) {
         base.push(performance.now() - t0);
       }
       c.remove();
-      return { total, phase: phase as Round['phase'], base, exportMs, exportUpdatesDuringDrag };
-    }, { n, FRAMES, PHASES }));
+      // Back to the start for the rendered drag below (the same figure, the point selected).
+      ed.store.undo();
+      ed.select({ items: [0], handles: [{ item: 0, h: mid }] });
+      view.frame();
+      syncChrome();
+      const r = view.overlayCanvas.getBoundingClientRect();
+      return { total, phase: phase as Round['phase'], base, exportMs, exportUpdatesDuringDrag, start: { x: r.left + s.x, y: r.top + s.y }, rendered: [] as number[], dropped: 0, renderedFrames: 0 };
+    }, { n, FRAMES, PHASES }).then(async (res) => {
+      // The same drag as the page lives it: real mouse events (CDP), which Chromium aligns to the
+      // animation frames, and the page's own requestAnimationFrame rendering. A probe measures
+      // each frame's main-thread time from the first input or rAF callback of the frame to a
+      // message posted from the rAF (delivered after the frame's style, layout, paint, canvas
+      // flush and commit), and counts the frames that took longer than a 60 Hz interval.
+      await page.evaluate(() => {
+        const w = window as unknown as { probe: { on: boolean; frames: number[]; gaps: number[]; input: number } };
+        const p = w.probe = { on: true, frames: [] as number[], gaps: [] as number[], input: 0 };
+        const onMove = () => { if (!p.input) p.input = performance.now(); };
+        addEventListener('pointermove', onMove, { capture: true });
+        let last = 0;
+        const loop = (ts: number) => {
+          if (!p.on) { removeEventListener('pointermove', onMove, { capture: true }); return; }
+          const t0 = p.input || performance.now();
+          p.input = 0;
+          if (last) p.gaps.push(ts - last);
+          last = ts;
+          const ch = new MessageChannel();
+          ch.port1.onmessage = () => p.frames.push(performance.now() - t0);
+          ch.port2.postMessage(0);
+          requestAnimationFrame(loop);
+        };
+        requestAnimationFrame(loop);
+      });
+      const { x, y } = res.start;
+      await page.mouse.move(x, y);
+      await page.mouse.down();
+      const moves = 150;
+      for (let f = 0; f < moves; f++) {
+        const a = (f / moves) * Math.PI * 4;
+        await page.mouse.move(x + 40 * Math.sin(a), y + 30 * (1 - Math.cos(a)));
+      }
+      await page.mouse.up();
+      const probe = await page.evaluate(() => {
+        const p = (window as unknown as { probe: { on: boolean; frames: number[]; gaps: number[] } }).probe;
+        p.on = false;
+        return { frames: p.frames, gaps: p.gaps };
+      });
+      // Skip the first frames (the press and the drag's first move, which prepares the patch).
+      res.rendered = probe.frames.slice(3);
+      res.renderedFrames = probe.gaps.length;
+      res.dropped = probe.gaps.filter((g) => g > 1.5 * (1000 / 60)).length;
+      return res;
+    }));
   }
 }
 const timerResolution = await page.evaluate(() => {
@@ -165,18 +224,22 @@ const med = (v: number[]) => [...v].sort((a, b) => a - b)[v.length >> 1];
 const overRounds = (rs: Round[], pick: (r: Round) => number) => med(rs.map(pick));
 const ms = (v: number) => (v < 10 ? v.toFixed(2) : v.toFixed(1));
 const TARGET: Record<number, number> = { 1000: 4, 10000: 16 };
-const frameRows: string[][] = [['points', 'median', 'p95', 'p95 target', '', 'baseline median', 'baseline p95', 'export text after (updates in drag)']];
+const frameRows: string[][] = [['points', 'median', 'p95', 'p95 target', '', 'baseline median', 'baseline p95', 'rendered median', 'p95', 'long frames', 'export text after (updates in drag)']];
 for (const n of SIZES) {
   const rs = rounds.get(n)!;
   const p95 = overRounds(rs, (r) => q(r.total, 0.95));
   const t = TARGET[n];
   frameRows.push([String(n), ms(overRounds(rs, (r) => q(r.total, 0.5))), ms(p95), t ? `< ${t}` : '', t ? (p95 < t ? 'ok' : 'MISS') : '',
     ms(overRounds(rs, (r) => q(r.base, 0.5))), ms(overRounds(rs, (r) => q(r.base, 0.95))),
+    ms(overRounds(rs, (r) => q(r.rendered, 0.5))), ms(overRounds(rs, (r) => q(r.rendered, 0.95))),
+    `${overRounds(rs, (r) => r.dropped)}/${overRounds(rs, (r) => r.renderedFrames)}`,
     `${ms(overRounds(rs, (r) => r.exportMs))} (${Math.max(...rs.map((r) => r.exportUpdatesDuringDrag))})`]);
 }
 printTable(`Drag one point of a natural spline: ms per frame, ${FRAMES} frames x ${ROUNDS} rounds, medians over the rounds (Chromium --disable-gpu, software raster; timer ${timerResolution.isolated ? 'cross-origin isolated, ' : ''}${(timerResolution.min * 1000).toFixed(0)} us).
 A frame: pointer event, re-solve, Scene, both layers painted, chrome (inspector, points table, status), page layout, raster (1-pixel read of each layer).
-Baseline: the same curve stroked on a bare canvas in the same page, and the same read. The export text is off the frame path: recomputed once after the drag.`, frameRows);
+Baseline: the same curve stroked on a bare canvas in the same page, and the same read. Rendered: the drag with real mouse events and the page's own
+animation frames, main-thread time per frame (input, rAF, style, layout, paint, canvas flush, commit); long frames: intervals over 1.5 x 16.7 ms.
+The export text is off the frame path: recomputed once after the drag.`, frameRows);
 const phaseRows: string[][] = [['points', ...PHASES.map((p) => `${p} p50/p95`)]];
 for (const n of SIZES) {
   const rs = rounds.get(n)!;

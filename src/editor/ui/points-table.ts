@@ -4,7 +4,7 @@
  * (called every painted frame during a drag) touches a screenful of inputs at most.
  */
 import type { Editor } from '../editor.js';
-import { GUIDE0, GUIDE1, handlePos, handlesOf, itemOffset } from '../items.js';
+import { GUIDE0, GUIDE1, handleCount, handlePos, handlesOf, itemOffset } from '../items.js';
 import { h } from './dom.js';
 
 const ROW = 28;
@@ -69,7 +69,7 @@ export class PointsTable {
     const ed = this.ed;
     const it = ed.figure.items[this.item];
     if (!it) return;
-    if (handlesOf(it).length !== this.hs.length) { this.rows.forEach((r) => r.tr.remove()); this.rows.clear(); this.render(); return; }
+    if (handleCount(it) !== this.hs.length) { this.rows.forEach((r) => r.tr.remove()); this.rows.clear(); this.render(); return; }
     const [ox, oy] = itemOffset(ed.figure, it);
     const sel = new Set(ed.ui.selection.handles.filter((s) => s.item === this.item).map((s) => s.h));
     const active = document.activeElement;
