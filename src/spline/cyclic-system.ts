@@ -14,8 +14,8 @@
  * Row n-1 is eliminated along the way (its leading coefficient is lambda_{i+1} = -lambda_i c_i,
  * and its own sub-diagonal entry joins it at column n-2), which leaves mu d_{n-1} = rho; then
  * one back substitution d_i = r_i - c_i d_{i+1} - g_i d_{n-1} gives every d_i. Two passes, as
- * for an open spline. g_i and lambda decay by about 1/4 a row; once below 2^-400 they are set
- * to zero (cyclic-state.ts), some hundred orders of magnitude below the rounding error, and
+ * for an open spline. g_i and lambda decay by about 1/4 a row; once below 2^-200 they are set
+ * to zero (cyclic-state.ts), some forty decimal orders of magnitude below the rounding error, and
  * the remaining rows are an open spline's. No padding, no approximation that shows in a double.
  * The matrix is strictly diagonally dominant, so no pivoting is needed. As in open-system.ts,
  * rows are multiplied by h_{i-1} h_i for unequal knots and the pivots are carried as continuant
