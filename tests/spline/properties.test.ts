@@ -90,5 +90,19 @@ describe.each(KINDS)('%s spline, property tests', (kind) => {
       }
       expect(worst).toBeLessThan(1e-12);
     });
+
+    it('agrees with the dense solve on long lists too (the two-row loops; closed: the dropped border terms)', () => {
+      const rand = mulberry32(4242 + kind.length * 31 + param.length);
+      let worst = 0;
+      for (const n of [150 + Math.floor(rand() * 20), 301, 420]) {
+        const input = randomPoints(rand, n + (kind === 'directed' ? 2 : 0), 1 + 10 * rand(), 5 * rand());
+        const { data } = spline(input, { kind, parameterization: param });
+        const ref = referenceSpline(input, kind, param);
+        expect(data.length).toBe(ref.length);
+        const scale = Math.max(...ref.map(Math.abs));
+        for (let i = 0; i < ref.length; i++) worst = Math.max(worst, Math.abs(data[i] - ref[i]) / scale);
+      }
+      expect(worst).toBeLessThan(1e-12);
+    });
   });
 });
