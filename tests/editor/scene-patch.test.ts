@@ -82,10 +82,31 @@ describe('scene patch: a drag re-solves only the dragged curve', () => {
     for (const i of [0, 1, 2]) expect(dragAndCompare(ed, i, 3)).toEqual({ kept: 30, reused: 29 });
   });
 
-  it('falls back to resolving the whole figure where a patch would not be exact: marks, \\PS code, a connected path', () => {
-    // The sine example's spline has marks.
+  it('marked splines: PS and TeX marks, a directed one\'s guides marked too; only the moved points\' marks are made anew', () => {
+    // The sine example: a marked natural spline between arrows and labels.
     const a = makeEditor(sineExample()).ed;
-    expect(dragAndCompare(a, 2, 4)).toEqual({ kept: 0, reused: 0 });
+    expect(dragAndCompare(a, 2, 4)).toEqual({ kept: 30, reused: 29 });
+    const items: Item[] = [
+      spline('natural', wave(9), { style: { ...defaultStyle(), marks: 'tex' } }),
+      spline('directed', wave(7, 2), { guides: [0, 0, 10, 5], style: { ...defaultStyle(), marks: 'ps' } }),
+      spline('closed', wave(6, 1), { style: { ...defaultStyle(), marks: 'ps', fill: 0.5 } }),
+    ];
+    const { ed } = makeEditor(figureOf(items));
+    for (const i of [0, 1, 2]) expect(dragAndCompare(ed, i, 0)).toEqual({ kept: 30, reused: 29 });
+    // The marks of the points that did not move are the very elements the drag started from.
+    const start = ed.scene;
+    ed.select({ items: [0], handles: [{ item: 0, h: 3 }] });
+    const p = (ed.figure.items[0] as SplineItem).points;
+    down(ed, p[6], p[7]);
+    move(ed, p[6] + 0.5, p[7] + 0.5);
+    move(ed, p[6] + 0.7, p[7] + 0.3);
+    const marks = (sc: typeof start) => sc.elements.filter((e) => e.item === 0 && e.type === 'path' && e.role === 'texmark');
+    const now = marks(ed.scene), was = marks(start);
+    expect(now.map((e, k) => e === was[k])).toEqual(now.map((_, k) => k !== 3));
+    up(ed, p[6] + 0.7, p[7] + 0.3);
+  });
+
+  it('falls back to resolving the whole figure where a patch would not be exact: \\PS code, a connected path', () => {
     const b = makeEditor(figureOf([spline('natural', wave(6)), { type: 'ps', code: '1 setlinewidth', style: defaultStyle() } as Item])).ed;
     expect(dragAndCompare(b, 0, 2)).toEqual({ kept: 0, reused: 0 });
     const c = makeEditor(figureOf([
