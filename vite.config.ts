@@ -24,6 +24,8 @@ export default defineConfig({
     emptyOutDir: true,
     target: 'es2022',
     assetsInlineLimit: 0,
+    // One chunk and no dynamic imports: the modulepreload polyfill would be dead weight.
+    modulePreload: { polyfill: false },
     reportCompressedSize: true,
   },
 });
