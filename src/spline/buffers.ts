@@ -6,6 +6,15 @@ import type { Parameterization, SplineKind } from './types.js';
  */
 export const MIN_POINTS: Readonly<Record<SplineKind, number>> = { natural: 2, closed: 2, directed: 4, parabolic: 2 };
 
+/**
+ * Most points a spline may have: the solvers index their buffers with 32-bit integers (V8 then
+ * adds without overflow checks), and 2 + 6n numbers must stay below 2^31. 350 million points
+ * make a 16.8 GB result; no drawing comes near.
+ * @example spline({ length: 2 * (MAX_POINTS + 1) } as ArrayLike<number>) // RangeError: coords: at most 350000000 points ...
+ * @internal
+ */
+export const MAX_POINTS = 350_000_000;
+
 /** @internal */
 export const KINDS: readonly SplineKind[] = ['natural', 'closed', 'directed', 'parabolic'];
 /** @internal */
@@ -59,6 +68,7 @@ export function checkSolverArguments(kind: SplineKind, coords: Float64Array, out
   const n = coords.length / 2;
   const min = MIN_POINTS[kind];
   if (n < min) throw new RangeError(`coords: a ${kind} spline needs at least ${min} points, got ${n}`);
+  if (n > MAX_POINTS) throw new RangeError(`coords: at most ${MAX_POINTS} points, got ${n}`);
   const size = splineDataLength(kind, n);
   if (out.length < size) throw new RangeError(`out must hold at least ${size} numbers, got ${out.length}`);
   return knots;

@@ -17,7 +17,7 @@ const KNOTS: Record<Parameterization, number> = { uniform: 0, chordal: 1, centri
  * (default, the manual's and the TeX package's), `chordal` or `centripetal`.
  *
  * Bad input: a non-array-like `coords` or a non-number element is a TypeError; an odd count, a
- * NaN or infinity, a magnitude above 1e150, or too few points is a RangeError; an unknown
+ * NaN or infinity, a magnitude above 1e150, too few points or more than 350 million is a RangeError; an unknown
  * kind or parameterization is a RangeError, a non-string one a TypeError. Every message names
  * the argument. Natural, parabolic and closed need 2 points (2 points give the straight
  * segment; closed: the segment there and back); directed needs 4 (2 guides, 2 points).

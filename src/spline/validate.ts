@@ -1,5 +1,5 @@
 import type { Parameterization, SplineKind, SplineOptions } from './types.js';
-import { KINDS, MIN_POINTS, PARAMETERIZATIONS, describe } from './buffers.js';
+import { KINDS, MAX_POINTS, MIN_POINTS, PARAMETERIZATIONS, describe } from './buffers.js';
 
 /**
  * Largest coordinate magnitude `spline()` accepts. Beyond it squared distances and the
@@ -36,7 +36,7 @@ export function readSplineOptions(options: SplineOptions | undefined): { kind: S
  * Checks a coordinate list for `kind` and returns it as a Float64Array (the argument itself
  * when it already is one, else a copy). Throws a TypeError when `coords` is not array-like or
  * holds a non-number, a RangeError for an odd count, a NaN, an infinity, a magnitude above
- * `SPLINE_COORDINATE_LIMIT`, or fewer points than the kind needs (`MIN_POINTS`).
+ * `SPLINE_COORDINATE_LIMIT`, fewer points than the kind needs (`MIN_POINTS`) or more than 350 million.
  *
  * @example checkCoordinates([0, 0, 1, 1], 'natural') // Float64Array [0, 0, 1, 1]
  */
@@ -56,6 +56,7 @@ export function checkCoordinates(coords: ArrayLike<number>, kind: SplineKind): F
       `coords: a ${kind} spline needs at least ${min} points${kind === 'directed' ? ' (the two guides included)' : ''}, got ${n}`,
     );
   }
+  if (n > MAX_POINTS) throw new RangeError(`coords: at most ${MAX_POINTS} points, got ${n}`);
   if (coords instanceof Float64Array) {
     // The common case, and the one the editor's hot path takes: a branch-free filter, exact below.
     if (!withinLimit(coords)) {

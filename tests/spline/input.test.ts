@@ -68,6 +68,11 @@ describe('bad input is refused with an error naming the argument', () => {
     // The first bad index is named when there are several.
     expect(() => spline(new Float64Array([0, 0, 1, 2e150, 3, NaN]))).toThrow(/coords\[3\] must be at most/);
   });
+  it('coords: more than 350 million points is a RangeError (the solvers index with 32-bit integers), found before any element is read', () => {
+    const huge = { length: 2 * 350_000_001 } as ArrayLike<number>;
+    expect(() => spline(huge)).toThrow(RangeError);
+    expect(() => spline(huge, { kind: 'closed' })).toThrow(/at most 350000000 points, got 350000001/);
+  });
   it('coords: empty and too short lists are RangeErrors saying how many points are needed', () => {
     for (const kind of KINDS) {
       expect(() => spline([], { kind })).toThrow(RangeError);
