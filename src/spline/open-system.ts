@@ -56,6 +56,14 @@
  *   [1e-100, 1e100]. The raw intervals are used while they lie in [1e-30, 1e30] and none is
  *   below KNOT_FLOOR times their mean; otherwise the solve is redone with intervals normalised
  *   to mean 1 and floored (knots.ts).
+ * - Index arithmetic in the hot loops is written (k + 2) | 0, so that V8 adds 32-bit integers
+ *   without an overflow check and deoptimisation exit per access (hence MAX_POINTS), and the
+ *   two-row loops carry the last points read into the next step instead of loading them again.
+ *   Measured: open uniform solve 6.9 -> 5.6 ns/pt, chordal 11.2 -> 10.65. Tried and dropped:
+ *   rows divided by h_{i-1} h_i (sub = 1/h_{i-1}, sup = 1/h_i: a third fewer multiplications
+ *   but a reciprocal per row; the divider then limits, forward pass 7.8 -> 8.4 ns/pt); the
+ *   chordal back pass two rows a step (no change: it is not latency-bound); normalising the
+ *   continuants every step instead of the range test (puts the division on the chain: 7.9 -> 10.9).
  * - No scratch memory: the forward pass writes the points a_i into place and keeps r_i, c_i
  *   and h_i in the slots of z_i and w_i; the backward pass reads each slot just before it
  *   overwrites it with the final control point.
