@@ -79,8 +79,11 @@ let compared = 0;
 function expectClose(what: string, c: Comparison): void {
   const line = `${what.padEnd(36)} dark px ${String(c.darkA).padStart(7)} / ${String(c.darkB).padStart(7)}  max dist ${c.maxDist.toFixed(2)} px  beyond 1 px ${(100 * c.beyond1).toFixed(3)}%, 2 px ${(100 * c.beyond2).toFixed(4)}%`;
   results.push(line);
-  // within 2 px; a stray pixel or two of antialiasing (at most 0.01%) may be 3 px off
-  if (c.darkA < 50 || c.darkB < 50 || c.maxDist > 3 || c.beyond2 > 1e-4) failures.push(`${line} ${JSON.stringify(c.worst)}`);
+  // within a pixel: the dark pixels of one lie within one pixel (in x and in y) of the other's,
+  // but for stray antialiasing pixels: at most 0.5% need the diagonal (sqrt 2), at most 0.01%
+  // (one pixel in 10,000: pdftoppm and Chromium round stroke edges their own way) are up to
+  // 2.5 px off. Measured worst: 0.24% beyond 1 px, one pixel at 2.24 px in a TikZ rendering.
+  if (c.darkA < 50 || c.darkB < 50 || c.maxDist > 2.5 || c.beyond1 > 5e-3 || c.beyond2 > 1e-4) failures.push(`${line} ${JSON.stringify(c.worst)}`);
   compared++;
 }
 
@@ -94,7 +97,7 @@ describe.skipIf(!HAVE)('pixels: TeX + dvips + Ghostscript against SVG, EPS and T
     if (results.length) console.log(results.join('\n'));
   });
 
-  it('every figure matches within 2 px', async () => {
+  it('every figure matches within a pixel', async () => {
     const tikz = tikzRasters(named.map(([, f]) => f));
     // TeX and EPS rasters, two figures at a time
     const tex: Gray[] = [], eps: Gray[] = [];
@@ -120,7 +123,7 @@ describe.skipIf(!HAVE)('pixels: TeX + dvips + Ghostscript against SVG, EPS and T
       expectClose(`${name}: EPS (Ghostscript)`, compareRasters(a, eps[i]));
       expectClose(`${name}: TikZ (pdfLaTeX, pdftoppm)`, compareRasters(a, tk[i]));
     }
-    expect(failures, 'renderings farther than 2 px apart').toEqual([]);
+    expect(failures, 'renderings farther than a pixel apart').toEqual([]);
     expect(compared).toBeGreaterThanOrEqual(3 * 14);
   }, 240_000);
 });
