@@ -24,6 +24,7 @@ describe('the packed npm package', () => {
     expect(files).toContain('package/dist/lib/index.d.ts');
     expect(files).toContain('package/dist/lib/spline/index.js');
     expect(files).toContain('package/README.md');
+    expect(files).toContain('package/LICENSE');
     expect(files).toContain('package/package.json');
     expect(files.some((f) => f.startsWith('package/src/') || f.startsWith('package/tests/'))).toBe(false);
     expect(files.some((f) => f.includes('/editor/'))).toBe(false);
