@@ -39,6 +39,21 @@ describe('spline tool', () => {
     expect(ed.tool.state).toBe('idle');
   });
 
+  it('a double-click off the grid ends the curve without a doubled point (the snapped point is the last one)', () => {
+    const { ed } = makeEditor(newFigure());
+    ed.setTool('polyline');
+    click(ed, 1, 1);
+    // 0.07 off the 0.2 grid: the snapped point lies more than 4 px from the pointer
+    expect(ed.ui.grid.step).toBe(0.2);
+    dblclick(ed, 3.07, 0.93);
+    expect((ed.figure.items[0] as PolylineItem).points).toEqual([1, 1, 3, 1]);
+    ed.setTool('spline');
+    click(ed, 1, 3);
+    click(ed, 2, 4);
+    dblclick(ed, 3.07, 3.07);
+    expect((ed.figure.items[1] as SplineItem).points).toEqual([1, 3, 2, 4, 3, 3]);
+  });
+
   it('Escape cancels the curve being drawn', () => {
     const { ed } = makeEditor(newFigure());
     ed.setTool('spline');

@@ -53,8 +53,11 @@ export class PointsTool implements Tool {
         for (let k = 0; k < item.points.length; k += 2) this.points.push(item.points[k] - ox, item.points[k + 1] - oy);
       }
     } else if (this.points.length >= 2) {
-      const last = ed.docToScreen(this.points[this.points.length - 2], this.points[this.points.length - 1]);
-      if (Math.hypot(last.x - e.screen.x, last.y - e.screen.y) <= 4) { this.finish(ed); return; }
+      // A click on the last point ends the curve: on it on the screen, or snapped onto it (a
+      // double-click's second press off the grid lands on the point its first press made).
+      const lx = this.points[this.points.length - 2], ly = this.points[this.points.length - 1];
+      const last = ed.docToScreen(lx, ly);
+      if (Math.hypot(last.x - e.screen.x, last.y - e.screen.y) <= 4 || (x === lx && y === ly)) { this.finish(ed); return; }
     }
     this.points.push(x, y);
     this.cursorAt = null;
