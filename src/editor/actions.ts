@@ -10,6 +10,7 @@ import { EXPORT_FORMATS, TOOL_NAMES } from './state.js';
 import type { ToolName } from './state.js';
 import type { KeyInput } from './tools/tool.js';
 import { newFigure } from './lib.js';
+import { validateFigure } from '../figure/validate.js';
 import { sineExample } from './example.js';
 
 /** A user command: what buttons, shortcuts and menus dispatch. */
@@ -86,11 +87,26 @@ function nudge(ed: Editor, k: KeyInput): void {
 
 const hasSelection = (ed: Editor) => ed.ui.selection.items.length > 0 || ed.ui.selection.handles.length > 0;
 
+/**
+ * Apply a typed edit (a number in the inspector or the points table) unless it makes a figure
+ * the package cannot take (a coordinate beyond 2^15 - 1, a dimension too large for TeX, a
+ * negative size or radius): then say why and leave the figure, and the fields, as they were.
+ */
+function applyTyped(ed: Editor, f: Figure): boolean {
+  const p = validateFigure(f)[0]
+    ?? (f.width.value < 0 || f.height.value < 0 ? { message: 'the picture size must not be negative' } : undefined);
+  if (!p) { ed.setFigure(f); return true; }
+  ed.setMessage(`Not applied: ${p.message}`);
+  return false;
+}
+
 /** Apply a style patch to the selection, or to the style of new items when nothing is selected. */
 function applyStyle(ed: Editor, patch: Partial<Style>): void {
-  ed.set({ style: { ...ed.ui.style, ...patch } }, { chrome: true });
   const items = selectedItems(ed.ui.selection);
-  if (items.length) ed.setFigure(setStyle(ed.figure, items, patch));
+  const next = items.length ? setStyle(ed.figure, items, patch) : { ...ed.figure, items: [{ type: 'marks', mark: 'ps', points: [0, 0], style: { ...ed.ui.style, ...patch } } as Item] };
+  if (validateFigure(next).length) { applyTyped(ed, next); return; }
+  ed.set({ style: { ...ed.ui.style, ...patch } }, { chrome: true });
+  if (items.length) ed.setFigure(next);
 }
 
 const editActions: Action[] = [
@@ -130,19 +146,19 @@ const editActions: Action[] = [
       const it = ed.figure.items[item];
       if (!it || !Number.isFinite(x) || !Number.isFinite(y)) return;
       const [ox, oy] = itemOffset(ed.figure, it);
-      ed.setFigure(updateItem(ed.figure, item, (i) => setHandle(i, h, x + ox, y + oy)));
+      applyTyped(ed, updateItem(ed.figure, item, (i) => setHandle(i, h, x + ox, y + oy)));
     } },
   { name: 'item.set', label: 'Change an item', group: 'Edit',
     perform: (ed, a) => {
       const { item, patch } = a as { item: number; patch: Partial<Item> | Partial<LabelItem> };
       if (!ed.figure.items[item]) return;
       if ('text' in patch && typeof patch.text === 'string') ed.lastLabelText = patch.text;
-      ed.setFigure(updateItem(ed.figure, item, (i) => ({ ...i, ...patch }) as Item));
+      applyTyped(ed, updateItem(ed.figure, item, (i) => ({ ...i, ...patch }) as Item));
     } },
   { name: 'picture', label: 'Picture size, unit and origin', group: 'Edit',
     perform: (ed, patch) => {
       const p = patch as Partial<Pick<Figure, 'width' | 'height' | 'unit' | 'origin'>>;
-      ed.setFigure({ ...ed.figure, ...p });
+      applyTyped(ed, { ...ed.figure, ...p });
     } },
 ];
 

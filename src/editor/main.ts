@@ -131,7 +131,14 @@ function start(): void {
 
   addEventListener('keydown', (e) => {
     if (typingInto(e.target)) {
-      if (e.key === 'Escape') (e.target as HTMLElement).blur();
+      const el = e.target as HTMLElement;
+      if (e.key === 'Escape') el.blur();
+      // Enter in a one-line field of the panel (a label's TeX, a number) takes the value and
+      // gives the keys back to the figure, so the next shortcut is not typed into the field.
+      else if (e.key === 'Enter' && el.tagName === 'INPUT' && !el.closest('dialog')) {
+        el.blur();
+        canvas.focus({ preventScroll: true });
+      }
       return;
     }
     if ((e.target as HTMLElement).closest?.('dialog')) return;

@@ -218,6 +218,39 @@ describe.skipIf(!run)('editor in Chromium', () => {
     await page.keyboard.press('Control+z');
     expect((await exportText(page)).match(/\\cspline\{/g)).toHaveLength(2);
   });
+
+  it('a number emptied or out of range in the points table reverts; Enter in a label\'s TeX gives the keys back', async () => {
+    const item = await page.evaluate(() => {
+      const ed = window.pspictures!.editor;
+      const i = ed.figure.items.findIndex((it) => it.type === 'spline');
+      ed.select({ items: [i], handles: [] });
+      return i;
+    });
+    const before = await splinePoints(page, item);
+    const cell = page.getByRole('spinbutton', { name: 'Point 2 x' });
+    await cell.fill('');
+    await cell.press('Tab');
+    expect(await cell.inputValue()).toBe(String(before[2]));
+    await cell.fill('1e9');
+    await cell.press('Enter');
+    expect(await cell.inputValue()).toBe(String(before[2]));
+    expect(await page.evaluate(() => window.pspictures!.editor.ui.message)).toMatch(/^Not applied: .*32767/);
+    expect(await splinePoints(page, item)).toEqual(before);
+
+    await page.keyboard.press('Escape');
+    await page.keyboard.press('t');
+    const p = await pagePoint(page, 0.5, 0.5);
+    await page.mouse.click(p.x, p.y);
+    const tex = page.getByRole('textbox', { name: 'TeX', exact: true });
+    await tex.waitFor();
+    await page.keyboard.type('$y$');
+    await page.keyboard.press('Enter');
+    await page.keyboard.press('v'); // a shortcut again, not a letter of the label
+    expect(await page.evaluate(() => window.pspictures!.editor.ui.tool)).toBe('select');
+    expect(await exportText(page)).toMatch(/\\CTX\{\$y\$\}/);
+    await page.keyboard.press('Control+z');
+    await page.keyboard.press('Control+z');
+  });
 });
 
 describe.skipIf(!run)('editor in Chromium, touch and pen', () => {

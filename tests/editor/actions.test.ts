@@ -76,6 +76,35 @@ describe('actions', () => {
     expect((ed.figure.items[2] as SplineItem).points.slice(0, 2)).toEqual([0, 0]);
   });
 
+  it('typed numbers the package cannot take are refused with a message, the figure kept valid', () => {
+    const { ed } = makeEditor(sineExample());
+    const before = ed.figure;
+    const refused = (name: string, arg: unknown) => {
+      ed.setMessage('');
+      ed.dispatch(name, arg);
+      expect(ed.figure, `${name} ${JSON.stringify(arg)}`).toBe(before);
+      expect(ed.ui.message).toMatch(/^Not applied: /);
+    };
+    refused('point.set', { item: 2, h: 1, x: 1e9, y: 0 }); // beyond the package's 2^15 - 1
+    refused('point.set', { item: 2, h: 1, x: 0, y: -40000 });
+    refused('picture', { width: { value: -3, unit: 'PSunit' } });
+    refused('picture', { height: { value: 1e9, unit: 'PSunit' } }); // too large for TeX
+    refused('picture', { unit: { value: 0, unit: 'cm' } });
+    refused('picture', { origin: [1e6, 0] });
+    ed.select({ items: [2], handles: [] });
+    refused('style', { lineWidth: { value: 1e9, unit: 'pt' } });
+    expect(ed.store.undoDepth).toBe(0);
+    expect(() => ed.exportText('tex')).not.toThrow();
+    // a circle's radius may not be negative
+    ed.setFigure({ ...ed.figure, items: [...ed.figure.items, { type: 'circle', x: 1, y: 0, r: 0.5, style: ed.figure.items[0].style }] });
+    const withCircle = ed.figure;
+    ed.dispatch('item.set', { item: 6, patch: { r: -1 } });
+    expect(ed.figure).toBe(withCircle);
+    expect(ed.ui.message).toMatch(/^Not applied: .*negative/);
+    ed.dispatch('item.set', { item: 6, patch: { r: 2 } });
+    expect(ed.figure.items[6]).toMatchObject({ r: 2 });
+  });
+
   it('select all, duplicate, delete', () => {
     const { ed } = makeEditor(sineExample());
     key(ed, 'a', { ctrlKey: true });

@@ -19,7 +19,7 @@ export function numberField(label: string, get: () => number, set: (v: number) =
   input.addEventListener('change', () => {
     const v = Number(input.value);
     if (input.value.trim() !== '' && Number.isFinite(v)) set(v);
-    else refresh();
+    input.value = fmt(get()); // what was taken: a refused value (empty, out of range) reverts
   });
   const refresh = () => { if (document.activeElement !== input) input.value = fmt(get()); };
   refresh();
@@ -46,7 +46,10 @@ export function dimenField(label: string, get: () => Dimen, set: (d: Dimen) => v
   const fire = () => {
     const v = Number(input.value);
     if (input.value.trim() !== '' && Number.isFinite(v)) set({ value: v, unit: sel.value as DimenUnit });
-    else refresh();
+    // what was taken: a refused value (empty, zero, too large for TeX) reverts
+    const d = get();
+    input.value = fmt(d.value);
+    sel.value = d.unit;
   };
   input.addEventListener('change', fire);
   sel.addEventListener('change', fire);

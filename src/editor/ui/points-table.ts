@@ -51,7 +51,10 @@ export class PointsTable {
       const y = h('input', { type: 'number', step: 'any', class: 'num', 'aria-label': `Point ${this.label(hn)} y` });
       const set = () => {
         const hk = this.hs[k];
-        this.ed.dispatch('point.set', { item: this.item, h: hk, x: Number(x.value), y: Number(y.value) });
+        // An emptied cell is no number (Number('') would be 0); a refused value reverts.
+        const num = (s: string) => (s.trim() === '' ? NaN : Number(s));
+        this.ed.dispatch('point.set', { item: this.item, h: hk, x: num(x.value), y: num(y.value) });
+        this.refresh(true);
       };
       x.addEventListener('change', set);
       y.addEventListener('change', set);
@@ -64,15 +67,15 @@ export class PointsTable {
     this.refresh();
   }
 
-  /** Re-read the numbers in view. */
-  refresh(): void {
+  /** Re-read the numbers in view (`force`: the focused cell too). */
+  refresh(force = false): void {
     const ed = this.ed;
     const it = ed.figure.items[this.item];
     if (!it) return;
     if (handleCount(it) !== this.hs.length) { this.rows.forEach((r) => r.tr.remove()); this.rows.clear(); this.render(); return; }
     const [ox, oy] = itemOffset(ed.figure, it);
     const sel = new Set(ed.ui.selection.handles.filter((s) => s.item === this.item).map((s) => s.h));
-    const active = document.activeElement;
+    const active = force ? null : document.activeElement;
     for (const [k, r] of this.rows) {
       const [x, y] = handlePos(it, this.hs[k]);
       const fx = String(Number((x - ox).toFixed(6)) + 0), fy = String(Number((y - oy).toFixed(6)) + 0);
