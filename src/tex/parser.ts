@@ -7,7 +7,7 @@
  */
 import { FIGURE_VERSION } from '../figure/types.js';
 import type { Dimen, Figure, Item, MarkStyle } from '../figure/types.js';
-import { resolveRegister, scanDimen } from '../figure/dimen.js';
+import { dimenToSp, formatDimen, resolveRegister, scanDimen } from '../figure/dimen.js';
 import type { Diagnostic } from './diagnostics.js';
 import { Scanner, isLetter, isSpace } from './scanner.js';
 import { strokeCode } from './idioms.js';
@@ -286,6 +286,13 @@ export class Reader extends Scanner {
     const d = resolveRegister(r, this.state);
     if (typeof d === 'string') {
       this.error(`\\${cmd}: ${d}`, at);
+      return null;
+    }
+    // TeX stops at "Dimension too large" (|d| >= 16384pt); such a figure could not be written
+    try {
+      dimenToSp(d, this.state.unit);
+    } catch {
+      this.error(`\\${cmd}: ${formatDimen(d)}${d.unit === 'PSunit' ? ` (with \\PSunit=${formatDimen(this.state.unit)})` : ''} is too large for TeX (at most 16383.99998pt)`, at);
       return null;
     }
     return d;

@@ -2,6 +2,7 @@
 import { describe, expect, it } from 'vitest';
 import { parse } from '../../src/tex/index.js';
 import { MAX_DIAGNOSTICS } from '../../src/tex/diagnostics.js';
+import { validateFigure } from '../../src/figure/validate.js';
 import { mulberry32 } from './random-figure.js';
 
 interface Case {
@@ -41,6 +42,9 @@ const CASES: Case[] = [
   { name: 'a picture command outside a picture', src: '\\spline{0 0 1 1 2 2}', severity: 'warning', message: /\\spline is a picture command; outside \\PSpicture it is ignored/, line: 1, column: 1, figures: 0 },
   { name: 'a broken precomputed block', src: `${P}\n%pspictures-spline kind=natural parameterization=chordal\n%pspictures-points 0 0 1 1\n\\PS{0 0 moveto}\n\\endPSpicture`, severity: 'error', message: /block with no %pspictures-end/, line: 2, column: 1, items: 1 },
   { name: 'stray text in a picture', src: `${P}\nhello \\PSline{0 0 1 1}\\endPSpicture`, severity: 'warning', message: /text "hello" in the picture/, line: 2, column: 1, items: 1 },
+  { name: 'a picture too large for TeX', src: '\\PSunit=1cm\n\\PSpicture{600\\PSunit}{2\\PSunit}\\PSline{0 0 1 1}\\endPSpicture', severity: 'error', message: /\\PSpicture: 600\\PSunit \(with \\PSunit=1cm\) is too large for TeX/, line: 2, column: 12, items: 1 },
+  { name: 'a line width too large for TeX', src: `${P}\\setPSlinewidth{20000pt}\\PSline{0 0 1 1}\\endPSpicture`, severity: 'error', message: /\\setPSlinewidth: 20000pt is too large for TeX/, line: 1, column: 39, items: 1 },
+  { name: 'a \\PSunit too large for TeX', src: '\\PSunit=16384pt \\PSpicture{6pt}{2pt}\\endPSpicture', severity: 'error', message: /\\PSunit: 16384pt is too large for TeX/, line: 1, column: 9, figures: 1 },
   { name: 'a nested \\PSpicture', src: `${P}\n\\PSpicture{1pt}{1pt}\\endPSpicture`, severity: 'error', message: /\\PSpicture inside a picture/, line: 2, column: 1, figures: 1 },
 ];
 
@@ -56,6 +60,8 @@ describe('bad input: a diagnostic at its position, and the rest still read', () 
       expect(d!.offset).toBe(lines.slice(0, c.line - 1).reduce((n, l) => n + l.length + 1, 0) + c.column - 1);
       if (c.figures !== undefined) expect(r.figures).toHaveLength(c.figures);
       if (c.items !== undefined) expect(r.figures[0].items).toHaveLength(c.items);
+      // whatever was read is a valid Figure (the writer and the back ends take it)
+      for (const f of r.figures) expect(validateFigure(f)).toEqual([]);
     });
   }
 
