@@ -251,6 +251,19 @@ describe.skipIf(!run)('editor in Chromium', () => {
     await page.keyboard.press('Control+z');
     await page.keyboard.press('Control+z');
   });
+
+  it('fits an 800 px wide window: nothing sticks out sideways (the export tabs included)', async () => {
+    await page.setViewportSize({ width: 800, height: 700 });
+    try {
+      await page.waitForFunction(() => innerWidth === 800);
+      const out = await page.evaluate(() => [...document.querySelectorAll('body *')]
+        .filter((el) => el.getBoundingClientRect().right > innerWidth + 0.5).map((el) => `${el.tagName}.${el.className}`));
+      expect(out).toEqual([]);
+      await expect(page.getByRole('tab', { name: 'TikZ' }).isVisible()).resolves.toBe(true);
+    } finally {
+      await page.setViewportSize({ width: 1280, height: 800 });
+    }
+  });
 });
 
 describe.skipIf(!run)('editor in Chromium, touch and pen', () => {
