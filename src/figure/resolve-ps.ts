@@ -39,7 +39,10 @@ export function tokenizePostScript(code: string): { tokens: Token[] } | { unknow
       tokens.push(array);
       array = null;
     } else if (NUMBER.test(t)) {
-      (array ?? tokens).push(Number(t));
+      const v = Number(t);
+      // PostScript stops at such a number (limitcheck); a double would be Infinity
+      if (!Number.isFinite(v)) return { unknown: `the number ${t}, beyond the range of a real` };
+      (array ?? tokens).push(v);
     } else if (array) {
       return { unknown: `"${t}" in an array` };
     } else if (Object.prototype.hasOwnProperty.call(OPERATORS, t)) {

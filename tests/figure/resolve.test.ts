@@ -166,6 +166,21 @@ describe('resolve: the path machine', () => {
     }
   });
 
+  it('\\PS code with a number beyond a double (1e400) is raw, so every back end can still print the Scene', () => {
+    for (const code of ['newpath 0 0 moveto 1e400 0 lineto stroke', '1e999 setlinewidth', 'newpath 0 0 -1e400 0 360 arc fill']) {
+      const s = resolve(one([
+        { type: 'ps', code, style: style() },
+        { type: 'polyline', closed: false, points: [0, 0, 1, 1], style: style() },
+      ]));
+      expect(s.elements.map((e) => e.type), code).toEqual(['raw', 'path']);
+      expect(s.warnings[0].message).toMatch(/PostScript and EPS only/);
+      for (const p of paths(s)) {
+        expect(p.coords.every(Number.isFinite)).toBe(true);
+        expect(Number.isFinite(p.stroke!.width)).toBe(true);
+      }
+    }
+  });
+
   it('arc, arcn, rlineto, rcurveto, closepath and setlinewidth run on the machine', () => {
     const s = resolve(one([
       { type: 'ps', code: '% a comment\nnewpath 1 1 moveto 1 0 rlineto 0 1 1 1 1 0 rcurveto closepath 3 setlinewidth stroke', style: style() },
