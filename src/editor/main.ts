@@ -142,6 +142,9 @@ function start(): void {
       return;
     }
     if ((e.target as HTMLElement).closest?.('dialog')) return;
+    // Space presses a button or checkbox reached from the keyboard; it pans only otherwise
+    // (over the figure, or with a button focused by a mouse click).
+    if (e.key === ' ' && e.target !== canvas && (e.target as HTMLElement).matches?.(':focus-visible')) return;
     if (editor.keyDown({ key: e.key, code: e.code, shiftKey: e.shiftKey, altKey: e.altKey, ctrlKey: e.ctrlKey, metaKey: e.metaKey, repeat: e.repeat })) {
       e.preventDefault();
     }

@@ -264,6 +264,33 @@ describe.skipIf(!run)('editor in Chromium', () => {
       await page.setViewportSize({ width: 1280, height: 800 });
     }
   });
+
+  it('keyboard only: Space presses a toolbar button or a checkbox reached with Tab (it pans only over the figure)', async () => {
+    const item = await page.evaluate(() => {
+      const ed = window.pspictures!.editor;
+      const i = ed.figure.items.findIndex((it) => it.type === 'spline');
+      ed.setFigure({ ...ed.figure, items: ed.figure.items.map((it, k) => (k === i ? { ...it, kind: 'natural' } : it)) as never });
+      ed.select({ items: [i], handles: [] });
+      return i;
+    });
+    await page.getByRole('button', { name: 'Natural', exact: true }).focus();
+    await page.keyboard.press('Tab');
+    await page.keyboard.press(' ');
+    expect(await page.evaluate((i) => (window.pspictures!.editor.figure.items[i] as { kind: string }).kind, item)).toBe('closed');
+    expect(await page.evaluate(() => window.pspictures!.editor.ui.spaceDown)).toBe(false);
+    await page.keyboard.press('Escape');
+    const snap = page.getByRole('checkbox', { name: 'Snap to grid (Alt bypasses)' });
+    await snap.waitFor();
+    const was = await snap.isChecked();
+    await page.getByRole('spinbutton', { name: 'Step', exact: true }).focus();
+    await page.keyboard.press('Tab');
+    await page.keyboard.press(' ');
+    await expect(snap.isChecked()).resolves.toBe(!was);
+    await page.keyboard.press(' ');
+    await expect(snap.isChecked()).resolves.toBe(was);
+    await page.keyboard.press('Control+z');
+    await page.keyboard.press('Control+z');
+  });
 });
 
 describe.skipIf(!run)('editor in Chromium, touch and pen', () => {
