@@ -4,6 +4,7 @@
  */
 import type { Dimen, Figure, Item, LabelItem } from '../figure/types.js';
 import type { Reader, ReaderState } from './parser.js';
+import { formatDimen } from '../figure/dimen.js';
 
 /** An item as read, before the reader gives it the style in force. */
 export type BareItem = Item extends infer T ? (T extends Item ? Omit<T, 'style'> & { style?: T['style'] } : never) : never;
@@ -107,12 +108,12 @@ function label(align: LabelItem['align'], cmd: string): Handler {
   };
 }
 
-function dimenSetter(cmd: string, apply: (r: Reader, d: Dimen, raw: { value: number; unit: string }) => void): Handler {
-  return (r, _pic, _i, j) => {
+function dimenSetter(cmd: string, apply: (r: Reader, d: Dimen, raw: { value: number; unit: string }, at: number) => void): Handler {
+  return (r, _pic, i, j) => {
     const g = r.readGroup(j, cmd, 'dimen');
     if (typeof g === 'number') return g;
     const d = r.dimenIn(g.start, g.end, cmd);
-    if (d) apply(r, d, rawDimen(r.src.slice(g.start, g.end)));
+    if (d) apply(r, d, rawDimen(r.src.slice(g.start, g.end)), i);
     return g.next;
   };
 }
@@ -207,8 +208,10 @@ export const PICTURE_COMMANDS: Readonly<Record<string, Handler>> = {
   setPSlinewidth: dimenSetter('setPSlinewidth', (r, d) => {
     r.state = { ...r.state, lineWidth: d };
   }),
-  setdash: dimenSetter('setdash', (r, d) => {
-    r.state = { ...r.state, dash: d };
+  setdash: dimenSetter('setdash', (r, d, _raw, at) => {
+    // `[d d] 0 setdash` with d = 0 or d < 0 is a PostScript rangecheck: the page would not print
+    if (!(d.value > 0)) r.error(`\\setdash: the dash length must be positive, got ${formatDimen(d)}; the dashes stay as they were`, at);
+    else r.state = { ...r.state, dash: d };
   }),
   setPSarrowheadlength: dimenSetter('setPSarrowheadlength', (r, d, raw) => {
     // "As a default, the length of the arrow head is equal to 10 times the \PSlinewidth":

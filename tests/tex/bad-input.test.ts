@@ -45,6 +45,8 @@ const CASES: Case[] = [
   { name: 'a picture too large for TeX', src: '\\PSunit=1cm\n\\PSpicture{600\\PSunit}{2\\PSunit}\\PSline{0 0 1 1}\\endPSpicture', severity: 'error', message: /\\PSpicture: 600\\PSunit \(with \\PSunit=1cm\) is too large for TeX/, line: 2, column: 12, items: 1 },
   { name: 'a line width too large for TeX', src: `${P}\\setPSlinewidth{20000pt}\\PSline{0 0 1 1}\\endPSpicture`, severity: 'error', message: /\\setPSlinewidth: 20000pt is too large for TeX/, line: 1, column: 39, items: 1 },
   { name: 'a \\PSunit too large for TeX', src: '\\PSunit=16384pt \\PSpicture{6pt}{2pt}\\endPSpicture', severity: 'error', message: /\\PSunit: 16384pt is too large for TeX/, line: 1, column: 9, figures: 1 },
+  { name: 'a dash of length zero (PostScript rangecheck)', src: `${P}\\setdash{0pt}\\PSline{0 0 1 1}\\endPSpicture`, severity: 'error', message: /\\setdash: the dash length must be positive, got 0pt/, line: 1, column: 23, items: 1 },
+  { name: 'a negative dash length', src: `${P}\n\\setdash{-2\\PSlinewidth}\\PSline{0 0 1 1}\\endPSpicture`, severity: 'error', message: /\\setdash: the dash length must be positive, got -1pt/, line: 2, column: 1, items: 1 },
   { name: 'a nested \\PSpicture', src: `${P}\n\\PSpicture{1pt}{1pt}\\endPSpicture`, severity: 'error', message: /\\PSpicture inside a picture/, line: 2, column: 1, figures: 1 },
 ];
 
@@ -64,6 +66,11 @@ describe('bad input: a diagnostic at its position, and the rest still read', () 
       for (const f of r.figures) expect(validateFigure(f)).toEqual([]);
     });
   }
+
+  it('a refused \\setdash leaves the dashes as they were', () => {
+    const r = parse(`${P}\\setdash{2pt}\\setdash{0pt}\\PSline{0 0 1 1}\\nodashes\\setdash{-1pt}\\PSline{0 0 1 1}\\endPSpicture`);
+    expect(r.figures[0].items.map((it) => it.style.dash)).toEqual([{ value: 2, unit: 'pt' }, null]);
+  });
 
   it('10 MB of random bytes: no throw, bounded diagnostics', () => {
     const rand = mulberry32(42);
