@@ -26,6 +26,23 @@ describe('shape tools', () => {
     expect(ed.store.undoDepth).toBe(0);
   });
 
+  it('a drag that snaps back onto its start makes no arrow, circle or arc (an arrow with one point broke export)', () => {
+    const { ed } = makeEditor(newFigure());
+    expect(ed.ui.grid.step).toBe(0.2);
+    for (const t of ['r', 'o', 'a']) {
+      key(ed, t);
+      drag(ed, 2, 2, 2.07, 2.02); // past the drag threshold, snapped back to (2, 2)
+      if (t === 'a') click(ed, 3, 3);
+      expect(ed.figure.items, t).toEqual([]);
+      expect(ed.store.undoDepth).toBe(0);
+      expect(ed.ui.message).toMatch(/Drag/);
+    }
+    expect(() => ed.exportText('tex')).not.toThrow();
+    key(ed, 'r');
+    drag(ed, 2, 2, 2.15, 2); // snapped one step on: an arrow
+    expect(ed.figure.items[0]).toMatchObject({ type: 'arrow', points: [2, 2, 2.2, 2] });
+  });
+
   it('a click without a drag makes no circle and gives a hint', () => {
     const { ed } = makeEditor(newFigure());
     ed.setTool('circle');

@@ -53,6 +53,10 @@ export class DragShapeTool implements Tool {
     }
     const [x, y] = ed.snapXY(e.doc.x, e.doc.y, e);
     const [x0, y0] = this.start;
+    const fig = ed.figure;
+    const items = fig.items.slice(0, this.index);
+    // Snapped back onto the start: no item yet (an arrow of one point has no direction).
+    if (x === x0 && y === y0) { ed.setFigure({ ...fig, items }); return; }
     const style = { ...ed.ui.style };
     const r = round(Math.max(Math.hypot(x - x0, y - y0), 1e-4));
     let item: Item;
@@ -62,14 +66,13 @@ export class DragShapeTool implements Tool {
       const a = round((Math.atan2(y - y0, x - x0) * 180) / Math.PI);
       item = { type: 'arc', x: x0, y: y0, r, start: a, end: a + 90, style };
     }
-    const fig = ed.figure;
-    const items = fig.items.slice(0, this.index);
     items.push(item);
     ed.setFigure({ ...fig, items });
     ed.setMessage(this.name === 'arrow' ? 'Drag to the tip' : `Radius ${r}`);
   }
 
   up(ed: Editor, e: ToolEvent): void {
+    if (this.state === 'dragging' && !ed.figure.items[this.index]) { ed.cancelTransaction(); this.state = 'pointing'; }
     if (this.state === 'pointing') {
       this.state = 'idle';
       ed.setMessage(this.name === 'circle' ? 'Drag from the centre to the rim' : this.name === 'arrow' ? 'Drag from the tail to the tip' : 'Drag from the centre to where the arc starts');
