@@ -75,7 +75,9 @@ export function moveHandles(start: Figure, handles: readonly HandleRef[], dx: nu
       const [x, y] = handlePos(orig, h);
       item = setHandle(item, h, tidy(x + dx), tidy(y + dy));
     }
-    items[i] = item;
+    // An arrow's ends may not meet (the arrowhead would have no direction): it stays as it was.
+    const p = item.type === 'arrow' ? item.points : null;
+    if (!p || p[0] !== p[2] || p[1] !== p[3]) items[i] = item;
   }
   return { ...start, items };
 }

@@ -2,6 +2,7 @@ import { describe, it, expect } from 'vitest';
 import { makeEditor, click, drag, down, move, key } from './helpers.js';
 import type { ArcItem, CircleItem, LabelItem, MarksItem } from '../../src/figure/types.js';
 import { newFigure } from '../../src/editor/lib.js';
+import { validateFigure } from '../../src/figure/validate.js';
 
 describe('shape tools', () => {
   it('circle: drag from the centre to the rim', () => {
@@ -49,6 +50,20 @@ describe('shape tools', () => {
     click(ed, 3, 3);
     expect(ed.figure.items.length).toBe(0);
     expect(ed.ui.message).toMatch(/Drag/);
+  });
+
+  it('an arrow\'s tip dragged or nudged onto its tail stays an arrow (two equal points broke export)', () => {
+    const { ed } = makeEditor(newFigure());
+    key(ed, 'r');
+    drag(ed, 1, 1, 2, 1);
+    key(ed, 'v');
+    drag(ed, 2, 1, 1, 1); // the tip onto the tail
+    expect(validateFigure(ed.figure)).toEqual([]);
+    expect(ed.figure.items[0]).toMatchObject({ type: 'arrow', points: [1, 1, 2, 1] });
+    ed.select({ items: [0], handles: [{ item: 0, h: 1 }] });
+    for (let i = 0; i < 5; i++) key(ed, 'ArrowLeft');
+    expect(validateFigure(ed.figure)).toEqual([]);
+    expect((ed.figure.items[0] as { points: number[] }).points[2]).toBe(1.2); // stops a step before the tail
   });
 
   it('arc: drag to the start, then click at the end angle, one undo step', () => {
