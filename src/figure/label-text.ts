@@ -76,6 +76,12 @@ function convert(s: string, i: number, inGroup: boolean): [string, number] {
       if (m) {
         const name = m[0];
         i += 1 + name.length;
+        if (Object.prototype.hasOwnProperty.call(ACCENT_WORDS, name)) {
+          const [arg, j] = readArg(s, i);
+          out += accent(arg, ACCENT_WORDS[name]);
+          i = j;
+          continue;
+        }
         if (name === 'frac') {
           const [a, j] = readArg(s, i);
           const [b, k] = readArg(s, j);
@@ -86,6 +92,10 @@ function convert(s: string, i: number, inGroup: boolean): [string, number] {
         while (i < s.length && s[i] === ' ') i++;
         // TeX sets a thin space after an operator name such as \sin before its argument.
         if (OPERATORS.has(name) && i < s.length && /[A-Za-z0-9\\]/.test(s[i])) out += ' ';
+      } else if (Object.prototype.hasOwnProperty.call(ACCENT_SYMBOLS, s[i + 1] ?? '')) {
+        const [arg, j] = readArg(s, i + 2);
+        out += accent(arg, ACCENT_SYMBOLS[s[i + 1]]);
+        i = j;
       } else {
         const e = s[i + 1] ?? '';
         out += e === ',' || e === ';' || e === ':' || e === '!' || e === ' ' || e === '/' ? (e === '!' || e === '/' ? '' : ' ') : e;
@@ -113,6 +123,22 @@ function convert(s: string, i: number, inGroup: boolean): [string, number] {
   return [out, i];
 }
 
+/** Plain TeX's accents (The TeXbook, appendix B) as Unicode combining marks. */
+const ACCENT_SYMBOLS: Record<string, string> = {
+  '"': '\u0308', "'": '\u0301', '`': '\u0300', '^': '\u0302', '~': '\u0303', '=': '\u0304', '.': '\u0307',
+};
+const ACCENT_WORDS: Record<string, string> = {
+  c: '\u0327', v: '\u030C', u: '\u0306', H: '\u030B', r: '\u030A', k: '\u0328', d: '\u0323', b: '\u0331',
+};
+
+/** The accent on the first letter of `arg` (`\'e` is é; `\"\i` is ï: the dotless i takes it). */
+function accent(arg: string, mark: string): string {
+  if (arg === '') return '';
+  const first = String.fromCodePoint(arg.codePointAt(0)!);
+  const base = first === 'ı' ? 'i' : first === 'ȷ' ? 'j' : first;
+  return (base + mark).normalize('NFC') + arg.slice(first.length);
+}
+
 /** @internal one argument: a `{group}`, a control word, or one character; converted */
 function readArg(s: string, i: number): [string, number] {
   while (i < s.length && s[i] === ' ') i++;
@@ -121,7 +147,9 @@ function readArg(s: string, i: number): [string, number] {
     const m = /^[A-Za-z]+/.exec(s.slice(i + 1, i + 40));
     const len = m ? m[0].length : 1;
     const [t] = convert(s.slice(i, i + 1 + len), 0, false);
-    return [t, i + 1 + len];
+    let next = i + 1 + len;
+    if (m) while (next < s.length && s[next] === ' ') next++; // TeX skips spaces after a control word
+    return [t, next];
   }
   return [s[i] ?? '', i + 1];
 }
