@@ -137,7 +137,7 @@ function start(): void {
       // gives the keys back to the figure, so the next shortcut is not typed into the field.
       else if (e.key === 'Enter' && el.tagName === 'INPUT' && !el.closest('dialog')) {
         el.blur();
-        canvas.focus({ preventScroll: true });
+        (el.ariaInvalid === 'true' ? el : canvas).focus({ preventScroll: true });
       }
       return;
     }

@@ -248,6 +248,17 @@ describe.skipIf(!run)('editor in Chromium', () => {
     await page.keyboard.press('v'); // a shortcut again, not a letter of the label
     expect(await page.evaluate(() => window.pspictures!.editor.ui.tool)).toBe('select');
     expect(await exportText(page)).toMatch(/\\CTX\{\$y\$\}/);
+    // TeX the package cannot take stays in the field, marked, for the user to put right
+    await tex.fill('$\\frac{1$');
+    await page.keyboard.press('Enter');
+    expect(await page.evaluate(() => window.pspictures!.editor.ui.message)).toMatch(/^Not applied: .*braces/);
+    await expect(tex.inputValue()).resolves.toBe('$\\frac{1$');
+    await expect(tex.getAttribute('aria-invalid')).resolves.toBe('true');
+    await page.keyboard.type('}');
+    await page.keyboard.press('Enter');
+    await expect(tex.getAttribute('aria-invalid')).resolves.toBe('false');
+    expect(await exportText(page)).toMatch(/\\CTX\{\$\\frac\{1\$\}\}/);
+    await page.keyboard.press('Control+z');
     await page.keyboard.press('Control+z');
     await page.keyboard.press('Control+z');
   });

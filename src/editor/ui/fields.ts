@@ -84,8 +84,9 @@ export function checkField(label: string, get: () => boolean, set: (v: boolean) 
 export function textField(label: string, get: () => string, set: (v: string) => void, multiline = false): Field & { input: HTMLInputElement | HTMLTextAreaElement } {
   const id = nextId();
   const input = multiline ? h('textarea', { id, rows: 4, spellcheck: false }) : h('input', { id, type: 'text', spellcheck: false });
-  input.addEventListener('change', () => set(input.value));
-  const refresh = () => { if (document.activeElement !== input) input.value = get(); };
+  // A refused text (unbalanced braces) stays in the field, marked, to be put right.
+  input.addEventListener('change', () => { set(input.value); input.ariaInvalid = String(get() !== input.value); });
+  const refresh = () => { if (document.activeElement !== input && input.ariaInvalid !== 'true') input.value = get(); };
   refresh();
   return { el: h('div', { class: 'field text' }, h('label', { for: id }, label), input), refresh, input };
 }
