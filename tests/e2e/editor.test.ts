@@ -236,6 +236,10 @@ describe.skipIf(!run)('editor in Chromium', () => {
     expect(await cell.inputValue()).toBe(String(before[2]));
     expect(await page.evaluate(() => window.pspictures!.editor.ui.message)).toMatch(/^Not applied: .*32767/);
     expect(await splinePoints(page, item)).toEqual(before);
+    const digits = page.getByRole('spinbutton', { name: 'Digits' });
+    await digits.fill('12'); // more than the 10 the exporters take
+    await digits.press('Enter');
+    await expect(digits.inputValue()).resolves.toBe('5');
 
     await page.keyboard.press('Escape');
     await page.keyboard.press('t');

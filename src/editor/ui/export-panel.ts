@@ -46,7 +46,10 @@ export class ExportPanel {
     this.text.setAttribute('aria-readonly', 'true');
     this.precision = h('input', { type: 'number', min: 0, max: 10, step: 1, class: 'num small', id: 'precision' });
     this.precision.value = String(ed.ui.precision);
-    this.precision.addEventListener('change', () => ed.dispatch('precision', this.precision.value));
+    this.precision.addEventListener('change', () => {
+      ed.dispatch('precision', this.precision.value);
+      this.precision.value = String(ed.ui.precision); // a refused value (12, 2.5, empty) reverts
+    });
     this.info = h('span', { class: 'export-info' });
     const sty = h('a', { href: styUrl, download: 'pspictures.sty', class: 'sty-link', title: 'The TeX macro package the PSpicture TeX needs' }, 'pspictures.sty');
     this.texNote = h('p', { class: 'tex-note' }, 'Needs ', sty, ' \u00b7 tex or latex, then dvips');
