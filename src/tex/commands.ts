@@ -206,7 +206,7 @@ export const PICTURE_COMMANDS: Readonly<Record<string, Handler>> = {
   shortpaths: set({ connect: false }),
   normalpaths: set({ newpath: true, stroke: true, fill: null, connect: false }),
   setPSlinewidth: dimenSetter('setPSlinewidth', (r, d) => {
-    r.state = { ...r.state, lineWidth: d };
+    r.state = { ...r.state, lineWidth: d, penWidth: d };
   }),
   setdash: dimenSetter('setdash', (r, d, _raw, at) => {
     // `[d d] 0 setdash` with d = 0 or d < 0 is a PostScript rangecheck: the page would not print

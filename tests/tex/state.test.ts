@@ -1,6 +1,6 @@
 /** TeX grouping and the state commands around and inside pictures. */
 import { describe, expect, it } from 'vitest';
-import { parse } from '../../src/tex/index.js';
+import { parse, write } from '../../src/tex/index.js';
 
 const P = '\\PSpicture{10pt}{10pt}';
 
@@ -21,9 +21,21 @@ ${P}\\PSline{0 0 1 1}\\endPSpicture {\\PSunit 1 true in} ${P}\\endPSpicture`);
     expect(r.figures[1].items[0].style).toMatchObject({ lineWidth: { value: 0.5, unit: 'pt' }, marks: 'none', fill: null, stroke: true });
   });
 
-  it('braces inside a picture restore what was set in them', () => {
-    const r = parse(`${P}{\\setPSlinewidth{3pt}\\PSline{0 0 1 1}}\\PSline{0 0 1 1}\\endPSpicture`);
-    expect(r.figures[0].items.map((i) => i.style.lineWidth.value)).toEqual([3, 0.5]);
+  it('braces inside a picture restore the TeX state set in them, not the PostScript state (README: State)', () => {
+    // \setPSlinewidth and \setdash emit setlinewidth / setdash into the picture's one special:
+    // the } does not undo them. \PSlinewidth (the register), \stroke and the marks are TeX and are restored.
+    const r = parse(`${P}{\\setPSlinewidth{3pt}\\setdash{2pt}\\putPSmarks\\def\\stroke{\\PS{fill}}\\PSline{0 0 1 1}}\\PSline{0 0 1 1}` +
+      `\\setdash{4\\PSlinewidth}\\PSline{0 0 1 1}\\PSarrow{0 0 9 9}\\endPSpicture`);
+    expect(r.diagnostics).toEqual([]);
+    const [a, b, c, d] = r.figures[0].items;
+    expect(a.style).toMatchObject({ lineWidth: { value: 3, unit: 'pt' }, dash: { value: 2, unit: 'pt' }, marks: 'ps', fill: 0, stroke: false });
+    expect(b.style).toMatchObject({ lineWidth: { value: 3, unit: 'pt' }, dash: { value: 2, unit: 'pt' }, marks: 'none', fill: null, stroke: true });
+    // 4\PSlinewidth is 4 times the register, 0.5pt again after the }
+    expect(c.style).toMatchObject({ lineWidth: { value: 3, unit: 'pt' }, dash: { value: 2, unit: 'pt' } });
+    // the arrowhead's default is 10\PSlinewidth, the register: 5pt, not 10 times the drawn 3pt
+    expect(d.style.arrowheadLength).toEqual({ value: 5, unit: 'pt' });
+    // and so it writes and reads back
+    expect(parse(write(r.figures[0])).figures[0]).toEqual(r.figures[0]);
   });
 
   it('marks, the arrowhead and the path macros set outside carry into the picture (plain TeX state in the package)', () => {
