@@ -59,7 +59,9 @@ export class DiagnosticSink {
       if (starts[mid] <= offset) lo = mid;
       else hi = mid - 1;
     }
-    return { line: lo + 1, column: offset - starts[lo] + 1 };
+    // a byte-order mark opening the source is not a character of its first line
+    const bom = lo === 0 && offset > 0 && this.src.charCodeAt(0) === 0xfeff ? 1 : 0;
+    return { line: lo + 1, column: offset - starts[lo] + 1 - bom };
   }
 }
 

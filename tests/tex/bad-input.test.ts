@@ -67,6 +67,15 @@ describe('bad input: a diagnostic at its position, and the rest still read', () 
     });
   }
 
+  it('a byte-order mark does not count as a column; CRLF and tabs are one column each', () => {
+    const plain = parse(`${P}\\spline{0 0 1}\\endPSpicture`).diagnostics[0];
+    const bom = parse(`\uFEFF${P}\\spline{0 0 1}\\endPSpicture`).diagnostics[0];
+    expect(plain).toMatchObject({ line: 1, column: 23, offset: 22 });
+    expect(bom).toMatchObject({ line: 1, column: 23, offset: 23 });
+    const crlf = parse(`\uFEFF${P}\r\n\t\\spline{0 0 1}\r\n\\endPSpicture\r\n`).diagnostics[0];
+    expect(crlf).toMatchObject({ line: 2, column: 2 });
+  });
+
   it('a refused \\setdash leaves the dashes as they were', () => {
     const r = parse(`${P}\\setdash{2pt}\\setdash{0pt}\\PSline{0 0 1 1}\\nodashes\\setdash{-1pt}\\PSline{0 0 1 1}\\endPSpicture`);
     expect(r.figures[0].items.map((it) => it.style.dash)).toEqual([{ value: 2, unit: 'pt' }, null]);
