@@ -162,7 +162,7 @@ function start(): void {
     const text = file ? await file.text() : e.dataTransfer?.getData('text/plain');
     if (!text) return;
     const r = editor.importTeX(text);
-    if (!r.figure || r.count > 1) (importDialog ??= new ImportDialog(editor)).open(text, r.diagnostics);
+    if (!r.figure || r.count > 1) (importDialog ??= new ImportDialog(editor)).open(text, r.diagnostics, r.count);
   });
 
   // Paste TeX into the export panel, or anywhere outside a text field: its picture is imported.
@@ -172,7 +172,7 @@ function start(): void {
     if (!/\\PSpicture/.test(text)) return;
     e.preventDefault();
     const r = editor.importTeX(text);
-    if (!r.figure || r.count > 1) (importDialog ??= new ImportDialog(editor)).open(text, r.diagnostics);
+    if (!r.figure || r.count > 1) (importDialog ??= new ImportDialog(editor)).open(text, r.diagnostics, r.count);
   });
 
   // The empty state, on the canvas itself.

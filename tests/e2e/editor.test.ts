@@ -163,6 +163,28 @@ describe.skipIf(!run)('editor in Chromium', () => {
     expect(await page.locator('dialog[open]').count()).toBe(0);
   });
 
+  it('TeX with two pictures: the dialog stays open to pick the second one, also when reopened', async () => {
+    const before = await exportText(page);
+    await page.getByRole('button', { name: 'Import', exact: true }).click();
+    const two = '\\PSunit=1cm\n\\PSpicture{4\\PSunit}{2\\PSunit}\n\\spline{0 0 1 1 2 0}\n\\endPSpicture\n' +
+      '\\PSpicture{3\\PSunit}{3\\PSunit}\n\\PScircle{1 1 1}\n\\endPSpicture\n';
+    await page.getByRole('textbox', { name: 'TeX source' }).fill(two);
+    await page.getByRole('button', { name: 'Import picture' }).click();
+    expect(await exportText(page)).toMatch(/\\spline\{0 0 1 1 2 0\}/);
+    const pick = page.getByRole('combobox', { name: 'Picture' });
+    await expect(pick.isVisible()).resolves.toBe(true);
+    await page.getByRole('button', { name: 'Close', exact: true }).click();
+    await page.getByRole('button', { name: 'Import', exact: true }).click();
+    await pick.selectOption('1');
+    await page.getByRole('button', { name: 'Import picture' }).click();
+    expect(await exportText(page)).toMatch(/\\PScircle\{1 1 1\}/);
+    await page.getByRole('button', { name: 'Close', exact: true }).click();
+    await page.waitForFunction(() => !document.querySelector('dialog[open]') && !document.activeElement?.closest('dialog'));
+    await page.keyboard.press('Control+z');
+    await page.keyboard.press('Control+z');
+    expect(await exportText(page)).toBe(before);
+  });
+
   it('TeX pasted into the export panel is imported', async () => {
     const square = readFileSync(new URL('../../public/examples/square.tex', import.meta.url), 'utf8');
     await page.getByRole('textbox', { name: 'Export', exact: true }).focus();

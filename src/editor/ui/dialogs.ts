@@ -63,18 +63,29 @@ export class ImportDialog {
       this.list);
   }
 
-  open(text?: string, diagnostics?: Diagnostic[]): void {
-    if (text !== undefined) this.source.value = text;
+  /** Open (with a dropped or pasted text, its diagnostics and picture count, the dialog shows them). */
+  open(text?: string, diagnostics?: Diagnostic[], count = 0): void {
+    if (text !== undefined) { this.source.value = text; this.preview(); }
     if (diagnostics) this.show(diagnostics);
-    else this.preview();
+    if (count > 1) this.offer(count, 0);
     if (!this.el.open) this.el.showModal();
     this.source.focus();
   }
 
-  /** Count the pictures as the user types, so the picker is ready. */
+  /** The text changed: its diagnostics and picture choice are stale. */
   private preview(): void {
     this.list.replaceChildren();
     this.picture.hidden = true;
+  }
+
+  /** Several pictures: offer the others (the dialog stays open to import one). */
+  private offer(count: number, pick: number): void {
+    if (this.picture.hidden) {
+      this.picture.replaceChildren(...Array.from({ length: count }, (_, i) => h('option', { value: i }, `Picture ${i + 1} of ${count}`)));
+      this.picture.hidden = false;
+    }
+    this.picture.value = String(pick);
+    this.list.append(h('li', {}, `Picture ${pick + 1} of ${count} imported; choose another to import it instead.`));
   }
 
   private show(diags: Diagnostic[]): void {
@@ -92,13 +103,10 @@ export class ImportDialog {
     const pick = this.picture.hidden ? 0 : Number(this.picture.value);
     const r = this.ed.importTeX(this.source.value, pick);
     if (r.figure) {
-      if (r.count > 1 && this.picture.hidden) {
-        this.picture.replaceChildren(...Array.from({ length: r.count }, (_, i) => h('option', { value: i }, `Picture ${i + 1} of ${r.count}`)));
-        this.picture.hidden = false;
-      }
       const warnings = r.diagnostics.filter((d) => d.severity === 'warning');
-      if (warnings.length) this.show(warnings);
-      else this.el.close();
+      this.show(warnings);
+      if (r.count > 1) this.offer(r.count, pick);
+      else if (!warnings.length) this.el.close();
     } else this.show(r.diagnostics);
   }
 }
