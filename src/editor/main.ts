@@ -57,7 +57,7 @@ function start(): void {
     },
     openImport: () => (importDialog ??= new ImportDialog(editor)).open(),
     share: async () => {
-      const hash = await encodeShare(editor.figure);
+      const hash = await encodeShare(linked = editor.figure);
       history.replaceState(null, '', `${location.pathname}${location.search}${hash}`);
       try { await navigator.clipboard.writeText(location.href); editor.setMessage('Share link copied (and in the address bar)'); }
       catch { editor.setMessage('Share link in the address bar'); }
@@ -68,6 +68,9 @@ function start(): void {
   };
 
   const editor = new Editor({ figure, host, viewport: { width: 0, height: 0 } });
+  // The figure the share link in the address bar holds: once the figure differs, the link is
+  // stale and leaves the address bar, so a reload restores the autosave, not the older link.
+  let linked: unknown = null;
   if (saved) {
     editor.set({
       exportFormat: saved.exportFormat ?? 'tex', precision: saved.precision ?? 5,
@@ -111,6 +114,7 @@ function start(): void {
   editor.subscribe((d) => {
     if (d.chrome && !chromeRaf) chromeRaf = requestAnimationFrame(syncChrome);
     if (d.doc) {
+      if (linked && linked !== editor.figure) { linked = null; history.replaceState(null, '', location.pathname + location.search); }
       exportPanel.schedule();
       clearTimeout(saveTimer);
       saveTimer = window.setTimeout(save, 400);
@@ -188,7 +192,7 @@ function start(): void {
   // A share link wins over the autosave (which stays one Undo away).
   if (location.hash) {
     decodeShare(location.hash).then((f) => {
-      if (f) { editor.replaceFigure(f); editor.setMessage('Opened the shared figure'); }
+      if (f) { editor.replaceFigure(f); linked = editor.figure; editor.setMessage('Opened the shared figure'); }
     }).catch((e) => editor.setMessage(`The link's figure could not be read: ${(e as Error).message}`));
   }
 

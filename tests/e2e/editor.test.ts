@@ -232,6 +232,21 @@ describe.skipIf(!run)('editor in Chromium', () => {
     await other.close();
   });
 
+  it('after Share, further edits survive a reload (the stale link leaves the address bar)', async () => {
+    await page.getByRole('button', { name: 'Share link' }).click();
+    await page.waitForFunction(() => location.hash.length > 3);
+    await page.evaluate(() => window.pspictures!.editor.select({ items: [0], handles: [] }));
+    await page.getByRole('img', { name: 'Figure' }).focus();
+    await page.keyboard.press('ArrowRight');
+    const edited = await exportText(page);
+    await page.waitForTimeout(600); // autosave
+    await page.reload();
+    await page.waitForSelector('html[data-ready]');
+    await page.waitForTimeout(300); // a share link in the hash would be opened by now
+    expect(await exportText(page)).toBe(edited);
+    expect(new URL(page.url()).hash).toBe('');
+  });
+
   it('New asks first, and shows the empty state', async () => {
     page.once('dialog', (d) => d.accept());
     await page.getByRole('button', { name: 'New', exact: true }).click();
