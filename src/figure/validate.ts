@@ -202,7 +202,8 @@ function checkPair(v: unknown, p: string, add: Add): void {
 
 /**
  * Whether TeX material can be written as a macro argument: its braces balance (`\{`, `\}` and
- * `%` comments do not count), it does not end in a backslash and holds no `\endPSpicture`.
+ * `%` comments do not count), it does not end in a backslash and holds no `\endPSpicture`
+ * (nor `\end{PSpicture}`).
  */
 export function bracesBalanced(s: string): boolean {
   let depth = 0;
@@ -212,6 +213,8 @@ export function bracesBalanced(s: string): boolean {
       if (++i >= s.length) return false; // a final backslash would escape the closing brace
       // \endPSpicture (not \endPSpicturex) would end the picture
       if (s.startsWith('endPSpicture', i) && !/[A-Za-z]/.test(s.charAt(i + 12))) return false;
+      // and so would LaTeX's \end{PSpicture}
+      if (/^end *\{PSpicture\}/.test(s.slice(i, i + 30))) return false;
     } else if (c === 37 /* % */) { while (i < s.length && s.charCodeAt(i) !== 10) i++; }
     else if (c === 123) depth++;
     else if (c === 125 && --depth < 0) return false;

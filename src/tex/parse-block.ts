@@ -43,7 +43,7 @@ export function readBlock(r: Reader, i: number, end: number): number {
     p = e + 1;
   }
   const close = r.indexFrom(BLOCK_END, p);
-  const endPicture = close < 0 ? -1 : r.indexFrom('\\endPSpicture', p);
+  const endPicture = close < 0 ? -1 : firstFound(r.indexFrom('\\endPSpicture', p), r.indexFrom('\\end{PSpicture}', p));
   let fault = '';
   if (!ok) fault = 'a malformed number in its comments';
   else if (close < 0 || (endPicture >= 0 && endPicture < close)) fault = `no ${BLOCK_END} before the end of the picture`;
@@ -61,6 +61,10 @@ export function readBlock(r: Reader, i: number, end: number): number {
   r.addItem(item);
   const e = s.indexOf('\n', close);
   return e < 0 ? r.n : e + 1;
+}
+
+function firstFound(a: number, b: number): number {
+  return a < 0 ? b : b < 0 ? a : Math.min(a, b);
 }
 
 function inRange(a: number[]): boolean {

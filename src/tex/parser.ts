@@ -192,16 +192,14 @@ export class Reader extends Scanner {
       case 'PSpicture':
         return this.beginPicture(i, j);
       case 'endPSpicture':
-        if (!this.pic) {
-          this.warn('\\endPSpicture without \\PSpicture', i);
-          return j;
-        }
-        if (this.stack.length > this.pic.base) {
-          this.error(`${this.stack.length - this.pic.base} group(s) opened in the picture are not closed at \\endPSpicture`, i);
-          this.stack.length = this.pic.base;
-        }
-        this.endPicture();
-        return j;
+        return this.closePicture(i, j);
+      case 'begin':
+      case 'end': {
+        // LaTeX's environment form, \begin{PSpicture}{w}{h} ... \end{PSpicture}
+        const k = this.environmentEnd(i, name);
+        if (k >= 0) return name === 'begin' ? this.beginPicture(i, k) : this.closePicture(i, k);
+        break;
+      }
       case 'PSunit':
       case 'PSlinewidth':
       case 'PSmarkradius':
@@ -234,6 +232,21 @@ export class Reader extends Scanner {
     if (handler) {
       this.warn(`\\${name} is a picture command; outside \\PSpicture it is ignored`, i);
     }
+    return j;
+  }
+
+  /** `\endPSpicture` or `\end{PSpicture}` at `i`; reading goes on at `j`. */
+  private closePicture(i: number, j: number): number {
+    const end = this.endName(i);
+    if (!this.pic) {
+      this.warn(`${end} without ${end === '\\endPSpicture' ? '\\PSpicture' : '\\begin{PSpicture}'}`, i);
+      return j;
+    }
+    if (this.stack.length > this.pic.base) {
+      this.error(`${this.stack.length - this.pic.base} group(s) opened in the picture are not closed at ${end}`, i);
+      this.stack.length = this.pic.base;
+    }
+    this.endPicture();
     return j;
   }
 

@@ -27,6 +27,7 @@ export interface Numbers {
 }
 
 const END_PICTURE = 'endPSpicture';
+const ENVIRONMENT = '{PSpicture}';
 
 export function isLetter(c: number): boolean {
   return (c >= 65 && c <= 90) || (c >= 97 && c <= 122);
@@ -103,13 +104,33 @@ export class Scanner {
     return i;
   }
 
-  /** Whether `\endPSpicture` (not followed by a letter) starts at the backslash `i`. */
+  /**
+   * Whether `\endPSpicture` (not followed by a letter), or LaTeX's `\end{PSpicture}`, starts at
+   * the backslash `i`.
+   */
   isEndPicture(i: number): boolean {
     const s = this.src;
-    return (
-      s.startsWith(END_PICTURE, i + 1) &&
-      !(i + 1 + END_PICTURE.length < this.n && isLetter(s.charCodeAt(i + 1 + END_PICTURE.length)))
-    );
+    if (s.startsWith(END_PICTURE, i + 1)) {
+      return !(i + 1 + END_PICTURE.length < this.n && isLetter(s.charCodeAt(i + 1 + END_PICTURE.length)));
+    }
+    return this.environmentEnd(i, 'end') >= 0;
+  }
+
+  /**
+   * After `\begin` or `\end` at the backslash `i` (`word`), spaces, then `{PSpicture}`: the
+   * offset after that `}`, or -1.
+   */
+  environmentEnd(i: number, word: 'begin' | 'end'): number {
+    const s = this.src;
+    const e = i + 1 + word.length;
+    if (!s.startsWith(word, i + 1) || (e < this.n && isLetter(s.charCodeAt(e)))) return -1;
+    const k = this.skipSpaces(e);
+    return s.startsWith(ENVIRONMENT, k) ? k + ENVIRONMENT.length : -1;
+  }
+
+  /** How a message names the end of the picture at `at`. */
+  endName(at: number): string {
+    return this.src.startsWith(END_PICTURE, at + 1) ? '\\endPSpicture' : '\\end{PSpicture}';
   }
 
   /**
@@ -127,7 +148,7 @@ export class Scanner {
     if (close < 0) {
       const at = -close - 1;
       this.error(
-        `\\${cmd}: runaway ${what}: no } before ${at >= this.n ? 'the end of the input' : '\\endPSpicture'}`,
+        `\\${cmd}: runaway ${what}: no } before ${at >= this.n ? 'the end of the input' : this.endName(at)}`,
         open,
       );
       return at;

@@ -62,6 +62,8 @@ describe('validateFigure', () => {
     ['an arrow of length zero', withItem({ type: 'arrow', points: [1, 1, 1, 1] }), 'items[0].points', /different points/],
     ['unbalanced label braces', withItem({ type: 'label', align: 'zero', text: 'a}{', x: 0, y: 0 }), 'items[0].text', /unbalanced/],
     ['a label ending in a backslash', withItem({ type: 'label', align: 'zero', text: 'a\\', x: 0, y: 0 }), 'items[0].text', /unbalanced/],
+    ['a label holding \\endPSpicture', withItem({ type: 'label', align: 'zero', text: 'a\\endPSpicture', x: 0, y: 0 }), 'items[0].text', /unbalanced/],
+    ['a label holding \\end{PSpicture}', withItem({ type: 'label', align: 'zero', text: 'a\\end {PSpicture}', x: 0, y: 0 }), 'items[0].text', /unbalanced/],
     ['an angle on an unrotated label', withItem({ type: 'label', align: 'left', text: 'a', x: 0, y: 0, angle: 3 }), 'items[0].angle', /only for align: rotate/],
     ['a fill out of range', withItem({ type: 'ps', code: '', style: { ...defaultStyle(), fill: 2 } }), 'items[0].style.fill', /gray level/],
     ['a bad marks style', withItem({ type: 'ps', code: '', style: { ...defaultStyle(), marks: 'x' as never } }), 'items[0].style.marks', /must be one of/],
