@@ -110,7 +110,10 @@ function applyStyle(ed: Editor, patch: Partial<Style>): void {
 }
 
 const editActions: Action[] = [
-  { name: 'undo', label: 'Undo', keys: 'Ctrl+Z', group: 'Edit', perform: (ed) => { ed.tool.cancel(ed); ed.store.undo(); },
+  { name: 'undo', label: 'Undo', keys: 'Ctrl+Z', group: 'Edit', perform: (ed) => {
+      // Undo during a drag or a draft drops just that; the marks tool's list is in the document.
+      if (!ed.tool.cancel(ed) || ed.ui.tool === 'marks') ed.store.undo();
+    },
     keyTest: (k) => mod(k) && !k.shiftKey && k.key.toLowerCase() === 'z', enabled: (ed) => ed.store.canUndo },
   { name: 'redo', label: 'Redo', keys: 'Ctrl+Shift+Z', group: 'Edit', perform: (ed) => { ed.store.redo(); },
     keyTest: (k) => mod(k) && ((k.shiftKey && k.key.toLowerCase() === 'z') || k.key.toLowerCase() === 'y'), enabled: (ed) => ed.store.canRedo },

@@ -54,6 +54,27 @@ describe('spline tool', () => {
     expect((ed.figure.items[1] as SplineItem).points).toEqual([1, 3, 2, 4, 3, 3]);
   });
 
+  it('Ctrl+Z while drawing takes back the last click, not the curve drawn before', () => {
+    const { ed } = makeEditor(newFigure());
+    ed.setTool('spline');
+    for (const [x, y] of [[1, 1], [2, 2], [3, 1]]) click(ed, x, y);
+    key(ed, 'Enter');
+    for (const [x, y] of [[1, 4], [2, 5], [3, 4]]) click(ed, x, y);
+    key(ed, 'z', { ctrlKey: true });
+    expect(ed.figure.items.length).toBe(1);
+    expect(ed.tool.overlay?.()?.draft?.points).toEqual([1, 4, 2, 5]);
+    key(ed, 'z', { ctrlKey: true });
+    key(ed, 'z', { ctrlKey: true }); // the last point: the draft is dropped
+    expect(ed.tool.state).toBe('idle');
+    expect(ed.figure.items.length).toBe(1);
+    click(ed, 1, 4);
+    ed.dispatch('undo'); // the Undo button drops the draft too, and only the draft
+    expect(ed.tool.state).toBe('idle');
+    expect(ed.figure.items.length).toBe(1);
+    key(ed, 'z', { ctrlKey: true });
+    expect(ed.figure.items.length).toBe(0);
+  });
+
   it('Escape cancels the curve being drawn', () => {
     const { ed } = makeEditor(newFigure());
     ed.setTool('spline');

@@ -114,6 +114,14 @@ describe('shape tools', () => {
     key(ed, 'z', { ctrlKey: true });
     key(ed, 'z', { ctrlKey: true });
     expect((ed.figure.items[0] as MarksItem).points).toEqual([1, 1]);
+    // Escape ends the list too, in the marks tool; the Undo button while adding undoes a click
+    click(ed, 4, 4);
+    key(ed, 'Escape');
+    expect(ed.ui.tool).toBe('marks');
+    click(ed, 5, 5);
+    click(ed, 6, 5);
+    ed.dispatch('undo');
+    expect(ed.figure.items.map((i) => (i as MarksItem).points)).toEqual([[1, 1], [4, 4], [5, 5]]);
   });
 
   it('whole items move with the select tool: a circle by its rim', () => {

@@ -86,6 +86,11 @@ export class PointsTool implements Tool {
       ed.invalidate({ overlay: true });
       return true;
     }
+    // Undo while drawing takes back the last click (the first one: the whole draft).
+    if (this.state === 'drawing' && (k.ctrlKey || k.metaKey) && !k.shiftKey && k.key.toLowerCase() === 'z') {
+      if (this.points.length > 2) { this.points.length -= 2; ed.invalidate({ overlay: true }); } else this.cancel(ed);
+      return true;
+    }
     return false;
   }
 
