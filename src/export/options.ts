@@ -14,6 +14,17 @@ export interface ExportOptions {
   margin?: number;
 }
 
+/**
+ * The decimals of the numbers that are not coordinates: the picture's scale and size, bounding
+ * boxes, line widths, dashes, grays, font sizes. `precision` rounds the coordinates; rounding
+ * these too would rescale the whole drawing (`28 28 scale` for 1cm at precision 0), crop it, or
+ * give lines of width 0. At least 5 (the default precision), more when `precision` is higher.
+ * @internal
+ */
+export function stylePrecision(precision: number): number {
+  return Math.max(precision, 5);
+}
+
 /** @internal the options with defaults, checked */
 export function resolveOptions(options: ExportOptions | undefined, who: string): Required<ExportOptions> {
   const { precision = 5, scale = 1, margin = 0 } = options ?? {};

@@ -6,21 +6,23 @@
  */
 import type { Scene } from '../figure/scene.js';
 import type { TextBuffer } from '../figure/text-buffer.js';
-import { anchorFraction, labelBaselineShift, labelFontSize } from './options.js';
+import { anchorFraction, labelBaselineShift, labelFontSize, stylePrecision } from './options.js';
+import { formatNumber } from '../figure/number.js';
 
 /** Writes the fonts, the `pslabel` procedure and one call per label (nothing without labels). */
 export function writeEpsLabels(scene: Scene, b: TextBuffer): void {
   const labels = scene.elements.filter((e) => e.type === 'label');
   if (labels.length === 0) return;
   const fs = labelFontSize(scene);
+  const f = (x: number) => formatNumber(x, stylePrecision(b.precision));
   b.ascii('% labels: plain-text renderings of the TeX in Times-Roman and Symbol\n');
   b.ascii('10 dict begin\n');
   b.ascii('/Times-Roman findfont dup length dict begin\n');
   b.ascii('{ 1 index /FID ne { def } { pop pop } ifelse } forall\n');
   b.ascii('/Encoding ISOLatin1Encoding def currentdict end\n');
   b.ascii('/Times-Roman-Latin1 exch definefont pop\n');
-  b.ascii('/psfR /Times-Roman-Latin1 findfont ').num(fs).ascii(' scalefont def\n');
-  b.ascii('/psfS /Symbol findfont ').num(fs).ascii(' scalefont def\n');
+  b.ascii('/psfR /Times-Roman-Latin1 findfont ').ascii(f(fs)).ascii(' scalefont def\n');
+  b.ascii('/psfS /Symbol findfont ').ascii(f(fs)).ascii(' scalefont def\n');
   // [font (text) font (text) ...] fraction-before-anchor baseline-shift pslabel
   b.ascii('/pslabel { /pl-dy exch def /pl-frac exch def /pl-runs exch def\n');
   b.ascii('  0 pl-runs { dup type /stringtype eq { stringwidth pop add } { setfont } ifelse } forall\n');
@@ -30,7 +32,7 @@ export function writeEpsLabels(scene: Scene, b: TextBuffer): void {
   for (const l of labels) {
     b.ascii('gsave ').pair(l.x, l.y).ascii(' translate ');
     if (l.rotate !== 0) b.num(-l.rotate).ascii(' rotate '); // PostScript turns counter-clockwise
-    b.ascii(psRuns(l.text)).char(32).num(anchorFraction(l.anchor)).char(32).num(labelBaselineShift(l, fs));
+    b.ascii(psRuns(l.text)).char(32).ascii(f(anchorFraction(l.anchor))).char(32).ascii(f(labelBaselineShift(l, fs)));
     b.ascii(' pslabel grestore\n');
   }
   b.ascii('end\n');

@@ -6,7 +6,8 @@
 import { Verb } from '../figure/scene.js';
 import type { Scene, ScenePath, SceneStroke } from '../figure/scene.js';
 import { TextBuffer } from '../figure/text-buffer.js';
-import { capacityFor, checkScene, resolveOptions, type ExportOptions } from './options.js';
+import { capacityFor, checkScene, resolveOptions, stylePrecision, type ExportOptions } from './options.js';
+import { formatNumber } from '../figure/number.js';
 import { writeEpsLabels } from './postscript-labels.js';
 
 /**
@@ -45,7 +46,8 @@ export function toEPS(scene: Scene, options?: ExportOptions & { title?: string }
   const title = (options?.title ?? 'PSpicture').replace(/[\r\n]+/g, ' ');
   b.ascii('%!PS-Adobe-3.0 EPSF-3.0\n');
   b.ascii(`%%BoundingBox: 0 0 ${Math.ceil(w - 1e-9)} ${Math.ceil(h - 1e-9)}\n`);
-  b.ascii('%%HiResBoundingBox: 0 0 ').pair(w, h).ascii('\n');
+  const fine = stylePrecision(precision);
+  b.ascii(`%%HiResBoundingBox: 0 0 ${formatNumber(w, fine)} ${formatNumber(h, fine)}\n`);
   b.ascii('%%Creator: pspictures\n%%Title: ').text(title).ascii('\n');
   // ISOLatin1Encoding, used to show the labels, is LanguageLevel 2.
   const labels = scene.elements.some((e) => e.type === 'label');
@@ -63,11 +65,12 @@ export function toEPS(scene: Scene, options?: ExportOptions & { title?: string }
 
 /** `U U scale` and the translate that puts the box's lower-left corner (less the margin) at 0 0. */
 function writeSetup(scene: Scene, b: TextBuffer, scale: number, margin: number): void {
+  const f = (x: number) => formatNumber(x, stylePrecision(b.precision));
   const s = scene.unitBp * scale;
-  if (s !== 1) b.pair(s, s).ascii(' scale\n');
+  if (s !== 1) b.ascii(`${f(s)} ${f(s)} scale\n`);
   const tx = margin - scene.box.x;
   const ty = margin - scene.box.y;
-  if (tx !== 0 || ty !== 0) b.pair(tx, ty).ascii(' translate\n');
+  if (tx !== 0 || ty !== 0) b.ascii(`${f(tx)} ${f(ty)} translate\n`);
 }
 
 /** The paths and raw code, tracking the graphics state so each setting is written when it changes. */
@@ -75,16 +78,17 @@ function writeBody(scene: Scene, b: TextBuffer, labelComments: boolean): void {
   let width = NaN;
   let dash = '[] 0';
   let gray = 0;
+  const f = (x: number) => formatNumber(x, stylePrecision(b.precision));
   const setGray = (g: number) => {
-    if (g !== gray) b.num(g).ascii(' setgray\n');
+    if (g !== gray) b.ascii(f(g)).ascii(' setgray\n');
     gray = g;
   };
   for (const e of scene.elements) {
     if (e.type === 'raw') {
       const moved = e.dx !== 0 || e.dy !== 0;
-      if (moved) b.pair(e.dx, e.dy).ascii(' translate\n');
+      if (moved) b.ascii(`${f(e.dx)} ${f(e.dy)} translate\n`);
       b.text(e.code).ascii('\n');
-      if (moved) b.pair(-e.dx, -e.dy).ascii(' translate\n');
+      if (moved) b.ascii(`${f(-e.dx)} ${f(-e.dy)} translate\n`);
       // The raw code may have changed the state: write everything again.
       width = NaN;
       dash = '?';
@@ -98,7 +102,7 @@ function writeBody(scene: Scene, b: TextBuffer, labelComments: boolean): void {
       continue;
     }
     if (e.stroke) {
-      if (e.stroke.width !== width) b.num((width = e.stroke.width)).ascii(' setlinewidth\n');
+      if (e.stroke.width !== width) b.ascii(f((width = e.stroke.width))).ascii(' setlinewidth\n');
       const d = dashCode(e.stroke, b);
       if (d !== dash) b.ascii(d).ascii(' setdash\n');
       dash = d;
@@ -111,7 +115,7 @@ function writeBody(scene: Scene, b: TextBuffer, labelComments: boolean): void {
     writePathCode(e, b);
     const fillOp = fill?.rule === 'evenodd' ? 'eofill' : 'fill';
     if (fill && stroke) {
-      if (fill.gray !== gray) b.ascii('gsave ').num(fill.gray).ascii(` setgray ${fillOp} grestore stroke\n`);
+      if (fill.gray !== gray) b.ascii('gsave ').ascii(f(fill.gray)).ascii(` setgray ${fillOp} grestore stroke\n`);
       else b.ascii(`gsave ${fillOp} grestore stroke\n`);
     } else if (fill) b.ascii(fillOp).ascii('\n');
     else if (stroke) b.ascii('stroke\n');
@@ -121,7 +125,7 @@ function writeBody(scene: Scene, b: TextBuffer, labelComments: boolean): void {
 /** `[d1 d2] offset` of a stroke (or `[] 0`), numbers printed at the buffer's precision. */
 function dashCode(s: SceneStroke, b: TextBuffer): string {
   if (!s.dash || s.dash.length === 0) return '[] 0';
-  const t = new TextBuffer(b.precision);
+  const t = new TextBuffer(stylePrecision(b.precision));
   t.ascii('[');
   s.dash.forEach((d, i) => (i ? t.char(32) : t).num(d));
   t.ascii('] ').num(s.dashOffset ?? 0);

@@ -5,7 +5,8 @@
  */
 import type { Scene, ScenePath } from '../figure/scene.js';
 import { TextBuffer } from '../figure/text-buffer.js';
-import { capacityFor, checkScene, labelBaselineShift, labelFontSize, resolveOptions, type ExportOptions } from './options.js';
+import { capacityFor, checkScene, labelBaselineShift, labelFontSize, resolveOptions, stylePrecision, type ExportOptions } from './options.js';
+import { formatNumber } from '../figure/number.js';
 import { writeSvgPathData } from './svg-path.js';
 
 /** Options of `toSVG`. */
@@ -32,10 +33,11 @@ export function toSVG(scene: Scene, options?: SVGOptions): string {
   const w = box.width + 2 * margin;
   const h = box.height + 2 * margin;
   const s = scene.unitBp * scale;
+  const f = (x: number) => formatNumber(x, stylePrecision(precision));
   b.ascii('<?xml version="1.0" encoding="UTF-8"?>\n');
-  b.ascii('<svg xmlns="http://www.w3.org/2000/svg" version="1.1" width="').num(w * s).ascii('pt" height="').num(h * s);
+  b.ascii(`<svg xmlns="http://www.w3.org/2000/svg" version="1.1" width="${f(w * s)}pt" height="${f(h * s)}`);
   // The viewBox is the picture box (plus margin) seen through the y flip of the drawing group.
-  b.ascii('pt" viewBox="').pair(box.x - margin, -(box.y + box.height + margin)).char(32).pair(w, h).ascii('">\n');
+  b.ascii(`pt" viewBox="${f(box.x - margin)} ${f(-(box.y + box.height + margin))} ${f(w)} ${f(h)}">\n`);
   b.ascii('<!-- pspictures: y points up inside the group, as in the picture; units are \\PSunit -->\n');
   b.ascii('<g transform="scale(1,-1)" stroke-linecap="butt" stroke-linejoin="miter" stroke-miterlimit="10">\n');
   for (const e of scene.elements) {
@@ -72,11 +74,12 @@ function writePath(p: ScenePath, b: TextBuffer): void {
     if (p.fill.rule === 'evenodd') b.ascii('" fill-rule="evenodd');
   } else b.ascii('none');
   if (p.stroke) {
-    b.ascii('" stroke="').ascii(grayColor(p.stroke.gray)).ascii('" stroke-width="').num(p.stroke.width);
+    const f = (x: number) => formatNumber(x, stylePrecision(b.precision));
+    b.ascii('" stroke="').ascii(grayColor(p.stroke.gray)).ascii('" stroke-width="').ascii(f(p.stroke.width));
     if (p.stroke.dash && p.stroke.dash.length > 0) {
       b.ascii('" stroke-dasharray="');
-      p.stroke.dash.forEach((d, i) => (i ? b.char(32) : b).num(d));
-      if (p.stroke.dashOffset) b.ascii('" stroke-dashoffset="').num(p.stroke.dashOffset);
+      p.stroke.dash.forEach((d, i) => (i ? b.char(32) : b).ascii(f(d)));
+      if (p.stroke.dashOffset) b.ascii('" stroke-dashoffset="').ascii(f(p.stroke.dashOffset));
     }
   }
   b.ascii('"/>\n');
@@ -86,14 +89,15 @@ function writeLabels(scene: Scene, b: TextBuffer): void {
   const labels = scene.elements.filter((e) => e.type === 'label');
   if (labels.length === 0) return;
   const fs = labelFontSize(scene);
-  b.ascii('<g font-family="Times, \'Times New Roman\', serif" font-size="').num(fs).ascii('" fill="#000000">\n');
+  const f = (x: number) => formatNumber(x, stylePrecision(b.precision));
+  b.ascii('<g font-family="Times, \'Times New Roman\', serif" font-size="').ascii(f(fs)).ascii('" fill="#000000">\n');
   for (const l of labels) {
     // Outside the flipped group: y is negated; SVG's rotate() turns clockwise on screen.
     const x = l.x;
     const y = -l.y;
     b.ascii('<text x="').num(x).ascii('" y="').num(y).ascii('" text-anchor="').ascii(l.anchor);
     const shift = -labelBaselineShift(l, fs);
-    if (shift !== 0) b.ascii('" dy="').num(shift);
+    if (shift !== 0) b.ascii('" dy="').ascii(f(shift));
     if (l.rotate !== 0) b.ascii('" transform="rotate(').num(l.rotate).char(32).pair(x, y).ascii(')');
     b.ascii('">').text(escapeXml(l.text)).ascii('</text>\n');
   }

@@ -7,7 +7,8 @@ import { Verb } from '../figure/scene.js';
 import type { Scene, ScenePath, SceneLabel } from '../figure/scene.js';
 import { labelBody } from '../figure/resolve-labels.js';
 import { TextBuffer } from '../figure/text-buffer.js';
-import { arcSweep, capacityFor, checkScene, resolveOptions, type ExportOptions } from './options.js';
+import { arcSweep, capacityFor, checkScene, resolveOptions, stylePrecision, type ExportOptions } from './options.js';
+import { formatNumber } from '../figure/number.js';
 
 const DEG = Math.PI / 180;
 
@@ -24,7 +25,8 @@ export function toTikZ(scene: Scene, options?: ExportOptions): string {
   const s = scene.unitBp * scale;
   const { box } = scene;
   b.ascii('% pspictures: TikZ of a PSpicture (needs \\usepackage{tikz}); 1 unit = \\PSunit\n');
-  b.ascii('\\begin{tikzpicture}[x=').num(s).ascii('bp,y=').num(s).ascii('bp,line cap=butt,line join=miter,miter limit=10]\n');
+  const f = (x: number) => formatNumber(x, stylePrecision(precision));
+  b.ascii(`\\begin{tikzpicture}[x=${f(s)}bp,y=${f(s)}bp,line cap=butt,line join=miter,miter limit=10]\n`);
   const grays = new Map<number, string>();
   for (const e of scene.elements) {
     if (e.type !== 'path') continue;
@@ -32,12 +34,12 @@ export function toTikZ(scene: Scene, options?: ExportOptions): string {
       if (g !== undefined && g !== 0 && !grays.has(g)) {
         const name = `pspgray${grays.size + 1}`;
         grays.set(g, name);
-        b.ascii(`\\definecolor{${name}}{gray}{`).num(g).ascii('}\n');
+        b.ascii(`\\definecolor{${name}}{gray}{${f(g)}}\n`);
       }
     }
   }
-  b.ascii('\\useasboundingbox (').num(box.x - margin, 44).num(box.y - margin).ascii(') rectangle (')
-    .num(box.x + box.width + margin, 44).num(box.y + box.height + margin).ascii(');\n');
+  b.ascii(`\\useasboundingbox (${f(box.x - margin)},${f(box.y - margin)}) rectangle (`)
+    .ascii(`${f(box.x + box.width + margin)},${f(box.y + box.height + margin)});\n`);
   const color = (g: number) => (g === 0 ? 'black' : grays.get(g)!);
   for (const e of scene.elements) {
     if (e.type === 'path') writePath(e, b, s, color);
@@ -49,6 +51,7 @@ export function toTikZ(scene: Scene, options?: ExportOptions): string {
 }
 
 function writePath(p: ScenePath, b: TextBuffer, s: number, color: (g: number) => string): void {
+  const f = (x: number) => formatNumber(x, stylePrecision(b.precision));
   b.ascii('\\path[');
   if (p.fill) {
     b.ascii('fill=').ascii(color(p.fill.gray));
@@ -56,15 +59,15 @@ function writePath(p: ScenePath, b: TextBuffer, s: number, color: (g: number) =>
   }
   if (p.stroke) {
     if (p.fill) b.char(44);
-    b.ascii('draw=').ascii(color(p.stroke.gray)).ascii(',line width=').num(p.stroke.width * s).ascii('bp');
+    b.ascii('draw=').ascii(color(p.stroke.gray)).ascii(',line width=').ascii(f(p.stroke.width * s)).ascii('bp');
     const dash = p.stroke.dash;
     if (dash && dash.length > 0) {
       b.ascii(',dash pattern=');
       for (let i = 0; i < dash.length; i++) {
-        b.ascii(i % 2 === 0 ? (i ? ' on ' : 'on ') : ' off ').num(dash[i] * s).ascii('bp');
+        b.ascii(i % 2 === 0 ? (i ? ' on ' : 'on ') : ' off ').ascii(f(dash[i] * s)).ascii('bp');
       }
-      if (dash.length % 2 === 1) b.ascii(' off ').num(dash[0] * s).ascii('bp'); // PostScript repeats an odd array
-      if (p.stroke.dashOffset) b.ascii(',dash phase=').num(p.stroke.dashOffset * s).ascii('bp');
+      if (dash.length % 2 === 1) b.ascii(' off ').ascii(f(dash[0] * s)).ascii('bp'); // PostScript repeats an odd array
+      if (p.stroke.dashOffset) b.ascii(',dash phase=').ascii(f(p.stroke.dashOffset * s)).ascii('bp');
     }
   }
   b.ascii(']');

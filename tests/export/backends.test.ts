@@ -197,3 +197,34 @@ describe('dispatch and options', () => {
     expect(toSVG(resolve(figures[0]))).toBe(toSVG(resolve(EXAMPLES.closedSplines)));
   });
 });
+
+describe('a low precision rounds the coordinates, not the picture\'s scale, size, line widths or grays', () => {
+  const figure = parse(String.raw`\PSunit=1cm \PSpicture{7.4\PSunit}{2.4\PSunit}
+\def\stroke{\PS{gsave 0.8 setgray fill grestore stroke}}\setdash{3pt}\PScline{0 0 7 0 7 2}\endPSpicture`).figures[0];
+  const scene = resolve(figure);
+  const U = formatNumber(scene.unitBp, 5); // 1cm in bp: 28.34646
+  it('EPS and PostScript: the scale, the bounding box, the line width, the dash and the gray', () => {
+    for (const text of [toEPS(scene, { precision: 0 }), toPostScript(scene, { precision: 0 })]) {
+      expect(text).toContain(`${U} ${U} scale\n`);
+      expect(text).toMatch(/\n0\.0\d+ setlinewidth\n/);
+      expect(text).toMatch(/\[0\.1\d+ 0\.1\d+\] 0 setdash/);
+      expect(text).toContain('gsave 0.8 setgray fill grestore stroke');
+      expect(text).toContain('newpath 0 0 moveto\n7 0 lineto\n7 2 lineto\nclosepath\n'); // coordinates rounded
+    }
+    expect(toEPS(scene, { precision: 0 })).toContain(`%%HiResBoundingBox: 0 0 ${formatNumber(7.4 * scene.unitBp, 5)} ${formatNumber(2.4 * scene.unitBp, 5)}\n`);
+  });
+  it('SVG: the size and viewBox are the picture\'s, the stroke is not of width 0', () => {
+    const svg = toSVG(scene, { precision: 0 });
+    expect(svg).toContain(`viewBox="0 -2.4 7.4 2.4"`);
+    expect(svg).toContain(`width="${formatNumber(7.4 * scene.unitBp, 5)}pt"`);
+    expect(svg).toMatch(/stroke-width="0\.0\d+"/);
+    expect(svg).toMatch(/stroke-dasharray="0\.1\d+ 0\.1\d+"/);
+  });
+  it('TikZ: x and y are \\PSunit, the bounding box and the line width are kept', () => {
+    const tikz = toTikZ(scene, { precision: 0 });
+    expect(tikz).toContain(`[x=${U}bp,y=${U}bp,`);
+    expect(tikz).toContain('\\useasboundingbox (0,0) rectangle (7.4,2.4);');
+    expect(tikz).toContain('\\definecolor{pspgray1}{gray}{0.8}');
+    expect(tikz).toMatch(/line width=0\.\d+bp,dash pattern=on 2\.\d+bp off 2\.\d+bp/);
+  });
+});
