@@ -136,4 +136,13 @@ describe('write', () => {
     expect(() => write(fig([]), { maxSplinePoints: 2 })).toThrow(RangeError);
     expect(() => write(fig([]), { wrap: 10 })).toThrow(RangeError);
   });
+
+  it('a low precision rounds the coordinates, not the dimensions or the fill gray', () => {
+    const f = parse(String.raw`\PSunit=1.5cm \PSpicture{7.4\PSunit}{2.4\PSunit}\setPSlinewidth{0.4pt}\setdash{2.5pt}
+\def\stroke{\PS{gsave 0.8 setgray fill grestore stroke}}\PScline{0.2 0 7.3 0 7 2.1}\endPSpicture`).figures[0];
+    const tex = write(f, { precision: 0 });
+    expect(tex).toContain('{\\PSunit=1.5cm\n\\PSpicture{7.4\\PSunit}{2.4\\PSunit}\n');
+    expect(tex).toContain('\\setPSlinewidth{0.4pt}\n\\setdash{2.5pt}\n\\def\\stroke{\\PS{gsave 0.8 setgray fill grestore stroke}}\n');
+    expect(tex).toContain('\\PScline{0 0 7 0 7 2}'); // the coordinates are rounded
+  });
 });
