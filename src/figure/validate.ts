@@ -126,6 +126,7 @@ function checkItem(it: Record<string, unknown>, p: string, add: Add): void {
       if (!ALIGNS.includes(it.align as string)) add(`${p}.align`, `must be one of ${ALIGNS.join(', ')}, got ${describe(it.align)}`);
       if (typeof it.text !== 'string') add(`${p}.text`, `must be a string, got ${describe(it.text)}`);
       else if (!bracesBalanced(it.text)) add(`${p}.text`, 'has unbalanced braces');
+      else if (commentAtEnd(it.text)) add(`${p}.text`, COMMENT_AT_END);
       checkNumber(it.x, `${p}.x`, add);
       checkNumber(it.y, `${p}.y`, add);
       if (it.align === 'rotate') checkNumber(it.angle, `${p}.angle`, add);
@@ -138,6 +139,7 @@ function checkItem(it: Record<string, unknown>, p: string, add: Add): void {
     case 'ps':
       if (typeof it.code !== 'string') add(`${p}.code`, `must be a string, got ${describe(it.code)}`);
       else if (!bracesBalanced(it.code)) add(`${p}.code`, 'has unbalanced braces');
+      else if (commentAtEnd(it.code)) add(`${p}.code`, COMMENT_AT_END);
       break;
     case 'longpath':
       checkNumber(it.x, `${p}.x`, add);
@@ -220,6 +222,22 @@ export function bracesBalanced(s: string): boolean {
     else if (c === 125 && --depth < 0) return false;
   }
   return depth === 0;
+}
+
+const COMMENT_AT_END = 'has a % comment that runs to its end, which would comment out the } that closes it (write \\% for a percent sign, or end the comment with a line break)';
+
+/** Whether a `%` comment (not `\%`) reaches the end of the TeX material, with no line break after it. */
+function commentAtEnd(s: string): boolean {
+  for (let i = 0; i < s.length; i++) {
+    const c = s.charCodeAt(i);
+    if (c === 92 /* \ */) i++;
+    else if (c === 37 /* % */) {
+      const e = s.indexOf('\n', i);
+      if (e < 0) return true;
+      i = e;
+    }
+  }
+  return false;
 }
 
 function isObject(x: unknown): x is Record<string, unknown> {

@@ -64,11 +64,18 @@ describe('validateFigure', () => {
     ['a label ending in a backslash', withItem({ type: 'label', align: 'zero', text: 'a\\', x: 0, y: 0 }), 'items[0].text', /unbalanced/],
     ['a label holding \\endPSpicture', withItem({ type: 'label', align: 'zero', text: 'a\\endPSpicture', x: 0, y: 0 }), 'items[0].text', /unbalanced/],
     ['a label holding \\end{PSpicture}', withItem({ type: 'label', align: 'zero', text: 'a\\end {PSpicture}', x: 0, y: 0 }), 'items[0].text', /unbalanced/],
+    ['a label whose % comment runs to its end', withItem({ type: 'label', align: 'zero', text: '50% off', x: 0, y: 0 }), 'items[0].text', /% comment that runs to its end.*\\%/],
+    ['\\PS code whose % comment runs to its end', withItem({ type: 'ps', code: '0 0 moveto % go' }), 'items[0].code', /% comment that runs to its end/],
     ['an angle on an unrotated label', withItem({ type: 'label', align: 'left', text: 'a', x: 0, y: 0, angle: 3 }), 'items[0].angle', /only for align: rotate/],
     ['a fill out of range', withItem({ type: 'ps', code: '', style: { ...defaultStyle(), fill: 2 } }), 'items[0].style.fill', /gray level/],
     ['a bad marks style', withItem({ type: 'ps', code: '', style: { ...defaultStyle(), marks: 'x' as never } }), 'items[0].style.marks', /must be one of/],
     ['connect without \\longpath', withItem({ type: 'ps', code: '', style: { ...defaultStyle(), connect: true } }), 'items[0].style.connect', /\\longpath/],
   ];
+  it('accepts a % comment that a line break ends, and \\% (a percent sign)', () => {
+    expect(validateFigure(withItem({ type: 'label', align: 'zero', text: '50\\% off % note\n', x: 0, y: 0 }))).toEqual([]);
+    expect(validateFigure(withItem({ type: 'ps', code: '0 0 moveto % go\n1 1 lineto', style: defaultStyle() }))).toEqual([]);
+  });
+
   for (const [name, value, path, message] of bad) {
     it(`reports ${name} at ${path || '(figure)'}`, () => {
       const problems = validateFigure(value);
