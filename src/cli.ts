@@ -216,6 +216,13 @@ function main(argv: string[]): number {
   usage(command.startsWith('-') ? `unknown option ${command}` : `unknown command "${command}"`, HELP);
 }
 
+// A reader that stops early (`pspictures convert ... | head`) closes the pipe: end quietly, as
+// other command-line tools do, instead of a stack trace for the unhandled EPIPE.
+process.stdout.on('error', (e: NodeJS.ErrnoException) => {
+  if (e.code !== 'EPIPE') throw e;
+  process.exit(typeof process.exitCode === 'number' ? process.exitCode : 0);
+});
+
 let status: number;
 try {
   status = main(process.argv.slice(2));

@@ -175,6 +175,17 @@ describe('pspictures convert', () => {
   });
 });
 
+describe('pspictures convert into a pipe', () => {
+  it('a reader that stops early (| head) ends it quietly: no EPIPE stack trace, exit 0', () => {
+    const points = Array.from({ length: 20000 }, (_, i) => `${(i / 100).toFixed(2)} ${Math.sin(i / 100).toFixed(4)}`).join(' ');
+    writeFileSync(join(work, 'long.tex'), `\\PSpicture{300bp}{10bp}\\spline{${points}}\\endPSpicture\n`);
+    const r = spawnSync('bash', ['-c', `"${process.execPath}" "${cli}" convert long.tex --to svg | head -c 100 >/dev/null; echo "status \${PIPESTATUS[0]}"`],
+      { cwd: work, encoding: 'utf8' });
+    expect(r.stderr).toBe('');
+    expect(r.stdout.trim()).toBe('status 0');
+  });
+});
+
 describe('pspictures check', () => {
   it('clean input: a summary, exit 0', () => {
     const r = pspictures(['check', 'one.tex']);
