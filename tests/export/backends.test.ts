@@ -10,6 +10,7 @@ import {
 import { parse } from '../../src/tex/index.js';
 import { EXAMPLES } from './examples.js';
 import { psRuns, psString } from '../../src/export/postscript-labels.js';
+import { texToText } from '../../src/figure/label-text.js';
 import { randomFigure } from './random-figures.js';
 import { mulberry32 } from './exact-number.js';
 import { checkXml } from './xml.js';
@@ -151,6 +152,10 @@ describe('PostScript and EPS', () => {
     expect(labels).toContain('[psfS (a) psfR (\\262)]'); // α from Symbol, ² in Latin-1
     expect(psRuns('∞ ≤ ✓ (x)')).toBe('[psfS (\\245) psfR ( ) psfS (\\243) psfR ( ? \\(x\\))]');
     expect(psString('a(b)\\é✓')).toBe('(a\\(b\\)\\\\\\351?)');
+
+    // what the label text rendering makes of $x_1$, $a^n$, 1--2, ``q'' and \'e in TeX shows as near as Latin-1 can
+    expect(psRuns('x₁ aⁿ 1–2—3 “q” ‘s’ é')).toBe('[psfR (x1 an 1-2-3 "q" `s\' \\351)]');
+    expect(psRuns(texToText("$x_1$, pages 1--2, ``q''"))).toBe('[psfR (x1, pages 1-2, "q")]');
   });
 });
 
