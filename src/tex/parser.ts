@@ -9,7 +9,7 @@ import { FIGURE_VERSION } from '../figure/types.js';
 import type { Dimen, Figure, Item, MarkStyle } from '../figure/types.js';
 import { dimenToSp, formatDimen, resolveRegister, scanDimen } from '../figure/dimen.js';
 import type { Diagnostic } from './diagnostics.js';
-import { Scanner, isLetter, isSpace } from './scanner.js';
+import { Scanner, isLetter, isSpace, lookalike } from './scanner.js';
 import { strokeCode } from './idioms.js';
 import { readDefinition, readLet } from './definitions.js';
 import { readBlock } from './parse-block.js';
@@ -176,7 +176,11 @@ export class Reader extends Scanner {
     }
     if (text) {
       const at = this.skipSpaces(start);
-      this.warn(`text "${s.slice(at, Math.min(i, at + 20)).trim()}" in the picture is not a picture command; ignored`, at);
+      let e = Math.min(i, at + 20);
+      while (e > at && isSpace(s.charCodeAt(e - 1))) e--;
+      const quote = s.slice(at, e);
+      const note = lookalike(quote);
+      this.warn(`text "${quote}"${note ? ` (${note})` : ''} in the picture is not a picture command; ignored`, at);
     }
     return i;
   }

@@ -220,7 +220,9 @@ export class Scanner {
         this.error(`\\${cmd}: missing } at the end of the ${what}`, j);
         return { nums, ok: false, next: j };
       }
-      this.error(`\\${cmd}: expected a number in the ${what}, got "${snippet(s, j)}"`, j);
+      const got = snippet(s, j);
+      const note = lookalike(got);
+      this.error(`\\${cmd}: expected a number in the ${what}, got "${got}"${note ? ': ' + note : ''}`, j);
       const close = this.matchBrace(j);
       return { nums, ok: false, next: close < 0 ? -close - 1 : close + 1 };
     }
@@ -262,9 +264,49 @@ export class Scanner {
 
 const POW10: readonly number[] = Array.from({ length: 23 }, (_, i) => Number('1e' + i));
 
-/** A short quote of the source at `i` for a message. */
+/** A short quote of the source at `i` for a message: up to a space, a brace or a backslash. */
 export function snippet(s: string, i: number): string {
-  let e = i;
-  while (e < s.length && e - i < 20 && !isSpace(s.charCodeAt(e))) e++;
-  return s.slice(i, Math.max(e, i + 1));
+  let e = i + 1;
+  while (e < s.length && e - i < 20) {
+    const c = s.charCodeAt(e);
+    if (isSpace(c) || c === RBRACE || c === LBRACE || c === BACKSLASH) break;
+    e++;
+  }
+  return s.slice(i, Math.min(e, s.length));
+}
+
+/**
+ * Characters that text pasted from a PDF or a web page holds where TeX wants an ASCII one (the
+ * manual itself is a PDF): [name, what to write, whether the character can be shown].
+ */
+const LOOKALIKES: Readonly<Record<number, readonly [string, string, boolean]>> = {
+  0x2212: ['MINUS SIGN', 'write - (the hyphen-minus)', true],
+  0x2010: ['HYPHEN', 'write - (the hyphen-minus)', true],
+  0x2011: ['NON-BREAKING HYPHEN', 'write - (the hyphen-minus)', true],
+  0x2012: ['FIGURE DASH', 'write - (the hyphen-minus)', true],
+  0x2013: ['EN DASH', 'write - (the hyphen-minus)', true],
+  0x2014: ['EM DASH', 'write - (the hyphen-minus)', true],
+  0x00a0: ['NO-BREAK SPACE', 'write a plain space', false],
+  0x2007: ['FIGURE SPACE', 'write a plain space', false],
+  0x2009: ['THIN SPACE', 'write a plain space', false],
+  0x202f: ['NARROW NO-BREAK SPACE', 'write a plain space', false],
+  0x200b: ['ZERO WIDTH SPACE', 'delete it', false],
+  0xfeff: ['ZERO WIDTH NO-BREAK SPACE (a byte-order mark)', 'delete it', false],
+};
+
+/**
+ * Names the first look-alike character in `text` (a Unicode minus or a no-break space where TeX
+ * needs - or a space), or ''.
+ * @example lookalike('\u22122') === '\u2212 is U+2212 MINUS SIGN; write - (the hyphen-minus)'
+ */
+export function lookalike(text: string): string {
+  for (const ch of text) {
+    const c = ch.codePointAt(0)!;
+    const l = LOOKALIKES[c];
+    if (l) {
+      const code = 'U+' + c.toString(16).toUpperCase().padStart(4, '0');
+      return l[2] ? `${ch} is ${code} ${l[0]}; ${l[1]}` : `${code} is a ${l[0]}; ${l[1]}`;
+    }
+  }
+  return '';
 }

@@ -205,7 +205,7 @@ describe('pspictures check', () => {
     const r = pspictures(['check', '-'], String.raw`\PSpicture{4\PSunit}{3\PSunit}
 \PSline{0 0 1 x}`);
     expect(r.status).toBe(1);
-    expect(r.stderr.split('\n')[0]).toBe('<stdin>:2:15: \\PSline: expected a number in the point list, got "x}"');
+    expect(r.stderr.split('\n')[0]).toBe('<stdin>:2:15: \\PSline: expected a number in the point list, got "x"');
     expect(r.stdout).toMatch(/<stdin>: 1 picture, 2 errors, 0 warnings/);
   });
 });

@@ -47,6 +47,9 @@ const CASES: Case[] = [
   { name: 'a \\PSunit too large for TeX', src: '\\PSunit=16384pt \\PSpicture{6pt}{2pt}\\endPSpicture', severity: 'error', message: /\\PSunit: 16384pt is too large for TeX/, line: 1, column: 9, figures: 1 },
   { name: 'a dash of length zero (PostScript rangecheck)', src: `${P}\\setdash{0pt}\\PSline{0 0 1 1}\\endPSpicture`, severity: 'error', message: /\\setdash: the dash length must be positive, got 0pt/, line: 1, column: 23, items: 1 },
   { name: 'a negative dash length', src: `${P}\n\\setdash{-2\\PSlinewidth}\\PSline{0 0 1 1}\\endPSpicture`, severity: 'error', message: /\\setdash: the dash length must be positive, got -1pt/, line: 2, column: 1, items: 1 },
+  { name: 'a minus sign pasted from a PDF (U+2212)', src: `${P}\\PSline{0 0 1 \u22122}\\endPSpicture`, severity: 'error', message: /expected a number in the point list, got "\u22122": \u2212 is U\+2212 MINUS SIGN; write - \(the hyphen-minus\)$/, line: 1, column: 37 },
+  { name: 'a non-breaking space in a point list', src: `${P}\\PSline{0 0 1\u00a01}\\endPSpicture`, severity: 'error', message: /got "1\u00a01": U\+00A0 is a NO-BREAK SPACE; write a plain space$/, line: 1, column: 35 },
+  { name: 'a non-breaking space between commands', src: `${P}\\PSline{0 0 1 1}\u00a0\\PSline{0 0 1 1}\\endPSpicture`, severity: 'warning', message: /^text "\u00a0" \(U\+00A0 is a NO-BREAK SPACE; write a plain space\) in the picture is not a picture command; ignored$/, line: 1, column: 39, items: 2 },
   { name: 'a nested \\PSpicture', src: `${P}\n\\PSpicture{1pt}{1pt}\\endPSpicture`, severity: 'error', message: /\\PSpicture inside a picture/, line: 2, column: 1, figures: 1 },
 ];
 
