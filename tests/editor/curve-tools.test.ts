@@ -2,7 +2,7 @@ import { describe, it, expect } from 'vitest';
 import { makeEditor, click, dblclick, move, key } from './helpers.js';
 import { sineExample } from '../../src/editor/example.js';
 import type { PolylineItem, SplineItem } from '../../src/figure/types.js';
-import { newFigure } from '../../src/editor/lib.js';
+import { defaultStyle, newFigure } from '../../src/editor/lib.js';
 
 describe('spline tool', () => {
   it('draws a spline click by click; Enter ends it as one undo step', () => {
@@ -109,6 +109,18 @@ describe('spline tool', () => {
     expect(ed.figure.items.length).toBe(6);
     key(ed, 'z', { ctrlKey: true });
     expect((ed.figure.items[2] as SplineItem).points.length).toBe(20);
+  });
+
+  it('extending a directed spline carries its end guide to the new end (the end tangent keeps its direction)', () => {
+    const { ed } = makeEditor(newFigure());
+    ed.setFigure({ ...ed.figure, items: [{ type: 'spline', kind: 'directed', parameterization: 'uniform', points: [1, 1, 3, 4, 5, 2], guides: [0, 0, 6, 3], style: defaultStyle() }] });
+    ed.select({ items: [0], handles: [] });
+    ed.setTool('spline');
+    click(ed, 7, 3);
+    key(ed, 'Enter');
+    const s = ed.figure.items[0] as SplineItem;
+    expect(s.points).toEqual([1, 1, 3, 4, 5, 2, 7, 3]);
+    expect(s.guides).toEqual([0, 0, 8, 4]); // a_{n+1} - a_n as before: (1, 1)
   });
 
   it('new splines take the chosen kind', () => {

@@ -7,6 +7,7 @@
 import type { Item } from '../../figure/types.js';
 import type { Editor } from '../editor.js';
 import { itemOffset } from '../items.js';
+import { tidy } from '../ops.js';
 import type { ToolName } from '../state.js';
 import type { KeyInput, Tool, ToolEvent, ToolOverlay } from './tool.js';
 
@@ -129,7 +130,13 @@ export class PointsTool implements Tool {
       const [ox, oy] = itemOffset(fig, old);
       const points = pts.map((v, k) => v + (k % 2 === 0 ? ox : oy));
       const items = fig.items.slice();
-      items[this.target] = { ...old, points } as Item;
+      const next = { ...old, points } as Item;
+      // A directed spline's end guide goes along with its end, as when the end is dragged.
+      if (next.type === 'spline' && next.guides) {
+        const g = next.guides, p = old.points, m = points.length, l = p.length;
+        next.guides = [g[0], g[1], tidy(g[2] + points[m - 2] - p[l - 2]), tidy(g[3] + points[m - 1] - p[l - 1])];
+      }
+      items[this.target] = next;
       ed.setFigure({ ...fig, items });
       ed.select({ items: [this.target], handles: [] });
     } else {
