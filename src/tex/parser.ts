@@ -300,7 +300,8 @@ export class Reader extends Scanner {
   dimenIn(start: number, end: number, cmd: string): Dimen | null {
     const r = scanDimen(this.src, start, end);
     if ('error' in r) {
-      this.error(`\\${cmd}: ${r.error}`, r.at);
+      const note = lookalike(this.src.slice(r.at, Math.min(end, r.at + 2)));
+      this.error(`\\${cmd}: ${r.error}${note ? ': ' + note : ''}`, r.at);
       return null;
     }
     const rest = this.skipWs(r.end);
@@ -335,7 +336,8 @@ export class Reader extends Scanner {
     const r = scanDimen(s, k);
     if ('error' in r) {
       // outside a picture this may be \the\PSunit or the like in the text: only a warning
-      (this.pic ? this.error : this.warn).call(this, `\\${name}=: ${r.error}`, r.at);
+      const note = lookalike(s.slice(r.at, r.at + 2));
+      (this.pic ? this.error : this.warn).call(this, `\\${name}=: ${r.error}${note ? ': ' + note : ''}`, r.at);
       return Math.max(k, r.at);
     }
     let d = this.resolve(r, k, name);

@@ -50,6 +50,8 @@ const CASES: Case[] = [
   { name: 'a minus sign pasted from a PDF (U+2212)', src: `${P}\\PSline{0 0 1 \u22122}\\endPSpicture`, severity: 'error', message: /expected a number in the point list, got "\u22122": \u2212 is U\+2212 MINUS SIGN; write - \(the hyphen-minus\)$/, line: 1, column: 37 },
   { name: 'a non-breaking space in a point list', src: `${P}\\PSline{0 0 1\u00a01}\\endPSpicture`, severity: 'error', message: /got "1\u00a01": U\+00A0 is a NO-BREAK SPACE; write a plain space$/, line: 1, column: 35 },
   { name: 'a non-breaking space between commands', src: `${P}\\PSline{0 0 1 1}\u00a0\\PSline{0 0 1 1}\\endPSpicture`, severity: 'warning', message: /^text "\u00a0" \(U\+00A0 is a NO-BREAK SPACE; write a plain space\) in the picture is not a picture command; ignored$/, line: 1, column: 39, items: 2 },
+  { name: 'a no-break space in a dimension', src: '\\PSunit=1cm \\PSpicture{6\\PSunit}{2\u00a0\\PSunit}\\endPSpicture', severity: 'error', message: /^\\PSpicture: expected a unit \(pt, .*\): U\+00A0 is a NO-BREAK SPACE; write a plain space$/, line: 1, column: 35 },
+  { name: 'a Unicode minus in a dimension', src: `${P}\\setPSlinewidth{\u22121pt}\\endPSpicture`, severity: 'error', message: /^\\setPSlinewidth: expected a number: \u2212 is U\+2212 MINUS SIGN/, line: 1, column: 39 },
   { name: 'a nested \\PSpicture', src: `${P}\n\\PSpicture{1pt}{1pt}\\endPSpicture`, severity: 'error', message: /\\PSpicture inside a picture/, line: 2, column: 1, figures: 1 },
 ];
 
