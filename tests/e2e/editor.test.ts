@@ -185,6 +185,16 @@ describe.skipIf(!run)('editor in Chromium', () => {
     expect(await exportText(page)).toBe(before);
   });
 
+  it('the Examples menu loads an example (its TeX fetched from the site)', async () => {
+    const before = await exportText(page);
+    page.once('dialog', (d) => d.accept());
+    await page.getByRole('combobox', { name: 'Examples' }).selectOption({ label: 'Cosine, natural and directed' });
+    await page.waitForFunction(() => /Example: /.test(window.pspictures!.editor.ui.message));
+    expect(await exportText(page)).toMatch(/\\dspline\{/);
+    await page.keyboard.press('Control+z');
+    expect(await exportText(page)).toBe(before);
+  });
+
   it('TeX pasted into the export panel is imported', async () => {
     const square = readFileSync(new URL('../../public/examples/square.tex', import.meta.url), 'utf8');
     await page.getByRole('textbox', { name: 'Export', exact: true }).focus();

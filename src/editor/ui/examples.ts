@@ -1,13 +1,14 @@
 /**
  * The examples menu: the built-in sine curve and the manual's other figures as TeX, loaded
- * through the importer (so they are exactly what a user could paste).
+ * through the importer (so they are exactly what a user could paste). The TeX files are assets
+ * of the site, fetched when chosen (not carried in the bundle).
  */
 import type { Editor } from '../editor.js';
 import { h } from './dom.js';
-import circles from '../../../public/examples/circles.tex?raw';
-import cosine from '../../../public/examples/cosine-directed.tex?raw';
-import square from '../../../public/examples/square.tex?raw';
-import trick from '../../../public/examples/dirty-trick.tex?raw';
+import circles from '../../../public/examples/circles.tex?url';
+import cosine from '../../../public/examples/cosine-directed.tex?url';
+import square from '../../../public/examples/square.tex?url';
+import trick from '../../../public/examples/dirty-trick.tex?url';
 
 const EXAMPLES: [string, string | null][] = [
   ['Sine curve (natural spline)', null],
@@ -21,10 +22,22 @@ const EXAMPLES: [string, string | null][] = [
 export function examplesMenu(ed: Editor): HTMLElement {
   const sel = h('select', { class: 'examples', 'aria-label': 'Examples', title: 'Open an example' },
     h('option', { value: '' }, 'Examples\u2026'), ...EXAMPLES.map(([name], i) => h('option', { value: i }, name)));
-  sel.addEventListener('change', () => {
+  sel.addEventListener('change', async () => {
     const ex = EXAMPLES[Number(sel.value)];
     sel.value = '';
-    if (ex) ed.dispatch('example', { name: ex[0], tex: ex[1] });
+    if (!ex) return;
+    let tex: string | null = null;
+    try {
+      if (ex[1]) {
+        const r = await fetch(ex[1]);
+        if (!r.ok) throw new Error(`HTTP ${r.status}`);
+        tex = await r.text();
+      }
+    } catch (e) {
+      ed.setMessage(`Could not load the example (${(e as Error).message})`);
+      return;
+    }
+    ed.dispatch('example', { name: ex[0], tex });
   });
   return sel;
 }
