@@ -188,7 +188,8 @@ describe('dispatch and options', () => {
 
   it('bad options are answered with a RangeError naming them', () => {
     const scene = resolve(EXAMPLES.square);
-    expect(() => toSVG(scene, { precision: 21 })).toThrow(/precision/);
+    expect(() => toSVG(scene, { precision: 21 })).toThrow(/^toSVG: options\.precision must be an integer from 0 to 20, got 21$/);
+    expect(() => toTikZ(scene, { precision: 1.5 })).toThrow(/^toTikZ: options\.precision must be/);
     expect(() => toEPS(scene, { scale: 0 })).toThrow(/scale/);
     expect(() => toTikZ(scene, { margin: -1 })).toThrow(/margin/);
     expect(() => toPostScript({} as Scene)).toThrow(TypeError);
