@@ -22,6 +22,7 @@ import type { ExportFormat } from './state.js';
 import type { EditorHost } from './host.js';
 import { headlessHost } from './host.js';
 import { ScenePatch } from './scene-patch.js';
+import { handleCount } from './items.js';
 
 /** The one item in which `b` differs from `a` (the rest of the figure the same), else -1. */
 function changedItem(a: Figure, b: Figure): number {
@@ -218,11 +219,18 @@ export class Editor {
     for (const fn of this.listeners) fn(d);
   }
 
+  /** Drop what a change (an Undo) took away: items, and points beyond an item's count or guides it lost. */
   private validateSelection(): void {
-    const n = this.figure.items.length;
+    const items = this.figure.items, n = items.length;
     const s = this.ui.selection;
-    if (s.items.every((i) => i < n) && s.handles.every((h) => h.item < n)) return;
-    this.ui.selection = { items: s.items.filter((i) => i < n), handles: s.handles.filter((h) => h.item < n) };
+    const has = (r: HandleRef) => {
+      const it = items[r.item];
+      if (!it) return false;
+      const g = it.type === 'spline' && it.kind === 'directed' && it.guides ? 2 : 0;
+      return r.h < 0 ? g > 0 : r.h < handleCount(it) - g;
+    };
+    if (s.items.every((i) => i < n) && s.handles.every(has)) return;
+    this.ui.selection = { items: s.items.filter((i) => i < n), handles: s.handles.filter(has) };
   }
 
   // ---- geometry helpers for tools --------------------------------------------------------

@@ -3,6 +3,7 @@ import { makeEditor, click, dblclick, move, key } from './helpers.js';
 import { sineExample } from '../../src/editor/example.js';
 import type { PolylineItem, SplineItem } from '../../src/figure/types.js';
 import { defaultStyle, newFigure } from '../../src/editor/lib.js';
+import { validateFigure } from '../../src/figure/validate.js';
 
 describe('spline tool', () => {
   it('draws a spline click by click; Enter ends it as one undo step', () => {
@@ -121,6 +122,30 @@ describe('spline tool', () => {
     const s = ed.figure.items[0] as SplineItem;
     expect(s.points).toEqual([1, 1, 3, 4, 5, 2, 7, 3]);
     expect(s.guides).toEqual([0, 0, 8, 4]); // a_{n+1} - a_n as before: (1, 1)
+  });
+
+  it('Undo drops selected points that no longer exist (a nudge then wrote NaN into the figure)', () => {
+    const { ed } = makeEditor(newFigure());
+    ed.setTool('spline');
+    for (const [x, y] of [[1, 1], [3, 4], [5, 2]]) click(ed, x, y);
+    key(ed, 'Enter');
+    ed.setTool('select');
+    ed.setTool('spline'); // extend it by a point, and select that point
+    click(ed, 7, 3);
+    key(ed, 'Enter');
+    ed.select({ items: [0], handles: [{ item: 0, h: 3 }] });
+    key(ed, 'z', { ctrlKey: true });
+    expect(ed.ui.selection.handles).toEqual([]);
+    expect(ed.ui.selection.items).toEqual([0]);
+    key(ed, 'ArrowRight');
+    expect(validateFigure(ed.figure)).toEqual([]);
+    // a guide of a spline no longer directed
+    key(ed, '3');
+    ed.select({ items: [0], handles: [{ item: 0, h: -1 }] });
+    key(ed, 'z', { ctrlKey: true });
+    expect(ed.ui.selection.handles).toEqual([]);
+    key(ed, 'ArrowRight');
+    expect(validateFigure(ed.figure)).toEqual([]);
   });
 
   it('new splines take the chosen kind', () => {
