@@ -317,9 +317,11 @@ describe.skipIf(!run)('editor in Chromium', () => {
   it('fits an 800 px wide window: nothing sticks out sideways (the export tabs included)', async () => {
     await page.setViewportSize({ width: 800, height: 700 });
     try {
-      await page.waitForFunction(() => innerWidth === 800);
-      const out = await page.evaluate(() => [...document.querySelectorAll('body *')]
-        .filter((el) => el.getBoundingClientRect().right > innerWidth + 0.5).map((el) => `${el.tagName}.${el.className}`));
+      const sticking = () => [...document.querySelectorAll('body *')]
+        .filter((el) => el.getBoundingClientRect().right > innerWidth + 0.5).map((el) => `${el.tagName}.${el.className}`);
+      // the canvases follow the new size a frame or two later (ResizeObserver)
+      await page.waitForFunction(`innerWidth === 800 && (${sticking})().length === 0`, undefined, { timeout: 2000 }).catch(() => undefined);
+      const out = await page.evaluate(sticking);
       expect(out).toEqual([]);
       await expect(page.getByRole('tab', { name: 'TikZ' }).isVisible()).resolves.toBe(true);
     } finally {
