@@ -24,17 +24,31 @@ export interface Picture {
   originSet: boolean;
   /** Guide points from a `%pspictures-guides` line, for the next spline. */
   pendingGuides: [number, number, number, number] | null;
+  /** Whether the curves after the last `\longpath` were warned that `\newpath` discards it. */
+  joinWarned?: boolean;
+}
+
+/**
+ * A curve that starts with the package's `lineto` after `\longpath` (a spline, a line, an
+ * arrow's shaft) while `\newpath` still means `newpath`: the newpath discards the subpath, and
+ * dvips's PostScript stops with nocurrentpoint. We draw the curve on its own, and say so once.
+ */
+function warnJoin(r: Reader, pic: Picture, cmd: string, i: number): void {
+  if (!r.state.connect || !r.state.newpath || pic.joinWarned) return;
+  pic.joinWarned = true;
+  r.warn(`\\${cmd} after \\longpath starts with \\newpath, which discards the path \\longpath began: in TeX its lineto has no current point (a PostScript error); put \\subpaths or \\let\\newpath=\\relax before \\longpath`, i);
 }
 
 /** Reads one command whose name ended at `j` (spaces after it skipped); returns where to go on. */
 export type Handler = (r: Reader, pic: Picture, i: number, j: number) => number;
 
 function pointList(kind: 'spline' | 'cspline' | 'dspline'): Handler {
-  return (r, _pic, i, j) => {
+  return (r, pic, i, j) => {
     const { nums, ok, next } = r.readNumbers(j, kind);
     if (!ok) return next;
     const min = kind === 'dspline' ? 4 : 3;
     if (!countOk(r, kind, nums, min, i)) return next;
+    warnJoin(r, pic, kind, i);
     if (kind === 'dspline') {
       const m = nums.length;
       r.addItem({
@@ -70,9 +84,12 @@ function exactly(r: Reader, cmd: string, nums: number[], count: number, at: numb
 
 function polyline(closed: boolean): Handler {
   const cmd = closed ? 'PScline' : 'PSline';
-  return (r, _pic, i, j) => {
+  return (r, pic, i, j) => {
     const { nums, ok, next } = r.readNumbers(j, cmd);
-    if (ok && countOk(r, cmd, nums, 2, i)) r.addItem({ type: 'polyline', closed, points: nums });
+    if (ok && countOk(r, cmd, nums, 2, i)) {
+      warnJoin(r, pic, cmd, i);
+      r.addItem({ type: 'polyline', closed, points: nums });
+    }
     return next;
   };
 }
@@ -164,12 +181,13 @@ export const PICTURE_COMMANDS: Readonly<Record<string, Handler>> = {
     else r.addItem({ type: 'arc', x: c.nums[0], y: c.nums[1], r: c.nums[2], start: a.nums[0], end: a.nums[1] });
     return c.next;
   },
-  PSarrow(r, _pic, i, j) {
+  PSarrow(r, pic, i, j) {
     const { nums, ok, next } = r.readNumbers(j, 'PSarrow');
     if (!ok || !exactly(r, 'PSarrow', nums, 4, i, 'x1 y1 x2 y2')) return next;
     if (nums[0] === nums[2] && nums[1] === nums[3]) {
       r.error('\\PSarrow: the two points must differ (the direction of the arrowhead is undefined)', i);
     } else {
+      warnJoin(r, pic, 'PSarrow', i);
       r.addItem({ type: 'arrow', points: [nums[0], nums[1], nums[2], nums[3]] });
     }
     return next;
@@ -191,9 +209,10 @@ export const PICTURE_COMMANDS: Readonly<Record<string, Handler>> = {
     }
     return next;
   },
-  longpath(r, _pic, i, j) {
+  longpath(r, pic, i, j) {
     const { nums, ok, next } = r.readNumbers(j, 'longpath', 'point');
     if (!ok || !exactly(r, 'longpath', nums, 2, i, 'x y')) return next;
+    pic.joinWarned = false;
     r.addItem({ type: 'longpath', x: nums[0], y: nums[1] });
     r.state = { ...r.state, connect: true };
     return next;

@@ -52,6 +52,7 @@ const CASES: Case[] = [
   { name: 'a non-breaking space between commands', src: `${P}\\PSline{0 0 1 1}\u00a0\\PSline{0 0 1 1}\\endPSpicture`, severity: 'warning', message: /^text "\u00a0" \(U\+00A0 is a NO-BREAK SPACE; write a plain space\) in the picture is not a picture command; ignored$/, line: 1, column: 39, items: 2 },
   { name: 'a no-break space in a dimension', src: '\\PSunit=1cm \\PSpicture{6\\PSunit}{2\u00a0\\PSunit}\\endPSpicture', severity: 'error', message: /^\\PSpicture: expected a unit \(pt, .*\): U\+00A0 is a NO-BREAK SPACE; write a plain space$/, line: 1, column: 35 },
   { name: 'a Unicode minus in a dimension', src: `${P}\\setPSlinewidth{\u22121pt}\\endPSpicture`, severity: 'error', message: /^\\setPSlinewidth: expected a number: \u2212 is U\+2212 MINUS SIGN/, line: 1, column: 39 },
+  { name: '\\longpath without \\subpaths', src: `${P}\\longpath{0 0}\\PSline{1 0 1 1}\\PSline{1 1 2 2}\\endPSpicture`, severity: 'warning', message: /^\\PSline after \\longpath starts with \\newpath, which discards the path \\longpath began: in TeX its lineto has no current point \(a PostScript error\); put \\subpaths or \\let\\newpath=\\relax before \\longpath$/, line: 1, column: 37, items: 3 },
   { name: 'a nested \\PSpicture', src: `${P}\n\\PSpicture{1pt}{1pt}\\endPSpicture`, severity: 'error', message: /\\PSpicture inside a picture/, line: 2, column: 1, figures: 1 },
 ];
 
@@ -79,6 +80,14 @@ describe('bad input: a diagnostic at its position, and the rest still read', () 
     expect(bom).toMatchObject({ line: 1, column: 23, offset: 23 });
     const crlf = parse(`\uFEFF${P}\r\n\t\\spline{0 0 1}\r\n\\endPSpicture\r\n`).diagnostics[0];
     expect(crlf).toMatchObject({ line: 2, column: 2 });
+  });
+
+  it('\\longpath: one warning until the next \\longpath, none after \\subpaths or \\let\\newpath=\\relax', () => {
+    const warned = (src: string) => parse(`${P}${src}\\endPSpicture`).diagnostics.filter((d) => /after \\longpath/.test(d.message)).length;
+    expect(warned('\\longpath{0 0}\\spline{1 0 1 1 2 2}\\PSarrow{0 0 1 1}\\longpath{0 0}\\PScline{1 0 1 1}')).toBe(2);
+    expect(warned('\\subpaths\\longpath{0 0}\\PSline{1 0 1 1}\\spline{1 1 2 2 3 3}\\PS{stroke}')).toBe(0);
+    expect(warned('\\let\\newpath=\\relax\\longpath{0 0}\\PSline{1 0 1 1}')).toBe(0);
+    expect(warned('\\longpath{0 0}\\PScircle{1 1 1}\\shortpaths\\PSline{1 0 1 1}')).toBe(0); // arc starts on its own; \\shortpaths ends it
   });
 
   it('a refused \\setdash leaves the dashes as they were', () => {

@@ -29,7 +29,8 @@ describe('token soup', () => {
         figures++;
         expect(validateFigure(f), s).toEqual([]);
         const again = parse(write(f));
-        expect(again.diagnostics, s).toEqual([]);
+        // (the one warning the TeX of a valid figure can earn: curves joined after \longpath with \newpath on)
+        expect(again.diagnostics.filter((d) => !/ after \\longpath starts with \\newpath/.test(d.message)), s).toEqual([]);
         expect(again.figures[0], s).toEqual(f);
       }
     }

@@ -8,7 +8,9 @@ function roundTrip(seed: number, decimals: number, precision?: number) {
   expect(validateFigure(f)).toEqual([]);
   const tex = write(f, precision === undefined ? {} : { precision });
   const r = parse(tex);
-  expect(r.diagnostics).toEqual([]);
+  // a random figure may join curves after \longpath while \newpath is on: a valid Figure whose
+  // TeX dvips cannot run, which the reader says (the only diagnostic allowed here)
+  expect(r.diagnostics.filter((d) => !/ after \\longpath starts with \\newpath/.test(d.message))).toEqual([]);
   expect(r.figures).toHaveLength(1);
   expect(r.figures[0]).toEqual(f);
   expect(write(r.figures[0], precision === undefined ? {} : { precision })).toBe(tex);
