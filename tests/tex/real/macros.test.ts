@@ -186,6 +186,13 @@ describe.skipIf(!HAVE)('pspictures.sty in real TeX', () => {
     expect(norm(code)).toMatch(/setlinewidth 1\.0 1\.0 translate newpath 0\.0 0\.0 moveto 1\.0 1\.0 lineto stroke$/);
   });
 
+  it('\\llcoords in a group: the translation is PostScript state, so the next \\llcoords moves from it', async () => {
+    // {\llcoords{1 1}}\llcoords{2 2}: translate by -1 -1, then by -1 -1 more (to 2 2), not -2 -2
+    const [code] = await compile('tex', '{\\PSpicture{4bp}{3bp}{\\llcoords{1 1}\\PSline{1 1 2 2}}\\llcoords{2 2}\\PSline{2 2 3 3}\\RTX{\\vrule}{2 2}\\endPSpicture}');
+    const translates = [...norm(code).matchAll(/(-?[\d.]+) (-?[\d.]+) translate/g)].map((m) => [Number(m[1]), Number(m[2])]);
+    expect(translates).toEqual([[-1, -1], [-1, -1]]);
+  });
+
   it('subpaths: \\longpath joins the curves with lineto into one path', async () => {
     const [code] = await compile('tex', `{\\PSpicture{4bp}{3bp}\\subpaths\\PS{newpath}\\longpath{0.5 0.5}\\PSline{1 0.5 3.5 0.5}
 \\spline{3.5 1 2 2.5 0.5 1}\\PScline{1 2 2 2 2 3}\\shortpaths\\PScline{1.5 1 2.5 1 2 1.8}
