@@ -155,8 +155,9 @@ const editActions: Action[] = [
     perform: (ed, a) => {
       const { item, patch } = a as { item: number; patch: Partial<Item> | Partial<LabelItem> };
       if (!ed.figure.items[item]) return;
-      if ('text' in patch && typeof patch.text === 'string') ed.lastLabelText = patch.text;
-      applyTyped(ed, updateItem(ed.figure, item, (i) => ({ ...i, ...patch }) as Item));
+      // the next label starts with this text only once it is taken (a refused one is not)
+      if (applyTyped(ed, updateItem(ed.figure, item, (i) => ({ ...i, ...patch }) as Item)) && 'text' in patch &&
+          typeof patch.text === 'string') ed.lastLabelText = patch.text;
     } },
   { name: 'picture', label: 'Picture size, unit and origin', group: 'Edit',
     perform: (ed, patch) => {

@@ -102,6 +102,20 @@ describe('shape tools', () => {
     expect((ed.figure.items[0] as LabelItem).text).toBe('$x$');
   });
 
+  it('label: a refused text (an open % comment) is not what the next label starts with', () => {
+    const { ed } = makeEditor(newFigure());
+    key(ed, 't');
+    click(ed, 2, 2);
+    ed.dispatch('item.set', { item: 0, patch: { text: '50% off' } });
+    expect(ed.ui.message).toMatch(/^Not applied: /);
+    expect((ed.figure.items[0] as LabelItem).text).toBe('$x$');
+    click(ed, 4, 4);
+    expect((ed.figure.items[1] as LabelItem).text).toBe('$x$');
+    ed.dispatch('item.set', { item: 1, patch: { text: '50\\% off' } });
+    click(ed, 6, 6);
+    expect((ed.figure.items[2] as LabelItem).text).toBe('50\\% off');
+  });
+
   it('marks: clicks in a row make one \\PSmark list; Enter starts a new one', () => {
     const { ed } = makeEditor(newFigure());
     key(ed, 'm');
