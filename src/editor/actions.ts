@@ -12,6 +12,7 @@ import type { KeyInput } from './tools/tool.js';
 import { newFigure } from './lib.js';
 import { validateFigure } from '../figure/validate.js';
 import { sineExample } from './example.js';
+import { BackendLoading } from './io.js';
 
 /** A user command: what buttons, shortcuts and menus dispatch. */
 export interface Action {
@@ -98,6 +99,17 @@ function applyTyped(ed: Editor, f: Figure): boolean {
   if (!p) { ed.setFigure(f); return true; }
   ed.setMessage(`Not applied: ${p.message}`);
   return false;
+}
+
+/** The export text, or null (said in the status line) while its back end is still loading. */
+function exportOrSay(ed: Editor): string | null {
+  try {
+    return ed.exportText();
+  } catch (e) {
+    if (!(e instanceof BackendLoading)) throw e;
+    ed.setMessage('The exporter is still loading; try again in a moment');
+    return null;
+  }
 }
 
 /** Apply a style patch to the selection, or to the style of new items when nothing is selected. */
@@ -206,13 +218,17 @@ const fileActions: Action[] = [
   { name: 'import', label: 'Import', keys: 'Ctrl+O', group: 'File', perform: (ed) => ed.host.openImport(), keyTest: (k) => mod(k) && k.key.toLowerCase() === 'o' },
   { name: 'share', label: 'Share link', group: 'File', perform: (ed) => ed.host.share() },
   { name: 'copy', label: 'Copy', keys: 'Ctrl+Shift+C', group: 'File',
-    perform: (ed) => { ed.host.copyText(ed.exportText()); ed.setMessage('Copied to the clipboard'); },
+    perform: (ed) => {
+      const text = exportOrSay(ed);
+      if (text !== null) { ed.host.copyText(text); ed.setMessage('Copied to the clipboard'); }
+    },
     keyTest: (k) => mod(k) && !!k.shiftKey && k.key.toLowerCase() === 'c' },
   { name: 'download', label: 'Download', keys: 'Ctrl+S', group: 'File',
     perform: (ed) => {
       const f = EXPORT_FORMATS.find((x) => x.id === ed.ui.exportFormat)!;
       const name = ed.ui.exportFormat === 'tikz' ? 'figure-tikz' : 'figure';
-      ed.host.download(`${name}.${f.ext}`, ed.exportText(), f.mime);
+      const text = exportOrSay(ed);
+      if (text !== null) ed.host.download(`${name}.${f.ext}`, text, f.mime);
     },
     keyTest: (k) => mod(k) && k.key.toLowerCase() === 's' },
   { name: 'format', label: 'Export format', group: 'File',

@@ -6,8 +6,39 @@ import type { Figure } from '../figure/types.js';
 import type { Scene } from '../figure/scene.js';
 import { parse, write } from '../tex/index.js';
 import type { Diagnostic } from '../tex/index.js';
-import { exportScene } from '../export/index.js';
+import { toSVG } from '../export/svg.js';
+import type { ExportOptions } from '../export/options.js';
 import type { ExportFormat } from './state.js';
+
+type Backend = (scene: Scene, options: ExportOptions) => string;
+
+/**
+ * The PostScript, EPS and TikZ back ends are a chunk of their own (about 3 KB gzipped), not in
+ * the page's first download: the page starts loading it once it has painted (main.ts), so it
+ * is there long before anyone opens those tabs. TeX and SVG are always at hand.
+ */
+const lazy: Partial<Record<'ps' | 'eps' | 'tikz', Backend>> = {};
+let loading: Promise<void> | null = null;
+
+/** Loads the PostScript, EPS and TikZ back ends (once; later calls share the first load). */
+export function loadBackends(): Promise<void> {
+  loading ??= Promise.all([import('../export/postscript.js'), import('../export/tikz.js')]).then(([ps, tikz]) => {
+    lazy.ps = ps.toPostScript;
+    lazy.eps = ps.toEPS;
+    lazy.tikz = tikz.toTikZ;
+  }, (e: unknown) => {
+    loading = null; // a failed fetch (offline) may be tried again
+    throw e;
+  });
+  return loading;
+}
+
+/** Thrown by `exportText` while the back end of its format is still being fetched. */
+export class BackendLoading extends Error {
+  constructor(readonly done: Promise<void>) {
+    super('the exporter is still loading; try again in a moment');
+  }
+}
 
 export type { Diagnostic };
 
@@ -45,7 +76,14 @@ let cache: { figure: Figure; format: ExportFormat; precision: number; text: stri
 /** The export text of a figure (the TeX writer for `tex`, a back end of the Scene otherwise). */
 export function exportText(figure: Figure, scene: Scene, format: ExportFormat, precision: number): string {
   if (cache && cache.figure === figure && cache.format === format && cache.precision === precision) return cache.text;
-  const text = format === 'tex' ? write(figure, { precision }) : exportScene(scene, format, { precision });
+  let text: string;
+  if (format === 'tex') text = write(figure, { precision });
+  else if (format === 'svg') text = toSVG(scene, { precision });
+  else {
+    const backend = lazy[format];
+    if (!backend) throw new BackendLoading(loadBackends());
+    text = backend(scene, { precision });
+  }
   cache = { figure, format, precision, text };
   return text;
 }

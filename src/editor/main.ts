@@ -11,6 +11,7 @@ import { CanvasView } from './view/canvas-view.js';
 import { Toolbar } from './ui/toolbar.js';
 import { Inspector } from './ui/inspector.js';
 import { ExportPanel } from './ui/export-panel.js';
+import { loadBackends } from './io.js';
 import { StatusLine } from './ui/status.js';
 import { helpDialog, ImportDialog } from './ui/dialogs.js';
 import { examplesMenu } from './ui/examples.js';
@@ -200,6 +201,8 @@ function start(): void {
   view.frame();
   syncChrome();
   document.documentElement.dataset.ready = 'true';
+  // the PostScript, EPS and TikZ exporters come after the first paint (their own small chunk)
+  setTimeout(() => { loadBackends().catch(() => { /* said when a tab needs them */ }); }, 0);
 }
 
 start();

@@ -254,16 +254,20 @@ const { tmpdir } = await import('node:os');
 const out = mkdtempSync(join(tmpdir(), 'pspictures-size-'));
 const { build } = await import('vite');
 await build({ configFile: new URL('../../vite.config.ts', import.meta.url).pathname, logLevel: 'silent', build: { outDir: out, emptyOutDir: true } });
-let js = 0, css = 0, html = 0, raw = 0;
+// What the page downloads before its first paint (index.html and what it references), and the
+// chunks it fetches after (the PostScript, EPS and TikZ exporters) counted apart.
+const indexHtml = readFileSync(join(out, 'index.html'), 'utf8');
+let js = 0, css = 0, html = 0, raw = 0, later = 0;
 const walk = (d: string) => {
   for (const name of readdirSync(d)) {
     const p = join(d, name);
     if (statSync(p).isDirectory()) { walk(p); continue; }
     const body = readFileSync(p);
     const gz = gzipSync(body, { level: 9 }).length;
-    if (name.endsWith('.js')) { js += gz; raw += body.length; } else if (name.endsWith('.css')) css += gz; else if (name.endsWith('.html')) html += gz;
+    if (name.endsWith('.js') && !indexHtml.includes(name)) later += gz;
+    else if (name.endsWith('.js')) { js += gz; raw += body.length; } else if (name.endsWith('.css')) css += gz; else if (name.endsWith('.html')) html += gz;
   }
 };
 walk(out);
 rmSync(out, { recursive: true, force: true });
-console.log(`Bundle gzipped: JS ${(js / 1024).toFixed(1)} KB (${(raw / 1024).toFixed(1)} KB raw), CSS ${(css / 1024).toFixed(1)} KB, HTML ${(html / 1024).toFixed(1)} KB; total ${((js + css + html) / 1024).toFixed(1)} KB (target < 60 KB; pspictures.sty is a separate download)`);
+console.log(`Bundle gzipped, before first paint: JS ${(js / 1024).toFixed(1)} KB (${(raw / 1024).toFixed(1)} KB raw), CSS ${(css / 1024).toFixed(1)} KB, HTML ${(html / 1024).toFixed(1)} KB; total ${((js + css + html) / 1024).toFixed(1)} KB (target < 60 KB); fetched after the first paint: ${(later / 1024).toFixed(1)} KB (PostScript, EPS and TikZ exporters); pspictures.sty and the examples' TeX are separate downloads on demand`);

@@ -64,6 +64,13 @@ describe.skipIf(!run)('editor in Chromium', () => {
     for (const name of ['PSpicture TeX', 'PostScript', 'EPS', 'SVG', 'TikZ']) {
       expect(await page.getByRole('tab', { name, exact: true }).count(), name).toBe(1);
     }
+    // PostScript, EPS and TikZ come in a chunk fetched after the first paint: their tabs show them
+    const starts: [string, RegExp][] = [['EPS', /^%!PS-Adobe-3\.0 EPSF-3\.0/], ['TikZ', /\\begin\{tikzpicture\}/], ['PostScript', /curveto/], ['SVG', /<svg /]];
+    for (const [name, re] of starts) {
+      await page.getByRole('tab', { name, exact: true }).click();
+      expect(await exportText(page), name).toMatch(re);
+    }
+    await page.getByRole('tab', { name: 'PSpicture TeX', exact: true }).click();
     // The curve passes through its points: dark pixels there; the paper between is white.
     const img = decodePng(await page.screenshot());
     const p = await splinePoints(page);

@@ -3,6 +3,11 @@ import { Editor } from '../../src/editor/editor.js';
 import { headlessHost } from '../../src/editor/host.js';
 import type { Figure } from '../../src/figure/types.js';
 import type { PointerInput } from '../../src/editor/tools/tool.js';
+import { loadBackends } from '../../src/editor/io.js';
+
+// The page fetches the PostScript, EPS and TikZ exporters after its first paint; the headless
+// editor of the tests has them from the start (tests/editor/io.test.ts covers the wait).
+await loadBackends();
 
 export type TestHost = ReturnType<typeof headlessHost>;
 

@@ -7,6 +7,7 @@ import type { Editor } from '../editor.js';
 import { EXPORT_FORMATS } from '../state.js';
 import type { ExportFormat } from '../state.js';
 import { h } from './dom.js';
+import { BackendLoading } from '../io.js';
 
 /** Milliseconds the edits must pause before the export text is recomputed. */
 export const EXPORT_DELAY = 120;
@@ -95,6 +96,13 @@ export class ExportPanel {
       this.info.textContent = ed.scene.warnings.length ? `${ed.scene.warnings.length} warning(s): ${ed.scene.warnings[0].message}` : '';
     } catch (e) {
       text = '';
+      if (e instanceof BackendLoading) {
+        // shown again (not cached as current) once the back end is there
+        this.info.textContent = 'Loading the exporter\u2026';
+        e.done.then(() => { this.shownFor = null; this.recompute(); }, () => { this.info.textContent = 'Cannot export: the exporter could not be loaded (offline?); try again'; });
+        this.text.value = '';
+        return;
+      }
       this.info.textContent = `Cannot export: ${(e as Error).message}`;
     }
     this.updates++;
