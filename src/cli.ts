@@ -32,8 +32,9 @@ Reads PSpicture TeX (a whole document or a snippet) and writes one picture in FO
 
 Options:
   --to FORMAT        output format: ${EXPORT_FORMATS.join(', ')} (required)
-  -o, --output OUT   write to OUT instead of standard output; with several pictures and no
-                     --picture, writes one file per picture: OUT-1.ext, OUT-2.ext, ...
+  -o, --output OUT   write to OUT instead of standard output (- is standard output); with
+                     several pictures and no --picture, writes one file per picture:
+                     OUT-1.ext, OUT-2.ext, ...
   --picture K        convert the K-th picture of the input (counting from 1)
   --precision N      decimals of the printed numbers, 0 to 20 (default 5)
   --scale S          size factor for eps, svg and tikz (default 1)
@@ -142,7 +143,11 @@ function convert(argv: string[]): number {
   const scale = o.has('scale') ? num(parseDecimal(o.get('scale') as string, 'scale', 0, true)) : 1;
   const margin = o.has('margin') ? num(parseDecimal(o.get('margin') as string, 'margin', 0, false)) : 0;
   const picture = o.has('picture') ? num(parseInteger(o.get('picture') as string, 'picture', 1, 1e9)) : null;
-  const output = o.get('output') as string | undefined;
+  // -o - is standard output, as the input - is standard input
+  const output = o.get('output') === '-' ? undefined : (o.get('output') as string | undefined);
+  for (const opt of ['scale', 'margin']) {
+    if (o.has(opt) && (format === 'tex' || format === 'ps')) err(`pspictures: warning: --${opt} applies to eps, svg and tikz, not to --to ${format}; ignored\n`);
+  }
 
   const { name, text } = readInput(a.positionals[0]);
   const { figures, diagnostics } = parse(text);

@@ -99,6 +99,19 @@ describe('pspictures convert', () => {
     expect(readFileSync(join(work, 'out.tikz'), 'utf8')).toBe(exportFigure(figure(), 'tikz'));
   });
 
+  it('-o - writes to standard output; --scale and --margin for tex or ps are ignored with a warning', () => {
+    const r = pspictures(['convert', 'one.tex', '--to', 'svg', '-o', '-']);
+    expect(r.status).toBe(0);
+    expect(r.stdout).toBe(exportFigure(figure(), 'svg'));
+    expect(existsSync(join(work, '-'))).toBe(false);
+    const t = pspictures(['convert', 'one.tex', '--to', 'tex', '--scale', '2', '--margin', '1']);
+    expect(t.status).toBe(0);
+    expect(t.stdout).toBe(exportFigure(figure(), 'tex'));
+    expect(t.stderr).toBe('pspictures: warning: --scale applies to eps, svg and tikz, not to --to tex; ignored\n' +
+      'pspictures: warning: --margin applies to eps, svg and tikz, not to --to tex; ignored\n');
+    expect(pspictures(['convert', 'one.tex', '--to', 'eps', '--scale', '2']).stderr).toBe('');
+  });
+
   it('reads standard input from -', () => {
     const r = pspictures(['convert', '-', '--to', 'eps'], ONE);
     expect(r.status).toBe(0);
