@@ -231,18 +231,7 @@ function writeNumber(buf: Uint8Array, len: number, x: number, scale: number, inv
     const digits = ip < 1000 ? 3 : ip < 10000 ? 4 : ip < 100000 ? 5 : ip < 1000000 ? 6 : ip < 10000000 ? 7 : ip < 100000000 ? 8 : ip < 1000000000 ? 9 : 10;
     len = writePairs(buf, len + digits, digits, ip);
   }
-  if (f !== 0) {
-    let digits = precision;
-    let q = (f / 10) | 0;
-    while (f - q * 10 === 0) {
-      f = q;
-      q = (f / 10) | 0;
-      digits--;
-    }
-    buf[len++] = 46;
-    len = writePairs(buf, len + digits, digits, f);
-  }
-  return len;
+  return f === 0 ? len : writeFraction(buf, len, f, precision);
 }
 
 /**
@@ -275,16 +264,21 @@ function writeLarge(buf: Uint8Array, len: number, x: number, s: number, scale: n
     v = q;
   }
   len += digits;
-  if (f !== 0) {
-    let places = precision;
-    let q = (f / 10) | 0;
-    while (f - q * 10 === 0) {
-      f = q;
-      q = (f / 10) | 0;
-      places--;
-    }
-    buf[len++] = 46;
-    len = writePairs(buf, len + places, places, f);
+  return f === 0 ? len : writeFraction(buf, len, f, precision);
+}
+
+/**
+ * Writes `.` and the fraction f (0 < f < 10^precision, an int32: the digits after the point)
+ * with its trailing zeros dropped; returns the new length.
+ */
+function writeFraction(buf: Uint8Array, len: number, f: number, precision: number): number {
+  let places = precision;
+  let q = (f / 10) | 0;
+  while (f - q * 10 === 0) {
+    f = q;
+    q = (f / 10) | 0;
+    places--;
   }
-  return len;
+  buf[len++] = 46;
+  return writePairs(buf, len + places, places, f);
 }
