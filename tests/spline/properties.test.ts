@@ -13,6 +13,17 @@ function near(p: [number, number], q: [number, number], scale: number, tol: numb
 }
 const norm = (p: [number, number]) => Math.hypot(p[0], p[1]);
 
+/** spline()'s largest difference from the dense reference solve, relative to the largest coordinate. */
+function referenceError(input: number[], kind: SplineKind, param: Param): number {
+  const { data } = spline(input, { kind, parameterization: param });
+  const ref = referenceSpline(input, kind, param);
+  expect(data.length).toBe(ref.length);
+  const scale = Math.max(...ref.map(Math.abs));
+  let worst = 0;
+  for (let i = 0; i < ref.length; i++) worst = Math.max(worst, Math.abs(data[i] - ref[i]) / scale);
+  return worst;
+}
+
 describe.each(KINDS)('%s spline, property tests', (kind) => {
   describe.each(PARAMS)('%s knots', (param) => {
     it(`passes through every point, is C1 and C2 in the knot parameter, meets its end conditions (${CASES} seeded cases)`, () => {
@@ -82,11 +93,7 @@ describe.each(KINDS)('%s spline, property tests', (kind) => {
       for (let c = 0; c < 200; c++) {
         const n = 2 + Math.floor(rand() * 16) + (kind === 'directed' ? 2 : 0);
         const input = randomPoints(rand, n, 1 + 10 * rand(), 5 * rand());
-        const { data } = spline(input, { kind, parameterization: param });
-        const ref = referenceSpline(input, kind, param);
-        expect(data.length).toBe(ref.length);
-        const scale = Math.max(...ref.map(Math.abs));
-        for (let i = 0; i < ref.length; i++) worst = Math.max(worst, Math.abs(data[i] - ref[i]) / scale);
+        worst = Math.max(worst, referenceError(input, kind, param));
       }
       expect(worst).toBeLessThan(1e-12);
     });
@@ -96,11 +103,7 @@ describe.each(KINDS)('%s spline, property tests', (kind) => {
       let worst = 0;
       for (const n of [150 + Math.floor(rand() * 20), 301, 420]) {
         const input = randomPoints(rand, n + (kind === 'directed' ? 2 : 0), 1 + 10 * rand(), 5 * rand());
-        const { data } = spline(input, { kind, parameterization: param });
-        const ref = referenceSpline(input, kind, param);
-        expect(data.length).toBe(ref.length);
-        const scale = Math.max(...ref.map(Math.abs));
-        for (let i = 0; i < ref.length; i++) worst = Math.max(worst, Math.abs(data[i] - ref[i]) / scale);
+        worst = Math.max(worst, referenceError(input, kind, param));
       }
       expect(worst).toBeLessThan(1e-12);
     });
