@@ -21,20 +21,8 @@ import type { ImportResult } from './io.js';
 import type { ExportFormat } from './state.js';
 import type { EditorHost } from './host.js';
 import { headlessHost } from './host.js';
-import { ScenePatch } from './scene-patch.js';
+import { changedItem, ScenePatch } from './scene-patch.js';
 import { handleCount } from './items.js';
-
-/** The one item in which `b` differs from `a` (the rest of the figure the same), else -1. */
-function changedItem(a: Figure, b: Figure): number {
-  if (a.items.length !== b.items.length || a.unit !== b.unit || a.origin !== b.origin || a.width !== b.width || a.height !== b.height) return -1;
-  let found = -1;
-  for (let i = 0; i < a.items.length; i++) {
-    if (a.items[i] === b.items[i]) continue;
-    if (found >= 0) return -1;
-    found = i;
-  }
-  return found;
-}
 
 /** Options of `new Editor()`: the figure to open, the page's host, the viewport size. */
 export interface EditorOptions {

@@ -15,7 +15,7 @@
  * moved, and only the marks of the points that moved are made anew. Anything else returns
  * null and the caller resolves the whole figure.
  */
-import { solveClosed, solveDirected, solveNatural, solveParabolic, splineDataLength } from '../spline/index.js';
+import { solveClosed, solveDirected, solveNatural, solveParabolic, splineDataLength, SPLINE_COORDINATE_LIMIT } from '../spline/index.js';
 import type { Parameterization, SplineKind } from '../spline/index.js';
 import { Verb } from '../figure/scene.js';
 import type { Scene, SceneElement, ScenePath } from '../figure/scene.js';
@@ -26,8 +26,20 @@ import { psMark, texMark, TEX_MARK_SIDE } from '../figure/resolve-shapes.js';
 type Solver = (coords: Float64Array, out: Float64Array, parameterization: Parameterization) => number;
 const SOLVERS: Record<SplineKind, Solver> = { natural: solveNatural, closed: solveClosed, directed: solveDirected, parabolic: solveParabolic };
 
-/** The checks of `spline()` that the low-level solvers leave to their caller. */
-const LIMIT = 1e150;
+/**
+ * The one item in which `b` differs from `a` (the picture and every other item the same
+ * objects), else -1. @internal
+ */
+export function changedItem(a: Figure, b: Figure): number {
+  if (a.items.length !== b.items.length || a.unit !== b.unit || a.origin !== b.origin || a.width !== b.width || a.height !== b.height) return -1;
+  let found = -1;
+  for (let i = 0; i < a.items.length; i++) {
+    if (a.items[i] === b.items[i]) continue;
+    if (found >= 0) return -1;
+    found = i;
+  }
+  return found;
+}
 
 /** One dragged spline item, re-solved into reused buffers. @internal */
 export class ScenePatch {
@@ -91,9 +103,7 @@ export class ScenePatch {
    */
   apply(figure: Figure): Scene | null {
     const base = this.base, i = this.index;
-    if (figure.items.length !== base.items.length || figure.unit !== base.unit || figure.origin !== base.origin ||
-      figure.width !== base.width || figure.height !== base.height) return null;
-    for (let k = 0; k < figure.items.length; k++) if (k !== i && figure.items[k] !== base.items[k]) return null;
+    if (changedItem(base, figure) !== i) return null;
     const item = figure.items[i], was = base.items[i] as SplineItem;
     if (item.type !== 'spline' || item.kind !== was.kind || item.parameterization !== was.parameterization || item.style !== was.style ||
       item.origin !== was.origin || item.points.length !== was.points.length || !item.guides !== !was.guides) return null;
@@ -123,7 +133,9 @@ export class ScenePatch {
     if (k !== input.length) return false;
     for (let j = 0; j < k; j++) {
       const v = input[j];
-      if (!(Math.abs(v) <= LIMIT)) return false; // NaN, an infinity or a huge number: resolve() reports it
+      // spline()'s check, which the low-level solvers leave to their caller: NaN, an infinity or
+      // a huge number is for resolve() to report
+      if (!(Math.abs(v) <= SPLINE_COORDINATE_LIMIT)) return false;
     }
     SOLVERS[item.kind](input, this.out, item.parameterization);
     return true;
