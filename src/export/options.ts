@@ -2,6 +2,7 @@
  * Options shared by the back ends, and the few numbers they must agree on.
  */
 import type { Scene, SceneLabel } from '../figure/scene.js';
+import { checkPrecision, formatNumber } from '../figure/number.js';
 
 /** Options of every back end; each field has a default. */
 export interface ExportOptions {
@@ -24,12 +25,16 @@ export function stylePrecision(precision: number): number {
   return Math.max(precision, 5);
 }
 
+/** `formatNumber` at the `stylePrecision` of `precision`, for the numbers that are not coordinates. @internal */
+export function styleFormat(precision: number): (x: number) => string {
+  const p = stylePrecision(precision);
+  return (x) => formatNumber(x, p);
+}
+
 /** @internal the options with defaults, checked */
 export function resolveOptions(options: ExportOptions | undefined, who: string): Required<ExportOptions> {
   const { precision = 5, scale = 1, margin = 0 } = options ?? {};
-  if (!Number.isInteger(precision) || precision < 0 || precision > 20) {
-    throw new RangeError(`${who}: options.precision must be an integer from 0 to 20, got ${precision}`);
-  }
+  checkPrecision(precision, `${who}: options.precision`);
   if (!(Number.isFinite(scale) && scale > 0)) throw new RangeError(`${who}: options.scale must be a positive number, got ${scale}`);
   if (!(Number.isFinite(margin) && margin >= 0)) throw new RangeError(`${who}: options.margin must be a number >= 0, got ${margin}`);
   return { precision, scale, margin };

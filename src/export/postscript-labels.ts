@@ -6,15 +6,14 @@
  */
 import type { Scene } from '../figure/scene.js';
 import type { TextBuffer } from '../figure/text-buffer.js';
-import { anchorFraction, labelBaselineShift, labelFontSize, stylePrecision } from './options.js';
-import { formatNumber } from '../figure/number.js';
+import { anchorFraction, labelBaselineShift, labelFontSize, styleFormat } from './options.js';
 
 /** Writes the fonts, the `pslabel` procedure and one call per label (nothing without labels). */
 export function writeEpsLabels(scene: Scene, b: TextBuffer): void {
   const labels = scene.elements.filter((e) => e.type === 'label');
   if (labels.length === 0) return;
   const fs = labelFontSize(scene);
-  const f = (x: number) => formatNumber(x, stylePrecision(b.precision));
+  const f = styleFormat(b.precision);
   b.ascii('% labels: plain-text renderings of the TeX in Times-Roman and Symbol\n');
   b.ascii('10 dict begin\n');
   b.ascii('/Times-Roman findfont dup length dict begin\n');

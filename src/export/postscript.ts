@@ -6,8 +6,7 @@
 import { Verb } from '../figure/scene.js';
 import type { Scene, ScenePath, SceneStroke } from '../figure/scene.js';
 import { TextBuffer } from '../figure/text-buffer.js';
-import { capacityFor, checkScene, resolveOptions, stylePrecision, type ExportOptions } from './options.js';
-import { formatNumber } from '../figure/number.js';
+import { capacityFor, checkScene, resolveOptions, stylePrecision, styleFormat, type ExportOptions } from './options.js';
 import { writeEpsLabels } from './postscript-labels.js';
 
 /**
@@ -46,8 +45,8 @@ export function toEPS(scene: Scene, options?: ExportOptions & { title?: string }
   const title = (options?.title ?? 'PSpicture').replace(/[\r\n]+/g, ' ');
   b.ascii('%!PS-Adobe-3.0 EPSF-3.0\n');
   b.ascii(`%%BoundingBox: 0 0 ${Math.ceil(w - 1e-9)} ${Math.ceil(h - 1e-9)}\n`);
-  const fine = stylePrecision(precision);
-  b.ascii(`%%HiResBoundingBox: 0 0 ${formatNumber(w, fine)} ${formatNumber(h, fine)}\n`);
+  const fine = styleFormat(precision);
+  b.ascii(`%%HiResBoundingBox: 0 0 ${fine(w)} ${fine(h)}\n`);
   b.ascii('%%Creator: pspictures\n%%Title: ').text(title).ascii('\n');
   // ISOLatin1Encoding, used to show the labels, is LanguageLevel 2.
   const labels = scene.elements.some((e) => e.type === 'label');
@@ -65,7 +64,7 @@ export function toEPS(scene: Scene, options?: ExportOptions & { title?: string }
 
 /** `U U scale` and the translate that puts the box's lower-left corner (less the margin) at 0 0. */
 function writeSetup(scene: Scene, b: TextBuffer, scale: number, margin: number): void {
-  const f = (x: number) => formatNumber(x, stylePrecision(b.precision));
+  const f = styleFormat(b.precision);
   const s = scene.unitBp * scale;
   if (s !== 1) b.ascii(`${f(s)} ${f(s)} scale\n`);
   const tx = margin - scene.box.x;
@@ -78,7 +77,7 @@ function writeBody(scene: Scene, b: TextBuffer, labelComments: boolean): void {
   let width = NaN;
   let dash = '[] 0';
   let gray = 0;
-  const f = (x: number) => formatNumber(x, stylePrecision(b.precision));
+  const f = styleFormat(b.precision);
   const setGray = (g: number) => {
     if (g !== gray) b.ascii(f(g)).ascii(' setgray\n');
     gray = g;

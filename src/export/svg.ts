@@ -5,8 +5,7 @@
  */
 import type { Scene, ScenePath } from '../figure/scene.js';
 import { TextBuffer } from '../figure/text-buffer.js';
-import { capacityFor, checkScene, labelBaselineShift, labelFontSize, resolveOptions, stylePrecision, type ExportOptions } from './options.js';
-import { formatNumber } from '../figure/number.js';
+import { capacityFor, checkScene, labelBaselineShift, labelFontSize, resolveOptions, styleFormat, type ExportOptions } from './options.js';
 import { writeSvgPathData } from './svg-path.js';
 
 /** Options of `toSVG`. */
@@ -33,7 +32,7 @@ export function toSVG(scene: Scene, options?: SVGOptions): string {
   const w = box.width + 2 * margin;
   const h = box.height + 2 * margin;
   const s = scene.unitBp * scale;
-  const f = (x: number) => formatNumber(x, stylePrecision(precision));
+  const f = styleFormat(precision);
   b.ascii('<?xml version="1.0" encoding="UTF-8"?>\n');
   b.ascii(`<svg xmlns="http://www.w3.org/2000/svg" version="1.1" width="${f(w * s)}pt" height="${f(h * s)}`);
   // The viewBox is the picture box (plus margin) seen through the y flip of the drawing group.
@@ -74,7 +73,7 @@ function writePath(p: ScenePath, b: TextBuffer): void {
     if (p.fill.rule === 'evenodd') b.ascii('" fill-rule="evenodd');
   } else b.ascii('none');
   if (p.stroke) {
-    const f = (x: number) => formatNumber(x, stylePrecision(b.precision));
+    const f = styleFormat(b.precision);
     b.ascii('" stroke="').ascii(grayColor(p.stroke.gray)).ascii('" stroke-width="').ascii(f(p.stroke.width));
     if (p.stroke.dash && p.stroke.dash.length > 0) {
       b.ascii('" stroke-dasharray="');
@@ -89,7 +88,7 @@ function writeLabels(scene: Scene, b: TextBuffer): void {
   const labels = scene.elements.filter((e) => e.type === 'label');
   if (labels.length === 0) return;
   const fs = labelFontSize(scene);
-  const f = (x: number) => formatNumber(x, stylePrecision(b.precision));
+  const f = styleFormat(b.precision);
   b.ascii('<g font-family="Times, \'Times New Roman\', serif" font-size="').ascii(f(fs)).ascii('" fill="#000000">\n');
   for (const l of labels) {
     // Outside the flipped group: y is negated; SVG's rotate() turns clockwise on screen.

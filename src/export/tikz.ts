@@ -7,8 +7,7 @@ import { Verb } from '../figure/scene.js';
 import type { Scene, ScenePath, SceneLabel } from '../figure/scene.js';
 import { labelBody } from '../figure/resolve-labels.js';
 import { TextBuffer } from '../figure/text-buffer.js';
-import { arcSweep, capacityFor, checkScene, resolveOptions, stylePrecision, type ExportOptions } from './options.js';
-import { formatNumber } from '../figure/number.js';
+import { arcSweep, capacityFor, checkScene, resolveOptions, styleFormat, type ExportOptions } from './options.js';
 
 const DEG = Math.PI / 180;
 
@@ -25,7 +24,7 @@ export function toTikZ(scene: Scene, options?: ExportOptions): string {
   const s = scene.unitBp * scale;
   const { box } = scene;
   b.ascii('% pspictures: TikZ of a PSpicture (needs \\usepackage{tikz}); 1 unit = \\PSunit\n');
-  const f = (x: number) => formatNumber(x, stylePrecision(precision));
+  const f = styleFormat(precision);
   b.ascii(`\\begin{tikzpicture}[x=${f(s)}bp,y=${f(s)}bp,line cap=butt,line join=miter,miter limit=10]\n`);
   const grays = new Map<number, string>();
   for (const e of scene.elements) {
@@ -51,7 +50,7 @@ export function toTikZ(scene: Scene, options?: ExportOptions): string {
 }
 
 function writePath(p: ScenePath, b: TextBuffer, s: number, color: (g: number) => string): void {
-  const f = (x: number) => formatNumber(x, stylePrecision(b.precision));
+  const f = styleFormat(b.precision);
   b.ascii('\\path[');
   if (p.fill) {
     b.ascii('fill=').ascii(color(p.fill.gray));

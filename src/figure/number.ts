@@ -48,10 +48,10 @@ export function formatNumber(x: number, precision = 5): string {
 export const POW10: readonly number[] = Array.from({ length: 23 }, (_, i) => Number('1e' + i));
 const ZEROS: readonly string[] = Array.from({ length: 23 }, (_, i) => '0'.repeat(i));
 
-/** @internal Throws a RangeError unless `precision` is an integer from 0 to 20. */
-export function checkPrecision(precision: number): void {
+/** @internal Throws a RangeError unless `precision` is an integer from 0 to 20 (`name` says whose). */
+export function checkPrecision(precision: number, name = 'formatNumber: precision'): void {
   if (!Number.isInteger(precision) || precision < 0 || precision > 20) {
-    throw new RangeError(`formatNumber: precision must be an integer from 0 to 20, got ${precision}`);
+    throw new RangeError(`${name} must be an integer from 0 to 20, got ${precision}`);
   }
 }
 
