@@ -26,6 +26,12 @@ export interface Picture {
   pendingGuides: [number, number, number, number] | null;
   /** Whether the curves after the last `\longpath` were warned that `\newpath` discards it. */
   joinWarned?: boolean;
+  /**
+   * PostScript state of the picture's one special, which a `}` does not undo (as `origin`):
+   * the width drawn with (`\setPSlinewidth` writes `setlinewidth`) and the dash (`\setdash`).
+   */
+  penWidth: Dimen;
+  dash: Dimen | null;
 }
 
 /**
@@ -125,12 +131,12 @@ function label(align: LabelItem['align'], cmd: string): Handler {
   };
 }
 
-function dimenSetter(cmd: string, apply: (r: Reader, d: Dimen, raw: { value: number; unit: string }, at: number) => void): Handler {
-  return (r, _pic, i, j) => {
+function dimenSetter(cmd: string, apply: (r: Reader, pic: Picture, d: Dimen, raw: { value: number; unit: string }, at: number) => void): Handler {
+  return (r, pic, i, j) => {
     const g = r.readGroup(j, cmd, 'dimen');
     if (typeof g === 'number') return g;
     const d = r.dimenIn(g.start, g.end, cmd);
-    if (d) apply(r, d, rawDimen(r.src.slice(g.start, g.end)), i);
+    if (d) apply(r, pic, d, rawDimen(r.src.slice(g.start, g.end)), i);
     return g.next;
   };
 }
@@ -220,19 +226,23 @@ export const PICTURE_COMMANDS: Readonly<Record<string, Handler>> = {
   putPSmarks: set({ marks: 'ps' }),
   putTeXmarks: set({ marks: 'tex' }),
   nomarks: set({ marks: 'none' }),
-  nodashes: set({ dash: null }),
+  nodashes(_r, pic, _i, j) {
+    pic.dash = null;
+    return j;
+  },
   subpaths: set({ newpath: false, stroke: false, fill: null }),
   shortpaths: set({ connect: false }),
   normalpaths: set({ newpath: true, stroke: true, fill: null, connect: false }),
-  setPSlinewidth: dimenSetter('setPSlinewidth', (r, d) => {
-    r.state = { ...r.state, lineWidth: d, penWidth: d };
+  setPSlinewidth: dimenSetter('setPSlinewidth', (r, pic, d) => {
+    r.state = { ...r.state, lineWidth: d };
+    pic.penWidth = d;
   }),
-  setdash: dimenSetter('setdash', (r, d, _raw, at) => {
+  setdash: dimenSetter('setdash', (r, pic, d, _raw, at) => {
     // `[d d] 0 setdash` with d = 0 or d < 0 is a PostScript rangecheck: the page would not print
     if (!(d.value > 0)) r.error(`\\setdash: the dash length must be positive, got ${formatDimen(d)}; the dashes stay as they were`, at);
-    else r.state = { ...r.state, dash: d };
+    else pic.dash = d;
   }),
-  setPSarrowheadlength: dimenSetter('setPSarrowheadlength', (r, d, raw) => {
+  setPSarrowheadlength: dimenSetter('setPSarrowheadlength', (r, _pic, d, raw) => {
     // "As a default, the length of the arrow head is equal to 10 times the \PSlinewidth":
     // the writer returns to the default with exactly this, so it reads back as the default
     const isDefault = raw.value === 10 && raw.unit === '\\PSlinewidth';

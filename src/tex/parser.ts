@@ -28,15 +28,9 @@ export interface ParseResult {
 /** The state TeX groups save and restore. Replaced, never mutated, so a group saves a pointer. */
 export interface ReaderState {
   unit: Dimen;
-  /** The register `\PSlinewidth` (TeX: a group restores it). */
+  /** The register `\PSlinewidth` (TeX: a group restores it; the drawn width is `Picture.penWidth`). */
   lineWidth: Dimen;
-  /**
-   * The width the picture's PostScript draws with: `\setPSlinewidth` emits `setlinewidth`, which
-   * a `}` inside the picture does not undo (nor `\setdash`'s `setdash`: `dash` is kept likewise).
-   */
-  penWidth: Dimen;
   markRadius: Dimen;
-  dash: Dimen | null;
   marks: MarkStyle;
   arrowheadLength: Dimen | null;
   fill: number | null;
@@ -56,9 +50,7 @@ const OUTSIDE = new Set([
 const INITIAL: ReaderState = {
   unit: { value: 1, unit: 'bp' },
   lineWidth: { value: 0.5, unit: 'pt' },
-  penWidth: { value: 0.5, unit: 'pt' },
   markRadius: { value: 1, unit: 'pt' },
-  dash: null,
   marks: 'none',
   arrowheadLength: null,
   fill: null,
@@ -144,12 +136,7 @@ export class Reader extends Scanner {
     if (this.stack.length === 0) {
       (this.pic ? this.error : this.warn).call(this, 'unbalanced }: no { to close', i);
     } else {
-      const inner = this.state;
       this.state = this.stack.pop()!;
-      // a group inside the picture: the PostScript state (line width, dashes) is not TeX's to restore
-      if (this.pic && (inner.penWidth !== this.state.penWidth || inner.dash !== this.state.dash)) {
-        this.state = { ...this.state, penWidth: inner.penWidth, dash: inner.dash };
-      }
     }
     return i + 1;
   }
@@ -272,11 +259,12 @@ export class Reader extends Scanner {
       origin: [0, 0],
       items: [],
     };
-    this.pic = { figure, start: i, base: this.stack.length, outer: this.state, origin: [0, 0], originSet: false, pendingGuides: null };
+    this.pic = { figure, start: i, base: this.stack.length, outer: this.state, origin: [0, 0], originSet: false, pendingGuides: null,
+      penWidth: this.state.lineWidth, dash: null };
     this.stopAtEnd = true;
-    // the PostScript starts fresh (no dash) and \\PSpicture ends \\longpath; marks, the arrowhead
-    // length and the path macros are TeX state and carry over, as in the package
-    this.state = { ...this.state, penWidth: this.state.lineWidth, dash: null, connect: false };
+    // the PostScript starts fresh (no dash, the register's width) and \\PSpicture ends \\longpath;
+    // marks, the arrowhead length and the path macros are TeX state and carry over, as in the package
+    this.state = { ...this.state, connect: false };
     return height.next;
   }
 
@@ -356,7 +344,8 @@ export class Reader extends Scanner {
       else this.state = { ...this.state, unit: d };
     } else if (name === 'PSlinewidth') {
       if (this.pic) this.warn('\\PSlinewidth= inside a picture: read as \\setPSlinewidth (the package itself would change the register but not the drawn width)', i);
-      this.state = this.pic ? { ...this.state, lineWidth: d, penWidth: d } : { ...this.state, lineWidth: d };
+      this.state = { ...this.state, lineWidth: d };
+      if (this.pic) this.pic.penWidth = d;
     } else {
       this.state = { ...this.state, markRadius: d };
     }
@@ -370,11 +359,11 @@ export class Reader extends Scanner {
     const st = this.state;
     // the arrowhead's default length is 10\PSlinewidth, the register, which a } may have set back
     // while the drawn width stayed: then it is that length, given explicitly
-    const arrowhead = st.arrowheadLength ?? (item.type === 'arrow' && !dimenEq(st.penWidth, st.lineWidth)
+    const arrowhead = st.arrowheadLength ?? (item.type === 'arrow' && !dimenEq(pic.penWidth, st.lineWidth)
       ? { value: 10 * st.lineWidth.value, unit: st.lineWidth.unit } : null);
     item.style = {
-      lineWidth: { ...st.penWidth },
-      dash: st.dash && { ...st.dash },
+      lineWidth: { ...pic.penWidth },
+      dash: pic.dash && { ...pic.dash },
       marks: st.marks,
       markRadius: { ...st.markRadius },
       arrowheadLength: arrowhead && { ...arrowhead },
