@@ -2,7 +2,9 @@
  * Options shared by the back ends, and the few numbers they must agree on.
  */
 import type { Scene, SceneLabel } from '../figure/scene.js';
-import { checkPrecision, formatNumber } from '../figure/number.js';
+import { checkPrecision, formatNumber, stylePrecision } from '../figure/number.js';
+
+export { stylePrecision };
 
 /** Options of every back end; each field has a default. */
 export interface ExportOptions {
@@ -12,17 +14,6 @@ export interface ExportOptions {
   scale?: number;
   /** Space added around the picture box, in picture units (EPS, SVG, TikZ); default 0. */
   margin?: number;
-}
-
-/**
- * The decimals of the numbers that are not coordinates: the picture's scale and size, bounding
- * boxes, line widths, dashes, grays, font sizes. `precision` rounds the coordinates; rounding
- * these too would rescale the whole drawing (`28 28 scale` for 1cm at precision 0), crop it, or
- * give lines of width 0. At least 5 (the default precision), more when `precision` is higher.
- * @internal
- */
-export function stylePrecision(precision: number): number {
-  return Math.max(precision, 5);
 }
 
 /** `formatNumber` at the `stylePrecision` of `precision`, for the numbers that are not coordinates. @internal */

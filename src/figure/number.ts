@@ -48,6 +48,18 @@ export function formatNumber(x: number, precision = 5): string {
 export const POW10: readonly number[] = Array.from({ length: 23 }, (_, i) => Number('1e' + i));
 const ZEROS: readonly string[] = Array.from({ length: 23 }, (_, i) => '0'.repeat(i));
 
+/**
+ * The decimals of the numbers that are not coordinates, in the TeX writer and every back end:
+ * the picture's scale and size, bounding boxes, line widths, dashes, grays, font sizes.
+ * `precision` rounds the coordinates; rounding these too would rescale the whole drawing
+ * (`28 28 scale` for 1cm at precision 0), crop it, make `0.5pt` lines `1pt` or of width 0, or a
+ * 0.8 gray fill white. At least 5 (the default precision), more when `precision` is higher.
+ * @internal
+ */
+export function stylePrecision(precision: number): number {
+  return Math.max(precision, 5);
+}
+
 /** @internal Throws a RangeError unless `precision` is an integer from 0 to 20 (`name` says whose). */
 export function checkPrecision(precision: number, name = 'formatNumber: precision'): void {
   if (!Number.isInteger(precision) || precision < 0 || precision > 20) {

@@ -4,7 +4,7 @@
  * same figure. Deterministic; the state commands are written only where the state changes.
  */
 import { formatDimen } from '../figure/dimen.js';
-import { formatNumber } from '../figure/number.js';
+import { formatNumber, stylePrecision } from '../figure/number.js';
 import type { Dimen, Figure, Item, Style } from '../figure/types.js';
 import { assertFigure } from '../figure/validate.js';
 import { BLOCK_GUIDES } from './block.js';
@@ -66,7 +66,7 @@ export function write(figure: Figure, options: WriteOptions = {}): string {
 
   const out: string[] = [];
   const num = (x: number) => formatNumber(x, precision);
-  const dim = (d: Dimen) => formatDimen(d, dimenPrecision(precision));
+  const dim = (d: Dimen) => formatDimen(d, stylePrecision(precision));
   if (header) {
     out.push(`% PSpicture written by pspictures; needs the macros of ${pkg}`);
     out.push(`% (plain TeX: \\input ${pkg}; LaTeX: \\usepackage{${pkg.replace(/\.sty$/, '')}})`);
@@ -101,16 +101,8 @@ export function write(figure: Figure, options: WriteOptions = {}): string {
 }
 
 /** Writes the commands that take the state `st` to `target`, and updates `st`. */
-/**
- * The decimals of dimensions and grays: `precision` rounds coordinates; at 0 it would make
- * `0.5pt` lines `1pt`, a `7.4\PSunit` box `7\PSunit` and a 0.8 gray fill white.
- */
-function dimenPrecision(precision: number): number {
-  return Math.max(precision, 5);
-}
-
 function changeState(out: string[], st: WriterState, target: Style, precision: number): void {
-  const dim = (d: Dimen) => formatDimen(d, dimenPrecision(precision));
+  const dim = (d: Dimen) => formatDimen(d, stylePrecision(precision));
   let widthChanged = false;
   if (!dimenEq(st.lineWidth, target.lineWidth)) {
     out.push(`\\setPSlinewidth{${dim(target.lineWidth)}}`);
@@ -145,7 +137,7 @@ function changeState(out: string[], st: WriterState, target: Style, precision: n
     return;
   }
   if (st.fill !== target.fill || st.stroke !== target.stroke) {
-    out.push(strokeDefinition(target.fill, target.stroke, dimenPrecision(precision)));
+    out.push(strokeDefinition(target.fill, target.stroke, stylePrecision(precision)));
     st.fill = target.fill;
     st.stroke = target.stroke;
   }
