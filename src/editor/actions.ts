@@ -10,7 +10,7 @@ import { EXPORT_FORMATS, TOOL_NAMES } from './state.js';
 import type { ToolName } from './state.js';
 import type { KeyInput } from './tools/tool.js';
 import { newFigure } from './lib.js';
-import { validateFigure } from '../figure/validate.js';
+import { validateFigure, validateStyle } from '../figure/validate.js';
 import { sineExample } from './example.js';
 import { BackendLoading } from './io.js';
 
@@ -97,8 +97,12 @@ function applyTyped(ed: Editor, f: Figure): boolean {
   const p = validateFigure(f)[0]
     ?? (f.width.value < 0 || f.height.value < 0 ? { message: 'the picture size must not be negative' } : undefined);
   if (!p) { ed.setFigure(f); return true; }
-  ed.setMessage(`Not applied: ${p.message}`);
+  notApplied(ed, p.message);
   return false;
+}
+
+function notApplied(ed: Editor, why: string): void {
+  ed.setMessage(`Not applied: ${why}`);
 }
 
 /** The export text, or null (said in the status line) while its back end is still loading. */
@@ -115,10 +119,12 @@ function exportOrSay(ed: Editor): string | null {
 /** Apply a style patch to the selection, or to the style of new items when nothing is selected. */
 function applyStyle(ed: Editor, patch: Partial<Style>): void {
   const items = selectedItems(ed.ui.selection);
-  const next = items.length ? setStyle(ed.figure, items, patch) : { ...ed.figure, items: [{ type: 'marks', mark: 'ps', points: [0, 0], style: { ...ed.ui.style, ...patch } } as Item] };
-  if (validateFigure(next).length) { applyTyped(ed, next); return; }
-  ed.set({ style: { ...ed.ui.style, ...patch } }, { chrome: true });
-  if (items.length) ed.setFigure(next);
+  const style = { ...ed.ui.style, ...patch };
+  const next = items.length ? setStyle(ed.figure, items, patch) : null;
+  const problem = next ? validateFigure(next)[0] : validateStyle(style, ed.figure.unit)[0];
+  if (problem) { notApplied(ed, problem.message); return; }
+  ed.set({ style }, { chrome: true });
+  if (next) ed.setFigure(next);
 }
 
 const editActions: Action[] = [

@@ -148,6 +148,16 @@ function checkItem(it: Record<string, unknown>, p: string, add: Add): void {
   }
 }
 
+/**
+ * The problems of a Style alone (paths start with `style`), as `validateFigure` finds them in an
+ * item of a figure whose `\PSunit` is `unit`: for the style of items not drawn yet. @internal
+ */
+export function validateStyle(style: unknown, unit: { value: number; unit: string }): Problem[] {
+  const out: Problem[] = [];
+  checkStyle(style, 'style', (path, message) => out.push({ path, message }), unit.unit !== 'PSunit' ? unit : undefined);
+  return out;
+}
+
 function checkStyle(s: unknown, p: string, add: Add, unit?: { value: number; unit: string }): void {
   if (!isObject(s)) return add(p, `must be a style object, got ${describe(s)}`);
   checkDimen(s.lineWidth, `${p}.lineWidth`, add, true, unit);

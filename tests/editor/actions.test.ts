@@ -76,6 +76,17 @@ describe('actions', () => {
     expect((ed.figure.items[2] as SplineItem).points.slice(0, 2)).toEqual([0, 0]);
   });
 
+  it('a style for new items that TeX cannot take is refused with a message, the style kept', () => {
+    const { ed } = makeEditor(sineExample());
+    ed.select({ items: [], handles: [] });
+    const style = ed.ui.style;
+    ed.dispatch('style', { lineWidth: { value: 1e9, unit: 'pt' } });
+    expect(ed.ui.message).toMatch(/^Not applied: is too large for TeX/);
+    expect(ed.ui.style).toBe(style);
+    ed.dispatch('style', { lineWidth: { value: 2, unit: 'pt' } });
+    expect(ed.ui.style.lineWidth).toEqual({ value: 2, unit: 'pt' });
+  });
+
   it('typed numbers the package cannot take are refused with a message, the figure kept valid', () => {
     const { ed } = makeEditor(sineExample());
     const before = ed.figure;
