@@ -157,6 +157,13 @@ function start(): void {
   addEventListener('keyup', (e) => editor.keyUp({ key: e.key, code: e.code }));
   addEventListener('blur', () => editor.keyUp({ key: ' ', code: 'Space' }));
 
+  // A dropped or pasted text: its picture is imported; with errors or several pictures the
+  // Import dialog shows them (and the picker).
+  const importText = (text: string) => {
+    const r = editor.importTeX(text);
+    if (!r.figure || r.count > 1) (importDialog ??= new ImportDialog(editor)).open(text, r.diagnostics, r.count);
+  };
+
   // Drop a .tex file anywhere on the page.
   addEventListener('dragover', (e) => { e.preventDefault(); document.body.classList.add('dropping'); });
   addEventListener('dragleave', (e) => { if (!e.relatedTarget) document.body.classList.remove('dropping'); });
@@ -166,8 +173,7 @@ function start(): void {
     const file = e.dataTransfer?.files?.[0];
     const text = file ? await file.text() : e.dataTransfer?.getData('text/plain');
     if (!text) return;
-    const r = editor.importTeX(text);
-    if (!r.figure || r.count > 1) (importDialog ??= new ImportDialog(editor)).open(text, r.diagnostics, r.count);
+    importText(text);
   });
 
   // Paste TeX into the export panel, or anywhere outside a text field: its picture is imported.
@@ -176,8 +182,7 @@ function start(): void {
     const text = e.clipboardData?.getData('text/plain') ?? '';
     if (!/\\PSpicture/.test(text)) return;
     e.preventDefault();
-    const r = editor.importTeX(text);
-    if (!r.figure || r.count > 1) (importDialog ??= new ImportDialog(editor)).open(text, r.diagnostics, r.count);
+    importText(text);
   });
 
   // The empty state, on the canvas itself.

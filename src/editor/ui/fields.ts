@@ -13,12 +13,18 @@ const nextId = () => `f${++uid}`;
 
 const fmt = (v: number) => String(Number(v.toFixed(6)) + 0);
 
+/** A typed number: NaN for an empty field (Number('') would be 0) or anything not a finite number. */
+export function typedNumber(s: string): number {
+  const v = s.trim() === '' ? NaN : Number(s);
+  return Number.isFinite(v) ? v : NaN;
+}
+
 export function numberField(label: string, get: () => number, set: (v: number) => void, opts: { step?: number; min?: number; max?: number } = {}): Field {
   const id = nextId();
   const input = h('input', { id, type: 'number', step: opts.step ?? 'any', min: opts.min ?? null, max: opts.max ?? null, class: 'num' });
   input.addEventListener('change', () => {
-    const v = Number(input.value);
-    if (input.value.trim() !== '' && Number.isFinite(v)) set(v);
+    const v = typedNumber(input.value);
+    if (!Number.isNaN(v)) set(v);
     input.value = fmt(get()); // what was taken: a refused value (empty, out of range) reverts
   });
   const refresh = () => { if (document.activeElement !== input) input.value = fmt(get()); };
@@ -44,8 +50,8 @@ export function dimenField(label: string, get: () => Dimen, set: (d: Dimen) => v
   const input = h('input', { id, type: 'number', step: 'any', class: 'num' });
   const sel = h('select', { 'aria-label': `${label} unit` }, ...units.map((u) => h('option', { value: u }, u === 'PSunit' ? '\\PSunit' : u)));
   const fire = () => {
-    const v = Number(input.value);
-    if (input.value.trim() !== '' && Number.isFinite(v)) set({ value: v, unit: sel.value as DimenUnit });
+    const v = typedNumber(input.value);
+    if (!Number.isNaN(v)) set({ value: v, unit: sel.value as DimenUnit });
     // what was taken: a refused value (empty, zero, too large for TeX) reverts
     const d = get();
     input.value = fmt(d.value);

@@ -6,6 +6,7 @@
 import type { Editor } from '../editor.js';
 import { GUIDE0, GUIDE1, handleCount, handlePos, handlesOf, itemOffset } from '../items.js';
 import { h } from './dom.js';
+import { typedNumber } from './fields.js';
 
 const ROW = 28;
 const VISIBLE = 9;
@@ -51,9 +52,8 @@ export class PointsTable {
       const y = h('input', { type: 'number', step: 'any', class: 'num', 'aria-label': `Point ${this.label(hn)} y` });
       const set = () => {
         const hk = this.hs[k];
-        // An emptied cell is no number (Number('') would be 0); a refused value reverts.
-        const num = (s: string) => (s.trim() === '' ? NaN : Number(s));
-        this.ed.dispatch('point.set', { item: this.item, h: hk, x: num(x.value), y: num(y.value) });
+        // An emptied cell is no number; a refused value reverts.
+        this.ed.dispatch('point.set', { item: this.item, h: hk, x: typedNumber(x.value), y: typedNumber(y.value) });
         this.refresh(true);
       };
       x.addEventListener('change', set);
