@@ -16,8 +16,7 @@ export interface OptionSpec {
 
 /** The arguments read, or what was wrong with them. */
 export type ParsedArgs =
-  | { ok: true; positionals: string[]; options: Map<string, string | true> }
-  | { ok: false; error: string };
+  { ok: true; positionals: string[]; options: Map<string, string | true> } | { ok: false; error: string };
 
 /**
  * Reads `argv` (without the command name) against the options of a command.

@@ -115,8 +115,9 @@ function printDiagnostics(name: string, diagnostics: Diagnostic[]): number {
 function check(argv: string[]): number {
   const a = parseArgs(argv, CHECK_OPTIONS);
   if (!a.ok) usage(a.error, CHECK_HELP);
-  if (a.options.has('help')) return out(CHECK_HELP), 0;
-  if (a.positionals.length !== 1) usage(a.positionals.length ? 'check takes one FILE' : 'check needs a FILE (or - for stdin)', CHECK_HELP);
+  if (a.options.has('help')) return (out(CHECK_HELP), 0);
+  if (a.positionals.length !== 1)
+    usage(a.positionals.length ? 'check takes one FILE' : 'check needs a FILE (or - for stdin)', CHECK_HELP);
   const { name, text } = readInput(a.positionals[0]);
   const { figures, diagnostics } = parse(text);
   const errors = printDiagnostics(name, diagnostics);
@@ -130,8 +131,14 @@ function convert(argv: string[]): number {
   const a = parseArgs(argv, CONVERT_OPTIONS);
   if (!a.ok) usage(a.error, CONVERT_HELP);
   const o = a.options;
-  if (o.has('help')) return out(CONVERT_HELP), 0;
-  if (a.positionals.length !== 1) usage(a.positionals.length ? `convert takes one FILE, got ${a.positionals.length}` : 'convert needs a FILE (or - for stdin)', CONVERT_HELP);
+  if (o.has('help')) return (out(CONVERT_HELP), 0);
+  if (a.positionals.length !== 1)
+    usage(
+      a.positionals.length
+        ? `convert takes one FILE, got ${a.positionals.length}`
+        : 'convert needs a FILE (or - for stdin)',
+      CONVERT_HELP,
+    );
   const to = o.get('to');
   if (to === undefined) usage(`convert needs --to ${EXPORT_FORMATS.join('|')}`, CONVERT_HELP);
   if (!(EXPORT_FORMATS as readonly string[]).includes(to as string)) {
@@ -146,7 +153,8 @@ function convert(argv: string[]): number {
   // -o - is standard output, as the input - is standard input
   const output = o.get('output') === '-' ? undefined : (o.get('output') as string | undefined);
   for (const opt of ['scale', 'margin']) {
-    if (o.has(opt) && (format === 'tex' || format === 'ps')) err(`pspictures: warning: --${opt} applies to eps, svg and tikz, not to --to ${format}; ignored\n`);
+    if (o.has(opt) && (format === 'tex' || format === 'ps'))
+      err(`pspictures: warning: --${opt} applies to eps, svg and tikz, not to --to ${format}; ignored\n`);
   }
 
   const { name, text } = readInput(a.positionals[0]);
@@ -159,7 +167,10 @@ function convert(argv: string[]): number {
   let chosen: number[];
   if (picture !== null) {
     if (picture > figures.length) {
-      usage(`--picture ${picture}: ${name} holds ${figures.length === 1 ? 'one picture' : `${figures.length} pictures`}`, CONVERT_HELP);
+      usage(
+        `--picture ${picture}: ${name} holds ${figures.length === 1 ? 'one picture' : `${figures.length} pictures`}`,
+        CONVERT_HELP,
+      );
     }
     chosen = [picture - 1];
   } else if (figures.length === 1) chosen = [0];
@@ -214,8 +225,8 @@ function numbered(file: string, k: number, ext: string): string {
 function main(argv: string[]): number {
   const [command, ...rest] = argv;
   if (command === undefined) usage('missing command', HELP);
-  if (command === '--help' || command === '-h' || command === 'help') return out(HELP), 0;
-  if (command === '--version' || command === '-V') return out(`pspictures ${version()}\n`), 0;
+  if (command === '--help' || command === '-h' || command === 'help') return (out(HELP), 0);
+  if (command === '--version' || command === '-V') return (out(`pspictures ${version()}\n`), 0);
   if (command === 'convert') return convert(rest);
   if (command === 'check') return check(rest);
   usage(command.startsWith('-') ? `unknown option ${command}` : `unknown command "${command}"`, HELP);

@@ -13,7 +13,14 @@ export { MAX_COORDINATE } from './figure/index.js';
 export { resolve } from './figure/resolve.js';
 export { Verb, VERB_ARITY } from './figure/scene.js';
 export type {
-  Scene, SceneElement, ScenePath, SceneLabel, SceneRaw, SceneStroke, SceneFill, SceneWarning,
+  Scene,
+  SceneElement,
+  ScenePath,
+  SceneLabel,
+  SceneRaw,
+  SceneStroke,
+  SceneFill,
+  SceneWarning,
 } from './figure/scene.js';
 export * from './tex/index.js';
 export * from './export/index.js';

@@ -4,7 +4,16 @@
  */
 import type { Figure, Item, LabelItem, Parameterization, SplineKind, Style } from '../figure/types.js';
 import type { Editor } from './editor.js';
-import { deleteSelection, duplicate, moveSelection, selectedItems, setKind, setParameterization, setStyle, updateItem } from './ops.js';
+import {
+  deleteSelection,
+  duplicate,
+  moveSelection,
+  selectedItems,
+  setKind,
+  setParameterization,
+  setStyle,
+  updateItem,
+} from './ops.js';
 import { setHandle, itemOffset } from './items.js';
 import { EXPORT_FORMATS, TOOL_NAMES } from './state.js';
 import type { ToolName } from './state.js';
@@ -33,11 +42,26 @@ const mod = (k: KeyInput) => !!(k.ctrlKey || k.metaKey);
 const plain = (k: KeyInput, key: string) => !mod(k) && !k.altKey && k.key.toLowerCase() === key;
 
 const TOOL_KEYS: Record<ToolName, string> = {
-  select: 'v', spline: 's', polyline: 'l', polygon: 'p', circle: 'o', arc: 'a', arrow: 'r', label: 't', marks: 'm',
+  select: 'v',
+  spline: 's',
+  polyline: 'l',
+  polygon: 'p',
+  circle: 'o',
+  arc: 'a',
+  arrow: 'r',
+  label: 't',
+  marks: 'm',
 };
 const TOOL_LABELS: Record<ToolName, string> = {
-  select: 'Select', spline: 'Spline', polyline: 'Polyline', polygon: 'Polygon', circle: 'Circle',
-  arc: 'Arc', arrow: 'Arrow', label: 'Label', marks: 'Marks',
+  select: 'Select',
+  spline: 'Spline',
+  polyline: 'Polyline',
+  polygon: 'Polygon',
+  circle: 'Circle',
+  arc: 'Arc',
+  arrow: 'Arrow',
+  label: 'Label',
+  marks: 'Marks',
 };
 
 const toolActions: Action[] = TOOL_NAMES.map((t) => ({
@@ -50,7 +74,12 @@ const toolActions: Action[] = TOOL_NAMES.map((t) => ({
   checked: (ed) => ed.ui.tool === t,
 }));
 
-const KINDS: [SplineKind, string][] = [['natural', 'Natural'], ['closed', 'Closed'], ['directed', 'Directed'], ['parabolic', 'Parabolic']];
+const KINDS: [SplineKind, string][] = [
+  ['natural', 'Natural'],
+  ['closed', 'Closed'],
+  ['directed', 'Directed'],
+  ['parabolic', 'Parabolic'],
+];
 
 /** The selected splines, or none. */
 export function selectedSplines(ed: Editor): number[] {
@@ -94,9 +123,13 @@ const hasSelection = (ed: Editor) => ed.ui.selection.items.length > 0 || ed.ui.s
  * negative size or radius): then say why and leave the figure, and the fields, as they were.
  */
 function applyTyped(ed: Editor, f: Figure): boolean {
-  const p = validateFigure(f)[0]
-    ?? (f.width.value < 0 || f.height.value < 0 ? { message: 'the picture size must not be negative' } : undefined);
-  if (!p) { ed.setFigure(f); return true; }
+  const p =
+    validateFigure(f)[0] ??
+    (f.width.value < 0 || f.height.value < 0 ? { message: 'the picture size must not be negative' } : undefined);
+  if (!p) {
+    ed.setFigure(f);
+    return true;
+  }
   notApplied(ed, p.message);
   return false;
 }
@@ -122,70 +155,160 @@ function applyStyle(ed: Editor, patch: Partial<Style>): void {
   const style = { ...ed.ui.style, ...patch };
   const next = items.length ? setStyle(ed.figure, items, patch) : null;
   const problem = next ? validateFigure(next)[0] : validateStyle(style, ed.figure.unit)[0];
-  if (problem) { notApplied(ed, problem.message); return; }
+  if (problem) {
+    notApplied(ed, problem.message);
+    return;
+  }
   ed.set({ style }, { chrome: true });
   if (next) ed.setFigure(next);
 }
 
 const editActions: Action[] = [
-  { name: 'undo', label: 'Undo', keys: 'Ctrl+Z', group: 'Edit', perform: (ed) => {
+  {
+    name: 'undo',
+    label: 'Undo',
+    keys: 'Ctrl+Z',
+    group: 'Edit',
+    perform: (ed) => {
       // Undo during a drag or a draft drops just that; the marks tool's list is in the document.
       if (!ed.tool.cancel(ed) || ed.ui.tool === 'marks') ed.store.undo();
     },
-    keyTest: (k) => mod(k) && !k.shiftKey && k.key.toLowerCase() === 'z', enabled: (ed) => ed.store.canUndo },
-  { name: 'redo', label: 'Redo', keys: 'Ctrl+Shift+Z', group: 'Edit', perform: (ed) => { ed.store.redo(); },
-    keyTest: (k) => mod(k) && ((k.shiftKey && k.key.toLowerCase() === 'z') || k.key.toLowerCase() === 'y'), enabled: (ed) => ed.store.canRedo },
-  { name: 'delete', label: 'Delete', keys: 'Delete', group: 'Edit', enabled: hasSelection,
+    keyTest: (k) => mod(k) && !k.shiftKey && k.key.toLowerCase() === 'z',
+    enabled: (ed) => ed.store.canUndo,
+  },
+  {
+    name: 'redo',
+    label: 'Redo',
+    keys: 'Ctrl+Shift+Z',
+    group: 'Edit',
+    perform: (ed) => {
+      ed.store.redo();
+    },
+    keyTest: (k) => mod(k) && ((k.shiftKey && k.key.toLowerCase() === 'z') || k.key.toLowerCase() === 'y'),
+    enabled: (ed) => ed.store.canRedo,
+  },
+  {
+    name: 'delete',
+    label: 'Delete',
+    keys: 'Delete',
+    group: 'Edit',
+    enabled: hasSelection,
     perform: (ed) => {
       const r = deleteSelection(ed.figure, ed.ui.selection);
       ed.setFigure(r.figure);
       ed.select(r.selection);
     },
-    keyTest: (k) => !mod(k) && (k.key === 'Delete' || k.key === 'Backspace') },
-  { name: 'selectAll', label: 'Select all', keys: 'Ctrl+A', group: 'Edit',
+    keyTest: (k) => !mod(k) && (k.key === 'Delete' || k.key === 'Backspace'),
+  },
+  {
+    name: 'selectAll',
+    label: 'Select all',
+    keys: 'Ctrl+A',
+    group: 'Edit',
     perform: (ed) => ed.select({ items: ed.figure.items.map((_, i) => i), handles: [] }),
-    keyTest: (k) => mod(k) && k.key.toLowerCase() === 'a' },
-  { name: 'deselect', label: 'Select nothing', keys: 'Escape', group: 'Edit',
-    perform: (ed) => { if (ed.ui.tool !== 'select') ed.setTool('select'); else ed.select({ items: [], handles: [] }); },
-    keyTest: (k) => k.key === 'Escape' },
-  { name: 'duplicate', label: 'Duplicate', keys: 'Ctrl+D', group: 'Edit', enabled: hasSelection,
-    perform: (ed) => { const s = ed.ui.grid.step * 2; const r = duplicate(ed.figure, ed.ui.selection, s, -s); ed.setFigure(r.figure); ed.select(r.selection); },
-    keyTest: (k) => mod(k) && k.key.toLowerCase() === 'd' },
-  { name: 'nudge', label: 'Nudge (Shift: 10 steps)', keys: 'Arrows', group: 'Edit', enabled: hasSelection,
+    keyTest: (k) => mod(k) && k.key.toLowerCase() === 'a',
+  },
+  {
+    name: 'deselect',
+    label: 'Select nothing',
+    keys: 'Escape',
+    group: 'Edit',
+    perform: (ed) => {
+      if (ed.ui.tool !== 'select') ed.setTool('select');
+      else ed.select({ items: [], handles: [] });
+    },
+    keyTest: (k) => k.key === 'Escape',
+  },
+  {
+    name: 'duplicate',
+    label: 'Duplicate',
+    keys: 'Ctrl+D',
+    group: 'Edit',
+    enabled: hasSelection,
+    perform: (ed) => {
+      const s = ed.ui.grid.step * 2;
+      const r = duplicate(ed.figure, ed.ui.selection, s, -s);
+      ed.setFigure(r.figure);
+      ed.select(r.selection);
+    },
+    keyTest: (k) => mod(k) && k.key.toLowerCase() === 'd',
+  },
+  {
+    name: 'nudge',
+    label: 'Nudge (Shift: 10 steps)',
+    keys: 'Arrows',
+    group: 'Edit',
+    enabled: hasSelection,
     perform: (ed, k) => nudge(ed, k as KeyInput),
-    keyTest: (k) => !mod(k) && k.key.startsWith('Arrow') },
+    keyTest: (k) => !mod(k) && k.key.startsWith('Arrow'),
+  },
   { name: 'style', label: 'Set style', group: 'Edit', perform: (ed, patch) => applyStyle(ed, patch as Partial<Style>) },
-  { name: 'parameterization', label: 'Parameterization', group: 'Curve',
+  {
+    name: 'parameterization',
+    label: 'Parameterization',
+    group: 'Curve',
     perform: (ed, p) => {
       const sel = selectedSplines(ed);
       if (!sel.length) ed.set({ parameterization: p as Parameterization }, { chrome: true });
       if (sel.length) ed.setFigure(setParameterization(ed.figure, sel, p as Parameterization));
-    } },
-  { name: 'point.set', label: 'Set a point', group: 'Edit',
+    },
+  },
+  {
+    name: 'point.set',
+    label: 'Set a point',
+    group: 'Edit',
     perform: (ed, a) => {
       const { item, h, x, y } = a as { item: number; h: number; x: number; y: number };
       const it = ed.figure.items[item];
       if (!it || !Number.isFinite(x) || !Number.isFinite(y)) return;
       const [ox, oy] = itemOffset(ed.figure, it);
-      applyTyped(ed, updateItem(ed.figure, item, (i) => setHandle(i, h, x + ox, y + oy)));
-    } },
-  { name: 'item.set', label: 'Change an item', group: 'Edit',
+      applyTyped(
+        ed,
+        updateItem(ed.figure, item, (i) => setHandle(i, h, x + ox, y + oy)),
+      );
+    },
+  },
+  {
+    name: 'item.set',
+    label: 'Change an item',
+    group: 'Edit',
     perform: (ed, a) => {
       const { item, patch } = a as { item: number; patch: Partial<Item> | Partial<LabelItem> };
       if (!ed.figure.items[item]) return;
       // the next label starts with this text only once it is taken (a refused one is not)
-      if (applyTyped(ed, updateItem(ed.figure, item, (i) => ({ ...i, ...patch }) as Item)) && 'text' in patch &&
-          typeof patch.text === 'string') ed.lastLabelText = patch.text;
-    } },
-  { name: 'picture', label: 'Picture size, unit and origin', group: 'Edit',
+      if (
+        applyTyped(
+          ed,
+          updateItem(ed.figure, item, (i) => ({ ...i, ...patch }) as Item),
+        ) &&
+        'text' in patch &&
+        typeof patch.text === 'string'
+      )
+        ed.lastLabelText = patch.text;
+    },
+  },
+  {
+    name: 'picture',
+    label: 'Picture size, unit and origin',
+    group: 'Edit',
     perform: (ed, patch) => {
       const p = patch as Partial<Pick<Figure, 'width' | 'height' | 'unit' | 'origin'>>;
       applyTyped(ed, { ...ed.figure, ...p });
-    } },
+    },
+  },
 ];
 
-const view = (name: string, label: string, keys: string, key: string, field: 'showControlPolygon' | 'showComb'): Action => ({
-  name, label, keys, group: 'View',
+const view = (
+  name: string,
+  label: string,
+  keys: string,
+  key: string,
+  field: 'showControlPolygon' | 'showComb',
+): Action => ({
+  name,
+  label,
+  keys,
+  group: 'View',
   perform: (ed) => ed.set({ [field]: !ed.ui[field] }, { overlay: true, chrome: true }),
   keyTest: (k) => plain(k, key) && !k.shiftKey,
   checked: (ed) => ed.ui[field],
@@ -193,58 +316,161 @@ const view = (name: string, label: string, keys: string, key: string, field: 'sh
 
 const viewActions: Action[] = [
   { name: 'zoomFit', label: 'Fit', keys: 'F', group: 'View', perform: (ed) => ed.fit(), keyTest: (k) => plain(k, 'f') },
-  { name: 'zoomIn', label: 'Zoom in', keys: '+', group: 'View', perform: (ed) => ed.zoomBy(1.25), keyTest: (k) => !mod(k) && (k.key === '+' || k.key === '=') },
-  { name: 'zoomOut', label: 'Zoom out', keys: '-', group: 'View', perform: (ed) => ed.zoomBy(0.8), keyTest: (k) => !mod(k) && k.key === '-' },
-  { name: 'zoomActual', label: 'Actual size', keys: '0', group: 'View',
-    perform: (ed) => ed.zoomBy((ed.scene.unitBp * 96) / 72 / ed.ui.camera.zoom), keyTest: (k) => !mod(k) && k.key === '0' },
-  { name: 'grid', label: 'Show grid', keys: 'G', group: 'View', perform: (ed) => ed.set({ grid: { ...ed.ui.grid, show: !ed.ui.grid.show } }),
-    keyTest: (k) => plain(k, 'g') && !k.shiftKey, checked: (ed) => ed.ui.grid.show },
-  { name: 'snap', label: 'Snap to grid (Alt bypasses)', keys: 'Shift+G', group: 'View', perform: (ed) => ed.set({ grid: { ...ed.ui.grid, snap: !ed.ui.grid.snap } }, { chrome: true }),
-    keyTest: (k) => plain(k, 'g') && !!k.shiftKey, checked: (ed) => ed.ui.grid.snap },
-  { name: 'gridStep', label: 'Grid step', group: 'View',
-    perform: (ed, s) => { const step = Number(s); if (step > 0 && Number.isFinite(step)) ed.set({ grid: { ...ed.ui.grid, step } }); } },
+  {
+    name: 'zoomIn',
+    label: 'Zoom in',
+    keys: '+',
+    group: 'View',
+    perform: (ed) => ed.zoomBy(1.25),
+    keyTest: (k) => !mod(k) && (k.key === '+' || k.key === '='),
+  },
+  {
+    name: 'zoomOut',
+    label: 'Zoom out',
+    keys: '-',
+    group: 'View',
+    perform: (ed) => ed.zoomBy(0.8),
+    keyTest: (k) => !mod(k) && k.key === '-',
+  },
+  {
+    name: 'zoomActual',
+    label: 'Actual size',
+    keys: '0',
+    group: 'View',
+    perform: (ed) => ed.zoomBy((ed.scene.unitBp * 96) / 72 / ed.ui.camera.zoom),
+    keyTest: (k) => !mod(k) && k.key === '0',
+  },
+  {
+    name: 'grid',
+    label: 'Show grid',
+    keys: 'G',
+    group: 'View',
+    perform: (ed) => ed.set({ grid: { ...ed.ui.grid, show: !ed.ui.grid.show } }),
+    keyTest: (k) => plain(k, 'g') && !k.shiftKey,
+    checked: (ed) => ed.ui.grid.show,
+  },
+  {
+    name: 'snap',
+    label: 'Snap to grid (Alt bypasses)',
+    keys: 'Shift+G',
+    group: 'View',
+    perform: (ed) => ed.set({ grid: { ...ed.ui.grid, snap: !ed.ui.grid.snap } }, { chrome: true }),
+    keyTest: (k) => plain(k, 'g') && !!k.shiftKey,
+    checked: (ed) => ed.ui.grid.snap,
+  },
+  {
+    name: 'gridStep',
+    label: 'Grid step',
+    group: 'View',
+    perform: (ed, s) => {
+      const step = Number(s);
+      if (step > 0 && Number.isFinite(step)) ed.set({ grid: { ...ed.ui.grid, step } });
+    },
+  },
   view('controlPolygon', 'Control polygon', 'H', 'h', 'showControlPolygon'),
   view('comb', 'Curvature comb', 'K', 'k', 'showComb'),
 ];
 
 const fileActions: Action[] = [
-  { name: 'new', label: 'New', group: 'File',
+  {
+    name: 'new',
+    label: 'New',
+    group: 'File',
     perform: (ed) => {
-      if (ed.figure.items.length && !ed.host.confirm('Discard the current figure and start a new one? (Undo brings it back.)')) return;
+      if (
+        ed.figure.items.length &&
+        !ed.host.confirm('Discard the current figure and start a new one? (Undo brings it back.)')
+      )
+        return;
       ed.replaceFigure(newFigure());
       ed.setMessage('New figure');
-    } },
-  { name: 'example', label: 'Open an example', group: 'File',
+    },
+  },
+  {
+    name: 'example',
+    label: 'Open an example',
+    group: 'File',
     perform: (ed, a) => {
       const { name, tex } = a as { name: string; tex: string | null };
-      if (ed.figure.items.length && !ed.host.confirm('Replace the current figure with the example? (Undo brings it back.)')) return;
-      if (tex === null) { ed.replaceFigure(sineExample()); ed.setMessage(`Example: ${name}`); }
-      else if (ed.importTeX(tex).figure) ed.setMessage(`Example: ${name}`);
-    } },
-  { name: 'import', label: 'Import', keys: 'Ctrl+O', group: 'File', perform: (ed) => ed.host.openImport(), keyTest: (k) => mod(k) && k.key.toLowerCase() === 'o' },
+      if (
+        ed.figure.items.length &&
+        !ed.host.confirm('Replace the current figure with the example? (Undo brings it back.)')
+      )
+        return;
+      if (tex === null) {
+        ed.replaceFigure(sineExample());
+        ed.setMessage(`Example: ${name}`);
+      } else if (ed.importTeX(tex).figure) ed.setMessage(`Example: ${name}`);
+    },
+  },
+  {
+    name: 'import',
+    label: 'Import',
+    keys: 'Ctrl+O',
+    group: 'File',
+    perform: (ed) => ed.host.openImport(),
+    keyTest: (k) => mod(k) && k.key.toLowerCase() === 'o',
+  },
   { name: 'share', label: 'Share link', group: 'File', perform: (ed) => ed.host.share() },
-  { name: 'copy', label: 'Copy', keys: 'Ctrl+Shift+C', group: 'File',
+  {
+    name: 'copy',
+    label: 'Copy',
+    keys: 'Ctrl+Shift+C',
+    group: 'File',
     perform: (ed) => {
       const text = exportOrSay(ed);
-      if (text !== null) { ed.host.copyText(text); ed.setMessage('Copied to the clipboard'); }
+      if (text !== null) {
+        ed.host.copyText(text);
+        ed.setMessage('Copied to the clipboard');
+      }
     },
-    keyTest: (k) => mod(k) && !!k.shiftKey && k.key.toLowerCase() === 'c' },
-  { name: 'download', label: 'Download', keys: 'Ctrl+S', group: 'File',
+    keyTest: (k) => mod(k) && !!k.shiftKey && k.key.toLowerCase() === 'c',
+  },
+  {
+    name: 'download',
+    label: 'Download',
+    keys: 'Ctrl+S',
+    group: 'File',
     perform: (ed) => {
       const f = EXPORT_FORMATS.find((x) => x.id === ed.ui.exportFormat)!;
       const name = ed.ui.exportFormat === 'tikz' ? 'figure-tikz' : 'figure';
       const text = exportOrSay(ed);
       if (text !== null) ed.host.download(`${name}.${f.ext}`, text, f.mime);
     },
-    keyTest: (k) => mod(k) && k.key.toLowerCase() === 's' },
-  { name: 'format', label: 'Export format', group: 'File',
-    perform: (ed, f) => { if (EXPORT_FORMATS.some((x) => x.id === f)) ed.set({ exportFormat: f as never }, { chrome: true, doc: true }); } },
-  { name: 'precision', label: 'Precision', group: 'File',
-    perform: (ed, p) => { const n = Number(p); if (Number.isInteger(n) && n >= 0 && n <= 10) ed.set({ precision: n }, { chrome: true, doc: true }); } },
-  { name: 'help', label: 'Keyboard shortcuts', keys: '?', group: 'View', perform: (ed) => ed.host.showHelp(), keyTest: (k) => k.key === '?' },
+    keyTest: (k) => mod(k) && k.key.toLowerCase() === 's',
+  },
+  {
+    name: 'format',
+    label: 'Export format',
+    group: 'File',
+    perform: (ed, f) => {
+      if (EXPORT_FORMATS.some((x) => x.id === f)) ed.set({ exportFormat: f as never }, { chrome: true, doc: true });
+    },
+  },
+  {
+    name: 'precision',
+    label: 'Precision',
+    group: 'File',
+    perform: (ed, p) => {
+      const n = Number(p);
+      if (Number.isInteger(n) && n >= 0 && n <= 10) ed.set({ precision: n }, { chrome: true, doc: true });
+    },
+  },
+  {
+    name: 'help',
+    label: 'Keyboard shortcuts',
+    keys: '?',
+    group: 'View',
+    perform: (ed) => ed.host.showHelp(),
+    keyTest: (k) => k.key === '?',
+  },
 ];
 
 /** Every action of the editor, in the order the shortcut list shows them. */
-export const ACTIONS: readonly Action[] = [...toolActions, ...kindActions, ...editActions, ...viewActions, ...fileActions];
-
-
+export const ACTIONS: readonly Action[] = [
+  ...toolActions,
+  ...kindActions,
+  ...editActions,
+  ...viewActions,
+  ...fileActions,
+];

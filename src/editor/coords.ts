@@ -58,10 +58,13 @@ export function fitCamera(
   viewport: { width: number; height: number },
   margin = 40,
 ): Camera {
-  const w = Math.max(box.width, 1e-9), h = Math.max(box.height, 1e-9);
-  const availW = Math.max(viewport.width - 2 * margin, 10), availH = Math.max(viewport.height - 2 * margin, 10);
+  const w = Math.max(box.width, 1e-9),
+    h = Math.max(box.height, 1e-9);
+  const availW = Math.max(viewport.width - 2 * margin, 10),
+    availH = Math.max(viewport.height - 2 * margin, 10);
   const zoom = Math.min(MAX_ZOOM, Math.max(MIN_ZOOM, Math.min(availW / w, availH / h)));
-  const cx = box.x + box.width / 2, cy = box.y + box.height / 2;
+  const cx = box.x + box.width / 2,
+    cy = box.y + box.height / 2;
   return { zoom, x: cx - viewport.width / 2 / zoom, y: cy + viewport.height / 2 / zoom };
 }
 

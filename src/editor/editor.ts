@@ -58,7 +58,10 @@ export class Editor {
   private listeners = new Set<EditorListener>();
   private sceneFor: Figure | null = null;
   private sceneCache: Scene | null = null;
-  private gestures = new ViewGestures(() => this.ui.camera, (c) => this.setCamera(c));
+  private gestures = new ViewGestures(
+    () => this.ui.camera,
+    (c) => this.setCamera(c),
+  );
   private toolPointer: number | null = null;
 
   constructor(opts: EditorOptions = {}) {
@@ -120,21 +123,42 @@ export class Editor {
     const s = this.patch?.apply(f);
     if (s) return s;
     this.patch = null;
-    const from = this.sceneFor, scene = this.sceneCache;
+    const from = this.sceneFor,
+      scene = this.sceneCache;
     if (!from || !scene) return null;
     const i = changedItem(from, f);
     if (i < 0 || i === this.unpatchable) return null;
     this.patch = ScenePatch.prepare(from, scene, i);
-    if (!this.patch) { this.unpatchable = i; return null; }
+    if (!this.patch) {
+      this.unpatchable = i;
+      return null;
+    }
     return this.patch.apply(f);
   }
 
-  setFigure(f: Figure): void { this.store.set(f); }
+  setFigure(f: Figure): void {
+    this.store.set(f);
+  }
   /** Start a drag's transaction (a patch belongs to one drag: see `scene`). */
-  mark(): void { this.endPatch(); this.store.mark(); }
-  commit(): boolean { const c = this.store.commit(); this.endPatch(); this.invalidate({ chrome: true }); return c; }
-  cancelTransaction(): void { this.store.cancel(); this.endPatch(); this.invalidate({ chrome: true, overlay: true }); }
-  private endPatch(): void { this.patch = null; this.unpatchable = -1; }
+  mark(): void {
+    this.endPatch();
+    this.store.mark();
+  }
+  commit(): boolean {
+    const c = this.store.commit();
+    this.endPatch();
+    this.invalidate({ chrome: true });
+    return c;
+  }
+  cancelTransaction(): void {
+    this.store.cancel();
+    this.endPatch();
+    this.invalidate({ chrome: true, overlay: true });
+  }
+  private endPatch(): void {
+    this.patch = null;
+    this.unpatchable = -1;
+  }
 
   /** Replace the whole figure as one undo step (New, Import, a shared link) and fit the view. */
   replaceFigure(f: Figure): void {
@@ -209,7 +233,8 @@ export class Editor {
 
   /** Drop what a change (an Undo) took away: items, and points beyond an item's count or guides it lost. */
   private validateSelection(): void {
-    const items = this.figure.items, n = items.length;
+    const items = this.figure.items,
+      n = items.length;
     const s = this.ui.selection;
     const has = (r: HandleRef) => {
       const it = items[r.item];
@@ -223,8 +248,12 @@ export class Editor {
 
   // ---- geometry helpers for tools --------------------------------------------------------
 
-  toDoc(p: ScreenPoint): DocPoint { return toDoc(this.ui.camera, p); }
-  docToScreen(x: number, y: number): ScreenPoint { return toScreen(this.ui.camera, docPoint(x, y)); }
+  toDoc(p: ScreenPoint): DocPoint {
+    return toDoc(this.ui.camera, p);
+  }
+  docToScreen(x: number, y: number): ScreenPoint {
+    return toScreen(this.ui.camera, docPoint(x, y));
+  }
 
   /** Hit tolerance in document units (fingers get more room than a mouse). */
   tolerance(e?: PointerInput, px = 7): number {
@@ -364,7 +393,12 @@ export class Editor {
     if (r.figure) {
       this.replaceFigure(r.figure);
       this.setMessage(r.count > 1 ? `Imported picture ${picture + 1} of ${r.count}` : 'Imported');
-    } else this.setMessage(r.diagnostics[0] ? `Import failed: line ${r.diagnostics[0].line}: ${r.diagnostics[0].message}` : 'Import failed');
+    } else
+      this.setMessage(
+        r.diagnostics[0]
+          ? `Import failed: line ${r.diagnostics[0].line}: ${r.diagnostics[0].message}`
+          : 'Import failed',
+      );
     return r;
   }
 

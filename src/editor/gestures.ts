@@ -11,7 +11,10 @@ export class ViewGestures {
   private touches = new Map<number, ScreenPoint>();
   private pinch: { dist: number; mid: ScreenPoint } | null = null;
 
-  constructor(private camera: () => Camera, private setCamera: (c: Camera) => void) {}
+  constructor(
+    private camera: () => Camera,
+    private setCamera: (c: Camera) => void,
+  ) {}
 
   /**
    * A press. Returns 'pinch' when it makes a second finger (the tool's work is then cancelled),

@@ -9,12 +9,21 @@ import { handleCoords } from './items.js';
 import type { HandleRef, Selection } from './state.js';
 
 /** Squared distance from (px, py) to the segment (ax, ay)-(bx, by), and the parameter there. */
-export function segmentDistance2(px: number, py: number, ax: number, ay: number, bx: number, by: number): [number, number] {
-  const dx = bx - ax, dy = by - ay;
+export function segmentDistance2(
+  px: number,
+  py: number,
+  ax: number,
+  ay: number,
+  bx: number,
+  by: number,
+): [number, number] {
+  const dx = bx - ax,
+    dy = by - ay;
   const l2 = dx * dx + dy * dy;
   let t = l2 > 0 ? ((px - ax) * dx + (py - ay) * dy) / l2 : 0;
   t = t < 0 ? 0 : t > 1 ? 1 : t;
-  const ex = ax + t * dx - px, ey = ay + t * dy - py;
+  const ex = ax + t * dx - px,
+    ey = ay + t * dy - py;
   return [ex * ex + ey * ey, t];
 }
 
@@ -27,43 +36,74 @@ const CURVE_STEPS = 12;
 export function flattenPath(p: ScenePath): Flat {
   const out: Float64Array[] = [];
   let cur: number[] = [];
-  let sx = 0, sy = 0, x = 0, y = 0, has = false;
-  const flush = () => { if (cur.length >= 4) out.push(Float64Array.from(cur)); cur = []; };
+  let sx = 0,
+    sy = 0,
+    x = 0,
+    y = 0,
+    has = false;
+  const flush = () => {
+    if (cur.length >= 4) out.push(Float64Array.from(cur));
+    cur = [];
+  };
   const c = p.coords;
   let k = 0;
   for (let v = 0; v < p.verbs.length; v++) {
     switch (p.verbs[v]) {
       case Verb.Move:
         flush();
-        x = sx = c[k]; y = sy = c[k + 1]; k += 2; has = true;
+        x = sx = c[k];
+        y = sy = c[k + 1];
+        k += 2;
+        has = true;
         cur.push(x, y);
         break;
       case Verb.Line:
-        if (!has) { cur.push(c[k], c[k + 1]); has = true; }
-        x = c[k]; y = c[k + 1]; k += 2;
+        if (!has) {
+          cur.push(c[k], c[k + 1]);
+          has = true;
+        }
+        x = c[k];
+        y = c[k + 1];
+        k += 2;
         cur.push(x, y);
         break;
       case Verb.Curve: {
-        const x1 = c[k], y1 = c[k + 1], x2 = c[k + 2], y2 = c[k + 3], x3 = c[k + 4], y3 = c[k + 5];
+        const x1 = c[k],
+          y1 = c[k + 1],
+          x2 = c[k + 2],
+          y2 = c[k + 3],
+          x3 = c[k + 4],
+          y3 = c[k + 5];
         k += 6;
-        if (!has) { cur.push(x, y); has = true; }
+        if (!has) {
+          cur.push(x, y);
+          has = true;
+        }
         for (let i = 1; i <= CURVE_STEPS; i++) {
-          const t = i / CURVE_STEPS, u = 1 - t;
-          const a = u * u * u, b = 3 * u * u * t, d = 3 * u * t * t, e = t * t * t;
+          const t = i / CURVE_STEPS,
+            u = 1 - t;
+          const a = u * u * u,
+            b = 3 * u * u * t,
+            d = 3 * u * t * t,
+            e = t * t * t;
           cur.push(a * x + b * x1 + d * x2 + e * x3, a * y + b * y1 + d * y2 + e * y3);
         }
-        x = x3; y = y3;
+        x = x3;
+        y = y3;
         break;
       }
       case Verb.Close:
         cur.push(sx, sy);
-        x = sx; y = sy;
+        x = sx;
+        y = sy;
         flush();
         has = false;
         break;
       case Verb.Arc:
       case Verb.ArcN: {
-        const cx = c[k], cy = c[k + 1], r = c[k + 2];
+        const cx = c[k],
+          cy = c[k + 1],
+          r = c[k + 2];
         const a1 = c[k + 3];
         let a2 = c[k + 4];
         k += 5;
@@ -72,13 +112,18 @@ export function flattenPath(p: ScenePath): Flat {
         const n = Math.max(4, Math.ceil(Math.abs(a2 - a1) / 10));
         for (let i = 0; i <= n; i++) {
           const a = ((a1 + ((a2 - a1) * i) / n) * Math.PI) / 180;
-          const ax = cx + r * Math.cos(a), ay = cy + r * Math.sin(a);
+          const ax = cx + r * Math.cos(a),
+            ay = cy + r * Math.sin(a);
           // Without a current point the arc starts the subpath (as PostScript's arc does).
-          if (i === 0 && !has) { sx = ax; sy = ay; }
+          if (i === 0 && !has) {
+            sx = ax;
+            sy = ay;
+          }
           cur.push(ax, ay);
         }
         has = true;
-        x = cur[cur.length - 2]; y = cur[cur.length - 1];
+        x = cur[cur.length - 2];
+        y = cur[cur.length - 1];
         break;
       }
     }
@@ -91,7 +136,10 @@ const flatCache = new WeakMap<ScenePath, Flat>();
 
 function flatOf(p: ScenePath): Flat {
   let f = flatCache.get(p);
-  if (!f) { f = flattenPath(p); flatCache.set(p, f); }
+  if (!f) {
+    f = flattenPath(p);
+    flatCache.set(p, f);
+  }
   return f;
 }
 
@@ -100,8 +148,11 @@ function inside(flat: Flat, px: number, py: number): boolean {
   for (const poly of flat) {
     const n = poly.length / 2;
     for (let i = 0, j = n - 1; i < n; j = i++) {
-      const xi = poly[2 * i], yi = poly[2 * i + 1], xj = poly[2 * j], yj = poly[2 * j + 1];
-      if ((yi > py) !== (yj > py) && px < ((xj - xi) * (py - yi)) / (yj - yi) + xi) odd = !odd;
+      const xi = poly[2 * i],
+        yi = poly[2 * i + 1],
+        xj = poly[2 * j],
+        yj = poly[2 * j + 1];
+      if (yi > py !== yj > py && px < ((xj - xi) * (py - yi)) / (yj - yi) + xi) odd = !odd;
     }
   }
   return odd;
@@ -158,11 +209,16 @@ export function hitHandle(figure: Figure, sel: Selection, px: number, py: number
     const item = figure.items[i];
     if (!item) continue;
     const { hs, xy } = handleCoords(figure, item);
-    let best = -1, bestD = tol2;
+    let best = -1,
+      bestD = tol2;
     for (let k = 0; k < hs.length; k++) {
-      const dx = xy[2 * k] - px, dy = xy[2 * k + 1] - py;
+      const dx = xy[2 * k] - px,
+        dy = xy[2 * k + 1] - py;
       const d = dx * dx + dy * dy;
-      if (d <= bestD) { bestD = d; best = k; }
+      if (d <= bestD) {
+        bestD = d;
+        best = k;
+      }
     }
     if (best >= 0) return { item: i, h: hs[best] };
   }
@@ -171,12 +227,16 @@ export function hitHandle(figure: Figure, sel: Selection, px: number, py: number
 
 /** All handles inside a document rectangle. */
 export function handlesInRect(figure: Figure, x0: number, y0: number, x1: number, y1: number): HandleRef[] {
-  const lx = Math.min(x0, x1), hx = Math.max(x0, x1), ly = Math.min(y0, y1), hy = Math.max(y0, y1);
+  const lx = Math.min(x0, x1),
+    hx = Math.max(x0, x1),
+    ly = Math.min(y0, y1),
+    hy = Math.max(y0, y1);
   const out: HandleRef[] = [];
   figure.items.forEach((item, i) => {
     const { hs, xy } = handleCoords(figure, item);
     for (let k = 0; k < hs.length; k++) {
-      const x = xy[2 * k], y = xy[2 * k + 1];
+      const x = xy[2 * k],
+        y = xy[2 * k + 1];
       if (x >= lx && x <= hx && y >= ly && y <= hy) out.push({ item: i, h: hs[k] });
     }
   });

@@ -17,18 +17,39 @@ export interface EditorHost {
 }
 
 /** A host for tests: answers `confirm` with `answer` and records every call. */
-export function headlessHost(answer = true): EditorHost & { calls: string[]; copied: string[]; downloads: { filename: string; text: string }[] } {
+export function headlessHost(
+  answer = true,
+): EditorHost & { calls: string[]; copied: string[]; downloads: { filename: string; text: string }[] } {
   const calls: string[] = [];
   const copied: string[] = [];
   const downloads: { filename: string; text: string }[] = [];
   return {
-    calls, copied, downloads,
-    confirm: (m) => { calls.push(`confirm:${m}`); return answer; },
-    copyText: (t) => { calls.push('copy'); copied.push(t); },
-    download: (filename, text) => { calls.push(`download:${filename}`); downloads.push({ filename, text }); },
-    openImport: () => { calls.push('import'); },
-    share: () => { calls.push('share'); },
-    showHelp: () => { calls.push('help'); },
-    editLabel: (i) => { calls.push(`editLabel:${i}`); },
+    calls,
+    copied,
+    downloads,
+    confirm: (m) => {
+      calls.push(`confirm:${m}`);
+      return answer;
+    },
+    copyText: (t) => {
+      calls.push('copy');
+      copied.push(t);
+    },
+    download: (filename, text) => {
+      calls.push(`download:${filename}`);
+      downloads.push({ filename, text });
+    },
+    openImport: () => {
+      calls.push('import');
+    },
+    share: () => {
+      calls.push('share');
+    },
+    showHelp: () => {
+      calls.push('help');
+    },
+    editLabel: (i) => {
+      calls.push(`editLabel:${i}`);
+    },
   };
 }

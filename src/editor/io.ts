@@ -22,14 +22,17 @@ let loading: Promise<void> | null = null;
 
 /** Loads the PostScript, EPS and TikZ back ends (once; later calls share the first load). */
 export function loadBackends(): Promise<void> {
-  loading ??= Promise.all([import('../export/postscript.js'), import('../export/tikz.js')]).then(([ps, tikz]) => {
-    lazy.ps = ps.toPostScript;
-    lazy.eps = ps.toEPS;
-    lazy.tikz = tikz.toTikZ;
-  }, (e: unknown) => {
-    loading = null; // a failed fetch (offline) may be tried again
-    throw e;
-  });
+  loading ??= Promise.all([import('../export/postscript.js'), import('../export/tikz.js')]).then(
+    ([ps, tikz]) => {
+      lazy.ps = ps.toPostScript;
+      lazy.eps = ps.toEPS;
+      lazy.tikz = tikz.toTikZ;
+    },
+    (e: unknown) => {
+      loading = null; // a failed fetch (offline) may be tried again
+      throw e;
+    },
+  );
   return loading;
 }
 
@@ -60,13 +63,24 @@ export function importTeX(source: string, picture = 0): ImportResult {
   try {
     r = parse(source);
   } catch (e) {
-    return { figure: null, diagnostics: [{ severity: 'error', message: (e as Error).message, line: 1, column: 1, offset: 0 }], count: 0 };
+    return {
+      figure: null,
+      diagnostics: [{ severity: 'error', message: (e as Error).message, line: 1, column: 1, offset: 0 }],
+      count: 0,
+    };
   }
   const diagnostics = r.diagnostics;
   const count = r.figures.length;
   if (diagnostics.some((d) => d.severity === 'error')) return { figure: null, diagnostics, count };
   if (!count) {
-    return { figure: null, diagnostics: [...diagnostics, { severity: 'error', message: 'no \\PSpicture ... \\endPSpicture found', line: 1, column: 1, offset: 0 }], count };
+    return {
+      figure: null,
+      diagnostics: [
+        ...diagnostics,
+        { severity: 'error', message: 'no \\PSpicture ... \\endPSpicture found', line: 1, column: 1, offset: 0 },
+      ],
+      count,
+    };
   }
   return { figure: r.figures[Math.min(Math.max(0, picture), count - 1)], diagnostics, count };
 }

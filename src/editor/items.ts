@@ -23,11 +23,16 @@ export function hasPointList(item: Item): item is PointListItem {
 /** Fewest points an item of this kind keeps; deleting more removes the item. */
 export function minPoints(item: Item): number {
   switch (item.type) {
-    case 'spline': return 3;
-    case 'polyline': return 2;
-    case 'arrow': return 2;
-    case 'marks': return 1;
-    default: return 1;
+    case 'spline':
+      return 3;
+    case 'polyline':
+      return 2;
+    case 'arrow':
+      return 2;
+    case 'marks':
+      return 1;
+    default:
+      return 1;
   }
 }
 
@@ -49,25 +54,41 @@ export function handlesOf(item: Item): number[] {
       for (let i = 0; i < item.points.length / 2; i++) out.push(i);
       if (item.kind === 'directed' && item.guides) out.push(GUIDE1);
       return out;
-    case 'polyline': case 'marks': case 'arrow':
+    case 'polyline':
+    case 'marks':
+    case 'arrow':
       for (let i = 0; i < item.points.length / 2; i++) out.push(i);
       return out;
-    case 'circle': return [0, 1];
-    case 'arc': return [0, 1, 2];
-    case 'label': case 'longpath': return [0];
-    case 'ps': return [];
+    case 'circle':
+      return [0, 1];
+    case 'arc':
+      return [0, 1, 2];
+    case 'label':
+    case 'longpath':
+      return [0];
+    case 'ps':
+      return [];
   }
 }
 
 /** How many handles an item has: `handlesOf(item).length` without building the list (per frame). */
 export function handleCount(item: Item): number {
   switch (item.type) {
-    case 'spline': return Math.ceil(item.points.length / 2) + (item.kind === 'directed' && item.guides ? 2 : 0);
-    case 'polyline': case 'marks': case 'arrow': return Math.ceil(item.points.length / 2);
-    case 'circle': return 2;
-    case 'arc': return 3;
-    case 'label': case 'longpath': return 1;
-    case 'ps': return 0;
+    case 'spline':
+      return Math.ceil(item.points.length / 2) + (item.kind === 'directed' && item.guides ? 2 : 0);
+    case 'polyline':
+    case 'marks':
+    case 'arrow':
+      return Math.ceil(item.points.length / 2);
+    case 'circle':
+      return 2;
+    case 'arc':
+      return 3;
+    case 'label':
+    case 'longpath':
+      return 1;
+    case 'ps':
+      return 0;
   }
 }
 
@@ -78,7 +99,9 @@ export function handlePos(item: Item, h: number): [number, number] {
       if (h === GUIDE0 && item.guides) return [item.guides[0], item.guides[1]];
       if (h === GUIDE1 && item.guides) return [item.guides[2], item.guides[3]];
       return [item.points[2 * h], item.points[2 * h + 1]];
-    case 'polyline': case 'marks': case 'arrow':
+    case 'polyline':
+    case 'marks':
+    case 'arrow':
       return [item.points[2 * h], item.points[2 * h + 1]];
     case 'circle':
       return h === 0 ? [item.x, item.y] : [item.x + item.r, item.y];
@@ -87,7 +110,8 @@ export function handlePos(item: Item, h: number): [number, number] {
       const a = ((h === 1 ? item.start : item.end) * Math.PI) / 180;
       return [item.x + item.r * Math.cos(a), item.y + item.r * Math.sin(a)];
     }
-    case 'label': case 'longpath':
+    case 'label':
+    case 'longpath':
       return [item.x, item.y];
     case 'ps':
       return [0, 0];
@@ -119,7 +143,8 @@ export function setHandle(item: Item, h: number, x: number, y: number): Item {
       }
       return { ...item, points: withPoint(item.points, h, x, y) };
     }
-    case 'polyline': case 'marks':
+    case 'polyline':
+    case 'marks':
       return { ...item, points: withPoint(item.points, h, x, y) };
     case 'arrow':
       return { ...item, points: withPoint(item.points, h, x, y) as [number, number, number, number] };
@@ -142,7 +167,8 @@ export function setHandle(item: Item, h: number, x: number, y: number): Item {
       while (end - item.start > 360) end -= 360;
       return { ...item, r, end };
     }
-    case 'label': case 'longpath':
+    case 'label':
+    case 'longpath':
       return { ...item, x, y };
     case 'ps':
       return item;
@@ -158,11 +184,15 @@ export function translateItem(item: Item, dx: number, dy: number, figure: Figure
       if (item.guides) out.guides = shift(item.guides) as [number, number, number, number];
       return out;
     }
-    case 'polyline': case 'marks':
+    case 'polyline':
+    case 'marks':
       return { ...item, points: shift(item.points) };
     case 'arrow':
       return { ...item, points: shift(item.points) as [number, number, number, number] };
-    case 'circle': case 'arc': case 'label': case 'longpath':
+    case 'circle':
+    case 'arc':
+    case 'label':
+    case 'longpath':
       return { ...item, x: tidy(item.x + dx), y: tidy(item.y + dy) };
     case 'ps': {
       const o = item.origin ?? figure.origin;

@@ -6,7 +6,13 @@ import { spline, nearestPoint, tracePath, pointAt, derivativeAt, secondDerivativ
 
 export { tracePath, pointAt, derivativeAt, secondDerivativeAt };
 import type { BezierPath } from '../spline/types.js';
-import { createFigure, defaultStyle as figureDefaultStyle, dimenToBp, figureFromJSON, figureToJSON } from '../figure/index.js';
+import {
+  createFigure,
+  defaultStyle as figureDefaultStyle,
+  dimenToBp,
+  figureFromJSON,
+  figureToJSON,
+} from '../figure/index.js';
 import { resolve } from '../figure/resolve.js';
 import type { Dimen, Figure, SplineItem, Style } from '../figure/types.js';
 import type { Scene } from '../figure/scene.js';
@@ -15,7 +21,11 @@ export { figureFromJSON, figureToJSON };
 
 /** A fresh empty figure: 10 x 6 units of 1 cm, the size the editor opens a new figure with. */
 export function newFigure(): Figure {
-  return createFigure({ width: { value: 10, unit: 'PSunit' }, height: { value: 6, unit: 'PSunit' }, unit: { value: 1, unit: 'truecm' } });
+  return createFigure({
+    width: { value: 10, unit: 'PSunit' },
+    height: { value: 6, unit: 'PSunit' },
+    unit: { value: 1, unit: 'truecm' },
+  });
 }
 
 /** The manual's default drawing state. */
@@ -30,9 +40,10 @@ export function unitInBp(unit: Dimen): number {
 
 /** The Bezier path of a spline item (guides included for a directed one), in item coordinates. */
 export function splinePath(item: SplineItem): BezierPath {
-  const coords = item.kind === 'directed' && item.guides
-    ? [item.guides[0], item.guides[1], ...item.points, item.guides[2], item.guides[3]]
-    : item.points;
+  const coords =
+    item.kind === 'directed' && item.guides
+      ? [item.guides[0], item.guides[1], ...item.points, item.guides[2], item.guides[3]]
+      : item.points;
   const kind = item.kind === 'directed' && !item.guides ? 'natural' : item.kind;
   return spline(coords, { kind, parameterization: item.parameterization });
 }
@@ -43,7 +54,11 @@ export function resolveFigure(f: Figure): Scene {
 }
 
 /** The point of a Bezier path nearest to (x, y): its segment index, parameter and position. */
-export function nearestOnPath(path: BezierPath, x: number, y: number): { segment: number; t: number; x: number; y: number } {
+export function nearestOnPath(
+  path: BezierPath,
+  x: number,
+  y: number,
+): { segment: number; t: number; x: number; y: number } {
   return nearestPoint(path, x, y);
 }
 

@@ -19,10 +19,16 @@ import { h, typingInto } from './ui/dom.js';
 import styUrl from '../../public/pspictures.sty?url';
 
 declare global {
-  interface Window { pspictures?: { editor: Editor; view: CanvasView; exportPanel: ExportPanel; syncChrome: () => void } }
+  interface Window {
+    pspictures?: { editor: Editor; view: CanvasView; exportPanel: ExportPanel; syncChrome: () => void };
+  }
 }
 
-function restore(): { figure: ReturnType<typeof sineExample>; saved: ReturnType<typeof deserialize> | null; note: string } {
+function restore(): {
+  figure: ReturnType<typeof sineExample>;
+  saved: ReturnType<typeof deserialize> | null;
+  note: string;
+} {
   try {
     const text = localStorage.getItem(STORAGE_KEY);
     if (text) {
@@ -30,15 +36,25 @@ function restore(): { figure: ReturnType<typeof sineExample>; saved: ReturnType<
       return { figure: saved.figure, saved, note: 'Restored your last figure' };
     }
   } catch (e) {
-    return { figure: sineExample(), saved: null, note: `Could not restore the saved figure (${(e as Error).message}); showing the example` };
+    return {
+      figure: sineExample(),
+      saved: null,
+      note: `Could not restore the saved figure (${(e as Error).message}); showing the example`,
+    };
   }
-  return { figure: sineExample(), saved: null, note: 'The manual\u2019s sine curve: drag a point, or press ? for the shortcuts' };
+  return {
+    figure: sineExample(),
+    saved: null,
+    note: 'The manual\u2019s sine curve: drag a point, or press ? for the shortcuts',
+  };
 }
 
 function start(): void {
   const { figure, saved, note } = restore();
   let importDialog: ImportDialog | null = null;
   let help: HTMLDialogElement | null = null;
+  // Read by the host's callbacks, which exist before the inspector does (it needs the editor).
+  // eslint-disable-next-line prefer-const
   let inspector: Inspector;
   const host: EditorHost = {
     confirm: (m) => window.confirm(m),
@@ -58,14 +74,21 @@ function start(): void {
     },
     openImport: () => (importDialog ??= new ImportDialog(editor)).open(),
     share: async () => {
-      const hash = await encodeShare(linked = editor.figure);
+      const hash = await encodeShare((linked = editor.figure));
       history.replaceState(null, '', `${location.pathname}${location.search}${hash}`);
-      try { await navigator.clipboard.writeText(location.href); editor.setMessage('Share link copied (and in the address bar)'); }
-      catch { editor.setMessage('Share link in the address bar'); }
+      try {
+        await navigator.clipboard.writeText(location.href);
+        editor.setMessage('Share link copied (and in the address bar)');
+      } catch {
+        editor.setMessage('Share link in the address bar');
+      }
     },
     showHelp: () => (help ??= helpDialog(editor)).showModal(),
     // After the press that placed the label: the browser focuses the canvas on mousedown.
-    editLabel: () => { setTimeout(() => inspector.focusLabel(), 0); editor.setMessage('Type the label\u2019s TeX, then Enter'); },
+    editLabel: () => {
+      setTimeout(() => inspector.focusLabel(), 0);
+      editor.setMessage('Type the label\u2019s TeX, then Enter');
+    },
   };
 
   const editor = new Editor({ figure, host, viewport: { width: 0, height: 0 } });
@@ -74,7 +97,8 @@ function start(): void {
   let linked: unknown = null;
   if (saved) {
     editor.set({
-      exportFormat: saved.exportFormat ?? 'tex', precision: saved.precision ?? 5,
+      exportFormat: saved.exportFormat ?? 'tex',
+      precision: saved.precision ?? 5,
       grid: { ...editor.ui.grid, step: saved.gridStep ?? editor.ui.grid.step, snap: saved.snap ?? true },
     });
   }
@@ -99,7 +123,8 @@ function start(): void {
 
   // Chrome updates are batched into one animation frame too.
   let chromeRaf = 0;
-  let lastFormat = editor.ui.exportFormat, lastPrecision = editor.ui.precision;
+  let lastFormat = editor.ui.exportFormat,
+    lastPrecision = editor.ui.precision;
   let saveTimer = 0;
   const syncChrome = () => {
     chromeRaf = 0;
@@ -108,26 +133,39 @@ function start(): void {
     status.update();
     exportPanel.syncTabs();
     if (editor.ui.exportFormat !== lastFormat || editor.ui.precision !== lastPrecision) {
-      lastFormat = editor.ui.exportFormat; lastPrecision = editor.ui.precision;
+      lastFormat = editor.ui.exportFormat;
+      lastPrecision = editor.ui.precision;
       exportPanel.recompute();
     }
   };
   editor.subscribe((d) => {
     if (d.chrome && !chromeRaf) chromeRaf = requestAnimationFrame(syncChrome);
     if (d.doc) {
-      if (linked && linked !== editor.figure) { linked = null; history.replaceState(null, '', location.pathname + location.search); }
+      if (linked && linked !== editor.figure) {
+        linked = null;
+        history.replaceState(null, '', location.pathname + location.search);
+      }
       exportPanel.schedule();
       clearTimeout(saveTimer);
       saveTimer = window.setTimeout(save, 400);
     }
   });
   function save(): void {
-    if (editor.store.inTransaction) { saveTimer = window.setTimeout(save, 400); return; }
+    if (editor.store.inTransaction) {
+      saveTimer = window.setTimeout(save, 400);
+      return;
+    }
     try {
-      localStorage.setItem(STORAGE_KEY, serialize({
-        figure: editor.figure, exportFormat: editor.ui.exportFormat, precision: editor.ui.precision,
-        gridStep: editor.ui.grid.step, snap: editor.ui.grid.snap,
-      }));
+      localStorage.setItem(
+        STORAGE_KEY,
+        serialize({
+          figure: editor.figure,
+          exportFormat: editor.ui.exportFormat,
+          precision: editor.ui.precision,
+          gridStep: editor.ui.grid.step,
+          snap: editor.ui.grid.snap,
+        }),
+      );
     } catch (e) {
       editor.setMessage(`Autosave failed: ${(e as Error).message}`);
     }
@@ -150,7 +188,17 @@ function start(): void {
     // Space presses a button or checkbox reached from the keyboard; it pans only otherwise
     // (over the figure, or with a button focused by a mouse click).
     if (e.key === ' ' && e.target !== canvas && (e.target as HTMLElement).matches?.(':focus-visible')) return;
-    if (editor.keyDown({ key: e.key, code: e.code, shiftKey: e.shiftKey, altKey: e.altKey, ctrlKey: e.ctrlKey, metaKey: e.metaKey, repeat: e.repeat })) {
+    if (
+      editor.keyDown({
+        key: e.key,
+        code: e.code,
+        shiftKey: e.shiftKey,
+        altKey: e.altKey,
+        ctrlKey: e.ctrlKey,
+        metaKey: e.metaKey,
+        repeat: e.repeat,
+      })
+    ) {
       e.preventDefault();
     }
   });
@@ -165,8 +213,13 @@ function start(): void {
   };
 
   // Drop a .tex file anywhere on the page.
-  addEventListener('dragover', (e) => { e.preventDefault(); document.body.classList.add('dropping'); });
-  addEventListener('dragleave', (e) => { if (!e.relatedTarget) document.body.classList.remove('dropping'); });
+  addEventListener('dragover', (e) => {
+    e.preventDefault();
+    document.body.classList.add('dropping');
+  });
+  addEventListener('dragleave', (e) => {
+    if (!e.relatedTarget) document.body.classList.remove('dropping');
+  });
   addEventListener('drop', async (e) => {
     e.preventDefault();
     document.body.classList.remove('dropping');
@@ -178,7 +231,8 @@ function start(): void {
 
   // Paste TeX into the export panel, or anywhere outside a text field: its picture is imported.
   addEventListener('paste', (e) => {
-    if (e.target !== exportPanel.text && (typingInto(e.target) || (e.target as HTMLElement).closest?.('dialog'))) return;
+    if (e.target !== exportPanel.text && (typingInto(e.target) || (e.target as HTMLElement).closest?.('dialog')))
+      return;
     const text = e.clipboardData?.getData('text/plain') ?? '';
     if (!/\\PSpicture/.test(text)) return;
     e.preventDefault();
@@ -186,20 +240,41 @@ function start(): void {
   });
 
   // The empty state, on the canvas itself.
-  const empty = h('div', { class: 'canvas-empty', 'aria-hidden': 'true' },
+  const empty = h(
+    'div',
+    { class: 'canvas-empty', 'aria-hidden': 'true' },
     h('p', { class: 'ce-title' }, 'An empty picture'),
-    h('p', {}, 'Press ', h('kbd', {}, 'S'), ' and click to place the points of a spline, ', h('kbd', {}, 'Enter'), ' to end it.'),
-    h('p', {}, 'Or paste or drop PSpicture TeX here, or open one of the examples.'));
+    h(
+      'p',
+      {},
+      'Press ',
+      h('kbd', {}, 'S'),
+      ' and click to place the points of a spline, ',
+      h('kbd', {}, 'Enter'),
+      ' to end it.',
+    ),
+    h('p', {}, 'Or paste or drop PSpicture TeX here, or open one of the examples.'),
+  );
   stage.append(empty);
-  const syncEmpty = () => { empty.hidden = editor.figure.items.length > 0 || editor.ui.tool !== 'select'; };
-  editor.subscribe((d) => { if (d.doc || d.chrome) syncEmpty(); });
+  const syncEmpty = () => {
+    empty.hidden = editor.figure.items.length > 0 || editor.ui.tool !== 'select';
+  };
+  editor.subscribe((d) => {
+    if (d.doc || d.chrome) syncEmpty();
+  });
   syncEmpty();
 
   // A share link wins over the autosave (which stays one Undo away).
   if (location.hash) {
-    decodeShare(location.hash).then((f) => {
-      if (f) { editor.replaceFigure(f); linked = editor.figure; editor.setMessage('Opened the shared figure'); }
-    }).catch((e) => editor.setMessage(`The link's figure could not be read: ${(e as Error).message}`));
+    decodeShare(location.hash)
+      .then((f) => {
+        if (f) {
+          editor.replaceFigure(f);
+          linked = editor.figure;
+          editor.setMessage('Opened the shared figure');
+        }
+      })
+      .catch((e) => editor.setMessage(`The link's figure could not be read: ${(e as Error).message}`));
   }
 
   window.pspictures = { editor, view, exportPanel, syncChrome };
@@ -207,7 +282,11 @@ function start(): void {
   syncChrome();
   document.documentElement.dataset.ready = 'true';
   // the PostScript, EPS and TikZ exporters come after the first paint (their own small chunk)
-  setTimeout(() => { loadBackends().catch(() => { /* said when a tab needs them */ }); }, 0);
+  setTimeout(() => {
+    loadBackends().catch(() => {
+      /* said when a tab needs them */
+    });
+  }, 0);
 }
 
 start();

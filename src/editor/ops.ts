@@ -4,7 +4,17 @@
  */
 import type { Figure, Item, Parameterization, SplineItem, SplineKind, Style } from '../figure/types.js';
 import { splinePath, nearestOnPath } from './lib.js';
-import { GUIDE0, GUIDE1, hasPointList, insertPoint, itemOffset, removeHandles, setHandle, handlePos, translateItem } from './items.js';
+import {
+  GUIDE0,
+  GUIDE1,
+  hasPointList,
+  insertPoint,
+  itemOffset,
+  removeHandles,
+  setHandle,
+  handlePos,
+  translateItem,
+} from './items.js';
 import { segmentDistance2 } from './hit.js';
 import type { HandleRef, Selection } from './state.js';
 import { EMPTY_SELECTION } from './state.js';
@@ -33,7 +43,9 @@ export function deleteSelection(fig: Figure, sel: Selection): Edit {
     const items: (Item | null)[] = fig.items.slice();
     for (const [i, hs] of byItem) items[i] = removeHandles(fig.items[i], hs);
     const kept = items.filter((x): x is Item => x !== null);
-    const survivors = [...byItem.keys()].filter((i) => items[i] !== null).map((i) => items.slice(0, i).filter((x) => x !== null).length);
+    const survivors = [...byItem.keys()]
+      .filter((i) => items[i] !== null)
+      .map((i) => items.slice(0, i).filter((x) => x !== null).length);
     return { figure: { ...fig, items: kept }, selection: { items: survivors, handles: [] } };
   }
   if (!sel.items.length) return { figure: fig, selection: sel };
@@ -93,9 +105,11 @@ export function tangentGuides(item: SplineItem): [number, number, number, number
   const segs = (d.length - 2) / 6;
   // Closed curves have one more segment (a_n -> a_1); the end tangent at a_n is segment n-1's.
   const lastSeg = item.kind === 'closed' ? Math.min(n - 2, segs - 1) : segs - 1;
-  const z1x = d[2], z1y = d[3];
+  const z1x = d[2],
+    z1y = d[3];
   const w = 2 + 6 * lastSeg;
-  const wx = d[w + 2], wy = d[w + 3];
+  const wx = d[w + 2],
+    wy = d[w + 3];
   return [2 * p[0] - z1x, 2 * p[1] - z1y, 2 * p[2 * n - 2] - wx, 2 * p[2 * n - 1] - wy];
 }
 
@@ -126,7 +140,10 @@ export function setParameterization(fig: Figure, items: readonly number[], p: Pa
 /** Apply a style change to the given items. */
 export function setStyle(fig: Figure, items: readonly number[], patch: Partial<Style>): Figure {
   if (!items.length) return fig;
-  return { ...fig, items: fig.items.map((it, i) => (items.includes(i) ? { ...it, style: { ...it.style, ...patch } } : it)) };
+  return {
+    ...fig,
+    items: fig.items.map((it, i) => (items.includes(i) ? { ...it, style: { ...it.style, ...patch } } : it)),
+  };
 }
 
 /** Change an item by a function. */
@@ -140,25 +157,39 @@ export function updateItem(fig: Figure, i: number, fn: (it: Item) => Item): Figu
  * Insert a point into a spline or polyline at the point of its path nearest to (px, py)
  * (figure coordinates). Returns the edit and the new point's handle, or null if not a curve.
  */
-export function insertPointNear(fig: Figure, i: number, px: number, py: number): { figure: Figure; handle: HandleRef } | null {
+export function insertPointNear(
+  fig: Figure,
+  i: number,
+  px: number,
+  py: number,
+): { figure: Figure; handle: HandleRef } | null {
   const item = fig.items[i];
   if (!item || !hasPointList(item) || item.type === 'arrow' || item.type === 'marks') return null;
   const [ox, oy] = itemOffset(fig, item);
-  const x = px + ox, y = py + oy;
-  let seg = 0, qx = x, qy = y;
+  const x = px + ox,
+    y = py + oy;
+  let seg = 0,
+    qx = x,
+    qy = y;
   if (item.type === 'spline') {
     const near = nearestOnPath(splinePath(item), x, y);
-    seg = near.segment; qx = near.x; qy = near.y;
+    seg = near.segment;
+    qx = near.x;
+    qy = near.y;
   } else {
-    const p = item.points, n = p.length / 2;
+    const p = item.points,
+      n = p.length / 2;
     const m = item.closed ? n : n - 1;
     let best = Infinity;
     for (let s = 0; s < m; s++) {
-      const a = s, b = (s + 1) % n;
+      const a = s,
+        b = (s + 1) % n;
       const [d2, t] = segmentDistance2(x, y, p[2 * a], p[2 * a + 1], p[2 * b], p[2 * b + 1]);
       if (d2 < best) {
-        best = d2; seg = s;
-        qx = p[2 * a] + t * (p[2 * b] - p[2 * a]); qy = p[2 * a + 1] + t * (p[2 * b + 1] - p[2 * a + 1]);
+        best = d2;
+        seg = s;
+        qx = p[2 * a] + t * (p[2 * b] - p[2 * a]);
+        qy = p[2 * a + 1] + t * (p[2 * b + 1] - p[2 * a + 1]);
       }
     }
   }
@@ -175,5 +206,8 @@ export function duplicate(fig: Figure, sel: Selection, dx: number, dy: number): 
   if (!src.length) return { figure: fig, selection: sel };
   const copies = src.map((i) => translateItem(fig.items[i], dx, dy, fig));
   const n = fig.items.length;
-  return { figure: { ...fig, items: [...fig.items, ...copies] }, selection: { items: copies.map((_, k) => n + k), handles: [] } };
+  return {
+    figure: { ...fig, items: [...fig.items, ...copies] },
+    selection: { items: copies.map((_, k) => n + k), handles: [] },
+  };
 }

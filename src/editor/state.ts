@@ -6,12 +6,19 @@ import type { Camera, DocPoint } from './coords.js';
 import type { Parameterization, SplineKind, Style } from '../figure/types.js';
 
 /** The tools, by name. */
-export type ToolName =
-  | 'select' | 'spline' | 'polyline' | 'polygon' | 'circle' | 'arc' | 'arrow' | 'label' | 'marks';
+export type ToolName = 'select' | 'spline' | 'polyline' | 'polygon' | 'circle' | 'arc' | 'arrow' | 'label' | 'marks';
 
 /** The tools in toolbar order. */
 export const TOOL_NAMES: readonly ToolName[] = [
-  'select', 'spline', 'polyline', 'polygon', 'circle', 'arc', 'arrow', 'label', 'marks',
+  'select',
+  'spline',
+  'polyline',
+  'polygon',
+  'circle',
+  'arc',
+  'arrow',
+  'label',
+  'marks',
 ];
 
 /** One draggable handle: item index and handle number (see items.ts). */

@@ -23,7 +23,11 @@ export type ExportFormat = (typeof EXPORT_FORMATS)[number];
 
 /** The usual file extension of each format. */
 export const FORMAT_EXTENSIONS: Readonly<Record<ExportFormat, string>> = {
-  ps: '.ps', eps: '.eps', svg: '.svg', tikz: '.tikz', tex: '.tex',
+  ps: '.ps',
+  eps: '.eps',
+  svg: '.svg',
+  tikz: '.tikz',
+  tex: '.tex',
 };
 
 /**
@@ -34,10 +38,14 @@ export const FORMAT_EXTENSIONS: Readonly<Record<ExportFormat, string>> = {
  */
 export function exportScene(scene: Scene, format: Exclude<ExportFormat, 'tex'>, options?: ExportOptions): string {
   switch (format) {
-    case 'ps': return toPostScript(scene, options);
-    case 'eps': return toEPS(scene, options);
-    case 'svg': return toSVG(scene, options);
-    case 'tikz': return toTikZ(scene, options);
+    case 'ps':
+      return toPostScript(scene, options);
+    case 'eps':
+      return toEPS(scene, options);
+    case 'svg':
+      return toSVG(scene, options);
+    case 'tikz':
+      return toTikZ(scene, options);
     default:
       throw new RangeError(`exportScene: format must be one of ps, eps, svg, tikz, got ${JSON.stringify(format)}`);
   }
@@ -52,7 +60,9 @@ export function exportScene(scene: Scene, format: Exclude<ExportFormat, 'tex'>, 
 export function exportFigure(figure: Figure, format: ExportFormat, options?: ExportOptions): string {
   if (format === 'tex') return write(figure, { precision: options?.precision ?? 5 });
   if (!(EXPORT_FORMATS as readonly string[]).includes(format)) {
-    throw new RangeError(`exportFigure: format must be one of ${EXPORT_FORMATS.join(', ')}, got ${JSON.stringify(format)}`);
+    throw new RangeError(
+      `exportFigure: format must be one of ${EXPORT_FORMATS.join(', ')}, got ${JSON.stringify(format)}`,
+    );
   }
   return exportScene(resolve(figure), format, options);
 }

@@ -26,8 +26,10 @@ export function styleFormat(precision: number): (x: number) => string {
 export function resolveOptions(options: ExportOptions | undefined, who: string): Required<ExportOptions> {
   const { precision = 5, scale = 1, margin = 0 } = options ?? {};
   checkPrecision(precision, `${who}: options.precision`);
-  if (!(Number.isFinite(scale) && scale > 0)) throw new RangeError(`${who}: options.scale must be a positive number, got ${scale}`);
-  if (!(Number.isFinite(margin) && margin >= 0)) throw new RangeError(`${who}: options.margin must be a number >= 0, got ${margin}`);
+  if (!(Number.isFinite(scale) && scale > 0))
+    throw new RangeError(`${who}: options.scale must be a positive number, got ${scale}`);
+  if (!(Number.isFinite(margin) && margin >= 0))
+    throw new RangeError(`${who}: options.margin must be a number >= 0, got ${margin}`);
   return { precision, scale, margin };
 }
 

@@ -31,7 +31,11 @@ export function writeEpsLabels(scene: Scene, b: TextBuffer): void {
   for (const l of labels) {
     b.ascii('gsave ').pair(l.x, l.y).ascii(' translate ');
     if (l.rotate !== 0) b.num(-l.rotate).ascii(' rotate '); // PostScript turns counter-clockwise
-    b.ascii(psRuns(l.text)).char(32).ascii(f(anchorFraction(l.anchor))).char(32).ascii(f(labelBaselineShift(l, fs)));
+    b.ascii(psRuns(l.text))
+      .char(32)
+      .ascii(f(anchorFraction(l.anchor)))
+      .char(32)
+      .ascii(f(labelBaselineShift(l, fs)));
     b.ascii(' pslabel grestore\n');
   }
   b.ascii('end\n');
@@ -42,13 +46,52 @@ const SYMBOL: Record<string, number> = {};
 'ΑΒΧΔΕΦΓΗΙϑΚΛΜΝΟΠΘΡΣΤΥςΩΞΨΖ'.split('').forEach((c, i) => (SYMBOL[c] = 65 + i));
 'αβχδεφγηιϕκλμνοπθρστυϖωξψζ'.split('').forEach((c, i) => (SYMBOL[c] = 97 + i));
 Object.assign(SYMBOL, {
-  'ϵ': 101, 'φ': 102, 'ϱ': 114, '∞': 0o245, '≤': 0o243, '≥': 0o263, '±': 0o261, '×': 0o264,
-  '→': 0o256, '←': 0o254, '↔': 0o253, '⇒': 0o336, '⇐': 0o334, '≠': 0o271, '≈': 0o273,
-  '≡': 0o272, '∂': 0o266, '∇': 0o321, '∑': 0o345, '∏': 0o325, '∫': 0o362, '√': 0o326,
-  '∈': 0o316, '∉': 0o317, '⊂': 0o314, '⊃': 0o311, '⊆': 0o315, '∪': 0o310, '∩': 0o307,
-  '∅': 0o306, '∀': 0o42, '∃': 0o44, '¬': 0o330, '∧': 0o331, '∨': 0o332, '∘': 0o260,
-  '•': 0o267, '′': 0o242, '…': 0o274, '⋯': 0o274, '∼': 0o176, '⟨': 0o341, '⟩': 0o361,
-  '·': 0o327, '÷': 0o270, '∓': 0o261,
+  ϵ: 101,
+  φ: 102,
+  ϱ: 114,
+  '∞': 0o245,
+  '≤': 0o243,
+  '≥': 0o263,
+  '±': 0o261,
+  '×': 0o264,
+  '→': 0o256,
+  '←': 0o254,
+  '↔': 0o253,
+  '⇒': 0o336,
+  '⇐': 0o334,
+  '≠': 0o271,
+  '≈': 0o273,
+  '≡': 0o272,
+  '∂': 0o266,
+  '∇': 0o321,
+  '∑': 0o345,
+  '∏': 0o325,
+  '∫': 0o362,
+  '√': 0o326,
+  '∈': 0o316,
+  '∉': 0o317,
+  '⊂': 0o314,
+  '⊃': 0o311,
+  '⊆': 0o315,
+  '∪': 0o310,
+  '∩': 0o307,
+  '∅': 0o306,
+  '∀': 0o42,
+  '∃': 0o44,
+  '¬': 0o330,
+  '∧': 0o331,
+  '∨': 0o332,
+  '∘': 0o260,
+  '•': 0o267,
+  '′': 0o242,
+  '…': 0o274,
+  '⋯': 0o274,
+  '∼': 0o176,
+  '⟨': 0o341,
+  '⟩': 0o361,
+  '·': 0o327,
+  '÷': 0o270,
+  '∓': 0o261,
 });
 
 /**
@@ -79,7 +122,17 @@ export function psRuns(s: string): string {
 }
 
 /** Typographic characters the label text rendering makes of `--`, `---`, ``` `` ``` and `''`. */
-const NEAR: Record<string, string> = { '–': '-', '—': '-', '‒': '-', '−': '-', '“': '"', '”': '"', '„': '"', '‘': '`', '’': "'" };
+const NEAR: Record<string, string> = {
+  '–': '-',
+  '—': '-',
+  '‒': '-',
+  '−': '-',
+  '“': '"',
+  '”': '"',
+  '„': '"',
+  '‘': '`',
+  '’': "'",
+};
 
 /**
  * A character outside Latin-1 as near as Latin-1 shows it: `–` as `-`, `“` as `"`, the sub- and

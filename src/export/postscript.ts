@@ -21,7 +21,7 @@ export function toPostScript(scene: Scene, options?: ExportOptions): string {
   const { precision, scale } = resolveOptions(options, 'toPostScript');
   const b = new TextBuffer(precision, capacityFor(scene, precision));
   b.ascii('% pspictures: the PostScript of a PSpicture, as the package ships it in its \\special\n');
-  b.ascii('% (origin at the picture box\'s lower-left corner, in units of \\PSunit)\n');
+  b.ascii("% (origin at the picture box's lower-left corner, in units of \\PSunit)\n");
   writeSetup(scene, b, scale, 0);
   writeBody(scene, b, true);
   return b.toString();
@@ -50,9 +50,16 @@ export function toEPS(scene: Scene, options?: ExportOptions & { title?: string }
   b.ascii('%%Creator: pspictures\n%%Title: ').text(title).ascii('\n');
   // ISOLatin1Encoding, used to show the labels, is LanguageLevel 2.
   const labels = scene.elements.some((e) => e.type === 'label');
-  b.ascii(labels ? '%%LanguageLevel: 2\n%%DocumentNeededResources: font Times-Roman\n%%+ font Symbol\n' : '%%LanguageLevel: 1\n');
+  b.ascii(
+    labels
+      ? '%%LanguageLevel: 2\n%%DocumentNeededResources: font Times-Roman\n%%+ font Symbol\n'
+      : '%%LanguageLevel: 1\n',
+  );
   b.ascii('%%EndComments\n');
-  if (labels) b.ascii('% The labels are set in Times-Roman and Symbol: an approximation of the TeX that sets them in the document.\n');
+  if (labels)
+    b.ascii(
+      '% The labels are set in Times-Roman and Symbol: an approximation of the TeX that sets them in the document.\n',
+    );
   b.ascii('%%BeginProlog\n%%EndProlog\n%%BeginSetup\n%%EndSetup\n');
   b.ascii('gsave\n');
   writeSetup(scene, b, scale, margin);
@@ -96,7 +103,11 @@ function writeBody(scene: Scene, b: TextBuffer, labelComments: boolean): void {
     }
     if (e.type === 'label') {
       if (labelComments) {
-        b.ascii('% label at ').pair(e.x, e.y).ascii(': ').text(e.tex.replace(/[\r\n]+/g, ' ')).ascii('\n');
+        b.ascii('% label at ')
+          .pair(e.x, e.y)
+          .ascii(': ')
+          .text(e.tex.replace(/[\r\n]+/g, ' '))
+          .ascii('\n');
       }
       continue;
     }
@@ -141,16 +152,25 @@ export function writePathCode(p: ScenePath, b: TextBuffer): void {
   for (let i = 0; i < verbs.length; i++) {
     switch (verbs[i]) {
       case Verb.Move:
-        b.num(coords[k], 32).num(coords[k + 1]).ascii(' moveto\n');
+        b.num(coords[k], 32)
+          .num(coords[k + 1])
+          .ascii(' moveto\n');
         k += 2;
         break;
       case Verb.Line:
-        b.num(coords[k], 32).num(coords[k + 1]).ascii(' lineto\n');
+        b.num(coords[k], 32)
+          .num(coords[k + 1])
+          .ascii(' lineto\n');
         k += 2;
         break;
       case Verb.Curve:
-        b.num(coords[k], 32).num(coords[k + 1], 32).num(coords[k + 2], 32)
-          .num(coords[k + 3], 32).num(coords[k + 4], 32).num(coords[k + 5]).ascii(' curveto\n');
+        b.num(coords[k], 32)
+          .num(coords[k + 1], 32)
+          .num(coords[k + 2], 32)
+          .num(coords[k + 3], 32)
+          .num(coords[k + 4], 32)
+          .num(coords[k + 5])
+          .ascii(' curveto\n');
         k += 6;
         break;
       case Verb.Close:
@@ -158,8 +178,12 @@ export function writePathCode(p: ScenePath, b: TextBuffer): void {
         break;
       case Verb.Arc:
       case Verb.ArcN:
-        b.num(coords[k], 32).num(coords[k + 1], 32).num(coords[k + 2], 32)
-          .num(coords[k + 3], 32).num(coords[k + 4]).ascii(verbs[i] === Verb.Arc ? ' arc\n' : ' arcn\n');
+        b.num(coords[k], 32)
+          .num(coords[k + 1], 32)
+          .num(coords[k + 2], 32)
+          .num(coords[k + 3], 32)
+          .num(coords[k + 4])
+          .ascii(verbs[i] === Verb.Arc ? ' arc\n' : ' arcn\n');
         k += 5;
         break;
       default:
@@ -167,4 +191,3 @@ export function writePathCode(p: ScenePath, b: TextBuffer): void {
     }
   }
 }
-

@@ -21,17 +21,26 @@ export function writeSvgPathData(p: ScenePath, b: TextBuffer): void {
   for (let i = 0; i < verbs.length; i++) {
     switch (verbs[i]) {
       case Verb.Move:
-        b.char(77).num(coords[k], 32).num(coords[k + 1]);
+        b.char(77)
+          .num(coords[k], 32)
+          .num(coords[k + 1]);
         k += 2;
         current = true;
         break;
       case Verb.Line:
-        b.char(76).num(coords[k], 32).num(coords[k + 1]);
+        b.char(76)
+          .num(coords[k], 32)
+          .num(coords[k + 1]);
         k += 2;
         break;
       case Verb.Curve:
-        b.char(67).num(coords[k], 32).num(coords[k + 1], 32).num(coords[k + 2], 32)
-          .num(coords[k + 3], 32).num(coords[k + 4], 32).num(coords[k + 5]);
+        b.char(67)
+          .num(coords[k], 32)
+          .num(coords[k + 1], 32)
+          .num(coords[k + 2], 32)
+          .num(coords[k + 3], 32)
+          .num(coords[k + 4], 32)
+          .num(coords[k + 5]);
         k += 6;
         break;
       case Verb.Close:
@@ -42,15 +51,21 @@ export function writeSvgPathData(p: ScenePath, b: TextBuffer): void {
         const [cx, cy, r, a1, a2] = [coords[k], coords[k + 1], coords[k + 2], coords[k + 3], coords[k + 4]];
         k += 5;
         const ccw = verbs[i] === Verb.Arc;
-        b.char(current ? 76 : 77).num(cx + r * Math.cos(a1 * DEG), 32).num(cy + r * Math.sin(a1 * DEG));
+        b.char(current ? 76 : 77)
+          .num(cx + r * Math.cos(a1 * DEG), 32)
+          .num(cy + r * Math.sin(a1 * DEG));
         current = true;
         let sweep = arcSweep(a1, a2, !ccw);
         if (Math.abs(sweep) > 360) sweep = ccw ? 360 : -360;
         const n = Math.ceil(Math.abs(sweep) / 180 - 1e-9);
         for (let j = 1; j <= n; j++) {
           const a = (a1 + (sweep * j) / n) * DEG;
-          b.char(65).num(r, 32).num(r).ascii(ccw ? ' 0 0 1 ' : ' 0 0 0 ')
-            .num(cx + r * Math.cos(a), 32).num(cy + r * Math.sin(a));
+          b.char(65)
+            .num(r, 32)
+            .num(r)
+            .ascii(ccw ? ' 0 0 1 ' : ' 0 0 0 ')
+            .num(cx + r * Math.cos(a), 32)
+            .num(cy + r * Math.sin(a));
         }
         break;
       }

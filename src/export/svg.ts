@@ -5,7 +5,15 @@
  */
 import type { Scene, ScenePath } from '../figure/scene.js';
 import { TextBuffer } from '../figure/text-buffer.js';
-import { capacityFor, checkScene, labelBaselineShift, labelFontSize, resolveOptions, styleFormat, type ExportOptions } from './options.js';
+import {
+  capacityFor,
+  checkScene,
+  labelBaselineShift,
+  labelFontSize,
+  resolveOptions,
+  styleFormat,
+  type ExportOptions,
+} from './options.js';
 import { writeSvgPathData } from './svg-path.js';
 
 /** Options of `toSVG`. */
@@ -60,7 +68,9 @@ export function svgPathData(scene: Scene, options?: Pick<ExportOptions, 'precisi
 
 /** `#rrggbb` of a PostScript gray level. */
 export function grayColor(g: number): string {
-  const v = Math.round(Math.min(1, Math.max(0, g)) * 255).toString(16).padStart(2, '0');
+  const v = Math.round(Math.min(1, Math.max(0, g)) * 255)
+    .toString(16)
+    .padStart(2, '0');
   return '#' + v + v + v;
 }
 

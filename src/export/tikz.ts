@@ -37,8 +37,9 @@ export function toTikZ(scene: Scene, options?: ExportOptions): string {
       }
     }
   }
-  b.ascii(`\\useasboundingbox (${f(box.x - margin)},${f(box.y - margin)}) rectangle (`)
-    .ascii(`${f(box.x + box.width + margin)},${f(box.y + box.height + margin)});\n`);
+  b.ascii(`\\useasboundingbox (${f(box.x - margin)},${f(box.y - margin)}) rectangle (`).ascii(
+    `${f(box.x + box.width + margin)},${f(box.y + box.height + margin)});\n`,
+  );
   const color = (g: number) => (g === 0 ? 'black' : grays.get(g)!);
   for (const e of scene.elements) {
     if (e.type === 'path') writePath(e, b, s, color);
@@ -58,15 +59,27 @@ function writePath(p: ScenePath, b: TextBuffer, s: number, color: (g: number) =>
   }
   if (p.stroke) {
     if (p.fill) b.char(44);
-    b.ascii('draw=').ascii(color(p.stroke.gray)).ascii(',line width=').ascii(f(p.stroke.width * s)).ascii('bp');
+    b.ascii('draw=')
+      .ascii(color(p.stroke.gray))
+      .ascii(',line width=')
+      .ascii(f(p.stroke.width * s))
+      .ascii('bp');
     const dash = p.stroke.dash;
     if (dash && dash.length > 0) {
       b.ascii(',dash pattern=');
       for (let i = 0; i < dash.length; i++) {
-        b.ascii(i % 2 === 0 ? (i ? ' on ' : 'on ') : ' off ').ascii(f(dash[i] * s)).ascii('bp');
+        b.ascii(i % 2 === 0 ? (i ? ' on ' : 'on ') : ' off ')
+          .ascii(f(dash[i] * s))
+          .ascii('bp');
       }
-      if (dash.length % 2 === 1) b.ascii(' off ').ascii(f(dash[0] * s)).ascii('bp'); // PostScript repeats an odd array
-      if (p.stroke.dashOffset) b.ascii(',dash phase=').ascii(f(p.stroke.dashOffset * s)).ascii('bp');
+      if (dash.length % 2 === 1)
+        b.ascii(' off ')
+          .ascii(f(dash[0] * s))
+          .ascii('bp'); // PostScript repeats an odd array
+      if (p.stroke.dashOffset)
+        b.ascii(',dash phase=')
+          .ascii(f(p.stroke.dashOffset * s))
+          .ascii('bp');
     }
   }
   b.ascii(']');
@@ -114,7 +127,13 @@ export function writePathData(p: ScenePath, b: TextBuffer): void {
         current = true;
         let sweep = arcSweep(a1, a2, verbs[i] === Verb.ArcN);
         if (Math.abs(sweep) > 360) sweep = Math.sign(sweep) * 360;
-        b.ascii(' arc[start angle=').num(a1).ascii(',end angle=').num(a1 + sweep).ascii(',radius=').num(r).ascii(']');
+        b.ascii(' arc[start angle=')
+          .num(a1)
+          .ascii(',end angle=')
+          .num(a1 + sweep)
+          .ascii(',radius=')
+          .num(r)
+          .ascii(']');
         break;
       }
       default:

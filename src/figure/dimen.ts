@@ -8,8 +8,15 @@ import type { Dimen, DimenUnit } from './types.js';
 
 /** Numerator and denominator of each physical unit in points (tex.web section 458). */
 export const UNIT_RATIOS: Readonly<Record<string, readonly [number, number]>> = {
-  pt: [1, 1], in: [7227, 100], pc: [12, 1], cm: [7227, 254], mm: [7227, 2540],
-  bp: [7227, 7200], dd: [1238, 1157], cc: [14856, 1157], sp: [1, 65536],
+  pt: [1, 1],
+  in: [7227, 100],
+  pc: [12, 1],
+  cm: [7227, 254],
+  mm: [7227, 2540],
+  bp: [7227, 7200],
+  dd: [1238, 1157],
+  cc: [14856, 1157],
+  sp: [1, 65536],
 };
 
 const PHYSICAL = ['pt', 'bp', 'mm', 'cm', 'in', 'pc', 'dd', 'cc', 'sp'];
@@ -50,8 +57,10 @@ export function scanDimen(s: string, start: number, end = s.length): ScannedDime
   for (;;) {
     while (i < end && isSpace(s.charCodeAt(i))) i++;
     const c = s.charCodeAt(i);
-    if (i < end && c === 45 /* - */) { negative = !negative; i++; }
-    else if (i < end && c === 43 /* + */) i++;
+    if (i < end && c === 45 /* - */) {
+      negative = !negative;
+      i++;
+    } else if (i < end && c === 43 /* + */) i++;
     else break;
   }
   const numStart = i;
@@ -64,7 +73,8 @@ export function scanDimen(s: string, start: number, end = s.length): ScannedDime
   }
   let value: number;
   if (text === '' || text === '.') {
-    if (i < end && s.charCodeAt(i) === 92 /* \ */) value = 1; // `\PSunit` alone is 1\PSunit
+    if (i < end && s.charCodeAt(i) === 92 /* \ */)
+      value = 1; // `\PSunit` alone is 1\PSunit
     else return { error: 'expected a number', at: numStart };
   } else {
     value = Number(text.endsWith('.') ? text.slice(0, -1) : text);
@@ -106,10 +116,7 @@ export function scanDimen(s: string, start: number, end = s.length): ScannedDime
  * @example parseDimen('1 true cm')  // { value: 1, unit: 'truecm' }
  * @example parseDimen('3.5\\PSunit') // { value: 3.5, unit: 'PSunit' }
  */
-export function parseDimen(
-  s: string,
-  registers: { lineWidth?: Dimen; markRadius?: Dimen } = {},
-): Dimen {
+export function parseDimen(s: string, registers: { lineWidth?: Dimen; markRadius?: Dimen } = {}): Dimen {
   if (typeof s !== 'string') throw new TypeError(`parseDimen: s must be a string, got ${typeof s}`);
   const r = scanDimen(s, 0);
   if ('error' in r) throw new RangeError(`parseDimen: ${r.error} at offset ${r.at} in "${s}"`);
@@ -164,7 +171,8 @@ export function dimenToSp(d: Dimen, psunit?: Dimen): number {
   const unit = d.unit.startsWith('true') ? d.unit.slice(4) : d.unit;
   let sp: number;
   if (unit === 'PSunit') {
-    if (!psunit || psunit.unit === 'PSunit') throw new RangeError('dimenToSp: a \\PSunit multiple needs the value of \\PSunit');
+    if (!psunit || psunit.unit === 'PSunit')
+      throw new RangeError('dimenToSp: a \\PSunit multiple needs the value of \\PSunit');
     const v = dimenToSp(psunit);
     // tex.web 455: nx_plus_y(cur, v, xn_over_d(v, f, 2^16))
     sp = cur * v + truncDiv(v * f, 65536);
@@ -186,7 +194,8 @@ export function dimenToSp(d: Dimen, psunit?: Dimen): number {
     if (cur >= 16384) throw new RangeError(`dimenToSp: ${formatDimen(d)} is too large for TeX (max 16383.99998pt)`);
     sp = cur * 65536 + f;
   }
-  if (Math.abs(sp) >= 2 ** 30) throw new RangeError(`dimenToSp: ${formatDimen(d)} is too large for TeX (max 16383.99998pt)`);
+  if (Math.abs(sp) >= 2 ** 30)
+    throw new RangeError(`dimenToSp: ${formatDimen(d)} is too large for TeX (max 16383.99998pt)`);
   return neg && sp !== 0 ? -sp : sp;
 }
 

@@ -3,7 +3,14 @@ export * from './types.js';
 export { defaultStyle, createFigure, stylesEqual } from './style.js';
 export type { CreateFigureOptions } from './style.js';
 export {
-  UNIT_RATIOS, isDimenUnit, parseDimen, formatDimen, dimenToSp, dimenToPt, dimenToBp, dimenToUnits,
+  UNIT_RATIOS,
+  isDimenUnit,
+  parseDimen,
+  formatDimen,
+  dimenToSp,
+  dimenToPt,
+  dimenToBp,
+  dimenToUnits,
 } from './dimen.js';
 export { validateFigure, assertFigure, bracesBalanced, MAX_COORDINATE } from './validate.js';
 export type { Problem } from './validate.js';

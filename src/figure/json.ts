@@ -31,7 +31,7 @@ export function figureFromJSON(json: string | unknown): Figure {
     try {
       data = JSON.parse(json);
     } catch (e) {
-      throw new SyntaxError(`figureFromJSON: not JSON: ${(e as Error).message}`);
+      throw new SyntaxError(`figureFromJSON: not JSON: ${(e as Error).message}`, { cause: e });
     }
   }
   if (typeof data !== 'object' || data === null || Array.isArray(data)) {
@@ -39,7 +39,9 @@ export function figureFromJSON(json: string | unknown): Figure {
   }
   const v = (data as { version?: unknown }).version;
   if (typeof v !== 'number' || !Number.isInteger(v) || v < 1) {
-    throw new RangeError(`figureFromJSON: missing or bad "version" (expected ${FIGURE_VERSION}, got ${JSON.stringify(v)})`);
+    throw new RangeError(
+      `figureFromJSON: missing or bad "version" (expected ${FIGURE_VERSION}, got ${JSON.stringify(v)})`,
+    );
   }
   if (v > FIGURE_VERSION) {
     throw new RangeError(

@@ -5,24 +5,136 @@
  */
 
 const SYMBOLS: Record<string, string> = {
-  alpha: 'α', beta: 'β', gamma: 'γ', delta: 'δ', epsilon: 'ε', varepsilon: 'ε', zeta: 'ζ',
-  eta: 'η', theta: 'θ', vartheta: 'ϑ', iota: 'ι', kappa: 'κ', lambda: 'λ', mu: 'μ', nu: 'ν',
-  xi: 'ξ', pi: 'π', varpi: 'ϖ', rho: 'ρ', varrho: 'ϱ', sigma: 'σ', varsigma: 'ς', tau: 'τ',
-  upsilon: 'υ', phi: 'φ', varphi: 'φ', chi: 'χ', psi: 'ψ', omega: 'ω',
-  Gamma: 'Γ', Delta: 'Δ', Theta: 'Θ', Lambda: 'Λ', Xi: 'Ξ', Pi: 'Π', Sigma: 'Σ',
-  Upsilon: 'Υ', Phi: 'Φ', Psi: 'Ψ', Omega: 'Ω',
-  infty: '∞', pm: '±', mp: '∓', times: '×', cdot: '·', div: '÷', le: '≤', leq: '≤', ge: '≥',
-  geq: '≥', ne: '≠', neq: '≠', approx: '≈', equiv: '≡', sim: '∼', to: '→', rightarrow: '→',
-  leftarrow: '←', Rightarrow: '⇒', Leftarrow: '⇐', leftrightarrow: '↔', mapsto: '↦',
-  ldots: '…', dots: '…', cdots: '⋯', partial: '∂', nabla: '∇', sum: '∑', prod: '∏',
-  int: '∫', sqrt: '√', in: '∈', notin: '∉', subset: '⊂', supset: '⊃', subseteq: '⊆',
-  cup: '∪', cap: '∩', emptyset: '∅', forall: '∀', exists: '∃', neg: '¬', wedge: '∧',
-  vee: '∨', circ: '∘', bullet: '•', star: '⋆', ell: 'ℓ', hbar: 'ℏ', prime: '′', deg: '°',
-  langle: '⟨', rangle: '⟩', lbrace: '{', rbrace: '}', backslash: '\\', S: '§', P: '¶',
-  copyright: '©', dag: '†', ddag: '‡', ss: 'ß', ae: 'æ', oe: 'œ', aa: 'å', o: 'ø', l: 'ł',
-  AE: 'Æ', OE: 'Œ', AA: 'Å', O: 'Ø', L: 'Ł', i: 'ı', j: 'ȷ', TeX: 'TeX', LaTeX: 'LaTeX',
-  quad: ' ', qquad: '  ', enspace: ' ', thinspace: ' ', space: ' ', sin: 'sin', cos: 'cos',
-  tan: 'tan', log: 'log', ln: 'ln', exp: 'exp', lim: 'lim', max: 'max', min: 'min',
+  alpha: 'α',
+  beta: 'β',
+  gamma: 'γ',
+  delta: 'δ',
+  epsilon: 'ε',
+  varepsilon: 'ε',
+  zeta: 'ζ',
+  eta: 'η',
+  theta: 'θ',
+  vartheta: 'ϑ',
+  iota: 'ι',
+  kappa: 'κ',
+  lambda: 'λ',
+  mu: 'μ',
+  nu: 'ν',
+  xi: 'ξ',
+  pi: 'π',
+  varpi: 'ϖ',
+  rho: 'ρ',
+  varrho: 'ϱ',
+  sigma: 'σ',
+  varsigma: 'ς',
+  tau: 'τ',
+  upsilon: 'υ',
+  phi: 'φ',
+  varphi: 'φ',
+  chi: 'χ',
+  psi: 'ψ',
+  omega: 'ω',
+  Gamma: 'Γ',
+  Delta: 'Δ',
+  Theta: 'Θ',
+  Lambda: 'Λ',
+  Xi: 'Ξ',
+  Pi: 'Π',
+  Sigma: 'Σ',
+  Upsilon: 'Υ',
+  Phi: 'Φ',
+  Psi: 'Ψ',
+  Omega: 'Ω',
+  infty: '∞',
+  pm: '±',
+  mp: '∓',
+  times: '×',
+  cdot: '·',
+  div: '÷',
+  le: '≤',
+  leq: '≤',
+  ge: '≥',
+  geq: '≥',
+  ne: '≠',
+  neq: '≠',
+  approx: '≈',
+  equiv: '≡',
+  sim: '∼',
+  to: '→',
+  rightarrow: '→',
+  leftarrow: '←',
+  Rightarrow: '⇒',
+  Leftarrow: '⇐',
+  leftrightarrow: '↔',
+  mapsto: '↦',
+  ldots: '…',
+  dots: '…',
+  cdots: '⋯',
+  partial: '∂',
+  nabla: '∇',
+  sum: '∑',
+  prod: '∏',
+  int: '∫',
+  sqrt: '√',
+  in: '∈',
+  notin: '∉',
+  subset: '⊂',
+  supset: '⊃',
+  subseteq: '⊆',
+  cup: '∪',
+  cap: '∩',
+  emptyset: '∅',
+  forall: '∀',
+  exists: '∃',
+  neg: '¬',
+  wedge: '∧',
+  vee: '∨',
+  circ: '∘',
+  bullet: '•',
+  star: '⋆',
+  ell: 'ℓ',
+  hbar: 'ℏ',
+  prime: '′',
+  deg: '°',
+  langle: '⟨',
+  rangle: '⟩',
+  lbrace: '{',
+  rbrace: '}',
+  backslash: '\\',
+  S: '§',
+  P: '¶',
+  copyright: '©',
+  dag: '†',
+  ddag: '‡',
+  ss: 'ß',
+  ae: 'æ',
+  oe: 'œ',
+  aa: 'å',
+  o: 'ø',
+  l: 'ł',
+  AE: 'Æ',
+  OE: 'Œ',
+  AA: 'Å',
+  O: 'Ø',
+  L: 'Ł',
+  i: 'ı',
+  j: 'ȷ',
+  TeX: 'TeX',
+  LaTeX: 'LaTeX',
+  quad: ' ',
+  qquad: '  ',
+  enspace: ' ',
+  thinspace: ' ',
+  space: ' ',
+  sin: 'sin',
+  cos: 'cos',
+  tan: 'tan',
+  log: 'log',
+  ln: 'ln',
+  exp: 'exp',
+  lim: 'lim',
+  max: 'max',
+  min: 'min',
 };
 
 const OPERATORS: ReadonlySet<string> = new Set(['sin', 'cos', 'tan', 'log', 'ln', 'exp', 'lim', 'max', 'min']);
@@ -32,23 +144,123 @@ const OPERATORS: ReadonlySet<string> = new Set(['sin', 'cos', 'tan', 'log', 'ln'
  * commands are dropped the same way. Listed for the reader of this file.
  */
 export const DROPPED_COMMANDS: ReadonlySet<string> = new Set([
-  'sl', 'it', 'bf', 'rm', 'tt', 'sf', 'sc', 'em', 'cal', 'mit', 'tiny', 'scriptsize',
-  'footnotesize', 'small', 'normalsize', 'large', 'Large', 'LARGE', 'huge', 'Huge', 'hss',
-  'hfil', 'hfill', 'hfilneg', 'relax', 'displaystyle', 'textstyle', 'scriptstyle', 'strut',
-  'null', 'left', 'right', 'big', 'Big', 'bigg', 'Bigg', 'mathrm', 'mathit', 'mathbf',
-  'mathsf', 'mathtt', 'mathcal', 'mathbb', 'textrm', 'textit', 'textbf', 'textsl', 'textsf',
-  'texttt', 'emph', 'mbox', 'hbox', 'text', 'operatorname', 'raise', 'lower', 'kern',
-  'hskip', 'vskip', 'vphantom', 'phantom', 'hphantom', 'smash', 'noindent', 'ignorespaces',
+  'sl',
+  'it',
+  'bf',
+  'rm',
+  'tt',
+  'sf',
+  'sc',
+  'em',
+  'cal',
+  'mit',
+  'tiny',
+  'scriptsize',
+  'footnotesize',
+  'small',
+  'normalsize',
+  'large',
+  'Large',
+  'LARGE',
+  'huge',
+  'Huge',
+  'hss',
+  'hfil',
+  'hfill',
+  'hfilneg',
+  'relax',
+  'displaystyle',
+  'textstyle',
+  'scriptstyle',
+  'strut',
+  'null',
+  'left',
+  'right',
+  'big',
+  'Big',
+  'bigg',
+  'Bigg',
+  'mathrm',
+  'mathit',
+  'mathbf',
+  'mathsf',
+  'mathtt',
+  'mathcal',
+  'mathbb',
+  'textrm',
+  'textit',
+  'textbf',
+  'textsl',
+  'textsf',
+  'texttt',
+  'emph',
+  'mbox',
+  'hbox',
+  'text',
+  'operatorname',
+  'raise',
+  'lower',
+  'kern',
+  'hskip',
+  'vskip',
+  'vphantom',
+  'phantom',
+  'hphantom',
+  'smash',
+  'noindent',
+  'ignorespaces',
 ]);
 
 const SUP: Record<string, string> = {
-  '0': '⁰', '1': '¹', '2': '²', '3': '³', '4': '⁴', '5': '⁵', '6': '⁶', '7': '⁷', '8': '⁸',
-  '9': '⁹', '+': '⁺', '-': '⁻', '=': '⁼', '(': '⁽', ')': '⁾', n: 'ⁿ', i: 'ⁱ', '′': '′',
+  '0': '⁰',
+  '1': '¹',
+  '2': '²',
+  '3': '³',
+  '4': '⁴',
+  '5': '⁵',
+  '6': '⁶',
+  '7': '⁷',
+  '8': '⁸',
+  '9': '⁹',
+  '+': '⁺',
+  '-': '⁻',
+  '=': '⁼',
+  '(': '⁽',
+  ')': '⁾',
+  n: 'ⁿ',
+  i: 'ⁱ',
+  '′': '′',
 };
 const SUB: Record<string, string> = {
-  '0': '₀', '1': '₁', '2': '₂', '3': '₃', '4': '₄', '5': '₅', '6': '₆', '7': '₇', '8': '₈',
-  '9': '₉', '+': '₊', '-': '₋', '=': '₌', '(': '₍', ')': '₎', a: 'ₐ', e: 'ₑ', o: 'ₒ',
-  x: 'ₓ', i: 'ᵢ', j: 'ⱼ', k: 'ₖ', n: 'ₙ', m: 'ₘ', t: 'ₜ', r: 'ᵣ', s: 'ₛ', p: 'ₚ', l: 'ₗ',
+  '0': '₀',
+  '1': '₁',
+  '2': '₂',
+  '3': '₃',
+  '4': '₄',
+  '5': '₅',
+  '6': '₆',
+  '7': '₇',
+  '8': '₈',
+  '9': '₉',
+  '+': '₊',
+  '-': '₋',
+  '=': '₌',
+  '(': '₍',
+  ')': '₎',
+  a: 'ₐ',
+  e: 'ₑ',
+  o: 'ₒ',
+  x: 'ₓ',
+  i: 'ᵢ',
+  j: 'ⱼ',
+  k: 'ₖ',
+  n: 'ₙ',
+  m: 'ₘ',
+  t: 'ₜ',
+  r: 'ᵣ',
+  s: 'ₛ',
+  p: 'ₚ',
+  l: 'ₗ',
 };
 
 /**
@@ -98,14 +310,25 @@ function convert(s: string, i: number, inGroup: boolean): [string, number] {
         i = j;
       } else {
         const e = s[i + 1] ?? '';
-        out += e === ',' || e === ';' || e === ':' || e === '!' || e === ' ' || e === '/' ? (e === '!' || e === '/' ? '' : ' ') : e;
+        out +=
+          e === ',' || e === ';' || e === ':' || e === '!' || e === ' ' || e === '/'
+            ? e === '!' || e === '/'
+              ? ''
+              : ' '
+            : e;
         i += 2;
       }
     } else if (c === '$' || c === '&') i++;
-    else if (c === '%') { while (i < s.length && s[i] !== '\n') i++; }
-    else if (c === '~') { out += ' '; i++; }
-    else if (c === '{') { stack.push(out); out = ''; i++; }
-    else if (c === '}') {
+    else if (c === '%') {
+      while (i < s.length && s[i] !== '\n') i++;
+    } else if (c === '~') {
+      out += ' ';
+      i++;
+    } else if (c === '{') {
+      stack.push(out);
+      out = '';
+      i++;
+    } else if (c === '}') {
       if (stack.length) out = stack.pop() + out;
       else if (inGroup) return [out, i + 1];
       i++;
@@ -113,11 +336,22 @@ function convert(s: string, i: number, inGroup: boolean): [string, number] {
       const [arg, j] = readArg(s, i + 1);
       out += script(arg, c === '^' ? SUP : SUB, c);
       i = j;
-    } else if (c === '-' && s.startsWith('---', i)) { out += '—'; i += 3; }
-    else if (c === '-' && s.startsWith('--', i)) { out += '–'; i += 2; }
-    else if (c === '`' && s.startsWith('``', i)) { out += '“'; i += 2; }
-    else if (c === "'" && s.startsWith("''", i)) { out += '”'; i += 2; }
-    else { out += c; i++; }
+    } else if (c === '-' && s.startsWith('---', i)) {
+      out += '—';
+      i += 3;
+    } else if (c === '-' && s.startsWith('--', i)) {
+      out += '–';
+      i += 2;
+    } else if (c === '`' && s.startsWith('``', i)) {
+      out += '“';
+      i += 2;
+    } else if (c === "'" && s.startsWith("''", i)) {
+      out += '”';
+      i += 2;
+    } else {
+      out += c;
+      i++;
+    }
   }
   while (stack.length) out = stack.pop() + out;
   return [out, i];
@@ -125,10 +359,23 @@ function convert(s: string, i: number, inGroup: boolean): [string, number] {
 
 /** Plain TeX's accents (The TeXbook, appendix B) as Unicode combining marks. */
 const ACCENT_SYMBOLS: Record<string, string> = {
-  '"': '\u0308', "'": '\u0301', '`': '\u0300', '^': '\u0302', '~': '\u0303', '=': '\u0304', '.': '\u0307',
+  '"': '\u0308',
+  "'": '\u0301',
+  '`': '\u0300',
+  '^': '\u0302',
+  '~': '\u0303',
+  '=': '\u0304',
+  '.': '\u0307',
 };
 const ACCENT_WORDS: Record<string, string> = {
-  c: '\u0327', v: '\u030C', u: '\u0306', H: '\u030B', r: '\u030A', k: '\u0328', d: '\u0323', b: '\u0331',
+  c: '\u0327',
+  v: '\u030C',
+  u: '\u0306',
+  H: '\u030B',
+  r: '\u030A',
+  k: '\u0328',
+  d: '\u0323',
+  b: '\u0331',
 };
 
 /** The accent on the first letter of `arg` (`\'e` is é; `\"\i` is ï: the dotless i takes it). */

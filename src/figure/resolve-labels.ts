@@ -28,10 +28,14 @@ export function labelBody(tex: string): string {
  */
 export function labelPlacement(item: LabelItem): Pick<SceneLabel, 'anchor' | 'baseline' | 'rotate'> {
   switch (item.align) {
-    case 'left': return { anchor: 'end', baseline: 'middle', rotate: 0 };
-    case 'right': return { anchor: 'start', baseline: 'middle', rotate: 0 };
-    case 'center': return { anchor: 'middle', baseline: 'middle', rotate: 0 };
-    case 'rotate': return { anchor: 'start', baseline: 'baseline', rotate: item.angle ?? 0 };
+    case 'left':
+      return { anchor: 'end', baseline: 'middle', rotate: 0 };
+    case 'right':
+      return { anchor: 'start', baseline: 'middle', rotate: 0 };
+    case 'center':
+      return { anchor: 'middle', baseline: 'middle', rotate: 0 };
+    case 'rotate':
+      return { anchor: 'start', baseline: 'baseline', rotate: item.angle ?? 0 };
     case 'zero': {
       const lead = LEADING.test(item.text);
       const trail = TRAILING.test(item.text);

@@ -35,8 +35,16 @@ function copy(g: GState): GState {
 /** @internal */
 export class PathMachine {
   private g: GState = {
-    lineWidth: 1, dash: null, dashOffset: 0, gray: 0,
-    verbs: [], coords: [], cx: NaN, cy: NaN, sx: NaN, sy: NaN,
+    lineWidth: 1,
+    dash: null,
+    dashOffset: 0,
+    gray: 0,
+    verbs: [],
+    coords: [],
+    cx: NaN,
+    cy: NaN,
+    sx: NaN,
+    sy: NaN,
   };
   private stack: GState[] = [];
   /** The painted paths not yet taken by `drain()`, in painting order. */
@@ -51,12 +59,22 @@ export class PathMachine {
     return out;
   }
 
-  get gray(): number { return this.g.gray; }
-  get hasCurrentPoint(): boolean { return this.g.cx === this.g.cx; }
-  get currentPoint(): [number, number] { return [this.g.cx, this.g.cy]; }
+  get gray(): number {
+    return this.g.gray;
+  }
+  get hasCurrentPoint(): boolean {
+    return this.g.cx === this.g.cx;
+  }
+  get currentPoint(): [number, number] {
+    return [this.g.cx, this.g.cy];
+  }
 
-  setLineWidth(w: number): void { this.g.lineWidth = Math.abs(w); }
-  setGray(g: number): void { this.g.gray = Math.min(1, Math.max(0, g)); }
+  setLineWidth(w: number): void {
+    this.g.lineWidth = Math.abs(w);
+  }
+  setGray(g: number): void {
+    this.g.gray = Math.min(1, Math.max(0, g));
+  }
   setDash(pattern: number[], offset: number): void {
     this.g.dash = pattern.length === 0 ? null : pattern.slice();
     this.g.dashOffset = offset;

@@ -5,13 +5,29 @@
  * Code with any other operator is not run at all (it becomes raw PostScript).
  * @internal
  */
-import { PathMachine, PostScriptError } from './resolve-machine.js';
+import { PostScriptError } from './resolve-machine.js';
+import type { PathMachine } from './resolve-machine.js';
 
 /** The operators understood, with their operand counts (setdash takes an array and a number). */
 const OPERATORS: Readonly<Record<string, number>> = {
-  newpath: 0, moveto: 2, lineto: 2, rmoveto: 2, rlineto: 2, curveto: 6, rcurveto: 6,
-  closepath: 0, stroke: 0, fill: 0, eofill: 0, setgray: 1, setlinewidth: 1, gsave: 0,
-  grestore: 0, arc: 5, arcn: 5, setdash: 2,
+  newpath: 0,
+  moveto: 2,
+  lineto: 2,
+  rmoveto: 2,
+  rlineto: 2,
+  curveto: 6,
+  rcurveto: 6,
+  closepath: 0,
+  stroke: 0,
+  fill: 0,
+  eofill: 0,
+  setgray: 1,
+  setlinewidth: 1,
+  gsave: 0,
+  grestore: 0,
+  arc: 5,
+  arcn: 5,
+  setdash: 2,
 };
 
 type Token = number | string | number[];
@@ -65,7 +81,8 @@ export function runPostScript(machine: PathMachine, tokens: Token[], dx: number,
   const nums = (op: string, n: number): number[] => {
     if (stack.length < n) throw new PostScriptError(`${op} needs ${n} operands (stackunderflow)`);
     const args = stack.splice(stack.length - n, n);
-    for (const a of args) if (typeof a !== 'number') throw new PostScriptError(`${op}: an operand is an array (typecheck)`);
+    for (const a of args)
+      if (typeof a !== 'number') throw new PostScriptError(`${op}: an operand is an array (typecheck)`);
     return args as number[];
   };
   for (const t of tokens) {
@@ -74,9 +91,19 @@ export function runPostScript(machine: PathMachine, tokens: Token[], dx: number,
       continue;
     }
     switch (t) {
-      case 'newpath': machine.newpath(); break;
-      case 'moveto': { const [x, y] = nums(t, 2); machine.moveto(x + dx, y + dy); break; }
-      case 'lineto': { const [x, y] = nums(t, 2); machine.lineto(x + dx, y + dy); break; }
+      case 'newpath':
+        machine.newpath();
+        break;
+      case 'moveto': {
+        const [x, y] = nums(t, 2);
+        machine.moveto(x + dx, y + dy);
+        break;
+      }
+      case 'lineto': {
+        const [x, y] = nums(t, 2);
+        machine.lineto(x + dx, y + dy);
+        break;
+      }
       case 'rmoveto':
       case 'rlineto': {
         const [x, y] = nums(t, 2);
@@ -98,14 +125,30 @@ export function runPostScript(machine: PathMachine, tokens: Token[], dx: number,
         machine.curveto(cx + a, cy + b, cx + c, cy + d, cx + e, cy + f);
         break;
       }
-      case 'closepath': machine.closepath(); break;
-      case 'stroke': machine.stroke(); break;
-      case 'fill': machine.fill('nonzero'); break;
-      case 'eofill': machine.fill('evenodd'); break;
-      case 'setgray': machine.setGray(nums(t, 1)[0]); break;
-      case 'setlinewidth': machine.setLineWidth(nums(t, 1)[0]); break;
-      case 'gsave': machine.gsave(); break;
-      case 'grestore': machine.grestore(); break;
+      case 'closepath':
+        machine.closepath();
+        break;
+      case 'stroke':
+        machine.stroke();
+        break;
+      case 'fill':
+        machine.fill('nonzero');
+        break;
+      case 'eofill':
+        machine.fill('evenodd');
+        break;
+      case 'setgray':
+        machine.setGray(nums(t, 1)[0]);
+        break;
+      case 'setlinewidth':
+        machine.setLineWidth(nums(t, 1)[0]);
+        break;
+      case 'gsave':
+        machine.gsave();
+        break;
+      case 'grestore':
+        machine.grestore();
+        break;
       case 'arc':
       case 'arcn': {
         const [x, y, r, a1, a2] = nums(t, 5);
@@ -116,7 +159,8 @@ export function runPostScript(machine: PathMachine, tokens: Token[], dx: number,
         if (stack.length < 2) throw new PostScriptError('setdash needs an array and an offset (stackunderflow)');
         const offset = stack.pop();
         const pattern = stack.pop();
-        if (!Array.isArray(pattern) || typeof offset !== 'number') throw new PostScriptError('setdash needs an array and an offset (typecheck)');
+        if (!Array.isArray(pattern) || typeof offset !== 'number')
+          throw new PostScriptError('setdash needs an array and an offset (typecheck)');
         machine.setDash(pattern, offset);
         break;
       }

@@ -28,7 +28,11 @@ export const TEX_MARK_SIDE = 4;
 
 /** The arrowhead triangle [tip, corner, corner] and the base centre where the shaft ends. */
 export function arrowhead(
-  x1: number, y1: number, x2: number, y2: number, length: number,
+  x1: number,
+  y1: number,
+  x2: number,
+  y2: number,
+  length: number,
 ): { corners: number[]; base: [number, number]; shaft: boolean } {
   const dx = x2 - x1;
   const dy = y2 - y1;
@@ -51,16 +55,26 @@ export function filledPolygon(coords: number[], gray: number, item: number, role
   for (let i = 2; i < coords.length; i += 2) verbs.push(Verb.Line);
   verbs.push(Verb.Close);
   return {
-    type: 'path', verbs: Uint8Array.from(verbs), coords: Float64Array.from(coords),
-    fill: { gray, rule: 'nonzero' }, stroke: null, item, role,
+    type: 'path',
+    verbs: Uint8Array.from(verbs),
+    coords: Float64Array.from(coords),
+    fill: { gray, rule: 'nonzero' },
+    stroke: null,
+    item,
+    role,
   };
 }
 
 /** A PS mark: a filled circle of radius r. */
 export function psMark(x: number, y: number, r: number, gray: number, item: number): ScenePath {
   return {
-    type: 'path', verbs: Uint8Array.of(Verb.Arc, Verb.Close), coords: Float64Array.of(x, y, r, 0, 360),
-    fill: { gray, rule: 'nonzero' }, stroke: null, item, role: 'psmark',
+    type: 'path',
+    verbs: Uint8Array.of(Verb.Arc, Verb.Close),
+    coords: Float64Array.of(x, y, r, 0, 360),
+    fill: { gray, rule: 'nonzero' },
+    stroke: null,
+    item,
+    role: 'psmark',
   };
 }
 

@@ -25,7 +25,8 @@ import type { Scene, SceneElement, ScenePath, SceneWarning } from './scene.js';
  * @example resolve(figure).elements.filter((e) => e.type === 'path')
  */
 export function resolve(figure: Figure): Scene {
-  if (!figure || !Array.isArray(figure.items)) throw new TypeError('resolve: figure must be a Figure with an items array');
+  if (!figure || !Array.isArray(figure.items))
+    throw new TypeError('resolve: figure must be a Figure with an items array');
   const unit = figure.unit;
   const unitBp = dimenToBp(unit);
   if (!(unitBp > 0)) throw new RangeError(`resolve: figure.unit must be positive, got ${unitBp}bp`);
@@ -74,7 +75,8 @@ export function resolve(figure: Figure): Scene {
       }
       case 'polyline': {
         const p = item.points;
-        if (p.length < 4 || p.length % 2 !== 0) throw new RangeError('points must hold at least two points (an even count of coordinates)');
+        if (p.length < 4 || p.length % 2 !== 0)
+          throw new RangeError('points must hold at least two points (an even count of coordinates)');
         begin(style, p[0] + dx, p[1] + dy);
         for (let i = 2; i + 1 < p.length; i += 2) m.lineto(p[i] + dx, p[i + 1] + dy);
         if (item.closed) m.closepath();
@@ -114,8 +116,13 @@ export function resolve(figure: Figure): Scene {
       case 'label':
         elements.push(...m.drain());
         elements.push({
-          type: 'label', x: item.x + dx, y: item.y + dy, tex: item.text, text: texToText(item.text),
-          ...labelPlacement(item), item: index,
+          type: 'label',
+          x: item.x + dx,
+          y: item.y + dy,
+          tex: item.text,
+          text: texToText(item.text),
+          ...labelPlacement(item),
+          item: index,
         });
         return;
       case 'longpath':
@@ -205,8 +212,16 @@ function mergeFillStroke(elements: SceneElement[]): SceneElement[] {
   for (const e of elements) {
     const prev = out[out.length - 1];
     if (
-      e.type === 'path' && e.stroke && !e.fill && prev && prev.type === 'path' && prev.fill && !prev.stroke &&
-      prev.role === e.role && sameArray(prev.verbs, e.verbs) && sameArray(prev.coords, e.coords)
+      e.type === 'path' &&
+      e.stroke &&
+      !e.fill &&
+      prev &&
+      prev.type === 'path' &&
+      prev.fill &&
+      !prev.stroke &&
+      prev.role === e.role &&
+      sameArray(prev.verbs, e.verbs) &&
+      sameArray(prev.coords, e.coords)
     ) {
       out[out.length - 1] = { ...prev, stroke: e.stroke, item: e.item };
     } else out.push(e);

@@ -62,7 +62,10 @@ export function createFigure(options: CreateFigureOptions = {}): Figure {
     assertFigure(figure);
   } catch (e) {
     // the same TypeError or RangeError, naming the options: `width: 5` is not `{ value: 5, unit: 'cm' }`
-    (e as Error).message = (e as Error).message.replace('assertFigure: not a valid Figure: ', 'createFigure: bad options: ');
+    (e as Error).message = (e as Error).message.replace(
+      'assertFigure: not a valid Figure: ',
+      'createFigure: bad options: ',
+    );
     throw e;
   }
   return figure;

@@ -6,9 +6,13 @@ const decoder = new TextDecoder();
 const CHUNK = 1 << 14;
 
 /** Node's Buffer when there is one (it is not needed: TextDecoder does the same, slower). */
-const NodeBuffer = (globalThis as unknown as {
-  Buffer?: { from(b: ArrayBufferLike, offset: number, length: number): { latin1Slice(start: number, end: number): string } };
-}).Buffer;
+const NodeBuffer = (
+  globalThis as unknown as {
+    Buffer?: {
+      from(b: ArrayBufferLike, offset: number, length: number): { latin1Slice(start: number, end: number): string };
+    };
+  }
+).Buffer;
 const encoder = new TextEncoder();
 
 /**
@@ -137,7 +141,8 @@ export class TextBuffer {
    * and joined, which needs it to be ASCII, as the writers' output is.
    */
   replaceAt(at: number, s: string): this {
-    if (!(at >= 0 && at < this.length)) throw new RangeError(`replaceAt: position ${at} is outside the text (length ${this.length})`);
+    if (!(at >= 0 && at < this.length))
+      throw new RangeError(`replaceAt: position ${at} is outside the text (length ${this.length})`);
     const i = at - this.flushed;
     if (i < 0) {
       this.head = this.head.slice(0, at) + s + this.head.slice(at + 1);
@@ -185,7 +190,7 @@ function writePairs(buf: Uint8Array, end: number, digits: number, v: number): nu
     v = q;
     digits -= 2;
   }
-  if (digits > 0) buf[--i] = 48 + v;
+  if (digits > 0) buf[i - 1] = 48 + v;
   return end;
 }
 
@@ -194,14 +199,22 @@ function writePairs(buf: Uint8Array, end: number, digits: number, v: number): nu
  * at `len` and returns the new length, or -1 when the exact path must decide (a near-tie, or
  * |x| * 10^precision of 2^31 or more, or x not finite).
  */
-function writeNumber(buf: Uint8Array, len: number, x: number, scale: number, inverse: number, precision: number): number {
+function writeNumber(
+  buf: Uint8Array,
+  len: number,
+  x: number,
+  scale: number,
+  inverse: number,
+  precision: number,
+): number {
   let a = x;
   if (a < 0) {
     a = -a;
     buf[len] = 45; // '-', kept only if the number is not 0
   }
   const s = a * scale;
-  if (!(s < 2147483647)) return s < 1125899906842624 && precision <= 9 ? writeLarge(buf, len, x, s, scale, precision) : -1;
+  if (!(s < 2147483647))
+    return s < 1125899906842624 && precision <= 9 ? writeLarge(buf, len, x, s, scale, precision) : -1;
   let n = s | 0; // s >= 0: truncation is floor
   const d = s - n - 0.5;
   const tol = s * 2.3e-16;
@@ -228,7 +241,22 @@ function writeNumber(buf: Uint8Array, len: number, x: number, scale: number, inv
     buf[len + 1] = PAIRS[2 * ip + 1];
     len += 2;
   } else {
-    const digits = ip < 1000 ? 3 : ip < 10000 ? 4 : ip < 100000 ? 5 : ip < 1000000 ? 6 : ip < 10000000 ? 7 : ip < 100000000 ? 8 : ip < 1000000000 ? 9 : 10;
+    const digits =
+      ip < 1000
+        ? 3
+        : ip < 10000
+          ? 4
+          : ip < 100000
+            ? 5
+            : ip < 1000000
+              ? 6
+              : ip < 10000000
+                ? 7
+                : ip < 100000000
+                  ? 8
+                  : ip < 1000000000
+                    ? 9
+                    : 10;
     len = writePairs(buf, len + digits, digits, ip);
   }
   return f === 0 ? len : writeFraction(buf, len, f, precision);

@@ -13,8 +13,24 @@ export const FIGURE_VERSION = 1;
 
 /** TeX units, with and without `true`, plus multiples of `\PSunit`. */
 export type DimenUnit =
-  | 'pt' | 'bp' | 'mm' | 'cm' | 'in' | 'pc' | 'dd' | 'cc' | 'sp'
-  | 'truept' | 'truebp' | 'truemm' | 'truecm' | 'truein' | 'truepc' | 'truedd' | 'truecc' | 'truesp'
+  | 'pt'
+  | 'bp'
+  | 'mm'
+  | 'cm'
+  | 'in'
+  | 'pc'
+  | 'dd'
+  | 'cc'
+  | 'sp'
+  | 'truept'
+  | 'truebp'
+  | 'truemm'
+  | 'truecm'
+  | 'truein'
+  | 'truepc'
+  | 'truedd'
+  | 'truecc'
+  | 'truesp'
   | 'PSunit';
 
 /** A TeX dimension such as `0.5pt`, `1truecm` or `3.5\PSunit`. */
@@ -155,15 +171,7 @@ export interface LongpathItem extends ItemBase {
 }
 
 export type Item =
-  | SplineItem
-  | PolylineItem
-  | CircleItem
-  | ArcItem
-  | ArrowItem
-  | LabelItem
-  | MarksItem
-  | PostScriptItem
-  | LongpathItem;
+  SplineItem | PolylineItem | CircleItem | ArcItem | ArrowItem | LabelItem | MarksItem | PostScriptItem | LongpathItem;
 
 export type ItemType = Item['type'];
 

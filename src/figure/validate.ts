@@ -44,7 +44,8 @@ export function validateFigure(x: unknown): Problem[] {
   }
   if (x.version !== FIGURE_VERSION) add('version', `must be ${FIGURE_VERSION}, got ${describe(x.version)}`);
   checkDimen(x.unit, 'unit', add, false);
-  if (isDimenLike(x.unit) && Number.isFinite(x.unit.value) && !(x.unit.value > 0)) add('unit.value', `must be positive (the picture's scale), got ${x.unit.value}`);
+  if (isDimenLike(x.unit) && Number.isFinite(x.unit.value) && !(x.unit.value > 0))
+    add('unit.value', `must be positive (the picture's scale), got ${x.unit.value}`);
   const unit = isDimenLike(x.unit) && x.unit.unit !== 'PSunit' ? x.unit : undefined;
   checkDimen(x.width, 'width', add, true, unit);
   checkDimen(x.height, 'height', add, true, unit);
@@ -58,7 +59,8 @@ export function validateFigure(x: unknown): Problem[] {
     const p = `items[${i}]`;
     if (!isObject(item)) return add(p, `must be an object, got ${describe(item)}`);
     const keys = ITEM_KEYS[item.type as string];
-    if (!keys) return add(`${p}.type`, `must be one of ${Object.keys(ITEM_KEYS).join(', ')}, got ${describe(item.type)}`);
+    if (!keys)
+      return add(`${p}.type`, `must be one of ${Object.keys(ITEM_KEYS).join(', ')}, got ${describe(item.type)}`);
     checkStyle(item.style, `${p}.style`, add, unit);
     if (item.origin !== undefined) checkPair(item.origin, `${p}.origin`, add);
     const style = isObject(item.style) ? item.style : {};
@@ -82,9 +84,13 @@ export function assertFigure(x: unknown): asserts x is Figure {
   const text = problems.map((q) => `${q.path || '(figure)'}: ${q.message}`).join('; ');
   // a value of the wrong type (a string for a number, nothing for an object) is a TypeError;
   // a value of the right type out of range (NaN, 40000, an unknown kind) a RangeError
-  const typeFault = problems.some((q) =>
-    /must be (an object|an array|a string|a pair|a style object|a dimension|true or false|a number or null)/.test(q.message) ||
-    (/must be a finite number, got /.test(q.message) && !/got (NaN|-?Infinity)$/.test(q.message)));
+  const typeFault = problems.some(
+    (q) =>
+      /must be (an object|an array|a string|a pair|a style object|a dimension|true or false|a number or null)/.test(
+        q.message,
+      ) ||
+      (/must be a finite number, got /.test(q.message) && !/got (NaN|-?Infinity)$/.test(q.message)),
+  );
   throw new (typeFault ? TypeError : RangeError)(`assertFigure: not a valid Figure: ${text}`);
 }
 
@@ -93,12 +99,15 @@ type Add = (path: string, message: string) => void;
 function checkItem(it: Record<string, unknown>, p: string, add: Add): void {
   switch (it.type) {
     case 'spline': {
-      if (!KINDS.includes(it.kind as string)) add(`${p}.kind`, `must be one of ${KINDS.join(', ')}, got ${describe(it.kind)}`);
-      if (!PARAMS.includes(it.parameterization as string)) add(`${p}.parameterization`, `must be one of ${PARAMS.join(', ')}, got ${describe(it.parameterization)}`);
+      if (!KINDS.includes(it.kind as string))
+        add(`${p}.kind`, `must be one of ${KINDS.join(', ')}, got ${describe(it.kind)}`);
+      if (!PARAMS.includes(it.parameterization as string))
+        add(`${p}.parameterization`, `must be one of ${PARAMS.join(', ')}, got ${describe(it.parameterization)}`);
       const min = it.kind === 'directed' ? 2 : 3;
       checkCoords(it.points, `${p}.points`, add, min);
       if (it.guides !== undefined) checkCoords(it.guides, `${p}.guides`, add, 2, 4);
-      else if (it.kind === 'directed') add(`${p}.guides`, 'must be given for a directed spline (the points a_0 and a_{n+1})');
+      else if (it.kind === 'directed')
+        add(`${p}.guides`, 'must be given for a directed spline (the points a_0 and a_{n+1})');
       break;
     }
     case 'polyline':
@@ -119,11 +128,13 @@ function checkItem(it: Record<string, unknown>, p: string, add: Add): void {
     case 'arrow':
       if (checkCoords(it.points, `${p}.points`, add, 2, 4)) {
         const a = it.points as number[];
-        if (a[0] === a[2] && a[1] === a[3]) add(`${p}.points`, 'must be two different points (the arrowhead has no direction)');
+        if (a[0] === a[2] && a[1] === a[3])
+          add(`${p}.points`, 'must be two different points (the arrowhead has no direction)');
       }
       break;
     case 'label':
-      if (!ALIGNS.includes(it.align as string)) add(`${p}.align`, `must be one of ${ALIGNS.join(', ')}, got ${describe(it.align)}`);
+      if (!ALIGNS.includes(it.align as string))
+        add(`${p}.align`, `must be one of ${ALIGNS.join(', ')}, got ${describe(it.align)}`);
       if (typeof it.text !== 'string') add(`${p}.text`, `must be a string, got ${describe(it.text)}`);
       else if (!bracesBalanced(it.text)) add(`${p}.text`, 'has unbalanced braces');
       else if (commentAtEnd(it.text)) add(`${p}.text`, COMMENT_AT_END);
@@ -162,11 +173,13 @@ function checkStyle(s: unknown, p: string, add: Add, unit?: { value: number; uni
   if (!isObject(s)) return add(p, `must be a style object, got ${describe(s)}`);
   checkDimen(s.lineWidth, `${p}.lineWidth`, add, true, unit);
   if (s.dash !== null) checkDimen(s.dash, `${p}.dash`, add, true, unit);
-  if (!['none', 'ps', 'tex'].includes(s.marks as string)) add(`${p}.marks`, `must be one of none, ps, tex, got ${describe(s.marks)}`);
+  if (!['none', 'ps', 'tex'].includes(s.marks as string))
+    add(`${p}.marks`, `must be one of none, ps, tex, got ${describe(s.marks)}`);
   checkDimen(s.markRadius, `${p}.markRadius`, add, true, unit);
   if (s.arrowheadLength !== null) checkDimen(s.arrowheadLength, `${p}.arrowheadLength`, add, true, unit);
   if (s.fill !== null) {
-    if (typeof s.fill !== 'number' || !Number.isFinite(s.fill)) add(`${p}.fill`, `must be a number or null, got ${describe(s.fill)}`);
+    if (typeof s.fill !== 'number' || !Number.isFinite(s.fill))
+      add(`${p}.fill`, `must be a number or null, got ${describe(s.fill)}`);
     else if (s.fill < 0 || s.fill > 1) add(`${p}.fill`, `is a gray level from 0 (black) to 1 (white), got ${s.fill}`);
   }
   for (const k of ['stroke', 'newpath', 'connect']) {
@@ -174,10 +187,20 @@ function checkStyle(s: unknown, p: string, add: Add, unit?: { value: number; uni
   }
 }
 
-function checkDimen(d: unknown, p: string, add: Add, allowPSunit: boolean, unit?: { value: number; unit: string }): void {
+function checkDimen(
+  d: unknown,
+  p: string,
+  add: Add,
+  allowPSunit: boolean,
+  unit?: { value: number; unit: string },
+): void {
   if (!isDimenLike(d)) return add(p, `must be a dimension { value, unit }, got ${describe(d)}`);
   if (!Number.isFinite(d.value)) return add(`${p}.value`, `must be a finite number, got ${describe(d.value)}`);
-  if (!isDimenUnit(d.unit)) return add(`${p}.unit`, `must be one of pt, bp, mm, cm, in, pc, dd, cc, sp (optionally true...) or PSunit, got ${describe(d.unit)}`);
+  if (!isDimenUnit(d.unit))
+    return add(
+      `${p}.unit`,
+      `must be one of pt, bp, mm, cm, in, pc, dd, cc, sp (optionally true...) or PSunit, got ${describe(d.unit)}`,
+    );
   if (d.unit === 'PSunit' && !allowPSunit) return add(`${p}.unit`, 'must be a physical unit, not PSunit');
   if (d.unit === 'PSunit' && !unit) return;
   try {
@@ -188,10 +211,22 @@ function checkDimen(d: unknown, p: string, add: Add, allowPSunit: boolean, unit?
 }
 
 function checkCoords(a: unknown, p: string, add: Add, minPoints: number, exact?: number): boolean {
-  if (!Array.isArray(a)) { add(p, `must be an array of numbers, got ${describe(a)}`); return false; }
-  if (exact !== undefined && a.length !== exact) { add(p, `must hold exactly ${exact} numbers, got ${a.length}`); return false; }
-  if (a.length % 2 !== 0) { add(p, `must hold an even number of coordinates, got ${a.length}`); return false; }
-  if (a.length < 2 * minPoints) { add(p, `must hold at least ${minPoints} point${minPoints > 1 ? 's' : ''}, got ${a.length / 2}`); return false; }
+  if (!Array.isArray(a)) {
+    add(p, `must be an array of numbers, got ${describe(a)}`);
+    return false;
+  }
+  if (exact !== undefined && a.length !== exact) {
+    add(p, `must hold exactly ${exact} numbers, got ${a.length}`);
+    return false;
+  }
+  if (a.length % 2 !== 0) {
+    add(p, `must hold an even number of coordinates, got ${a.length}`);
+    return false;
+  }
+  if (a.length < 2 * minPoints) {
+    add(p, `must hold at least ${minPoints} point${minPoints > 1 ? 's' : ''}, got ${a.length / 2}`);
+    return false;
+  }
   for (let i = 0; i < a.length; i++) {
     const v = a[i];
     // the path string is built only for a fault: this loop runs over every coordinate
@@ -201,8 +236,14 @@ function checkCoords(a: unknown, p: string, add: Add, minPoints: number, exact?:
 }
 
 function checkNumber(v: unknown, p: string, add: Add): boolean {
-  if (typeof v !== 'number' || !Number.isFinite(v)) { add(p, `must be a finite number, got ${describe(v)}`); return false; }
-  if (Math.abs(v) > MAX_COORDINATE) { add(p, `must be at most 2^15 - 1 = ${MAX_COORDINATE} in size, got ${v}`); return false; }
+  if (typeof v !== 'number' || !Number.isFinite(v)) {
+    add(p, `must be a finite number, got ${describe(v)}`);
+    return false;
+  }
+  if (Math.abs(v) > MAX_COORDINATE) {
+    add(p, `must be at most 2^15 - 1 = ${MAX_COORDINATE} in size, got ${v}`);
+    return false;
+  }
   return true;
 }
 
@@ -227,14 +268,16 @@ export function bracesBalanced(s: string): boolean {
       if (s.startsWith('endPSpicture', i) && !/[A-Za-z]/.test(s.charAt(i + 12))) return false;
       // and so would LaTeX's \end{PSpicture}
       if (/^end *\{PSpicture\}/.test(s.slice(i, i + 30))) return false;
-    } else if (c === 37 /* % */) { while (i < s.length && s.charCodeAt(i) !== 10) i++; }
-    else if (c === 123) depth++;
+    } else if (c === 37 /* % */) {
+      while (i < s.length && s.charCodeAt(i) !== 10) i++;
+    } else if (c === 123) depth++;
     else if (c === 125 && --depth < 0) return false;
   }
   return depth === 0;
 }
 
-const COMMENT_AT_END = 'has a % comment that runs to its end, which would comment out the } that closes it (write \\% for a percent sign, or end the comment with a line break)';
+const COMMENT_AT_END =
+  'has a % comment that runs to its end, which would comment out the } that closes it (write \\% for a percent sign, or end the comment with a line break)';
 
 /** Whether a `%` comment (not `\%`) reaches the end of the TeX material, with no line break after it. */
 function commentAtEnd(s: string): boolean {

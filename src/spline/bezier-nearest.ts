@@ -20,8 +20,10 @@ const SAMPLES = 16;
  */
 export function nearestPoint(path: BezierPath, x: number, y: number): NearestPoint {
   const m = checkPath(path);
-  if (typeof x !== 'number' || !Number.isFinite(x)) throw new RangeError(`x must be a finite number, got ${describe(x)}`);
-  if (typeof y !== 'number' || !Number.isFinite(y)) throw new RangeError(`y must be a finite number, got ${describe(y)}`);
+  if (typeof x !== 'number' || !Number.isFinite(x))
+    throw new RangeError(`x must be a finite number, got ${describe(x)}`);
+  if (typeof y !== 'number' || !Number.isFinite(y))
+    throw new RangeError(`y must be a finite number, got ${describe(y)}`);
   const d = path.data;
   const best: NearestPoint = { segment: 0, t: 0, x: d[0], y: d[1], distance: Math.hypot(d[0] - x, d[1] - y) };
   const dist = new Float64Array(SAMPLES + 1);
@@ -76,11 +78,17 @@ export function nearestPoint(path: BezierPath, x: number, y: number): NearestPoi
       for (let iter = 0; iter < 60; iter++) {
         const ft = f(t);
         if (ft === 0) break;
-        if ((ft < 0) === (flo < 0)) { lo = t; flo = ft; } else hi = t;
+        if (ft < 0 === flo < 0) {
+          lo = t;
+          flo = ft;
+        } else hi = t;
         const dfd = fp(t);
         let next = dfd > 0 ? t - ft / dfd : NaN;
         if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-        if (Math.abs(next - t) <= 1e-15) { t = next; break; }
+        if (Math.abs(next - t) <= 1e-15) {
+          t = next;
+          break;
+        }
         t = next;
       }
       consider(t);

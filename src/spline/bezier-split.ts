@@ -26,8 +26,14 @@ export function splitSegment(path: BezierPath, segment: number, t: number): [Flo
     const r0 = q0 + (q1 - q0) * t;
     const r1 = q1 + (q2 - q1) * t;
     const m = r0 + (r1 - r0) * t;
-    left[c] = p0; left[2 + c] = q0; left[4 + c] = r0; left[6 + c] = m;
-    right[c] = m; right[2 + c] = r1; right[4 + c] = q2; right[6 + c] = p3;
+    left[c] = p0;
+    left[2 + c] = q0;
+    left[4 + c] = r0;
+    left[6 + c] = m;
+    right[c] = m;
+    right[2 + c] = r1;
+    right[4 + c] = q2;
+    right[6 + c] = p3;
   }
   return [left, right];
 }

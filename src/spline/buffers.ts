@@ -57,13 +57,28 @@ export function describe(value: unknown): string {
  * buffer size. Returns the parameterization as a number (0 uniform, 1 chordal, 2 centripetal).
  * @internal
  */
-export function checkSolverArguments(kind: SplineKind, coords: Float64Array, out: Float64Array, parameterization: Parameterization): number {
+export function checkSolverArguments(
+  kind: SplineKind,
+  coords: Float64Array,
+  out: Float64Array,
+  parameterization: Parameterization,
+): number {
   if (!(coords instanceof Float64Array)) throw new TypeError(`coords must be a Float64Array, got ${describe(coords)}`);
   if (!(out instanceof Float64Array)) throw new TypeError(`out must be a Float64Array, got ${describe(out)}`);
-  if (coords.length % 2 !== 0) throw new RangeError(`coords must hold an even number of coordinates, got ${coords.length}`);
-  const knots = parameterization === 'uniform' ? 0 : parameterization === 'chordal' ? 1 : parameterization === 'centripetal' ? 2 : -1;
+  if (coords.length % 2 !== 0)
+    throw new RangeError(`coords must hold an even number of coordinates, got ${coords.length}`);
+  const knots =
+    parameterization === 'uniform'
+      ? 0
+      : parameterization === 'chordal'
+        ? 1
+        : parameterization === 'centripetal'
+          ? 2
+          : -1;
   if (knots < 0) {
-    throw new RangeError(`parameterization must be one of ${PARAMETERIZATIONS.join(', ')}, got ${describe(parameterization)}`);
+    throw new RangeError(
+      `parameterization must be one of ${PARAMETERIZATIONS.join(', ')}, got ${describe(parameterization)}`,
+    );
   }
   const n = coords.length / 2;
   const min = MIN_POINTS[kind];

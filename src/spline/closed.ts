@@ -14,7 +14,11 @@ import { solveCyclicSystem } from './cyclic-system.js';
  * const out = new Float64Array(splineDataLength('closed', 4)); // 26 numbers, 4 segments
  * solveClosed(coords, out); // out = [1, 0, 1, 0.5, 0.5, 1, 0, 1, ..., 1, -0.5, 1, 0]
  */
-export function solveClosed(coords: Float64Array, out: Float64Array, parameterization: Parameterization = 'uniform'): number {
+export function solveClosed(
+  coords: Float64Array,
+  out: Float64Array,
+  parameterization: Parameterization = 'uniform',
+): number {
   const knots = checkSolverArguments('closed', coords, out, parameterization);
   return solveCyclicSystem(coords, coords.length >> 1, knots, out);
 }

@@ -17,15 +17,23 @@ export function forwardKnots(coords: Float64Array, n: number, knots: number, out
   let h0: number;
   let s0: number;
   if (pre) {
-    hB = out[6 * n]; sB = hB * hB;
-    h0 = out[6]; s0 = h0 * h0;
+    hB = out[6 * n];
+    sB = hB * hB;
+    h0 = out[6];
+    s0 = h0 * h0;
   } else {
     const qB = Dlx * Dlx + Dly * Dly;
     const q0 = D0x * D0x + D0y * D0y;
     if (centripetal) {
-      sB = Math.sqrt(qB); hB = Math.sqrt(sB); s0 = Math.sqrt(q0); h0 = Math.sqrt(s0);
+      sB = Math.sqrt(qB);
+      hB = Math.sqrt(sB);
+      s0 = Math.sqrt(q0);
+      h0 = Math.sqrt(s0);
     } else {
-      sB = qB; hB = Math.sqrt(qB); s0 = q0; h0 = Math.sqrt(q0);
+      sB = qB;
+      hB = Math.sqrt(qB);
+      s0 = q0;
+      h0 = Math.sqrt(q0);
     }
     out[6 * n] = hB;
     out[6] = h0;
@@ -45,7 +53,10 @@ export function forwardKnots(coords: Float64Array, n: number, knots: number, out
   let ry = Ry * inv;
   let g = G * inv;
   let c = supPrev * inv;
-  out[2] = rx; out[3] = ry; out[4] = c; out[5] = g;
+  out[2] = rx;
+  out[3] = ry;
+  out[4] = c;
+  out[5] = g;
   // Row n-1's elimination for a unit leading coefficient: lam, and the sums M and P.
   let M = g;
   let Px = rx;
@@ -64,10 +75,17 @@ export function forwardKnots(coords: Float64Array, n: number, knots: number, out
     let h: number;
     let s: number;
     if (pre) {
-      h = out[(k + 6) | 0]; s = h * h;
+      h = out[(k + 6) | 0];
+      s = h * h;
     } else {
       const q = dx * dx + dy * dy;
-      if (centripetal) { s = Math.sqrt(q); h = Math.sqrt(s); } else { s = q; h = Math.sqrt(q); }
+      if (centripetal) {
+        s = Math.sqrt(q);
+        h = Math.sqrt(s);
+      } else {
+        s = q;
+        h = Math.sqrt(q);
+      }
       out[(k + 6) | 0] = h;
       sum += h;
       min = Math.min(min, h);
@@ -83,16 +101,25 @@ export function forwardKnots(coords: Float64Array, n: number, knots: number, out
     Q = Qn;
     if (!(Q > Q_LO && Q < Q_HI)) {
       const f = 1 / Q;
-      Qm *= f; Rx *= f; Ry *= f; G *= f;
+      Qm *= f;
+      Rx *= f;
+      Ry *= f;
+      G *= f;
       Q = 1;
     }
     inv = 1 / Q;
     rx = Rx * inv;
     ry = Ry * inv;
     g = G * inv;
-    if (g < TINY && g > -TINY) { g = 0; G = 0; }
+    if (g < TINY && g > -TINY) {
+      g = 0;
+      G = 0;
+    }
     c = sup * Qm * inv;
-    out[(k + 2) | 0] = rx; out[(k + 3) | 0] = ry; out[(k + 4) | 0] = c; out[(k + 5) | 0] = g;
+    out[(k + 2) | 0] = rx;
+    out[(k + 3) | 0] = ry;
+    out[(k + 4) | 0] = c;
+    out[(k + 5) | 0] = g;
     M += lam * g;
     Px += lam * rx;
     Py += lam * ry;
@@ -109,9 +136,11 @@ export function forwardKnots(coords: Float64Array, n: number, knots: number, out
   if (!pre && !centripetal) {
     // Chordal knots, the common case: two rows a step sharing one division (as open-knots.ts).
     // a_i carried from one step to the next.
-    let x1 = coords[j], y1 = coords[(j + 1) | 0];
+    let x1 = coords[j],
+      y1 = coords[(j + 1) | 0];
     for (; i + 1 < n - 2; i += 2, j = (j + 4) | 0, k = (k + 12) | 0) {
-            const x2 = coords[(j + 2) | 0], y2 = coords[(j + 3) | 0];
+      const x2 = coords[(j + 2) | 0],
+        y2 = coords[(j + 3) | 0];
       const dx = x2 - x1;
       const dy = y2 - y1;
       const s = dx * dx + dy * dy;
@@ -122,7 +151,8 @@ export function forwardKnots(coords: Float64Array, n: number, knots: number, out
       let Rax = (s * dpx + sp * dx) * Q - sub * Rx;
       let Ray = (s * dpy + sp * dy) * Q - sub * Ry;
       let Qam = Q;
-      const x3 = coords[(j + 4) | 0], y3 = coords[(j + 5) | 0];
+      const x3 = coords[(j + 4) | 0],
+        y3 = coords[(j + 5) | 0];
       const ex = x3 - x2;
       const ey = y3 - y2;
       const t = ex * ex + ey * ey;
@@ -134,10 +164,22 @@ export function forwardKnots(coords: Float64Array, n: number, knots: number, out
       Ry = (t * dy + s * ey) * Qa - sub2 * Ray;
       if (!(Qb > Q_LO && Qb < Q_HI && Qa > Q_LO && Qa < Q_HI)) {
         const f = 1 / Qa;
-        Qam *= f; Rax *= f; Ray *= f; Qa = 1; Qb *= f; Rx *= f; Ry *= f;
+        Qam *= f;
+        Rax *= f;
+        Ray *= f;
+        Qa = 1;
+        Qb *= f;
+        Rx *= f;
+        Ry *= f;
         if (!(Qb > Q_LO && Qb < Q_HI)) {
           const e = 1 / Qb;
-          Qa *= e; Rax *= e; Ray *= e; Qam *= e; Rx *= e; Ry *= e; Qb = 1;
+          Qa *= e;
+          Rax *= e;
+          Ray *= e;
+          Qam *= e;
+          Rx *= e;
+          Ry *= e;
+          Qb = 1;
         }
       }
       const w = 1 / (Qa * Qb);
@@ -171,10 +213,17 @@ export function forwardKnots(coords: Float64Array, n: number, knots: number, out
     let h: number;
     let s: number;
     if (pre) {
-      h = out[(k + 6) | 0]; s = h * h;
+      h = out[(k + 6) | 0];
+      s = h * h;
     } else {
       const q = dx * dx + dy * dy;
-      if (centripetal) { s = Math.sqrt(q); h = Math.sqrt(s); } else { s = q; h = Math.sqrt(q); }
+      if (centripetal) {
+        s = Math.sqrt(q);
+        h = Math.sqrt(s);
+      } else {
+        s = q;
+        h = Math.sqrt(q);
+      }
       out[(k + 6) | 0] = h;
       sum += h;
       min = Math.min(min, h);
@@ -189,14 +238,18 @@ export function forwardKnots(coords: Float64Array, n: number, knots: number, out
     Q = Qn;
     if (!(Q > Q_LO && Q < Q_HI)) {
       const f = 1 / Q;
-      Qm *= f; Rx *= f; Ry *= f;
+      Qm *= f;
+      Rx *= f;
+      Ry *= f;
       Q = 1;
     }
     inv = 1 / Q;
     rx = Rx * inv;
     ry = Ry * inv;
     c = sup * Qm * inv;
-    out[(k + 2) | 0] = rx; out[(k + 3) | 0] = ry; out[(k + 4) | 0] = c;
+    out[(k + 2) | 0] = rx;
+    out[(k + 3) | 0] = ry;
+    out[(k + 4) | 0] = c;
     supPrev = sup;
     hp = h;
     sp = s;
@@ -212,10 +265,17 @@ export function forwardKnots(coords: Float64Array, n: number, knots: number, out
     let h: number;
     let s: number;
     if (pre) {
-      h = out[(k + 6) | 0]; s = h * h;
+      h = out[(k + 6) | 0];
+      s = h * h;
     } else {
       const q = dx * dx + dy * dy;
-      if (centripetal) { s = Math.sqrt(q); h = Math.sqrt(s); } else { s = q; h = Math.sqrt(q); }
+      if (centripetal) {
+        s = Math.sqrt(q);
+        h = Math.sqrt(s);
+      } else {
+        s = q;
+        h = Math.sqrt(q);
+      }
       out[(k + 6) | 0] = h;
       sum += h;
       min = Math.min(min, h);
@@ -232,7 +292,9 @@ export function forwardKnots(coords: Float64Array, n: number, knots: number, out
     rx = Rx * inv;
     ry = Ry * inv;
     g = G * inv;
-    out[(k + 2) | 0] = rx; out[(k + 3) | 0] = ry; out[(k + 5) | 0] = g;
+    out[(k + 2) | 0] = rx;
+    out[(k + 3) | 0] = ry;
+    out[(k + 5) | 0] = g;
     hp = h;
     sp = s;
     dpx = dx;
@@ -259,7 +321,7 @@ export function backSubstitute(coords: Float64Array, n: number, hasKnots: boolea
   const hB = hasKnots ? out[6 * n] : 1; // h_{n-1}
   let h = hasKnots ? out[kL] : 1; // h_{n-2}
   let g = out[kL - 1];
-  let c = 0;
+  let c: number;
   const xl = coords[2 * (n - 1)];
   const yl = coords[2 * (n - 1) + 1];
   out[kL] = xl;

@@ -17,8 +17,11 @@ export function forwardUniform(coords: Float64Array, n: number, out: Float64Arra
   let g = 0.25;
   let rx = (coords[2] - coords[L2]) * 0.25;
   let ry = (coords[3] - coords[L2 + 1]) * 0.25;
-  out[0] = coords[0]; out[1] = coords[1];
-  out[2] = rx; out[3] = ry; out[5] = g;
+  out[0] = coords[0];
+  out[1] = coords[1];
+  out[2] = rx;
+  out[3] = ry;
+  out[5] = g;
   // Row n-1 (d_0 + d_{n-2} + 4 d_{n-1} = a_0 - a_{n-2}), eliminated as we go.
   let mu = 4 - g;
   let rhox = coords[0] - coords[L2 - 2] - rx;
@@ -33,8 +36,11 @@ export function forwardUniform(coords: Float64Array, n: number, out: Float64Arra
     ry = (coords[j + 3] - coords[j - 1] - ry) * c;
     g = -g * c;
     if (g < TINY && g > -TINY) g = 0;
-    out[k] = coords[j]; out[k + 1] = coords[j + 1];
-    out[k + 2] = rx; out[k + 3] = ry; out[k + 5] = g;
+    out[k] = coords[j];
+    out[k + 1] = coords[j + 1];
+    out[k + 2] = rx;
+    out[k + 3] = ry;
+    out[k + 5] = g;
     mu -= lam * g;
     rhox -= lam * rx;
     rhoy -= lam * ry;
@@ -47,32 +53,49 @@ export function forwardUniform(coords: Float64Array, n: number, out: Float64Arra
     c = table[i];
     rx = (coords[j + 2] - coords[j - 2] - rx) * c;
     ry = (coords[j + 3] - coords[j - 1] - ry) * c;
-    out[k] = coords[j]; out[k + 1] = coords[j + 1];
-    out[k + 2] = rx; out[k + 3] = ry;
+    out[k] = coords[j];
+    out[k + 1] = coords[j + 1];
+    out[k + 2] = rx;
+    out[k + 3] = ry;
   }
   if (i >= T) c = cs;
   const c2 = c * c;
   // a_{i-1}, a_i carried from one step to the next: four loads a step, not eight.
-  let x0 = coords[j - 2], y0 = coords[j - 1];
-  let x1 = coords[j], y1 = coords[j + 1];
+  let x0 = coords[j - 2],
+    y0 = coords[j - 1];
+  let x1 = coords[j],
+    y1 = coords[j + 1];
   for (; i + 1 < n - 2; i += 2, j = (j + 4) | 0, k = (k + 12) | 0) {
-    const x2 = coords[(j + 2) | 0], y2 = coords[(j + 3) | 0];
-    const x3 = coords[(j + 4) | 0], y3 = coords[(j + 5) | 0];
+    const x2 = coords[(j + 2) | 0],
+      y2 = coords[(j + 3) | 0];
+    const x3 = coords[(j + 4) | 0],
+      y3 = coords[(j + 5) | 0];
     const tx = c * (x2 - x0);
     const ty = c * (y2 - y0);
     const sx = tx - c * rx;
     const sy = ty - c * ry;
-    rx = (c * (x3 - x1) - c * tx) + c2 * rx;
-    ry = (c * (y3 - y1) - c * ty) + c2 * ry;
-    out[k] = x1; out[(k + 1) | 0] = y1; out[(k + 2) | 0] = sx; out[(k + 3) | 0] = sy;
-    out[(k + 6) | 0] = x2; out[(k + 7) | 0] = y2; out[(k + 8) | 0] = rx; out[(k + 9) | 0] = ry;
-    x0 = x2; y0 = y2; x1 = x3; y1 = y3;
+    rx = c * (x3 - x1) - c * tx + c2 * rx;
+    ry = c * (y3 - y1) - c * ty + c2 * ry;
+    out[k] = x1;
+    out[(k + 1) | 0] = y1;
+    out[(k + 2) | 0] = sx;
+    out[(k + 3) | 0] = sy;
+    out[(k + 6) | 0] = x2;
+    out[(k + 7) | 0] = y2;
+    out[(k + 8) | 0] = rx;
+    out[(k + 9) | 0] = ry;
+    x0 = x2;
+    y0 = y2;
+    x1 = x3;
+    y1 = y3;
   }
   for (; i < n - 2; i++, j += 2, k += 6) {
     rx = (coords[j + 2] - coords[j - 2] - rx) * c;
     ry = (coords[j + 3] - coords[j - 1] - ry) * c;
-    out[k] = coords[j]; out[k + 1] = coords[j + 1];
-    out[k + 2] = rx; out[k + 3] = ry;
+    out[k] = coords[j];
+    out[k + 1] = coords[j + 1];
+    out[k + 2] = rx;
+    out[k + 3] = ry;
   }
   // Row n-2 carries the border coefficient 1; row n-1's d_{n-2} coefficient joins lambda.
   lam += 1;
@@ -82,9 +105,13 @@ export function forwardUniform(coords: Float64Array, n: number, out: Float64Arra
   rx = (coords[j + 2] - coords[j - 2] - rx) * inv;
   ry = (coords[j + 3] - coords[j - 1] - ry) * inv;
   g = (1 - g) * inv;
-  out[k] = coords[j]; out[k + 1] = coords[j + 1];
-  out[k + 2] = rx; out[k + 3] = ry; out[k + 5] = g;
-  out[k + 6] = coords[L2]; out[k + 7] = coords[L2 + 1];
+  out[k] = coords[j];
+  out[k + 1] = coords[j + 1];
+  out[k + 2] = rx;
+  out[k + 3] = ry;
+  out[k + 5] = g;
+  out[k + 6] = coords[L2];
+  out[k + 7] = coords[L2 + 1];
   mu -= lam * g;
   cyclic.dx = (rhox - lam * rx) / mu;
   cyclic.dy = (rhoy - lam * ry) / mu;
@@ -115,10 +142,14 @@ export function backUniform(n: number, out: Float64Array): void {
   const head = cyclic.head;
   const low = Math.max(head, T - 1);
   for (; i - 2 >= low; i -= 2, k = (k - 12) | 0) {
-    const r1x = out[(k - 4) | 0], r1y = out[(k - 3) | 0];
-    const r0x = out[(k - 10) | 0], r0y = out[(k - 9) | 0];
-    const ax = out[k], ay = out[(k + 1) | 0];
-    const bx = out[(k - 6) | 0], by = out[(k - 5) | 0];
+    const r1x = out[(k - 4) | 0],
+      r1y = out[(k - 3) | 0];
+    const r0x = out[(k - 10) | 0],
+      r0y = out[(k - 9) | 0];
+    const ax = out[k],
+      ay = out[(k + 1) | 0];
+    const bx = out[(k - 6) | 0],
+      by = out[(k - 5) | 0];
     const ux = r1x - cs * dx;
     const uy = r1y - cs * dy;
     out[(k + 2) | 0] = ax + dx;
@@ -129,8 +160,8 @@ export function backUniform(n: number, out: Float64Array): void {
     out[(k - 3) | 0] = by + uy;
     out[(k - 8) | 0] = bx - ux;
     out[(k - 7) | 0] = by - uy;
-    dx = (r0x - cs * r1x) + cs2 * dx;
-    dy = (r0y - cs * r1y) + cs2 * dy;
+    dx = r0x - cs * r1x + cs2 * dx;
+    dy = r0y - cs * r1y + cs2 * dy;
   }
   for (; i > 0; i--, k -= 6) {
     // d = d_i; read g_{i-1} before w_{i-1} overwrites it.

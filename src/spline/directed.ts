@@ -16,7 +16,11 @@ import { END_DIRECTED, solveOpenSystem } from './open-system.js';
  * const out = new Float64Array(splineDataLength('directed', 5)); // 14 numbers, 2 segments
  * solveDirected(coords, out); // out = [0, 0, 1, 0, 1, 1, 1, 1, 1, 1, 1, 0, 2, 0]
  */
-export function solveDirected(coords: Float64Array, out: Float64Array, parameterization: Parameterization = 'uniform'): number {
+export function solveDirected(
+  coords: Float64Array,
+  out: Float64Array,
+  parameterization: Parameterization = 'uniform',
+): number {
   const knots = checkSolverArguments('directed', coords, out, parameterization);
   return solveOpenSystem(coords, 2, (coords.length >> 1) - 2, knots, END_DIRECTED, out);
 }

@@ -17,7 +17,11 @@ import { END_NATURAL, solveOpenSystem } from './open-system.js';
  * solveNatural(coords, out); // 26; out = [0, 1, 1.2619, 1.00595, 2.5238, 1.0119, 3, 2, ...]
  * solveNatural(coords, out, 'chordal'); // the same buffer again, chordal knots
  */
-export function solveNatural(coords: Float64Array, out: Float64Array, parameterization: Parameterization = 'uniform'): number {
+export function solveNatural(
+  coords: Float64Array,
+  out: Float64Array,
+  parameterization: Parameterization = 'uniform',
+): number {
   const knots = checkSolverArguments('natural', coords, out, parameterization);
   return solveOpenSystem(coords, 0, coords.length >> 1, knots, END_NATURAL, out);
 }

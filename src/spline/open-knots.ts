@@ -7,7 +7,13 @@ import { CENTRIPETAL, END_NATURAL, END_PARABOLIC, H_HI, H_LO, Q_HI, Q_LO } from 
  * slots). Returns false when the raw intervals are unusable (see open-system.ts). @internal
  */
 export function forwardKnots(
-  coords: Float64Array, off: number, n: number, knots: number, end: number, out: Float64Array, pre: boolean,
+  coords: Float64Array,
+  off: number,
+  n: number,
+  knots: number,
+  end: number,
+  out: Float64Array,
+  pre: boolean,
 ): boolean {
   const centripetal = knots === CENTRIPETAL;
   let dpx = coords[off + 2] - coords[off];
@@ -19,7 +25,13 @@ export function forwardKnots(
     sp = hp * hp;
   } else {
     const s = dpx * dpx + dpy * dpy;
-    if (centripetal) { sp = Math.sqrt(s); hp = Math.sqrt(sp); } else { sp = s; hp = Math.sqrt(s); }
+    if (centripetal) {
+      sp = Math.sqrt(s);
+      hp = Math.sqrt(sp);
+    } else {
+      sp = s;
+      hp = Math.sqrt(s);
+    }
     out[5] = hp;
   }
   let sum = hp;
@@ -31,11 +43,20 @@ export function forwardKnots(
   let Rx: number;
   let Ry: number;
   if (end === END_NATURAL) {
-    b0 = 2 * hp; c0 = hp; Rx = dpx; Ry = dpy;
+    b0 = 2 * hp;
+    c0 = hp;
+    Rx = dpx;
+    Ry = dpy;
   } else if (end === END_PARABOLIC) {
-    b0 = hp; c0 = hp; Rx = (2 / 3) * dpx; Ry = (2 / 3) * dpy;
+    b0 = hp;
+    c0 = hp;
+    Rx = (2 / 3) * dpx;
+    Ry = (2 / 3) * dpy;
   } else {
-    b0 = hp; c0 = 0; Rx = coords[off] - coords[off - 2]; Ry = coords[off + 1] - coords[off - 1];
+    b0 = hp;
+    c0 = 0;
+    Rx = coords[off] - coords[off - 2];
+    Ry = coords[off + 1] - coords[off - 1];
   }
   let Qm = 1;
   let Q = b0;
@@ -58,7 +79,13 @@ export function forwardKnots(
       s = h * h;
     } else {
       const q = dx * dx + dy * dy;
-      if (centripetal) { s = Math.sqrt(q); h = Math.sqrt(s); } else { s = q; h = Math.sqrt(q); }
+      if (centripetal) {
+        s = Math.sqrt(q);
+        h = Math.sqrt(s);
+      } else {
+        s = q;
+        h = Math.sqrt(q);
+      }
       out[(k + 5) | 0] = h;
       sum += h;
       min = Math.min(min, h);
@@ -116,11 +143,20 @@ export function forwardChordal(coords: Float64Array, off: number, n: number, end
   let Rx: number;
   let Ry: number;
   if (end === END_NATURAL) {
-    b0 = 2 * hp; c0 = hp; Rx = dpx; Ry = dpy;
+    b0 = 2 * hp;
+    c0 = hp;
+    Rx = dpx;
+    Ry = dpy;
   } else if (end === END_PARABOLIC) {
-    b0 = hp; c0 = hp; Rx = (2 / 3) * dpx; Ry = (2 / 3) * dpy;
+    b0 = hp;
+    c0 = hp;
+    Rx = (2 / 3) * dpx;
+    Ry = (2 / 3) * dpy;
   } else {
-    b0 = hp; c0 = 0; Rx = coords[off] - coords[off - 2]; Ry = coords[off + 1] - coords[off - 1];
+    b0 = hp;
+    c0 = 0;
+    Rx = coords[off] - coords[off - 2];
+    Ry = coords[off + 1] - coords[off - 1];
   }
   let Qm = 1;
   let Q = b0;
@@ -136,10 +172,12 @@ export function forwardChordal(coords: Float64Array, off: number, n: number, end
   let j = off + 2;
   let k = 6;
   // a_i carried from one step to the next.
-  let x1 = coords[j], y1 = coords[(j + 1) | 0];
+  let x1 = coords[j],
+    y1 = coords[(j + 1) | 0];
   for (; i + 1 < last; i += 2, j = (j + 4) | 0, k = (k + 12) | 0) {
     // Row i.
-        const x2 = coords[(j + 2) | 0], y2 = coords[(j + 3) | 0];
+    const x2 = coords[(j + 2) | 0],
+      y2 = coords[(j + 3) | 0];
     const dx = x2 - x1;
     const dy = y2 - y1;
     const s = dx * dx + dy * dy;
@@ -151,7 +189,8 @@ export function forwardChordal(coords: Float64Array, off: number, n: number, end
     let Ray = (s * dpy + sp * dy) * Q - sub * Ry;
     let Qam = Q;
     // Row i + 1.
-    const x3 = coords[(j + 4) | 0], y3 = coords[(j + 5) | 0];
+    const x3 = coords[(j + 4) | 0],
+      y3 = coords[(j + 5) | 0];
     const ex = x3 - x2;
     const ey = y3 - y2;
     const t = ex * ex + ey * ey;
@@ -164,10 +203,22 @@ export function forwardChordal(coords: Float64Array, off: number, n: number, end
     if (!(Qb > Q_LO && Qb < Q_HI && Qa > Q_LO && Qa < Q_HI)) {
       // Rescale both rows' continuants (the stored values are ratios, unchanged).
       const f = 1 / Qa;
-      Qam *= f; Rax *= f; Ray *= f; Qa = 1; Qb *= f; Rx *= f; Ry *= f;
+      Qam *= f;
+      Rax *= f;
+      Ray *= f;
+      Qa = 1;
+      Qb *= f;
+      Rx *= f;
+      Ry *= f;
       if (!(Qb > Q_LO && Qb < Q_HI)) {
         const e = 1 / Qb;
-        Qa *= e; Rax *= e; Ray *= e; Qam *= e; Rx *= e; Ry *= e; Qb = 1;
+        Qa *= e;
+        Rax *= e;
+        Ray *= e;
+        Qam *= e;
+        Rx *= e;
+        Ry *= e;
+        Qb = 1;
       }
     }
     const w = 1 / (Qa * Qb);
@@ -217,7 +268,10 @@ export function forwardChordal(coords: Float64Array, off: number, n: number, end
     Q = Qn;
     if (!(Q > Q_LO && Q < Q_HI)) {
       const f = 1 / Q;
-      Qm *= f; Rx *= f; Ry *= f; Q = 1;
+      Qm *= f;
+      Rx *= f;
+      Ry *= f;
+      Q = 1;
     }
     const inv = 1 / Q;
     out[k] = x;
@@ -226,7 +280,11 @@ export function forwardChordal(coords: Float64Array, off: number, n: number, end
     out[(k + 3) | 0] = Ry * inv;
     out[(k + 4) | 0] = sup * Qm * inv;
     out[(k + 5) | 0] = h;
-    supPrev = sup; hp = h; sp = s; dpx = dx; dpy = dy;
+    supPrev = sup;
+    hp = h;
+    sp = s;
+    dpx = dx;
+    dpy = dy;
   }
   const kL = 6 * last;
   out[kL] = coords[off + 2 * last];
@@ -253,12 +311,15 @@ export function backKnots(coords: Float64Array, off: number, n: number, end: num
   // Last row times h_{n-2}.
   if (end === END_NATURAL) {
     const inv = 1 / (h * (2 - c));
-    dx = (ex - h * rpx) * inv; dy = (ey - h * rpy) * inv;
+    dx = (ex - h * rpx) * inv;
+    dy = (ey - h * rpy) * inv;
   } else if (end === END_PARABOLIC) {
     const inv = 1 / (h * (1 - c));
-    dx = ((2 / 3) * ex - h * rpx) * inv; dy = ((2 / 3) * ey - h * rpy) * inv;
+    dx = ((2 / 3) * ex - h * rpx) * inv;
+    dy = ((2 / 3) * ey - h * rpy) * inv;
   } else {
-    dx = (coords[jL + 2] - x) / h; dy = (coords[jL + 3] - y) / h;
+    dx = (coords[jL + 2] - x) / h;
+    dy = (coords[jL + 3] - y) / h;
   }
   out[kL - 2] = x - h * dx;
   out[kL - 1] = y - h * dy;

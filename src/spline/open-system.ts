@@ -73,7 +73,15 @@ import { CHORDAL, UNIFORM } from './solver-constants.js';
 import { backUniform, forwardUniform } from './open-uniform.js';
 import { backKnots, forwardChordal, forwardKnots } from './open-knots.js';
 
-export { END_NATURAL, END_PARABOLIC, END_DIRECTED, UNIFORM, CHORDAL, CENTRIPETAL, settleTable } from './solver-constants.js';
+export {
+  END_NATURAL,
+  END_PARABOLIC,
+  END_DIRECTED,
+  UNIFORM,
+  CHORDAL,
+  CENTRIPETAL,
+  settleTable,
+} from './solver-constants.js';
 
 // Slots in out for point i while solving: a_i at 6i, 6i+1 (final); r_i at 6i+2, 6i+3;
 // c_i at 6i+4 (knots only); h_i at 6i+5.
@@ -84,12 +92,22 @@ export { END_NATURAL, END_PARABOLIC, END_DIRECTED, UNIFORM, CHORDAL, CENTRIPETAL
  * numbers) into `out`. Returns the count written.
  * @internal
  */
-export function solveOpenSystem(coords: Float64Array, off: number, n: number, knots: number, end: number, out: Float64Array): number {
+export function solveOpenSystem(
+  coords: Float64Array,
+  off: number,
+  n: number,
+  knots: number,
+  end: number,
+  out: Float64Array,
+): number {
   if (knots === UNIFORM) {
     forwardUniform(coords, off, n, end, out);
     backUniform(coords, off, n, end, out);
   } else {
-    const fast = knots === CHORDAL ? forwardChordal(coords, off, n, end, out) : forwardKnots(coords, off, n, knots, end, out, false);
+    const fast =
+      knots === CHORDAL
+        ? forwardChordal(coords, off, n, end, out)
+        : forwardKnots(coords, off, n, knots, end, out, false);
     if (!fast) {
       writeKnotIntervals(coords, off, n, false, knots, out, 5, 6, true);
       forwardKnots(coords, off, n, knots, end, out, true);

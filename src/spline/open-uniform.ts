@@ -38,17 +38,21 @@ export function forwardUniform(coords: Float64Array, off: number, n: number, end
   const c = table[T - 1];
   const c2 = c * c;
   // The points a_{i-1}, a_i carried from one step to the next: four loads a step, not eight.
-  let x0 = coords[j - 2], y0 = coords[j - 1];
-  let x1 = coords[j], y1 = coords[j + 1];
+  let x0 = coords[j - 2],
+    y0 = coords[j - 1];
+  let x1 = coords[j],
+    y1 = coords[j + 1];
   for (; i + 1 < last; i += 2, j = (j + 4) | 0, k = (k + 12) | 0) {
-    const x2 = coords[(j + 2) | 0], y2 = coords[(j + 3) | 0];
-    const x3 = coords[(j + 4) | 0], y3 = coords[(j + 5) | 0];
+    const x2 = coords[(j + 2) | 0],
+      y2 = coords[(j + 3) | 0];
+    const x3 = coords[(j + 4) | 0],
+      y3 = coords[(j + 5) | 0];
     const tx = c * (x2 - x0);
     const ty = c * (y2 - y0);
     const sx = tx - c * rx;
     const sy = ty - c * ry;
-    rx = (c * (x3 - x1) - c * tx) + c2 * rx;
-    ry = (c * (y3 - y1) - c * ty) + c2 * ry;
+    rx = c * (x3 - x1) - c * tx + c2 * rx;
+    ry = c * (y3 - y1) - c * ty + c2 * ry;
     out[k] = x1;
     out[(k + 1) | 0] = y1;
     out[(k + 2) | 0] = sx;
@@ -57,7 +61,10 @@ export function forwardUniform(coords: Float64Array, off: number, n: number, end
     out[(k + 7) | 0] = y2;
     out[(k + 8) | 0] = rx;
     out[(k + 9) | 0] = ry;
-    x0 = x2; y0 = y2; x1 = x3; y1 = y3;
+    x0 = x2;
+    y0 = y2;
+    x1 = x3;
+    y1 = y3;
   }
   for (; i < last; i++, j += 2, k += 6) {
     rx = (coords[j + 2] - coords[j - 2] - rx) * c;
@@ -91,12 +98,15 @@ export function backUniform(coords: Float64Array, off: number, n: number, end: n
   if (end === END_NATURAL) {
     // d_{n-2} + 2 d_{n-1} = D_{n-2}
     const inv = 1 / (2 - cl);
-    dx = (ex - rpx) * inv; dy = (ey - rpy) * inv;
+    dx = (ex - rpx) * inv;
+    dy = (ey - rpy) * inv;
   } else if (end === END_PARABOLIC) {
     const inv = 1 / (1 - cl);
-    dx = ((2 / 3) * ex - rpx) * inv; dy = ((2 / 3) * ey - rpy) * inv;
+    dx = ((2 / 3) * ex - rpx) * inv;
+    dy = ((2 / 3) * ey - rpy) * inv;
   } else {
-    dx = coords[jL + 2] - x; dy = coords[jL + 3] - y;
+    dx = coords[jL + 2] - x;
+    dy = coords[jL + 3] - y;
   }
   out[kL - 2] = x - dx;
   out[kL - 1] = y - dy;
@@ -105,14 +115,18 @@ export function backUniform(coords: Float64Array, off: number, n: number, end: n
   const cs2 = cs * cs;
   // Two rows at a time where c is constant: d_{i-1} = r_{i-1} - c r_i + c^2 d_{i+1}.
   for (; i - 1 >= T && i - 1 >= 1; i -= 2, k = (k - 12) | 0) {
-    const r1x = out[(k + 2) | 0], r1y = out[(k + 3) | 0];
-    const r0x = out[(k - 4) | 0], r0y = out[(k - 3) | 0];
-    const ax = out[k], ay = out[(k + 1) | 0];
-    const bx = out[(k - 6) | 0], by = out[(k - 5) | 0];
+    const r1x = out[(k + 2) | 0],
+      r1y = out[(k + 3) | 0];
+    const r0x = out[(k - 4) | 0],
+      r0y = out[(k - 3) | 0];
+    const ax = out[k],
+      ay = out[(k + 1) | 0];
+    const bx = out[(k - 6) | 0],
+      by = out[(k - 5) | 0];
     const ux = r1x - cs * dx;
     const uy = r1y - cs * dy;
-    dx = (r0x - cs * r1x) + cs2 * dx;
-    dy = (r0y - cs * r1y) + cs2 * dy;
+    dx = r0x - cs * r1x + cs2 * dx;
+    dy = r0y - cs * r1y + cs2 * dy;
     out[(k + 2) | 0] = ax + ux;
     out[(k + 3) | 0] = ay + uy;
     out[(k - 2) | 0] = ax - ux;
@@ -126,7 +140,8 @@ export function backUniform(coords: Float64Array, off: number, n: number, end: n
     const c = i < T ? table[i] : cs;
     dx = out[(k + 2) | 0] - c * dx;
     dy = out[(k + 3) | 0] - c * dy;
-    const ax = out[k], ay = out[(k + 1) | 0];
+    const ax = out[k],
+      ay = out[(k + 1) | 0];
     out[(k + 2) | 0] = ax + dx;
     out[(k + 3) | 0] = ay + dy;
     out[(k - 2) | 0] = ax - dx;

@@ -16,7 +16,11 @@ import { END_NATURAL, END_PARABOLIC, solveOpenSystem } from './open-system.js';
  * const out = new Float64Array(splineDataLength('parabolic', 4));
  * solveParabolic(coords, out); // the parabola itself: out = [0, 0, 1/3, 0, 2/3, 1/3, 1, 1, ...]
  */
-export function solveParabolic(coords: Float64Array, out: Float64Array, parameterization: Parameterization = 'uniform'): number {
+export function solveParabolic(
+  coords: Float64Array,
+  out: Float64Array,
+  parameterization: Parameterization = 'uniform',
+): number {
   const knots = checkSolverArguments('parabolic', coords, out, parameterization);
   const n = coords.length >> 1;
   // With 2 points the two end conditions coincide and leave the system singular.

@@ -15,8 +15,13 @@ import { describe } from './buffers.js';
  */
 export function tracePath<C extends PathContext>(path: BezierPath, context: C): C {
   const m = checkPath(path);
-  if (context === null || typeof context !== 'object' || typeof context.moveTo !== 'function' ||
-      typeof context.bezierCurveTo !== 'function' || typeof context.closePath !== 'function') {
+  if (
+    context === null ||
+    typeof context !== 'object' ||
+    typeof context.moveTo !== 'function' ||
+    typeof context.bezierCurveTo !== 'function' ||
+    typeof context.closePath !== 'function'
+  ) {
     throw new TypeError(`context must have moveTo, bezierCurveTo and closePath methods, got ${describe(context)}`);
   }
   const d = path.data;

@@ -15,12 +15,16 @@ export const SPLINE_COORDINATE_LIMIT = 1e150;
  *
  * @example readSplineOptions({ kind: 'closed' }) // { kind: 'closed', parameterization: 'uniform' }
  */
-export function readSplineOptions(options: SplineOptions | undefined): { kind: SplineKind; parameterization: Parameterization } {
+export function readSplineOptions(options: SplineOptions | undefined): {
+  kind: SplineKind;
+  parameterization: Parameterization;
+} {
   if (options === undefined || options === null) return { kind: 'natural', parameterization: 'uniform' };
   if (typeof options !== 'object') throw new TypeError(`options must be an object, got ${describe(options)}`);
   const { kind = 'natural', parameterization = 'uniform' } = options;
   if (typeof kind !== 'string') throw new TypeError(`options.kind must be a string, got ${describe(kind)}`);
-  if (!KINDS.includes(kind)) throw new RangeError(`options.kind must be one of ${KINDS.join(', ')}, got ${describe(kind)}`);
+  if (!KINDS.includes(kind))
+    throw new RangeError(`options.kind must be one of ${KINDS.join(', ')}, got ${describe(kind)}`);
   if (typeof parameterization !== 'string') {
     throw new TypeError(`options.parameterization must be a string, got ${describe(parameterization)}`);
   }
@@ -48,7 +52,8 @@ export function checkCoordinates(coords: ArrayLike<number>, kind: SplineKind): F
   if (typeof length !== 'number' || !Number.isInteger(length) || length < 0) {
     throw new TypeError(`coords must be an array-like of numbers (with an integer length), got ${describe(coords)}`);
   }
-  if (length % 2 !== 0) throw new RangeError(`coords must hold an even number of coordinates (x y pairs), got ${length}`);
+  if (length % 2 !== 0)
+    throw new RangeError(`coords must hold an even number of coordinates (x y pairs), got ${length}`);
   const n = length / 2;
   const min = MIN_POINTS[kind];
   if (n < min) {

@@ -57,17 +57,32 @@ export function readCommentNumbers(s: string, start: number, end: number, into: 
   let i = start;
   while (i < end) {
     let c = s.charCodeAt(i);
-    if (c === 32 || c === 9 || c === 13) { i++; continue; }
+    if (c === 32 || c === 9 || c === 13) {
+      i++;
+      continue;
+    }
     const j = i;
     let negative = false;
-    if (c === 45 || c === 43) { negative = c === 45; c = s.charCodeAt(++i); }
+    if (c === 45 || c === 43) {
+      negative = c === 45;
+      c = s.charCodeAt(++i);
+    }
     let digits = 0;
     let decimals = 0;
     let mantissa = 0;
-    while (c >= 48 && c <= 57) { mantissa = mantissa * 10 + (c - 48); digits++; c = s.charCodeAt(++i); }
+    while (c >= 48 && c <= 57) {
+      mantissa = mantissa * 10 + (c - 48);
+      digits++;
+      c = s.charCodeAt(++i);
+    }
     if (c === 46) {
       c = s.charCodeAt(++i);
-      while (c >= 48 && c <= 57) { mantissa = mantissa * 10 + (c - 48); digits++; decimals++; c = s.charCodeAt(++i); }
+      while (c >= 48 && c <= 57) {
+        mantissa = mantissa * 10 + (c - 48);
+        digits++;
+        decimals++;
+        c = s.charCodeAt(++i);
+      }
     }
     if (digits === 0 || (i < end && c !== 32 && c !== 9 && c !== 13)) return false;
     // mantissa / 10^decimals is one correctly rounded division: it equals Number(text)

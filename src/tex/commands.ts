@@ -7,7 +7,11 @@ import type { Reader, ReaderState } from './parser.js';
 import { formatDimen } from '../figure/dimen.js';
 
 /** An item as read, before the reader gives it the style in force. */
-export type BareItem = Item extends infer T ? (T extends Item ? Omit<T, 'style'> & { style?: T['style'] } : never) : never;
+export type BareItem = Item extends infer T
+  ? T extends Item
+    ? Omit<T, 'style'> & { style?: T['style'] }
+    : never
+  : never;
 
 /** The picture being read. */
 export interface Picture {
@@ -42,7 +46,10 @@ export interface Picture {
 function warnJoin(r: Reader, pic: Picture, cmd: string, i: number): void {
   if (!r.state.connect || !r.state.newpath || pic.joinWarned) return;
   pic.joinWarned = true;
-  r.warn(`\\${cmd} after \\longpath starts with \\newpath, which discards the path \\longpath began: in TeX its lineto has no current point (a PostScript error); put \\subpaths or \\let\\newpath=\\relax before \\longpath`, i);
+  r.warn(
+    `\\${cmd} after \\longpath starts with \\newpath, which discards the path \\longpath began: in TeX its lineto has no current point (a PostScript error); put \\subpaths or \\let\\newpath=\\relax before \\longpath`,
+    i,
+  );
 }
 
 /** Reads one command whose name ended at `j` (spaces after it skipped); returns where to go on. */
@@ -58,11 +65,19 @@ function pointList(kind: 'spline' | 'cspline' | 'dspline'): Handler {
     if (kind === 'dspline') {
       const m = nums.length;
       r.addItem({
-        type: 'spline', kind: 'directed', parameterization: 'uniform', points: nums.slice(2, m - 2),
+        type: 'spline',
+        kind: 'directed',
+        parameterization: 'uniform',
+        points: nums.slice(2, m - 2),
         guides: [nums[0], nums[1], nums[m - 2], nums[m - 1]],
       });
     } else {
-      r.addItem({ type: 'spline', kind: kind === 'spline' ? 'natural' : 'closed', parameterization: 'uniform', points: nums });
+      r.addItem({
+        type: 'spline',
+        kind: kind === 'spline' ? 'natural' : 'closed',
+        parameterization: 'uniform',
+        points: nums,
+      });
     }
     return next;
   };
@@ -74,7 +89,10 @@ function countOk(r: Reader, cmd: string, nums: number[], minPoints: number, at: 
     return false;
   }
   if (nums.length < 2 * minPoints) {
-    r.error(`\\${cmd} needs at least ${minPoints} point${minPoints > 1 ? 's' : ''} (${2 * minPoints} coordinates), got ${nums.length / 2}`, at);
+    r.error(
+      `\\${cmd} needs at least ${minPoints} point${minPoints > 1 ? 's' : ''} (${2 * minPoints} coordinates), got ${nums.length / 2}`,
+      at,
+    );
     return false;
   }
   return true;
@@ -131,7 +149,10 @@ function label(align: LabelItem['align'], cmd: string): Handler {
   };
 }
 
-function dimenSetter(cmd: string, apply: (r: Reader, pic: Picture, d: Dimen, raw: { value: number; unit: string }, at: number) => void): Handler {
+function dimenSetter(
+  cmd: string,
+  apply: (r: Reader, pic: Picture, d: Dimen, raw: { value: number; unit: string }, at: number) => void,
+): Handler {
   return (r, pic, i, j) => {
     const g = r.readGroup(j, cmd, 'dimen');
     if (typeof g === 'number') return g;
@@ -182,7 +203,8 @@ export const PICTURE_COMMANDS: Readonly<Record<string, Handler>> = {
     if (!a.ok) return a.next;
     const c = r.readNumbers(a.next, 'PSarc', 'circle');
     if (!c.ok) return c.next;
-    if (!exactly(r, 'PSarc', a.nums, 2, i, 'angle1 angle2') || !exactly(r, 'PSarc', c.nums, 3, i, 'x y radius')) return c.next;
+    if (!exactly(r, 'PSarc', a.nums, 2, i, 'angle1 angle2') || !exactly(r, 'PSarc', c.nums, 3, i, 'x y radius'))
+      return c.next;
     if (c.nums[2] < 0) r.error(`\\PSarc: the radius must not be negative, got ${c.nums[2]}`, i);
     else r.addItem({ type: 'arc', x: c.nums[0], y: c.nums[1], r: c.nums[2], start: a.nums[0], end: a.nums[1] });
     return c.next;
@@ -239,7 +261,8 @@ export const PICTURE_COMMANDS: Readonly<Record<string, Handler>> = {
   }),
   setdash: dimenSetter('setdash', (r, pic, d, _raw, at) => {
     // `[d d] 0 setdash` with d = 0 or d < 0 is a PostScript rangecheck: the page would not print
-    if (!(d.value > 0)) r.error(`\\setdash: the dash length must be positive, got ${formatDimen(d)}; the dashes stay as they were`, at);
+    if (!(d.value > 0))
+      r.error(`\\setdash: the dash length must be positive, got ${formatDimen(d)}; the dashes stay as they were`, at);
     else pic.dash = d;
   }),
   setPSarrowheadlength: dimenSetter('setPSarrowheadlength', (r, _pic, d, raw) => {

@@ -4,7 +4,9 @@ import { isLetter } from './scanner.js';
 import type { Reader } from './parser.js';
 
 // character codes as local constants: hot loops read them (imported bindings can be getters)
-const BACKSLASH = 92, LBRACE = 123, RBRACE = 125;
+const BACKSLASH = 92,
+  LBRACE = 123,
+  RBRACE = 125;
 
 /** `\def\cs<parameters>{body}`: `\stroke` and `\newpath` are understood, others skipped. */
 export function readDefinition(r: Reader, i: number, kind: string, j: number): number {
@@ -31,14 +33,21 @@ export function readDefinition(r: Reader, i: number, kind: string, j: number): n
     if (name === 'stroke') {
       const m = readStrokeBody(body);
       if (m) r.state = { ...r.state, fill: m.fill, stroke: m.stroke };
-      else r.warn(`\\${kind}\\stroke{${body.trim()}} is not one of the fill and stroke idioms; the curves are drawn as before`, i);
+      else
+        r.warn(
+          `\\${kind}\\stroke{${body.trim()}} is not one of the fill and stroke idioms; the curves are drawn as before`,
+          i,
+        );
     } else {
       const m = readNewpathBody(body);
       if (m !== null) r.state = { ...r.state, newpath: m };
       else r.warn(`\\${kind}\\newpath{${body.trim()}} is not understood; ignored`, i);
     }
   } else if (r.pic) {
-    r.warn(`the definition of \\${name} inside the picture is ignored${name === 'markbox' ? ' (TeX marks keep their default shape)' : ''}`, i);
+    r.warn(
+      `the definition of \\${name} inside the picture is ignored${name === 'markbox' ? ' (TeX marks keep their default shape)' : ''}`,
+      i,
+    );
   }
   return g.next;
 }
@@ -52,7 +61,8 @@ export function readLet(r: Reader, i: number, j: number): number {
   let k = r.skipSpaces(e);
   if (s.charCodeAt(k) === 61) k = r.skipSpaces(k + 1);
   if (s.charCodeAt(k) !== BACKSLASH) {
-    if (name === 'stroke' || name === 'newpath') r.warn(`\\let\\${name} to something other than \\relax is not understood; ignored`, i);
+    if (name === 'stroke' || name === 'newpath')
+      r.warn(`\\let\\${name} to something other than \\relax is not understood; ignored`, i);
     return k;
   }
   const e2 = r.nameEnd(k);
@@ -67,4 +77,3 @@ export function readLet(r: Reader, i: number, j: number): number {
   }
   return next;
 }
-

@@ -41,7 +41,9 @@ export class DiagnosticSink {
       this.list.push({
         severity: 'warning',
         message: `${this.dropped} more diagnostic${this.dropped > 1 ? 's' : ''} not reported (at most ${MAX_DIAGNOSTICS})`,
-        line, column, offset,
+        line,
+        column,
+        offset,
       });
       this.dropped = 0;
     }

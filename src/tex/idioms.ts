@@ -28,8 +28,16 @@ export function readStrokeBody(body: string): StrokeMeaning | null {
   if (ps.length === 5 || ps.length === 6) {
     const [a, g, b, c, d, e] = ps;
     const gray = Number(g);
-    if (a === 'gsave' && b === 'setgray' && c === 'fill' && d === 'grestore' && /^[-+]?(\d+\.?\d*|\.\d+)$/.test(g) &&
-        gray >= 0 && gray <= 1 && (e === undefined || e === 'stroke')) {
+    if (
+      a === 'gsave' &&
+      b === 'setgray' &&
+      c === 'fill' &&
+      d === 'grestore' &&
+      /^[-+]?(\d+\.?\d*|\.\d+)$/.test(g) &&
+      gray >= 0 &&
+      gray <= 1 &&
+      (e === undefined || e === 'stroke')
+    ) {
       return { fill: gray, stroke: e === 'stroke' };
     }
   }

@@ -46,7 +46,8 @@ export function readBlock(r: Reader, i: number, end: number): number {
   const endPicture = close < 0 ? -1 : firstFound(r.indexFrom('\\endPSpicture', p), r.indexFrom('\\end{PSpicture}', p));
   let fault = '';
   if (!ok) fault = 'a malformed number in its comments';
-  else if (close < 0 || (endPicture >= 0 && endPicture < close)) fault = `no ${BLOCK_END} before the end of the picture`;
+  else if (close < 0 || (endPicture >= 0 && endPicture < close))
+    fault = `no ${BLOCK_END} before the end of the picture`;
   else if (points.length % 2 !== 0) fault = `an odd number of coordinates (${points.length})`;
   else if (points.length < (header.kind === 'directed' ? 4 : 6)) fault = `too few points (${points.length / 2})`;
   else if (guides && guides.length !== 4) fault = `${BLOCK_GUIDES} with ${guides.length} numbers instead of 4`;

@@ -17,7 +17,10 @@ import { PICTURE_COMMANDS } from './commands.js';
 import type { BareItem, Handler, Picture } from './commands.js';
 
 // character codes as local constants: hot loops read them (imported bindings can be getters)
-const BACKSLASH = 92, LBRACE = 123, PERCENT = 37, RBRACE = 125;
+const BACKSLASH = 92,
+  LBRACE = 123,
+  PERCENT = 37,
+  RBRACE = 125;
 
 /** What `parse` returns: the pictures in source order, and every problem found. */
 export interface ParseResult {
@@ -44,7 +47,13 @@ export interface ReaderState {
  * into the next one (their handlers do not use the picture).
  */
 const OUTSIDE = new Set([
-  'putPSmarks', 'putTeXmarks', 'nomarks', 'setPSarrowheadlength', 'subpaths', 'shortpaths', 'normalpaths',
+  'putPSmarks',
+  'putTeXmarks',
+  'nomarks',
+  'setPSarrowheadlength',
+  'subpaths',
+  'shortpaths',
+  'normalpaths',
 ]);
 
 const INITIAL: ReaderState = {
@@ -107,8 +116,10 @@ export class Reader extends Scanner {
     while (i < n) {
       const c = s.charCodeAt(i);
       if (c === BACKSLASH) i = this.command(i);
-      else if (c === LBRACE) { this.stack.push(this.state); i++; }
-      else if (c === RBRACE) i = this.closeGroup(i);
+      else if (c === LBRACE) {
+        this.stack.push(this.state);
+        i++;
+      } else if (c === RBRACE) i = this.closeGroup(i);
       else if (c === PERCENT) i = this.comment(i);
       else if (this.pic) i = this.strayText(i);
       else {
@@ -195,16 +206,22 @@ export class Reader extends Scanner {
       case 'PSlinewidth':
       case 'PSmarkradius':
         return this.assign(i, name, j);
-      case 'def': case 'gdef': case 'edef': case 'xdef':
+      case 'def':
+      case 'gdef':
+      case 'edef':
+      case 'xdef':
         return readDefinition(this, i, name, j);
       case 'let':
         return readLet(this, i, j);
     }
-    const handler: Handler | undefined = Object.prototype.hasOwnProperty.call(PICTURE_COMMANDS, name) ? PICTURE_COMMANDS[name] : undefined;
+    const handler: Handler | undefined = Object.prototype.hasOwnProperty.call(PICTURE_COMMANDS, name)
+      ? PICTURE_COMMANDS[name]
+      : undefined;
     if (this.pic) {
       if (handler) return handler(this, this.pic, i, j);
       if (name === 'newpath' || name === 'stroke') {
-        const code = name === 'newpath' ? (this.state.newpath ? 'newpath' : '') : strokeCode(this.state.fill, this.state.stroke);
+        const code =
+          name === 'newpath' ? (this.state.newpath ? 'newpath' : '') : strokeCode(this.state.fill, this.state.stroke);
         if (code) this.addItem({ type: 'ps', code });
         return j;
       }
@@ -259,8 +276,17 @@ export class Reader extends Scanner {
       origin: [0, 0],
       items: [],
     };
-    this.pic = { figure, start: i, base: this.stack.length, outer: this.state, origin: [0, 0], originSet: false, pendingGuides: null,
-      penWidth: this.state.lineWidth, dash: null };
+    this.pic = {
+      figure,
+      start: i,
+      base: this.stack.length,
+      outer: this.state,
+      origin: [0, 0],
+      originSet: false,
+      pendingGuides: null,
+      penWidth: this.state.lineWidth,
+      dash: null,
+    };
     this.stopAtEnd = true;
     // the PostScript starts fresh (no dash, the register's width) and \\PSpicture ends \\longpath;
     // marks, the arrowhead length and the path macros are TeX state and carry over, as in the package
@@ -300,7 +326,11 @@ export class Reader extends Scanner {
     return this.resolve(r, start, cmd);
   }
 
-  private resolve(r: { value: number; unit: Dimen['unit'] | 'PSlinewidth' | 'PSmarkradius' }, at: number, cmd: string): Dimen | null {
+  private resolve(
+    r: { value: number; unit: Dimen['unit'] | 'PSlinewidth' | 'PSmarkradius' },
+    at: number,
+    cmd: string,
+  ): Dimen | null {
     const d = resolveRegister(r, this.state);
     if (typeof d === 'string') {
       this.error(`\\${cmd}: ${d}`, at);
@@ -310,7 +340,10 @@ export class Reader extends Scanner {
     try {
       dimenToSp(d, this.state.unit);
     } catch {
-      this.error(`\\${cmd}: ${formatDimen(d)}${d.unit === 'PSunit' ? ` (with \\PSunit=${formatDimen(this.state.unit)})` : ''} is too large for TeX (at most 16383.99998pt)`, at);
+      this.error(
+        `\\${cmd}: ${formatDimen(d)}${d.unit === 'PSunit' ? ` (with \\PSunit=${formatDimen(this.state.unit)})` : ''} is too large for TeX (at most 16383.99998pt)`,
+        at,
+      );
       return null;
     }
     return d;
@@ -336,14 +369,25 @@ export class Reader extends Scanner {
     }
     if (name === 'PSunit' && !(d.value > 0)) {
       // PostScript would scale the picture by zero or mirror it; every back end needs a scale
-      this.error(`\\PSunit must be positive (it is the picture's scale), got ${d.value}${d.unit}; the unit stays ${this.state.unit.value}${this.state.unit.unit}`, i);
+      this.error(
+        `\\PSunit must be positive (it is the picture's scale), got ${d.value}${d.unit}; the unit stays ${this.state.unit.value}${this.state.unit.unit}`,
+        i,
+      );
     } else if (name === 'PSunit') {
       // \PSpicture copies \PSunit and scales its PostScript by it: a change inside the
       // picture would not move anything drawn, and the manual resets it outside only
-      if (this.pic) this.warn('\\PSunit changed inside a picture; the picture keeps the unit of its \\PSpicture, so this is ignored', i);
+      if (this.pic)
+        this.warn(
+          '\\PSunit changed inside a picture; the picture keeps the unit of its \\PSpicture, so this is ignored',
+          i,
+        );
       else this.state = { ...this.state, unit: d };
     } else if (name === 'PSlinewidth') {
-      if (this.pic) this.warn('\\PSlinewidth= inside a picture: read as \\setPSlinewidth (the package itself would change the register but not the drawn width)', i);
+      if (this.pic)
+        this.warn(
+          '\\PSlinewidth= inside a picture: read as \\setPSlinewidth (the package itself would change the register but not the drawn width)',
+          i,
+        );
       this.state = { ...this.state, lineWidth: d };
       if (this.pic) this.pic.penWidth = d;
     } else {
@@ -359,8 +403,11 @@ export class Reader extends Scanner {
     const st = this.state;
     // the arrowhead's default length is 10\PSlinewidth, the register, which a } may have set back
     // while the drawn width stayed: then it is that length, given explicitly
-    const arrowhead = st.arrowheadLength ?? (item.type === 'arrow' && !dimenEq(pic.penWidth, st.lineWidth)
-      ? { value: 10 * st.lineWidth.value, unit: st.lineWidth.unit } : null);
+    const arrowhead =
+      st.arrowheadLength ??
+      (item.type === 'arrow' && !dimenEq(pic.penWidth, st.lineWidth)
+        ? { value: 10 * st.lineWidth.value, unit: st.lineWidth.unit }
+        : null);
     item.style = {
       lineWidth: { ...pic.penWidth },
       dash: pic.dash && { ...pic.dash },

@@ -248,15 +248,25 @@ export class Scanner {
     let digits = 0;
     let decimals = 0;
     let mantissa = 0;
-    while (isDigit(c)) { mantissa = mantissa * 10 + (c - 48); digits++; c = s.charCodeAt(++k); }
+    while (isDigit(c)) {
+      mantissa = mantissa * 10 + (c - 48);
+      digits++;
+      c = s.charCodeAt(++k);
+    }
     if (c === 46) {
       c = s.charCodeAt(++k);
-      while (isDigit(c)) { mantissa = mantissa * 10 + (c - 48); digits++; decimals++; c = s.charCodeAt(++k); }
+      while (isDigit(c)) {
+        mantissa = mantissa * 10 + (c - 48);
+        digits++;
+        decimals++;
+        c = s.charCodeAt(++k);
+      }
     }
     if (digits === 0) return j;
     // a number ends at a space, a comment or the closing brace
     if (k < this.n && !(isSpace(c) || c === RBRACE || c === PERCENT)) return j;
-    const v = digits <= 15 ? mantissa / POW10[decimals] : Number(s.slice(negative || s.charCodeAt(j) === 43 ? j + 1 : j, k));
+    const v =
+      digits <= 15 ? mantissa / POW10[decimals] : Number(s.slice(negative || s.charCodeAt(j) === 43 ? j + 1 : j, k));
     this.lastValue = negative ? -v : v;
     return k;
   }

@@ -13,7 +13,12 @@ const PAIR_ROOM = 2 + 2 * 48;
  * @internal
  */
 export function pushList(
-  out: string[], prefix: string, nums: ArrayLike<number>, suffix: string, precision: number, wrap: number,
+  out: string[],
+  prefix: string,
+  nums: ArrayLike<number>,
+  suffix: string,
+  precision: number,
+  wrap: number,
   continuation = '  ',
 ): void {
   const b = new TextBuffer(precision);

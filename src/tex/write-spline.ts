@@ -12,11 +12,17 @@ import { TextBuffer } from '../figure/text-buffer.js';
 export function pushPrecomputed(out: string[], item: SplineItem, precision: number, wrap: number): void {
   const { kind, parameterization, points, guides } = item;
   out.push(`${BLOCK_START} kind=${kind} parameterization=${parameterization}`);
-  pushList(out, BLOCK_POINTS + ' ', points, '', precision, Math.max(wrap, BLOCK_POINTS.length + 30), BLOCK_POINTS + ' ');
+  pushList(
+    out,
+    BLOCK_POINTS + ' ',
+    points,
+    '',
+    precision,
+    Math.max(wrap, BLOCK_POINTS.length + 30),
+    BLOCK_POINTS + ' ',
+  );
   if (guides) pushList(out, BLOCK_GUIDES + ' ', guides, '', precision, 200);
-  const coords = kind === 'directed' && guides
-    ? [guides[0], guides[1], ...points, guides[2], guides[3]]
-    : points;
+  const coords = kind === 'directed' && guides ? [guides[0], guides[1], ...points, guides[2], guides[3]] : points;
   const path = spline(coords, { kind, parameterization });
   const d = path.data;
   // one segment a line, printed into bytes (a 10^5-point spline is 6 * 10^5 numbers)

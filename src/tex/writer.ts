@@ -60,8 +60,10 @@ export function write(figure: Figure, options: WriteOptions = {}): string {
   if (!Number.isInteger(maxSplinePoints) || maxSplinePoints < 3) {
     throw new RangeError(`write: options.maxSplinePoints must be an integer of at least 3, got ${maxSplinePoints}`);
   }
-  if (!Number.isInteger(wrap) || wrap < 40) throw new RangeError(`write: options.wrap must be an integer of at least 40, got ${wrap}`);
-  if (typeof pkg !== 'string' || /[\n\r]/.test(pkg)) throw new TypeError('write: options.package must be a one-line string');
+  if (!Number.isInteger(wrap) || wrap < 40)
+    throw new RangeError(`write: options.wrap must be an integer of at least 40, got ${wrap}`);
+  if (typeof pkg !== 'string' || /[\n\r]/.test(pkg))
+    throw new TypeError('write: options.package must be a one-line string');
   assertFigure(figure);
 
   const out: string[] = [];
@@ -75,9 +77,17 @@ export function write(figure: Figure, options: WriteOptions = {}): string {
   out.push(`{\\PSunit=${dim(figure.unit)}`);
   out.push(`\\PSpicture{${dim(figure.width)}}{${dim(figure.height)}}`);
   const st: WriterState = {
-    lineWidth: { value: 0.5, unit: 'pt' }, dash: null, marks: 'none', markRadius: { value: 1, unit: 'pt' },
-    arrowheadLength: null, fill: null, stroke: true, newpath: true, connect: false,
-    origin: [0, 0], arrowheadSet: false,
+    lineWidth: { value: 0.5, unit: 'pt' },
+    dash: null,
+    marks: 'none',
+    markRadius: { value: 1, unit: 'pt' },
+    arrowheadLength: null,
+    fill: null,
+    stroke: true,
+    newpath: true,
+    connect: false,
+    origin: [0, 0],
+    arrowheadSet: false,
   };
   const fo = figure.origin;
   const first = figure.items[0]?.origin;
@@ -129,8 +139,10 @@ function changeState(out: string[], st: WriterState, target: Style, precision: n
     st.arrowheadSet = true;
   }
   const normal = target.fill === null && target.stroke && target.newpath && !target.connect;
-  const differ = Number(st.fill !== target.fill || st.stroke !== target.stroke) +
-    Number(st.newpath !== target.newpath) + Number(st.connect !== target.connect);
+  const differ =
+    Number(st.fill !== target.fill || st.stroke !== target.stroke) +
+    Number(st.newpath !== target.newpath) +
+    Number(st.connect !== target.connect);
   if (normal && differ >= 2) {
     out.push('\\normalpaths');
     Object.assign(st, { fill: null, stroke: true, newpath: true, connect: false });

@@ -29,7 +29,7 @@ const FRAMES = 240;
 
 const site = await buildAndServe({ isolate: true });
 const b = await launch({ width: 1280, height: 800 });
-const page = b.context.pages()[0] ?? await b.context.newPage();
+const page = b.context.pages()[0] ?? (await b.context.newPage());
 
 // Page load to first paint, over a few fresh loads (storage cleared so the example loads).
 const loads: { fcp: number; ready: number }[] = [];
@@ -38,11 +38,13 @@ for (let i = 0; i < 5; i++) {
   await page.goto(site.url);
   await page.waitForSelector('html[data-ready]');
   await page.waitForTimeout(100);
-  loads.push(await page.evaluate(() => {
-    const fcp = performance.getEntriesByName('first-contentful-paint')[0]?.startTime ?? NaN;
-    const nav = performance.getEntriesByType('navigation')[0] as PerformanceNavigationTiming;
-    return { fcp, ready: nav ? nav.domContentLoadedEventEnd : NaN };
-  }));
+  loads.push(
+    await page.evaluate(() => {
+      const fcp = performance.getEntriesByName('first-contentful-paint')[0]?.startTime ?? NaN;
+      const nav = performance.getEntriesByType('navigation')[0] as PerformanceNavigationTiming;
+      return { fcp, ready: nav ? nav.domContentLoadedEventEnd : NaN };
+    }),
+  );
   await page.evaluate(() => localStorage.clear());
 }
 
@@ -51,223 +53,332 @@ for (let i = 0; i < 5; i++) {
 const ROUNDS = 3;
 const PHASES = ['input', 'resolve', 'figure', 'overlay', 'chrome', 'layout', 'raster'] as const;
 type Phase = (typeof PHASES)[number];
-interface Round { total: number[]; phase: Record<Phase, number[]>; base: number[]; exportMs: number; exportUpdatesDuringDrag: number; rendered: number[]; dropped: number; renderedFrames: number }
+interface Round {
+  total: number[];
+  phase: Record<Phase, number[]>;
+  base: number[];
+  exportMs: number;
+  exportUpdatesDuringDrag: number;
+  rendered: number[];
+  dropped: number;
+  renderedFrames: number;
+}
 const SIZES = [10, 1000, 10000];
 const rounds = new Map<number, Round[]>(SIZES.map((n) => [n, []]));
 // tsx (esbuild, keepNames) wraps named functions in __name(): give the page one.
 await page.evaluate('window.__name = (f) => f');
 for (let round = 0; round < ROUNDS; round++) {
   for (const n of SIZES) {
-    rounds.get(n)!.push(await page.evaluate(({ n, FRAMES, PHASES }) => {
-      const { editor: ed, view, exportPanel, syncChrome } = window.pspictures!;
-      const pts: number[] = [];
-      for (let k = 0; k < n; k++) {
-        const t = (k / (n - 1)) * 7;
-        pts.push(Number(t.toFixed(5)), Number((Math.sin(t * 3) * 0.9 + Math.sin(t * 37) * 0.05).toFixed(5)));
-      }
-      const fig = structuredClone(ed.figure);
-      fig.items = [{ type: 'spline', kind: 'natural', parameterization: 'uniform', points: pts, style: ed.ui.style } as never];
-      ed.replaceFigure(fig);
-      ed.set({ grid: { ...ed.ui.grid, snap: false } });
-      const mid = n >> 1;
-      ed.select({ items: [0], handles: [{ item: 0, h: mid }] });
-      view.frame();
-      syncChrome();
-      exportPanel.recompute();
-      const s = ed.docToScreen(pts[2 * mid], pts[2 * mid + 1]);
-      const fctx = view.figureCanvas.getContext('2d')!;
-      const octx = view.overlayCanvas.getContext('2d')!;
-      const ptr = (x: number, y: number) => ({ x, y, button: 0, pointerId: 1, pointerType: 'mouse' });
-      // One frame as the page does it: the pointer event (the tool writes the figure), the
-      // Scene resolved, the changed layers painted, the chrome synced (toolbar, inspector with
-      // its points table, status line); then the forced style and layout of the page and a
-      // 1-pixel read of each layer, which waits for the canvases' rasterisation.
-      const phase = Object.fromEntries(PHASES.map((p) => [p, [] as number[]])) as Record<string, number[]>;
-      const total: number[] = [];
-      const frame = (x: number, y: number, record: boolean) => {
-        const t0 = performance.now();
-        ed.pointerMove(ptr(x, y));
-        const t1 = performance.now();
-        void ed.scene;
-        const t2 = performance.now();
-        view.frame();
-        const t3 = performance.now();
-        syncChrome();
-        const t4 = performance.now();
-        void document.body.offsetHeight;
-        const t5 = performance.now();
-        fctx.getImageData(0, 0, 1, 1);
-        octx.getImageData(0, 0, 1, 1);
-        const t6 = performance.now();
-        if (!record) return;
-        total.push(t6 - t0);
-        phase.input.push(t1 - t0); phase.resolve.push(t2 - t1);
-        phase.figure.push(view.stats.figureMs); phase.overlay.push(view.stats.overlayMs);
-        // What view.frame() spent outside the two paints (the points-table hook) counts as chrome.
-        phase.chrome.push(t4 - t3 + Math.max(0, t3 - t2 - view.stats.figureMs - view.stats.overlayMs));
-        phase.layout.push(t5 - t4); phase.raster.push(t6 - t5);
-      };
-      // Warm-up: one drag of 40 frames, not timed (the first frames of a session compile code).
-      ed.pointerDown(ptr(s.x, s.y));
-      for (let f = 0; f < 40; f++) frame(s.x + f, s.y + f / 2, false);
-      frame(s.x, s.y, false);
-      ed.pointerUp(ptr(s.x, s.y));
-      ed.store.undo();
-      ed.select({ items: [0], handles: [{ item: 0, h: mid }] });
-      view.frame();
-      syncChrome();
-      const updatesBefore = exportPanel.updates;
-      ed.pointerDown(ptr(s.x, s.y));
-      for (let f = 0; f < FRAMES; f++) {
-        const a = (f / FRAMES) * Math.PI * 4;
-        frame(s.x + 40 * Math.sin(a), s.y + 30 * (1 - Math.cos(a)), true);
-      }
-      ed.pointerUp(ptr(s.x, s.y));
-      const exportUpdatesDuringDrag = exportPanel.updates - updatesBefore;
-      const e0 = performance.now();
-      exportPanel.recompute();
-      const exportMs = performance.now() - e0;
+    rounds.get(n)!.push(
+      await page
+        .evaluate(
+          ({ n, FRAMES, PHASES }) => {
+            const { editor: ed, view, exportPanel, syncChrome } = window.pspictures!;
+            const pts: number[] = [];
+            for (let k = 0; k < n; k++) {
+              const t = (k / (n - 1)) * 7;
+              pts.push(Number(t.toFixed(5)), Number((Math.sin(t * 3) * 0.9 + Math.sin(t * 37) * 0.05).toFixed(5)));
+            }
+            const fig = structuredClone(ed.figure);
+            fig.items = [
+              {
+                type: 'spline',
+                kind: 'natural',
+                parameterization: 'uniform',
+                points: pts,
+                style: ed.ui.style,
+              } as never,
+            ];
+            ed.replaceFigure(fig);
+            ed.set({ grid: { ...ed.ui.grid, snap: false } });
+            const mid = n >> 1;
+            ed.select({ items: [0], handles: [{ item: 0, h: mid }] });
+            view.frame();
+            syncChrome();
+            exportPanel.recompute();
+            const s = ed.docToScreen(pts[2 * mid], pts[2 * mid + 1]);
+            const fctx = view.figureCanvas.getContext('2d')!;
+            const octx = view.overlayCanvas.getContext('2d')!;
+            const ptr = (x: number, y: number) => ({ x, y, button: 0, pointerId: 1, pointerType: 'mouse' });
+            // One frame as the page does it: the pointer event (the tool writes the figure), the
+            // Scene resolved, the changed layers painted, the chrome synced (toolbar, inspector with
+            // its points table, status line); then the forced style and layout of the page and a
+            // 1-pixel read of each layer, which waits for the canvases' rasterisation.
+            const phase = Object.fromEntries(PHASES.map((p) => [p, [] as number[]])) as Record<string, number[]>;
+            const total: number[] = [];
+            const frame = (x: number, y: number, record: boolean) => {
+              const t0 = performance.now();
+              ed.pointerMove(ptr(x, y));
+              const t1 = performance.now();
+              void ed.scene;
+              const t2 = performance.now();
+              view.frame();
+              const t3 = performance.now();
+              syncChrome();
+              const t4 = performance.now();
+              void document.body.offsetHeight;
+              const t5 = performance.now();
+              fctx.getImageData(0, 0, 1, 1);
+              octx.getImageData(0, 0, 1, 1);
+              const t6 = performance.now();
+              if (!record) return;
+              total.push(t6 - t0);
+              phase.input.push(t1 - t0);
+              phase.resolve.push(t2 - t1);
+              phase.figure.push(view.stats.figureMs);
+              phase.overlay.push(view.stats.overlayMs);
+              // What view.frame() spent outside the two paints (the points-table hook) counts as chrome.
+              phase.chrome.push(t4 - t3 + Math.max(0, t3 - t2 - view.stats.figureMs - view.stats.overlayMs));
+              phase.layout.push(t5 - t4);
+              phase.raster.push(t6 - t5);
+            };
+            // Warm-up: one drag of 40 frames, not timed (the first frames of a session compile code).
+            ed.pointerDown(ptr(s.x, s.y));
+            for (let f = 0; f < 40; f++) frame(s.x + f, s.y + f / 2, false);
+            frame(s.x, s.y, false);
+            ed.pointerUp(ptr(s.x, s.y));
+            ed.store.undo();
+            ed.select({ items: [0], handles: [{ item: 0, h: mid }] });
+            view.frame();
+            syncChrome();
+            const updatesBefore = exportPanel.updates;
+            ed.pointerDown(ptr(s.x, s.y));
+            for (let f = 0; f < FRAMES; f++) {
+              const a = (f / FRAMES) * Math.PI * 4;
+              frame(s.x + 40 * Math.sin(a), s.y + 30 * (1 - Math.cos(a)), true);
+            }
+            ed.pointerUp(ptr(s.x, s.y));
+            const exportUpdatesDuringDrag = exportPanel.updates - updatesBefore;
+            const e0 = performance.now();
+            exportPanel.recompute();
+            const exportMs = performance.now() - e0;
 
-      // Baseline: the same curve stroked on a bare canvas of the same size, nothing else, and
-      // the same 1-pixel read.
-      const c = document.createElement('canvas');
-      const src = view.figureCanvas;
-      c.width = src.width; c.height = src.height;
-      // In the page like the editor's canvases (a canvas in the document is composited).
-      c.style.cssText = `position:fixed;left:0;top:0;width:${src.style.width};height:${src.style.height};z-index:10;pointer-events:none`;
-      document.body.append(c);
-      const ctx = c.getContext('2d')!;
-      const path = ed.scene.elements.find((e) => e.type === 'path' && e.role === 'curve') as { coords: Float64Array };
-      const z = ed.ui.camera.zoom * devicePixelRatio, cam = ed.ui.camera;
-      const base: number[] = [];
-      for (let f = 0; f < FRAMES; f++) {
-        const t0 = performance.now();
-        ctx.setTransform(1, 0, 0, 1, 0, 0);
-        ctx.clearRect(0, 0, c.width, c.height);
-        ctx.setTransform(z, 0, 0, -z, -cam.x * z, cam.y * z);
-        const d = path.coords;
-        ctx.beginPath();
-        ctx.moveTo(d[0], d[1]);
-        for (let k = 2; k + 5 < d.length; k += 6) ctx.bezierCurveTo(d[k], d[k + 1], d[k + 2], d[k + 3], d[k + 4], d[k + 5]);
-        ctx.lineWidth = 0.0176;
-        ctx.stroke();
-        ctx.getImageData(0, 0, 1, 1);
-        base.push(performance.now() - t0);
-      }
-      c.remove();
-      // Back to the start for the rendered drag below (the same figure, the point selected).
-      ed.store.undo();
-      ed.select({ items: [0], handles: [{ item: 0, h: mid }] });
-      view.frame();
-      syncChrome();
-      const r = view.overlayCanvas.getBoundingClientRect();
-      return { total, phase: phase as Round['phase'], base, exportMs, exportUpdatesDuringDrag, start: { x: r.left + s.x, y: r.top + s.y }, rendered: [] as number[], dropped: 0, renderedFrames: 0 };
-    }, { n, FRAMES, PHASES }).then(async (res) => {
-      // The same drag as the page lives it: real mouse events (CDP), which Chromium aligns to the
-      // animation frames, and the page's own requestAnimationFrame rendering. A probe measures
-      // each frame's main-thread time from the first input or rAF callback of the frame to a
-      // message posted from the rAF (delivered after the frame's style, layout, paint, canvas
-      // flush and commit), and counts the frames that took longer than a 60 Hz interval.
-      await page.evaluate(() => {
-        const w = window as unknown as { probe: { on: boolean; frames: number[]; gaps: number[]; input: number } };
-        const p = w.probe = { on: true, frames: [] as number[], gaps: [] as number[], input: 0 };
-        const onMove = () => { if (!p.input) p.input = performance.now(); };
-        addEventListener('pointermove', onMove, { capture: true });
-        let last = 0;
-        const loop = (ts: number) => {
-          if (!p.on) { removeEventListener('pointermove', onMove, { capture: true }); return; }
-          const t0 = p.input || performance.now();
-          p.input = 0;
-          if (last) p.gaps.push(ts - last);
-          last = ts;
-          const ch = new MessageChannel();
-          ch.port1.onmessage = () => p.frames.push(performance.now() - t0);
-          ch.port2.postMessage(0);
-          requestAnimationFrame(loop);
-        };
-        requestAnimationFrame(loop);
-      });
-      const { x, y } = res.start;
-      await page.mouse.move(x, y);
-      await page.mouse.down();
-      const moves = 150;
-      for (let f = 0; f < moves; f++) {
-        const a = (f / moves) * Math.PI * 4;
-        await page.mouse.move(x + 40 * Math.sin(a), y + 30 * (1 - Math.cos(a)));
-      }
-      await page.mouse.up();
-      const probe = await page.evaluate(() => {
-        const p = (window as unknown as { probe: { on: boolean; frames: number[]; gaps: number[] } }).probe;
-        p.on = false;
-        return { frames: p.frames, gaps: p.gaps };
-      });
-      // Skip the first frames (the press and the drag's first move, which prepares the patch).
-      res.rendered = probe.frames.slice(3);
-      res.renderedFrames = probe.gaps.length;
-      res.dropped = probe.gaps.filter((g) => g > 1.5 * (1000 / 60)).length;
-      return res;
-    }));
+            // Baseline: the same curve stroked on a bare canvas of the same size, nothing else, and
+            // the same 1-pixel read.
+            const c = document.createElement('canvas');
+            const src = view.figureCanvas;
+            c.width = src.width;
+            c.height = src.height;
+            // In the page like the editor's canvases (a canvas in the document is composited).
+            c.style.cssText = `position:fixed;left:0;top:0;width:${src.style.width};height:${src.style.height};z-index:10;pointer-events:none`;
+            document.body.append(c);
+            const ctx = c.getContext('2d')!;
+            const path = ed.scene.elements.find((e) => e.type === 'path' && e.role === 'curve') as {
+              coords: Float64Array;
+            };
+            const z = ed.ui.camera.zoom * devicePixelRatio,
+              cam = ed.ui.camera;
+            const base: number[] = [];
+            for (let f = 0; f < FRAMES; f++) {
+              const t0 = performance.now();
+              ctx.setTransform(1, 0, 0, 1, 0, 0);
+              ctx.clearRect(0, 0, c.width, c.height);
+              ctx.setTransform(z, 0, 0, -z, -cam.x * z, cam.y * z);
+              const d = path.coords;
+              ctx.beginPath();
+              ctx.moveTo(d[0], d[1]);
+              for (let k = 2; k + 5 < d.length; k += 6)
+                ctx.bezierCurveTo(d[k], d[k + 1], d[k + 2], d[k + 3], d[k + 4], d[k + 5]);
+              ctx.lineWidth = 0.0176;
+              ctx.stroke();
+              ctx.getImageData(0, 0, 1, 1);
+              base.push(performance.now() - t0);
+            }
+            c.remove();
+            // Back to the start for the rendered drag below (the same figure, the point selected).
+            ed.store.undo();
+            ed.select({ items: [0], handles: [{ item: 0, h: mid }] });
+            view.frame();
+            syncChrome();
+            const r = view.overlayCanvas.getBoundingClientRect();
+            return {
+              total,
+              phase: phase as Round['phase'],
+              base,
+              exportMs,
+              exportUpdatesDuringDrag,
+              start: { x: r.left + s.x, y: r.top + s.y },
+              rendered: [] as number[],
+              dropped: 0,
+              renderedFrames: 0,
+            };
+          },
+          { n, FRAMES, PHASES },
+        )
+        .then(async (res) => {
+          // The same drag as the page lives it: real mouse events (CDP), which Chromium aligns to the
+          // animation frames, and the page's own requestAnimationFrame rendering. A probe measures
+          // each frame's main-thread time from the first input or rAF callback of the frame to a
+          // message posted from the rAF (delivered after the frame's style, layout, paint, canvas
+          // flush and commit), and counts the frames that took longer than a 60 Hz interval.
+          await page.evaluate(() => {
+            const w = window as unknown as { probe: { on: boolean; frames: number[]; gaps: number[]; input: number } };
+            const p = (w.probe = { on: true, frames: [] as number[], gaps: [] as number[], input: 0 });
+            const onMove = () => {
+              if (!p.input) p.input = performance.now();
+            };
+            addEventListener('pointermove', onMove, { capture: true });
+            let last = 0;
+            const loop = (ts: number) => {
+              if (!p.on) {
+                removeEventListener('pointermove', onMove, { capture: true });
+                return;
+              }
+              const t0 = p.input || performance.now();
+              p.input = 0;
+              if (last) p.gaps.push(ts - last);
+              last = ts;
+              const ch = new MessageChannel();
+              ch.port1.onmessage = () => p.frames.push(performance.now() - t0);
+              ch.port2.postMessage(0);
+              requestAnimationFrame(loop);
+            };
+            requestAnimationFrame(loop);
+          });
+          const { x, y } = res.start;
+          await page.mouse.move(x, y);
+          await page.mouse.down();
+          const moves = 150;
+          for (let f = 0; f < moves; f++) {
+            const a = (f / moves) * Math.PI * 4;
+            await page.mouse.move(x + 40 * Math.sin(a), y + 30 * (1 - Math.cos(a)));
+          }
+          await page.mouse.up();
+          const probe = await page.evaluate(() => {
+            const p = (window as unknown as { probe: { on: boolean; frames: number[]; gaps: number[] } }).probe;
+            p.on = false;
+            return { frames: p.frames, gaps: p.gaps };
+          });
+          // Skip the first frames (the press and the drag's first move, which prepares the patch).
+          res.rendered = probe.frames.slice(3);
+          res.renderedFrames = probe.gaps.length;
+          res.dropped = probe.gaps.filter((g) => g > 1.5 * (1000 / 60)).length;
+          return res;
+        }),
+    );
   }
 }
 const timerResolution = await page.evaluate(() => {
-  let min = Infinity, t = performance.now();
-  for (let i = 0; i < 1e5 && min > 0.001; i++) { const u = performance.now(); if (u > t) { min = Math.min(min, u - t); t = u; } }
+  let min = Infinity,
+    t = performance.now();
+  for (let i = 0; i < 1e5 && min > 0.001; i++) {
+    const u = performance.now();
+    if (u > t) {
+      min = Math.min(min, u - t);
+      t = u;
+    }
+  }
   return { min, isolated: crossOriginIsolated };
 });
 
 await b.close();
 await site.close();
 
-const q = (v: number[], p: number) => { const s = [...v].sort((a, b) => a - b); return s[Math.min(s.length - 1, Math.floor(p * s.length))]; };
+const q = (v: number[], p: number) => {
+  const s = [...v].sort((a, b) => a - b);
+  return s[Math.min(s.length - 1, Math.floor(p * s.length))];
+};
 const med = (v: number[]) => [...v].sort((a, b) => a - b)[v.length >> 1];
 /** The median over the rounds of a statistic of each round. */
 const overRounds = (rs: Round[], pick: (r: Round) => number) => med(rs.map(pick));
 const ms = (v: number) => (v < 10 ? v.toFixed(2) : v.toFixed(1));
 const TARGET: Record<number, number> = { 1000: 4, 10000: 16 };
-const frameRows: string[][] = [['points', 'median', 'p95', 'p95 target', '', 'baseline median', 'baseline p95', 'rendered median', 'p95', 'long frames', 'export text after (updates in drag)']];
+const frameRows: string[][] = [
+  [
+    'points',
+    'median',
+    'p95',
+    'p95 target',
+    '',
+    'baseline median',
+    'baseline p95',
+    'rendered median',
+    'p95',
+    'long frames',
+    'export text after (updates in drag)',
+  ],
+];
 for (const n of SIZES) {
   const rs = rounds.get(n)!;
   const p95 = overRounds(rs, (r) => q(r.total, 0.95));
   const t = TARGET[n];
-  frameRows.push([String(n), ms(overRounds(rs, (r) => q(r.total, 0.5))), ms(p95), t ? `< ${t}` : '', t ? (p95 < t ? 'ok' : 'MISS') : '',
-    ms(overRounds(rs, (r) => q(r.base, 0.5))), ms(overRounds(rs, (r) => q(r.base, 0.95))),
-    ms(overRounds(rs, (r) => q(r.rendered, 0.5))), ms(overRounds(rs, (r) => q(r.rendered, 0.95))),
+  frameRows.push([
+    String(n),
+    ms(overRounds(rs, (r) => q(r.total, 0.5))),
+    ms(p95),
+    t ? `< ${t}` : '',
+    t ? (p95 < t ? 'ok' : 'MISS') : '',
+    ms(overRounds(rs, (r) => q(r.base, 0.5))),
+    ms(overRounds(rs, (r) => q(r.base, 0.95))),
+    ms(overRounds(rs, (r) => q(r.rendered, 0.5))),
+    ms(overRounds(rs, (r) => q(r.rendered, 0.95))),
     `${overRounds(rs, (r) => r.dropped)}/${overRounds(rs, (r) => r.renderedFrames)}`,
-    `${ms(overRounds(rs, (r) => r.exportMs))} (${Math.max(...rs.map((r) => r.exportUpdatesDuringDrag))})`]);
+    `${ms(overRounds(rs, (r) => r.exportMs))} (${Math.max(...rs.map((r) => r.exportUpdatesDuringDrag))})`,
+  ]);
 }
-printTable(`Drag one point of a natural spline: ms per frame, ${FRAMES} frames x ${ROUNDS} rounds, medians over the rounds (Chromium --disable-gpu, software raster; timer ${timerResolution.isolated ? 'cross-origin isolated, ' : ''}${(timerResolution.min * 1000).toFixed(0)} us).
+printTable(
+  `Drag one point of a natural spline: ms per frame, ${FRAMES} frames x ${ROUNDS} rounds, medians over the rounds (Chromium --disable-gpu, software raster; timer ${timerResolution.isolated ? 'cross-origin isolated, ' : ''}${(timerResolution.min * 1000).toFixed(0)} us).
 A frame: pointer event, re-solve, Scene, both layers painted, chrome (inspector, points table, status), page layout, raster (1-pixel read of each layer).
 Baseline: the same curve stroked on a bare canvas in the same page, and the same read. Rendered: the drag with real mouse events and the page's own
 animation frames, main-thread time per frame (input, rAF, style, layout, paint, canvas flush, commit); long frames: intervals over 1.5 x 16.7 ms.
-The export text is off the frame path: recomputed once after the drag.`, frameRows);
+The export text is off the frame path: recomputed once after the drag.`,
+  frameRows,
+);
 const phaseRows: string[][] = [['points', ...PHASES.map((p) => `${p} p50/p95`)]];
 for (const n of SIZES) {
   const rs = rounds.get(n)!;
-  phaseRows.push([String(n), ...PHASES.map((p) => `${ms(overRounds(rs, (r) => q(r.phase[p], 0.5)))}/${ms(overRounds(rs, (r) => q(r.phase[p], 0.95)))}`)]);
+  phaseRows.push([
+    String(n),
+    ...PHASES.map(
+      (p) => `${ms(overRounds(rs, (r) => q(r.phase[p], 0.5)))}/${ms(overRounds(rs, (r) => q(r.phase[p], 0.95)))}`,
+    ),
+  ]);
 }
-printTable('Where a frame goes, ms (each phase\'s own median and 95th percentile; they do not add up to the frame\'s p95)', phaseRows);
-console.log(`\nPage load: first contentful paint median ${med(loads.map((l) => l.fcp)).toFixed(0)} ms, DOMContentLoaded ${med(loads.map((l) => l.ready)).toFixed(0)} ms (local static server)`);
+printTable(
+  "Where a frame goes, ms (each phase's own median and 95th percentile; they do not add up to the frame's p95)",
+  phaseRows,
+);
+console.log(
+  `\nPage load: first contentful paint median ${med(loads.map((l) => l.fcp)).toFixed(0)} ms, DOMContentLoaded ${med(loads.map((l) => l.ready)).toFixed(0)} ms (local static server)`,
+);
 
 // Bundle size: the production site as built by `npm run build:site`.
 const { mkdtempSync, rmSync } = await import('node:fs');
 const { tmpdir } = await import('node:os');
 const out = mkdtempSync(join(tmpdir(), 'pspictures-size-'));
 const { build } = await import('vite');
-await build({ configFile: new URL('../../vite.config.ts', import.meta.url).pathname, logLevel: 'silent', build: { outDir: out, emptyOutDir: true } });
+await build({
+  configFile: new URL('../../vite.config.ts', import.meta.url).pathname,
+  logLevel: 'silent',
+  build: { outDir: out, emptyOutDir: true },
+});
 // What the page downloads before its first paint (index.html and what it references), and the
 // chunks it fetches after (the PostScript, EPS and TikZ exporters) counted apart.
 const indexHtml = readFileSync(join(out, 'index.html'), 'utf8');
-let js = 0, css = 0, html = 0, raw = 0, later = 0;
+let js = 0,
+  css = 0,
+  html = 0,
+  raw = 0,
+  later = 0;
 const walk = (d: string) => {
   for (const name of readdirSync(d)) {
     const p = join(d, name);
-    if (statSync(p).isDirectory()) { walk(p); continue; }
+    if (statSync(p).isDirectory()) {
+      walk(p);
+      continue;
+    }
     const body = readFileSync(p);
     const gz = gzipSync(body, { level: 9 }).length;
     if (name.endsWith('.js') && !indexHtml.includes(name)) later += gz;
-    else if (name.endsWith('.js')) { js += gz; raw += body.length; } else if (name.endsWith('.css')) css += gz; else if (name.endsWith('.html')) html += gz;
+    else if (name.endsWith('.js')) {
+      js += gz;
+      raw += body.length;
+    } else if (name.endsWith('.css')) css += gz;
+    else if (name.endsWith('.html')) html += gz;
   }
 };
 walk(out);
 rmSync(out, { recursive: true, force: true });
-console.log(`Bundle gzipped, before first paint: JS ${(js / 1024).toFixed(1)} KB (${(raw / 1024).toFixed(1)} KB raw), CSS ${(css / 1024).toFixed(1)} KB, HTML ${(html / 1024).toFixed(1)} KB; total ${((js + css + html) / 1024).toFixed(1)} KB (target < 60 KB); fetched after the first paint: ${(later / 1024).toFixed(1)} KB (PostScript, EPS and TikZ exporters); pspictures.sty and the examples' TeX are separate downloads on demand`);
+console.log(
+  `Bundle gzipped, before first paint: JS ${(js / 1024).toFixed(1)} KB (${(raw / 1024).toFixed(1)} KB raw), CSS ${(css / 1024).toFixed(1)} KB, HTML ${(html / 1024).toFixed(1)} KB; total ${((js + css + html) / 1024).toFixed(1)} KB (target < 60 KB); fetched after the first paint: ${(later / 1024).toFixed(1)} KB (PostScript, EPS and TikZ exporters); pspictures.sty and the examples' TeX are separate downloads on demand`,
+);

@@ -26,15 +26,28 @@ function sceneOf(data: Float64Array): Scene {
   const verbs = new Uint8Array(1 + segments).fill(Verb.Curve);
   verbs[0] = Verb.Move;
   return {
-    box: { x: 0, y: -60, width: 1000, height: 120 }, unitBp: 1, warnings: [],
-    elements: [{ type: 'path', verbs, coords: data, fill: null, stroke: { width: 0.5, dash: null, gray: 0 }, item: 0, role: 'curve' }],
+    box: { x: 0, y: -60, width: 1000, height: 120 },
+    unitBp: 1,
+    warnings: [],
+    elements: [
+      {
+        type: 'path',
+        verbs,
+        coords: data,
+        fill: null,
+        stroke: { width: 0.5, dash: null, gray: 0 },
+        item: 0,
+        role: 'curve',
+      },
+    ],
   };
 }
 
 function d3String(data: Float64Array, digits: number | null): string {
   const p = digits === null ? path() : pathRound(digits);
   p.moveTo(data[0], data[1]);
-  for (let i = 2; i < data.length; i += 6) p.bezierCurveTo(data[i], data[i + 1], data[i + 2], data[i + 3], data[i + 4], data[i + 5]);
+  for (let i = 2; i < data.length; i += 6)
+    p.bezierCurveTo(data[i], data[i + 1], data[i + 2], data[i + 3], data[i + 4], data[i + 5]);
   return p.toString();
 }
 
@@ -46,12 +59,35 @@ function toFixedString(data: Float64Array): string {
   };
   let s = 'M' + f(data[0]) + ' ' + f(data[1]);
   for (let i = 2; i < data.length; i += 6) {
-    s += 'C' + f(data[i]) + ' ' + f(data[i + 1]) + ' ' + f(data[i + 2]) + ' ' + f(data[i + 3]) + ' ' + f(data[i + 4]) + ' ' + f(data[i + 5]);
+    s +=
+      'C' +
+      f(data[i]) +
+      ' ' +
+      f(data[i + 1]) +
+      ' ' +
+      f(data[i + 2]) +
+      ' ' +
+      f(data[i + 3]) +
+      ' ' +
+      f(data[i + 4]) +
+      ' ' +
+      f(data[i + 5]);
   }
   return s;
 }
 
-const rows: (string | number)[][] = [['points', 'd3-path pathRound(5) (baseline)', 'd3-path path()', 'toFixed builder', 'ours: svgPathData', 'ours: toSVG', 'ours: toPostScript', 'speed-up SVG / PS']];
+const rows: (string | number)[][] = [
+  [
+    'points',
+    'd3-path pathRound(5) (baseline)',
+    'd3-path path()',
+    'toFixed builder',
+    'ours: svgPathData',
+    'ours: toSVG',
+    'ours: toPostScript',
+    'speed-up SVG / PS',
+  ],
+];
 for (const n of [1e5, 1e6]) {
   const data = curve(n);
   const scene = sceneOf(data);
@@ -64,19 +100,31 @@ for (const n of [1e5, 1e6]) {
   const differ = ours.split(/[MC ]/).filter((v, i) => v !== d3Numbers[i]).length;
   const big = n >= 1e6;
   const options = { samples: big ? 6 : 9, minSampleMs: big ? 0 : 20, warmupMs: big ? 0 : 150, rounds: 3 };
-  const r = compare(() => consume(d3String(data, 5).length), {
-    d3plain: () => consume(d3String(data, null).length),
-    toFixed: () => consume(toFixedString(data).length),
-    path: () => consume(svgPathData(scene).length),
-    svg: () => consume(toSVG(scene).length),
-    ps: () => consume(toPostScript(scene).length),
-  }, options);
+  const r = compare(
+    () => consume(d3String(data, 5).length),
+    {
+      d3plain: () => consume(d3String(data, null).length),
+      toFixed: () => consume(toFixedString(data).length),
+      path: () => consume(svgPathData(scene).length),
+      svg: () => consume(toSVG(scene).length),
+      ps: () => consume(toPostScript(scene).length),
+    },
+    options,
+  );
   const per = (ns: number) => fmt(ns / n) + ' ns';
   const x = r.results;
   rows.push([
-    n.toExponential(0), per(r.baseline.medianNs), per(x.d3plain.medianNs), per(x.toFixed.medianNs),
-    per(x.path.medianNs), per(x.svg.medianNs), per(x.ps.medianNs), `${fmt(x.svg.speedup)}x / ${fmt(x.ps.speedup)}x`,
+    n.toExponential(0),
+    per(r.baseline.medianNs),
+    per(x.d3plain.medianNs),
+    per(x.toFixed.medianNs),
+    per(x.path.medianNs),
+    per(x.svg.medianNs),
+    per(x.ps.medianNs),
+    `${fmt(x.svg.speedup)}x / ${fmt(x.ps.speedup)}x`,
   ]);
-  console.log(`${n} points: ${differ} of ${6 * (n - 1) + 2} numbers print differently in d3-path pathRound(5) (it rounds with Math.round(x * 1e5) / 1e5)`);
+  console.log(
+    `${n} points: ${differ} of ${6 * (n - 1) + 2} numbers print differently in d3-path pathRound(5) (it rounds with Math.round(x * 1e5) / 1e5)`,
+  );
 }
 printTable('Export of one spline, ns per point (median; one point = one Bezier segment, 6 numbers)', rows);

@@ -18,9 +18,14 @@ import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
 const here = dirname(fileURLToPath(import.meta.url));
-const all = readdirSync(here).filter((f) => f.endsWith('.bench.ts')).sort();
+const all = readdirSync(here)
+  .filter((f) => f.endsWith('.bench.ts'))
+  .sort();
 const wanted = process.argv.slice(2);
-const chosen = wanted.length === 0 ? all : all.filter((f) => wanted.some((w) => f === w || f === `${w}.bench.ts` || f.startsWith(w)));
+const chosen =
+  wanted.length === 0
+    ? all
+    : all.filter((f) => wanted.some((w) => f === w || f === `${w}.bench.ts` || f.startsWith(w)));
 if (wanted.length > 0 && chosen.length === 0) {
   console.error(`no benchmark matches ${wanted.join(', ')}; there are: ${all.join(', ')}`);
   process.exit(1);
@@ -36,7 +41,10 @@ for (const file of chosen) {
     GLIBC_TUNABLES: 'glibc.malloc.hugetlb=1',
     ...process.env,
   };
-  const r = spawnSync(process.execPath, ['--expose-gc', '--import', 'tsx', join(here, file)], { stdio: 'inherit', env });
+  const r = spawnSync(process.execPath, ['--expose-gc', '--import', 'tsx', join(here, file)], {
+    stdio: 'inherit',
+    env,
+  });
   if (r.status !== 0) {
     failed++;
     console.error(`${file} exited with ${r.status ?? r.signal}`);

@@ -56,7 +56,7 @@ export function measure(fn: () => void, options: MeasureOptions = {}): Measureme
   } while (performance.now() - t0 < warmupMs || calls < 3);
   // Then learn how long one call takes now, doubling a batch until it lasts a millisecond.
   let batch = 1;
-  let perCall = 0;
+  let perCall: number;
   for (;;) {
     t0 = performance.now();
     for (let i = 0; i < batch; i++) fn();

@@ -64,7 +64,10 @@ function makePoints(n: number): Float64Array {
   return p;
 }
 
-const sizes = process.argv.slice(2).map(Number).filter((v) => v > 0);
+const sizes = process.argv
+  .slice(2)
+  .map(Number)
+  .filter((v) => v > 0);
 const NS = sizes.length ? sizes : [1e3, 1e4, 1e5, 1e6];
 const CONFIGS: [SplineKind, Parameterization][] = [
   ['natural', 'uniform'],
@@ -74,7 +77,18 @@ const CONFIGS: [SplineKind, Parameterization][] = [
 ];
 
 const rows: (string | number)[][] = [
-  ['n', 'kind', 'knots', 'd3 ns/pt', 'solve ns/pt', 'x d3', 'spline() ns/pt', 'x d3', 'd3 fresh ns/pt', 'spline() x d3 fresh'],
+  [
+    'n',
+    'kind',
+    'knots',
+    'd3 ns/pt',
+    'solve ns/pt',
+    'x d3',
+    'spline() ns/pt',
+    'x d3',
+    'd3 fresh ns/pt',
+    'spline() x d3 fresh',
+  ],
 ];
 let worstSolve = Infinity;
 let worstSpline = Infinity;
@@ -121,15 +135,24 @@ for (const n of NS) {
     const overFresh = fresh.medianNs / f.medianNs;
     worstFresh = Math.min(worstFresh, overFresh);
     rows.push([
-      String(n), kind, param,
-      fmt(baseline.medianNs / n), fmt(s.medianNs / n, 2), fmt(s.speedup), fmt(f.medianNs / n, 2), fmt(f.speedup),
-      fmt(fresh.medianNs / n), fmt(overFresh),
+      String(n),
+      kind,
+      param,
+      fmt(baseline.medianNs / n),
+      fmt(s.medianNs / n, 2),
+      fmt(s.speedup),
+      fmt(f.medianNs / n, 2),
+      fmt(f.speedup),
+      fmt(fresh.medianNs / n),
+      fmt(overFresh),
     ]);
   }
 }
 printTable('Spline solve, median ns per point (d3-shape curveNatural measured in the same run)', rows);
 if (!process.env.MALLOC_TRIM_THRESHOLD_) {
-  console.log('\nnote: run through tests/bench/index.ts (npm run bench) for glibc settings that keep page faults out of spline()');
+  console.log(
+    '\nnote: run through tests/bench/index.ts (npm run bench) for glibc settings that keep page faults out of spline()',
+  );
 }
 console.log(
   `\nworst speed-up over d3: low-level solve ${fmt(worstSolve)}x (target 10x), spline() ${fmt(worstSpline)}x (target 5x)` +

@@ -15,11 +15,14 @@ const n = Number(process.argv[2] ?? 100_000);
 
 function figureOf(item: Omit<Item, 'style'>): Figure {
   let seed = 12345;
-  const rand = () => ((seed = (seed * 1103515245 + 12345) >>> 0) / 4294967296);
+  const rand = () => (seed = (seed * 1103515245 + 12345) >>> 0) / 4294967296;
   const points = Array.from({ length: 2 * n }, () => Math.round((rand() * 2 - 1) * 1e6) / 1e3);
   return {
-    version: 1, width: { value: 2000, unit: 'PSunit' }, height: { value: 2000, unit: 'PSunit' },
-    unit: { value: 1, unit: 'bp' }, origin: [0, 0],
+    version: 1,
+    width: { value: 2000, unit: 'PSunit' },
+    height: { value: 2000, unit: 'PSunit' },
+    unit: { value: 1, unit: 'bp' },
+    origin: [0, 0],
     items: [{ ...item, points, style: defaultStyle() } as Item],
   };
 }
@@ -39,10 +42,27 @@ for (const [name, item] of [
   }
   // interleaved rounds (compare): a noisy neighbour slows TeX and JSON alike
   const w = compare(() => consume(JSON.stringify(f).length), { tex: () => consume(write(f).length) }, opts);
-  const p = compare(() => consume((JSON.parse(json) as Figure).items.length), { tex: () => consume(parse(tex).figures.length) }, opts);
-  for (const [op, m] of [['write / stringify', w], ['parse / JSON.parse', p]] as const) {
+  const p = compare(
+    () => consume((JSON.parse(json) as Figure).items.length),
+    { tex: () => consume(parse(tex).figures.length) },
+    opts,
+  );
+  for (const [op, m] of [
+    ['write / stringify', w],
+    ['parse / JSON.parse', p],
+  ] as const) {
     const t = m.results.tex;
-    rows.push([name, op, fmt(t.medianNs / 1e6), fmt(m.baseline.medianNs / 1e6), fmt(1 / t.speedup, 2), op.startsWith('write') ? tex.length : json.length]);
+    rows.push([
+      name,
+      op,
+      fmt(t.medianNs / 1e6),
+      fmt(m.baseline.medianNs / 1e6),
+      fmt(1 / t.speedup, 2),
+      op.startsWith('write') ? tex.length : json.length,
+    ]);
   }
 }
-printTable(`PSpicture TeX I/O, medians of ${opts.samples} runs in ${opts.rounds} interleaved rounds (node ${process.version})`, rows);
+printTable(
+  `PSpicture TeX I/O, medians of ${opts.samples} runs in ${opts.rounds} interleaved rounds (node ${process.version})`,
+  rows,
+);

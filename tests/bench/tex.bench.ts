@@ -21,9 +21,15 @@ const RUNS = 7;
 const sty = fileURLToPath(new URL('../../public/pspictures.sty', import.meta.url));
 
 function figure(n: number): Figure {
-  const points = Array.from({ length: n }, (_, i) => [(10 * i) / n, 2 + Math.sin(i / 3)]).flat().map((v) => Number(v.toFixed(4)));
+  const points = Array.from({ length: n }, (_, i) => [(10 * i) / n, 2 + Math.sin(i / 3)])
+    .flat()
+    .map((v) => Number(v.toFixed(4)));
   return {
-    version: 1, width: { value: 10, unit: 'PSunit' }, height: { value: 4, unit: 'PSunit' }, unit: { value: 1, unit: 'cm' }, origin: [0, 0],
+    version: 1,
+    width: { value: 10, unit: 'PSunit' },
+    height: { value: 4, unit: 'PSunit' },
+    unit: { value: 1, unit: 'cm' },
+    origin: [0, 0],
     items: n ? [{ type: 'spline', kind: 'natural', parameterization: 'uniform', points, style: defaultStyle() }] : [],
   };
 }
@@ -41,7 +47,11 @@ function times(dir: string, engine: string, pictures: string[]): number[] {
     pictures.forEach((_, k) => {
       // CPU time (user + system) of the TeX process, from bash's getrusage: the machine may be
       // busy with other work, which wall time would count
-      const p = spawnSync('bash', ['-c', `TIMEFORMAT='%3U %3S'; time ${engine} -interaction=batchmode -halt-on-error b${k}.tex >/dev/null`], { cwd: dir, encoding: 'utf8' });
+      const p = spawnSync(
+        'bash',
+        ['-c', `TIMEFORMAT='%3U %3S'; time ${engine} -interaction=batchmode -halt-on-error b${k}.tex >/dev/null`],
+        { cwd: dir, encoding: 'utf8' },
+      );
       if (p.status !== 0) throw new Error(`${engine} failed (see ${dir}/b${k}.log)`);
       const [u, sys] = p.stderr.trim().split(/\s+/).slice(-2).map(Number);
       const ms = (u + sys) * 1000;
@@ -63,14 +73,23 @@ for (const engine of ['tex', 'etex']) {
   for (const n of [10, 40, 400]) {
     if (engine === 'tex' && n > 50) continue; // Knuth's tex has room for about 54 points
     const [empty, solved, pre] = times(dir, engine, [
-      write(figure(0)), write(figure(n), { maxSplinePoints: 1000 }), write(figure(n), { maxSplinePoints: 3 }),
+      write(figure(0)),
+      write(figure(n), { maxSplinePoints: 1000 }),
+      write(figure(n), { maxSplinePoints: 3 }),
     ]);
     const per = (t: number) => ((t - empty) / REPEAT).toFixed(2);
     rows.push([engine, String(n), per(solved), per(pre), (empty / REPEAT).toFixed(2), empty.toFixed(0)]);
   }
 }
 rmSync(dir, { recursive: true, force: true });
-const head = ['engine', 'points', '\\spline ms/picture', 'precomputed ms/picture', 'empty picture ms', `empty document of ${REPEAT} ms (baseline)`];
+const head = [
+  'engine',
+  'points',
+  '\\spline ms/picture',
+  'precomputed ms/picture',
+  'empty picture ms',
+  `empty document of ${REPEAT} ms (baseline)`,
+];
 const widths = head.map((h, i) => Math.max(h.length, ...rows.map((r) => r[i].length)));
 const line = (r: string[]) => r.map((c, i) => c.padStart(widths[i])).join('  ');
 console.log(`TeX CPU time per picture above an empty picture (median of ${RUNS} runs, ${REPEAT} pictures a document)`);

@@ -16,8 +16,17 @@ let work = '';
 beforeAll(() => {
   stage = mkdtempSync(join(tmpdir(), 'pspictures-cli-'));
   // tsc emits even when some other file has a type error; the CLI's own files must be there.
-  spawnSync(process.execPath, [join(ROOT, 'node_modules/typescript/bin/tsc'), '-p', join(ROOT, 'tsconfig.build.json'),
-    '--outDir', join(stage, 'dist/lib')], { cwd: ROOT, encoding: 'utf8' });
+  spawnSync(
+    process.execPath,
+    [
+      join(ROOT, 'node_modules/typescript/bin/tsc'),
+      '-p',
+      join(ROOT, 'tsconfig.build.json'),
+      '--outDir',
+      join(stage, 'dist/lib'),
+    ],
+    { cwd: ROOT, encoding: 'utf8' },
+  );
   copyFileSync(join(ROOT, 'package.json'), join(stage, 'package.json'));
   cli = join(stage, 'dist/lib/cli.js');
   if (!existsSync(cli)) throw new Error('the CLI did not compile');
@@ -62,7 +71,8 @@ describe('pspictures --help, --version', () => {
     expect(pspictures(['-h']).stdout).toBe(all.stdout);
     const convert = pspictures(['convert', '--help']);
     expect(convert.status).toBe(0);
-    for (const o of ['--to', '--precision', '--picture', '-o, --output', '--scale', '--margin']) expect(convert.stdout).toContain(o);
+    for (const o of ['--to', '--precision', '--picture', '-o, --output', '--scale', '--margin'])
+      expect(convert.stdout).toContain(o);
     const check = pspictures(['check', '--help']);
     expect(check.status).toBe(0);
     expect(check.stdout).toMatch(/FILE:LINE:COL: message/);
@@ -85,7 +95,9 @@ describe('pspictures convert', () => {
       expect(r.stdout).toBe(exportFigure(figure(), format));
       expect(r.stderr).toBe('');
     }
-    expect(pspictures(['convert', 'one.tex', '--to', 'ps']).stdout).toContain('1.2619 1.00595 2.52381 1.0119 3 2 curveto');
+    expect(pspictures(['convert', 'one.tex', '--to', 'ps']).stdout).toContain(
+      '1.2619 1.00595 2.52381 1.0119 3 2 curveto',
+    );
   });
 
   it('takes --precision, --scale and --margin (and --to=FORMAT, -oFILE forms)', () => {
@@ -107,8 +119,10 @@ describe('pspictures convert', () => {
     const t = pspictures(['convert', 'one.tex', '--to', 'tex', '--scale', '2', '--margin', '1']);
     expect(t.status).toBe(0);
     expect(t.stdout).toBe(exportFigure(figure(), 'tex'));
-    expect(t.stderr).toBe('pspictures: warning: --scale applies to eps, svg and tikz, not to --to tex; ignored\n' +
-      'pspictures: warning: --margin applies to eps, svg and tikz, not to --to tex; ignored\n');
+    expect(t.stderr).toBe(
+      'pspictures: warning: --scale applies to eps, svg and tikz, not to --to tex; ignored\n' +
+        'pspictures: warning: --margin applies to eps, svg and tikz, not to --to tex; ignored\n',
+    );
     expect(pspictures(['convert', 'one.tex', '--to', 'eps', '--scale', '2']).stderr).toBe('');
   });
 
@@ -165,7 +179,10 @@ describe('pspictures convert', () => {
       [['convert', 'one.tex', '--to', 'pdf'], /unknown format "pdf"/],
       [['convert', 'one.tex', '--to'], /option --to needs a value/],
       [['convert', 'one.tex', '--to', 'svg', '--to', 'ps'], /option --to given twice/],
-      [['convert', 'one.tex', '--to', 'svg', '--precision', '21'], /--precision needs a whole number from 0 to 20, got 21/],
+      [
+        ['convert', 'one.tex', '--to', 'svg', '--precision', '21'],
+        /--precision needs a whole number from 0 to 20, got 21/,
+      ],
       [['convert', 'one.tex', '--to', 'svg', '--precision', '2.5'], /--precision needs a whole number/],
       [['convert', 'one.tex', '--to', 'svg', '--scale', '0'], /--scale needs a number above 0/],
       [['convert', 'one.tex', '--to', 'svg', '--margin', 'wide'], /--margin needs a number/],
@@ -190,10 +207,19 @@ describe('pspictures convert', () => {
 
 describe('pspictures convert into a pipe', () => {
   it('a reader that stops early (| head) ends it quietly: no EPIPE stack trace, exit 0', () => {
-    const points = Array.from({ length: 20000 }, (_, i) => `${(i / 100).toFixed(2)} ${Math.sin(i / 100).toFixed(4)}`).join(' ');
+    const points = Array.from(
+      { length: 20000 },
+      (_, i) => `${(i / 100).toFixed(2)} ${Math.sin(i / 100).toFixed(4)}`,
+    ).join(' ');
     writeFileSync(join(work, 'long.tex'), `\\PSpicture{300bp}{10bp}\\spline{${points}}\\endPSpicture\n`);
-    const r = spawnSync('bash', ['-c', `"${process.execPath}" "${cli}" convert long.tex --to svg | head -c 100 >/dev/null; echo "status \${PIPESTATUS[0]}"`],
-      { cwd: work, encoding: 'utf8' });
+    const r = spawnSync(
+      'bash',
+      [
+        '-c',
+        `"${process.execPath}" "${cli}" convert long.tex --to svg | head -c 100 >/dev/null; echo "status \${PIPESTATUS[0]}"`,
+      ],
+      { cwd: work, encoding: 'utf8' },
+    );
     expect(r.stderr).toBe('');
     expect(r.stdout.trim()).toBe('status 0');
   });
@@ -215,8 +241,11 @@ describe('pspictures check', () => {
   });
 
   it('errors: FILE:LINE:COL: message, exit 1; stdin is <stdin>', () => {
-    const r = pspictures(['check', '-'], String.raw`\PSpicture{4\PSunit}{3\PSunit}
-\PSline{0 0 1 x}`);
+    const r = pspictures(
+      ['check', '-'],
+      String.raw`\PSpicture{4\PSunit}{3\PSunit}
+\PSline{0 0 1 x}`,
+    );
     expect(r.status).toBe(1);
     expect(r.stderr.split('\n')[0]).toBe('<stdin>:2:15: \\PSline: expected a number in the point list, got "x"');
     expect(r.stdout).toMatch(/<stdin>: 1 picture, 2 errors, 0 warnings/);

@@ -11,13 +11,17 @@ let project = '';
 
 beforeAll(() => {
   project = installTarball(packTarball());
-  writeFileSync(join(project, 'fig.tex'), String.raw`\PSunit=1cm \PSpicture{4\PSunit}{3\PSunit}
+  writeFileSync(
+    join(project, 'fig.tex'),
+    String.raw`\PSunit=1cm \PSpicture{4\PSunit}{3\PSunit}
 \spline{0 1 3 2 4 5} \PSarrow{0 0 3 0} \CTX{$x$}{2 2.5}
 \endPSpicture
-`);
+`,
+  );
 }, 240_000);
 
-const npx = (args: string[]) => spawnSync('npx', ['--no-install', 'pspictures', ...args], { cwd: project, encoding: 'utf8' });
+const npx = (args: string[]) =>
+  spawnSync('npx', ['--no-install', 'pspictures', ...args], { cwd: project, encoding: 'utf8' });
 
 describe('npx pspictures from the packed tarball', () => {
   it('--help and --version', () => {
@@ -35,7 +39,9 @@ describe('npx pspictures from the packed tarball', () => {
     expect(svg.stdout).toMatch(/^<\?xml[^]*<path d="M0 1C[^]*<\/svg>\n$/);
     const eps = npx(['convert', 'fig.tex', '--to', 'eps', '-o', 'fig.eps']);
     expect(eps.status, eps.stderr).toBe(0);
-    expect(readFileSync(join(project, 'fig.eps'), 'utf8')).toMatch(/^%!PS-Adobe-3\.0 EPSF-3\.0\n%%BoundingBox: 0 0 114 86\n/);
+    expect(readFileSync(join(project, 'fig.eps'), 'utf8')).toMatch(
+      /^%!PS-Adobe-3\.0 EPSF-3\.0\n%%BoundingBox: 0 0 114 86\n/,
+    );
     const check = npx(['check', 'fig.tex']);
     expect(check.status).toBe(0);
     expect(check.stdout).toBe('fig.tex: 1 picture, 0 errors, 0 warnings\n');

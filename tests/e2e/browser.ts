@@ -14,7 +14,15 @@ import { serveStatic } from './server.js';
 
 export const CHROMIUM = process.env.CHROMIUM_PATH ?? '/usr/bin/chromium';
 export const HAVE_CHROMIUM = existsSync(CHROMIUM);
-export const ARGS = ['--headless', '--no-sandbox', '--disable-gpu', '--no-first-run', '--disable-background-networking', '--disable-component-update', '--disable-sync'];
+export const ARGS = [
+  '--headless',
+  '--no-sandbox',
+  '--disable-gpu',
+  '--no-first-run',
+  '--disable-background-networking',
+  '--disable-component-update',
+  '--disable-sync',
+];
 
 /** Whether the browser tests run; under CI a missing browser is a failure, not a skip. */
 export function browserAvailable(): boolean {
@@ -27,13 +35,25 @@ export function browserAvailable(): boolean {
 const root = fileURLToPath(new URL('../..', import.meta.url));
 
 /** Builds the site into a temporary folder and serves it at `<url>sub/` (`isolate`: see serveStatic). */
-export async function buildAndServe(opts: { isolate?: boolean } = {}): Promise<{ url: string; close: () => Promise<void> }> {
+export async function buildAndServe(
+  opts: { isolate?: boolean } = {},
+): Promise<{ url: string; close: () => Promise<void> }> {
   const out = mkdtempSync(join(tmpdir(), 'pspictures-site-'));
   const { build } = await import('vite');
-  await build({ configFile: join(root, 'vite.config.ts'), logLevel: 'warn', build: { outDir: join(out, 'sub'), emptyOutDir: true } });
+  await build({
+    configFile: join(root, 'vite.config.ts'),
+    logLevel: 'warn',
+    build: { outDir: join(out, 'sub'), emptyOutDir: true },
+  });
   const srv = await serveStatic(out, opts);
   srv.server.unref();
-  return { url: `${srv.url}sub/`, close: async () => { rmSync(out, { recursive: true, force: true }); await srv.close(); } };
+  return {
+    url: `${srv.url}sub/`,
+    close: async () => {
+      rmSync(out, { recursive: true, force: true });
+      await srv.close();
+    },
+  };
 }
 
 let shared: Promise<{ url: string; close: () => Promise<void> }> | null = null;
@@ -42,7 +62,9 @@ let shared: Promise<{ url: string; close: () => Promise<void> }> | null = null;
 export function sharedSite(): Promise<{ url: string; close: () => Promise<void> }> {
   if (!shared) {
     shared = buildAndServe().then((site) => {
-      process.once('exit', () => { void site.close(); });
+      process.once('exit', () => {
+        void site.close();
+      });
       return { url: site.url, close: async () => {} };
     });
   }
@@ -50,11 +72,23 @@ export function sharedSite(): Promise<{ url: string; close: () => Promise<void> 
 }
 
 /** A persistent context (a fresh user data dir: local storage survives reloads within it). */
-export async function launch(opts: { colorScheme?: 'light' | 'dark'; width?: number; height?: number; hasTouch?: boolean } = {}): Promise<{ context: BrowserContext; close: () => Promise<void> }> {
+export async function launch(
+  opts: { colorScheme?: 'light' | 'dark'; width?: number; height?: number; hasTouch?: boolean } = {},
+): Promise<{ context: BrowserContext; close: () => Promise<void> }> {
   const dir = mkdtempSync(join(tmpdir(), 'pspictures-chromium-'));
   const context = await chromium.launchPersistentContext(dir, {
-    executablePath: CHROMIUM, args: ARGS, headless: true,
-    viewport: { width: opts.width ?? 1280, height: opts.height ?? 800 }, colorScheme: opts.colorScheme ?? 'light', hasTouch: opts.hasTouch ?? false,
+    executablePath: CHROMIUM,
+    args: ARGS,
+    headless: true,
+    viewport: { width: opts.width ?? 1280, height: opts.height ?? 800 },
+    colorScheme: opts.colorScheme ?? 'light',
+    hasTouch: opts.hasTouch ?? false,
   });
-  return { context, close: async () => { await context.close(); rmSync(dir, { recursive: true, force: true }); } };
+  return {
+    context,
+    close: async () => {
+      await context.close();
+      rmSync(dir, { recursive: true, force: true });
+    },
+  };
 }

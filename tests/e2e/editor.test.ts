@@ -13,12 +13,15 @@ const circles = readFileSync(new URL('../../public/examples/circles.tex', import
 
 /** Page coordinates of a document point. */
 async function pagePoint(page: Page, x: number, y: number): Promise<{ x: number; y: number }> {
-  return page.evaluate(([x, y]) => {
-    const ed = window.pspictures!.editor;
-    const r = window.pspictures!.view.overlayCanvas.getBoundingClientRect();
-    const s = ed.docToScreen(x, y);
-    return { x: r.left + s.x, y: r.top + s.y };
-  }, [x, y] as const);
+  return page.evaluate(
+    ([x, y]) => {
+      const ed = window.pspictures!.editor;
+      const r = window.pspictures!.view.overlayCanvas.getBoundingClientRect();
+      const s = ed.docToScreen(x, y);
+      return { x: r.left + s.x, y: r.top + s.y };
+    },
+    [x, y] as const,
+  );
 }
 
 async function splinePoints(page: Page, item = 2): Promise<number[]> {
@@ -27,7 +30,9 @@ async function splinePoints(page: Page, item = 2): Promise<number[]> {
 
 /** The export text once it has settled (it is recomputed off the frame path). */
 async function exportText(page: Page): Promise<string> {
-  await page.waitForFunction(() => window.pspictures!.exportPanel.isCurrent() && !window.pspictures!.editor.store.inTransaction);
+  await page.waitForFunction(
+    () => window.pspictures!.exportPanel.isCurrent() && !window.pspictures!.editor.store.inTransaction,
+  );
   return page.getByRole('textbox', { name: 'Export', exact: true }).inputValue();
 }
 
@@ -41,7 +46,7 @@ describe.skipIf(!run)('editor in Chromium', () => {
     site = await sharedSite();
     browser = await launch();
     await browser.context.grantPermissions(['clipboard-read', 'clipboard-write'], { origin: new URL(site.url).origin });
-    page = browser.context.pages()[0] ?? await browser.context.newPage();
+    page = browser.context.pages()[0] ?? (await browser.context.newPage());
     page.on('pageerror', (e) => errors.push(e.message));
     await page.goto(site.url);
     await page.waitForSelector('html[data-ready]');
@@ -65,7 +70,12 @@ describe.skipIf(!run)('editor in Chromium', () => {
       expect(await page.getByRole('tab', { name, exact: true }).count(), name).toBe(1);
     }
     // PostScript, EPS and TikZ come in a chunk fetched after the first paint: their tabs show them
-    const starts: [string, RegExp][] = [['EPS', /^%!PS-Adobe-3\.0 EPSF-3\.0/], ['TikZ', /\\begin\{tikzpicture\}/], ['PostScript', /curveto/], ['SVG', /<svg /]];
+    const starts: [string, RegExp][] = [
+      ['EPS', /^%!PS-Adobe-3\.0 EPSF-3\.0/],
+      ['TikZ', /\\begin\{tikzpicture\}/],
+      ['PostScript', /curveto/],
+      ['SVG', /<svg /],
+    ];
     for (const [name, re] of starts) {
       await page.getByRole('tab', { name, exact: true }).click();
       expect(await exportText(page), name).toMatch(re);
@@ -113,7 +123,9 @@ describe.skipIf(!run)('editor in Chromium', () => {
     const s = await pagePoint(page, p[2], p[3]);
     await page.mouse.click(s.x, s.y);
     await page.getByRole('button', { name: 'Closed', exact: true }).click();
-    await page.waitForFunction(() => document.querySelector('button[aria-label=Closed]')?.getAttribute('aria-pressed') === 'true');
+    await page.waitForFunction(
+      () => document.querySelector('button[aria-label=Closed]')?.getAttribute('aria-pressed') === 'true',
+    );
     expect(await exportText(page)).toMatch(/\\cspline\{/);
     await page.getByRole('button', { name: 'Undo', exact: true }).click();
     const tex = await exportText(page);
@@ -128,7 +140,12 @@ describe.skipIf(!run)('editor in Chromium', () => {
   it('adds points with the spline tool and deletes one with Delete', async () => {
     await page.keyboard.press('Escape'); // with a spline selected the tool would extend it
     await page.getByRole('button', { name: 'Spline', exact: true }).click();
-    for (const [x, y] of [[1, -0.8], [2, -0.2], [3, -0.8], [4, 1]]) {
+    for (const [x, y] of [
+      [1, -0.8],
+      [2, -0.2],
+      [3, -0.8],
+      [4, 1],
+    ]) {
       const s = await pagePoint(page, x, y);
       await page.mouse.click(s.x, s.y);
     }
@@ -150,7 +167,10 @@ describe.skipIf(!run)('editor in Chromium', () => {
     // so find the darkest pixel nearby first.
     const img = decodePng(await page.screenshot());
     let best = { x: mid.x, y: mid.y, l: 255 };
-    for (let dy = -8; dy <= 8; dy++) { const l = lumaAt(img, mid.x, mid.y + dy); if (l < best.l) best = { x: mid.x, y: mid.y + dy, l }; }
+    for (let dy = -8; dy <= 8; dy++) {
+      const l = lumaAt(img, mid.x, mid.y + dy);
+      if (l < best.l) best = { x: mid.x, y: mid.y + dy, l };
+    }
     await page.mouse.dblclick(best.x, best.y);
     expect((await splinePoints(page)).length).toBe(n + 2);
   });
@@ -173,7 +193,8 @@ describe.skipIf(!run)('editor in Chromium', () => {
   it('TeX with two pictures: the dialog stays open to pick the second one, also when reopened', async () => {
     const before = await exportText(page);
     await page.getByRole('button', { name: 'Import', exact: true }).click();
-    const two = '\\PSunit=1cm\n\\PSpicture{4\\PSunit}{2\\PSunit}\n\\spline{0 0 1 1 2 0}\n\\endPSpicture\n' +
+    const two =
+      '\\PSunit=1cm\n\\PSpicture{4\\PSunit}{2\\PSunit}\n\\spline{0 0 1 1 2 0}\n\\endPSpicture\n' +
       '\\PSpicture{3\\PSunit}{3\\PSunit}\n\\PScircle{1 1 1}\n\\endPSpicture\n';
     await page.getByRole('textbox', { name: 'TeX source' }).fill(two);
     await page.getByRole('button', { name: 'Import picture' }).click();
@@ -186,7 +207,9 @@ describe.skipIf(!run)('editor in Chromium', () => {
     await page.getByRole('button', { name: 'Import picture' }).click();
     expect(await exportText(page)).toMatch(/\\PScircle\{1 1 1\}/);
     await page.getByRole('button', { name: 'Close', exact: true }).click();
-    await page.waitForFunction(() => !document.querySelector('dialog[open]') && !document.activeElement?.closest('dialog'));
+    await page.waitForFunction(
+      () => !document.querySelector('dialog[open]') && !document.activeElement?.closest('dialog'),
+    );
     await page.keyboard.press('Control+z');
     await page.keyboard.press('Control+z');
     expect(await exportText(page)).toBe(before);
@@ -208,7 +231,9 @@ describe.skipIf(!run)('editor in Chromium', () => {
     await page.evaluate((text) => {
       const dt = new DataTransfer();
       dt.setData('text/plain', text);
-      document.activeElement!.dispatchEvent(new ClipboardEvent('paste', { clipboardData: dt, bubbles: true, cancelable: true }));
+      document.activeElement!.dispatchEvent(
+        new ClipboardEvent('paste', { clipboardData: dt, bubbles: true, cancelable: true }),
+      );
     }, square);
     expect(await exportText(page)).toMatch(/\\PScline\{0 0 4 0 4\.5 4 0\.5 4\}/);
     await page.getByRole('button', { name: 'Undo', exact: true }).click();
@@ -273,7 +298,7 @@ describe.skipIf(!run)('editor in Chromium', () => {
     expect((await exportText(page)).match(/\\cspline\{/g)).toHaveLength(2);
   });
 
-  it('a number emptied or out of range in the points table reverts; Enter in a label\'s TeX gives the keys back', async () => {
+  it("a number emptied or out of range in the points table reverts; Enter in a label's TeX gives the keys back", async () => {
     const item = await page.evaluate(() => {
       const ed = window.pspictures!.editor;
       const i = ed.figure.items.findIndex((it) => it.type === 'spline');
@@ -324,10 +349,14 @@ describe.skipIf(!run)('editor in Chromium', () => {
   it('fits an 800 px wide window: nothing sticks out sideways (the export tabs included)', async () => {
     await page.setViewportSize({ width: 800, height: 700 });
     try {
-      const sticking = () => [...document.querySelectorAll('body *')]
-        .filter((el) => el.getBoundingClientRect().right > innerWidth + 0.5).map((el) => `${el.tagName}.${el.className}`);
+      const sticking = () =>
+        [...document.querySelectorAll('body *')]
+          .filter((el) => el.getBoundingClientRect().right > innerWidth + 0.5)
+          .map((el) => `${el.tagName}.${el.className}`);
       // the canvases follow the new size a frame or two later (ResizeObserver)
-      await page.waitForFunction(`innerWidth === 800 && (${sticking})().length === 0`, undefined, { timeout: 2000 }).catch(() => undefined);
+      await page
+        .waitForFunction(`innerWidth === 800 && (${sticking})().length === 0`, undefined, { timeout: 2000 })
+        .catch(() => undefined);
       const out = await page.evaluate(sticking);
       expect(out).toEqual([]);
       await expect(page.getByRole('tab', { name: 'TikZ' }).isVisible()).resolves.toBe(true);
@@ -340,14 +369,19 @@ describe.skipIf(!run)('editor in Chromium', () => {
     const item = await page.evaluate(() => {
       const ed = window.pspictures!.editor;
       const i = ed.figure.items.findIndex((it) => it.type === 'spline');
-      ed.setFigure({ ...ed.figure, items: ed.figure.items.map((it, k) => (k === i ? { ...it, kind: 'natural' } : it)) as never });
+      ed.setFigure({
+        ...ed.figure,
+        items: ed.figure.items.map((it, k) => (k === i ? { ...it, kind: 'natural' } : it)) as never,
+      });
       ed.select({ items: [i], handles: [] });
       return i;
     });
     await page.getByRole('button', { name: 'Natural', exact: true }).focus();
     await page.keyboard.press('Tab');
     await page.keyboard.press(' ');
-    expect(await page.evaluate((i) => (window.pspictures!.editor.figure.items[i] as { kind: string }).kind, item)).toBe('closed');
+    expect(await page.evaluate((i) => (window.pspictures!.editor.figure.items[i] as { kind: string }).kind, item)).toBe(
+      'closed',
+    );
     expect(await page.evaluate(() => window.pspictures!.editor.ui.spaceDown)).toBe(false);
     await page.keyboard.press('Escape');
     const snap = page.getByRole('checkbox', { name: 'Snap to grid (Alt bypasses)' });
@@ -369,7 +403,7 @@ describe.skipIf(!run)('editor in Chromium, touch and pen', () => {
     const site = await sharedSite();
     const b = await launch({ hasTouch: true });
     try {
-      const page = b.context.pages()[0] ?? await b.context.newPage();
+      const page = b.context.pages()[0] ?? (await b.context.newPage());
       await page.goto(site.url);
       await page.waitForSelector('html[data-ready]');
       const p = await splinePoints(page);
@@ -378,13 +412,28 @@ describe.skipIf(!run)('editor in Chromium, touch and pen', () => {
       await page.waitForFunction(() => window.pspictures!.editor.ui.selection.handles.length === 1);
       // A pen drag, as the browser delivers it: Pointer Events with pointerType "pen".
       const t = await pagePoint(page, p[4] + 0.4, p[5] - 0.4);
-      await page.evaluate(([a, b]) => {
-        const el = window.pspictures!.view.overlayCanvas;
-        const ev = (type: string, x: number, y: number) => el.dispatchEvent(new PointerEvent(type, { pointerId: 7, pointerType: 'pen', clientX: x, clientY: y, button: 0, buttons: 1, bubbles: true, isPrimary: true }));
-        ev('pointerdown', a.x, a.y);
-        for (let i = 1; i <= 5; i++) ev('pointermove', a.x + ((b.x - a.x) * i) / 5, a.y + ((b.y - a.y) * i) / 5);
-        ev('pointerup', b.x, b.y);
-      }, [s, t] as const);
+      await page.evaluate(
+        ([a, b]) => {
+          const el = window.pspictures!.view.overlayCanvas;
+          const ev = (type: string, x: number, y: number) =>
+            el.dispatchEvent(
+              new PointerEvent(type, {
+                pointerId: 7,
+                pointerType: 'pen',
+                clientX: x,
+                clientY: y,
+                button: 0,
+                buttons: 1,
+                bubbles: true,
+                isPrimary: true,
+              }),
+            );
+          ev('pointerdown', a.x, a.y);
+          for (let i = 1; i <= 5; i++) ev('pointermove', a.x + ((b.x - a.x) * i) / 5, a.y + ((b.y - a.y) * i) / 5);
+          ev('pointerup', b.x, b.y);
+        },
+        [s, t] as const,
+      );
       const q = await splinePoints(page);
       expect(Math.abs(q[4] - (p[4] + 0.4))).toBeLessThan(0.11); // on the 0.2 grid
       expect(await page.evaluate(() => window.pspictures!.editor.store.undoDepth)).toBe(1);
@@ -393,10 +442,23 @@ describe.skipIf(!run)('editor in Chromium, touch and pen', () => {
       await page.evaluate(() => {
         const el = window.pspictures!.view.overlayCanvas;
         const r = el.getBoundingClientRect();
-        const ev = (type: string, id: number, x: number) => el.dispatchEvent(new PointerEvent(type, { pointerId: id, pointerType: 'touch', clientX: r.left + x, clientY: r.top + 300, button: 0, bubbles: true }));
-        ev('pointerdown', 11, 400); ev('pointerdown', 12, 500);
-        ev('pointermove', 12, 550); ev('pointermove', 11, 350);
-        ev('pointerup', 12, 550); ev('pointerup', 11, 350);
+        const ev = (type: string, id: number, x: number) =>
+          el.dispatchEvent(
+            new PointerEvent(type, {
+              pointerId: id,
+              pointerType: 'touch',
+              clientX: r.left + x,
+              clientY: r.top + 300,
+              button: 0,
+              bubbles: true,
+            }),
+          );
+        ev('pointerdown', 11, 400);
+        ev('pointerdown', 12, 500);
+        ev('pointermove', 12, 550);
+        ev('pointermove', 11, 350);
+        ev('pointerup', 12, 550);
+        ev('pointerup', 11, 350);
       });
       const z1 = await page.evaluate(() => window.pspictures!.editor.ui.camera.zoom);
       expect(z1 / z0).toBeCloseTo(2, 1);
@@ -413,7 +475,7 @@ describe.skipIf(!run)('editor in Chromium, dark mode', () => {
     const site = await sharedSite();
     const b = await launch({ colorScheme: 'dark' });
     try {
-      const page = b.context.pages()[0] ?? await b.context.newPage();
+      const page = b.context.pages()[0] ?? (await b.context.newPage());
       await page.goto(site.url);
       await page.waitForSelector('html[data-ready]');
       await page.waitForTimeout(200);

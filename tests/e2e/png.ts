@@ -10,14 +10,17 @@ export interface Image {
 
 export function decodePng(buf: Buffer): Image {
   let off = 8;
-  let width = 0, height = 0, colorType = 0;
+  let width = 0,
+    height = 0,
+    colorType = 0;
   const idat: Buffer[] = [];
   while (off < buf.length) {
     const len = buf.readUInt32BE(off);
     const type = buf.toString('ascii', off + 4, off + 8);
     const body = buf.subarray(off + 8, off + 8 + len);
     if (type === 'IHDR') {
-      width = body.readUInt32BE(0); height = body.readUInt32BE(4);
+      width = body.readUInt32BE(0);
+      height = body.readUInt32BE(4);
       if (body[8] !== 8 || body[12] !== 0) throw new Error('decodePng: only 8-bit non-interlaced');
       colorType = body[9];
     } else if (type === 'IDAT') idat.push(body);
@@ -29,21 +32,32 @@ export function decodePng(buf: Buffer): Image {
   const raw = inflateSync(Buffer.concat(idat));
   const stride = width * ch;
   const out = new Uint8Array(width * height * 4);
-  const prev = new Uint8Array(stride), cur = new Uint8Array(stride);
+  const prev = new Uint8Array(stride),
+    cur = new Uint8Array(stride);
   for (let y = 0; y < height; y++) {
     const f = raw[y * (stride + 1)];
     const line = raw.subarray(y * (stride + 1) + 1, (y + 1) * (stride + 1));
     for (let i = 0; i < stride; i++) {
-      const a = i >= ch ? cur[i - ch] : 0, b = prev[i], c = i >= ch ? prev[i - ch] : 0;
+      const a = i >= ch ? cur[i - ch] : 0,
+        b = prev[i],
+        c = i >= ch ? prev[i - ch] : 0;
       let v = line[i];
       if (f === 1) v += a;
       else if (f === 2) v += b;
       else if (f === 3) v += (a + b) >> 1;
-      else if (f === 4) { const p = a + b - c, pa = Math.abs(p - a), pb = Math.abs(p - b), pc = Math.abs(p - c); v += pa <= pb && pa <= pc ? a : pb <= pc ? b : c; }
+      else if (f === 4) {
+        const p = a + b - c,
+          pa = Math.abs(p - a),
+          pb = Math.abs(p - b),
+          pc = Math.abs(p - c);
+        v += pa <= pb && pa <= pc ? a : pb <= pc ? b : c;
+      }
       cur[i] = v & 255;
     }
     for (let x = 0; x < width; x++) {
-      out[(y * width + x) * 4] = cur[x * ch]; out[(y * width + x) * 4 + 1] = cur[x * ch + 1]; out[(y * width + x) * 4 + 2] = cur[x * ch + 2];
+      out[(y * width + x) * 4] = cur[x * ch];
+      out[(y * width + x) * 4 + 1] = cur[x * ch + 1];
+      out[(y * width + x) * 4 + 2] = cur[x * ch + 2];
       out[(y * width + x) * 4 + 3] = ch === 4 ? cur[x * ch + 3] : 255;
     }
     prev.set(cur);

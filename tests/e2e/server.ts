@@ -5,8 +5,14 @@ import { readFile, stat } from 'node:fs/promises';
 import { extname, join, normalize } from 'node:path';
 
 const TYPES: Record<string, string> = {
-  '.html': 'text/html; charset=utf-8', '.js': 'text/javascript', '.css': 'text/css', '.svg': 'image/svg+xml',
-  '.sty': 'text/plain; charset=utf-8', '.tex': 'text/plain; charset=utf-8', '.json': 'application/json', '.png': 'image/png',
+  '.html': 'text/html; charset=utf-8',
+  '.js': 'text/javascript',
+  '.css': 'text/css',
+  '.svg': 'image/svg+xml',
+  '.sty': 'text/plain; charset=utf-8',
+  '.tex': 'text/plain; charset=utf-8',
+  '.json': 'application/json',
+  '.png': 'image/png',
 };
 
 /**
@@ -15,16 +21,26 @@ const TYPES: Record<string, string> = {
  * which the benchmark needs to time sub-millisecond frames. The tests serve without them, as an
  * ordinary static host does.
  */
-export async function serveStatic(root: string, opts: { isolate?: boolean } = {}): Promise<{ url: string; close: () => Promise<void>; server: Server }> {
-  const isolation = opts.isolate ? { 'cross-origin-opener-policy': 'same-origin', 'cross-origin-embedder-policy': 'require-corp' } : {};
+export async function serveStatic(
+  root: string,
+  opts: { isolate?: boolean } = {},
+): Promise<{ url: string; close: () => Promise<void>; server: Server }> {
+  const isolation = opts.isolate
+    ? { 'cross-origin-opener-policy': 'same-origin', 'cross-origin-embedder-policy': 'require-corp' }
+    : {};
   const server = createServer(async (req, res) => {
     try {
       const path = decodeURIComponent(new URL(req.url ?? '/', 'http://x').pathname);
       let file = normalize(join(root, path));
-      if (!file.startsWith(normalize(root))) { res.writeHead(403).end(); return; }
+      if (!file.startsWith(normalize(root))) {
+        res.writeHead(403).end();
+        return;
+      }
       if ((await stat(file).catch(() => null))?.isDirectory()) file = join(file, 'index.html');
       const body = await readFile(file);
-      res.writeHead(200, { 'content-type': TYPES[extname(file)] ?? 'application/octet-stream', ...isolation }).end(body);
+      res
+        .writeHead(200, { 'content-type': TYPES[extname(file)] ?? 'application/octet-stream', ...isolation })
+        .end(body);
     } catch {
       res.writeHead(404).end('not found');
     }

@@ -17,7 +17,31 @@ describe('actions', () => {
 
   it('no two shortcuts answer the same key', () => {
     const { ed } = makeEditor(sineExample());
-    const keys = ['v', 's', 'l', 'p', 'o', 'a', 'r', 't', 'm', '1', '2', '3', '4', 'f', '+', '-', '0', 'g', 'h', 'k', '?', 'Delete', 'ArrowUp'];
+    const keys = [
+      'v',
+      's',
+      'l',
+      'p',
+      'o',
+      'a',
+      'r',
+      't',
+      'm',
+      '1',
+      '2',
+      '3',
+      '4',
+      'f',
+      '+',
+      '-',
+      '0',
+      'g',
+      'h',
+      'k',
+      '?',
+      'Delete',
+      'ArrowUp',
+    ];
     for (const k of keys) {
       const hits = ed.actions.filter((a) => a.keyTest?.({ key: k }, ed));
       expect(hits.length, k).toBe(1);
@@ -30,7 +54,17 @@ describe('actions', () => {
 
   it('tool keys choose tools; the checked state follows', () => {
     const { ed } = makeEditor(sineExample());
-    for (const [k, t] of [['s', 'spline'], ['l', 'polyline'], ['p', 'polygon'], ['o', 'circle'], ['a', 'arc'], ['r', 'arrow'], ['t', 'label'], ['m', 'marks'], ['v', 'select']]) {
+    for (const [k, t] of [
+      ['s', 'spline'],
+      ['l', 'polyline'],
+      ['p', 'polygon'],
+      ['o', 'circle'],
+      ['a', 'arc'],
+      ['r', 'arrow'],
+      ['t', 'label'],
+      ['m', 'marks'],
+      ['v', 'select'],
+    ]) {
       key(ed, k);
       expect(ed.ui.tool).toBe(t);
       expect(ed.action(`tool.${t}`)!.checked!(ed)).toBe(true);
@@ -107,7 +141,10 @@ describe('actions', () => {
     expect(ed.store.undoDepth).toBe(0);
     expect(() => ed.exportText('tex')).not.toThrow();
     // a circle's radius may not be negative
-    ed.setFigure({ ...ed.figure, items: [...ed.figure.items, { type: 'circle', x: 1, y: 0, r: 0.5, style: ed.figure.items[0].style }] });
+    ed.setFigure({
+      ...ed.figure,
+      items: [...ed.figure.items, { type: 'circle', x: 1, y: 0, r: 0.5, style: ed.figure.items[0].style }],
+    });
     const withCircle = ed.figure;
     ed.dispatch('item.set', { item: 6, patch: { r: -1 } });
     expect(ed.figure).toBe(withCircle);
@@ -232,7 +269,10 @@ describe('actions', () => {
 
   it('opening an example asks first and is undoable', () => {
     const { ed, host } = makeEditor(sineExample());
-    ed.dispatch('example', { name: 'square', tex: '\\PSunit=5mm\n\\PSpicture{4.5\\PSunit}{4\\PSunit}\\PScline{0 0 4 0 4.5 4 0.5 4}\\endPSpicture' });
+    ed.dispatch('example', {
+      name: 'square',
+      tex: '\\PSunit=5mm\n\\PSpicture{4.5\\PSunit}{4\\PSunit}\\PScline{0 0 4 0 4.5 4 0.5 4}\\endPSpicture',
+    });
     expect(host.calls[0]).toMatch(/^confirm:/);
     expect(ed.figure.items.map((i) => i.type)).toEqual(['polyline']);
     ed.dispatch('example', { name: 'sine', tex: null });

@@ -58,9 +58,19 @@ describe('spline tool', () => {
   it('Ctrl+Z while drawing takes back the last click, not the curve drawn before', () => {
     const { ed } = makeEditor(newFigure());
     ed.setTool('spline');
-    for (const [x, y] of [[1, 1], [2, 2], [3, 1]]) click(ed, x, y);
+    for (const [x, y] of [
+      [1, 1],
+      [2, 2],
+      [3, 1],
+    ])
+      click(ed, x, y);
     key(ed, 'Enter');
-    for (const [x, y] of [[1, 4], [2, 5], [3, 4]]) click(ed, x, y);
+    for (const [x, y] of [
+      [1, 4],
+      [2, 5],
+      [3, 4],
+    ])
+      click(ed, x, y);
     key(ed, 'z', { ctrlKey: true });
     expect(ed.figure.items.length).toBe(1);
     expect(ed.tool.overlay?.()?.draft?.points).toEqual([1, 4, 2, 5]);
@@ -114,7 +124,19 @@ describe('spline tool', () => {
 
   it('extending a directed spline carries its end guide to the new end (the end tangent keeps its direction)', () => {
     const { ed } = makeEditor(newFigure());
-    ed.setFigure({ ...ed.figure, items: [{ type: 'spline', kind: 'directed', parameterization: 'uniform', points: [1, 1, 3, 4, 5, 2], guides: [0, 0, 6, 3], style: defaultStyle() }] });
+    ed.setFigure({
+      ...ed.figure,
+      items: [
+        {
+          type: 'spline',
+          kind: 'directed',
+          parameterization: 'uniform',
+          points: [1, 1, 3, 4, 5, 2],
+          guides: [0, 0, 6, 3],
+          style: defaultStyle(),
+        },
+      ],
+    });
     ed.select({ items: [0], handles: [] });
     ed.setTool('spline');
     click(ed, 7, 3);
@@ -127,7 +149,12 @@ describe('spline tool', () => {
   it('Undo drops selected points that no longer exist (a nudge then wrote NaN into the figure)', () => {
     const { ed } = makeEditor(newFigure());
     ed.setTool('spline');
-    for (const [x, y] of [[1, 1], [3, 4], [5, 2]]) click(ed, x, y);
+    for (const [x, y] of [
+      [1, 1],
+      [3, 4],
+      [5, 2],
+    ])
+      click(ed, x, y);
     key(ed, 'Enter');
     ed.setTool('select');
     ed.setTool('spline'); // extend it by a point, and select that point
@@ -152,7 +179,12 @@ describe('spline tool', () => {
     const { ed } = makeEditor(newFigure());
     key(ed, '2'); // Closed, with nothing selected: the kind of new splines
     ed.setTool('spline');
-    for (const [x, y] of [[1, 1], [3, 1], [2, 3]]) click(ed, x, y);
+    for (const [x, y] of [
+      [1, 1],
+      [3, 1],
+      [2, 3],
+    ])
+      click(ed, x, y);
     key(ed, 'Enter');
     expect((ed.figure.items[0] as SplineItem).kind).toBe('closed');
   });
@@ -160,7 +192,12 @@ describe('spline tool', () => {
   it('switching tools ends the curve being drawn', () => {
     const { ed } = makeEditor(newFigure());
     ed.setTool('spline');
-    for (const [x, y] of [[1, 1], [3, 1], [2, 3]]) click(ed, x, y);
+    for (const [x, y] of [
+      [1, 1],
+      [3, 1],
+      [2, 3],
+    ])
+      click(ed, x, y);
     key(ed, 'v');
     expect(ed.figure.items.length).toBe(1);
   });
@@ -182,7 +219,13 @@ describe('polyline and polygon tools', () => {
   it('polygon: closed \\PScline, Backspace drops the last point while drawing', () => {
     const { ed } = makeEditor(newFigure());
     key(ed, 'p');
-    for (const [x, y] of [[1, 1], [4, 1], [9, 9], [4, 4]]) click(ed, x, y);
+    for (const [x, y] of [
+      [1, 1],
+      [4, 1],
+      [9, 9],
+      [4, 4],
+    ])
+      click(ed, x, y);
     key(ed, 'Backspace');
     key(ed, 'Enter');
     expect(ed.figure.items[0]).toMatchObject({ type: 'polyline', closed: true, points: [1, 1, 4, 1, 9, 9] });

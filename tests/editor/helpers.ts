@@ -17,7 +17,9 @@ export function makeEditor(figure?: Figure, answer = true): { ed: Editor; host: 
   return { ed, host };
 }
 
-type Mods = Partial<Pick<PointerInput, 'shiftKey' | 'altKey' | 'ctrlKey' | 'metaKey' | 'button' | 'pointerType' | 'pointerId'>>;
+type Mods = Partial<
+  Pick<PointerInput, 'shiftKey' | 'altKey' | 'ctrlKey' | 'metaKey' | 'button' | 'pointerType' | 'pointerId'>
+>;
 
 /** Screen position of a document point. */
 export function at(ed: Editor, x: number, y: number): { x: number; y: number } {
@@ -55,7 +57,11 @@ export function drag(ed: Editor, x0: number, y0: number, x1: number, y1: number,
   up(ed, x1, y1, m);
 }
 
-export function key(ed: Editor, k: string, m: { shiftKey?: boolean; ctrlKey?: boolean; metaKey?: boolean; altKey?: boolean } = {}): boolean {
+export function key(
+  ed: Editor,
+  k: string,
+  m: { shiftKey?: boolean; ctrlKey?: boolean; metaKey?: boolean; altKey?: boolean } = {},
+): boolean {
   return ed.keyDown({ key: k, ...m });
 }
 

@@ -7,7 +7,7 @@ import type { SplineItem } from '../../src/figure/types.js';
 const example = (name: string) => readFileSync(new URL(`../../public/examples/${name}`, import.meta.url), 'utf8');
 
 describe('import', () => {
-  it('imports the manual\'s first example: two closed splines, each with its own \\llcoords', () => {
+  it("imports the manual's first example: two closed splines, each with its own \\llcoords", () => {
     const { ed } = makeEditor(sineExample());
     const r = ed.importTeX(example('circles.tex'));
     expect(r.figure).not.toBeNull();
@@ -43,7 +43,10 @@ describe('import', () => {
     for (const name of ['sine.tex', 'circles.tex', 'cosine-directed.tex', 'square.tex', 'dirty-trick.tex']) {
       const { ed } = makeEditor();
       const r = ed.importTeX(example(name));
-      expect(r.diagnostics.filter((d) => d.severity === 'error'), name).toEqual([]);
+      expect(
+        r.diagnostics.filter((d) => d.severity === 'error'),
+        name,
+      ).toEqual([]);
       expect(ed.scene.elements.length, name).toBeGreaterThan(0);
     }
   });

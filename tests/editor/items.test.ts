@@ -9,7 +9,14 @@ describe('handleCount', () => {
     const style = defaultStyle();
     const items: Item[] = [
       ...sineExample().items,
-      { type: 'spline', kind: 'directed', parameterization: 'uniform', points: [1, 1, 2, 2, 3, 1], guides: [0, 0, 4, 0], style },
+      {
+        type: 'spline',
+        kind: 'directed',
+        parameterization: 'uniform',
+        points: [1, 1, 2, 2, 3, 1],
+        guides: [0, 0, 4, 0],
+        style,
+      },
       { type: 'spline', kind: 'directed', parameterization: 'uniform', points: [1, 1, 2, 2], style },
       { type: 'polyline', points: [0, 0, 1, 1, 2, 0], closed: true, style } as Item,
       { type: 'marks', mark: 'ps', points: [0, 0, 1, 1], style } as Item,

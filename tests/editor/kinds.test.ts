@@ -13,7 +13,11 @@ describe('spline kinds', () => {
     const { ed } = makeEditor(sineExample());
     ed.select({ items: [SPLINE], handles: [] });
     expect(ed.action('kind.natural')!.checked!(ed)).toBe(true);
-    for (const [k, kind] of [['2', 'closed'], ['4', 'parabolic'], ['1', 'natural']] as const) {
+    for (const [k, kind] of [
+      ['2', 'closed'],
+      ['4', 'parabolic'],
+      ['1', 'natural'],
+    ] as const) {
       key(ed, k);
       expect(item(ed).kind).toBe(kind);
       expect(ed.action(`kind.${kind}`)!.checked!(ed)).toBe(true);
@@ -38,7 +42,8 @@ describe('spline kinds', () => {
       expect(it.kind).toBe('directed');
       expect(it.guides).toHaveLength(4);
       const after = splinePath(it).data;
-      const p = it.points, n = p.length / 2;
+      const p = it.points,
+        n = p.length / 2;
       // g0 = 2 a_1 - z_1 and g1 = 2 a_n - w_{n-1}: the first and last control points are kept.
       expect(after[2]).toBeCloseTo(before[2], 9);
       expect(after[3]).toBeCloseTo(before[3], 9);
@@ -52,7 +57,7 @@ describe('spline kinds', () => {
     }
   });
 
-  it('the guides are the \\dspline list\'s first and last points', () => {
+  it("the guides are the \\dspline list's first and last points", () => {
     const { ed } = makeEditor(sineExample());
     ed.select({ items: [SPLINE], handles: [] });
     key(ed, '3');

@@ -11,17 +11,27 @@ import { itemOffset } from '../../src/editor/items.js';
 
 const wave = (n: number, y0 = 0): number[] => {
   const p: number[] = [];
-  for (let k = 0; k < n; k++) p.push(Number((0.5 + (k * 9) / (n - 1)).toFixed(4)), Number((y0 + 1 + Math.sin(k)).toFixed(4)));
+  for (let k = 0; k < n; k++)
+    p.push(Number((0.5 + (k * 9) / (n - 1)).toFixed(4)), Number((y0 + 1 + Math.sin(k)).toFixed(4)));
   return p;
 };
 
 function figureOf(items: Item[]): Figure {
-  const f = createFigure({ width: { value: 10, unit: 'PSunit' }, height: { value: 6, unit: 'PSunit' }, unit: { value: 1, unit: 'truecm' } });
+  const f = createFigure({
+    width: { value: 10, unit: 'PSunit' },
+    height: { value: 6, unit: 'PSunit' },
+    unit: { value: 1, unit: 'truecm' },
+  });
   return { ...f, items };
 }
 
 const spline = (kind: SplineKind, points: number[], extra: Partial<SplineItem> = {}): SplineItem => ({
-  type: 'spline', kind, parameterization: 'uniform', points, style: defaultStyle(), ...extra,
+  type: 'spline',
+  kind,
+  parameterization: 'uniform',
+  points,
+  style: defaultStyle(),
+  ...extra,
 });
 
 /** Drags point `h` of item `item` around at random (no snapping); after every frame the editor's Scene must be resolve()'s. */
@@ -29,18 +39,24 @@ function dragAndCompare(ed: Editor, item: number, h: number, frames = 30): { kep
   ed.set({ grid: { ...ed.ui.grid, snap: false } });
   const it = ed.figure.items[item] as SplineItem;
   const [ox, oy] = itemOffset(ed.figure, it);
-  const x = it.points[2 * h] - ox, y = it.points[2 * h + 1] - oy;
+  const x = it.points[2 * h] - ox,
+    y = it.points[2 * h + 1] - oy;
   ed.select({ items: [item], handles: [{ item, h }] });
   const rnd = mulberry32(item * 31 + h);
-  let kept = 0, reused = 0;
-  const curve = (sc: typeof prev) => sc.elements.find((e) => e.item === item && e.type === 'path' && e.role === 'curve') as { coords: Float64Array } | undefined;
+  let kept = 0,
+    reused = 0;
+  const curve = (sc: typeof prev) =>
+    sc.elements.find((e) => e.item === item && e.type === 'path' && e.role === 'curve') as
+      { coords: Float64Array } | undefined;
   down(ed, x, y);
   let prev = ed.scene;
   for (let f = 0; f < frames; f++) {
     const before = ed.figure;
     move(ed, x + (rnd() - 0.5) * 2, y + (rnd() - 0.5) * 2);
     // The point moved (so the frame had something to re-solve).
-    expect((ed.figure.items[item] as SplineItem).points[2 * h]).not.toBe((before.items[item] as SplineItem).points[2 * h]);
+    expect((ed.figure.items[item] as SplineItem).points[2 * h]).not.toBe(
+      (before.items[item] as SplineItem).points[2 * h],
+    );
     const s = ed.scene;
     expect(s).toEqual(resolve(ed.figure));
     // The other items' elements kept from the last frame (same objects): only the curve was re-solved.
@@ -82,7 +98,7 @@ describe('scene patch: a drag re-solves only the dragged curve', () => {
     for (const i of [0, 1, 2]) expect(dragAndCompare(ed, i, 3)).toEqual({ kept: 30, reused: 29 });
   });
 
-  it('marked splines: PS and TeX marks, a directed one\'s guides marked too; only the moved points\' marks are made anew', () => {
+  it("marked splines: PS and TeX marks, a directed one's guides marked too; only the moved points' marks are made anew", () => {
     // The sine example: a marked natural spline between arrows and labels.
     const a = makeEditor(sineExample()).ed;
     expect(dragAndCompare(a, 2, 4)).toEqual({ kept: 30, reused: 29 });
@@ -100,25 +116,31 @@ describe('scene patch: a drag re-solves only the dragged curve', () => {
     down(ed, p[6], p[7]);
     move(ed, p[6] + 0.5, p[7] + 0.5);
     move(ed, p[6] + 0.7, p[7] + 0.3);
-    const marks = (sc: typeof start) => sc.elements.filter((e) => e.item === 0 && e.type === 'path' && e.role === 'texmark');
-    const now = marks(ed.scene), was = marks(start);
+    const marks = (sc: typeof start) =>
+      sc.elements.filter((e) => e.item === 0 && e.type === 'path' && e.role === 'texmark');
+    const now = marks(ed.scene),
+      was = marks(start);
     expect(now.map((e, k) => e === was[k])).toEqual(now.map((_, k) => k !== 3));
     up(ed, p[6] + 0.7, p[7] + 0.3);
   });
 
   it('falls back to resolving the whole figure where a patch would not be exact: \\PS code, a connected path', () => {
-    const b = makeEditor(figureOf([spline('natural', wave(6)), { type: 'ps', code: '1 setlinewidth', style: defaultStyle() } as Item])).ed;
+    const b = makeEditor(
+      figureOf([spline('natural', wave(6)), { type: 'ps', code: '1 setlinewidth', style: defaultStyle() } as Item]),
+    ).ed;
     expect(dragAndCompare(b, 0, 2)).toEqual({ kept: 0, reused: 0 });
-    const c = makeEditor(figureOf([
-      spline('natural', wave(6), { style: { ...defaultStyle(), stroke: false } }),
-      spline('natural', wave(6, 2), { style: { ...defaultStyle(), newpath: false, connect: true } }),
-      { type: 'circle', x: 5, y: 3, r: 1, style: defaultStyle() },
-    ])).ed;
+    const c = makeEditor(
+      figureOf([
+        spline('natural', wave(6), { style: { ...defaultStyle(), stroke: false } }),
+        spline('natural', wave(6, 2), { style: { ...defaultStyle(), newpath: false, connect: true } }),
+        { type: 'circle', x: 5, y: 3, r: 1, style: defaultStyle() },
+      ]),
+    ).ed;
     expect(dragAndCompare(c, 0, 2)).toEqual({ kept: 0, reused: 0 });
     expect(dragAndCompare(c, 1, 2)).toEqual({ kept: 0, reused: 0 });
   });
 
-  it('prepare() refuses a Scene that is not the figure\'s, and apply() a figure where more than the points changed', () => {
+  it("prepare() refuses a Scene that is not the figure's, and apply() a figure where more than the points changed", () => {
     const fig = figureOf([spline('natural', wave(6)), spline('natural', wave(6, 2))]);
     const scene = resolve(fig);
     expect(ScenePatch.prepare(fig, scene, 0)).not.toBeNull();

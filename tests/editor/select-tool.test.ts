@@ -42,7 +42,8 @@ describe('select tool', () => {
     const before = pts(ed).slice();
     const rnd = mulberry32(7);
     down(ed, before[6], before[7], { altKey: true });
-    for (let i = 0; i < 200; i++) move(ed, before[6] + (rnd() - 0.5) * 3, before[7] + (rnd() - 0.5) * 2, { altKey: true });
+    for (let i = 0; i < 200; i++)
+      move(ed, before[6] + (rnd() - 0.5) * 3, before[7] + (rnd() - 0.5) * 2, { altKey: true });
     move(ed, before[6], before[7], { altKey: true });
     up(ed, before[6], before[7], { altKey: true });
     expect(pts(ed)).toEqual(before);
@@ -98,7 +99,10 @@ describe('select tool', () => {
   it('a marquee selects the points inside it', () => {
     const { ed } = makeEditor(sineExample());
     drag(ed, 1.2, 1.15, 3.1, 0.2);
-    const hs = ed.ui.selection.handles.filter((h) => h.item === SPLINE).map((h) => h.h).sort();
+    const hs = ed.ui.selection.handles
+      .filter((h) => h.item === SPLINE)
+      .map((h) => h.h)
+      .sort();
     expect(hs).toEqual([2, 3, 4]);
     expect(ed.tool.overlay?.()).toBeNull();
   });

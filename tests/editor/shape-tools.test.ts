@@ -52,7 +52,7 @@ describe('shape tools', () => {
     expect(ed.ui.message).toMatch(/Drag/);
   });
 
-  it('an arrow\'s tip dragged or nudged onto its tail stays an arrow (two equal points broke export)', () => {
+  it("an arrow's tip dragged or nudged onto its tail stays an arrow (two equal points broke export)", () => {
     const { ed } = makeEditor(newFigure());
     key(ed, 'r');
     drag(ed, 1, 1, 2, 1);
@@ -135,7 +135,11 @@ describe('shape tools', () => {
     click(ed, 5, 5);
     click(ed, 6, 5);
     ed.dispatch('undo');
-    expect(ed.figure.items.map((i) => (i as MarksItem).points)).toEqual([[1, 1], [4, 4], [5, 5]]);
+    expect(ed.figure.items.map((i) => (i as MarksItem).points)).toEqual([
+      [1, 1],
+      [4, 4],
+      [5, 5],
+    ]);
   });
 
   it('whole items move with the select tool: a circle by its rim', () => {

@@ -5,24 +5,47 @@ import { Verb } from '../../src/figure/scene.js';
 import type { ScenePath } from '../../src/figure/scene.js';
 import { spline } from '../../src/spline/index.js';
 import { flattenPath, pathDistance } from '../../src/editor/hit.js';
-import { fitCamera, toDoc, toScreen, zoomAbout, panBy, screenPoint, docPoint, snapTo } from '../../src/editor/coords.js';
+import {
+  fitCamera,
+  toDoc,
+  toScreen,
+  zoomAbout,
+  panBy,
+  screenPoint,
+  docPoint,
+  snapTo,
+} from '../../src/editor/coords.js';
 import { defaultGridStep } from '../../src/editor/editor.js';
 import { mulberry32 } from './helpers.js';
 
 /** A sink that records the polyline it is given (curves sampled finely). */
 function recorder() {
   const pts: number[] = [];
-  let x = 0, y = 0;
+  let x = 0,
+    y = 0;
   return {
     pts,
-    moveTo(a: number, b: number) { pts.push(NaN, NaN, a, b); x = a; y = b; },
-    lineTo(a: number, b: number) { pts.push(a, b); x = a; y = b; },
+    moveTo(a: number, b: number) {
+      pts.push(NaN, NaN, a, b);
+      x = a;
+      y = b;
+    },
+    lineTo(a: number, b: number) {
+      pts.push(a, b);
+      x = a;
+      y = b;
+    },
     bezierCurveTo(a: number, b: number, c: number, d: number, e: number, f: number) {
       for (let i = 1; i <= 16; i++) {
-        const t = i / 16, u = 1 - t;
-        pts.push(u * u * u * x + 3 * u * u * t * a + 3 * u * t * t * c + t * t * t * e, u * u * u * y + 3 * u * u * t * b + 3 * u * t * t * d + t * t * t * f);
+        const t = i / 16,
+          u = 1 - t;
+        pts.push(
+          u * u * u * x + 3 * u * u * t * a + 3 * u * t * t * c + t * t * t * e,
+          u * u * u * y + 3 * u * u * t * b + 3 * u * t * t * d + t * t * t * f,
+        );
       }
-      x = e; y = f;
+      x = e;
+      y = f;
     },
     closePath() {},
     arc() {},
@@ -32,7 +55,15 @@ function recorder() {
 function curvePath(coords: number[]): ScenePath {
   const d = spline(coords).data;
   const n = (d.length - 2) / 6;
-  return { type: 'path', verbs: Uint8Array.from([Verb.Move, ...Array(n).fill(Verb.Curve)]), coords: Float64Array.from(d), fill: null, stroke: { width: 0.01, dash: null, gray: 0 }, item: 0, role: 'curve' };
+  return {
+    type: 'path',
+    verbs: Uint8Array.from([Verb.Move, ...Array(n).fill(Verb.Curve)]),
+    coords: Float64Array.from(d),
+    fill: null,
+    stroke: { width: 0.01, dash: null, gray: 0 },
+    item: 0,
+    role: 'curve',
+  };
 }
 
 describe('view', () => {
@@ -63,7 +94,8 @@ describe('view', () => {
     for (let k = 0; k < 24; k++) c.push(Math.cos((k * Math.PI) / 12), Math.sin((k * Math.PI) / 12));
     const teeth = combTeeth(spline(c, { kind: 'closed' }), 4, 1);
     const lens: number[] = [];
-    for (let k = 0; k < teeth.length; k += 4) lens.push(Math.hypot(teeth[k + 2] - teeth[k], teeth[k + 3] - teeth[k + 1]));
+    for (let k = 0; k < teeth.length; k += 4)
+      lens.push(Math.hypot(teeth[k + 2] - teeth[k], teeth[k + 3] - teeth[k + 1]));
     expect(Math.max(...lens)).toBeCloseTo(1, 9);
     expect(Math.min(...lens)).toBeGreaterThan(0.99);
     // Teeth point outwards, away from the centre of curvature.
@@ -71,7 +103,15 @@ describe('view', () => {
   });
 
   it('flattening a mark (an arc without a current point) closes on itself', () => {
-    const p: ScenePath = { type: 'path', verbs: Uint8Array.of(Verb.Arc, Verb.Close), coords: Float64Array.of(5, 5, 1, 0, 360), fill: { gray: 0, rule: 'nonzero' }, stroke: null, item: 0, role: 'psmark' };
+    const p: ScenePath = {
+      type: 'path',
+      verbs: Uint8Array.of(Verb.Arc, Verb.Close),
+      coords: Float64Array.of(5, 5, 1, 0, 360),
+      fill: { gray: 0, rule: 'nonzero' },
+      stroke: null,
+      item: 0,
+      role: 'psmark',
+    };
     const [poly] = flattenPath(p);
     for (let i = 0; i < poly.length; i += 2) expect(Math.hypot(poly[i] - 5, poly[i + 1] - 5)).toBeCloseTo(1, 9);
     expect(pathDistance(p, 5, 5)).toBe(0);

@@ -5,7 +5,15 @@ import { formatNumber } from '../../src/figure/number.js';
 import { spline } from '../../src/spline/index.js';
 import type { Scene } from '../../src/figure/scene.js';
 import {
-  toPostScript, toEPS, toSVG, toTikZ, svgPathData, escapeXml, exportFigure, exportScene, EXPORT_FORMATS,
+  toPostScript,
+  toEPS,
+  toSVG,
+  toTikZ,
+  svgPathData,
+  escapeXml,
+  exportFigure,
+  exportScene,
+  EXPORT_FORMATS,
 } from '../../src/export/index.js';
 import { parse } from '../../src/tex/index.js';
 import { EXAMPLES } from './examples.js';
@@ -16,7 +24,10 @@ import { mulberry32 } from './exact-number.js';
 import { checkXml } from './xml.js';
 import { hasArc, psPathNumbers, scenePathNumbers, svgPathNumbers, tikzPathNumbers } from './numbers.js';
 
-const withoutArcs = (s: Scene): Scene => ({ ...s, elements: s.elements.filter((e) => e.type !== 'path' || !hasArc(e)) });
+const withoutArcs = (s: Scene): Scene => ({
+  ...s,
+  elements: s.elements.filter((e) => e.type !== 'path' || !hasArc(e)),
+});
 
 describe('back ends agree on geometry to the last digit', () => {
   it('the test figures are valid figures (what a user could make), so the tests exercise real input', () => {
@@ -25,7 +36,7 @@ describe('back ends agree on geometry to the last digit', () => {
     for (let n = 0; n < 300; n++) expect(validateFigure(randomFigure(rnd)), `random figure ${n}`).toEqual([]);
   });
 
-  it('the manual\'s examples: PS, EPS, SVG and TikZ print the Scene\'s control points', () => {
+  it("the manual's examples: PS, EPS, SVG and TikZ print the Scene's control points", () => {
     for (const [name, figure] of Object.entries(EXAMPLES)) {
       const scene = withoutArcs(resolve(figure));
       const want = scenePathNumbers(scene);
@@ -37,7 +48,7 @@ describe('back ends agree on geometry to the last digit', () => {
     }
   });
 
-  it('300 seeded random figures, at precisions 0 to 8, and the numbers are spline()\'s', () => {
+  it("300 seeded random figures, at precisions 0 to 8, and the numbers are spline()'s", () => {
     const rnd = mulberry32(7);
     for (let n = 0; n < 300; n++) {
       const figure = randomFigure(rnd);
@@ -49,22 +60,28 @@ describe('back ends agree on geometry to the last digit', () => {
       expect(svgPathNumbers(toSVG(scene, o))).toEqual(want);
       expect(tikzPathNumbers(toTikZ(scene, o))).toEqual(want);
       // the first stroked plain spline's printed numbers are spline() of its points
-      const i = figure.items.findIndex((it) => it.type === 'spline' && it.kind !== 'directed' && !it.origin && it.style.newpath && !it.style.connect);
+      const i = figure.items.findIndex(
+        (it) => it.type === 'spline' && it.kind !== 'directed' && !it.origin && it.style.newpath && !it.style.connect,
+      );
       if (i < 0) continue;
       const item = figure.items[i] as Extract<(typeof figure.items)[number], { type: 'spline' }>;
       const data = spline(item.points, { kind: item.kind, parameterization: item.parameterization }).data;
-      const printed = svgPathData({ ...scene, elements: scene.elements.filter((e) => e.item === i && e.type === 'path' && e.role === 'curve') }, o);
+      const printed = svgPathData(
+        { ...scene, elements: scene.elements.filter((e) => e.item === i && e.type === 'path' && e.role === 'curve') },
+        o,
+      );
       expect(printed.match(/-?\d+(?:\.\d+)?/g)).toEqual(Array.from(data, (v) => formatNumber(v, precision)));
     }
   });
 
-  it('arcs: SVG and TikZ start where PostScript\'s arc starts, and SVG ends where it ends', () => {
+  it("arcs: SVG and TikZ start where PostScript's arc starts, and SVG ends where it ends", () => {
     const scene = resolve(EXAMPLES.lines);
     const svg = toSVG(scene);
     const tikz = toTikZ(scene);
     const ps = toPostScript(scene);
     expect(ps).toContain('newpath 2 0 1 -60 60 arc\nstroke');
-    const sx = formatNumber(2 + Math.cos(-Math.PI / 3)), sy = formatNumber(Math.sin(-Math.PI / 3));
+    const sx = formatNumber(2 + Math.cos(-Math.PI / 3)),
+      sy = formatNumber(Math.sin(-Math.PI / 3));
     const ey = formatNumber(Math.sin(Math.PI / 3));
     expect(svg).toContain(`M${sx} ${sy}A1 1 0 0 1 ${sx} ${ey}"`);
     expect(tikz).toContain(`(${sx},${sy}) arc[start angle=-60,end angle=60,radius=1]`);
@@ -101,7 +118,9 @@ describe('SVG', () => {
 
   it('draws strokes, dashes and fills with their widths and grays', () => {
     const svg = toSVG(resolve(EXAMPLES.subpaths));
-    expect(svg).toContain('fill="#808080" fill-rule="evenodd" stroke="#000000" stroke-width="2" stroke-dasharray="0.1 0.05"');
+    expect(svg).toContain(
+      'fill="#808080" fill-rule="evenodd" stroke="#000000" stroke-width="2" stroke-dasharray="0.1 0.05"',
+    );
     const w = toSVG(resolve(EXAMPLES.whiteCover));
     expect(w).toContain('fill="#ffffff"/>');
     expect(w).toContain('fill="#cccccc" stroke="#000000"');
@@ -120,7 +139,7 @@ describe('SVG', () => {
 });
 
 describe('PostScript and EPS', () => {
-  it('PostScript reads like the manual\'s listing', () => {
+  it("PostScript reads like the manual's listing", () => {
     const ps = toPostScript(resolve(EXAMPLES.dirtyTrick));
     expect(ps).toContain('newpath 3 2 moveto\n3.47609 2.988 3.16669 4.95839 4 5 curveto\n');
     expect(ps).toContain('newpath 0 1 moveto\n1.2619 1.00595 2.52381 1.0119 3 2 curveto\n');
@@ -140,7 +159,8 @@ describe('PostScript and EPS', () => {
     const eps = toEPS(scene, { margin: 0.5 });
     const lines = eps.split('\n');
     expect(lines[0]).toBe('%!PS-Adobe-3.0 EPSF-3.0');
-    const w = 7 * scene.unitBp, h = 3 * scene.unitBp;
+    const w = 7 * scene.unitBp,
+      h = 3 * scene.unitBp;
     expect(eps).toContain(`%%BoundingBox: 0 0 ${Math.ceil(w)} ${Math.ceil(h)}\n`);
     expect(eps).toContain(`%%HiResBoundingBox: 0 0 ${formatNumber(w)} ${formatNumber(h)}\n`);
     for (const c of ['%%Creator: pspictures', '%%EndComments', '%%EOF', 'showpage']) expect(eps).toContain(c);
@@ -188,14 +208,16 @@ describe('dispatch and options', () => {
 
   it('bad options are answered with a RangeError naming them', () => {
     const scene = resolve(EXAMPLES.square);
-    expect(() => toSVG(scene, { precision: 21 })).toThrow(/^toSVG: options\.precision must be an integer from 0 to 20, got 21$/);
+    expect(() => toSVG(scene, { precision: 21 })).toThrow(
+      /^toSVG: options\.precision must be an integer from 0 to 20, got 21$/,
+    );
     expect(() => toTikZ(scene, { precision: 1.5 })).toThrow(/^toTikZ: options\.precision must be/);
     expect(() => toEPS(scene, { scale: 0 })).toThrow(/scale/);
     expect(() => toTikZ(scene, { margin: -1 })).toThrow(/margin/);
     expect(() => toPostScript({} as Scene)).toThrow(TypeError);
   });
 
-  it('the manual\'s examples through parse() give the same Scene as the Figures built by hand', () => {
+  it("the manual's examples through parse() give the same Scene as the Figures built by hand", () => {
     const src = String.raw`\PSunit=1truecm \PSpicture{6\PSunit}{2\PSunit} \putPSmarks \llcoords{-1 -1}
       \cspline{1 0 0 1 -1 0 0 -1} \llcoords{-4 -1} \putTeXmarks
       \cspline{1 0 0.5 0.8660 -0.5 0.8660 -1 0 -0.5 -0.8660 0.5 -0.8660} \endPSpicture`;
@@ -204,7 +226,7 @@ describe('dispatch and options', () => {
   });
 });
 
-describe('a low precision rounds the coordinates, not the picture\'s scale, size, line widths or grays', () => {
+describe("a low precision rounds the coordinates, not the picture's scale, size, line widths or grays", () => {
   const figure = parse(String.raw`\PSunit=1cm \PSpicture{7.4\PSunit}{2.4\PSunit}
 \def\stroke{\PS{gsave 0.8 setgray fill grestore stroke}}\setdash{3pt}\PScline{0 0 7 0 7 2}\endPSpicture`).figures[0];
   const scene = resolve(figure);
@@ -217,9 +239,11 @@ describe('a low precision rounds the coordinates, not the picture\'s scale, size
       expect(text).toContain('gsave 0.8 setgray fill grestore stroke');
       expect(text).toContain('newpath 0 0 moveto\n7 0 lineto\n7 2 lineto\nclosepath\n'); // coordinates rounded
     }
-    expect(toEPS(scene, { precision: 0 })).toContain(`%%HiResBoundingBox: 0 0 ${formatNumber(7.4 * scene.unitBp, 5)} ${formatNumber(2.4 * scene.unitBp, 5)}\n`);
+    expect(toEPS(scene, { precision: 0 })).toContain(
+      `%%HiResBoundingBox: 0 0 ${formatNumber(7.4 * scene.unitBp, 5)} ${formatNumber(2.4 * scene.unitBp, 5)}\n`,
+    );
   });
-  it('SVG: the size and viewBox are the picture\'s, the stroke is not of width 0', () => {
+  it("SVG: the size and viewBox are the picture's, the stroke is not of width 0", () => {
     const svg = toSVG(scene, { precision: 0 });
     expect(svg).toContain(`viewBox="0 -2.4 7.4 2.4"`);
     expect(svg).toContain(`width="${formatNumber(7.4 * scene.unitBp, 5)}pt"`);

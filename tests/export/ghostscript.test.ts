@@ -56,7 +56,10 @@ describe.skipIf(!run)('EPS and PostScript in Ghostscript', () => {
     requireTool('gs');
     for (const [name, figure] of Object.entries(EXAMPLES)) {
       const file = join(dir, `${name}.ps`);
-      writeFileSync(file, `%!PS\n/Times-Roman findfont 10 scalefont setfont\n100 100 translate\nsave\n${toPostScript(resolve(figure))}restore\nshowpage\n`);
+      writeFileSync(
+        file,
+        `%!PS\n/Times-Roman findfont 10 scalefont setfont\n100 100 translate\nsave\n${toPostScript(resolve(figure))}restore\nshowpage\n`,
+      );
       const r = gs(['-sDEVICE=nullpage', file]);
       expect(r.status, `${name}: ${r.stderr}${r.stdout}`).toBe(0);
       expect(r.stderr + r.stdout, name).not.toMatch(/Error/);

@@ -18,7 +18,8 @@ export function compareRounded(got: string, want: string, tolerance = 2e-5): str
   const gt = got.split(NUM);
   const wt = want.split(NUM);
   for (let i = 0; i < Math.max(gt.length, wt.length); i++) {
-    if (gt[i] !== wt[i]) return `text ${i}: ${JSON.stringify(gt[i]?.slice(0, 60))} != ${JSON.stringify(wt[i]?.slice(0, 60))}`;
+    if (gt[i] !== wt[i])
+      return `text ${i}: ${JSON.stringify(gt[i]?.slice(0, 60))} != ${JSON.stringify(wt[i]?.slice(0, 60))}`;
   }
   for (let i = 0; i < Math.max(gn.length, wn.length); i++) {
     if (!(Math.abs(Number(gn[i]) - Number(wn[i])) <= tolerance)) return `number ${i}: ${gn[i]} != ${wn[i]}`;

@@ -11,7 +11,8 @@ const NUM = /-?\d+(?:\.\d+)?/g;
 /** Numbers of `moveto`, `lineto`, `curveto` in a PostScript program, in order. */
 export function psPathNumbers(ps: string): string[] {
   const out: string[] = [];
-  for (const m of ps.matchAll(/(?:^|newpath )((?:-?\d+(?:\.\d+)? )+)(moveto|lineto|curveto)$/gm)) out.push(...m[1].match(NUM)!);
+  for (const m of ps.matchAll(/(?:^|newpath )((?:-?\d+(?:\.\d+)? )+)(moveto|lineto|curveto)$/gm))
+    out.push(...m[1].match(NUM)!);
   return out;
 }
 

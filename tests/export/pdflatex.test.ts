@@ -18,10 +18,15 @@ describe.skipIf(!run)('TikZ in pdfLaTeX', () => {
     const dir = mkdtempSync(join(tmpdir(), 'pspictures-tikz-'));
     const rnd = mulberry32(11);
     const figures = [...Object.values(EXAMPLES), ...Array.from({ length: 20 }, () => randomFigure(rnd))];
-    const pictures = figures.map((f, i) => `\\section*{Figure ${i + 1}}\n${toTikZ(resolve(f), { margin: 0.2 })}`).join('\n');
+    const pictures = figures
+      .map((f, i) => `\\section*{Figure ${i + 1}}\n${toTikZ(resolve(f), { margin: 0.2 })}`)
+      .join('\n');
     const doc = `\\documentclass{article}\n\\usepackage{tikz}\n\\begin{document}\n${pictures}\n\\end{document}\n`;
     writeFileSync(join(dir, 'figures.tex'), doc);
-    const r = spawnSync('pdflatex', ['-interaction=nonstopmode', '-halt-on-error', 'figures.tex'], { cwd: dir, encoding: 'utf8' });
+    const r = spawnSync('pdflatex', ['-interaction=nonstopmode', '-halt-on-error', 'figures.tex'], {
+      cwd: dir,
+      encoding: 'utf8',
+    });
     expect(r.status, r.stdout.slice(-3000)).toBe(0);
     expect(r.stdout).not.toMatch(/^! /m);
     expect(existsSync(join(dir, 'figures.pdf'))).toBe(true);

@@ -27,27 +27,44 @@ export function randomFigure(rnd: () => number): Figure {
     if (kind === 'spline') {
       const k = pick(['natural', 'closed', 'directed', 'parabolic'] as const);
       item = {
-        type: 'spline', kind: k, parameterization: pick(['uniform', 'chordal', 'centripetal'] as const),
-        points: pts(3 + Math.floor(rnd() * 8)), style: st,
+        type: 'spline',
+        kind: k,
+        parameterization: pick(['uniform', 'chordal', 'centripetal'] as const),
+        points: pts(3 + Math.floor(rnd() * 8)),
+        style: st,
       };
       if (k === 'directed') item.guides = [coord(), coord(), coord(), coord()];
-    } else if (kind === 'polyline') item = { type: 'polyline', closed: rnd() < 0.5, points: pts(2 + Math.floor(rnd() * 5)), style: st };
-    else if (kind === 'arc') item = { type: 'arc', x: coord(), y: coord(), r: 0.1 + rnd() * 3, start: coord(), end: coord(), style: st };
+    } else if (kind === 'polyline')
+      item = { type: 'polyline', closed: rnd() < 0.5, points: pts(2 + Math.floor(rnd() * 5)), style: st };
+    else if (kind === 'arc')
+      item = { type: 'arc', x: coord(), y: coord(), r: 0.1 + rnd() * 3, start: coord(), end: coord(), style: st };
     else if (kind === 'circle') item = { type: 'circle', x: coord(), y: coord(), r: 0.1 + rnd() * 3, style: st };
-    else if (kind === 'arrow') item = { type: 'arrow', points: [0, 0, 1 + rnd() * 5, rnd() * 3] as [number, number, number, number], style: st };
+    else if (kind === 'arrow')
+      item = { type: 'arrow', points: [0, 0, 1 + rnd() * 5, rnd() * 3] as [number, number, number, number], style: st };
     else {
       const align = pick(['left', 'right', 'center', 'zero', 'rotate'] as const);
       const text = pick(['$x$', 'a & b', '<tag>', '"q"']).replace('&', '\\&');
       const x = coord();
       const y = coord();
       const angle = rnd() * 90; // drawn for every label, so the seeds give the same figures as before
-      item = align === 'rotate' ? { type: 'label', align, text, x, y, angle, style: st } : { type: 'label', align, text, x, y, style: st };
+      item =
+        align === 'rotate'
+          ? { type: 'label', align, text, x, y, angle, style: st }
+          : { type: 'label', align, text, x, y, style: st };
     }
     if (origin) item.origin = origin;
     items.push(item);
   }
   return {
-    version: 1, width: { value: 10 + rnd() * 10, unit: 'PSunit' }, height: { value: 5 + rnd() * 10, unit: 'PSunit' },
-    unit: pick([{ value: 1, unit: 'bp' }, { value: 1, unit: 'cm' }, { value: 5, unit: 'mm' }] as const), origin: [coord(), coord()], items,
+    version: 1,
+    width: { value: 10 + rnd() * 10, unit: 'PSunit' },
+    height: { value: 5 + rnd() * 10, unit: 'PSunit' },
+    unit: pick([
+      { value: 1, unit: 'bp' },
+      { value: 1, unit: 'cm' },
+      { value: 5, unit: 'mm' },
+    ] as const),
+    origin: [coord(), coord()],
+    items,
   };
 }

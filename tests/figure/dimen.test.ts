@@ -29,7 +29,8 @@ describe('parseDimen', () => {
   });
 
   it('formatDimen writes what parseDimen reads', () => {
-    for (const x of [d(0.5, 'pt'), d(1, 'truecm'), d(3.5, 'PSunit'), d(-2, 'dd')]) expect(parseDimen(formatDimen(x))).toEqual(x);
+    for (const x of [d(0.5, 'pt'), d(1, 'truecm'), d(3.5, 'PSunit'), d(-2, 'dd')])
+      expect(parseDimen(formatDimen(x))).toEqual(x);
     expect(formatDimen(d(1 / 3, 'mm'), 3)).toBe('0.333mm');
   });
 });

@@ -23,10 +23,10 @@ describe('texToText', () => {
     ['$\\sin\\alpha$ and $\\log x$', 'sin α and log x'],
     ['', ''],
     // TeX's accents, as in plain TeX (The TeXbook, appendix B)
-    ['Sch\\"on, \\\'et\\\'e, \\`a la, \\^ete', 'Schön, été, à la, ête'],
+    ["Sch\\\"on, \\'et\\'e, \\`a la, \\^ete", 'Schön, été, à la, ête'],
     ['Gar\\c{c}on, \\c c, \\v{s}, \\u{a}, \\H{o}, \\r{a}, \\~n, \\=a, \\.z', 'Garçon, ç, š, ă, ő, å, ñ, ā, ż'],
     ['na\\"\\i ve', 'naïve'],
-    ['\\\'{E}cole', 'École'],
+    ["\\'{E}cole", 'École'],
     ['\\"{}x', 'x'],
   ];
   for (const [tex, text] of cases) {

@@ -113,7 +113,7 @@ describe('formatNumber', () => {
       const want: string[] = [];
       for (let i = 0; i < 40_000; i++) {
         const scaled = 2 ** (31 + rnd() * 19); // |x| * 10^p, spread over the whole range
-        let x = (rnd() < 0.5 ? -1 : 1) * scaled / 10 ** p;
+        let x = ((rnd() < 0.5 ? -1 : 1) * scaled) / 10 ** p;
         if (i % 4 === 1) x = nextDouble((Math.floor(scaled) + 0.5) / 10 ** p, Math.floor(rnd() * 7) - 3); // near a tie
         if (i % 4 === 2) x = Math.floor(rnd() * 32768) + Math.floor(rnd() * 10 ** p) / 10 ** p; // a coordinate
         buffer.num(x, 32);

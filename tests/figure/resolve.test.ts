@@ -13,9 +13,13 @@ import { mulberry32 } from '../export/exact-number.js';
 const paths = (s: Scene) => s.elements.filter((e): e is ScenePath => e.type === 'path');
 const labels = (s: Scene) => s.elements.filter((e): e is SceneLabel => e.type === 'label');
 const one = (items: Item[], unit = { value: 1, unit: 'bp' as const }): Figure => ({
-  version: 1, width: { value: 10, unit: 'PSunit' }, height: { value: 10, unit: 'PSunit' }, unit, origin: [0, 0], items,
+  version: 1,
+  width: { value: 10, unit: 'PSunit' },
+  height: { value: 10, unit: 'PSunit' },
+  unit,
+  origin: [0, 0],
+  items,
 });
-const PT = 72 / 72.27; // 1pt in bp
 
 describe('resolve: the manual', () => {
   it('the dirty trick: a gray region from \\PS code, then two splines as the manual printed them', () => {
@@ -50,11 +54,13 @@ describe('resolve: the manual', () => {
     expect(ring.stroke?.gray).toBe(0);
   });
 
-  it('\\llcoords: a second coordinate system is translated into the figure\'s', () => {
+  it("\\llcoords: a second coordinate system is translated into the figure's", () => {
     const s = resolve(EXAMPLES.closedSplines);
     const curves = paths(s).filter((p) => p.role === 'curve');
     expect(curves).toHaveLength(2);
-    const hex = [1, 0, 0.5, 0.866, -0.5, 0.866, -1, 0, -0.5, -0.866, 0.5, -0.866].map((v, i) => (i % 2 === 0 ? v + 3 : v));
+    const hex = [1, 0, 0.5, 0.866, -0.5, 0.866, -1, 0, -0.5, -0.866, 0.5, -0.866].map((v, i) =>
+      i % 2 === 0 ? v + 3 : v,
+    );
     expect(Array.from(curves[1].coords)).toEqual(Array.from(spline(hex, { kind: 'closed' }).data));
     expect(curves[1].verbs[curves[1].verbs.length - 1]).toBe(Verb.Close);
     expect(s.box).toEqual({ x: -1, y: -1, width: 6, height: 2 });
@@ -62,19 +68,38 @@ describe('resolve: the manual', () => {
     // marks: 4 PS marks at the points of the first, 6 TeX marks at the (translated) second
     const ps = paths(s).filter((p) => p.role === 'psmark');
     const tex = paths(s).filter((p) => p.role === 'texmark');
-    expect(ps.map((p) => [p.coords[0], p.coords[1]])).toEqual([[1, 0], [0, 1], [-1, 0], [0, -1]]);
+    expect(ps.map((p) => [p.coords[0], p.coords[1]])).toEqual([
+      [1, 0],
+      [0, 1],
+      [-1, 0],
+      [0, -1],
+    ]);
     expect(tex).toHaveLength(6);
     expect(tex[0].coords[0] + tex[0].coords[2]).toBeCloseTo(2 * 4, 12); // centred on x = 1 + 3
   });
 
   it('\\putPSmarks on a \\dspline marks every point of its list, the two guides included', () => {
-    const s = resolve(one([{
-      type: 'spline', kind: 'directed', parameterization: 'uniform', points: [1, 1, 2, 3, 4, 1],
-      guides: [0, -1, 5, 0], style: style({ marks: 'ps' }),
-    }]));
+    const s = resolve(
+      one([
+        {
+          type: 'spline',
+          kind: 'directed',
+          parameterization: 'uniform',
+          points: [1, 1, 2, 3, 4, 1],
+          guides: [0, -1, 5, 0],
+          style: style({ marks: 'ps' }),
+        },
+      ]),
+    );
     const ps = paths(s).filter((p) => p.role === 'psmark');
     // list order, as \\dspline{0 -1 1 1 2 3 4 1 5 0} reads it and as pspictures.sty marks it
-    expect(ps.map((p) => [p.coords[0], p.coords[1]])).toEqual([[0, -1], [1, 1], [2, 3], [4, 1], [5, 0]]);
+    expect(ps.map((p) => [p.coords[0], p.coords[1]])).toEqual([
+      [0, -1],
+      [1, 1],
+      [2, 3],
+      [4, 1],
+      [5, 0],
+    ]);
   });
 
   it('line widths, mark radius and TeX mark size are TeX dimensions in picture units', () => {
@@ -122,7 +147,10 @@ describe('resolve: the manual', () => {
   it('labels: anchors from \\LTX \\RTX \\CTX \\TX glue, \\rotateRTX on its baseline', () => {
     const l = labels(resolve(EXAMPLES.labels));
     expect(l.map((x) => [x.anchor, x.baseline, x.rotate])).toEqual([
-      ['end', 'middle', 0], ['start', 'middle', 0], ['middle', 'middle', 0], ['start', 'baseline', 30],
+      ['end', 'middle', 0],
+      ['start', 'middle', 0],
+      ['middle', 'middle', 0],
+      ['start', 'baseline', 30],
     ]);
     expect(l[1].text).toBe('α²');
     const z = labels(resolve(EXAMPLES.sine));
@@ -131,7 +159,8 @@ describe('resolve: the manual', () => {
     const sq = labels(resolve(EXAMPLES.square))[0];
     expect(sq.anchor).toBe('middle');
     expect(labelBody(sq.tex)).toBe('\\sl Square');
-    const t = (text: string) => labels(resolve(one([{ type: 'label', align: 'zero', text, x: 1, y: 2, style: style() }])))[0];
+    const t = (text: string) =>
+      labels(resolve(one([{ type: 'label', align: 'zero', text, x: 1, y: 2, style: style() }])))[0];
     expect(t('\\hss x').anchor).toBe('end');
     expect(t('x').anchor).toBe('start');
   });
@@ -143,7 +172,16 @@ describe('resolve: the path machine', () => {
     const [p] = paths(s);
     expect(paths(s)).toHaveLength(1);
     expect(Array.from(p.verbs)).toEqual([
-      Verb.Move, Verb.Line, Verb.Line, Verb.Line, Verb.Curve, Verb.Curve, Verb.Move, Verb.Line, Verb.Line, Verb.Close,
+      Verb.Move,
+      Verb.Line,
+      Verb.Line,
+      Verb.Line,
+      Verb.Curve,
+      Verb.Curve,
+      Verb.Move,
+      Verb.Line,
+      Verb.Line,
+      Verb.Close,
     ]);
     expect(p.fill).toEqual({ gray: 0.5, rule: 'evenodd' });
     expect(p.stroke).toEqual({ width: 2, dash: [0.1, 0.05], gray: 0 });
@@ -156,23 +194,34 @@ describe('resolve: the path machine', () => {
 
   it('\\PS code that fails (no current point, stack underflow) is raw, and leaves the machine as it was', () => {
     for (const code of ['newpath 1 2 lineto stroke', 'moveto', '0 0 moveto 1 1 lineto 5', '[1 2] setgray']) {
-      const s = resolve(one([
-        { type: 'polyline', closed: false, points: [0, 0, 1, 1], style: style({ stroke: false }) },
-        { type: 'ps', code, style: style() },
-        { type: 'ps', code: 'stroke', style: style() },
-      ]));
+      const s = resolve(
+        one([
+          { type: 'polyline', closed: false, points: [0, 0, 1, 1], style: style({ stroke: false }) },
+          { type: 'ps', code, style: style() },
+          { type: 'ps', code: 'stroke', style: style() },
+        ]),
+      );
       expect(s.elements.map((e) => e.type)).toEqual(['raw', 'path']);
       expect(Array.from((s.elements[1] as ScenePath).coords)).toEqual([0, 0, 1, 1]);
     }
   });
 
   it('\\PS code with a number beyond a double (1e400) is raw, so every back end can still print the Scene', () => {
-    for (const code of ['newpath 0 0 moveto 1e400 0 lineto stroke', '1e999 setlinewidth', 'newpath 0 0 -1e400 0 360 arc fill']) {
-      const s = resolve(one([
-        { type: 'ps', code, style: style() },
-        { type: 'polyline', closed: false, points: [0, 0, 1, 1], style: style() },
-      ]));
-      expect(s.elements.map((e) => e.type), code).toEqual(['raw', 'path']);
+    for (const code of [
+      'newpath 0 0 moveto 1e400 0 lineto stroke',
+      '1e999 setlinewidth',
+      'newpath 0 0 -1e400 0 360 arc fill',
+    ]) {
+      const s = resolve(
+        one([
+          { type: 'ps', code, style: style() },
+          { type: 'polyline', closed: false, points: [0, 0, 1, 1], style: style() },
+        ]),
+      );
+      expect(
+        s.elements.map((e) => e.type),
+        code,
+      ).toEqual(['raw', 'path']);
       expect(s.warnings[0].message).toMatch(/PostScript and EPS only/);
       for (const p of paths(s)) {
         expect(p.coords.every(Number.isFinite)).toBe(true);
@@ -182,12 +231,23 @@ describe('resolve: the path machine', () => {
   });
 
   it('arc, arcn, rlineto, rcurveto, closepath and setlinewidth run on the machine', () => {
-    const s = resolve(one([
-      { type: 'ps', code: '% a comment\nnewpath 1 1 moveto 1 0 rlineto 0 1 1 1 1 0 rcurveto closepath 3 setlinewidth stroke', style: style() },
-      { type: 'ps', code: 'newpath 5 5 2 90 0 arcn 0.25 setgray fill', style: style() },
-      { type: 'polyline', closed: false, points: [0, 0, 1, 0], style: style() },
-      { type: 'polyline', closed: false, points: [0, 0, 2, 0], style: style({ lineWidth: { value: 2, unit: 'bp' } }) },
-    ]));
+    const s = resolve(
+      one([
+        {
+          type: 'ps',
+          code: '% a comment\nnewpath 1 1 moveto 1 0 rlineto 0 1 1 1 1 0 rcurveto closepath 3 setlinewidth stroke',
+          style: style(),
+        },
+        { type: 'ps', code: 'newpath 5 5 2 90 0 arcn 0.25 setgray fill', style: style() },
+        { type: 'polyline', closed: false, points: [0, 0, 1, 0], style: style() },
+        {
+          type: 'polyline',
+          closed: false,
+          points: [0, 0, 2, 0],
+          style: style({ lineWidth: { value: 2, unit: 'bp' } }),
+        },
+      ]),
+    );
     const [a, b, c, d] = paths(s);
     expect(Array.from(a.coords)).toEqual([1, 1, 2, 1, 2, 2, 3, 2, 3, 1]);
     expect(a.verbs[a.verbs.length - 1]).toBe(Verb.Close);
@@ -200,12 +260,14 @@ describe('resolve: the path machine', () => {
   });
 
   it('a bad item becomes a warning, not an exception', () => {
-    const s = resolve(one([
-      { type: 'arrow', points: [1, 1, 1, 1], style: style() },
-      { type: 'spline', kind: 'natural', parameterization: 'uniform', points: [1], style: style() },
-      { type: 'spline', kind: 'directed', parameterization: 'uniform', points: [0, 0, 1, 1, 2, 0], style: style() },
-      { type: 'polyline', closed: false, points: [0, 0, 1, 1], style: style() },
-    ]));
+    const s = resolve(
+      one([
+        { type: 'arrow', points: [1, 1, 1, 1], style: style() },
+        { type: 'spline', kind: 'natural', parameterization: 'uniform', points: [1], style: style() },
+        { type: 'spline', kind: 'directed', parameterization: 'uniform', points: [0, 0, 1, 1, 2, 0], style: style() },
+        { type: 'polyline', closed: false, points: [0, 0, 1, 1], style: style() },
+      ]),
+    );
     expect(s.warnings.map((w) => w.item)).toEqual([0, 1, 2]);
     expect(paths(s)).toHaveLength(1);
     expect(() => resolve({} as Figure)).toThrow(TypeError);
@@ -235,8 +297,14 @@ describe('resolve: seeded random figures', () => {
         const p = paths(s).find((q) => q.item === i && q.role === 'curve')!;
         const dx = item.origin ? f.origin[0] - item.origin[0] : 0;
         const dy = item.origin ? f.origin[1] - item.origin[1] : 0;
-        const pts = item.kind === 'directed' ? [...item.guides!.slice(0, 2), ...item.points, ...item.guides!.slice(2)] : item.points;
-        const want = spline(pts.map((v, k) => v + (k % 2 === 0 ? dx : dy)), { kind: item.kind, parameterization: item.parameterization }).data;
+        const pts =
+          item.kind === 'directed'
+            ? [...item.guides!.slice(0, 2), ...item.points, ...item.guides!.slice(2)]
+            : item.points;
+        const want = spline(
+          pts.map((v, k) => v + (k % 2 === 0 ? dx : dy)),
+          { kind: item.kind, parameterization: item.parameterization },
+        ).data;
         expect(Array.from(p.coords)).toEqual(Array.from(want));
       });
     }

@@ -37,15 +37,17 @@ describe('the packed npm package', () => {
     expect(pkg.sideEffects).toBe(false);
   });
 
-  it('imports from Node and solves the manual\'s worked example', () => {
+  it("imports from Node and solves the manual's worked example", () => {
     const out = node(`import { spline } from 'pspictures';
       const p = spline([0, 1, 3, 2, 4, 5, 8, 2, 10, 0]);
       console.log(JSON.stringify({ closed: p.closed, data: Array.from(p.data) }));`);
     const { closed, data } = JSON.parse(out);
     expect(closed).toBe(false);
     // The manual prints: 0.0 1.0 moveto 1.26195 1.006 2.52391 1.012 3.0 2.0 curveto ...
-    const printed = [0, 1, 1.26195, 1.006, 2.52391, 1.012, 3, 2, 3.47609, 2.988, 3.16669, 4.95839, 4, 5,
-      4.83331, 5.04161, 6.80963, 3.15477, 8, 2, 9.19037, 0.84523, 9.59546, 0.42259, 10, 0];
+    const printed = [
+      0, 1, 1.26195, 1.006, 2.52391, 1.012, 3, 2, 3.47609, 2.988, 3.16669, 4.95839, 4, 5, 4.83331, 5.04161, 6.80963,
+      3.15477, 8, 2, 9.19037, 0.84523, 9.59546, 0.42259, 10, 0,
+    ];
     expect(data).toHaveLength(printed.length);
     data.forEach((v: number, i: number) => expect(Math.abs(v - printed[i])).toBeLessThan(3e-4));
   });
@@ -58,19 +60,32 @@ describe('the packed npm package', () => {
 
   it('type-checks a TypeScript user of the package', () => {
     const src = join(project, 'use.ts');
-    writeFileSync(src, `import { spline, type BezierPath } from 'pspictures';
+    writeFileSync(
+      src,
+      `import { spline, type BezierPath } from 'pspictures';
 const p: BezierPath = spline([0, 0, 1, 1, 2, 0], { kind: 'natural', parameterization: 'chordal' });
 const n: number = p.data[0];
 // @ts-expect-error: an unknown kind is a type error
 spline([0, 0, 1, 1, 2, 0], { kind: 'wobbly' });
 export { n };
-`);
-    writeFileSync(join(project, 'tsconfig.json'), JSON.stringify({
-      compilerOptions: { strict: true, module: 'NodeNext', moduleResolution: 'NodeNext', target: 'ES2022', noEmit: true, types: [] },
-      files: ['use.ts'],
-    }));
+`,
+    );
+    writeFileSync(
+      join(project, 'tsconfig.json'),
+      JSON.stringify({
+        compilerOptions: {
+          strict: true,
+          module: 'NodeNext',
+          moduleResolution: 'NodeNext',
+          target: 'ES2022',
+          noEmit: true,
+          types: [],
+        },
+        files: ['use.ts'],
+      }),
+    );
     const tsc = join(ROOT, 'node_modules/typescript/bin/tsc');
-    let output = '';
+    let output: string;
     try {
       output = execFileSync(process.execPath, [tsc, '-p', project], { cwd: project, encoding: 'utf8' });
     } catch (e) {
@@ -79,7 +94,7 @@ export { n };
     expect(output).toBe('');
   });
 
-  it('runs every JavaScript example of the README\'s library section as it is printed', () => {
+  it("runs every JavaScript example of the README's library section as it is printed", () => {
     const readme = readFileSync(join(ROOT, 'README.md'), 'utf8');
     const library = readme.slice(readme.indexOf('## The library'), readme.indexOf('## The command line'));
     const blocks = [...library.matchAll(/```js\n([\s\S]*?)```/g)].map((m) => m[1]);

@@ -16,8 +16,17 @@ const run = (cmd: string, args: string[], cwd: string) =>
 /** Stages, packs and returns the path of `pspictures-<version>.tgz`. */
 export function packTarball(): string {
   const stage = mkdtempSync(join(tmpdir(), 'pspictures-stage-'));
-  run(process.execPath, [join(ROOT, 'node_modules/typescript/bin/tsc'), '-p', join(ROOT, 'tsconfig.build.json'),
-    '--outDir', join(stage, 'dist/lib')], ROOT);
+  run(
+    process.execPath,
+    [
+      join(ROOT, 'node_modules/typescript/bin/tsc'),
+      '-p',
+      join(ROOT, 'tsconfig.build.json'),
+      '--outDir',
+      join(stage, 'dist/lib'),
+    ],
+    ROOT,
+  );
   const pkg = JSON.parse(readFileSync(join(ROOT, 'package.json'), 'utf8'));
   delete pkg.devDependencies;
   delete pkg.scripts;

@@ -1,8 +1,17 @@
 import { describe, it, expect } from 'vitest';
 import { path as d3path } from 'd3-path';
 import {
-  derivativeAt, nearestPoint, pathBounds, pointAt, secondDerivativeAt, segmentBounds, segmentCount,
-  spline, splitPath, splitSegment, tracePath,
+  derivativeAt,
+  nearestPoint,
+  pathBounds,
+  pointAt,
+  secondDerivativeAt,
+  segmentBounds,
+  segmentCount,
+  spline,
+  splitPath,
+  splitSegment,
+  tracePath,
 } from '../../src/spline/index.js';
 import type { BezierPath } from '../../src/spline/index.js';
 import { mulberry32, randomPoints } from './helpers.js';
@@ -100,12 +109,17 @@ describe('exact bounds', () => {
     for (let c = 0; c < 40; c++) {
       const p = spline(randomPoints(rand, 6, 10), { kind: c % 2 ? 'closed' : 'natural', parameterization: 'chordal' });
       const b = pathBounds(p);
-      let minX = Infinity, maxX = -Infinity, minY = Infinity, maxY = -Infinity;
+      let minX = Infinity,
+        maxX = -Infinity,
+        minY = Infinity,
+        maxY = -Infinity;
       for (let s = 0; s < segmentCount(p); s++) {
         for (let i = 0; i <= 400; i++) {
           const q = pointAt(p, s, i / 400);
-          minX = Math.min(minX, q.x); maxX = Math.max(maxX, q.x);
-          minY = Math.min(minY, q.y); maxY = Math.max(maxY, q.y);
+          minX = Math.min(minX, q.x);
+          maxX = Math.max(maxX, q.x);
+          minY = Math.min(minY, q.y);
+          maxY = Math.max(maxY, q.y);
         }
       }
       expect(b.minX).toBeLessThanOrEqual(minX + 1e-12);
@@ -129,7 +143,8 @@ describe('nearest point', () => {
       const p = spline([ax, ay, bx, by]); // control points at the thirds: B(t) = a + t(b - a)
       const x = 10 * rand() - 5;
       const y = 10 * rand() - 5;
-      const vx = bx - ax, vy = by - ay;
+      const vx = bx - ax,
+        vy = by - ay;
       const t = Math.min(1, Math.max(0, ((x - ax) * vx + (y - ay) * vy) / (vx * vx + vy * vy)));
       const r = nearestPoint(p, x, y);
       expect(r.segment).toBe(0);
@@ -148,15 +163,20 @@ describe('nearest point', () => {
       const R = c % 2 ? 0.3 + 0.5 * rand() : 1.5 + 3 * rand();
       const r = nearestPoint(circle, R * Math.cos(th), R * Math.sin(th));
       expect(Math.abs(r.distance - Math.abs(R - 1))).toBeLessThan(3e-4);
-      expect(Math.abs(Math.atan2(r.y, r.x) - Math.atan2(Math.sin(th), Math.cos(th))) % (2 * Math.PI)).toBeLessThan(5e-3); // the normal of the approximation leans by up to ~1e-3
-      expect(r.segment).toBe(Math.min(3, Math.floor((((th % (2 * Math.PI)) + 2 * Math.PI) % (2 * Math.PI)) / (Math.PI / 2))));
+      expect(Math.abs(Math.atan2(r.y, r.x) - Math.atan2(Math.sin(th), Math.cos(th))) % (2 * Math.PI)).toBeLessThan(
+        5e-3,
+      ); // the normal of the approximation leans by up to ~1e-3
+      expect(r.segment).toBe(
+        Math.min(3, Math.floor((((th % (2 * Math.PI)) + 2 * Math.PI) % (2 * Math.PI)) / (Math.PI / 2))),
+      );
     }
   });
   it('is never farther than any sampled point of random splines, and checks x and y', () => {
     const rand = mulberry32(21);
     for (let c = 0; c < 40; c++) {
       const p = spline(randomPoints(rand, 7, 3), { kind: 'closed', parameterization: 'centripetal' });
-      const x = 6 * rand() - 3, y = 6 * rand() - 3;
+      const x = 6 * rand() - 3,
+        y = 6 * rand() - 3;
       const r = nearestPoint(p, x, y);
       const q = pointAt(p, r.segment, r.t);
       expect(Math.hypot(q.x - r.x, q.y - r.y)).toBeLessThan(1e-12);

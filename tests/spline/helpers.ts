@@ -73,7 +73,11 @@ export function denseSolve(A: number[][], B: number[][]): number[][] {
  * to the knot parameter at each inner knot (every knot when closed) and the end conditions.
  * Independent of the library's tangent formulation and recurrences.
  */
-export function referenceSpline(input: number[], kind: 'natural' | 'closed' | 'directed' | 'parabolic', param: Param): number[] {
+export function referenceSpline(
+  input: number[],
+  kind: 'natural' | 'closed' | 'directed' | 'parabolic',
+  param: Param,
+): number[] {
   const pts = kind === 'directed' ? input.slice(2, -2) : input;
   const n = pts.length / 2;
   const closed = kind === 'closed';
@@ -110,21 +114,44 @@ export function referenceSpline(input: number[], kind: 'natural' | 'closed' | 'd
     const L = m - 1;
     if (kind === 'natural' || (kind === 'parabolic' && n === 2)) {
       // a_0 - 2z_0 + w_0 = 0 ; z_L - 2w_L + a_{n-1} = 0
-      let r = row(); r[0] = -2; r[1] = 1; A.push(r); B.push([-a(0, 0), -a(0, 1)]);
-      r = row(); r[2 * L] = 1; r[2 * L + 1] = -2; A.push(r); B.push([-a(n - 1, 0), -a(n - 1, 1)]);
+      let r = row();
+      r[0] = -2;
+      r[1] = 1;
+      A.push(r);
+      B.push([-a(0, 0), -a(0, 1)]);
+      r = row();
+      r[2 * L] = 1;
+      r[2 * L + 1] = -2;
+      A.push(r);
+      B.push([-a(n - 1, 0), -a(n - 1, 1)]);
     } else if (kind === 'parabolic') {
       // a_0 - 2z_0 + w_0 = z_0 - 2w_0 + a_1  ->  -3z_0 + 3w_0 = a_1 - a_0
-      let r = row(); r[0] = -3; r[1] = 3; A.push(r); B.push([a(1, 0) - a(0, 0), a(1, 1) - a(0, 1)]);
-      r = row(); r[2 * L] = -3; r[2 * L + 1] = 3; A.push(r); B.push([a(n - 1, 0) - a(n - 2, 0), a(n - 1, 1) - a(n - 2, 1)]);
+      let r = row();
+      r[0] = -3;
+      r[1] = 3;
+      A.push(r);
+      B.push([a(1, 0) - a(0, 0), a(1, 1) - a(0, 1)]);
+      r = row();
+      r[2 * L] = -3;
+      r[2 * L + 1] = 3;
+      A.push(r);
+      B.push([a(n - 1, 0) - a(n - 2, 0), a(n - 1, 1) - a(n - 2, 1)]);
     } else {
       const g = input.slice(0, 2);
       const g2 = input.slice(-2);
-      let r = row(); r[0] = 1; A.push(r); B.push([2 * a(0, 0) - g[0], 2 * a(0, 1) - g[1]]);
-      r = row(); r[2 * L + 1] = 1; A.push(r); B.push([2 * a(n - 1, 0) - g2[0], 2 * a(n - 1, 1) - g2[1]]);
+      let r = row();
+      r[0] = 1;
+      A.push(r);
+      B.push([2 * a(0, 0) - g[0], 2 * a(0, 1) - g[1]]);
+      r = row();
+      r[2 * L + 1] = 1;
+      A.push(r);
+      B.push([2 * a(n - 1, 0) - g2[0], 2 * a(n - 1, 1) - g2[1]]);
     }
   }
   const X = denseSolve(A, B);
   const data: number[] = [pts[0], pts[1]];
-  for (let k = 0; k < m; k++) data.push(X[2 * k][0], X[2 * k][1], X[2 * k + 1][0], X[2 * k + 1][1], a(k + 1, 0), a(k + 1, 1));
+  for (let k = 0; k < m; k++)
+    data.push(X[2 * k][0], X[2 * k][1], X[2 * k + 1][0], X[2 * k + 1][1], a(k + 1, 0), a(k + 1, 1));
   return data;
 }

@@ -1,6 +1,12 @@
 import { describe, it, expect } from 'vitest';
 import {
-  solveClosed, solveDirected, solveNatural, solveParabolic, spline, splineDataLength, computeKnotIntervals,
+  solveClosed,
+  solveDirected,
+  solveNatural,
+  solveParabolic,
+  spline,
+  splineDataLength,
+  computeKnotIntervals,
 } from '../../src/spline/index.js';
 import type { Parameterization, SplineKind } from '../../src/spline/index.js';
 import { d2, mulberry32, randomPoints, segment } from './helpers.js';
@@ -48,7 +54,20 @@ describe('bad input is refused with an error naming the argument', () => {
     expect(finite(spline([0, 0, 1e150, 1, -1e150, 5e149]).data)).toBe(true);
   });
   it('coords in a Float64Array: the fast filter accepts and refuses exactly what the limit says, at every position', () => {
-    const values = [1e150, -1e150, 5.2e148, 5.1e148, 1.7e308, -1.7e308, Number.MAX_VALUE, 1.0000000000000002e150, -1.1e150, Infinity, -Infinity, NaN];
+    const values = [
+      1e150,
+      -1e150,
+      5.2e148,
+      5.1e148,
+      1.7e308,
+      -1.7e308,
+      Number.MAX_VALUE,
+      1.0000000000000002e150,
+      -1.1e150,
+      Infinity,
+      -Infinity,
+      NaN,
+    ];
     for (const v of values) {
       for (const len of [4, 6, 8, 10, 14]) {
         for (let at = 0; at < len; at++) {
@@ -184,7 +203,10 @@ describe('degenerate but valid input', () => {
     for (const o of ALL) {
       const pts = randomPoints(rand, 9, 3);
       const base = spline(pts, o).data;
-      const shifted = spline(pts.map((v) => v + 1e12), o).data;
+      const shifted = spline(
+        pts.map((v) => v + 1e12),
+        o,
+      ).data;
       for (let i = 0; i < base.length; i++) expect(Math.abs(shifted[i] - 1e12 - base[i])).toBeLessThan(1e-3);
     }
   });
@@ -195,7 +217,10 @@ describe('degenerate but valid input', () => {
       const base = spline(pts, o).data;
       const scale = Math.max(...Array.from(base, Math.abs));
       for (const k of [1e12, 1e-12, 1e-300, 1e150 / 4]) {
-        const big = spline(pts.map((v) => v * k), o).data;
+        const big = spline(
+          pts.map((v) => v * k),
+          o,
+        ).data;
         expect(finite(big)).toBe(true);
         for (let i = 0; i < base.length; i++) expect(Math.abs(big[i] / k - base[i])).toBeLessThan(1e-12 * scale);
       }
@@ -211,7 +236,10 @@ describe('degenerate but valid input', () => {
       pts[2 * i] = x;
       pts[2 * i + 1] = 100 * rand();
     }
-    for (const o of [{ kind: 'natural', parameterization: 'chordal' }, { kind: 'closed', parameterization: 'uniform' }] as const) {
+    for (const o of [
+      { kind: 'natural', parameterization: 'chordal' },
+      { kind: 'closed', parameterization: 'uniform' },
+    ] as const) {
       const { data, closed } = spline(pts, o);
       expect(data.length).toBe(2 + 6 * (closed ? n : n - 1));
       let ok = true;

@@ -39,33 +39,46 @@ describe('long splines', () => {
         const t = m - 1 - s;
         for (let q = 0; q < 4; q++) {
           // Point q of segment s is point 3 - q of segment t.
-          worst = Math.max(worst, Math.abs(a[6 * s + 2 * q] - b[6 * t + 2 * (3 - q)]), Math.abs(a[6 * s + 2 * q + 1] - b[6 * t + 2 * (3 - q) + 1]));
+          worst = Math.max(
+            worst,
+            Math.abs(a[6 * s + 2 * q] - b[6 * t + 2 * (3 - q)]),
+            Math.abs(a[6 * s + 2 * q + 1] - b[6 * t + 2 * (3 - q) + 1]),
+          );
         }
       }
       expect(worst).toBeLessThan(1e-11);
     }
   });
-  it.each(['natural', 'closed', 'parabolic'] as const)('%s: C1 and C2 at every knot of 3001 points, every parameterization', (kind) => {
-    const rand = mulberry32(57);
-    for (const parameterization of PARAMS) {
-      const pts = randomPoints(rand, 3001, 10);
-      const { data, closed } = spline(pts, { kind, parameterization });
-      const h = knots(pts, closed, parameterization);
-      const m = h.length;
-      let worst = 0;
-      for (let j = closed ? 0 : 1; j < (closed ? m : m); j++) {
-        const p = (j - 1 + m) % m;
-        const q = j % m;
-        const A = segment(data, p);
-        const B = segment(data, q);
-        const u = d1(A, 1), v = d1(B, 0);
-        const s1 = Math.max(1, Math.hypot(...u) / h[p]);
-        worst = Math.max(worst, Math.abs(u[0] / h[p] - v[0] / h[q]) / s1, Math.abs(u[1] / h[p] - v[1] / h[q]) / s1);
-        const e = d2(A, 1), f = d2(B, 0);
-        const s2 = Math.max(1, Math.hypot(...e) / h[p] ** 2, Math.hypot(...f) / h[q] ** 2);
-        worst = Math.max(worst, Math.abs(e[0] / h[p] ** 2 - f[0] / h[q] ** 2) / s2, Math.abs(e[1] / h[p] ** 2 - f[1] / h[q] ** 2) / s2);
+  it.each(['natural', 'closed', 'parabolic'] as const)(
+    '%s: C1 and C2 at every knot of 3001 points, every parameterization',
+    (kind) => {
+      const rand = mulberry32(57);
+      for (const parameterization of PARAMS) {
+        const pts = randomPoints(rand, 3001, 10);
+        const { data, closed } = spline(pts, { kind, parameterization });
+        const h = knots(pts, closed, parameterization);
+        const m = h.length;
+        let worst = 0;
+        for (let j = closed ? 0 : 1; j < (closed ? m : m); j++) {
+          const p = (j - 1 + m) % m;
+          const q = j % m;
+          const A = segment(data, p);
+          const B = segment(data, q);
+          const u = d1(A, 1),
+            v = d1(B, 0);
+          const s1 = Math.max(1, Math.hypot(...u) / h[p]);
+          worst = Math.max(worst, Math.abs(u[0] / h[p] - v[0] / h[q]) / s1, Math.abs(u[1] / h[p] - v[1] / h[q]) / s1);
+          const e = d2(A, 1),
+            f = d2(B, 0);
+          const s2 = Math.max(1, Math.hypot(...e) / h[p] ** 2, Math.hypot(...f) / h[q] ** 2);
+          worst = Math.max(
+            worst,
+            Math.abs(e[0] / h[p] ** 2 - f[0] / h[q] ** 2) / s2,
+            Math.abs(e[1] / h[p] ** 2 - f[1] / h[q] ** 2) / s2,
+          );
+        }
+        expect(worst).toBeLessThan(1e-9);
       }
-      expect(worst).toBeLessThan(1e-9);
-    }
-  });
+    },
+  );
 });

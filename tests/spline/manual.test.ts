@@ -3,17 +3,12 @@ import { spline } from '../../src/spline/index.js';
 
 // The PostScript the manual prints for its "dirty trick" (the package's fixed-point arithmetic).
 const PRINTED_1 = [
-  0.0, 1.0,
-  1.26195, 1.006, 2.52391, 1.012, 3.0, 2.0,
-  3.47609, 2.988, 3.16669, 4.95839, 4.0, 5.0,
-  4.83331, 5.04161, 6.80963, 3.15477, 8.0, 2.0,
-  9.19037, 0.84523, 9.59546, 0.42259, 10.0, 0.0,
+  0.0, 1.0, 1.26195, 1.006, 2.52391, 1.012, 3.0, 2.0, 3.47609, 2.988, 3.16669, 4.95839, 4.0, 5.0, 4.83331, 5.04161,
+  6.80963, 3.15477, 8.0, 2.0, 9.19037, 0.84523, 9.59546, 0.42259, 10.0, 0.0,
 ];
 const PRINTED_2 = [
-  10.0, 3.0,
-  9.64455, 2.60002, 9.28911, 2.20006, 8.0, 2.0,
-  6.71089, 1.79994, 4.48886, 1.8, 3.0, 2.0,
-  1.51114, 2.2, 0.75554, 2.6001, 0.0, 3.0,
+  10.0, 3.0, 9.64455, 2.60002, 9.28911, 2.20006, 8.0, 2.0, 6.71089, 1.79994, 4.48886, 1.8, 3.0, 2.0, 1.51114, 2.2,
+  0.75554, 2.6001, 0.0, 3.0,
 ];
 
 describe("the manual's worked example", () => {
@@ -39,7 +34,9 @@ describe("the manual's worked example", () => {
   it('draws four points on the unit circle as the closed spline with tangents 1/2', () => {
     const { closed, data } = spline([1, 0, 0, 1, -1, 0, 0, -1], { kind: 'closed' });
     expect(closed).toBe(true);
-    const expected = [1, 0, 1, 0.5, 0.5, 1, 0, 1, -0.5, 1, -1, 0.5, -1, 0, -1, -0.5, -0.5, -1, 0, -1, 0.5, -1, 1, -0.5, 1, 0];
+    const expected = [
+      1, 0, 1, 0.5, 0.5, 1, 0, 1, -0.5, 1, -1, 0.5, -1, 0, -1, -0.5, -0.5, -1, 0, -1, 0.5, -1, 1, -0.5, 1, 0,
+    ];
     expect(data.length).toBe(expected.length);
     for (let i = 0; i < data.length; i++) expect(data[i]).toBeCloseTo(expected[i], 14);
   });
@@ -51,9 +48,14 @@ function manualSpline(a: number[]): number[] {
   const n = a.length - 1; // a[1..n]
   const z = new Array(n + 2).fill(0);
   const f = new Array(n + 2).fill(0);
-  f[1] = 1 / 2; z[1] = a[1] + 2 * a[2];
-  for (let i = 2; i <= n - 1; i++) { z[i] = 4 * a[i] + 2 * a[i + 1] - z[i - 1] * f[i - 1]; f[i] = 1 / (4 - f[i - 1]); }
-  z[n] = 3 * a[n] - z[n - 1] * f[n - 1]; f[n] = 1 / (2 - f[n - 1]);
+  f[1] = 1 / 2;
+  z[1] = a[1] + 2 * a[2];
+  for (let i = 2; i <= n - 1; i++) {
+    z[i] = 4 * a[i] + 2 * a[i + 1] - z[i - 1] * f[i - 1];
+    f[i] = 1 / (4 - f[i - 1]);
+  }
+  z[n] = 3 * a[n] - z[n - 1] * f[n - 1];
+  f[n] = 1 / (2 - f[n - 1]);
   z[n] = z[n] * f[n];
   for (let i = n - 1; i >= 1; i--) z[i] = (z[i] - z[i + 1]) * f[i];
   return z;
@@ -63,14 +65,22 @@ function manualCspline(a: number[], f1 = 1 / 4): number[] {
   const z = new Array(n + 2).fill(0);
   const f = new Array(n + 2).fill(0);
   const q = new Array(n + 2).fill(0);
-  f[1] = f1; q[1] = 1; z[1] = 4 * a[1] + 2 * a[2]; f[n] = 4; z[n] = 4 * a[n] + 2 * a[1];
+  f[1] = f1;
+  q[1] = 1;
+  z[1] = 4 * a[1] + 2 * a[2];
+  f[n] = 4;
+  z[n] = 4 * a[n] + 2 * a[1];
   for (let i = 2; i <= n - 1; i++) {
     z[i] = 4 * a[i] + 2 * a[i + 1] - z[i - 1] * f[i - 1];
-    q[i] = -q[i - 1] * f[i - 1]; f[i] = 1 / (4 - f[i - 1]);
-    f[n] = f[n] + q[i] * q[i - 1]; z[n] = z[n] + q[i] * z[i - 1];
+    q[i] = -q[i - 1] * f[i - 1];
+    f[i] = 1 / (4 - f[i - 1]);
+    f[n] = f[n] + q[i] * q[i - 1];
+    z[n] = z[n] + q[i] * z[i - 1];
   }
-  q[n] = -(1 + q[n - 1]) * f[n - 1]; z[n] = z[n] + q[n] * z[n - 1];
-  f[n] = f[n] + q[n] * (1 + q[n - 1]); f[n] = 1 / f[n];
+  q[n] = -(1 + q[n - 1]) * f[n - 1];
+  z[n] = z[n] + q[n] * z[n - 1];
+  f[n] = f[n] + q[n] * (1 + q[n - 1]);
+  f[n] = 1 / f[n];
   z[n] = z[n] * f[n];
   for (let i = n - 1; i >= 1; i--) z[i] = (z[i] - z[i + 1] - q[i] * z[n]) * f[i];
   return z;
@@ -79,8 +89,13 @@ function manualDspline(a: number[]): number[] {
   const n = a.length - 2; // a[0..n+1]
   const z = new Array(n + 2).fill(0);
   const f = new Array(n + 2).fill(0);
-  f[2] = 1 / 4; z[1] = 2 * a[1] - a[0]; z[2] = 4 * a[2] + 2 * a[3] - z[1];
-  for (let i = 3; i <= n - 1; i++) { z[i] = 4 * a[i] + 2 * a[i + 1] - z[i - 1] * f[i - 1]; f[i] = 1 / (4 - f[i - 1]); }
+  f[2] = 1 / 4;
+  z[1] = 2 * a[1] - a[0];
+  z[2] = 4 * a[2] + 2 * a[3] - z[1];
+  for (let i = 3; i <= n - 1; i++) {
+    z[i] = 4 * a[i] + 2 * a[i + 1] - z[i - 1] * f[i - 1];
+    f[i] = 1 / (4 - f[i - 1]);
+  }
   z[n] = a[n + 1];
   for (let i = n - 1; i >= 2; i--) z[i] = (z[i] - z[i + 1]) * f[i];
   return z;
@@ -93,9 +108,11 @@ function fromManual(kind: 'natural' | 'closed' | 'directed', pts: number[]): num
     if (kind === 'directed') a.shift(); // a[0] is the guide
     return a;
   };
-  const ax = axis(0), ay = axis(1);
+  const ax = axis(0),
+    ay = axis(1);
   const solve = kind === 'natural' ? manualSpline : kind === 'closed' ? manualCspline : manualDspline;
-  const zx = solve(ax), zy = solve(ay);
+  const zx = solve(ax),
+    zy = solve(ay);
   const first = kind === 'directed' ? 1 : 1;
   const n = kind === 'directed' ? ax.length - 2 : ax.length - 1;
   const m = kind === 'closed' ? n : n - 1;

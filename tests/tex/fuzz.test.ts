@@ -4,13 +4,64 @@ import { parse, write } from '../../src/tex/index.js';
 import { validateFigure } from '../../src/figure/validate.js';
 import { mulberry32 } from './random-figure.js';
 
-const TOKENS = ['\\PSpicture', '\\endPSpicture', '{', '}', '{10pt}', '{3\\PSunit}', '\\spline', '\\cspline', '{0 0 1 1 2 2}',
-  '{1 2}', '{0 0 1 1}', '\\TX', '\\rotateRTX', '%', '%pspictures-spline kind=natural parameterization=chordal\n',
-  '%pspictures-points 0 0 1 1 2 2\n', '%pspictures-end\n', '%pspictures-guides 1 2 3 4\n', '\n', ' 3 ', '\\PS{', '\\def\\stroke',
-  '\\def', '\\let', '\\let\\newpath=\\relax', '\\llcoords{1 2}', 'x', '\\putPSmarks', '\\putTeXmarks', '\\PSunit=', '\\PSunit',
-  '\\PSlinewidth', '=', '2\\PSlinewidth', 'true', 'cm', '\\setdash', '\\setPSarrowheadlength', '\\setPSlinewidth', '\\dspline',
-  '\\PSarc', '\\PSarrow', '\\PScircle', '{0 0 1}', '\\newpath', '\\stroke', '\\', '-', '.', '\\longpath', '\\subpaths',
-  '\\normalpaths', '\\shortpaths', '\\endPSpicturex', '\\{', '{gsave 0.5 setgray fill grestore}'];
+const TOKENS = [
+  '\\PSpicture',
+  '\\endPSpicture',
+  '{',
+  '}',
+  '{10pt}',
+  '{3\\PSunit}',
+  '\\spline',
+  '\\cspline',
+  '{0 0 1 1 2 2}',
+  '{1 2}',
+  '{0 0 1 1}',
+  '\\TX',
+  '\\rotateRTX',
+  '%',
+  '%pspictures-spline kind=natural parameterization=chordal\n',
+  '%pspictures-points 0 0 1 1 2 2\n',
+  '%pspictures-end\n',
+  '%pspictures-guides 1 2 3 4\n',
+  '\n',
+  ' 3 ',
+  '\\PS{',
+  '\\def\\stroke',
+  '\\def',
+  '\\let',
+  '\\let\\newpath=\\relax',
+  '\\llcoords{1 2}',
+  'x',
+  '\\putPSmarks',
+  '\\putTeXmarks',
+  '\\PSunit=',
+  '\\PSunit',
+  '\\PSlinewidth',
+  '=',
+  '2\\PSlinewidth',
+  'true',
+  'cm',
+  '\\setdash',
+  '\\setPSarrowheadlength',
+  '\\setPSlinewidth',
+  '\\dspline',
+  '\\PSarc',
+  '\\PSarrow',
+  '\\PScircle',
+  '{0 0 1}',
+  '\\newpath',
+  '\\stroke',
+  '\\',
+  '-',
+  '.',
+  '\\longpath',
+  '\\subpaths',
+  '\\normalpaths',
+  '\\shortpaths',
+  '\\endPSpicturex',
+  '\\{',
+  '{gsave 0.5 setgray fill grestore}',
+];
 
 describe('token soup', () => {
   it('5000 random sources: no throw; every figure read is valid and round trips through the writer', () => {
@@ -30,7 +81,10 @@ describe('token soup', () => {
         expect(validateFigure(f), s).toEqual([]);
         const again = parse(write(f));
         // (the one warning the TeX of a valid figure can earn: curves joined after \longpath with \newpath on)
-        expect(again.diagnostics.filter((d) => !/ after \\longpath starts with \\newpath/.test(d.message)), s).toEqual([]);
+        expect(
+          again.diagnostics.filter((d) => !/ after \\longpath starts with \\newpath/.test(d.message)),
+          s,
+        ).toEqual([]);
         expect(again.figures[0], s).toEqual(f);
       }
     }

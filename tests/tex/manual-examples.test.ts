@@ -17,7 +17,7 @@ function only(src: string) {
   return r.figures[0];
 }
 
-describe('the manual\'s examples', () => {
+describe("the manual's examples", () => {
   it('a closed spline through 4 points on a circle, and through 6 points', () => {
     const f = only(String.raw`
 \centerline{\PSunit=1truecm \PSpicture{6\PSunit}{2\PSunit}
@@ -48,11 +48,20 @@ describe('the manual\'s examples', () => {
       unit: { value: 1, unit: 'truecm' },
       origin: [-1, -1],
       items: [
-        { type: 'spline', kind: 'closed', parameterization: 'uniform', points: [1, 0, 0, 1, -1, 0, 0, -1], style: style({ marks: 'ps' }) },
         {
-          type: 'spline', kind: 'closed', parameterization: 'uniform',
+          type: 'spline',
+          kind: 'closed',
+          parameterization: 'uniform',
+          points: [1, 0, 0, 1, -1, 0, 0, -1],
+          style: style({ marks: 'ps' }),
+        },
+        {
+          type: 'spline',
+          kind: 'closed',
+          parameterization: 'uniform',
           points: [1, 0, 0.5, 0.866, -0.5, 0.866, -1, 0, -0.5, -0.866, 0.5, -0.866],
-          style: style({ marks: 'tex' }), origin: [-4, -1],
+          style: style({ marks: 'tex' }),
+          origin: [-4, -1],
         },
       ],
     });
@@ -91,7 +100,14 @@ describe('the manual\'s examples', () => {
     expect(s.type === 'spline' && s.points.length).toBe(20);
     expect(s.type === 'spline' && s.points.slice(-2)).toEqual([6.283, 0]);
     expect(s.style.marks).toBe('ps');
-    expect(f.items[3]).toEqual({ type: 'label', align: 'zero', text: '$x$\\hss', x: 0, y: 1, style: style({ marks: 'ps' }) });
+    expect(f.items[3]).toEqual({
+      type: 'label',
+      align: 'zero',
+      text: '$x$\\hss',
+      x: 0,
+      y: 1,
+      style: style({ marks: 'ps' }),
+    });
     expect(f.items[4]).toMatchObject({ type: 'label', align: 'zero', text: '$t$\\hss', x: 7, y: 0 });
   });
 
@@ -104,8 +120,11 @@ describe('the manual\'s examples', () => {
 \endPSpicture}`);
     const wide = style({ lineWidth: { value: 2, unit: 'mm' } });
     expect(f).toEqual({
-      version: 1, width: { value: 4.5, unit: 'PSunit' }, height: { value: 4, unit: 'PSunit' },
-      unit: { value: 5, unit: 'mm' }, origin: [0, 0],
+      version: 1,
+      width: { value: 4.5, unit: 'PSunit' },
+      height: { value: 4, unit: 'PSunit' },
+      unit: { value: 5, unit: 'mm' },
+      origin: [0, 0],
       items: [
         { type: 'polyline', closed: true, points: [0, 0, 4, 0, 4.5, 4, 0.5, 4], style: wide },
         { type: 'label', align: 'zero', text: '\\hss \\sl Square\\hss', x: 2.25, y: 2, style: wide },
@@ -125,8 +144,20 @@ gsave 0.8 setgray fill grestore`;
 \\endPSpicture`);
     expect(f.items).toEqual([
       { type: 'ps', code, style: style() },
-      { type: 'spline', kind: 'natural', parameterization: 'uniform', points: [0, 1, 3, 2, 4, 5, 8, 2, 10, 0], style: style() },
-      { type: 'spline', kind: 'natural', parameterization: 'uniform', points: [10, 3, 8, 2, 3, 2, 0, 3], style: style() },
+      {
+        type: 'spline',
+        kind: 'natural',
+        parameterization: 'uniform',
+        points: [0, 1, 3, 2, 4, 5, 8, 2, 10, 0],
+        style: style(),
+      },
+      {
+        type: 'spline',
+        kind: 'natural',
+        parameterization: 'uniform',
+        points: [10, 3, 8, 2, 3, 2, 0, 3],
+        style: style(),
+      },
     ]);
   });
 
@@ -136,7 +167,10 @@ gsave 0.8 setgray fill grestore`;
 \cspline{0 0 1 0 1 1}
 \PScircle{1 1 0.5}
 \endPSpicture`);
-    expect(f.items.map((i) => [i.style.fill, i.style.stroke])).toEqual([[0.8, true], [0.8, true]]);
+    expect(f.items.map((i) => [i.style.fill, i.style.stroke])).toEqual([
+      [0.8, true],
+      [0.8, true],
+    ]);
   });
 
   it('the white disk and rectangle: filled white, not stroked, then \\normalpaths', () => {
@@ -173,27 +207,47 @@ gsave 0.8 setgray fill grestore`;
     expect(f.items[1]).toEqual({ type: 'arc', x: 0, y: 0, r: 1, start: -60, end: 60, style: style() });
     expect(f.items[2]).toEqual({ type: 'ps', code: 'newpath 0 1 moveto 2 3 4 5 6 7 curveto stroke', style: style() });
     const changed = {
-      dash: { value: 2.5, unit: 'pt' as const }, arrowheadLength: { value: 3, unit: 'pt' as const },
+      dash: { value: 2.5, unit: 'pt' as const },
+      arrowheadLength: { value: 3, unit: 'pt' as const },
       markRadius: { value: 1, unit: 'pt' as const },
     };
-    expect(f.items[3]).toEqual({ type: 'circle', x: 0, y: 0, r: 1, style: style({ ...changed, newpath: false, stroke: false }) });
+    expect(f.items[3]).toEqual({
+      type: 'circle',
+      x: 0,
+      y: 0,
+      r: 1,
+      style: style({ ...changed, newpath: false, stroke: false }),
+    });
     const sub = style({ ...changed, newpath: false, stroke: false });
     expect(f.items[4]).toEqual({ type: 'longpath', x: 0, y: 0, style: sub });
-    expect(f.items[5]).toEqual({ type: 'polyline', closed: false, points: [1, 1, 2, 0], style: { ...sub, connect: true } });
+    expect(f.items[5]).toEqual({
+      type: 'polyline',
+      closed: false,
+      points: [1, 1, 2, 0],
+      style: { ...sub, connect: true },
+    });
     expect(f.items[6]).toEqual({ type: 'ps', code: '0 2 moveto', style: sub });
     expect(f.items[7]).toMatchObject({ type: 'arc', start: 90, end: 180, style: sub });
     expect(f.items[8]).toEqual({ type: 'ps', code: 'fill', style: sub });
     expect(f.items[9]).toEqual({ type: 'marks', mark: 'tex', points: [1, 1], style: style(changed) });
     expect(f.items[10]).toEqual({ type: 'marks', mark: 'ps', points: [0, 0, 2, 2], style: style(changed) });
     expect(f.items.slice(11).map((i) => i.type === 'label' && [i.align, i.text, i.angle])).toEqual([
-      ['left', 'left', undefined], ['right', 'right', undefined], ['center', 'center', undefined], ['rotate', 'turned', 30],
+      ['left', 'left', undefined],
+      ['right', 'right', undefined],
+      ['center', 'center', undefined],
+      ['rotate', 'turned', 30],
     ]);
   });
 
   it('the directed spline reads a_0 and a_{n+1} as its guides', () => {
     const f = only(String.raw`\PSpicture{1cm}{1cm}\dspline{-1 1 0 1 1 0 2 1 3 1}\endPSpicture`);
     expect(f.items[0]).toEqual({
-      type: 'spline', kind: 'directed', parameterization: 'uniform', points: [0, 1, 1, 0, 2, 1], guides: [-1, 1, 3, 1], style: style(),
+      type: 'spline',
+      kind: 'directed',
+      parameterization: 'uniform',
+      points: [0, 1, 1, 0, 2, 1],
+      guides: [-1, 1, 3, 1],
+      style: style(),
     });
   });
 });

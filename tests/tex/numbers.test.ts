@@ -26,7 +26,8 @@ describe('numbers in point lists', () => {
     const item = r.figures[0].items[0];
     const want = texts.map((t) => (Number(t) === 0 ? 0 : Number(t)));
     expect(item.type === 'polyline' && item.points).toEqual(want);
-    const block = `\\PSpicture{1pt}{1pt}\n%pspictures-spline kind=natural parameterization=chordal\n` +
+    const block =
+      `\\PSpicture{1pt}{1pt}\n%pspictures-spline kind=natural parameterization=chordal\n` +
       `%pspictures-points ${texts.join(' ')}\n%pspictures-end\n\\endPSpicture`;
     const b = parse(block);
     expect(b.diagnostics).toEqual([]);

@@ -7,7 +7,11 @@ import type { Figure, Item, Style } from '../../src/figure/types.js';
 
 const style = (patch: Partial<Style> = {}): Style => ({ ...defaultStyle(), ...patch });
 function fig(items: Item[], patch: Partial<Figure> = {}): Figure {
-  return { ...createFigure({ width: { value: 10, unit: 'PSunit' }, height: { value: 5, unit: 'PSunit' } }), items, ...patch };
+  return {
+    ...createFigure({ width: { value: 10, unit: 'PSunit' }, height: { value: 5, unit: 'PSunit' } }),
+    items,
+    ...patch,
+  };
 }
 const count = (s: string, sub: string) => s.split(sub).length - 1;
 const line = (points: number[], s = style()): Item => ({ type: 'polyline', closed: false, points, style: s });
@@ -58,12 +62,17 @@ describe('write', () => {
 
   it('writes the macros for uniform splines within the limit, precomputed Bezier code otherwise', () => {
     const pts = [0, 1, 3, 2, 4, 5, 8, 2, 10, 0];
-    const s = (patch: object): Item => ({ type: 'spline', kind: 'natural', parameterization: 'uniform', points: pts, style: style(), ...patch } as Item);
+    const s = (patch: object): Item =>
+      ({ type: 'spline', kind: 'natural', parameterization: 'uniform', points: pts, style: style(), ...patch }) as Item;
     expect(write(fig([s({})]))).toContain('\\spline{0 1 3 2 4 5 8 2 10 0}');
     expect(write(fig([s({ kind: 'closed' })]))).toContain('\\cspline{0 1 3 2 4 5 8 2 10 0}');
-    expect(write(fig([s({ kind: 'directed', guides: [-1, 1, 11, 0] })]))).toContain('\\dspline{-1 1 0 1 3 2 4 5 8 2 10 0 11 0}');
+    expect(write(fig([s({ kind: 'directed', guides: [-1, 1, 11, 0] })]))).toContain(
+      '\\dspline{-1 1 0 1 3 2 4 5 8 2 10 0 11 0}',
+    );
     const chordal = write(fig([s({ parameterization: 'chordal', style: style({ marks: 'tex' }) })]));
-    expect(chordal).toContain('%pspictures-spline kind=natural parameterization=chordal\n%pspictures-points 0 1 3 2 4 5 8 2 10 0\n\\newpath\\PS{0 1 moveto\n');
+    expect(chordal).toContain(
+      '%pspictures-spline kind=natural parameterization=chordal\n%pspictures-points 0 1 3 2 4 5 8 2 10 0\n\\newpath\\PS{0 1 moveto\n',
+    );
     expect(chordal).toContain('}\\stroke\n\\TeXmark{0 1 3 2 4 5 8 2 10 0}\n%pspictures-end\n');
     expect(chordal).not.toContain('\\spline{');
     // the curveto lines are spline()'s control points, formatted as every writer does
@@ -72,7 +81,9 @@ describe('write', () => {
     expect(chordal).toContain(`${f5(d[2])} ${f5(d[3])} ${f5(d[4])} ${f5(d[5])} ${f5(d[6])} ${f5(d[7])} curveto`);
     expect(count(chordal, 'curveto')).toBe(4);
     // the limit is an option; 48 points by default
-    expect(write(fig([s({})]), { maxSplinePoints: 4 })).toContain('%pspictures-spline kind=natural parameterization=uniform');
+    expect(write(fig([s({})]), { maxSplinePoints: 4 })).toContain(
+      '%pspictures-spline kind=natural parameterization=uniform',
+    );
     const many = Array.from({ length: 98 }, (_, i) => (i % 2 ? Math.sin(i) : i));
     expect(write(fig([s({ points: many.slice(0, 96) })]))).toContain('\\spline{');
     expect(write(fig([s({ points: many })]))).toContain('%pspictures-spline');
@@ -83,7 +94,16 @@ describe('write', () => {
   });
 
   it('keeps the guides of a spline switched away from directed', () => {
-    const f = fig([{ type: 'spline', kind: 'natural', parameterization: 'uniform', points: [0, 0, 1, 1, 2, 0], guides: [-1, 0, 3, 0], style: style() }]);
+    const f = fig([
+      {
+        type: 'spline',
+        kind: 'natural',
+        parameterization: 'uniform',
+        points: [0, 0, 1, 1, 2, 0],
+        guides: [-1, 0, 3, 0],
+        style: style(),
+      },
+    ]);
     const tex = write(f);
     expect(tex).toContain('%pspictures-guides -1 0 3 0\n\\spline{0 0 1 1 2 0}');
     expect(parse(tex).figures[0]).toEqual(f);
@@ -93,11 +113,19 @@ describe('write', () => {
     const sub = style({ newpath: false, stroke: false });
     const f = fig([
       { type: 'longpath', x: 0, y: 0, style: sub },
-      { type: 'spline', kind: 'parabolic', parameterization: 'uniform', points: [1, 0, 2, 1, 3, 0], style: { ...sub, connect: true } },
+      {
+        type: 'spline',
+        kind: 'parabolic',
+        parameterization: 'uniform',
+        points: [1, 0, 2, 1, 3, 0],
+        style: { ...sub, connect: true },
+      },
       { type: 'ps', code: 'fill', style: sub },
     ]);
     const tex = write(f);
-    expect(tex).toMatch(/\\let\\stroke=\\relax\n\\let\\newpath=\\relax\n\\longpath\{0 0\}\n%pspictures-spline[^]*\\PS\{1 0 lineto/);
+    expect(tex).toMatch(
+      /\\let\\stroke=\\relax\n\\let\\newpath=\\relax\n\\longpath\{0 0\}\n%pspictures-spline[^]*\\PS\{1 0 lineto/,
+    );
     expect(tex).toContain('\\shortpaths\n\\PS{fill}');
     expect(parse(tex).figures[0]).toEqual(f);
   });
@@ -110,15 +138,29 @@ describe('write', () => {
       { type: 'circle', x: 0, y: 0, r: 1, style: style() },
     ]);
     const tex = write(f);
-    expect(tex).toContain('\\def\\stroke{\\PS{gsave 1 setgray fill grestore}}\n\\PScircle{0 0 1}\n\\def\\stroke{\\PS{gsave 0.8 setgray fill grestore stroke}}');
-    expect(tex).toContain('\\let\\stroke=\\relax\n\\let\\newpath=\\relax\n\\PScircle{0 0 1}\n\\normalpaths\n\\PScircle{0 0 1}');
+    expect(tex).toContain(
+      '\\def\\stroke{\\PS{gsave 1 setgray fill grestore}}\n\\PScircle{0 0 1}\n\\def\\stroke{\\PS{gsave 0.8 setgray fill grestore stroke}}',
+    );
+    expect(tex).toContain(
+      '\\let\\stroke=\\relax\n\\let\\newpath=\\relax\n\\PScircle{0 0 1}\n\\normalpaths\n\\PScircle{0 0 1}',
+    );
     expect(parse(tex).figures[0]).toEqual(f);
   });
 
   it('writes every label command and numbers without exponents or -0', () => {
-    const lab = (align: 'left' | 'right' | 'center' | 'zero' | 'rotate', extra = {}): Item => ({ type: 'label', align, text: '$x$', x: 1e-7, y: -0.000001, style: style(), ...extra });
+    const lab = (align: 'left' | 'right' | 'center' | 'zero' | 'rotate', extra = {}): Item => ({
+      type: 'label',
+      align,
+      text: '$x$',
+      x: 1e-7,
+      y: -0.000001,
+      style: style(),
+      ...extra,
+    });
     const tex = write(fig([lab('left'), lab('right'), lab('center'), lab('zero'), lab('rotate', { angle: 45 })]));
-    expect(tex).toContain('\\LTX{$x$}{0 0}\n\\RTX{$x$}{0 0}\n\\CTX{$x$}{0 0}\n\\TX{$x$}{0 0}\n\\rotateRTX{45}{$x$}{0 0}');
+    expect(tex).toContain(
+      '\\LTX{$x$}{0 0}\n\\RTX{$x$}{0 0}\n\\CTX{$x$}{0 0}\n\\TX{$x$}{0 0}\n\\rotateRTX{45}{$x$}{0 0}',
+    );
     expect(tex).not.toMatch(/e-|-0\b/);
   });
 
@@ -142,7 +184,9 @@ describe('write', () => {
 \def\stroke{\PS{gsave 0.8 setgray fill grestore stroke}}\PScline{0.2 0 7.3 0 7 2.1}\endPSpicture`).figures[0];
     const tex = write(f, { precision: 0 });
     expect(tex).toContain('{\\PSunit=1.5cm\n\\PSpicture{7.4\\PSunit}{2.4\\PSunit}\n');
-    expect(tex).toContain('\\setPSlinewidth{0.4pt}\n\\setdash{2.5pt}\n\\def\\stroke{\\PS{gsave 0.8 setgray fill grestore stroke}}\n');
+    expect(tex).toContain(
+      '\\setPSlinewidth{0.4pt}\n\\setdash{2.5pt}\n\\def\\stroke{\\PS{gsave 0.8 setgray fill grestore stroke}}\n',
+    );
     expect(tex).toContain('\\PScline{0 0 7 0 7 2}'); // the coordinates are rounded
   });
 });

@@ -47,7 +47,9 @@ export class PointsTool implements Tool {
       this.state = 'drawing';
       this.points = [];
       const old = ed.figure.items[this.target];
-      this.closedDraft = this.name === 'polygon' || (this.name === 'spline' && (old && old.type === 'spline' ? old.kind === 'closed' : ed.ui.kind === 'closed'));
+      this.closedDraft =
+        this.name === 'polygon' ||
+        (this.name === 'spline' && (old && old.type === 'spline' ? old.kind === 'closed' : ed.ui.kind === 'closed'));
       const item = ed.figure.items[this.target];
       if (this.target >= 0 && item && 'points' in item) {
         const [ox, oy] = itemOffset(ed.figure, item);
@@ -56,9 +58,13 @@ export class PointsTool implements Tool {
     } else if (this.points.length >= 2) {
       // A click on the last point ends the curve: on it on the screen, or snapped onto it (a
       // double-click's second press off the grid lands on the point its first press made).
-      const lx = this.points[this.points.length - 2], ly = this.points[this.points.length - 1];
+      const lx = this.points[this.points.length - 2],
+        ly = this.points[this.points.length - 1];
       const last = ed.docToScreen(lx, ly);
-      if (Math.hypot(last.x - e.screen.x, last.y - e.screen.y) <= 4 || (x === lx && y === ly)) { this.finish(ed); return; }
+      if (Math.hypot(last.x - e.screen.x, last.y - e.screen.y) <= 4 || (x === lx && y === ly)) {
+        this.finish(ed);
+        return;
+      }
     }
     this.points.push(x, y);
     this.cursorAt = null;
@@ -81,7 +87,10 @@ export class PointsTool implements Tool {
   }
 
   key(ed: Editor, k: KeyInput): boolean {
-    if (this.state === 'drawing' && k.key === 'Enter') { this.finish(ed); return true; }
+    if (this.state === 'drawing' && k.key === 'Enter') {
+      this.finish(ed);
+      return true;
+    }
     if (this.state === 'drawing' && k.key === 'Backspace' && this.points.length > 2) {
       this.points.length -= 2;
       ed.invalidate({ overlay: true });
@@ -89,7 +98,10 @@ export class PointsTool implements Tool {
     }
     // Undo while drawing takes back the last click (the first one: the whole draft).
     if (this.state === 'drawing' && (k.ctrlKey || k.metaKey) && !k.shiftKey && k.key.toLowerCase() === 'z') {
-      if (this.points.length > 2) { this.points.length -= 2; ed.invalidate({ overlay: true }); } else this.cancel(ed);
+      if (this.points.length > 2) {
+        this.points.length -= 2;
+        ed.invalidate({ overlay: true });
+      } else this.cancel(ed);
       return true;
     }
     return false;
@@ -133,7 +145,10 @@ export class PointsTool implements Tool {
       const next = { ...old, points } as Item;
       // A directed spline's end guide goes along with its end, as when the end is dragged.
       if (next.type === 'spline' && next.guides) {
-        const g = next.guides, p = old.points, m = points.length, l = p.length;
+        const g = next.guides,
+          p = old.points,
+          m = points.length,
+          l = p.length;
         next.guides = [g[0], g[1], tidy(g[2] + points[m - 2] - p[l - 2]), tidy(g[3] + points[m - 1] - p[l - 1])];
       }
       items[this.target] = next;
@@ -141,9 +156,16 @@ export class PointsTool implements Tool {
       ed.select({ items: [this.target], handles: [] });
     } else {
       const style = { ...ed.ui.style };
-      const item: Item = this.name === 'spline'
-        ? { type: 'spline', kind: ed.ui.kind === 'directed' ? 'natural' : ed.ui.kind, parameterization: ed.ui.parameterization, points: pts.slice(), style }
-        : { type: 'polyline', closed: this.name === 'polygon', points: pts.slice(), style };
+      const item: Item =
+        this.name === 'spline'
+          ? {
+              type: 'spline',
+              kind: ed.ui.kind === 'directed' ? 'natural' : ed.ui.kind,
+              parameterization: ed.ui.parameterization,
+              points: pts.slice(),
+              style,
+            }
+          : { type: 'polyline', closed: this.name === 'polygon', points: pts.slice(), style };
       ed.setFigure({ ...fig, items: [...fig.items, item] });
       ed.select({ items: [fig.items.length], handles: [] });
     }

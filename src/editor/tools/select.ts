@@ -14,7 +14,8 @@ import type { HandleRef, Selection } from '../state.js';
 import { dragged } from './tool.js';
 import type { Tool, ToolEvent, ToolOverlay } from './tool.js';
 
-type State = 'idle' | 'pointingHandle' | 'pointingItem' | 'pointingEmpty' | 'draggingHandles' | 'draggingItems' | 'marquee';
+type State =
+  'idle' | 'pointingHandle' | 'pointingItem' | 'pointingEmpty' | 'draggingHandles' | 'draggingItems' | 'marquee';
 
 const sameHandle = (a: HandleRef, b: HandleRef) => a.item === b.item && a.h === b.h;
 
@@ -22,7 +23,8 @@ const sameHandle = (a: HandleRef, b: HandleRef) => a.item === b.item && a.h === 
 export class SelectTool implements Tool {
   readonly name = 'select' as const;
   readonly cursor = 'default';
-  readonly hint = 'Click a point or a curve; drag to move; double-click a curve to add a point; Shift adds to the selection';
+  readonly hint =
+    'Click a point or a curve; drag to move; double-click a curve to add a point; Shift adds to the selection';
   state: State = 'idle';
   private startScreen: ScreenPoint | null = null;
   private startDoc: DocPoint | null = null;
@@ -69,7 +71,10 @@ export class SelectTool implements Tool {
       } else this.anchor = [e.doc.x, e.doc.y];
       if (this.shift) {
         const has = sel.items.includes(hit);
-        ed.select({ items: has ? sel.items.filter((i) => i !== hit) : [...sel.items, hit], handles: sel.handles.filter((h) => h.item !== hit) });
+        ed.select({
+          items: has ? sel.items.filter((i) => i !== hit) : [...sel.items, hit],
+          handles: sel.handles.filter((h) => h.item !== hit),
+        });
       } else if (!sel.items.includes(hit) || sel.handles.length) {
         ed.select({ items: [hit], handles: [] });
       }
@@ -87,11 +92,16 @@ export class SelectTool implements Tool {
       return;
     }
     if (this.state.startsWith('pointing') && !dragged(this.startScreen, e.screen)) return;
-    if (this.state === 'pointingHandle') { this.state = 'draggingHandles'; ed.mark(); }
-    else if (this.state === 'pointingItem') { this.state = 'draggingItems'; ed.mark(); }
-    else if (this.state === 'pointingEmpty') this.state = 'marquee';
+    if (this.state === 'pointingHandle') {
+      this.state = 'draggingHandles';
+      ed.mark();
+    } else if (this.state === 'pointingItem') {
+      this.state = 'draggingItems';
+      ed.mark();
+    } else if (this.state === 'pointingEmpty') this.state = 'marquee';
 
-    const rawDx = e.doc.x - this.startDoc.x, rawDy = e.doc.y - this.startDoc.y;
+    const rawDx = e.doc.x - this.startDoc.x,
+      rawDy = e.doc.y - this.startDoc.y;
     if (this.state === 'marquee') {
       this.marqueeRect = [this.startDoc.x, this.startDoc.y, e.doc.x, e.doc.y];
       const inRect = handlesInRect(ed.figure, ...this.marqueeRect);
@@ -102,7 +112,8 @@ export class SelectTool implements Tool {
     }
     // The grabbed point (a handle, or an item's first handle) lands on the grid.
     const target = ed.snapXY(this.anchor[0] + rawDx, this.anchor[1] + rawDy, e);
-    const dx = target[0] - this.anchor[0], dy = target[1] - this.anchor[1];
+    const dx = target[0] - this.anchor[0],
+      dy = target[1] - this.anchor[1];
     const sel = ed.ui.selection;
     if (this.state === 'draggingHandles') {
       ed.setFigure(moveHandles(this.startFigure, sel.handles, dx, dy));
@@ -128,7 +139,10 @@ export class SelectTool implements Tool {
     const hit = ed.hitItem(e.screen, e);
     if (hit < 0) return;
     const item = ed.figure.items[hit];
-    if (item.type === 'label') { ed.host.editLabel(hit); return; }
+    if (item.type === 'label') {
+      ed.host.editLabel(hit);
+      return;
+    }
     const r = insertPointNear(ed.figure, hit, e.doc.x, e.doc.y);
     if (!r) return;
     ed.setFigure(r.figure);

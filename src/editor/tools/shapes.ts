@@ -21,9 +21,12 @@ export class DragShapeTool implements Tool {
   readonly hint: string;
 
   constructor(readonly name: 'circle' | 'arrow' | 'arc') {
-    this.hint = name === 'circle' ? 'Drag from the centre to the rim'
-      : name === 'arrow' ? 'Drag from the tail to the tip'
-      : 'Drag from the centre to where the arc starts, then click where it ends';
+    this.hint =
+      name === 'circle'
+        ? 'Drag from the centre to the rim'
+        : name === 'arrow'
+          ? 'Drag from the tail to the tip'
+          : 'Drag from the centre to where the arc starts, then click where it ends';
   }
 
   down(ed: Editor, e: ToolEvent): void {
@@ -43,7 +46,10 @@ export class DragShapeTool implements Tool {
 
   move(ed: Editor, e: ToolEvent): void {
     ed.hover(e);
-    if (this.state === 'sweeping') { this.sweep(ed, e); return; }
+    if (this.state === 'sweeping') {
+      this.sweep(ed, e);
+      return;
+    }
     if (this.state === 'idle') return;
     if (this.state === 'pointing') {
       if (!dragged(this.startScreen as never, e.screen)) return;
@@ -56,7 +62,10 @@ export class DragShapeTool implements Tool {
     const fig = ed.figure;
     const items = fig.items.slice(0, this.index);
     // Snapped back onto the start: no item yet (an arrow of one point has no direction).
-    if (x === x0 && y === y0) { ed.setFigure({ ...fig, items }); return; }
+    if (x === x0 && y === y0) {
+      ed.setFigure({ ...fig, items });
+      return;
+    }
     const style = { ...ed.ui.style };
     const r = round(Math.max(Math.hypot(x - x0, y - y0), 1e-4));
     let item: Item;
@@ -72,10 +81,19 @@ export class DragShapeTool implements Tool {
   }
 
   up(ed: Editor, e: ToolEvent): void {
-    if (this.state === 'dragging' && !ed.figure.items[this.index]) { ed.cancelTransaction(); this.state = 'pointing'; }
+    if (this.state === 'dragging' && !ed.figure.items[this.index]) {
+      ed.cancelTransaction();
+      this.state = 'pointing';
+    }
     if (this.state === 'pointing') {
       this.state = 'idle';
-      ed.setMessage(this.name === 'circle' ? 'Drag from the centre to the rim' : this.name === 'arrow' ? 'Drag from the tail to the tip' : 'Drag from the centre to where the arc starts');
+      ed.setMessage(
+        this.name === 'circle'
+          ? 'Drag from the centre to the rim'
+          : this.name === 'arrow'
+            ? 'Drag from the tail to the tip'
+            : 'Drag from the centre to where the arc starts',
+      );
       return;
     }
     if (this.state !== 'dragging') return;
@@ -98,8 +116,10 @@ export class DragShapeTool implements Tool {
   }
 
   exit(ed: Editor): void {
-    if (this.state === 'sweeping') { ed.commit(); this.state = 'idle'; }
-    else this.cancel(ed);
+    if (this.state === 'sweeping') {
+      ed.commit();
+      this.state = 'idle';
+    } else this.cancel(ed);
   }
 
   /** Set the arc's end angle from the pointer (counter-clockwise from its start). */
@@ -121,19 +141,29 @@ export class LabelTool implements Tool {
   readonly name = 'label' as const;
   readonly cursor = 'text';
   readonly hint = 'Click where the label goes, then type its TeX';
-  state: 'idle' = 'idle';
+  readonly state = 'idle' as const;
 
   down(ed: Editor, e: ToolEvent): void {
     if (e.button && e.button !== 0) return;
     const [x, y] = ed.snapXY(e.doc.x, e.doc.y, e);
     const fig = ed.figure;
-    ed.setFigure({ ...fig, items: [...fig.items, { type: 'label', align: 'center', text: ed.lastLabelText, x, y, style: { ...ed.ui.style } }] });
+    ed.setFigure({
+      ...fig,
+      items: [
+        ...fig.items,
+        { type: 'label', align: 'center', text: ed.lastLabelText, x, y, style: { ...ed.ui.style } },
+      ],
+    });
     ed.select({ items: [fig.items.length], handles: [] });
     ed.host.editLabel(fig.items.length);
   }
-  move(ed: Editor, e: ToolEvent): void { ed.hover(e); }
+  move(ed: Editor, e: ToolEvent): void {
+    ed.hover(e);
+  }
   up(): void {}
-  cancel(): boolean { return false; }
+  cancel(): boolean {
+    return false;
+  }
 }
 
 /** The marks tool: each click sets a mark; marks set in a row form one `\PSmark` list. */
@@ -156,16 +186,24 @@ export class MarksTool implements Tool {
     } else {
       this.index = fig.items.length;
       const mark = ed.ui.style.marks === 'tex' ? 'tex' : 'ps';
-      ed.setFigure({ ...fig, items: [...fig.items, { type: 'marks', mark, points: [x, y], style: { ...ed.ui.style } }] });
+      ed.setFigure({
+        ...fig,
+        items: [...fig.items, { type: 'marks', mark, points: [x, y], style: { ...ed.ui.style } }],
+      });
       this.state = 'adding';
     }
     ed.select({ items: [this.index], handles: [] });
     ed.setMessage('Click to add marks; Enter or Escape ends the list');
   }
-  move(ed: Editor, e: ToolEvent): void { ed.hover(e); }
+  move(ed: Editor, e: ToolEvent): void {
+    ed.hover(e);
+  }
   up(): void {}
   key(_ed: Editor, k: { key: string }): boolean {
-    if (k.key === 'Enter' && this.state === 'adding') { this.state = 'idle'; return true; }
+    if (k.key === 'Enter' && this.state === 'adding') {
+      this.state = 'idle';
+      return true;
+    }
     return false;
   }
   cancel(): boolean {
@@ -173,5 +211,7 @@ export class MarksTool implements Tool {
     this.state = 'idle';
     return was;
   }
-  exit(): void { this.state = 'idle'; }
+  exit(): void {
+    this.state = 'idle';
+  }
 }

@@ -7,10 +7,20 @@ import type { Diagnostic } from '../io.js';
 import { h } from './dom.js';
 
 function dialog(title: string, ...body: HTMLElement[]): HTMLDialogElement {
-  const d = h('dialog', { class: 'dialog', 'aria-label': title },
-    h('form', { method: 'dialog', class: 'dialog-head' }, h('h2', {}, title), h('button', { class: 'close', 'aria-label': 'Close', value: 'close' }, '\u00d7')),
-    ...body);
-  d.addEventListener('click', (e) => { if (e.target === d) d.close(); });
+  const d = h(
+    'dialog',
+    { class: 'dialog', 'aria-label': title },
+    h(
+      'form',
+      { method: 'dialog', class: 'dialog-head' },
+      h('h2', {}, title),
+      h('button', { class: 'close', 'aria-label': 'Close', value: 'close' }, '\u00d7'),
+    ),
+    ...body,
+  );
+  d.addEventListener('click', (e) => {
+    if (e.target === d) d.close();
+  });
   document.body.append(d);
   return d;
 }
@@ -22,19 +32,35 @@ export function helpDialog(ed: Editor): HTMLDialogElement {
     if (!a.keys) continue;
     let g = groups.get(a.group);
     if (!g) groups.set(a.group, (g = h('dl', { class: 'keys' })));
-    g.append(h('dt', {}, ...(a.keys === '+' ? ['+'] : a.keys.split('+')).map((k) => h('kbd', {}, k))), h('dd', {}, a.label));
+    g.append(
+      h('dt', {}, ...(a.keys === '+' ? ['+'] : a.keys.split('+')).map((k) => h('kbd', {}, k))),
+      h('dd', {}, a.label),
+    );
   }
-  const more = h('dl', { class: 'keys' },
-    h('dt', {}, h('kbd', {}, 'Space'), ' + drag'), h('dd', {}, 'Pan (or the middle button)'),
-    h('dt', {}, 'Wheel'), h('dd', {}, 'Zoom (pinch on touch screens)'),
-    h('dt', {}, h('kbd', {}, 'Shift'), ' + click'), h('dd', {}, 'Add to the selection'),
-    h('dt', {}, h('kbd', {}, 'Alt'), ' + drag'), h('dd', {}, 'Move without snapping'),
-    h('dt', {}, 'Double-click'), h('dd', {}, 'Insert a point on a curve; end a curve being drawn'),
-    h('dt', {}, h('kbd', {}, 'Enter')), h('dd', {}, 'End the curve being drawn'),
-    h('dt', {}, h('kbd', {}, 'Escape')), h('dd', {}, 'Cancel a drag or a curve being drawn'));
-  const cols = h('div', { class: 'key-cols' },
+  const more = h(
+    'dl',
+    { class: 'keys' },
+    h('dt', {}, h('kbd', {}, 'Space'), ' + drag'),
+    h('dd', {}, 'Pan (or the middle button)'),
+    h('dt', {}, 'Wheel'),
+    h('dd', {}, 'Zoom (pinch on touch screens)'),
+    h('dt', {}, h('kbd', {}, 'Shift'), ' + click'),
+    h('dd', {}, 'Add to the selection'),
+    h('dt', {}, h('kbd', {}, 'Alt'), ' + drag'),
+    h('dd', {}, 'Move without snapping'),
+    h('dt', {}, 'Double-click'),
+    h('dd', {}, 'Insert a point on a curve; end a curve being drawn'),
+    h('dt', {}, h('kbd', {}, 'Enter')),
+    h('dd', {}, 'End the curve being drawn'),
+    h('dt', {}, h('kbd', {}, 'Escape')),
+    h('dd', {}, 'Cancel a drag or a curve being drawn'),
+  );
+  const cols = h(
+    'div',
+    { class: 'key-cols' },
     ...[...groups].map(([name, dl]) => h('section', {}, h('h3', {}, name), dl)),
-    h('section', {}, h('h3', {}, 'Pointer'), more));
+    h('section', {}, h('h3', {}, 'Pointer'), more),
+  );
   return dialog('Keyboard shortcuts', cols);
 }
 
@@ -46,26 +72,50 @@ export class ImportDialog {
   private picture: HTMLSelectElement;
 
   constructor(private ed: Editor) {
-    this.source = h('textarea', { class: 'import-source', rows: 12, spellcheck: false, 'aria-label': 'TeX source', placeholder: '\\PSunit=1truecm\n\\PSpicture{6\\PSunit}{2\\PSunit}\n  \\spline{0 0 1 1 2 0 3 1}\n\\endPSpicture' });
+    this.source = h('textarea', {
+      class: 'import-source',
+      rows: 12,
+      spellcheck: false,
+      'aria-label': 'TeX source',
+      placeholder: '\\PSunit=1truecm\n\\PSpicture{6\\PSunit}{2\\PSunit}\n  \\spline{0 0 1 1 2 0 3 1}\n\\endPSpicture',
+    });
     const file = h('input', { type: 'file', accept: '.tex,.ltx,.txt,text/x-tex,text/plain', 'aria-label': 'TeX file' });
     file.addEventListener('change', async () => {
       const f = file.files?.[0];
-      if (f) { this.source.value = await f.text(); this.preview(); }
+      if (f) {
+        this.source.value = await f.text();
+        this.preview();
+      }
     });
     this.source.addEventListener('input', () => this.preview());
     this.list = h('ul', { class: 'diagnostics', 'aria-live': 'polite' });
     this.picture = h('select', { 'aria-label': 'Picture', class: 'picture-pick', hidden: true });
-    this.el = dialog('Import PSpicture TeX',
-      h('p', { class: 'hint' }, 'Paste TeX holding a \\PSpicture, choose a .tex file, or drop one anywhere on the page. The current figure is replaced (Undo brings it back).'),
+    this.el = dialog(
+      'Import PSpicture TeX',
+      h(
+        'p',
+        { class: 'hint' },
+        'Paste TeX holding a \\PSpicture, choose a .tex file, or drop one anywhere on the page. The current figure is replaced (Undo brings it back).',
+      ),
       this.source,
-      h('div', { class: 'dialog-row' }, file, this.picture, h('span', { class: 'tb-spacer' }),
-        h('button', { type: 'button', class: 'btn primary', onclick: () => this.run() }, 'Import picture')),
-      this.list);
+      h(
+        'div',
+        { class: 'dialog-row' },
+        file,
+        this.picture,
+        h('span', { class: 'tb-spacer' }),
+        h('button', { type: 'button', class: 'btn primary', onclick: () => this.run() }, 'Import picture'),
+      ),
+      this.list,
+    );
   }
 
   /** Open (with a dropped or pasted text, its diagnostics and picture count, the dialog shows them). */
   open(text?: string, diagnostics?: Diagnostic[], count = 0): void {
-    if (text !== undefined) { this.source.value = text; this.preview(); }
+    if (text !== undefined) {
+      this.source.value = text;
+      this.preview();
+    }
     if (diagnostics) this.show(diagnostics);
     if (count > 1) this.offer(count, 0);
     if (!this.el.open) this.el.showModal();
@@ -81,7 +131,9 @@ export class ImportDialog {
   /** Several pictures: offer the others (the dialog stays open to import one). */
   private offer(count: number, pick: number): void {
     if (this.picture.hidden) {
-      this.picture.replaceChildren(...Array.from({ length: count }, (_, i) => h('option', { value: i }, `Picture ${i + 1} of ${count}`)));
+      this.picture.replaceChildren(
+        ...Array.from({ length: count }, (_, i) => h('option', { value: i }, `Picture ${i + 1} of ${count}`)),
+      );
       this.picture.hidden = false;
     }
     this.picture.value = String(pick);
@@ -89,8 +141,20 @@ export class ImportDialog {
   }
 
   private show(diags: Diagnostic[]): void {
-    this.list.replaceChildren(...diags.map((d) => h('li', { class: d.severity },
-      h('button', { type: 'button', class: 'diag-link', onclick: () => this.goto(d) }, `Line ${d.line}:${d.column}`), ` ${d.severity}: ${d.message}`)));
+    this.list.replaceChildren(
+      ...diags.map((d) =>
+        h(
+          'li',
+          { class: d.severity },
+          h(
+            'button',
+            { type: 'button', class: 'diag-link', onclick: () => this.goto(d) },
+            `Line ${d.line}:${d.column}`,
+          ),
+          ` ${d.severity}: ${d.message}`,
+        ),
+      ),
+    );
   }
 
   private goto(d: Diagnostic): void {

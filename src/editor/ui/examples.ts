@@ -20,8 +20,12 @@ const EXAMPLES: [string, string | null][] = [
 
 /** The Examples select of the toolbar. */
 export function examplesMenu(ed: Editor): HTMLElement {
-  const sel = h('select', { class: 'examples', 'aria-label': 'Examples', title: 'Open an example' },
-    h('option', { value: '' }, 'Examples\u2026'), ...EXAMPLES.map(([name], i) => h('option', { value: i }, name)));
+  const sel = h(
+    'select',
+    { class: 'examples', 'aria-label': 'Examples', title: 'Open an example' },
+    h('option', { value: '' }, 'Examples\u2026'),
+    ...EXAMPLES.map(([name], i) => h('option', { value: i }, name)),
+  );
   sel.addEventListener('change', async () => {
     const ex = EXAMPLES[Number(sel.value)];
     sel.value = '';

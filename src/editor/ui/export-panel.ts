@@ -24,13 +24,24 @@ export class ExportPanel {
   /** How many times the text was recomputed (the benchmark checks it stays off the frame path). */
   updates = 0;
 
-  constructor(private ed: Editor, styUrl: string) {
+  constructor(
+    private ed: Editor,
+    styUrl: string,
+  ) {
     const tablist = h('div', { class: 'tabs', role: 'tablist', 'aria-label': 'Formats' });
     for (const f of EXPORT_FORMATS) {
-      const tab = h('button', {
-        type: 'button', role: 'tab', id: `tab-${f.id}`, 'aria-controls': 'export-text', class: 'tab',
-        onclick: () => ed.dispatch('format', f.id),
-      }, f.label);
+      const tab = h(
+        'button',
+        {
+          type: 'button',
+          role: 'tab',
+          id: `tab-${f.id}`,
+          'aria-controls': 'export-text',
+          class: 'tab',
+          onclick: () => ed.dispatch('format', f.id),
+        },
+        f.label,
+      );
       tab.addEventListener('keydown', (e) => {
         const i = EXPORT_FORMATS.findIndex((x) => x.id === ed.ui.exportFormat);
         const d = e.key === 'ArrowRight' ? 1 : e.key === 'ArrowLeft' ? -1 : 0;
@@ -43,7 +54,15 @@ export class ExportPanel {
       this.tabs.set(f.id, tab);
       tablist.append(tab);
     }
-    this.text = h('textarea', { id: 'export-text', class: 'export-text', readOnly: true, spellcheck: false, 'aria-label': 'Export', role: 'textbox', wrap: 'off' });
+    this.text = h('textarea', {
+      id: 'export-text',
+      class: 'export-text',
+      readOnly: true,
+      spellcheck: false,
+      'aria-label': 'Export',
+      role: 'textbox',
+      wrap: 'off',
+    });
     this.text.setAttribute('aria-readonly', 'true');
     this.precision = h('input', { type: 'number', min: 0, max: 10, step: 1, class: 'num small', id: 'precision' });
     this.precision.value = String(ed.ui.precision);
@@ -52,16 +71,31 @@ export class ExportPanel {
       this.precision.value = String(ed.ui.precision); // a refused value (12, 2.5, empty) reverts
     });
     this.info = h('span', { class: 'export-info' });
-    const sty = h('a', { href: styUrl, download: 'pspictures.sty', class: 'sty-link', title: 'The TeX macro package the PSpicture TeX needs' }, 'pspictures.sty');
+    const sty = h(
+      'a',
+      {
+        href: styUrl,
+        download: 'pspictures.sty',
+        class: 'sty-link',
+        title: 'The TeX macro package the PSpicture TeX needs',
+      },
+      'pspictures.sty',
+    );
     this.texNote = h('p', { class: 'tex-note' }, 'Needs ', sty, ' \u00b7 tex or latex, then dvips');
-    this.el = h('section', { class: 'export', 'aria-label': 'Output' },
+    this.el = h(
+      'section',
+      { class: 'export', 'aria-label': 'Output' },
       h('div', { class: 'export-head' }, tablist, this.texNote),
       h('div', { class: 'tab-panel', role: 'tabpanel', 'aria-labelledby': 'tab-tex' }, this.text),
-      h('div', { class: 'export-actions' },
+      h(
+        'div',
+        { class: 'export-actions' },
         h('button', { type: 'button', class: 'btn primary', onclick: () => ed.dispatch('copy') }, 'Copy'),
         h('button', { type: 'button', class: 'btn', onclick: () => ed.dispatch('download') }, 'Download'),
         h('span', { class: 'tb-spacer' }),
-        h('label', { for: 'precision', class: 'prec-label' }, 'Digits'), this.precision),
+        h('label', { for: 'precision', class: 'prec-label' }, 'Digits'),
+        this.precision,
+      ),
       this.info,
     );
     this.syncTabs();
@@ -74,7 +108,10 @@ export class ExportPanel {
     this.timer = window.setTimeout(() => {
       // A text that takes long to write (thousands of points) waits for the drag to end, so a
       // pause in the drag never stalls the pointer.
-      if (this.ed.store.inTransaction && this.lastCostMs > 8) { this.schedule(); return; }
+      if (this.ed.store.inTransaction && this.lastCostMs > 8) {
+        this.schedule();
+        return;
+      }
       const ric = (window as { requestIdleCallback?: (f: () => void, o?: object) => number }).requestIdleCallback;
       if (ric) ric(() => this.recompute(), { timeout: 300 });
       else this.recompute();
@@ -93,13 +130,23 @@ export class ExportPanel {
     const t0 = performance.now();
     try {
       text = ed.exportText();
-      this.info.textContent = ed.scene.warnings.length ? `${ed.scene.warnings.length} warning(s): ${ed.scene.warnings[0].message}` : '';
+      this.info.textContent = ed.scene.warnings.length
+        ? `${ed.scene.warnings.length} warning(s): ${ed.scene.warnings[0].message}`
+        : '';
     } catch (e) {
       text = '';
       if (e instanceof BackendLoading) {
         // shown again (not cached as current) once the back end is there
         this.info.textContent = 'Loading the exporter\u2026';
-        e.done.then(() => { this.shownFor = null; this.recompute(); }, () => { this.info.textContent = 'Cannot export: the exporter could not be loaded (offline?); try again'; });
+        e.done.then(
+          () => {
+            this.shownFor = null;
+            this.recompute();
+          },
+          () => {
+            this.info.textContent = 'Cannot export: the exporter could not be loaded (offline?); try again';
+          },
+        );
         this.text.value = '';
         return;
       }
@@ -114,7 +161,9 @@ export class ExportPanel {
 
   /** Whether the text shown is the current figure's (tests wait for this). */
   isCurrent(): boolean {
-    return this.shownFor === this.ed.figure && this.text.dataset.key === `${this.ed.ui.exportFormat}:${this.ed.ui.precision}`;
+    return (
+      this.shownFor === this.ed.figure && this.text.dataset.key === `${this.ed.ui.exportFormat}:${this.ed.ui.precision}`
+    );
   }
 
   syncTabs(): void {

@@ -14,7 +14,15 @@ import type { Field } from './fields.js';
 import { PointsTable } from './points-table.js';
 
 const NAMES: Record<Item['type'], string> = {
-  spline: 'Spline', polyline: 'Polyline', circle: 'Circle', arc: 'Arc', arrow: 'Arrow', label: 'Label', marks: 'Marks', ps: 'PostScript', longpath: 'Long path',
+  spline: 'Spline',
+  polyline: 'Polyline',
+  circle: 'Circle',
+  arc: 'Arc',
+  arrow: 'Arrow',
+  label: 'Label',
+  marks: 'Marks',
+  ps: 'PostScript',
+  longpath: 'Long path',
 };
 
 export class Inspector {
@@ -35,18 +43,31 @@ export class Inspector {
     const ed = this.ed;
     const items = selectedItems(ed.ui.selection);
     let key = items.length
-      ? items.map((i) => `${i}:${ed.figure.items[i]?.type}:${(ed.figure.items[i] as { kind?: string })?.kind ?? ''}:${(ed.figure.items[i] as { closed?: boolean })?.closed ?? ''}`).join(',')
+      ? items
+          .map(
+            (i) =>
+              `${i}:${ed.figure.items[i]?.type}:${(ed.figure.items[i] as { kind?: string })?.kind ?? ''}:${(ed.figure.items[i] as { closed?: boolean })?.closed ?? ''}`,
+          )
+          .join(',')
       : `picture:${ed.figure.items.length === 0}`;
     const st = items.length ? ed.figure.items[items[0]]?.style : ed.ui.style;
     const styleKey = st ? `${st.dash !== null}${st.arrowheadLength !== null}${st.fill !== null}` : '';
-    const label = items.length === 1 ? (ed.figure.items[items[0]] as { align?: string }).align ?? '' : '';
+    const label = items.length === 1 ? ((ed.figure.items[items[0]] as { align?: string }).align ?? '') : '';
     key += `|${styleKey}|${label}`;
-    if (key !== this.key) { this.key = key; this.build(items); }
-    else { for (const f of this.fields) f.refresh(); this.table?.refresh(); }
+    if (key !== this.key) {
+      this.key = key;
+      this.build(items);
+    } else {
+      for (const f of this.fields) f.refresh();
+      this.table?.refresh();
+    }
     // Bring a newly selected point's row into view.
     const hs = ed.ui.selection.handles;
     const one = hs.length === 1 ? `${hs[0].item}:${hs[0].h}` : '';
-    if (one && one !== this.revealed && this.table) { this.table.reveal(hs[0].h); this.table.render(); }
+    if (one && one !== this.revealed && this.table) {
+      this.table.reveal(hs[0].h);
+      this.table.render();
+    }
     this.revealed = one;
   }
 
@@ -67,23 +88,74 @@ export class Inspector {
     this.table = null;
     this.labelInput = null;
     const sections: HTMLElement[] = [];
-    const add = (f: Field) => { this.fields.push(f); return f.el; };
-    const section = (title: string, ...els: (HTMLElement | null)[]) => h('div', { class: 'insp-section' }, h('h2', {}, title), ...els);
+    const add = (f: Field) => {
+      this.fields.push(f);
+      return f.el;
+    };
+    const section = (title: string, ...els: (HTMLElement | null)[]) =>
+      h('div', { class: 'insp-section' }, h('h2', {}, title), ...els);
 
     if (!items.length) {
       const fig = () => ed.figure;
       const pic = (patch: object) => ed.dispatch('picture', patch);
       const units = ['PSunit', ...UNITS] as Dimen['unit'][];
-      sections.push(section('Picture',
-        add(dimenField('Width', () => fig().width, (d) => pic({ width: d }), units)),
-        add(dimenField('Height', () => fig().height, (d) => pic({ height: d }), units)),
-        add(dimenField('\\PSunit', () => fig().unit, (d) => { if (d.value > 0) pic({ unit: d }); })),
-        add(pairField('Origin (\\llcoords)', () => fig().origin, (x, y) => pic({ origin: [x, y] }))),
-      ));
-      sections.push(section('Grid',
-        add(numberField('Step', () => ed.ui.grid.step, (v) => ed.dispatch('gridStep', v), { min: 0 })),
-        add(checkField('Snap to grid (Alt bypasses)', () => ed.ui.grid.snap, () => ed.dispatch('snap'))),
-      ));
+      sections.push(
+        section(
+          'Picture',
+          add(
+            dimenField(
+              'Width',
+              () => fig().width,
+              (d) => pic({ width: d }),
+              units,
+            ),
+          ),
+          add(
+            dimenField(
+              'Height',
+              () => fig().height,
+              (d) => pic({ height: d }),
+              units,
+            ),
+          ),
+          add(
+            dimenField(
+              '\\PSunit',
+              () => fig().unit,
+              (d) => {
+                if (d.value > 0) pic({ unit: d });
+              },
+            ),
+          ),
+          add(
+            pairField(
+              'Origin (\\llcoords)',
+              () => fig().origin,
+              (x, y) => pic({ origin: [x, y] }),
+            ),
+          ),
+        ),
+      );
+      sections.push(
+        section(
+          'Grid',
+          add(
+            numberField(
+              'Step',
+              () => ed.ui.grid.step,
+              (v) => ed.dispatch('gridStep', v),
+              { min: 0 },
+            ),
+          ),
+          add(
+            checkField(
+              'Snap to grid (Alt bypasses)',
+              () => ed.ui.grid.snap,
+              () => ed.dispatch('snap'),
+            ),
+          ),
+        ),
+      );
       sections.push(section('Style of new items', ...this.styleFields(() => ed.ui.style, add, 'all')));
     } else {
       const first = ed.figure.items[items[0]];
@@ -93,16 +165,32 @@ export class Inspector {
       if (!many) body.push(...this.itemFields(items[0], add));
       const splines = items.filter((i) => ed.figure.items[i]?.type === 'spline');
       if (splines.length) {
-        body.push(add(selectField('Parameterization', [['uniform', 'Uniform (as the TeX package computes)'], ['chordal', 'Chordal'], ['centripetal', 'Centripetal']],
-          () => (ed.figure.items[splines[0]] as { parameterization: 'uniform' }).parameterization ?? 'uniform',
-          (v) => ed.dispatch('parameterization', v))));
+        body.push(
+          add(
+            selectField(
+              'Parameterization',
+              [
+                ['uniform', 'Uniform (as the TeX package computes)'],
+                ['chordal', 'Chordal'],
+                ['centripetal', 'Centripetal'],
+              ],
+              () => (ed.figure.items[splines[0]] as { parameterization: 'uniform' }).parameterization ?? 'uniform',
+              (v) => ed.dispatch('parameterization', v),
+            ),
+          ),
+        );
       }
       sections.push(section(title, ...body));
       if (!many && hasPointList(first)) {
         this.table = new PointsTable(ed, items[0]);
         sections.push(section('Points', this.table.el));
       }
-      sections.push(section('Style', ...this.styleFields(() => ed.figure.items[items[0]]?.style ?? ed.ui.style, add, many ? 'all' : first.type)));
+      sections.push(
+        section(
+          'Style',
+          ...this.styleFields(() => ed.figure.items[items[0]]?.style ?? ed.ui.style, add, many ? 'all' : first.type),
+        ),
+      );
     }
     this.el.replaceChildren(...sections);
   }
@@ -111,39 +199,111 @@ export class Inspector {
     const ed = this.ed;
     const it = () => ed.figure.items[i] as Item;
     const set = (patch: object) => ed.dispatch('item.set', { item: i, patch });
-    const num = (label: string, key: string) => add(numberField(label, () => (it() as unknown as Record<string, number>)[key] ?? 0, (v) => set({ [key]: v })));
+    const num = (label: string, key: string) =>
+      add(
+        numberField(
+          label,
+          () => (it() as unknown as Record<string, number>)[key] ?? 0,
+          (v) => set({ [key]: v }),
+        ),
+      );
     const item = it();
     switch (item.type) {
       case 'spline': {
         const n = item.points.length / 2;
-        return [h('p', { class: 'insp-note' }, `${item.kind[0].toUpperCase()}${item.kind.slice(1)}, ${n} points`,
-          item.kind === 'parabolic' || item.parameterization !== 'uniform' ? h('span', { class: 'badge' }, 'written as computed curve') : null)];
+        return [
+          h(
+            'p',
+            { class: 'insp-note' },
+            `${item.kind[0].toUpperCase()}${item.kind.slice(1)}, ${n} points`,
+            item.kind === 'parabolic' || item.parameterization !== 'uniform'
+              ? h('span', { class: 'badge' }, 'written as computed curve')
+              : null,
+          ),
+        ];
       }
       case 'polyline':
-        return [add(checkField('Closed (\\PScline)', () => (it() as { closed: boolean }).closed, (v) => set({ closed: v })))];
+        return [
+          add(
+            checkField(
+              'Closed (\\PScline)',
+              () => (it() as { closed: boolean }).closed,
+              (v) => set({ closed: v }),
+            ),
+          ),
+        ];
       case 'circle':
         return [num('x', 'x'), num('y', 'y'), num('Radius', 'r')];
       case 'arc':
         return [num('x', 'x'), num('y', 'y'), num('Radius', 'r'), num('Start angle', 'start'), num('End angle', 'end')];
       case 'label': {
-        const t = textField('TeX', () => (it() as LabelItem).text, (v) => set({ text: v }));
+        const t = textField(
+          'TeX',
+          () => (it() as LabelItem).text,
+          (v) => set({ text: v }),
+        );
         this.labelInput = t.input;
         this.fields.push(t);
-        return [t.el,
-          add(selectField('Placement', [['right', 'Right of the point (\\RTX)'], ['left', 'Left of the point (\\LTX)'], ['center', 'Centred (\\CTX)'], ['zero', 'Zero width (\\TX)'], ['rotate', 'Rotated (\\rotateRTX)']],
-            () => (it() as LabelItem).align, (v) => set({ align: v, angle: v === 'rotate' ? ((it() as LabelItem).angle ?? 0) : undefined }))),
-          add(pairField('Point', () => [(it() as LabelItem).x, (it() as LabelItem).y], (x, y) => set({ x, y }))),
-          ...(item.align === 'rotate' ? [num('Angle (clockwise)', 'angle')] : [])];
+        return [
+          t.el,
+          add(
+            selectField(
+              'Placement',
+              [
+                ['right', 'Right of the point (\\RTX)'],
+                ['left', 'Left of the point (\\LTX)'],
+                ['center', 'Centred (\\CTX)'],
+                ['zero', 'Zero width (\\TX)'],
+                ['rotate', 'Rotated (\\rotateRTX)'],
+              ],
+              () => (it() as LabelItem).align,
+              (v) => set({ align: v, angle: v === 'rotate' ? ((it() as LabelItem).angle ?? 0) : undefined }),
+            ),
+          ),
+          add(
+            pairField(
+              'Point',
+              () => [(it() as LabelItem).x, (it() as LabelItem).y],
+              (x, y) => set({ x, y }),
+            ),
+          ),
+          ...(item.align === 'rotate' ? [num('Angle (clockwise)', 'angle')] : []),
+        ];
       }
       case 'marks':
-        return [add(selectField('Mark', [['ps', 'PS mark (\\PSmark)'], ['tex', 'TeX mark (\\TeXmark)']], () => (it() as { mark: 'ps' }).mark, (v) => set({ mark: v })))];
+        return [
+          add(
+            selectField(
+              'Mark',
+              [
+                ['ps', 'PS mark (\\PSmark)'],
+                ['tex', 'TeX mark (\\TeXmark)'],
+              ],
+              () => (it() as { mark: 'ps' }).mark,
+              (v) => set({ mark: v }),
+            ),
+          ),
+        ];
       case 'ps': {
-        const t = textField('PostScript', () => (it() as { code: string }).code, (v) => set({ code: v }), true);
+        const t = textField(
+          'PostScript',
+          () => (it() as { code: string }).code,
+          (v) => set({ code: v }),
+          true,
+        );
         this.fields.push(t);
         return [t.el];
       }
       case 'longpath':
-        return [add(pairField('Start', () => [(it() as { x: number }).x, (it() as { y: number }).y], (x, y) => set({ x, y })))];
+        return [
+          add(
+            pairField(
+              'Start',
+              () => [(it() as { x: number }).x, (it() as { y: number }).y],
+              (x, y) => set({ x, y }),
+            ),
+          ),
+        ];
       default:
         return [];
     }
@@ -153,22 +313,115 @@ export class Inspector {
     const ed = this.ed;
     const set = (patch: Partial<Style>) => ed.dispatch('style', patch);
     const out: HTMLElement[] = [
-      add(dimenField('Line width', () => get().lineWidth, (d) => { if (d.value >= 0) set({ lineWidth: d }); })),
-      add(checkField('Dashed', () => get().dash !== null, (v) => set({ dash: v ? { value: 2.5, unit: 'pt' } : null }))),
+      add(
+        dimenField(
+          'Line width',
+          () => get().lineWidth,
+          (d) => {
+            if (d.value >= 0) set({ lineWidth: d });
+          },
+        ),
+      ),
+      add(
+        checkField(
+          'Dashed',
+          () => get().dash !== null,
+          (v) => set({ dash: v ? { value: 2.5, unit: 'pt' } : null }),
+        ),
+      ),
     ];
-    if (get().dash) out.push(add(dimenField('Dash length', () => get().dash ?? { value: 2.5, unit: 'pt' }, (d) => { if (d.value > 0) set({ dash: d }); })));
+    if (get().dash)
+      out.push(
+        add(
+          dimenField(
+            'Dash length',
+            () => get().dash ?? { value: 2.5, unit: 'pt' },
+            (d) => {
+              if (d.value > 0) set({ dash: d });
+            },
+          ),
+        ),
+      );
     if (type === 'all' || type === 'spline' || type === 'polyline' || type === 'marks') {
-      out.push(add(selectField('Marks at points', [['none', 'None (\\nomarks)'], ['ps', 'PS marks (\\putPSmarks)'], ['tex', 'TeX marks (\\putTeXmarks)']], () => get().marks, (v) => set({ marks: v }))));
-      out.push(add(dimenField('Mark radius', () => get().markRadius, (d) => { if (d.value > 0) set({ markRadius: d }); })));
+      out.push(
+        add(
+          selectField(
+            'Marks at points',
+            [
+              ['none', 'None (\\nomarks)'],
+              ['ps', 'PS marks (\\putPSmarks)'],
+              ['tex', 'TeX marks (\\putTeXmarks)'],
+            ],
+            () => get().marks,
+            (v) => set({ marks: v }),
+          ),
+        ),
+      );
+      out.push(
+        add(
+          dimenField(
+            'Mark radius',
+            () => get().markRadius,
+            (d) => {
+              if (d.value > 0) set({ markRadius: d });
+            },
+          ),
+        ),
+      );
     }
     if (type === 'all' || type === 'arrow') {
-      out.push(add(checkField('Default arrowhead (10 \u00d7 line width)', () => get().arrowheadLength === null, (v) => set({ arrowheadLength: v ? null : { value: 5, unit: 'pt' } }))));
-      if (get().arrowheadLength) out.push(add(dimenField('Arrowhead length', () => get().arrowheadLength ?? { value: 5, unit: 'pt' }, (d) => { if (d.value > 0) set({ arrowheadLength: d }); })));
+      out.push(
+        add(
+          checkField(
+            'Default arrowhead (10 \u00d7 line width)',
+            () => get().arrowheadLength === null,
+            (v) => set({ arrowheadLength: v ? null : { value: 5, unit: 'pt' } }),
+          ),
+        ),
+      );
+      if (get().arrowheadLength)
+        out.push(
+          add(
+            dimenField(
+              'Arrowhead length',
+              () => get().arrowheadLength ?? { value: 5, unit: 'pt' },
+              (d) => {
+                if (d.value > 0) set({ arrowheadLength: d });
+              },
+            ),
+          ),
+        );
     }
     if (type !== 'label' && type !== 'arrow') {
-      out.push(add(checkField('Fill', () => get().fill !== null, (v) => set({ fill: v ? 0.8 : null }))));
-      if (get().fill !== null) out.push(add(numberField('Fill gray (0 black, 1 white)', () => get().fill ?? 0.8, (v) => set({ fill: Math.min(1, Math.max(0, v)) }), { step: 0.05, min: 0, max: 1 })));
-      out.push(add(checkField('Stroke', () => get().stroke, (v) => set({ stroke: v }))));
+      out.push(
+        add(
+          checkField(
+            'Fill',
+            () => get().fill !== null,
+            (v) => set({ fill: v ? 0.8 : null }),
+          ),
+        ),
+      );
+      if (get().fill !== null)
+        out.push(
+          add(
+            numberField(
+              'Fill gray (0 black, 1 white)',
+              () => get().fill ?? 0.8,
+              (v) => set({ fill: Math.min(1, Math.max(0, v)) }),
+              { step: 0.05, min: 0, max: 1 },
+            ),
+          ),
+        );
+      out.push(
+        add(
+          checkField(
+            'Stroke',
+            () => get().stroke,
+            (v) => set({ stroke: v }),
+          ),
+        ),
+      );
     }
     return out;
   }

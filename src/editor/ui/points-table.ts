@@ -18,14 +18,26 @@ export class PointsTable {
   private rows = new Map<number, { tr: HTMLElement; x: HTMLInputElement; y: HTMLInputElement }>();
   private hs: number[] = [];
 
-  constructor(private ed: Editor, private item: number) {
+  constructor(
+    private ed: Editor,
+    private item: number,
+  ) {
     this.spacer = h('div', { class: 'pt-spacer' });
     this.body = h('div', { class: 'pt-body', role: 'rowgroup' });
     const scroller = h('div', { class: 'pt-scroll', style: `max-height:${ROW * VISIBLE}px` }, this.spacer, this.body);
     scroller.addEventListener('scroll', () => this.render(scroller.scrollTop));
-    this.el = h('div', { class: 'points-table', role: 'table', 'aria-label': 'Points' },
-      h('div', { class: 'pt-head', role: 'row' }, h('span', { role: 'columnheader' }, '#'), h('span', { role: 'columnheader' }, 'x'), h('span', { role: 'columnheader' }, 'y')),
-      scroller);
+    this.el = h(
+      'div',
+      { class: 'points-table', role: 'table', 'aria-label': 'Points' },
+      h(
+        'div',
+        { class: 'pt-head', role: 'row' },
+        h('span', { role: 'columnheader' }, '#'),
+        h('span', { role: 'columnheader' }, 'x'),
+        h('span', { role: 'columnheader' }, 'y'),
+      ),
+      scroller,
+    );
     this.scroller = scroller;
     this.render(0);
   }
@@ -44,7 +56,11 @@ export class PointsTable {
     this.spacer.style.height = `${this.hs.length * ROW}px`;
     const first = Math.max(0, Math.floor(scrollTop / ROW) - 2);
     const last = Math.min(this.hs.length, first + VISIBLE + 4);
-    for (const [k, r] of this.rows) if (k < first || k >= last) { r.tr.remove(); this.rows.delete(k); }
+    for (const [k, r] of this.rows)
+      if (k < first || k >= last) {
+        r.tr.remove();
+        this.rows.delete(k);
+      }
     for (let k = first; k < last; k++) {
       if (this.rows.has(k)) continue;
       const hn = this.hs[k];
@@ -58,9 +74,22 @@ export class PointsTable {
       };
       x.addEventListener('change', set);
       y.addEventListener('change', set);
-      const tr = h('div', { class: 'pt-row', role: 'row', style: `top:${k * ROW}px` },
-        h('button', { type: 'button', class: 'pt-index', title: 'Select this point',
-          onclick: () => this.ed.select({ items: [this.item], handles: [{ item: this.item, h: this.hs[k] }] }) }, this.label(hn)), x, y);
+      const tr = h(
+        'div',
+        { class: 'pt-row', role: 'row', style: `top:${k * ROW}px` },
+        h(
+          'button',
+          {
+            type: 'button',
+            class: 'pt-index',
+            title: 'Select this point',
+            onclick: () => this.ed.select({ items: [this.item], handles: [{ item: this.item, h: this.hs[k] }] }),
+          },
+          this.label(hn),
+        ),
+        x,
+        y,
+      );
       this.body.append(tr);
       this.rows.set(k, { tr, x, y });
     }
@@ -72,13 +101,19 @@ export class PointsTable {
     const ed = this.ed;
     const it = ed.figure.items[this.item];
     if (!it) return;
-    if (handleCount(it) !== this.hs.length) { this.rows.forEach((r) => r.tr.remove()); this.rows.clear(); this.render(); return; }
+    if (handleCount(it) !== this.hs.length) {
+      this.rows.forEach((r) => r.tr.remove());
+      this.rows.clear();
+      this.render();
+      return;
+    }
     const [ox, oy] = itemOffset(ed.figure, it);
     const sel = new Set(ed.ui.selection.handles.filter((s) => s.item === this.item).map((s) => s.h));
     const active = force ? null : document.activeElement;
     for (const [k, r] of this.rows) {
       const [x, y] = handlePos(it, this.hs[k]);
-      const fx = String(Number((x - ox).toFixed(6)) + 0), fy = String(Number((y - oy).toFixed(6)) + 0);
+      const fx = String(Number((x - ox).toFixed(6)) + 0),
+        fy = String(Number((y - oy).toFixed(6)) + 0);
       if (r.x !== active && r.x.value !== fx) r.x.value = fx;
       if (r.y !== active && r.y.value !== fy) r.y.value = fy;
       r.tr.classList.toggle('selected', sel.has(this.hs[k]));
@@ -89,7 +124,8 @@ export class PointsTable {
   reveal(hn: number): void {
     const k = this.hs.indexOf(hn);
     if (k < 0) return;
-    const top = k * ROW, view = this.scroller;
+    const top = k * ROW,
+      view = this.scroller;
     if (top < view.scrollTop || top + ROW > view.scrollTop + view.clientHeight) view.scrollTop = top - ROW * 2;
   }
 }

@@ -17,31 +17,75 @@ export class Toolbar {
   readonly el: HTMLElement;
   private bound: Bound[] = [];
 
-  constructor(private ed: Editor, extra: { examples: HTMLElement }) {
-    const btn = (action: string, opts: { iconName?: string; text?: string; toggle?: boolean; cls?: string; name?: string } = {}) => {
+  constructor(
+    private ed: Editor,
+    extra: { examples: HTMLElement },
+  ) {
+    const btn = (
+      action: string,
+      opts: { iconName?: string; text?: string; toggle?: boolean; cls?: string; name?: string } = {},
+    ) => {
       const a = ed.action(action)!;
       const tip = a.keys ? `${a.label} (${a.keys})` : a.label;
-      const el = h('button', {
-        type: 'button', class: `tb ${opts.cls ?? ''}`, title: tip, 'aria-label': opts.name ?? a.label,
-        onclick: () => { ed.dispatch(action); },
-        // Keep the keyboard focus on the canvas: Space (pan) and Enter must not re-press the button.
-        onpointerdown: (e: Event) => { if ((e as PointerEvent).pointerType === 'mouse') e.preventDefault(); },
-      }, opts.iconName ? icon(ICONS[opts.iconName]) : null, opts.text ? h('span', { class: 'tb-text' }, opts.text) : null);
+      const el = h(
+        'button',
+        {
+          type: 'button',
+          class: `tb ${opts.cls ?? ''}`,
+          title: tip,
+          'aria-label': opts.name ?? a.label,
+          onclick: () => {
+            ed.dispatch(action);
+          },
+          // Keep the keyboard focus on the canvas: Space (pan) and Enter must not re-press the button.
+          onpointerdown: (e: Event) => {
+            if ((e as PointerEvent).pointerType === 'mouse') e.preventDefault();
+          },
+        },
+        opts.iconName ? icon(ICONS[opts.iconName]) : null,
+        opts.text ? h('span', { class: 'tb-text' }, opts.text) : null,
+      );
       if (opts.toggle) el.setAttribute('aria-pressed', 'false');
       this.bound.push({ el, action, toggle: !!opts.toggle });
       return el;
     };
-    const group = (label: string, ...els: HTMLElement[]) => h('div', { class: 'tb-group', role: 'group', 'aria-label': label }, ...els);
+    const group = (label: string, ...els: HTMLElement[]) =>
+      h('div', { class: 'tb-group', role: 'group', 'aria-label': label }, ...els);
 
-    this.el = h('header', { class: 'toolbar', role: 'toolbar', 'aria-label': 'Tools' },
-      h('div', { class: 'brand' }, h('span', { class: 'brand-mark' }, 'ps'), h('span', { class: 'brand-name' }, 'pspictures')),
+    this.el = h(
+      'header',
+      { class: 'toolbar', role: 'toolbar', 'aria-label': 'Tools' },
+      h(
+        'div',
+        { class: 'brand' },
+        h('span', { class: 'brand-mark' }, 'ps'),
+        h('span', { class: 'brand-name' }, 'pspictures'),
+      ),
       group('Tools', ...TOOL_NAMES.map((t) => btn(`tool.${t}`, { iconName: t, toggle: true, cls: 'tool' }))),
-      group('Spline kind', ...['natural', 'closed', 'directed', 'parabolic'].map((k) => btn(`kind.${k}`, { text: k[0].toUpperCase() + k.slice(1), toggle: true, cls: 'kind' }))),
+      group(
+        'Spline kind',
+        ...['natural', 'closed', 'directed', 'parabolic'].map((k) =>
+          btn(`kind.${k}`, { text: k[0].toUpperCase() + k.slice(1), toggle: true, cls: 'kind' }),
+        ),
+      ),
       group('History', btn('undo', { iconName: 'undo' }), btn('redo', { iconName: 'redo' })),
-      group('View', btn('zoomFit', { iconName: 'fit' }), btn('grid', { iconName: 'grid', toggle: true }), btn('snap', { iconName: 'snap', toggle: true }),
-        btn('controlPolygon', { iconName: 'control', toggle: true }), btn('comb', { iconName: 'comb', toggle: true })),
+      group(
+        'View',
+        btn('zoomFit', { iconName: 'fit' }),
+        btn('grid', { iconName: 'grid', toggle: true }),
+        btn('snap', { iconName: 'snap', toggle: true }),
+        btn('controlPolygon', { iconName: 'control', toggle: true }),
+        btn('comb', { iconName: 'comb', toggle: true }),
+      ),
       h('div', { class: 'tb-spacer' }),
-      group('File', btn('new', { text: 'New', cls: 'text' }), btn('import', { text: 'Import', cls: 'text' }), extra.examples, btn('share', { iconName: 'share' }), btn('help', { iconName: 'help' })),
+      group(
+        'File',
+        btn('new', { text: 'New', cls: 'text' }),
+        btn('import', { text: 'Import', cls: 'text' }),
+        extra.examples,
+        btn('share', { iconName: 'share' }),
+        btn('help', { iconName: 'help' }),
+      ),
     );
     this.sync();
   }

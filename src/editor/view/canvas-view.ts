@@ -36,7 +36,10 @@ export class CanvasView {
   /** Called after each painted frame (the page uses it for the points table). */
   onFrame: (() => void) | null = null;
 
-  constructor(private host: HTMLElement, private ed: Editor) {
+  constructor(
+    private host: HTMLElement,
+    private ed: Editor,
+  ) {
     this.backgroundCanvas = document.createElement('canvas');
     this.backgroundCanvas.className = 'layer background-layer';
     this.backgroundCanvas.setAttribute('aria-hidden', 'true');
@@ -54,7 +57,14 @@ export class CanvasView {
     new ResizeObserver(() => this.resize()).observe(host);
     // A window moved to a screen of another pixel density: resize the backing stores.
     const watchDpr = () => {
-      matchMedia(`(resolution: ${window.devicePixelRatio || 1}dppx)`).addEventListener('change', () => { this.resize(); watchDpr(); }, { once: true });
+      matchMedia(`(resolution: ${window.devicePixelRatio || 1}dppx)`).addEventListener(
+        'change',
+        () => {
+          this.resize();
+          watchDpr();
+        },
+        { once: true },
+      );
     };
     watchDpr();
     this.resize();
@@ -76,7 +86,8 @@ export class CanvasView {
     if (this.dirtyFigure) {
       this.dirtyFigure = false;
       const pal = this.dark.matches ? DARK : LIGHT;
-      const scene = ed.scene, cam = ed.ui.camera;
+      const scene = ed.scene,
+        cam = ed.ui.camera;
       // The background (paper, grid, box) only when the view changed, never during a drag.
       const key = backgroundKey(scene, cam, this.w, this.h, this.dpr, ed.ui.grid, pal);
       if (key !== this.backgroundFor) {
@@ -88,7 +99,19 @@ export class CanvasView {
     const t1 = performance.now();
     if (this.dirtyOverlay) {
       this.dirtyOverlay = false;
-      paintOverlay(this.octx, ed.figure, ed.scene, ed.ui, ed.tool.overlay?.() ?? null, this.w, this.h, this.dpr, OVERLAY_COLORS, ed.labelEm, ed.store.inTransaction);
+      paintOverlay(
+        this.octx,
+        ed.figure,
+        ed.scene,
+        ed.ui,
+        ed.tool.overlay?.() ?? null,
+        this.w,
+        this.h,
+        this.dpr,
+        OVERLAY_COLORS,
+        ed.labelEm,
+        ed.store.inTransaction,
+      );
     }
     const t2 = performance.now();
     this.stats.frames++;
@@ -122,12 +145,22 @@ export class CanvasView {
       return { x: e.clientX - r.left, y: e.clientY - r.top };
     };
     const input = (e: PointerEvent) => ({
-      ...pos(e), button: e.button, shiftKey: e.shiftKey, altKey: e.altKey, ctrlKey: e.ctrlKey, metaKey: e.metaKey,
-      pointerId: e.pointerId, pointerType: e.pointerType,
+      ...pos(e),
+      button: e.button,
+      shiftKey: e.shiftKey,
+      altKey: e.altKey,
+      ctrlKey: e.ctrlKey,
+      metaKey: e.metaKey,
+      pointerId: e.pointerId,
+      pointerType: e.pointerType,
     });
     el.addEventListener('pointerdown', (e) => {
       el.focus({ preventScroll: true });
-      try { el.setPointerCapture(e.pointerId); } catch { /* a synthetic or already released pointer */ }
+      try {
+        el.setPointerCapture(e.pointerId);
+      } catch {
+        /* a synthetic or already released pointer */
+      }
       if (e.button === 1) e.preventDefault();
       ed.pointerDown(input(e));
       this.cursor();
@@ -136,18 +169,33 @@ export class CanvasView {
       // Coalesced events would only add work: the drag recomputes from its start anyway.
       ed.pointerMove(input(e));
     });
-    el.addEventListener('pointerup', (e) => { ed.pointerUp(input(e)); this.cursor(); });
-    el.addEventListener('pointercancel', (e) => { ed.tool.cancel(ed); ed.pointerUp(input(e)); });
+    el.addEventListener('pointerup', (e) => {
+      ed.pointerUp(input(e));
+      this.cursor();
+    });
+    el.addEventListener('pointercancel', (e) => {
+      ed.tool.cancel(ed);
+      ed.pointerUp(input(e));
+    });
     el.addEventListener('pointerleave', () => ed.pointerLeave());
-    el.addEventListener('dblclick', (e) => ed.doubleClick({ ...pos(e), button: 0, shiftKey: e.shiftKey, altKey: e.altKey }));
-    el.addEventListener('wheel', (e) => {
-      e.preventDefault();
-      const k = e.deltaMode === 1 ? 16 : e.deltaMode === 2 ? 400 : 1;
-      ed.wheel({ ...pos(e), deltaY: e.deltaY * k, deltaX: e.deltaX * k, ctrlKey: e.ctrlKey });
-    }, { passive: false });
+    el.addEventListener('dblclick', (e) =>
+      ed.doubleClick({ ...pos(e), button: 0, shiftKey: e.shiftKey, altKey: e.altKey }),
+    );
+    el.addEventListener(
+      'wheel',
+      (e) => {
+        e.preventDefault();
+        const k = e.deltaMode === 1 ? 16 : e.deltaMode === 2 ? 400 : 1;
+        ed.wheel({ ...pos(e), deltaY: e.deltaY * k, deltaX: e.deltaX * k, ctrlKey: e.ctrlKey });
+      },
+      { passive: false },
+    );
     // Safari's trackpad pinch arrives as gesture events, not as wheel events with Ctrl.
     let gestureScale = 1;
-    el.addEventListener('gesturestart', (e) => { e.preventDefault(); gestureScale = 1; });
+    el.addEventListener('gesturestart', (e) => {
+      e.preventDefault();
+      gestureScale = 1;
+    });
     el.addEventListener('gesturechange', (e) => {
       e.preventDefault();
       const g = e as unknown as { scale: number; clientX: number; clientY: number };
@@ -157,7 +205,9 @@ export class CanvasView {
     });
     el.addEventListener('contextmenu', (e) => e.preventDefault());
     el.addEventListener('auxclick', (e) => e.preventDefault());
-    ed.subscribe((d) => { if (d.chrome) this.cursor(); });
+    ed.subscribe((d) => {
+      if (d.chrome) this.cursor();
+    });
   }
 
   private cursor(): void {

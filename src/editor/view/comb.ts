@@ -17,7 +17,9 @@ export function combTeeth(path: BezierPath, samples: number, maxLength: number, 
   for (let s = 0; s < segs; s++) {
     for (let i = 0; i <= samples; i++) {
       const t = i / samples;
-      const p = pointAt(path, s, t), d = derivativeAt(path, s, t), dd = secondDerivativeAt(path, s, t);
+      const p = pointAt(path, s, t),
+        d = derivativeAt(path, s, t),
+        dd = secondDerivativeAt(path, s, t);
       const sp = Math.hypot(d.x, d.y);
       if (sp < 1e-12) continue;
       const k = (d.x * dd.y - d.y * dd.x) / (sp * sp * sp);

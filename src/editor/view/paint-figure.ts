@@ -15,8 +15,20 @@ export interface Palette {
   box: string;
 }
 
-export const LIGHT: Palette = { surround: '#eceef1', paper: '#ffffff', grid: 'rgba(40,60,90,0.07)', gridMajor: 'rgba(40,60,90,0.16)', box: '#8a93a3' };
-export const DARK: Palette = { surround: '#26282c', paper: '#ffffff', grid: 'rgba(40,60,90,0.09)', gridMajor: 'rgba(40,60,90,0.2)', box: '#8a93a3' };
+export const LIGHT: Palette = {
+  surround: '#eceef1',
+  paper: '#ffffff',
+  grid: 'rgba(40,60,90,0.07)',
+  gridMajor: 'rgba(40,60,90,0.16)',
+  box: '#8a93a3',
+};
+export const DARK: Palette = {
+  surround: '#26282c',
+  paper: '#ffffff',
+  grid: 'rgba(40,60,90,0.09)',
+  gridMajor: 'rgba(40,60,90,0.2)',
+  box: '#8a93a3',
+};
 
 export const LABEL_FONT = '"Latin Modern Roman", "CMU Serif", "Computer Modern", "Times New Roman", Times, serif';
 
@@ -27,17 +39,27 @@ export function sceneBounds(scene: Scene) {
   let b = boundsCache.get(scene);
   if (b) return b;
   const bx = scene.box;
-  let x0 = bx.x, y0 = bx.y, x1 = bx.x + bx.width, y1 = bx.y + bx.height;
+  let x0 = bx.x,
+    y0 = bx.y,
+    x1 = bx.x + bx.width,
+    y1 = bx.y + bx.height;
   for (const el of scene.elements) {
     if (el.type === 'path') {
       const c = el.coords;
       // Arc verbs hold a radius and angles, not points: widen by the radius instead.
       for (let i = 0; i + 1 < c.length; i += 2) {
-        const x = c[i], y = c[i + 1];
-        if (x < x0) x0 = x; if (x > x1) x1 = x; if (y < y0) y0 = y; if (y > y1) y1 = y;
+        const x = c[i],
+          y = c[i + 1];
+        if (x < x0) x0 = x;
+        if (x > x1) x1 = x;
+        if (y < y0) y0 = y;
+        if (y > y1) y1 = y;
       }
     } else if (el.type === 'label') {
-      if (el.x < x0) x0 = el.x; if (el.x > x1) x1 = el.x; if (el.y < y0) y0 = el.y; if (el.y > y1) y1 = el.y;
+      if (el.x < x0) x0 = el.x;
+      if (el.x > x1) x1 = el.x;
+      if (el.y < y0) y0 = el.y;
+      if (el.y > y1) y1 = el.y;
     }
   }
   b = { x0, y0, x1, y1 };
@@ -46,23 +68,36 @@ export function sceneBounds(scene: Scene) {
 }
 
 /** Grid lines every `step`, major lines every few steps, skipped when they would be too dense. */
-function paintGrid(ctx: CanvasRenderingContext2D, cam: Camera, w: number, h: number, grid: GridState, pal: Palette, dpr: number): void {
+function paintGrid(
+  ctx: CanvasRenderingContext2D,
+  cam: Camera,
+  w: number,
+  h: number,
+  grid: GridState,
+  pal: Palette,
+  dpr: number,
+): void {
   let step = grid.step;
   while (step * cam.zoom < 8) step *= 5;
   const m = Math.round(grid.step / Math.pow(10, Math.floor(Math.log10(grid.step))));
   const majorEvery = m === 5 ? 2 : m === 2 ? 5 : 10;
-  const x0 = cam.x, x1 = cam.x + w / cam.zoom, y1 = cam.y, y0 = cam.y - h / cam.zoom;
+  const x0 = cam.x,
+    x1 = cam.x + w / cam.zoom,
+    y1 = cam.y,
+    y0 = cam.y - h / cam.zoom;
   for (const major of [false, true]) {
     ctx.beginPath();
     const s = major ? grid.step * majorEvery : step;
     if (s * cam.zoom < 8) continue;
     for (let i = Math.ceil(x0 / s); i * s <= x1; i++) {
       const X = Math.round((i * s - cam.x) * cam.zoom * dpr) + 0.5;
-      ctx.moveTo(X, 0); ctx.lineTo(X, h * dpr);
+      ctx.moveTo(X, 0);
+      ctx.lineTo(X, h * dpr);
     }
     for (let i = Math.ceil(y0 / s); i * s <= y1; i++) {
       const Y = Math.round((cam.y - i * s) * cam.zoom * dpr) + 0.5;
-      ctx.moveTo(0, Y); ctx.lineTo(w * dpr, Y);
+      ctx.moveTo(0, Y);
+      ctx.lineTo(w * dpr, Y);
     }
     ctx.strokeStyle = major ? pal.gridMajor : pal.grid;
     ctx.lineWidth = 1;
@@ -77,7 +112,8 @@ export function sceneTransform(ctx: CanvasRenderingContext2D, cam: Camera, dpr: 
 }
 
 function paintLabel(ctx: CanvasRenderingContext2D, el: SceneLabel, cam: Camera, dpr: number, em: number): void {
-  const x = (el.x - cam.x) * cam.zoom * dpr, y = (cam.y - el.y) * cam.zoom * dpr;
+  const x = (el.x - cam.x) * cam.zoom * dpr,
+    y = (cam.y - el.y) * cam.zoom * dpr;
   ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
   ctx.translate(x / dpr, y / dpr);
   if (el.rotate) ctx.rotate((el.rotate * Math.PI) / 180);
@@ -93,8 +129,14 @@ function paintLabel(ctx: CanvasRenderingContext2D, el: SceneLabel, cam: Camera, 
  * the view (camera, grid, box), so a drag never repaints it.
  */
 export function paintBackground(
-  ctx: CanvasRenderingContext2D, scene: Scene, cam: Camera, w: number, h: number, dpr: number,
-  grid: GridState, pal: Palette,
+  ctx: CanvasRenderingContext2D,
+  scene: Scene,
+  cam: Camera,
+  w: number,
+  h: number,
+  dpr: number,
+  grid: GridState,
+  pal: Palette,
 ): void {
   ctx.setTransform(1, 0, 0, 1, 0, 0);
   ctx.fillStyle = pal.surround;
@@ -102,8 +144,10 @@ export function paintBackground(
   const b = sceneBounds(scene);
   const pad = 12 / cam.zoom;
   const z = cam.zoom * dpr;
-  const X = (b.x0 - pad - cam.x) * z, Y = (cam.y - b.y1 - pad) * z;
-  const W = (b.x1 - b.x0 + 2 * pad) * z, H = (b.y1 - b.y0 + 2 * pad) * z;
+  const X = (b.x0 - pad - cam.x) * z,
+    Y = (cam.y - b.y1 - pad) * z;
+  const W = (b.x1 - b.x0 + 2 * pad) * z,
+    H = (b.y1 - b.y0 + 2 * pad) * z;
   // A soft edge drawn as two translucent rectangles (a blurred shadow is slow in software raster).
   ctx.fillStyle = 'rgba(0,0,0,0.06)';
   ctx.fillRect(X - dpr, Y, W + 2 * dpr, H + 2 * dpr);
@@ -123,8 +167,17 @@ export function paintBackground(
 }
 
 /** What the background depends on: repaint it when this changes. */
-export function backgroundKey(scene: Scene, cam: Camera, w: number, h: number, dpr: number, grid: GridState, pal: Palette): string {
-  const b = sceneBounds(scene), x = scene.box;
+export function backgroundKey(
+  scene: Scene,
+  cam: Camera,
+  w: number,
+  h: number,
+  dpr: number,
+  grid: GridState,
+  pal: Palette,
+): string {
+  const b = sceneBounds(scene),
+    x = scene.box;
   return `${cam.x},${cam.y},${cam.zoom},${w},${h},${dpr},${grid.show},${grid.step},${pal.surround},${b.x0},${b.y0},${b.x1},${b.y1},${x.x},${x.y},${x.width},${x.height}`;
 }
 
@@ -133,7 +186,15 @@ export function backgroundKey(scene: Scene, cam: Camera, w: number, h: number, d
  * will print. `w`, `h` are CSS pixels; the canvas is `w * dpr` by `h * dpr`; `em` is the label
  * font size in scene units.
  */
-export function paintFigure(ctx: CanvasRenderingContext2D, scene: Scene, cam: Camera, w: number, h: number, dpr: number, em: number): void {
+export function paintFigure(
+  ctx: CanvasRenderingContext2D,
+  scene: Scene,
+  cam: Camera,
+  w: number,
+  h: number,
+  dpr: number,
+  em: number,
+): void {
   ctx.setTransform(1, 0, 0, 1, 0, 0);
   ctx.clearRect(0, 0, w * dpr, h * dpr);
   sceneTransform(ctx, cam, dpr);
@@ -150,7 +211,14 @@ export function paintFigure(ctx: CanvasRenderingContext2D, scene: Scene, cam: Ca
       let j = i;
       for (; j < els.length; j++) {
         const m = els[j];
-        if (m.type !== 'path' || (m.role !== 'psmark' && m.role !== 'texmark') || !m.fill || m.stroke || m.fill.gray !== gray) break;
+        if (
+          m.type !== 'path' ||
+          (m.role !== 'psmark' && m.role !== 'texmark') ||
+          !m.fill ||
+          m.stroke ||
+          m.fill.gray !== gray
+        )
+          break;
         traceScenePath(m, ctx);
         ctx.closePath();
       }

@@ -23,7 +23,12 @@ export interface OverlayColors {
   comb: string;
 }
 
-export const OVERLAY_COLORS: OverlayColors = { accent: '#2563eb', accentSoft: 'rgba(37,99,235,0.35)', control: 'rgba(37,99,235,0.45)', comb: 'rgba(220,80,40,0.55)' };
+export const OVERLAY_COLORS: OverlayColors = {
+  accent: '#2563eb',
+  accentSoft: 'rgba(37,99,235,0.35)',
+  control: 'rgba(37,99,235,0.45)',
+  comb: 'rgba(220,80,40,0.55)',
+};
 
 const pathsByItem = new WeakMap<Scene, Map<number, ScenePath[]>>();
 
@@ -47,7 +52,14 @@ export function itemPaths(scene: Scene): Map<number, ScenePath[]> {
  * of the viewport's perimeter-ish size), only the points near the selected ones get handles and
  * control lines: a test on point numbers, or null when every point is shown.
  */
-function denseWindow(figure: Figure, i: number, handles: readonly { item: number; h: number }[], w: number, h: number, _zoom: number): ((h: number) => boolean) | null {
+function denseWindow(
+  figure: Figure,
+  i: number,
+  handles: readonly { item: number; h: number }[],
+  w: number,
+  h: number,
+  _zoom: number,
+): ((h: number) => boolean) | null {
   const it = figure.items[i];
   if (!it || !('points' in it)) return null;
   const n = it.points.length / 2;
@@ -57,17 +69,27 @@ function denseWindow(figure: Figure, i: number, handles: readonly { item: number
 }
 
 /** The selected handles of item `i` and their neighbours (three each side), with positions. */
-function nearHandles(figure: Figure, i: number, handles: readonly { item: number; h: number }[]): { hs: number[]; xy: number[] } {
+function nearHandles(
+  figure: Figure,
+  i: number,
+  handles: readonly { item: number; h: number }[],
+): { hs: number[]; xy: number[] } {
   const it = figure.items[i];
   const [ox, oy] = itemOffset(figure, it);
   const n = 'points' in it ? it.points.length / 2 : 0;
   const want = new Set<number>();
   for (const s of handles) {
     if (s.item !== i) continue;
-    if (s.h < 0) { want.add(s.h); continue; }
+    if (s.h < 0) {
+      want.add(s.h);
+      continue;
+    }
     for (let k = Math.max(0, s.h - 3); k <= Math.min(n - 1, s.h + 3); k++) want.add(k);
   }
-  if (it.type === 'spline' && it.kind === 'directed' && it.guides) { want.add(GUIDE0); want.add(GUIDE1); }
+  if (it.type === 'spline' && it.kind === 'directed' && it.guides) {
+    want.add(GUIDE0);
+    want.add(GUIDE1);
+  }
   const hs = [...want];
   const xy: number[] = [];
   for (const hn of hs) {
@@ -79,27 +101,52 @@ function nearHandles(figure: Figure, i: number, handles: readonly { item: number
 
 /** Control polygon of a path's Bezier segments: a -> z, w -> b for each (segment s joins points s, s+1). */
 function traceControl(p: ScenePath, ctx: CanvasRenderingContext2D, near: ((h: number) => boolean) | null): void {
-  const v = p.verbs, c = p.coords;
-  let k = 0, x = 0, y = 0, seg = 0;
+  const v = p.verbs,
+    c = p.coords;
+  let k = 0,
+    x = 0,
+    y = 0,
+    seg = 0;
   for (let i = 0; i < v.length; i++) {
     switch (v[i]) {
-      case Verb.Move: case Verb.Line: x = c[k]; y = c[k + 1]; k += 2; break;
+      case Verb.Move:
+      case Verb.Line:
+        x = c[k];
+        y = c[k + 1];
+        k += 2;
+        break;
       case Verb.Curve:
         if (!near || near(seg) || near(seg + 1)) {
-          ctx.moveTo(x, y); ctx.lineTo(c[k], c[k + 1]);
-          ctx.moveTo(c[k + 2], c[k + 3]); ctx.lineTo(c[k + 4], c[k + 5]);
+          ctx.moveTo(x, y);
+          ctx.lineTo(c[k], c[k + 1]);
+          ctx.moveTo(c[k + 2], c[k + 3]);
+          ctx.lineTo(c[k + 4], c[k + 5]);
         }
         seg++;
-        x = c[k + 4]; y = c[k + 5]; k += 6;
+        x = c[k + 4];
+        y = c[k + 5];
+        k += 6;
         break;
-      case Verb.Arc: case Verb.ArcN: k += 5; break;
+      case Verb.Arc:
+      case Verb.ArcN:
+        k += 5;
+        break;
     }
   }
 }
 
 export function paintOverlay(
-  ctx: CanvasRenderingContext2D, figure: Figure, scene: Scene, ui: UiState, tool: ToolOverlay | null,
-  w: number, h: number, dpr: number, col: OverlayColors, em = 0.35, dragging = false,
+  ctx: CanvasRenderingContext2D,
+  figure: Figure,
+  scene: Scene,
+  ui: UiState,
+  tool: ToolOverlay | null,
+  w: number,
+  h: number,
+  dpr: number,
+  col: OverlayColors,
+  em = 0.35,
+  dragging = false,
 ): void {
   const cam: Camera = ui.camera;
   ctx.setTransform(1, 0, 0, 1, 0, 0);
@@ -127,7 +174,7 @@ export function paintOverlay(
       ctx.lineWidth = 3 * px;
       ctx.stroke();
     }
-    if (ui.showControlPolygon && it && (it.type === 'spline')) {
+    if (ui.showControlPolygon && it && it.type === 'spline') {
       ctx.beginPath();
       for (const p of paths) if (p.role === 'curve') traceControl(p, ctx, near);
       ctx.strokeStyle = col.control;
@@ -137,8 +184,17 @@ export function paintOverlay(
     if (ui.showComb && it && it.type === 'spline') {
       ctx.beginPath();
       const [ox, oy] = itemOffset(figure, it);
-      const teeth = combTeeth(splinePath(it), Math.max(1, Math.min(8, Math.floor(8000 / it.points.length))), 40 * px, ox, oy);
-      for (let k = 0; k < teeth.length; k += 4) { ctx.moveTo(teeth[k], teeth[k + 1]); ctx.lineTo(teeth[k + 2], teeth[k + 3]); }
+      const teeth = combTeeth(
+        splinePath(it),
+        Math.max(1, Math.min(8, Math.floor(8000 / it.points.length))),
+        40 * px,
+        ox,
+        oy,
+      );
+      for (let k = 0; k < teeth.length; k += 4) {
+        ctx.moveTo(teeth[k], teeth[k + 1]);
+        ctx.lineTo(teeth[k + 2], teeth[k + 3]);
+      }
       ctx.strokeStyle = col.comb;
       ctx.lineWidth = px;
       ctx.stroke();
@@ -146,10 +202,14 @@ export function paintOverlay(
     // A directed spline's guides: dashed lines from the end points out to a_0 and a_{n+1}.
     if (it && it.type === 'spline' && it.kind === 'directed' && it.guides) {
       const [ox, oy] = itemOffset(figure, it);
-      const p = it.points, n = p.length / 2, g = it.guides;
+      const p = it.points,
+        n = p.length / 2,
+        g = it.guides;
       ctx.beginPath();
-      ctx.moveTo(p[0] - ox, p[1] - oy); ctx.lineTo(g[0] - ox, g[1] - oy);
-      ctx.moveTo(p[2 * n - 2] - ox, p[2 * n - 1] - oy); ctx.lineTo(g[2] - ox, g[3] - oy);
+      ctx.moveTo(p[0] - ox, p[1] - oy);
+      ctx.lineTo(g[0] - ox, g[1] - oy);
+      ctx.moveTo(p[2 * n - 2] - ox, p[2 * n - 1] - oy);
+      ctx.lineTo(g[2] - ox, g[3] - oy);
       ctx.setLineDash([4 * px, 3 * px]);
       ctx.strokeStyle = col.accent;
       ctx.lineWidth = px;
@@ -170,9 +230,14 @@ export function paintOverlay(
   }
 
   // Handles of the selected items (culled to the viewport, one path for all).
-  const x0 = cam.x - 10 * px, x1 = cam.x + (w + 10) * px, y1 = cam.y + 10 * px, y0 = cam.y - (h + 10) * px;
+  const x0 = cam.x - 10 * px,
+    x1 = cam.x + (w + 10) * px,
+    y1 = cam.y + 10 * px,
+    y0 = cam.y - (h + 10) * px;
   const selected = new Set(sel.handles.map((hh) => `${hh.item}:${hh.h}`));
-  const plain = new Path2D(), chosen = new Path2D(), guides = new Path2D();
+  const plain = new Path2D(),
+    chosen = new Path2D(),
+    guides = new Path2D();
   for (const i of items) {
     const it = figure.items[i];
     if (!it) continue;
@@ -181,12 +246,17 @@ export function paintOverlay(
     const { hs, xy } = near ? nearHandles(figure, i, sel.handles) : handleCoords(figure, it);
     const r = 3.5 * px;
     for (let k = 0; k < hs.length; k++) {
-      const x = xy[2 * k], y = xy[2 * k + 1];
+      const x = xy[2 * k],
+        y = xy[2 * k + 1];
       if (x < x0 || x > x1 || y < y0 || y > y1) continue;
       const hnum = hs[k];
       if (hnum === GUIDE0 || hnum === GUIDE1) {
         const d = 5 * px;
-        guides.moveTo(x, y + d); guides.lineTo(x + d, y); guides.lineTo(x, y - d); guides.lineTo(x - d, y); guides.closePath();
+        guides.moveTo(x, y + d);
+        guides.lineTo(x + d, y);
+        guides.lineTo(x, y - d);
+        guides.lineTo(x - d, y);
+        guides.closePath();
         if (selected.has(`${i}:${hnum}`)) chosen.rect(x - r, y - r, 2 * r, 2 * r);
         continue;
       }
@@ -196,10 +266,13 @@ export function paintOverlay(
   ctx.lineWidth = 1.25 * px;
   ctx.fillStyle = '#fff';
   ctx.strokeStyle = col.accent;
-  ctx.fill(plain); ctx.stroke(plain);
-  ctx.fill(guides); ctx.stroke(guides);
+  ctx.fill(plain);
+  ctx.stroke(plain);
+  ctx.fill(guides);
+  ctx.stroke(guides);
   ctx.fillStyle = col.accent;
-  ctx.fill(chosen); ctx.stroke(chosen);
+  ctx.fill(chosen);
+  ctx.stroke(chosen);
 
   // The hovered handle, of any item.
   if (ui.hover) {
@@ -228,13 +301,19 @@ export function paintOverlay(
   }
 }
 
-function paintDraft(ctx: CanvasRenderingContext2D, d: NonNullable<ToolOverlay['draft']>, px: number, col: OverlayColors): void {
+function paintDraft(
+  ctx: CanvasRenderingContext2D,
+  d: NonNullable<ToolOverlay['draft']>,
+  px: number,
+  col: OverlayColors,
+): void {
   const pts = d.cursor ? [...d.points, d.cursor[0], d.cursor[1]] : d.points;
   ctx.beginPath();
   if (d.type === 'spline' && pts.length >= 6) {
     tracePath(draftPath(pts, d.closed), ctx);
   } else if (d.type !== 'marks') {
-    for (let k = 0; k + 1 < pts.length; k += 2) (k ? ctx.lineTo(pts[k], pts[k + 1]) : ctx.moveTo(pts[k], pts[k + 1]));
+    ctx.moveTo(pts[0], pts[1]);
+    for (let k = 2; k + 1 < pts.length; k += 2) ctx.lineTo(pts[k], pts[k + 1]);
     if (d.closed) ctx.closePath();
   }
   ctx.strokeStyle = '#000';
@@ -251,8 +330,10 @@ function paintDraft(ctx: CanvasRenderingContext2D, d: NonNullable<ToolOverlay['d
     ctx.setLineDash([]);
   }
   const p = new Path2D();
-  for (let k = 0; k + 1 < d.points.length; k += 2) p.rect(d.points[k] - 3 * px, d.points[k + 1] - 3 * px, 6 * px, 6 * px);
+  for (let k = 0; k + 1 < d.points.length; k += 2)
+    p.rect(d.points[k] - 3 * px, d.points[k + 1] - 3 * px, 6 * px, 6 * px);
   ctx.fillStyle = '#fff';
   ctx.strokeStyle = col.accent;
-  ctx.fill(p); ctx.stroke(p);
+  ctx.fill(p);
+  ctx.stroke(p);
 }

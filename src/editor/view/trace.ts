@@ -22,23 +22,47 @@ const RAD = Math.PI / 180;
  * arc with increasing angles, `arcn` with decreasing ones.
  */
 export function traceScenePath(p: ScenePath, ctx: PathSink, pixel = 0): void {
-  const v = p.verbs, c = p.coords;
+  const v = p.verbs,
+    c = p.coords;
   let k = 0;
   // Level of detail: a cubic whose control points all lie within a device pixel of its start
   // is drawn as a line, and lines shorter than half a pixel are merged into the next one
   // (the drawing moves by less than a pixel; a 10,000-point curve costs what its pixels cost).
   const lod = pixel > 0;
-  let lx = 0, ly = 0, px = 0, py = 0, pending = false;
-  const flush = () => { if (pending) { ctx.lineTo(px, py); lx = px; ly = py; pending = false; } };
+  let lx = 0,
+    ly = 0,
+    px = 0,
+    py = 0,
+    pending = false;
+  const flush = () => {
+    if (pending) {
+      ctx.lineTo(px, py);
+      lx = px;
+      ly = py;
+      pending = false;
+    }
+  };
   const lineish = (x: number, y: number) => {
-    if (Math.abs(x - lx) < pixel * 0.5 && Math.abs(y - ly) < pixel * 0.5) { px = x; py = y; pending = true; return; }
+    if (Math.abs(x - lx) < pixel * 0.5 && Math.abs(y - ly) < pixel * 0.5) {
+      px = x;
+      py = y;
+      pending = true;
+      return;
+    }
     pending = false;
     ctx.lineTo(x, y);
-    lx = x; ly = y;
+    lx = x;
+    ly = y;
   };
   for (let i = 0; i < v.length; i++) {
     switch (v[i]) {
-      case Verb.Move: flush(); ctx.moveTo(c[k], c[k + 1]); lx = c[k]; ly = c[k + 1]; k += 2; break;
+      case Verb.Move:
+        flush();
+        ctx.moveTo(c[k], c[k + 1]);
+        lx = c[k];
+        ly = c[k + 1];
+        k += 2;
+        break;
       case Verb.Line:
         if (lod) lineish(c[k], c[k + 1]);
         else ctx.lineTo(c[k], c[k + 1]);
@@ -46,18 +70,35 @@ export function traceScenePath(p: ScenePath, ctx: PathSink, pixel = 0): void {
         break;
       case Verb.Curve: {
         if (lod) {
-          const sx = pending ? px : lx, sy = pending ? py : ly;
-          const m = Math.max(Math.abs(c[k] - sx), Math.abs(c[k + 1] - sy), Math.abs(c[k + 2] - sx), Math.abs(c[k + 3] - sy), Math.abs(c[k + 4] - sx), Math.abs(c[k + 5] - sy));
-          if (m < pixel) { lineish(c[k + 4], c[k + 5]); k += 6; break; }
+          const sx = pending ? px : lx,
+            sy = pending ? py : ly;
+          const m = Math.max(
+            Math.abs(c[k] - sx),
+            Math.abs(c[k + 1] - sy),
+            Math.abs(c[k + 2] - sx),
+            Math.abs(c[k + 3] - sy),
+            Math.abs(c[k + 4] - sx),
+            Math.abs(c[k + 5] - sy),
+          );
+          if (m < pixel) {
+            lineish(c[k + 4], c[k + 5]);
+            k += 6;
+            break;
+          }
           flush();
-          lx = c[k + 4]; ly = c[k + 5];
+          lx = c[k + 4];
+          ly = c[k + 5];
         }
         ctx.bezierCurveTo(c[k], c[k + 1], c[k + 2], c[k + 3], c[k + 4], c[k + 5]);
         k += 6;
         break;
       }
-      case Verb.Close: flush(); ctx.closePath(); break;
-      case Verb.Arc: case Verb.ArcN: {
+      case Verb.Close:
+        flush();
+        ctx.closePath();
+        break;
+      case Verb.Arc:
+      case Verb.ArcN: {
         const ccw = v[i] === Verb.ArcN;
         const a1 = c[k + 3];
         let a2 = c[k + 4];
@@ -66,7 +107,8 @@ export function traceScenePath(p: ScenePath, ctx: PathSink, pixel = 0): void {
         // On the flipped canvas a positive sweep is drawn with anticlockwise = false.
         flush();
         ctx.arc(c[k], c[k + 1], c[k + 2], a1 * RAD, a2 * RAD, ccw);
-        lx = c[k] + c[k + 2] * Math.cos(a2 * RAD); ly = c[k + 1] + c[k + 2] * Math.sin(a2 * RAD);
+        lx = c[k] + c[k + 2] * Math.cos(a2 * RAD);
+        ly = c[k + 1] + c[k + 2] * Math.sin(a2 * RAD);
         k += 5;
         break;
       }

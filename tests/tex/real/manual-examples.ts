@@ -39,7 +39,8 @@ export const WORKED = {
 export const MANUAL_EXAMPLES: TexExample[] = [
   {
     name: 'closed splines',
-    w: 6 * CM, h: 2 * CM,
+    w: 6 * CM,
+    h: 2 * CM,
     tex: `{\\PSunit=1truecm \\PSpicture{6\\PSunit}{2\\PSunit}
 \\putPSmarks
 \\llcoords{-1 -1}
@@ -61,7 +62,8 @@ export const MANUAL_EXAMPLES: TexExample[] = [
   },
   {
     name: 'sine',
-    w: 7.2 * CM, h: 2.4 * CM,
+    w: 7.2 * CM,
+    h: 2.4 * CM,
     tex: `{\\PSunit=1truecm
 \\PSpicture{7.2\\PSunit}{2.4\\PSunit}
 \\llcoords{0 -1.2}
@@ -77,7 +79,8 @@ ${sine.join('\n')}}
   },
   {
     name: 'cosine, natural and directed',
-    w: 7.2 * CM, h: 2.4 * CM,
+    w: 7.2 * CM,
+    h: 2.4 * CM,
     tex: `{\\PSunit=1truecm
 \\PSpicture{7.2\\PSunit}{2.4\\PSunit}
 \\llcoords{0 -1.2}
@@ -93,7 +96,8 @@ ${cosine.slice(-1).join('\n')}
   },
   {
     name: 'square',
-    w: 4.5 * 5 * 72 / 25.4, h: 4 * 5 * 72 / 25.4,
+    w: (4.5 * 5 * 72) / 25.4,
+    h: (4 * 5 * 72) / 25.4,
     tex: `{\\PSunit=5mm
 \\PSpicture{4.5\\PSunit}{4\\PSunit}
    \\setPSlinewidth{2mm}
@@ -103,7 +107,8 @@ ${cosine.slice(-1).join('\n')}
   },
   {
     name: 'dirty trick',
-    w: 10 * CM / 2, h: 5 * CM / 2,
+    w: (10 * CM) / 2,
+    h: (5 * CM) / 2,
     tex: `{\\PSunit=0.5cm \\PSpicture{10\\PSunit}{5\\PSunit}
 \\PS{newpath 3.0 2.0 moveto
 3.47609 2.988 3.16669 4.95839 4.0 5.0 curveto
@@ -115,7 +120,8 @@ ${WORKED.tex}
   },
   {
     name: 'white cover, lines and arcs',
-    w: 8 * 8 * 72 / 72.27, h: 3 * 8 * 72 / 72.27,
+    w: (8 * 8 * 72) / 72.27,
+    h: (3 * 8 * 72) / 72.27,
     tex: `{\\PSunit=8pt \\PSpicture{8\\PSunit}{3\\PSunit}\\llcoords{0 -1.5}
 \\PSline{1 0 0 1 0 0 1 1}\\PSarc{-60 60}{2 0 1}\\PSarc{0 360}{3.5 0 0.5}
 \\setPSlinewidth{2pt}\\PSline{4.5 -1 7.5 1}

@@ -18,7 +18,7 @@ import { EXAMPLES } from '../../export/examples.js';
 import { randomFigure } from '../../export/random-figures.js';
 import { compareRasters, renderSvg, type Comparison } from './pixels.js';
 import { figureSizeBp, mulberry32, plainPage } from './special.js';
-import { dvips, ghostscript, pdftoppm, runTex, toolsAvailable, workDir, type Gray } from './tex-run.js';
+import { dvips, ghostscript, runTex, toolsAvailable, workDir, type Gray } from './tex-run.js';
 
 const CHROMIUM = process.env.CHROMIUM_PATH ?? '/usr/bin/chromium';
 const HAVE = toolsAvailable(['tex', 'dvips', 'gs', 'pdflatex', 'pdftoppm', CHROMIUM]);
@@ -27,7 +27,9 @@ const dirs: Array<() => void> = [];
 let browser: Browser | undefined;
 
 const noLabels = (f: Figure): Figure => ({ ...f, items: f.items.filter((it) => it.type !== 'label') });
-const named: [string, Figure][] = Object.entries(EXAMPLES).filter(([n]) => n !== 'subpaths').map(([n, f]) => [n, noLabels(f)]);
+const named: [string, Figure][] = Object.entries(EXAMPLES)
+  .filter(([n]) => n !== 'subpaths')
+  .map(([n, f]) => [n, noLabels(f)]);
 const rnd = mulberry32(300);
 for (let i = 0; named.length < 20 && i < 40; i++) {
   const f = noLabels(randomFigure(rnd));
@@ -51,10 +53,17 @@ async function tikzRasters(figs: Figure[]): Promise<Gray[]> {
     const { w, h } = figureSizeBp(f);
     return `\\pdfpagewidth=${w.toFixed(4)}bp \\pdfpageheight=${h.toFixed(4)}bp\n\\noindent ${toTikZ(resolve(f))}\\newpage`;
   });
-  const src = ['\\documentclass{article}', '\\usepackage{tikz}', '\\pagestyle{empty}',
+  const src = [
+    '\\documentclass{article}',
+    '\\usepackage{tikz}',
+    '\\pagestyle{empty}',
     '\\hoffset=-1in \\voffset=-1in \\oddsidemargin=0pt \\evensidemargin=0pt \\topmargin=0pt \\headheight=0pt \\headsep=0pt',
     '\\textwidth=2000bp \\textheight=2000bp \\parindent=0pt \\parskip=0pt \\topskip=0pt',
-    '\\begin{document}', ...pages, '\\end{document}', ''].join('\n');
+    '\\begin{document}',
+    ...pages,
+    '\\end{document}',
+    '',
+  ].join('\n');
   const r = await runTex('pdflatex', dir, 'tikz', src);
   if (!r.ok) throw new Error(`pdflatex failed on the TikZ:\n${r.errors}`);
   const out: Gray[] = [];
@@ -66,7 +75,11 @@ async function tikzRasters(figs: Figure[]): Promise<Gray[]> {
 
 async function pdftoppmPage(dir: string, page: number): Promise<Gray> {
   const { execFileSync } = await import('node:child_process');
-  execFileSync('pdftoppm', ['-gray', '-r', String(DPI), '-f', String(page), '-l', String(page), '-singlefile', 'tikz.pdf', 'page'], { cwd: dir });
+  execFileSync(
+    'pdftoppm',
+    ['-gray', '-r', String(DPI), '-f', String(page), '-l', String(page), '-singlefile', 'tikz.pdf', 'page'],
+    { cwd: dir },
+  );
   const { readFileSync } = await import('node:fs');
   const { readPgm } = await import('./tex-run.js');
   return readPgm(readFileSync(join(dir, 'page.pgm')));
@@ -83,7 +96,8 @@ function expectClose(what: string, c: Comparison): void {
   // but for stray antialiasing pixels: at most 0.5% need the diagonal (sqrt 2), at most 0.01%
   // (one pixel in 10,000: pdftoppm and Chromium round stroke edges their own way) are up to
   // 2.5 px off. Measured worst: 0.24% beyond 1 px, one pixel at 2.24 px in a TikZ rendering.
-  if (c.darkA < 50 || c.darkB < 50 || c.maxDist > 2.5 || c.beyond1 > 5e-3 || c.beyond2 > 1e-4) failures.push(`${line} ${JSON.stringify(c.worst)}`);
+  if (c.darkA < 50 || c.darkB < 50 || c.maxDist > 2.5 || c.beyond1 > 5e-3 || c.beyond2 > 1e-4)
+    failures.push(`${line} ${JSON.stringify(c.worst)}`);
   compared++;
 }
 
@@ -100,15 +114,18 @@ describe.skipIf(!HAVE)('pixels: TeX + dvips + Ghostscript against SVG, EPS and T
   it('every figure matches within a pixel', async () => {
     const tikz = tikzRasters(named.map(([, f]) => f));
     // TeX and EPS rasters, two figures at a time
-    const tex: Gray[] = [], eps: Gray[] = [];
+    const tex: Gray[] = [],
+      eps: Gray[] = [];
     for (let i = 0; i < named.length; i += 2) {
-      await Promise.all(named.slice(i, i + 2).map(async ([, f], j) => {
-        const { dir, remove } = workDir();
-        dirs.push(remove);
-        tex[i + j] = await texRaster(dir, f);
-        writeFileSync(join(dir, 'fig.eps'), toEPS(resolve(f)));
-        eps[i + j] = await ghostscript(dir, 'fig.eps', DPI, true);
-      }));
+      await Promise.all(
+        named.slice(i, i + 2).map(async ([, f], j) => {
+          const { dir, remove } = workDir();
+          dirs.push(remove);
+          tex[i + j] = await texRaster(dir, f);
+          writeFileSync(join(dir, 'fig.eps'), toEPS(resolve(f)));
+          eps[i + j] = await ghostscript(dir, 'fig.eps', DPI, true);
+        }),
+      );
     }
     const tk = await tikz;
     for (let i = 0; i < named.length; i++) {

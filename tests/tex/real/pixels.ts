@@ -30,7 +30,8 @@ export interface Comparison {
  * row y of b is row y - shiftB of a.
  */
 export function compareRasters(a: Gray, b: Gray, shiftB = 0, cap = 6): Comparison {
-  const w = Math.max(a.width, b.width), h = Math.max(a.height, b.height);
+  const w = Math.max(a.width, b.width),
+    h = Math.max(a.height, b.height);
   const mask = (g: Gray, shift: number) => {
     const m = new Uint8Array(w * h);
     for (let y = 0; y < g.height; y++) {
@@ -40,7 +41,8 @@ export function compareRasters(a: Gray, b: Gray, shiftB = 0, cap = 6): Compariso
     }
     return m;
   };
-  const ma = mask(a, 0), mb = mask(b, shiftB);
+  const ma = mask(a, 0),
+    mb = mask(b, shiftB);
   const offsets: [number, number, number][] = [];
   for (let dy = -cap; dy <= cap; dy++) {
     for (let dx = -cap; dx <= cap; dx++) {
@@ -49,7 +51,9 @@ export function compareRasters(a: Gray, b: Gray, shiftB = 0, cap = 6): Compariso
     }
   }
   offsets.sort((p, q) => p[2] - q[2]);
-  let maxDist = 0, far = 0, far2 = 0, darkA = 0, darkB = 0;
+  let maxDist = 0,
+    far = 0,
+    far2 = 0;
   const worst: [number, number, number, string][] = [];
   const oneWay = (from: Uint8Array, to: Uint8Array, which: string) => {
     let n = 0;
@@ -59,8 +63,12 @@ export function compareRasters(a: Gray, b: Gray, shiftB = 0, cap = 6): Compariso
         n++;
         let best = cap;
         for (const [dx, dy, d] of offsets) {
-          const xx = x + dx, yy = y + dy;
-          if (xx >= 0 && yy >= 0 && xx < w && yy < h && to[yy * w + xx]) { best = d; break; }
+          const xx = x + dx,
+            yy = y + dy;
+          if (xx >= 0 && yy >= 0 && xx < w && yy < h && to[yy * w + xx]) {
+            best = d;
+            break;
+          }
         }
         if (best > 1) far++;
         if (best > 2) {
@@ -72,8 +80,8 @@ export function compareRasters(a: Gray, b: Gray, shiftB = 0, cap = 6): Compariso
     }
     return n;
   };
-  darkA = oneWay(ma, mb, 'a');
-  darkB = oneWay(mb, ma, 'b');
+  const darkA = oneWay(ma, mb, 'a');
+  const darkB = oneWay(mb, ma, 'b');
   const n = Math.max(1, darkA + darkB);
   return { darkA, darkB, maxDist, beyond1: far / n, beyond2: far2 / n, worst };
 }
@@ -82,28 +90,42 @@ export function compareRasters(a: Gray, b: Gray, shiftB = 0, cap = 6): Compariso
  * An SVG drawn by Chromium into a `width` x `height` canvas at `pxPerPt` pixels per pt, at its
  * top-left corner, as a gray raster.
  */
-export async function renderSvg(browser: Browser, svg: string, wPt: number, hPt: number, width: number, height: number, pxPerPt: number): Promise<Gray> {
+export async function renderSvg(
+  browser: Browser,
+  svg: string,
+  wPt: number,
+  hPt: number,
+  width: number,
+  height: number,
+  pxPerPt: number,
+): Promise<Gray> {
   const page = await browser.newPage();
   try {
     await page.setContent('<!doctype html><body style="margin:0"></body>');
-    const b64 = await page.evaluate(async ({ svg, wPt, hPt, width, height, pxPerPt }) => {
-      const img = new Image();
-      img.src = 'data:image/svg+xml;base64,' + btoa(unescape(encodeURIComponent(svg)));
-      await img.decode();
-      const c = document.createElement('canvas');
-      c.width = width; c.height = height;
-      const ctx = c.getContext('2d')!;
-      ctx.fillStyle = '#fff';
-      ctx.fillRect(0, 0, width, height);
-      const dw = wPt * pxPerPt, dh = hPt * pxPerPt;
-      ctx.drawImage(img, 0, 0, dw, dh);
-      const d = ctx.getImageData(0, 0, width, height).data;
-      const g = new Uint8Array(width * height);
-      for (let i = 0; i < g.length; i++) g[i] = Math.round(0.299 * d[4 * i] + 0.587 * d[4 * i + 1] + 0.114 * d[4 * i + 2]);
-      let s = '';
-      for (let i = 0; i < g.length; i += 0x8000) s += String.fromCharCode(...g.subarray(i, i + 0x8000));
-      return btoa(s);
-    }, { svg, wPt, hPt, width, height, pxPerPt });
+    const b64 = await page.evaluate(
+      async ({ svg, wPt, hPt, width, height, pxPerPt }) => {
+        const img = new Image();
+        img.src = 'data:image/svg+xml;base64,' + btoa(unescape(encodeURIComponent(svg)));
+        await img.decode();
+        const c = document.createElement('canvas');
+        c.width = width;
+        c.height = height;
+        const ctx = c.getContext('2d')!;
+        ctx.fillStyle = '#fff';
+        ctx.fillRect(0, 0, width, height);
+        const dw = wPt * pxPerPt,
+          dh = hPt * pxPerPt;
+        ctx.drawImage(img, 0, 0, dw, dh);
+        const d = ctx.getImageData(0, 0, width, height).data;
+        const g = new Uint8Array(width * height);
+        for (let i = 0; i < g.length; i++)
+          g[i] = Math.round(0.299 * d[4 * i] + 0.587 * d[4 * i + 1] + 0.114 * d[4 * i + 2]);
+        let s = '';
+        for (let i = 0; i < g.length; i += 0x8000) s += String.fromCharCode(...g.subarray(i, i + 0x8000));
+        return btoa(s);
+      },
+      { svg, wPt, hPt, width, height, pxPerPt },
+    );
     return { width, height, data: new Uint8Array(Buffer.from(b64, 'base64')) };
   } finally {
     await page.close();

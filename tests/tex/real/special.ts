@@ -31,7 +31,10 @@ export function curves(code: string): PsCurve[] {
   let start: [number, number] | null = null;
   for (const tok of code.split(/\s+/)) {
     if (tok === '') continue;
-    if (/^[-+]?(\d+\.?\d*|\.\d+)$/.test(tok)) { stack.push(Number(tok)); continue; }
+    if (/^[-+]?(\d+\.?\d*|\.\d+)$/.test(tok)) {
+      stack.push(Number(tok));
+      continue;
+    }
     if ((tok === 'moveto' || tok === 'lineto') && stack.length >= 2) {
       start = [stack[stack.length - 2], stack[stack.length - 1]];
       cur = null;

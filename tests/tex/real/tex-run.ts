@@ -50,7 +50,11 @@ export function logErrors(log: string): string {
 function run(cmd: string, args: string[], cwd: string, timeoutMs = 120_000): Promise<{ code: number; out: string }> {
   return new Promise((res) => {
     execFile(cmd, args, { cwd, timeout: timeoutMs, maxBuffer: 64 << 20, encoding: 'utf8' }, (err, stdout, stderr) => {
-      const code = err ? (typeof (err as { code?: unknown }).code === 'number' ? (err as { code: number }).code : 1) : 0;
+      const code = err
+        ? typeof (err as { code?: unknown }).code === 'number'
+          ? (err as { code: number }).code
+          : 1
+        : 0;
       res({ code, out: String(stdout) + String(stderr) });
     });
   });
@@ -65,7 +69,12 @@ export interface TexResult {
 }
 
 /** Runs `engine` on `name.tex` in `dir` (non-stop, so errors are in the log, not a prompt). */
-export async function runTex(engine: Engine | 'pdflatex', dir: string, name: string, source: string): Promise<TexResult> {
+export async function runTex(
+  engine: Engine | 'pdflatex',
+  dir: string,
+  name: string,
+  source: string,
+): Promise<TexResult> {
   writeFileSync(join(dir, `${name}.tex`), source);
   const r = await run(engine, ['-interaction=nonstopmode', '-halt-on-error', `${name}.tex`], dir);
   const logFile = join(dir, `${name}.log`);
@@ -75,7 +84,12 @@ export async function runTex(engine: Engine | 'pdflatex', dir: string, name: str
 }
 
 /** Runs TeX without stopping at errors (for the tests of the package's error messages). */
-export async function runTexCollectingErrors(engine: Engine, dir: string, name: string, source: string): Promise<TexResult> {
+export async function runTexCollectingErrors(
+  engine: Engine,
+  dir: string,
+  name: string,
+  source: string,
+): Promise<TexResult> {
   writeFileSync(join(dir, `${name}.tex`), source);
   const r = await run(engine, ['-interaction=nonstopmode', `${name}.tex`], dir);
   const logFile = join(dir, `${name}.log`);
@@ -104,7 +118,10 @@ export function readPgm(buf: Buffer): Gray {
   const token = (): string => {
     for (;;) {
       while (off < buf.length && /\s/.test(String.fromCharCode(buf[off]))) off++;
-      if (buf[off] === 35 /* # */) { while (buf[off] !== 10) off++; continue; }
+      if (buf[off] === 35 /* # */) {
+        while (buf[off] !== 10) off++;
+        continue;
+      }
       break;
     }
     const start = off;
@@ -112,7 +129,9 @@ export function readPgm(buf: Buffer): Gray {
     return buf.toString('latin1', start, off);
   };
   if (token() !== 'P5') throw new Error('readPgm: not a binary PGM');
-  const width = Number(token()), height = Number(token()), max = Number(token());
+  const width = Number(token()),
+    height = Number(token()),
+    max = Number(token());
   if (max !== 255) throw new Error(`readPgm: maxval ${max}`);
   off++;
   return { width, height, data: new Uint8Array(buf.subarray(off, off + width * height)) };
@@ -121,8 +140,19 @@ export function readPgm(buf: Buffer): Gray {
 /** Renders PostScript/EPS with Ghostscript at `dpi` to a gray raster of the page (or EPS box). */
 export async function ghostscript(dir: string, file: string, dpi: number, eps = false): Promise<Gray> {
   const out = `${file}.pgm`;
-  const args = ['-q', '-dSAFER', '-dBATCH', '-dNOPAUSE', '-sDEVICE=pgmraw', `-r${dpi}`,
-    '-dTextAlphaBits=4', '-dGraphicsAlphaBits=4', ...(eps ? ['-dEPSCrop'] : []), `-sOutputFile=${out}`, file];
+  const args = [
+    '-q',
+    '-dSAFER',
+    '-dBATCH',
+    '-dNOPAUSE',
+    '-sDEVICE=pgmraw',
+    `-r${dpi}`,
+    '-dTextAlphaBits=4',
+    '-dGraphicsAlphaBits=4',
+    ...(eps ? ['-dEPSCrop'] : []),
+    `-sOutputFile=${out}`,
+    file,
+  ];
   const r = await run('gs', args, dir);
   if (r.code !== 0) throw new Error(`gs failed on ${file}: ${r.out}`);
   return readPgm(readFileSync(join(dir, out)));

@@ -11,7 +11,17 @@ import { spline } from '../../../src/spline/index.js';
 import { write } from '../../../src/tex/index.js';
 import { EXAMPLES, style } from '../../export/examples.js';
 import { randomFigure } from '../../export/random-figures.js';
-import { curveData, curves, figureSizeBp, latexPage, maxDiff, mulberry32, plainPage, specials, texTolerance } from './special.js';
+import {
+  curveData,
+  curves,
+  figureSizeBp,
+  latexPage,
+  maxDiff,
+  mulberry32,
+  plainPage,
+  specials,
+  texTolerance,
+} from './special.js';
 import { dvips, runTex, toolsAvailable, workDir, type Engine } from './tex-run.js';
 
 const HAVE = toolsAvailable(['tex', 'etex', 'latex', 'dvips']);
@@ -29,11 +39,18 @@ export function expectedCurves(f: Figure, maxSplinePoints = 48): Expected[] {
   const out: Expected[] = [];
   f.items.forEach((it, i) => {
     if (it.type === 'spline') {
-      const coords = it.kind === 'directed' && it.guides
-        ? [it.guides[0], it.guides[1], ...it.points, it.guides[2], it.guides[3]] : it.points;
-      const byMacro = it.parameterization === 'uniform' && it.kind !== 'parabolic' && coords.length / 2 <= maxSplinePoints;
+      const coords =
+        it.kind === 'directed' && it.guides
+          ? [it.guides[0], it.guides[1], ...it.points, it.guides[2], it.guides[3]]
+          : it.points;
+      const byMacro =
+        it.parameterization === 'uniform' && it.kind !== 'parabolic' && coords.length / 2 <= maxSplinePoints;
       // precomputed: printed with 5 decimals
-      out.push({ data: spline(coords, { kind: it.kind, parameterization: it.parameterization }).data, tol: byMacro ? texTolerance(coords) : 6e-6, what: `item ${i}: ${byMacro ? '' : 'precomputed '}${it.kind} ${it.parameterization} spline of ${coords.length / 2} points` });
+      out.push({
+        data: spline(coords, { kind: it.kind, parameterization: it.parameterization }).data,
+        tol: byMacro ? texTolerance(coords) : 6e-6,
+        what: `item ${i}: ${byMacro ? '' : 'precomputed '}${it.kind} ${it.parameterization} spline of ${coords.length / 2} points`,
+      });
     } else if (it.type === 'ps') {
       for (const c of curves(it.code)) out.push({ data: curveData(c), tol: 1e-9, what: `item ${i}: \\PS code` });
     }
@@ -45,7 +62,8 @@ export function expectedCurves(f: Figure, maxSplinePoints = 48): Expected[] {
 async function roundTrip(engine: Engine, figs: Figure[], opts: { maxSplinePoints?: number } = {}): Promise<string[]> {
   const { dir, remove } = workDir();
   dirs.push(remove);
-  const w = Math.max(...figs.map((f) => figureSizeBp(f).w)), h = Math.max(...figs.map((f) => figureSizeBp(f).h));
+  const w = Math.max(...figs.map((f) => figureSizeBp(f).w)),
+    h = Math.max(...figs.map((f) => figureSizeBp(f).h));
   const body = figs.map((f) => write(f, opts)).join('\n\\vfill\\eject\n');
   const r = await runTex(engine, dir, 'w', engine === 'latex' ? latexPage(body, w, h) : plainPage(body, w, h));
   if (!r.ok) throw new Error(`${engine} failed on the writer's TeX:\n${r.errors}`);
@@ -54,7 +72,9 @@ async function roundTrip(engine: Engine, figs: Figure[], opts: { maxSplinePoints
 
 function check(figs: Figure[], codes: string[], maxSplinePoints?: number): string {
   expect(codes.length).toBe(figs.length);
-  let worst = 0, macro = 0, pre = 0;
+  let worst = 0,
+    macro = 0,
+    pre = 0;
   figs.forEach((f, k) => {
     const want = expectedCurves(f, maxSplinePoints);
     const got = curves(codes[k]);
@@ -70,7 +90,9 @@ function check(figs: Figure[], codes: string[], maxSplinePoints?: number): strin
   return `worst error / tolerance ${worst.toFixed(3)}; largest error of a spline solved by TeX ${macro.toExponential(2)}, precomputed ${pre.toExponential(2)}`;
 }
 
-const examples = Object.entries(EXAMPLES).filter(([name]) => name !== 'subpaths').map(([, f]) => f);
+const examples = Object.entries(EXAMPLES)
+  .filter(([name]) => name !== 'subpaths')
+  .map(([, f]) => f);
 const rnd = mulberry32(6);
 /** The export tests' random figures, made valid for the writer (angles only on \\rotateRTX). */
 function randomValidFigure(): Figure {
@@ -83,19 +105,33 @@ function randomValidFigure(): Figure {
 const randoms = Array.from({ length: 16 }, randomValidFigure);
 // a long spline: the writer precomputes it (more than 48 points)
 const long: Figure = {
-  version: 1, width: { value: 12, unit: 'PSunit' }, height: { value: 6, unit: 'PSunit' }, unit: { value: 1, unit: 'cm' }, origin: [0, -3],
-  items: [{
-    type: 'spline', kind: 'natural', parameterization: 'uniform', style: style(),
-    points: Array.from({ length: 120 }, (_, i) => [i / 10, 2 * Math.sin(i / 7)]).flat().map((v) => Number(v.toFixed(4))),
-  }],
+  version: 1,
+  width: { value: 12, unit: 'PSunit' },
+  height: { value: 6, unit: 'PSunit' },
+  unit: { value: 1, unit: 'cm' },
+  origin: [0, -3],
+  items: [
+    {
+      type: 'spline',
+      kind: 'natural',
+      parameterization: 'uniform',
+      style: style(),
+      points: Array.from({ length: 120 }, (_, i) => [i / 10, 2 * Math.sin(i / 7)])
+        .flat()
+        .map((v) => Number(v.toFixed(4))),
+    },
+  ],
 };
 
-describe.skipIf(!HAVE)('the writer\'s TeX in real TeX', () => {
-  it.each(['tex', 'latex'] as const)('examples and random figures: every curve is the solver\'s (%s)', async (engine) => {
-    const figs = [...examples, ...randoms, long];
-    const worst = check(figs, await roundTrip(engine, figs));
-    console.log(`${engine}: writer round trip: ${worst}`);
-  });
+describe.skipIf(!HAVE)("the writer's TeX in real TeX", () => {
+  it.each(['tex', 'latex'] as const)(
+    "examples and random figures: every curve is the solver's (%s)",
+    async (engine) => {
+      const figs = [...examples, ...randoms, long];
+      const worst = check(figs, await roundTrip(engine, figs));
+      console.log(`${engine}: writer round trip: ${worst}`);
+    },
+  );
 
   it('a long spline written for the macros (e-TeX) and precomputed draw the same curve', async () => {
     const [macro] = curves((await roundTrip('etex', [long], { maxSplinePoints: 1000 }))[0]);
