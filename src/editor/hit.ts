@@ -3,8 +3,8 @@
  * Paths are flattened once per Scene (cached) so a click on a 10,000-point curve stays cheap.
  */
 import type { Figure } from '../figure/types.js';
-import type { Scene, ScenePath } from '../figure/scene.js';
-import { Verb } from '../figure/scene.js';
+import { forEachSegment } from '../figure/scene.js';
+import type { Scene, SceneArc, ScenePath, SegmentSink } from '../figure/scene.js';
 import { handleCoords } from './items.js';
 import type { HandleRef, Selection } from './state.js';
 
@@ -32,104 +32,93 @@ export type Flat = Float64Array[];
 
 const CURVE_STEPS = 12;
 
-/** Flattens a ScenePath's verbs into polylines. */
-export function flattenPath(p: ScenePath): Flat {
-  const out: Float64Array[] = [];
-  let cur: number[] = [];
-  let sx = 0,
-    sy = 0,
-    x = 0,
-    y = 0,
-    has = false;
-  const flush = () => {
-    if (cur.length >= 4) out.push(Float64Array.from(cur));
-    cur = [];
-  };
-  const c = p.coords;
-  let k = 0;
-  for (let v = 0; v < p.verbs.length; v++) {
-    switch (p.verbs[v]) {
-      case Verb.Move:
-        flush();
-        x = sx = c[k];
-        y = sy = c[k + 1];
-        k += 2;
-        has = true;
-        cur.push(x, y);
-        break;
-      case Verb.Line:
-        if (!has) {
-          cur.push(c[k], c[k + 1]);
-          has = true;
-        }
-        x = c[k];
-        y = c[k + 1];
-        k += 2;
-        cur.push(x, y);
-        break;
-      case Verb.Curve: {
-        const x1 = c[k],
-          y1 = c[k + 1],
-          x2 = c[k + 2],
-          y2 = c[k + 3],
-          x3 = c[k + 4],
-          y3 = c[k + 5];
-        k += 6;
-        if (!has) {
-          cur.push(x, y);
-          has = true;
-        }
-        for (let i = 1; i <= CURVE_STEPS; i++) {
-          const t = i / CURVE_STEPS,
-            u = 1 - t;
-          const a = u * u * u,
-            b = 3 * u * u * t,
-            d = 3 * u * t * t,
-            e = t * t * t;
-          cur.push(a * x + b * x1 + d * x2 + e * x3, a * y + b * y1 + d * y2 + e * y3);
-        }
-        x = x3;
-        y = y3;
-        break;
-      }
-      case Verb.Close:
-        cur.push(sx, sy);
-        x = sx;
-        y = sy;
-        flush();
-        has = false;
-        break;
-      case Verb.Arc:
-      case Verb.ArcN: {
-        const cx = c[k],
-          cy = c[k + 1],
-          r = c[k + 2];
-        const a1 = c[k + 3];
-        let a2 = c[k + 4];
-        k += 5;
-        if (p.verbs[v] === Verb.Arc) while (a2 < a1) a2 += 360;
-        else while (a2 > a1) a2 -= 360;
-        const n = Math.max(4, Math.ceil(Math.abs(a2 - a1) / 10));
-        for (let i = 0; i <= n; i++) {
-          const a = ((a1 + ((a2 - a1) * i) / n) * Math.PI) / 180;
-          const ax = cx + r * Math.cos(a),
-            ay = cy + r * Math.sin(a);
-          // Without a current point the arc starts the subpath (as PostScript's arc does).
-          if (i === 0 && !has) {
-            sx = ax;
-            sy = ay;
-          }
-          cur.push(ax, ay);
-        }
-        has = true;
-        x = cur[cur.length - 2];
-        y = cur[cur.length - 1];
-        break;
-      }
-    }
+const DEG = Math.PI / 180;
+
+/**
+ * The sink that flattens a path: each subpath a polyline, curves sampled at CURVE_STEPS points,
+ * arcs every 10 degrees (at least 4 pieces), a closed subpath ending where it began.
+ */
+class Flattener implements SegmentSink {
+  readonly out: Float64Array[] = [];
+  private cur: number[] = [];
+  /** The current point and the start of the subpath. */
+  private x = 0;
+  private y = 0;
+  private sx = 0;
+  private sy = 0;
+
+  /** Ends the polyline being built (a single point is not one). */
+  flush(): void {
+    if (this.cur.length >= 4) this.out.push(Float64Array.from(this.cur));
+    this.cur = [];
   }
-  flush();
-  return out;
+
+  /** Starts a new polyline at the current point when the last one was ended by a close. */
+  private from(): number[] {
+    if (this.cur.length === 0) this.cur.push(this.x, this.y);
+    return this.cur;
+  }
+
+  moveTo(x: number, y: number): void {
+    this.flush();
+    this.x = this.sx = x;
+    this.y = this.sy = y;
+    this.cur.push(x, y);
+  }
+
+  lineTo(x: number, y: number): void {
+    this.from().push(x, y);
+    this.x = x;
+    this.y = y;
+  }
+
+  bezierCurveTo(x1: number, y1: number, x2: number, y2: number, x3: number, y3: number): void {
+    const cur = this.from(),
+      x0 = this.x,
+      y0 = this.y;
+    for (let i = 1; i <= CURVE_STEPS; i++) {
+      const t = i / CURVE_STEPS,
+        u = 1 - t;
+      const a = u * u * u,
+        b = 3 * u * u * t,
+        d = 3 * u * t * t,
+        e = t * t * t;
+      cur.push(a * x0 + b * x1 + d * x2 + e * x3, a * y0 + b * y1 + d * y2 + e * y3);
+    }
+    this.x = x3;
+    this.y = y3;
+  }
+
+  closePath(): void {
+    this.cur.push(this.sx, this.sy);
+    this.x = this.sx;
+    this.y = this.sy;
+    this.flush();
+  }
+
+  arc(a: SceneArc): void {
+    // Without a current point the arc starts the subpath (as PostScript's arc does).
+    const cur = a.connected ? this.from() : this.cur;
+    if (!a.connected) {
+      this.sx = a.x0;
+      this.sy = a.y0;
+    }
+    const n = Math.max(4, Math.ceil(Math.abs(a.sweep) / 10));
+    for (let i = 0; i <= n; i++) {
+      const t = (a.a1 + (a.sweep * i) / n) * DEG;
+      cur.push(a.cx + a.r * Math.cos(t), a.cy + a.r * Math.sin(t));
+    }
+    this.x = cur[cur.length - 2];
+    this.y = cur[cur.length - 1];
+  }
+}
+
+/** Flattens a ScenePath into polylines. */
+export function flattenPath(p: ScenePath): Flat {
+  const f = new Flattener();
+  forEachSegment(p, f);
+  f.flush();
+  return f.out;
 }
 
 const flatCache = new WeakMap<ScenePath, Flat>();

@@ -59,14 +59,6 @@ export function anchorFraction(anchor: SceneLabel['anchor']): number {
   return anchor === 'start' ? 0 : anchor === 'middle' ? 0.5 : 1;
 }
 
-/** The sweep of PostScript `arc` (ccw, >= 0) or `arcn` (cw, <= 0) from a1 to a2, in degrees. */
-export function arcSweep(a1: number, a2: number, clockwise: boolean): number {
-  let end = a2;
-  if (!clockwise && end < a1) end += 360 * Math.ceil((a1 - end) / 360);
-  else if (clockwise && end > a1) end -= 360 * Math.ceil((end - a1) / 360);
-  return end - a1;
-}
-
 /** @internal a first size for the output buffer: enough for the paths' numbers, so it rarely grows */
 export function capacityFor(scene: Scene, precision: number): number {
   let n = 0;

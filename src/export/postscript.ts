@@ -3,8 +3,8 @@
  * manual's "dirty trick" listing (`newpath x y moveto ... curveto stroke`), so a user can copy
  * curves from it into `\PS{...}`; and a complete EPS file around the same program.
  */
-import { Verb } from '../figure/scene.js';
-import type { Scene, ScenePath, SceneStroke } from '../figure/scene.js';
+import { forEachSegment } from '../figure/scene.js';
+import type { Scene, SceneArc, SceneStroke, SegmentSink } from '../figure/scene.js';
 import { TextBuffer } from '../figure/text-buffer.js';
 import { capacityFor, checkScene, resolveOptions, stylePrecision, styleFormat, type ExportOptions } from './options.js';
 import { writeEpsLabels } from './postscript-labels.js';
@@ -85,6 +85,7 @@ function writeBody(scene: Scene, b: TextBuffer, labelComments: boolean): void {
   let dash = '[] 0';
   let gray = 0;
   const f = styleFormat(b.precision);
+  const path = new PostScriptPathSink(b);
   const setGray = (g: number) => {
     if (g !== gray) b.ascii(f(g)).ascii(' setgray\n');
     gray = g;
@@ -122,7 +123,7 @@ function writeBody(scene: Scene, b: TextBuffer, labelComments: boolean): void {
     if (stroke) setGray(stroke.gray);
     else if (fill) setGray(fill.gray);
     b.ascii('newpath ');
-    writePathCode(e, b);
+    forEachSegment(e, path);
     const fillOp = fill?.rule === 'evenodd' ? 'eofill' : 'fill';
     if (fill && stroke) {
       if (fill.gray !== gray) b.ascii('gsave ').ascii(f(fill.gray)).ascii(` setgray ${fillOp} grestore stroke\n`);
@@ -143,51 +144,32 @@ function dashCode(s: SceneStroke, b: TextBuffer): string {
 }
 
 /**
- * The construction of one path: `x y moveto`, `x y lineto`, `c1x c1y c2x c2y x y curveto`,
- * `closepath`, `x y r a1 a2 arc` / `arcn`, one segment a line as in the manual's listing.
+ * The construction of a path: `x y moveto`, `x y lineto`, `c1x c1y c2x c2y x y curveto`,
+ * `closepath`, `x y r a1 a2 arc` / `arcn` (PostScript's own arc, its operands as the path holds
+ * them), one segment a line as in the manual's listing.
  */
-export function writePathCode(p: ScenePath, b: TextBuffer): void {
-  const { verbs, coords } = p;
-  let k = 0;
-  for (let i = 0; i < verbs.length; i++) {
-    switch (verbs[i]) {
-      case Verb.Move:
-        b.num(coords[k], 32)
-          .num(coords[k + 1])
-          .ascii(' moveto\n');
-        k += 2;
-        break;
-      case Verb.Line:
-        b.num(coords[k], 32)
-          .num(coords[k + 1])
-          .ascii(' lineto\n');
-        k += 2;
-        break;
-      case Verb.Curve:
-        b.num(coords[k], 32)
-          .num(coords[k + 1], 32)
-          .num(coords[k + 2], 32)
-          .num(coords[k + 3], 32)
-          .num(coords[k + 4], 32)
-          .num(coords[k + 5])
-          .ascii(' curveto\n');
-        k += 6;
-        break;
-      case Verb.Close:
-        b.ascii('closepath\n');
-        break;
-      case Verb.Arc:
-      case Verb.ArcN:
-        b.num(coords[k], 32)
-          .num(coords[k + 1], 32)
-          .num(coords[k + 2], 32)
-          .num(coords[k + 3], 32)
-          .num(coords[k + 4])
-          .ascii(verbs[i] === Verb.Arc ? ' arc\n' : ' arcn\n');
-        k += 5;
-        break;
-      default:
-        throw new RangeError(`writePathCode: unknown verb ${verbs[i]}`);
-    }
+export class PostScriptPathSink implements SegmentSink {
+  constructor(private readonly b: TextBuffer) {}
+
+  moveTo(x: number, y: number): void {
+    this.b.num(x, 32).num(y).ascii(' moveto\n');
+  }
+  lineTo(x: number, y: number): void {
+    this.b.num(x, 32).num(y).ascii(' lineto\n');
+  }
+  bezierCurveTo(c1x: number, c1y: number, c2x: number, c2y: number, x: number, y: number): void {
+    this.b.num(c1x, 32).num(c1y, 32).num(c2x, 32).num(c2y, 32).num(x, 32).num(y).ascii(' curveto\n');
+  }
+  closePath(): void {
+    this.b.ascii('closepath\n');
+  }
+  arc(a: SceneArc): void {
+    this.b
+      .num(a.cx, 32)
+      .num(a.cy, 32)
+      .num(a.r, 32)
+      .num(a.a1, 32)
+      .num(a.a2)
+      .ascii(a.clockwise ? ' arcn\n' : ' arc\n');
   }
 }

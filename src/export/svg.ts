@@ -3,6 +3,7 @@
  * picture (the drawing sits in a `scale(1,-1)` group, so path numbers are the Scene's), with
  * stroke widths, dashes, fills, arrowheads and marks as paths, and labels as `<text>`.
  */
+import { forEachSegment } from '../figure/scene.js';
 import type { Scene, ScenePath } from '../figure/scene.js';
 import { TextBuffer } from '../figure/text-buffer.js';
 import {
@@ -14,7 +15,7 @@ import {
   styleFormat,
   type ExportOptions,
 } from './options.js';
-import { writeSvgPathData } from './svg-path.js';
+import { SvgPathSink } from './svg-path.js';
 
 /** Options of `toSVG`. */
 export interface SVGOptions extends ExportOptions {
@@ -32,8 +33,9 @@ export function toSVG(scene: Scene, options?: SVGOptions): string {
   checkScene(scene, 'toSVG');
   const { precision, scale, margin } = resolveOptions(options, 'toSVG');
   const b = new TextBuffer(precision, capacityFor(scene, precision));
+  const path = new SvgPathSink(b);
   if (options?.bare) {
-    for (const e of scene.elements) if (e.type === 'path') writePath(e, b);
+    for (const e of scene.elements) if (e.type === 'path') writePath(e, b, path);
     return b.toString();
   }
   const { box } = scene;
@@ -48,7 +50,7 @@ export function toSVG(scene: Scene, options?: SVGOptions): string {
   b.ascii('<!-- pspictures: y points up inside the group, as in the picture; units are \\PSunit -->\n');
   b.ascii('<g transform="scale(1,-1)" stroke-linecap="butt" stroke-linejoin="miter" stroke-miterlimit="10">\n');
   for (const e of scene.elements) {
-    if (e.type === 'path') writePath(e, b);
+    if (e.type === 'path') writePath(e, b, path);
     else if (e.type === 'raw') b.ascii('<!-- raw PostScript (item ').num(e.item).ascii(') is not drawn in SVG -->\n');
   }
   b.ascii('</g>\n');
@@ -62,7 +64,8 @@ export function svgPathData(scene: Scene, options?: Pick<ExportOptions, 'precisi
   checkScene(scene, 'svgPathData');
   const { precision } = resolveOptions(options, 'svgPathData');
   const b = new TextBuffer(precision, capacityFor(scene, precision));
-  for (const e of scene.elements) if (e.type === 'path') writeSvgPathData(e, b);
+  const path = new SvgPathSink(b);
+  for (const e of scene.elements) if (e.type === 'path') forEachSegment(e, path);
   return b.toString();
 }
 
@@ -74,9 +77,9 @@ export function grayColor(g: number): string {
   return '#' + v + v + v;
 }
 
-function writePath(p: ScenePath, b: TextBuffer): void {
+function writePath(p: ScenePath, b: TextBuffer, path: SvgPathSink): void {
   b.ascii('<path d="');
-  writeSvgPathData(p, b);
+  forEachSegment(p, path);
   b.ascii('" fill="');
   if (p.fill) {
     b.ascii(grayColor(p.fill.gray));

@@ -3,13 +3,11 @@
  * numbers: curves as `.. controls .. and ..`, arcs as `arc[...]`, the styles as options, and
  * the labels as nodes anchored as the package sets them, with their TeX verbatim.
  */
-import { Verb } from '../figure/scene.js';
-import type { Scene, ScenePath, SceneLabel } from '../figure/scene.js';
+import { forEachSegment } from '../figure/scene.js';
+import type { Scene, SceneArc, ScenePath, SceneLabel, SegmentSink } from '../figure/scene.js';
 import { labelBody } from '../figure/resolve-labels.js';
 import { TextBuffer } from '../figure/text-buffer.js';
-import { arcSweep, capacityFor, checkScene, resolveOptions, styleFormat, type ExportOptions } from './options.js';
-
-const DEG = Math.PI / 180;
+import { capacityFor, checkScene, resolveOptions, styleFormat, type ExportOptions } from './options.js';
 
 /**
  * The TikZ code of a Scene (needs `\usepackage{tikz}`). Line widths and dashes are in `bp`
@@ -41,8 +39,9 @@ export function toTikZ(scene: Scene, options?: ExportOptions): string {
     `${f(box.x + box.width + margin)},${f(box.y + box.height + margin)});\n`,
   );
   const color = (g: number) => (g === 0 ? 'black' : grays.get(g)!);
+  const path = new TikZPathSink(b);
   for (const e of scene.elements) {
-    if (e.type === 'path') writePath(e, b, s, color);
+    if (e.type === 'path') writePath(e, b, path, s, color);
     else if (e.type === 'label') writeNode(e, b);
     else b.ascii('% raw PostScript (item ').num(e.item).ascii(') is not drawn in TikZ\n');
   }
@@ -50,7 +49,7 @@ export function toTikZ(scene: Scene, options?: ExportOptions): string {
   return b.toString();
 }
 
-function writePath(p: ScenePath, b: TextBuffer, s: number, color: (g: number) => string): void {
+function writePath(p: ScenePath, b: TextBuffer, path: TikZPathSink, s: number, color: (g: number) => string): void {
   const f = styleFormat(b.precision);
   b.ascii('\\path[');
   if (p.fill) {
@@ -83,62 +82,47 @@ function writePath(p: ScenePath, b: TextBuffer, s: number, color: (g: number) =>
     }
   }
   b.ascii(']');
-  writePathData(p, b);
+  forEachSegment(p, path);
   b.ascii(';\n');
 }
 
 /** ` (x,y) -- (x,y) .. controls (x,y) and (x,y) .. (x,y) -- cycle`, arcs as `arc[...]`. */
-export function writePathData(p: ScenePath, b: TextBuffer): void {
-  const { verbs, coords } = p;
-  let k = 0;
-  let current = false;
-  const pt = (x: number, y: number) => b.char(40).num(x, 44).num(y).char(41);
-  for (let i = 0; i < verbs.length; i++) {
-    switch (verbs[i]) {
-      case Verb.Move:
-        b.char(32);
-        pt(coords[k], coords[k + 1]);
-        k += 2;
-        current = true;
-        break;
-      case Verb.Line:
-        b.ascii(' -- ');
-        pt(coords[k], coords[k + 1]);
-        k += 2;
-        break;
-      case Verb.Curve:
-        b.ascii(' .. controls ');
-        pt(coords[k], coords[k + 1]);
-        b.ascii(' and ');
-        pt(coords[k + 2], coords[k + 3]);
-        b.ascii(' .. ');
-        pt(coords[k + 4], coords[k + 5]);
-        k += 6;
-        break;
-      case Verb.Close:
-        b.ascii(' -- cycle');
-        break;
-      case Verb.Arc:
-      case Verb.ArcN: {
-        const [cx, cy, r, a1, a2] = [coords[k], coords[k + 1], coords[k + 2], coords[k + 3], coords[k + 4]];
-        k += 5;
-        b.ascii(current ? ' -- ' : ' ');
-        pt(cx + r * Math.cos(a1 * DEG), cy + r * Math.sin(a1 * DEG));
-        current = true;
-        let sweep = arcSweep(a1, a2, verbs[i] === Verb.ArcN);
-        if (Math.abs(sweep) > 360) sweep = Math.sign(sweep) * 360;
-        b.ascii(' arc[start angle=')
-          .num(a1)
-          .ascii(',end angle=')
-          .num(a1 + sweep)
-          .ascii(',radius=')
-          .num(r)
-          .ascii(']');
-        break;
-      }
-      default:
-        throw new RangeError(`toTikZ: unknown verb ${verbs[i]}`);
-    }
+class TikZPathSink implements SegmentSink {
+  constructor(private readonly b: TextBuffer) {}
+
+  private point(x: number, y: number): void {
+    this.b.char(40).num(x, 44).num(y).char(41);
+  }
+  moveTo(x: number, y: number): void {
+    this.b.char(32);
+    this.point(x, y);
+  }
+  lineTo(x: number, y: number): void {
+    this.b.ascii(' -- ');
+    this.point(x, y);
+  }
+  bezierCurveTo(c1x: number, c1y: number, c2x: number, c2y: number, x: number, y: number): void {
+    this.b.ascii(' .. controls ');
+    this.point(c1x, c1y);
+    this.b.ascii(' and ');
+    this.point(c2x, c2y);
+    this.b.ascii(' .. ');
+    this.point(x, y);
+  }
+  closePath(): void {
+    this.b.ascii(' -- cycle');
+  }
+  arc(a: SceneArc): void {
+    const b = this.b;
+    b.ascii(a.connected ? ' -- ' : ' ');
+    this.point(a.x0, a.y0);
+    b.ascii(' arc[start angle=')
+      .num(a.a1)
+      .ascii(',end angle=')
+      .num(a.a1 + a.sweep)
+      .ascii(',radius=')
+      .num(a.r)
+      .ascii(']');
   }
 }
 

@@ -4,7 +4,7 @@
  * gsave/grestore stack, and painting operators that turn the current path into ScenePaths.
  * @internal
  */
-import { Verb } from './scene.js';
+import { normalizeArc, sceneArc, Verb } from './scene.js';
 import type { ScenePath, SceneStroke } from './scene.js';
 
 /** The graphics state the machine tracks: what `gsave` saves and `grestore` brings back. */
@@ -25,8 +25,6 @@ interface GState {
 
 /** Thrown for PostScript that cannot run (no current point, stack underflow...). @internal */
 export class PostScriptError extends Error {}
-
-const DEG = Math.PI / 180;
 
 function copy(g: GState): GState {
   return { ...g, dash: g.dash && g.dash.slice(), verbs: g.verbs.slice(), coords: g.coords.slice() };
@@ -128,20 +126,17 @@ export class PathMachine {
   /** PostScript `arc` (counter-clockwise) or `arcn` (clockwise), angles in degrees. */
   arc(x: number, y: number, r: number, a1: number, a2: number, clockwise = false): void {
     const g = this.g;
-    const sx = x + r * Math.cos(a1 * DEG);
-    const sy = y + r * Math.sin(a1 * DEG);
-    if (!this.hasCurrentPoint) {
-      g.sx = sx;
-      g.sy = sy;
+    const a = normalizeArc(this.arcScratch, x, y, r, a1, a2, clockwise, this.hasCurrentPoint);
+    if (!a.connected) {
+      g.sx = a.x0;
+      g.sy = a.y0;
     }
-    let end = a2;
-    if (!clockwise && end < a1) end += 360 * Math.ceil((a1 - end) / 360);
-    else if (clockwise && end > a1) end -= 360 * Math.ceil((end - a1) / 360);
     g.verbs.push(clockwise ? Verb.ArcN : Verb.Arc);
     g.coords.push(x, y, r, a1, a2);
-    g.cx = x + r * Math.cos(end * DEG);
-    g.cy = y + r * Math.sin(end * DEG);
+    g.cx = a.x1;
+    g.cy = a.y1;
   }
+  private arcScratch = sceneArc();
 
   gsave(): void {
     this.stack.push(copy(this.g));

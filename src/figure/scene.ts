@@ -94,3 +94,146 @@ export interface Scene {
   elements: SceneElement[];
   warnings: SceneWarning[];
 }
+
+/**
+ * An arc as `forEachSegment` hands it to a sink: PostScript's `arc` or `arcn`, normalised once
+ * here for every back end. The object is reused from one arc to the next: read it during the
+ * call, do not keep it.
+ */
+export interface SceneArc {
+  /** The centre and the radius. */
+  cx: number;
+  cy: number;
+  r: number;
+  /** The angles as the path holds them (PostScript's operands), in degrees. */
+  a1: number;
+  a2: number;
+  /** `arcn` (clockwise) rather than `arc`. */
+  clockwise: boolean;
+  /** The end angle PostScript reaches: a2 moved by whole turns to lie at or after a1 (clockwise: at or before). */
+  end: number;
+  /** The angle swept, `end - a1` (negative clockwise), at most one turn: what a stroke or fill shows. */
+  sweep: number;
+  /** The start point (at a1) and the end point (at `end`). */
+  x0: number;
+  y0: number;
+  x1: number;
+  y1: number;
+  /**
+   * Whether a current point comes before the arc: PostScript then draws a line from it to the
+   * arc's start; otherwise the arc starts a subpath there.
+   */
+  connected: boolean;
+}
+
+/** What `forEachSegment` draws into: the Canvas path methods (d3's context), with PostScript arcs. */
+export interface SegmentSink {
+  moveTo(x: number, y: number): void;
+  lineTo(x: number, y: number): void;
+  bezierCurveTo(c1x: number, c1y: number, c2x: number, c2y: number, x: number, y: number): void;
+  /** An arc, with its line from the current point to its start when `arc.connected` (not drawn before it). */
+  arc(arc: SceneArc): void;
+  closePath(): void;
+}
+
+const DEG = Math.PI / 180;
+
+/**
+ * Fills `a` with an arc's geometry: PostScript's `arc` raises an end angle below the start by
+ * whole turns (`arcn` lowers one above it), so `end - a1` is the sweep it draws.
+ * @internal `resolve()`'s path machine and `forEachSegment` share it
+ */
+export function normalizeArc(
+  a: SceneArc,
+  cx: number,
+  cy: number,
+  r: number,
+  a1: number,
+  a2: number,
+  clockwise: boolean,
+  connected: boolean,
+): SceneArc {
+  let end = a2;
+  if (!clockwise && end < a1) end += 360 * Math.ceil((a1 - end) / 360);
+  else if (clockwise && end > a1) end -= 360 * Math.ceil((end - a1) / 360);
+  const sweep = end - a1;
+  a.cx = cx;
+  a.cy = cy;
+  a.r = r;
+  a.a1 = a1;
+  a.a2 = a2;
+  a.clockwise = clockwise;
+  a.end = end;
+  a.sweep = sweep > 360 ? 360 : sweep < -360 ? -360 : sweep;
+  a.x0 = cx + r * Math.cos(a1 * DEG);
+  a.y0 = cy + r * Math.sin(a1 * DEG);
+  a.x1 = cx + r * Math.cos(end * DEG);
+  a.y1 = cy + r * Math.sin(end * DEG);
+  a.connected = connected;
+  return a;
+}
+
+/** A blank SceneArc, to be filled by `normalizeArc`. @internal */
+export function sceneArc(): SceneArc {
+  return {
+    cx: 0,
+    cy: 0,
+    r: 0,
+    a1: 0,
+    a2: 0,
+    clockwise: false,
+    end: 0,
+    sweep: 0,
+    x0: 0,
+    y0: 0,
+    x1: 0,
+    y1: 0,
+    connected: false,
+  };
+}
+
+const scratchArc = sceneArc();
+
+/**
+ * Walks a path's verbs into a sink, segment by segment, as d3's curves draw into a context:
+ * every back end, the canvas and hit testing are sinks, so a path's verbs are decoded here only.
+ *
+ * @throws RangeError for a verb that is not a `Verb`
+ * @example forEachSegment(path, { moveTo, lineTo, bezierCurveTo, arc: (a) => lineTo(a.x1, a.y1), closePath })
+ */
+export function forEachSegment(path: ScenePath, sink: SegmentSink): void {
+  const verbs = path.verbs,
+    c = path.coords;
+  let k = 0;
+  let current = false;
+  for (let i = 0; i < verbs.length; i++) {
+    switch (verbs[i]) {
+      case Verb.Move:
+        sink.moveTo(c[k], c[k + 1]);
+        k += 2;
+        current = true;
+        break;
+      case Verb.Line:
+        sink.lineTo(c[k], c[k + 1]);
+        k += 2;
+        break;
+      case Verb.Curve:
+        sink.bezierCurveTo(c[k], c[k + 1], c[k + 2], c[k + 3], c[k + 4], c[k + 5]);
+        k += 6;
+        break;
+      case Verb.Close:
+        sink.closePath();
+        break;
+      case Verb.Arc:
+      case Verb.ArcN:
+        sink.arc(
+          normalizeArc(scratchArc, c[k], c[k + 1], c[k + 2], c[k + 3], c[k + 4], verbs[i] === Verb.ArcN, current),
+        );
+        k += 5;
+        current = true;
+        break;
+      default:
+        throw new RangeError(`a ScenePath holds an unknown verb ${verbs[i]} (verbs[${i}])`);
+    }
+  }
+}

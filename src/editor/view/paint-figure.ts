@@ -2,7 +2,8 @@
  * The figure layer: the surround, the white paper, the grid, the picture box and the Scene,
  * black on white as it will print (dark mode changes only the surround).
  */
-import type { Scene, SceneLabel } from '../../figure/scene.js';
+import { forEachSegment } from '../../figure/scene.js';
+import type { Scene, SceneArc, SceneLabel, SegmentSink } from '../../figure/scene.js';
 import type { Camera } from '../coords.js';
 import type { GridState } from '../state.js';
 import { traceScenePath } from './trace.js';
@@ -32,37 +33,51 @@ export const DARK: Palette = {
 
 export const LABEL_FONT = '"Latin Modern Roman", "CMU Serif", "Computer Modern", "Times New Roman", Times, serif';
 
-const boundsCache = new WeakMap<Scene, { x0: number; y0: number; x1: number; y1: number }>();
+const boundsCache = new WeakMap<Scene, Bounds>();
+
+interface Bounds {
+  x0: number;
+  y0: number;
+  x1: number;
+  y1: number;
+}
+
+/** The sink that widens a box by every point of a path (a curve by its control points, an arc by its circle). */
+class BoundsSink implements SegmentSink {
+  constructor(private readonly b: Bounds) {}
+  moveTo(x: number, y: number): void {
+    const b = this.b;
+    if (x < b.x0) b.x0 = x;
+    if (x > b.x1) b.x1 = x;
+    if (y < b.y0) b.y0 = y;
+    if (y > b.y1) b.y1 = y;
+  }
+  lineTo(x: number, y: number): void {
+    this.moveTo(x, y);
+  }
+  bezierCurveTo(c1x: number, c1y: number, c2x: number, c2y: number, x: number, y: number): void {
+    this.moveTo(c1x, c1y);
+    this.moveTo(c2x, c2y);
+    this.moveTo(x, y);
+  }
+  arc(a: SceneArc): void {
+    this.moveTo(a.cx - a.r, a.cy - a.r);
+    this.moveTo(a.cx + a.r, a.cy + a.r);
+  }
+  closePath(): void {}
+}
 
 /** The box and everything drawn, in scene coordinates (cached per Scene). */
-export function sceneBounds(scene: Scene) {
+export function sceneBounds(scene: Scene): Bounds {
   let b = boundsCache.get(scene);
   if (b) return b;
   const bx = scene.box;
-  let x0 = bx.x,
-    y0 = bx.y,
-    x1 = bx.x + bx.width,
-    y1 = bx.y + bx.height;
+  b = { x0: bx.x, y0: bx.y, x1: bx.x + bx.width, y1: bx.y + bx.height };
+  const sink = new BoundsSink(b);
   for (const el of scene.elements) {
-    if (el.type === 'path') {
-      const c = el.coords;
-      // Arc verbs hold a radius and angles, not points: widen by the radius instead.
-      for (let i = 0; i + 1 < c.length; i += 2) {
-        const x = c[i],
-          y = c[i + 1];
-        if (x < x0) x0 = x;
-        if (x > x1) x1 = x;
-        if (y < y0) y0 = y;
-        if (y > y1) y1 = y;
-      }
-    } else if (el.type === 'label') {
-      if (el.x < x0) x0 = el.x;
-      if (el.x > x1) x1 = el.x;
-      if (el.y < y0) y0 = el.y;
-      if (el.y > y1) y1 = el.y;
-    }
+    if (el.type === 'path') forEachSegment(el, sink);
+    else if (el.type === 'label') sink.moveTo(el.x, el.y);
   }
-  b = { x0, y0, x1, y1 };
   boundsCache.set(scene, b);
   return b;
 }

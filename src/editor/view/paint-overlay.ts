@@ -4,8 +4,8 @@
  * spline's guides, the hovered one enlarged), the guide lines, drafts and the marquee.
  */
 import type { Figure } from '../../figure/types.js';
-import type { Scene, ScenePath } from '../../figure/scene.js';
-import { Verb } from '../../figure/scene.js';
+import { forEachSegment } from '../../figure/scene.js';
+import type { Scene, SceneArc, ScenePath, SegmentSink } from '../../figure/scene.js';
 import type { Camera } from '../coords.js';
 import { GUIDE0, GUIDE1, handleCoords, handlePos, itemOffset } from '../items.js';
 import { draftPath, splinePath, tracePath } from '../lib.js';
@@ -99,40 +99,41 @@ function nearHandles(
   return { hs, xy };
 }
 
-/** Control polygon of a path's Bezier segments: a -> z, w -> b for each (segment s joins points s, s+1). */
-function traceControl(p: ScenePath, ctx: CanvasRenderingContext2D, near: ((h: number) => boolean) | null): void {
-  const v = p.verbs,
-    c = p.coords;
-  let k = 0,
-    x = 0,
-    y = 0,
-    seg = 0;
-  for (let i = 0; i < v.length; i++) {
-    switch (v[i]) {
-      case Verb.Move:
-      case Verb.Line:
-        x = c[k];
-        y = c[k + 1];
-        k += 2;
-        break;
-      case Verb.Curve:
-        if (!near || near(seg) || near(seg + 1)) {
-          ctx.moveTo(x, y);
-          ctx.lineTo(c[k], c[k + 1]);
-          ctx.moveTo(c[k + 2], c[k + 3]);
-          ctx.lineTo(c[k + 4], c[k + 5]);
-        }
-        seg++;
-        x = c[k + 4];
-        y = c[k + 5];
-        k += 6;
-        break;
-      case Verb.Arc:
-      case Verb.ArcN:
-        k += 5;
-        break;
-    }
+/**
+ * The sink that draws the control polygon of a path's Bezier segments: a -> z, w -> b for each
+ * (segment s joins points s, s+1), only near the selected points of a dense curve.
+ */
+class ControlTracer implements SegmentSink {
+  private x = 0;
+  private y = 0;
+  private seg = 0;
+  constructor(
+    private readonly ctx: CanvasRenderingContext2D,
+    private readonly near: ((h: number) => boolean) | null,
+  ) {}
+  moveTo(x: number, y: number): void {
+    this.x = x;
+    this.y = y;
   }
+  lineTo(x: number, y: number): void {
+    this.moveTo(x, y);
+  }
+  bezierCurveTo(c1x: number, c1y: number, c2x: number, c2y: number, x: number, y: number): void {
+    const near = this.near,
+      ctx = this.ctx;
+    if (!near || near(this.seg) || near(this.seg + 1)) {
+      ctx.moveTo(this.x, this.y);
+      ctx.lineTo(c1x, c1y);
+      ctx.moveTo(c2x, c2y);
+      ctx.lineTo(x, y);
+    }
+    this.seg++;
+    this.moveTo(x, y);
+  }
+  arc(a: SceneArc): void {
+    this.moveTo(a.x1, a.y1);
+  }
+  closePath(): void {}
 }
 
 export function paintOverlay(
@@ -176,7 +177,7 @@ export function paintOverlay(
     }
     if (ui.showControlPolygon && it && it.type === 'spline') {
       ctx.beginPath();
-      for (const p of paths) if (p.role === 'curve') traceControl(p, ctx, near);
+      for (const p of paths) if (p.role === 'curve') forEachSegment(p, new ControlTracer(ctx, near));
       ctx.strokeStyle = col.control;
       ctx.lineWidth = px;
       ctx.stroke();
