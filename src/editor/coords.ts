@@ -5,6 +5,8 @@
  * picture units (multiples of `\PSunit`) in the figure's coordinate system, y up.
  */
 
+import { tidy } from './rounding.js';
+
 declare const space: unique symbol;
 /** A point in CSS pixels of the canvas, y down. */
 export type ScreenPoint = { readonly x: number; readonly y: number; readonly [space]: 'screen' };
@@ -72,5 +74,5 @@ export function fitCamera(
 export function snapTo(v: number, step: number): number {
   const r = Math.round(v / step) * step;
   // Keep printed coordinates short: 0.30000000000000004 becomes 0.3.
-  return Number(r.toFixed(10)) + 0;
+  return tidy(r);
 }

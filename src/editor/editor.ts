@@ -3,26 +3,30 @@
  * pointer and key events. No DOM here: the browser page (main.ts) and the tests drive it alike.
  */
 import type { Figure } from '../figure/types.js';
+import { labelFontSize } from '../figure/scene.js';
 import type { Scene } from '../figure/scene.js';
+import { defaultStyle } from '../figure/style.js';
+import { dimenToBp } from '../figure/dimen.js';
+import { resolve } from '../figure/resolve.js';
 import { fitCamera, screenPoint, snapTo, toDoc, toScreen, zoomAbout, docPoint } from './coords.js';
 import type { Camera, DocPoint, ScreenPoint } from './coords.js';
 import { DocStore } from './store.js';
 import { ViewGestures } from './gestures.js';
 import { hitHandle, hitItem } from './hit.js';
-import { defaultStyle, newFigure, resolveFigure, unitInBp } from './lib.js';
-import { EMPTY_SELECTION } from './state.js';
-import type { Dirty, HandleRef, Selection, ToolName, UiState } from './state.js';
-import { ACTIONS } from './actions.js';
-import type { Action } from './actions.js';
+import { newFigure } from './lib.js';
+import { DOCUMENT_REPAINT, EMPTY_SELECTION, REPAINTS } from './state.js';
+import type { Dirty, ExportFormat, HandleRef, Selection, ToolName, UiState } from './state.js';
+import { ACTIONS } from './actions/index.js';
+import type { Action, ActionArgList, ActionArgs, ActionContext, ActionName, AnyAction } from './actions/action.js';
 import { createTools } from './tools/index.js';
 import type { KeyInput, PointerInput, Tool, ToolEvent } from './tools/tool.js';
 import { exportText, importTeX } from './io.js';
 import type { ImportResult } from './io.js';
-import type { ExportFormat } from './state.js';
 import type { EditorHost } from './host.js';
 import { headlessHost } from './host.js';
 import { changedItem, ScenePatch } from './scene-patch.js';
 import { handleCount } from './items.js';
+import { placed } from './rounding.js';
 
 /** Options of `new Editor()`: the figure to open, the page's host, the viewport size. */
 export interface EditorOptions {
@@ -43,17 +47,19 @@ export function defaultGridStep(unitBp: number, bp = 5): number {
 }
 
 /**
- * The editor: `store` holds the document and its history; `ui` the state outside undo;
- * events go to the current tool; `dispatch(name)` runs an action.
+ * The editor: `store` holds the document and its history; `ui` the state outside undo (changed
+ * through `set()`, which repaints what the change shows on); events go to the current tool;
+ * `dispatch(name, arg)` runs an action. Tools and actions see it through `ToolContext` and
+ * `ActionContext`.
  *
  * @example const ed = new Editor({ figure }); ed.pointerDown({ x, y }); ed.pointerMove(...); ed.pointerUp(...); ed.dispatch('undo')
  */
-export class Editor {
+export class Editor implements ActionContext {
   readonly store: DocStore;
   readonly tools: Record<ToolName, Tool>;
-  readonly actions: readonly Action[] = ACTIONS;
+  readonly actions: readonly AnyAction[] = ACTIONS;
   host: EditorHost;
-  ui: UiState;
+  private state: UiState;
   lastLabelText = '$x$';
   private listeners = new Set<EditorListener>();
   private sceneFor: Figure | null = null;
@@ -70,12 +76,12 @@ export class Editor {
     this.host = opts.host ?? headlessHost();
     this.tools = createTools();
     const viewport = opts.viewport ?? { width: 800, height: 600 };
-    this.ui = {
+    this.state = {
       tool: 'select',
       selection: EMPTY_SELECTION,
       camera: { x: 0, y: 0, zoom: 1 },
       viewport,
-      grid: { show: true, snap: true, step: defaultGridStep(unitInBp(figure.unit)) },
+      grid: { show: true, snap: true, step: defaultGridStep(dimenToBp(figure.unit)) },
       showControlPolygon: true,
       showComb: false,
       exportFormat: 'tex',
@@ -88,9 +94,10 @@ export class Editor {
       message: '',
       spaceDown: false,
     };
-    this.store.subscribe(() => {
+    this.store.subscribe((change) => {
+      if (!change.figure) return this.emit({ chrome: true }); // what Undo and Redo can do
       this.validateSelection();
-      this.invalidate({ figure: true, overlay: true, chrome: true, doc: true });
+      this.emit(DOCUMENT_REPAINT);
     });
     this.fit();
   }
@@ -109,7 +116,7 @@ export class Editor {
   get scene(): Scene {
     const f = this.store.figure;
     if (this.sceneFor !== f || !this.sceneCache) {
-      this.sceneCache = (this.store.inTransaction ? this.patchScene(f) : null) ?? resolveFigure(f);
+      this.sceneCache = (this.store.inTransaction ? this.patchScene(f) : null) ?? resolve(f);
       this.sceneFor = f;
     }
     return this.sceneCache;
@@ -147,13 +154,11 @@ export class Editor {
   commit(): boolean {
     const c = this.store.commit();
     this.endPatch();
-    this.invalidate({ chrome: true });
     return c;
   }
   cancelTransaction(): void {
     this.store.cancel();
     this.endPatch();
-    this.invalidate({ chrome: true, overlay: true });
   }
   private endPatch(): void {
     this.patch = null;
@@ -163,13 +168,18 @@ export class Editor {
   /** Replace the whole figure as one undo step (New, Import, a shared link) and fit the view. */
   replaceFigure(f: Figure): void {
     this.tool.cancel(this);
-    this.ui.selection = EMPTY_SELECTION;
+    this.set({ selection: EMPTY_SELECTION });
     this.store.set(f);
-    this.ui.grid = { ...this.ui.grid, step: defaultGridStep(unitInBp(f.unit)) };
+    this.set({ grid: { ...this.ui.grid, step: defaultGridStep(dimenToBp(f.unit)) } });
     this.fit();
   }
 
   // ---- UI state -------------------------------------------------------------------------
+
+  /** The UI state (read-only: change it with `set()` and the setters below). */
+  get ui(): Readonly<UiState> {
+    return this.state;
+  }
 
   get tool(): Tool {
     return this.tools[this.ui.tool];
@@ -178,32 +188,27 @@ export class Editor {
   setTool(name: ToolName): void {
     if (name === this.ui.tool) return;
     this.tool.exit?.(this);
-    this.ui.tool = name;
-    if (this.tool.hint) this.ui.message = this.tool.hint;
+    this.set({ tool: name });
+    if (this.tool.hint) this.setMessage(this.tool.hint);
     this.tool.enter?.(this);
-    this.invalidate({ overlay: true, chrome: true });
   }
 
-  select(sel: Selection, quiet = false): void {
-    this.ui.selection = sel;
-    this.invalidate(quiet ? { overlay: true, chrome: true } : { overlay: true, chrome: true });
+  select(sel: Selection): void {
+    this.set({ selection: sel });
   }
 
   setMessage(message: string): void {
-    this.ui.message = message;
-    this.invalidate({ chrome: true });
+    this.set({ message });
   }
 
   setCamera(camera: Camera): void {
-    this.ui.camera = camera;
-    this.invalidate({ figure: true, overlay: true, chrome: true });
+    this.set({ camera });
   }
 
   setViewport(width: number, height: number): void {
     const first = this.ui.viewport.width === 0;
-    this.ui.viewport = { width, height };
+    this.set({ viewport: { width, height } });
     if (first) this.fit();
-    else this.invalidate({ figure: true, overlay: true });
   }
 
   /** Show the picture box (and anything drawn outside it) in the viewport. */
@@ -217,9 +222,22 @@ export class Editor {
     this.setCamera(zoomAbout(this.ui.camera, c, factor));
   }
 
-  set(patch: Partial<UiState>, dirty: Dirty = { figure: true, overlay: true, chrome: true }): void {
-    Object.assign(this.ui, patch);
-    this.invalidate(dirty);
+  /** Change the UI state; what the changed fields show on is repainted (see `REPAINTS`). */
+  set(patch: Partial<UiState>): void {
+    const dirty: Dirty = {};
+    let changed = false;
+    for (const key of Object.keys(patch) as (keyof UiState)[]) {
+      if (patch[key] === this.state[key]) continue;
+      Object.assign(dirty, REPAINTS[key]);
+      changed = true;
+    }
+    Object.assign(this.state, patch);
+    if (changed) this.emit(dirty);
+  }
+
+  /** The current tool's overlay (its draft or marquee) changed. */
+  overlayChanged(): void {
+    this.emit({ overlay: true });
   }
 
   subscribe(fn: EditorListener): () => void {
@@ -227,7 +245,7 @@ export class Editor {
     return () => this.listeners.delete(fn);
   }
 
-  invalidate(d: Dirty): void {
+  private emit(d: Dirty): void {
     for (const fn of this.listeners) fn(d);
   }
 
@@ -243,7 +261,7 @@ export class Editor {
       return r.h < 0 ? g > 0 : r.h < handleCount(it) - g;
     };
     if (s.items.every((i) => i < n) && s.handles.every(has)) return;
-    this.ui.selection = { items: s.items.filter((i) => i < n), handles: s.handles.filter(has) };
+    this.state.selection = { items: s.items.filter((i) => i < n), handles: s.handles.filter(has) };
   }
 
   // ---- geometry helpers for tools --------------------------------------------------------
@@ -260,15 +278,15 @@ export class Editor {
     return (e?.pointerType === 'touch' ? px * 2 : px) / this.ui.camera.zoom;
   }
 
-  /** The label font size (10pt) in document units. */
+  /** The label font size in document units. */
   get labelEm(): number {
-    return (10 * 72) / 72.27 / this.scene.unitBp;
+    return labelFontSize(this.scene);
   }
 
   /** A point snapped to the grid, unless snapping is off or Alt is held. */
   snapXY(x: number, y: number, e?: PointerInput): [number, number] {
     const g = this.ui.grid;
-    if (!g.snap || e?.altKey) return [Number(x.toFixed(4)) + 0, Number(y.toFixed(4)) + 0];
+    if (!g.snap || e?.altKey) return [placed(x), placed(y)];
     return [snapTo(x, g.step), snapTo(y, g.step)];
   }
 
@@ -286,11 +304,8 @@ export class Editor {
   hover(e: ToolEvent): void {
     const h = this.ui.tool === 'select' ? this.hitHandle(e.screen, e) : null;
     const old = this.ui.hover;
-    this.ui.pointer = e.doc;
-    if ((old?.item ?? -1) !== (h?.item ?? -1) || (old?.h ?? 0) !== (h?.h ?? 0)) {
-      this.ui.hover = h;
-      this.invalidate({ overlay: true, chrome: true });
-    } else this.invalidate({ chrome: true });
+    const same = (old?.item ?? -1) === (h?.item ?? -1) && (old?.h ?? 0) === (h?.h ?? 0);
+    this.set({ pointer: e.doc, hover: same ? old : h });
   }
 
   // ---- events ---------------------------------------------------------------------------
@@ -332,9 +347,7 @@ export class Editor {
 
   /** The pointer left the canvas: drop the readout and hover. */
   pointerLeave(): void {
-    this.ui.pointer = null;
-    this.ui.hover = null;
-    this.invalidate({ overlay: true, chrome: true });
+    this.set({ pointer: null, hover: null });
   }
 
   doubleClick(e: PointerInput): void {
@@ -350,8 +363,7 @@ export class Editor {
   /** Returns true when the key did something (the page then prevents its default). */
   keyDown(k: KeyInput): boolean {
     if (k.key === ' ' || k.code === 'Space') {
-      this.ui.spaceDown = true;
-      this.invalidate({ chrome: true });
+      this.set({ spaceDown: true });
       return true;
     }
     if (k.key === 'Escape') {
@@ -359,8 +371,8 @@ export class Editor {
     }
     if (this.tool.key?.(this, k)) return true;
     for (const a of this.actions) {
-      if (a.keyTest?.(k, this) && (a.enabled?.(this) ?? true)) {
-        a.perform(this, k);
+      if (a.keyTest?.(k, this) && this.enabled(a)) {
+        this.performKey(a, k);
         return true;
       }
     }
@@ -368,21 +380,36 @@ export class Editor {
   }
 
   keyUp(k: KeyInput): void {
-    if (k.key === ' ' || k.code === 'Space') {
-      this.ui.spaceDown = false;
-      this.invalidate({ chrome: true });
-    }
+    if (k.key === ' ' || k.code === 'Space') this.set({ spaceDown: false });
   }
 
-  /** Run an action by name (buttons and menus call this). */
-  dispatch(name: string, arg?: unknown): void {
-    const a = this.actions.find((x) => x.name === name);
-    if (!a) throw new RangeError(`dispatch: no action named "${name}"`);
-    if (a.enabled?.(this) ?? true) a.perform(this, arg);
+  /**
+   * Run an action by name with its argument (buttons, menus and the inspector call this).
+   * @throws RangeError for a name that is no action
+   * @example ed.dispatch('precision', 3); ed.dispatch('undo')
+   */
+  dispatch<K extends ActionName>(name: K, ...arg: ActionArgList<K>): void {
+    const a = this.action(name);
+    if (!a) throw new RangeError(`dispatch: no action named ${JSON.stringify(name)}`);
+    // an action without an argument gets undefined, which it ignores
+    if (this.enabled(a)) a.perform(this, arg[0] as ActionArgs[K]);
   }
 
+  /** The action of a name, or undefined. */
+  action<K extends ActionName>(name: K): Action<K> | undefined;
+  action(name: string): Action | undefined;
   action(name: string): Action | undefined {
+    // ACTIONS holds one action per name (tests/editor/actions.test.ts), so the one named K is an Action<K>
     return this.actions.find((x) => x.name === name);
+  }
+
+  private enabled(a: Action): boolean {
+    return a.enabled?.(this) ?? true;
+  }
+
+  /** A shortcut's action, with the argument its key gives (the actions without one take none). */
+  private performKey<K extends ActionName>(a: Action<K>, k: KeyInput): void {
+    a.perform(this, (a.keyArg ? a.keyArg(k) : undefined) as ActionArgs[K]);
   }
 
   // ---- import and export ----------------------------------------------------------------

@@ -5,8 +5,7 @@
  */
 import type { Figure, Item, Style } from '../figure/types.js';
 import { createFigure, defaultStyle } from '../figure/index.js';
-
-const r4 = (v: number) => Number(v.toFixed(4)) + 0;
+import { roundTo } from './rounding.js';
 
 /** The sine example as a Figure. */
 export function sineExample(): Figure {
@@ -21,7 +20,7 @@ export function sineExample(): Figure {
   const points: number[] = [];
   for (let k = 0; k < 10; k++) {
     const t = (k * 2 * Math.PI) / 9;
-    points.push(r4(t), r4(Math.sin(t)));
+    points.push(roundTo(t, 4), roundTo(Math.sin(t), 4));
   }
   const items: Item[] = [
     { type: 'arrow', points: [0, 0, 7, 0], style: plain },

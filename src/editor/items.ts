@@ -6,6 +6,7 @@
  * centre, start and end. Coordinates here are the item's own (see `itemOffset`).
  */
 import type { Figure, Item, SplineItem } from '../figure/types.js';
+import { roundTo, tidy } from './rounding.js';
 
 /** Handle number of a directed spline's guide a_0. */
 export const GUIDE0 = -1;
@@ -125,10 +126,8 @@ function withPoint(points: number[], h: number, x: number, y: number): number[] 
   return p;
 }
 
-/** Drops the floating-point dust of a sum. */
-const tidy = (v: number): number => Number(v.toFixed(10)) + 0;
-
-const deg = (rad: number) => Number(((rad * 180) / Math.PI).toFixed(6)) + 0;
+/** An angle made by dragging an arc's handle, in degrees, to 6 decimals. */
+const deg = (rad: number) => roundTo((rad * 180) / Math.PI, 6);
 
 /** The item with one handle moved to (x, y). */
 export function setHandle(item: Item, h: number, x: number, y: number): Item {

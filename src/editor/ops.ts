@@ -3,7 +3,8 @@
  * insert a point, duplicate. The editor wraps each into one undo step.
  */
 import type { Figure, Item, Parameterization, SplineItem, SplineKind, Style } from '../figure/types.js';
-import { splinePath, nearestOnPath } from './lib.js';
+import { nearestPoint } from '../spline/index.js';
+import { splinePath } from './lib.js';
 import {
   GUIDE0,
   GUIDE1,
@@ -16,11 +17,9 @@ import {
   translateItem,
 } from './items.js';
 import { segmentDistance2 } from './hit.js';
+import { placed, tidy } from './rounding.js';
 import type { HandleRef, Selection } from './state.js';
 import { EMPTY_SELECTION } from './state.js';
-
-/** Drops the floating-point dust of a sum (0.866 + -0.666 is 0.20000000000000007). */
-export const tidy = (v: number): number => Number(v.toFixed(10)) + 0;
 
 /** A document change with the selection that goes with it. */
 export interface Edit {
@@ -172,7 +171,7 @@ export function insertPointNear(
     qx = x,
     qy = y;
   if (item.type === 'spline') {
-    const near = nearestOnPath(splinePath(item), x, y);
+    const near = nearestPoint(splinePath(item), x, y);
     seg = near.segment;
     qx = near.x;
     qy = near.y;
@@ -193,8 +192,7 @@ export function insertPointNear(
       }
     }
   }
-  const round = (v: number) => Number(v.toFixed(4)) + 0;
-  const next = insertPoint(item, seg + 1, round(qx), round(qy));
+  const next = insertPoint(item, seg + 1, placed(qx), placed(qy));
   const items = fig.items.slice();
   items[i] = next;
   return { figure: { ...fig, items }, handle: { item: i, h: seg + 1 } };

@@ -4,7 +4,7 @@
  * can (CompressionStream), in base64url in the URL's hash.
  */
 import type { Figure } from '../figure/types.js';
-import { figureFromJSON, figureToJSON } from './lib.js';
+import { figureFromJSON, figureToJSON } from '../figure/json.js';
 import type { ExportFormat } from './state.js';
 
 /** The local storage key of the autosave. */

@@ -4,6 +4,9 @@
  */
 import type { Camera, DocPoint } from './coords.js';
 import type { Parameterization, SplineKind, Style } from '../figure/types.js';
+import type { ExportFormat } from '../export/formats.js';
+
+export type { ExportFormat };
 
 /** The tools, by name. */
 export type ToolName = 'select' | 'spline' | 'polyline' | 'polygon' | 'circle' | 'arc' | 'arrow' | 'label' | 'marks';
@@ -36,17 +39,8 @@ export interface Selection {
 /** Nothing selected. */
 export const EMPTY_SELECTION: Selection = { items: [], handles: [] };
 
-/** The export panel's formats. */
-export type ExportFormat = 'tex' | 'ps' | 'eps' | 'svg' | 'tikz';
-
-/** The export tabs: id, tab name, file extension and MIME type. */
-export const EXPORT_FORMATS: readonly { id: ExportFormat; label: string; ext: string; mime: string }[] = [
-  { id: 'tex', label: 'PSpicture TeX', ext: 'tex', mime: 'application/x-tex' },
-  { id: 'ps', label: 'PostScript', ext: 'ps', mime: 'application/postscript' },
-  { id: 'eps', label: 'EPS', ext: 'eps', mime: 'application/postscript' },
-  { id: 'svg', label: 'SVG', ext: 'svg', mime: 'image/svg+xml' },
-  { id: 'tikz', label: 'TikZ', ext: 'tex', mime: 'application/x-tex' },
-];
+/** The export panel's tabs, in order (the formats' labels, extensions and MIME types: export/formats.ts). */
+export const EXPORT_TABS: readonly ExportFormat[] = ['tex', 'ps', 'eps', 'svg', 'tikz'];
 
 /** The grid: shown, snapped to, and its step. */
 export interface GridState {
@@ -89,6 +83,32 @@ export interface Dirty {
   overlay?: boolean;
   /** The chrome: toolbar states, inspector, status line. */
   chrome?: boolean;
-  /** The document changed (export text, autosave). */
+  /** The document or the export settings changed (export text, autosave). */
   doc?: boolean;
 }
+
+/**
+ * What each part of the UI state shows on, so a change repaints what it changed and nothing
+ * else (the editor's `set()` reads this; nobody names repaint flags by hand).
+ */
+export const REPAINTS: { readonly [K in keyof UiState]: Readonly<Dirty> } = {
+  tool: { overlay: true, chrome: true },
+  selection: { overlay: true, chrome: true },
+  camera: { figure: true, overlay: true, chrome: true },
+  viewport: { figure: true, overlay: true },
+  grid: { figure: true, chrome: true },
+  showControlPolygon: { overlay: true, chrome: true },
+  showComb: { overlay: true, chrome: true },
+  exportFormat: { chrome: true, doc: true },
+  precision: { chrome: true, doc: true },
+  style: { chrome: true },
+  kind: { chrome: true },
+  parameterization: { chrome: true },
+  hover: { overlay: true, chrome: true },
+  pointer: { chrome: true },
+  message: { chrome: true },
+  spaceDown: { chrome: true },
+};
+
+/** What a change of the document repaints: everything, and the export text and autosave follow. */
+export const DOCUMENT_REPAINT: Readonly<Dirty> = { figure: true, overlay: true, chrome: true, doc: true };

@@ -8,8 +8,11 @@
  */
 import type { Figure } from '../figure/types.js';
 
-/** Called after each change of the document. */
-export type StoreListener = (figure: Figure) => void;
+/**
+ * Called after each change: `figure` says whether the document changed; otherwise only the
+ * history did (a transaction began or ended, so what Undo and Redo can do changed).
+ */
+export type StoreListener = (change: { figure: boolean }) => void;
 
 /** How many undo steps are kept. */
 export const HISTORY_LIMIT = 500;
@@ -46,7 +49,9 @@ export class DocStore {
 
   /** Start a transaction: changes until `commit()` become one undo step. */
   mark(): void {
-    if (this.marked === null) this.marked = this.current;
+    if (this.marked !== null) return;
+    this.marked = this.current;
+    this.emit(false);
   }
 
   /** Replace the document. Outside a transaction this is one undo step by itself. */
@@ -54,26 +59,28 @@ export class DocStore {
     if (figure === this.current) return;
     if (this.marked === null) this.push(this.current);
     this.current = figure;
-    this.emit();
+    this.emit(true);
   }
 
   /** End the transaction; returns whether it changed the document (and so made an undo step). */
   commit(): boolean {
     const before = this.marked;
+    if (before === null) return false;
     this.marked = null;
-    if (before === null || before === this.current) return false;
-    this.push(before);
-    return true;
+    const changed = before !== this.current;
+    if (changed) this.push(before);
+    this.emit(false);
+    return changed;
   }
 
   /** Roll back to the mark and end the transaction. */
   cancel(): void {
     const before = this.marked;
+    if (before === null) return;
     this.marked = null;
-    if (before !== null && before !== this.current) {
-      this.current = before;
-      this.emit();
-    }
+    const changed = before !== this.current;
+    this.current = before;
+    this.emit(changed);
   }
 
   undo(): boolean {
@@ -82,7 +89,7 @@ export class DocStore {
     if (!prev) return false;
     this.redoStack.push(this.current);
     this.current = prev;
-    this.emit();
+    this.emit(true);
     return true;
   }
 
@@ -92,14 +99,8 @@ export class DocStore {
     if (!next) return false;
     this.undoStack.push(this.current);
     this.current = next;
-    this.emit();
+    this.emit(true);
     return true;
-  }
-
-  /** Forget the history (used when a saved figure is restored at start-up). */
-  clearHistory(): void {
-    this.undoStack = [];
-    this.redoStack = [];
   }
 
   /** Number of undo steps available (for tests and the status line). */
@@ -118,7 +119,7 @@ export class DocStore {
     this.redoStack = [];
   }
 
-  private emit(): void {
-    for (const fn of this.listeners) fn(this.current);
+  private emit(figure: boolean): void {
+    for (const fn of this.listeners) fn({ figure });
   }
 }

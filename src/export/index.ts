@@ -11,24 +11,17 @@ import { toSVG, svgPathData, grayColor, escapeXml } from './svg.js';
 import { toTikZ } from './tikz.js';
 import type { ExportOptions } from './options.js';
 import type { SVGOptions } from './svg.js';
+import { EXPORT_FORMATS, isExportFormat } from './formats.js';
+import type { ExportFormat } from './formats.js';
 
 export { toPostScript, toEPS, toSVG, svgPathData, grayColor, escapeXml, toTikZ };
 export { TextBuffer } from '../figure/text-buffer.js';
-export { labelFontSize, labelBaselineShift } from './options.js';
+export { labelBaselineShift } from './options.js';
+export { labelFontSize } from '../figure/scene.js';
 export type { ExportOptions, SVGOptions };
 
-/** The format names `exportFigure` knows. */
-export const EXPORT_FORMATS = ['ps', 'eps', 'svg', 'tikz', 'tex'] as const;
-export type ExportFormat = (typeof EXPORT_FORMATS)[number];
-
-/** The usual file extension of each format. */
-export const FORMAT_EXTENSIONS: Readonly<Record<ExportFormat, string>> = {
-  ps: '.ps',
-  eps: '.eps',
-  svg: '.svg',
-  tikz: '.tikz',
-  tex: '.tex',
-};
+export { EXPORT_FORMATS, FORMAT_EXTENSIONS, FORMATS, isExportFormat } from './formats.js';
+export type { ExportFormat, FormatInfo } from './formats.js';
 
 /**
  * A Scene in one of the drawing formats (`ps`, `eps`, `svg`, `tikz`).
@@ -59,7 +52,7 @@ export function exportScene(scene: Scene, format: Exclude<ExportFormat, 'tex'>, 
  */
 export function exportFigure(figure: Figure, format: ExportFormat, options?: ExportOptions): string {
   if (format === 'tex') return write(figure, { precision: options?.precision ?? 5 });
-  if (!(EXPORT_FORMATS as readonly string[]).includes(format)) {
+  if (!isExportFormat(format)) {
     throw new RangeError(
       `exportFigure: format must be one of ${EXPORT_FORMATS.join(', ')}, got ${JSON.stringify(format)}`,
     );

@@ -40,11 +40,6 @@ export function checkScene(scene: Scene, who: string): void {
   }
 }
 
-/** Labels are set in a 10pt font (TeX's default size), here in picture units. */
-export function labelFontSize(scene: Scene): number {
-  return (10 * 72) / 72.27 / scene.unitBp;
-}
-
 /**
  * Where a label's baseline starts, before rotation, relative to its point: text centred
  * vertically (the package's `\LTX`, `\RTX`, `\CTX`, `\TX`) has its baseline 0.3 em below the

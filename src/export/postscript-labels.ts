@@ -6,7 +6,8 @@
  */
 import type { Scene } from '../figure/scene.js';
 import type { TextBuffer } from '../figure/text-buffer.js';
-import { anchorFraction, labelBaselineShift, labelFontSize, styleFormat } from './options.js';
+import { labelFontSize } from '../figure/scene.js';
+import { anchorFraction, labelBaselineShift, styleFormat } from './options.js';
 
 /** Writes the fonts, the `pslabel` procedure and one call per label (nothing without labels). */
 export function writeEpsLabels(scene: Scene, b: TextBuffer): void {

@@ -3,14 +3,13 @@
  * picture (the drawing sits in a `scale(1,-1)` group, so path numbers are the Scene's), with
  * stroke widths, dashes, fills, arrowheads and marks as paths, and labels as `<text>`.
  */
-import { forEachSegment } from '../figure/scene.js';
+import { forEachSegment, labelFontSize } from '../figure/scene.js';
 import type { Scene, ScenePath } from '../figure/scene.js';
 import { TextBuffer } from '../figure/text-buffer.js';
 import {
   capacityFor,
   checkScene,
   labelBaselineShift,
-  labelFontSize,
   resolveOptions,
   styleFormat,
   type ExportOptions,

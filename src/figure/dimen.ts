@@ -143,6 +143,17 @@ export function resolveRegister(
 }
 
 /**
+ * Whether two dimensions are written the same: equal value and unit (`1cm` and `10mm` are not;
+ * see `dimenToSp` for lengths). Either may be null (no dimension), and then both must be.
+ *
+ * @example dimenEqual({ value: 1, unit: 'pt' }, { value: 1, unit: 'pt' }) === true
+ */
+export function dimenEqual(a: Dimen | null, b: Dimen | null): boolean {
+  if (a === null || b === null) return a === b;
+  return a.value === b.value && a.unit === b.unit;
+}
+
+/**
  * Prints a dimension as TeX reads it back: `0.5pt`, `1truecm`, `3.5\PSunit`.
  *
  * @example formatDimen({ value: 2, unit: 'mm' }) === '2mm'

@@ -11,6 +11,7 @@ export {
   dimenToPt,
   dimenToBp,
   dimenToUnits,
+  dimenEqual,
 } from './dimen.js';
 export { validateFigure, assertFigure, bracesBalanced, MAX_COORDINATE } from './validate.js';
 export type { Problem } from './validate.js';

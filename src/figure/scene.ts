@@ -81,6 +81,16 @@ export interface SceneRaw {
 
 export type SceneElement = ScenePath | SceneLabel | SceneRaw;
 
+/**
+ * The size of the labels' font in picture units: TeX sets them in its default 10pt (the
+ * back ends and the editor's canvas and hit testing all use this size).
+ *
+ * @example labelFontSize(resolve(figure)) // 0.3514 for \PSunit=1truecm
+ */
+export function labelFontSize(scene: Pick<Scene, 'unitBp'>): number {
+  return (10 * 72) / 72.27 / scene.unitBp;
+}
+
 export interface SceneWarning {
   item: number;
   message: string;

@@ -3,6 +3,7 @@
  */
 import { FIGURE_VERSION } from './types.js';
 import { assertFigure } from './validate.js';
+import { dimenEqual } from './dimen.js';
 import type { Dimen, Figure, Style } from './types.js';
 
 /**
@@ -74,20 +75,14 @@ export function createFigure(options: CreateFigureOptions = {}): Figure {
 /** Whether two styles are equal field by field (dimensions compared by value and unit). */
 export function stylesEqual(a: Style, b: Style): boolean {
   return (
-    dimenEq(a.lineWidth, b.lineWidth) &&
-    dimenEq(a.dash, b.dash) &&
+    dimenEqual(a.lineWidth, b.lineWidth) &&
+    dimenEqual(a.dash, b.dash) &&
     a.marks === b.marks &&
-    dimenEq(a.markRadius, b.markRadius) &&
-    dimenEq(a.arrowheadLength, b.arrowheadLength) &&
+    dimenEqual(a.markRadius, b.markRadius) &&
+    dimenEqual(a.arrowheadLength, b.arrowheadLength) &&
     a.fill === b.fill &&
     a.stroke === b.stroke &&
     a.newpath === b.newpath &&
     a.connect === b.connect
   );
-}
-
-/** @internal */
-function dimenEq(a: Dimen | null, b: Dimen | null): boolean {
-  if (a === null || b === null) return a === b;
-  return a.value === b.value && a.unit === b.unit;
 }

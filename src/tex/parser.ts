@@ -8,6 +8,7 @@
 import { FIGURE_VERSION } from '../figure/types.js';
 import type { Dimen, Figure, Item, MarkStyle } from '../figure/types.js';
 import { dimenToSp, formatDimen, resolveRegister, scanDimen } from '../figure/dimen.js';
+import { defaultStyle } from '../figure/style.js';
 import type { Diagnostic } from './diagnostics.js';
 import { Scanner, isLetter, isSpace, lookalike } from './scanner.js';
 import { strokeCode } from './idioms.js';
@@ -56,16 +57,18 @@ const OUTSIDE = new Set([
   'normalpaths',
 ]);
 
+// the manual's drawing state at the start (figure/style.ts), with \PSunit=1bp
+const START = defaultStyle();
 const INITIAL: ReaderState = {
   unit: { value: 1, unit: 'bp' },
-  lineWidth: { value: 0.5, unit: 'pt' },
-  markRadius: { value: 1, unit: 'pt' },
-  marks: 'none',
-  arrowheadLength: null,
-  fill: null,
-  stroke: true,
-  newpath: true,
-  connect: false,
+  lineWidth: START.lineWidth,
+  markRadius: START.markRadius,
+  marks: START.marks,
+  arrowheadLength: START.arrowheadLength,
+  fill: START.fill,
+  stroke: START.stroke,
+  newpath: START.newpath,
+  connect: START.connect,
 };
 
 /**

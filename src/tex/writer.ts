@@ -5,6 +5,7 @@
  */
 import { formatDimen } from '../figure/dimen.js';
 import { formatNumber, stylePrecision } from '../figure/number.js';
+import { defaultStyle } from '../figure/style.js';
 import type { Dimen, Figure, Item, Style } from '../figure/types.js';
 import { assertFigure } from '../figure/validate.js';
 import { BLOCK_GUIDES } from './block.js';
@@ -76,19 +77,7 @@ export function write(figure: Figure, options: WriteOptions = {}): string {
   }
   out.push(`{\\PSunit=${dim(figure.unit)}`);
   out.push(`\\PSpicture{${dim(figure.width)}}{${dim(figure.height)}}`);
-  const st: WriterState = {
-    lineWidth: { value: 0.5, unit: 'pt' },
-    dash: null,
-    marks: 'none',
-    markRadius: { value: 1, unit: 'pt' },
-    arrowheadLength: null,
-    fill: null,
-    stroke: true,
-    newpath: true,
-    connect: false,
-    origin: [0, 0],
-    arrowheadSet: false,
-  };
+  const st: WriterState = { ...defaultStyle(), origin: [0, 0], arrowheadSet: false };
   const fo = figure.origin;
   const first = figure.items[0]?.origin;
   // the first \llcoords gives the figure its coordinates (see the reader)

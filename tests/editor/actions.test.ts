@@ -2,6 +2,7 @@ import { describe, it, expect } from 'vitest';
 import { makeEditor, key, click } from './helpers.js';
 import { sineExample } from '../../src/editor/example.js';
 import type { ArrowItem, SplineItem } from '../../src/figure/types.js';
+import type { ActionArgList, ActionName } from '../../src/editor/actions/action.js';
 
 describe('actions', () => {
   it('every action has a name, a label and a group, and names are unique', () => {
@@ -12,7 +13,7 @@ describe('actions', () => {
       expect(a.label.length).toBeGreaterThan(0);
       expect(['Tools', 'Curve', 'Edit', 'View', 'File']).toContain(a.group);
     }
-    expect(() => ed.dispatch('no.such')).toThrow(RangeError);
+    expect(() => ed.dispatch('no.such' as never)).toThrow(RangeError);
   });
 
   it('no two shortcuts answer the same key', () => {
@@ -124,9 +125,9 @@ describe('actions', () => {
   it('typed numbers the package cannot take are refused with a message, the figure kept valid', () => {
     const { ed } = makeEditor(sineExample());
     const before = ed.figure;
-    const refused = (name: string, arg: unknown) => {
+    const refused = <K extends ActionName>(name: K, ...arg: ActionArgList<K>) => {
       ed.setMessage('');
-      ed.dispatch(name, arg);
+      ed.dispatch(name, ...arg);
       expect(ed.figure, `${name} ${JSON.stringify(arg)}`).toBe(before);
       expect(ed.ui.message).toMatch(/^Not applied: /);
     };
@@ -256,7 +257,7 @@ describe('actions', () => {
     expect(ed.exportText()).toMatch(/^%!PS-Adobe-3\.0 EPSF/);
     ed.dispatch('format', 'ps');
     expect(ed.exportText()).toMatch(/curveto/);
-    ed.dispatch('format', 'bogus');
+    ed.dispatch('format', 'bogus' as never);
     expect(ed.ui.exportFormat).toBe('ps');
     ed.dispatch('format', 'tex');
     ed.dispatch('precision', 2);

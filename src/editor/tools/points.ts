@@ -5,16 +5,14 @@
  * Entered with a curve of the same type selected, the first click extends that curve from its end.
  */
 import type { Item } from '../../figure/types.js';
-import type { Editor } from '../editor.js';
 import { itemOffset } from '../items.js';
-import { tidy } from '../ops.js';
+import { tidy } from '../rounding.js';
 import type { ToolName } from '../state.js';
-import type { KeyInput, Tool, ToolEvent, ToolOverlay } from './tool.js';
+import type { KeyInput, Tool, ToolContext, ToolEvent, ToolOverlay } from './tool.js';
 
 type CurveTool = Extract<ToolName, 'spline' | 'polyline' | 'polygon'>;
 
 const MIN: Record<CurveTool, number> = { spline: 3, polyline: 2, polygon: 3 };
-const NOUN: Record<CurveTool, string> = { spline: 'spline', polyline: 'polyline', polygon: 'polygon' };
 
 function matches(tool: CurveTool, item: Item | undefined): boolean {
   if (!item) return false;
@@ -30,17 +28,19 @@ export class PointsTool implements Tool {
   private points: number[] = [];
   private target = -1;
   private cursorAt: [number, number] | null = null;
+  /** Whether the draft is drawn closed (a polygon, a closed spline). */
+  private closedDraft = false;
 
   constructor(readonly name: CurveTool) {}
 
-  enter(ed: Editor): void {
+  enter(ed: ToolContext): void {
     const sel = ed.ui.selection;
     const i = sel.items.length === 1 ? sel.items[0] : -1;
     this.target = matches(this.name, ed.figure.items[i]) ? i : -1;
-    if (this.target >= 0) ed.setMessage(`Click to extend the ${NOUN[this.name]} from its end`);
+    if (this.target >= 0) ed.setMessage(`Click to extend the ${this.name} from its end`);
   }
 
-  down(ed: Editor, e: ToolEvent): void {
+  down(ed: ToolContext, e: ToolEvent): void {
     if (e.button && e.button !== 0) return;
     const [x, y] = ed.snapXY(e.doc.x, e.doc.y, e);
     if (this.state === 'idle') {
@@ -70,55 +70,53 @@ export class PointsTool implements Tool {
     this.cursorAt = null;
     const n = this.points.length / 2;
     ed.setMessage(`${n} point${n === 1 ? '' : 's'}: click to add, Enter or double-click to end, Escape to cancel`);
-    ed.invalidate({ overlay: true });
+    ed.overlayChanged();
   }
 
-  move(ed: Editor, e: ToolEvent): void {
+  move(ed: ToolContext, e: ToolEvent): void {
     ed.hover(e);
     if (this.state !== 'drawing') return;
     this.cursorAt = ed.snapXY(e.doc.x, e.doc.y, e);
-    ed.invalidate({ overlay: true });
+    ed.overlayChanged();
   }
 
   up(): void {}
 
-  doubleClick(ed: Editor): void {
+  doubleClick(ed: ToolContext): void {
     if (this.state === 'drawing') this.finish(ed);
   }
 
-  key(ed: Editor, k: KeyInput): boolean {
+  key(ed: ToolContext, k: KeyInput): boolean {
     if (this.state === 'drawing' && k.key === 'Enter') {
       this.finish(ed);
       return true;
     }
     if (this.state === 'drawing' && k.key === 'Backspace' && this.points.length > 2) {
       this.points.length -= 2;
-      ed.invalidate({ overlay: true });
+      ed.overlayChanged();
       return true;
     }
     // Undo while drawing takes back the last click (the first one: the whole draft).
     if (this.state === 'drawing' && (k.ctrlKey || k.metaKey) && !k.shiftKey && k.key.toLowerCase() === 'z') {
       if (this.points.length > 2) {
         this.points.length -= 2;
-        ed.invalidate({ overlay: true });
+        ed.overlayChanged();
       } else this.cancel(ed);
       return true;
     }
     return false;
   }
 
-  cancel(ed: Editor): boolean {
+  cancel(ed: ToolContext): boolean {
     if (this.state === 'idle') return false;
     this.reset(ed);
     ed.setMessage('Curve cancelled');
     return true;
   }
 
-  exit(ed: Editor): void {
+  exit(ed: ToolContext): void {
     if (this.state === 'drawing') this.finish(ed);
   }
-
-  private closedDraft = false;
 
   overlay(): ToolOverlay | null {
     if (this.state !== 'drawing') return null;
@@ -127,13 +125,13 @@ export class PointsTool implements Tool {
   }
 
   /** End the curve: create it, or replace the extended one, as one undo step. */
-  finish(ed: Editor): void {
+  finish(ed: ToolContext): void {
     const pts = this.points;
     const n = pts.length / 2;
     const min = MIN[this.name];
     if (n < min) {
       this.reset(ed);
-      ed.setMessage(`A ${NOUN[this.name]} needs at least ${min} points`);
+      ed.setMessage(`A ${this.name} needs at least ${min} points`);
       return;
     }
     const fig = ed.figure;
@@ -169,15 +167,15 @@ export class PointsTool implements Tool {
       ed.setFigure({ ...fig, items: [...fig.items, item] });
       ed.select({ items: [fig.items.length], handles: [] });
     }
-    ed.setMessage(`${NOUN[this.name][0].toUpperCase()}${NOUN[this.name].slice(1)} of ${n} points`);
+    ed.setMessage(`${this.name[0].toUpperCase()}${this.name.slice(1)} of ${n} points`);
     this.reset(ed);
   }
 
-  private reset(ed: Editor): void {
+  private reset(ed: ToolContext): void {
     this.state = 'idle';
     this.points = [];
     this.cursorAt = null;
     this.target = -1;
-    ed.invalidate({ overlay: true });
+    ed.overlayChanged();
   }
 }

@@ -6,17 +6,36 @@
  */
 import type { Figure } from '../../figure/types.js';
 import type { DocPoint, ScreenPoint } from '../coords.js';
-import type { Editor } from '../editor.js';
 import { handlePos, itemOffset, handlesOf } from '../items.js';
 import { moveHandles, moveSelection, insertPointNear } from '../ops.js';
 import { handlesInRect } from '../hit.js';
+import { EMPTY_SELECTION } from '../state.js';
 import type { HandleRef, Selection } from '../state.js';
+import { showNumber } from '../rounding.js';
 import { dragged } from './tool.js';
-import type { Tool, ToolEvent, ToolOverlay } from './tool.js';
+import type { Tool, ToolContext, ToolEvent, ToolOverlay } from './tool.js';
 
+/** Where a press began: the pointer on screen and in the document, the figure then, and Shift. */
+interface Press {
+  screen: ScreenPoint;
+  doc: DocPoint;
+  figure: Figure;
+  shift: boolean;
+}
+
+/**
+ * The tool's state. `anchor` is the grabbed point (the handle, or the item's first handle) in
+ * figure coordinates: a drag puts it on the grid and moves everything else by as much.
+ */
 type State =
-  'idle' | 'pointingHandle' | 'pointingItem' | 'pointingEmpty' | 'draggingHandles' | 'draggingItems' | 'marquee';
+  | { name: 'idle' }
+  | { name: 'pointingHandle'; press: Press; handle: HandleRef; anchor: [number, number] }
+  | { name: 'pointingItem'; press: Press; item: number; anchor: [number, number] }
+  | { name: 'pointingEmpty'; press: Press; base: Selection }
+  | { name: 'draggingHandles' | 'draggingItems'; press: Press; anchor: [number, number] }
+  | { name: 'marquee'; press: Press; base: Selection; rect: [number, number, number, number] };
 
+const IDLE: State = { name: 'idle' };
 const sameHandle = (a: HandleRef, b: HandleRef) => a.item === b.item && a.h === b.h;
 
 /** The select tool (the default). */
@@ -25,51 +44,32 @@ export class SelectTool implements Tool {
   readonly cursor = 'default';
   readonly hint =
     'Click a point or a curve; drag to move; double-click a curve to add a point; Shift adds to the selection';
-  state: State = 'idle';
-  private startScreen: ScreenPoint | null = null;
-  private startDoc: DocPoint | null = null;
-  private startFigure: Figure | null = null;
-  private grabbed: HandleRef | null = null;
-  private grabbedItem = -1;
-  private anchor: [number, number] = [0, 0];
-  private shift = false;
-  private marqueeRect: [number, number, number, number] | null = null;
-  private marqueeBase: Selection | null = null;
+  private s: State = IDLE;
 
-  down(ed: Editor, e: ToolEvent): void {
-    this.startScreen = e.screen;
-    this.startDoc = e.doc;
-    this.startFigure = ed.figure;
-    this.shift = !!e.shiftKey;
+  get state(): State['name'] {
+    return this.s.name;
+  }
+
+  down(ed: ToolContext, e: ToolEvent): void {
+    const press: Press = { screen: e.screen, doc: e.doc, figure: ed.figure, shift: !!e.shiftKey };
     const handle = ed.hitHandle(e.screen, e);
     const sel = ed.ui.selection;
     if (handle) {
-      this.grabbed = handle;
-      const item = ed.figure.items[handle.item];
-      const [ox, oy] = itemOffset(ed.figure, item);
-      const [hx, hy] = handlePos(item, handle.h);
-      this.anchor = [hx - ox, hy - oy];
-      if (this.shift) {
+      if (press.shift) {
         const has = sel.handles.some((h) => sameHandle(h, handle));
         const handles = has ? sel.handles.filter((h) => !sameHandle(h, handle)) : [...sel.handles, handle];
         ed.select({ items: [...new Set([...sel.items, ...handles.map((h) => h.item)])], handles });
       } else if (!sel.handles.some((h) => sameHandle(h, handle))) {
         ed.select({ items: [handle.item], handles: [handle] });
       }
-      this.state = 'pointingHandle';
+      this.s = { name: 'pointingHandle', press, handle, anchor: figurePos(ed.figure, handle.item, handle.h) };
       return;
     }
     const hit = ed.hitItem(e.screen, e);
     if (hit >= 0) {
-      this.grabbedItem = hit;
-      const item = ed.figure.items[hit];
-      const hs = handlesOf(item);
-      if (hs.length) {
-        const [ox, oy] = itemOffset(ed.figure, item);
-        const [hx, hy] = handlePos(item, hs[0]);
-        this.anchor = [hx - ox, hy - oy];
-      } else this.anchor = [e.doc.x, e.doc.y];
-      if (this.shift) {
+      const hs = handlesOf(ed.figure.items[hit]);
+      const anchor: [number, number] = hs.length ? figurePos(ed.figure, hit, hs[0]) : [e.doc.x, e.doc.y];
+      if (press.shift) {
         const has = sel.items.includes(hit);
         ed.select({
           items: has ? sel.items.filter((i) => i !== hit) : [...sel.items, hit],
@@ -78,63 +78,65 @@ export class SelectTool implements Tool {
       } else if (!sel.items.includes(hit) || sel.handles.length) {
         ed.select({ items: [hit], handles: [] });
       }
-      this.state = 'pointingItem';
+      this.s = { name: 'pointingItem', press, item: hit, anchor };
       return;
     }
-    this.marqueeBase = this.shift ? sel : { items: [], handles: [] };
-    if (!this.shift) ed.select({ items: [], handles: [] });
-    this.state = 'pointingEmpty';
+    if (!press.shift) ed.select(EMPTY_SELECTION);
+    this.s = { name: 'pointingEmpty', press, base: press.shift ? sel : EMPTY_SELECTION };
   }
 
-  move(ed: Editor, e: ToolEvent): void {
-    if (this.state === 'idle' || !this.startScreen || !this.startDoc || !this.startFigure) {
+  move(ed: ToolContext, e: ToolEvent): void {
+    let s = this.s;
+    if (s.name === 'idle') {
       ed.hover(e);
       return;
     }
-    if (this.state.startsWith('pointing') && !dragged(this.startScreen, e.screen)) return;
-    if (this.state === 'pointingHandle') {
-      this.state = 'draggingHandles';
-      ed.mark();
-    } else if (this.state === 'pointingItem') {
-      this.state = 'draggingItems';
-      ed.mark();
-    } else if (this.state === 'pointingEmpty') this.state = 'marquee';
-
-    const rawDx = e.doc.x - this.startDoc.x,
-      rawDy = e.doc.y - this.startDoc.y;
-    if (this.state === 'marquee') {
-      this.marqueeRect = [this.startDoc.x, this.startDoc.y, e.doc.x, e.doc.y];
-      const inRect = handlesInRect(ed.figure, ...this.marqueeRect);
-      const base = this.marqueeBase ?? { items: [], handles: [] };
+    const { press } = s;
+    if (s.name === 'pointingHandle' || s.name === 'pointingItem' || s.name === 'pointingEmpty') {
+      if (!dragged(press.screen, e.screen)) return;
+      if (s.name === 'pointingEmpty') s = { name: 'marquee', press, base: s.base, rect: [0, 0, 0, 0] };
+      else {
+        s = { name: s.name === 'pointingHandle' ? 'draggingHandles' : 'draggingItems', press, anchor: s.anchor };
+        ed.mark();
+      }
+      this.s = s;
+    }
+    if (s.name === 'marquee') {
+      s.rect = [press.doc.x, press.doc.y, e.doc.x, e.doc.y];
+      const inRect = handlesInRect(ed.figure, ...s.rect);
+      const base = s.base;
       const handles = [...base.handles, ...inRect.filter((h) => !base.handles.some((b) => sameHandle(b, h)))];
-      ed.select({ items: [...new Set([...base.items, ...handles.map((h) => h.item)])], handles }, true);
+      ed.select({ items: [...new Set([...base.items, ...handles.map((h) => h.item)])], handles });
       return;
     }
-    // The grabbed point (a handle, or an item's first handle) lands on the grid.
-    const target = ed.snapXY(this.anchor[0] + rawDx, this.anchor[1] + rawDy, e);
-    const dx = target[0] - this.anchor[0],
-      dy = target[1] - this.anchor[1];
+    if (s.name !== 'draggingHandles' && s.name !== 'draggingItems') return;
+    // The grabbed point lands on the grid.
+    const [ax, ay] = s.anchor;
+    const target = ed.snapXY(ax + e.doc.x - press.doc.x, ay + e.doc.y - press.doc.y, e);
+    const dx = target[0] - ax,
+      dy = target[1] - ay;
     const sel = ed.ui.selection;
-    if (this.state === 'draggingHandles') {
-      ed.setFigure(moveHandles(this.startFigure, sel.handles, dx, dy));
-      ed.setMessage(`Point ${fmt(target[0])}, ${fmt(target[1])}`);
+    if (s.name === 'draggingHandles') {
+      ed.setFigure(moveHandles(press.figure, sel.handles, dx, dy));
+      ed.setMessage(`Point ${showNumber(target[0], 4)}, ${showNumber(target[1], 4)}`);
     } else {
-      ed.setFigure(moveSelection(this.startFigure, { items: sel.items, handles: [] }, dx, dy));
-      ed.setMessage(`Moved by ${fmt(dx)}, ${fmt(dy)}`);
+      ed.setFigure(moveSelection(press.figure, { items: sel.items, handles: [] }, dx, dy));
+      ed.setMessage(`Moved by ${showNumber(dx, 4)}, ${showNumber(dy, 4)}`);
     }
   }
 
-  up(ed: Editor, _e: ToolEvent): void {
-    if (this.state === 'draggingHandles' || this.state === 'draggingItems') ed.commit();
-    else if (this.state === 'pointingHandle' && !this.shift && this.grabbed) {
-      ed.select({ items: [this.grabbed.item], handles: [this.grabbed] });
-    } else if (this.state === 'pointingItem' && !this.shift && this.grabbedItem >= 0) {
-      ed.select({ items: [this.grabbedItem], handles: [] });
+  up(ed: ToolContext): void {
+    const s = this.s;
+    if (s.name === 'draggingHandles' || s.name === 'draggingItems') ed.commit();
+    else if (s.name === 'pointingHandle' && !s.press.shift) {
+      ed.select({ items: [s.handle.item], handles: [s.handle] });
+    } else if (s.name === 'pointingItem' && !s.press.shift) {
+      ed.select({ items: [s.item], handles: [] });
     }
     this.reset(ed);
   }
 
-  doubleClick(ed: Editor, e: ToolEvent): void {
+  doubleClick(ed: ToolContext, e: ToolEvent): void {
     if (ed.hitHandle(e.screen, e)) return;
     const hit = ed.hitItem(e.screen, e);
     if (hit < 0) return;
@@ -150,8 +152,8 @@ export class SelectTool implements Tool {
     ed.setMessage('Point inserted');
   }
 
-  cancel(ed: Editor): boolean {
-    const was = this.state;
+  cancel(ed: ToolContext): boolean {
+    const was = this.s.name;
     if (was === 'draggingHandles' || was === 'draggingItems') {
       ed.cancelTransaction();
       ed.setMessage('Drag cancelled');
@@ -160,24 +162,25 @@ export class SelectTool implements Tool {
     return was !== 'idle';
   }
 
-  exit(ed: Editor): void {
+  exit(ed: ToolContext): void {
     this.cancel(ed);
   }
 
   overlay(): ToolOverlay | null {
-    return this.marqueeRect ? { marquee: this.marqueeRect } : null;
+    return this.s.name === 'marquee' ? { marquee: this.s.rect } : null;
   }
 
-  private reset(ed: Editor): void {
-    const hadMarquee = this.marqueeRect !== null;
-    this.state = 'idle';
-    this.startScreen = this.startDoc = this.startFigure = null;
-    this.grabbed = null;
-    this.grabbedItem = -1;
-    this.marqueeRect = null;
-    this.marqueeBase = null;
-    if (hadMarquee) ed.invalidate({ overlay: true });
+  private reset(ed: ToolContext): void {
+    const hadMarquee = this.s.name === 'marquee';
+    this.s = IDLE;
+    if (hadMarquee) ed.overlayChanged();
   }
 }
 
-const fmt = (v: number) => String(Number(v.toFixed(4)) + 0);
+/** Where handle `h` of item `i` is, in figure coordinates. */
+function figurePos(figure: Figure, i: number, h: number): [number, number] {
+  const item = figure.items[i];
+  const [ox, oy] = itemOffset(figure, item);
+  const [x, y] = handlePos(item, h);
+  return [x - ox, y - oy];
+}

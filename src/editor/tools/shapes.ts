@@ -4,18 +4,18 @@
  * first drag, inside one store transaction: one undo step, rolled back by Escape.
  */
 import type { ArcItem, Item } from '../../figure/types.js';
-import type { Editor } from '../editor.js';
+import { screenPoint } from '../coords.js';
+import type { ScreenPoint } from '../coords.js';
+import { placed } from '../rounding.js';
 import { dragged } from './tool.js';
-import type { Tool, ToolEvent } from './tool.js';
-
-const round = (v: number) => Number(v.toFixed(4)) + 0;
+import type { Tool, ToolContext, ToolEvent } from './tool.js';
 
 /** The circle, arc and arrow tools. */
 export class DragShapeTool implements Tool {
   readonly cursor = 'crosshair';
   state: 'idle' | 'pointing' | 'dragging' | 'sweeping' = 'idle';
   private start: [number, number] = [0, 0];
-  private startScreen = { x: 0, y: 0 };
+  private startScreen: ScreenPoint = screenPoint(0, 0);
   private index = -1;
 
   readonly hint: string;
@@ -29,7 +29,7 @@ export class DragShapeTool implements Tool {
           : 'Drag from the centre to where the arc starts, then click where it ends';
   }
 
-  down(ed: Editor, e: ToolEvent): void {
+  down(ed: ToolContext, e: ToolEvent): void {
     if (e.button && e.button !== 0) return;
     if (this.state === 'sweeping') {
       this.sweep(ed, e);
@@ -44,7 +44,7 @@ export class DragShapeTool implements Tool {
     this.state = 'pointing';
   }
 
-  move(ed: Editor, e: ToolEvent): void {
+  move(ed: ToolContext, e: ToolEvent): void {
     ed.hover(e);
     if (this.state === 'sweeping') {
       this.sweep(ed, e);
@@ -52,7 +52,7 @@ export class DragShapeTool implements Tool {
     }
     if (this.state === 'idle') return;
     if (this.state === 'pointing') {
-      if (!dragged(this.startScreen as never, e.screen)) return;
+      if (!dragged(this.startScreen, e.screen)) return;
       this.state = 'dragging';
       ed.mark();
       this.index = ed.figure.items.length;
@@ -67,12 +67,12 @@ export class DragShapeTool implements Tool {
       return;
     }
     const style = { ...ed.ui.style };
-    const r = round(Math.max(Math.hypot(x - x0, y - y0), 1e-4));
+    const r = placed(Math.max(Math.hypot(x - x0, y - y0), 1e-4));
     let item: Item;
     if (this.name === 'circle') item = { type: 'circle', x: x0, y: y0, r, style };
     else if (this.name === 'arrow') item = { type: 'arrow', points: [x0, y0, x, y], style };
     else {
-      const a = round((Math.atan2(y - y0, x - x0) * 180) / Math.PI);
+      const a = placed((Math.atan2(y - y0, x - x0) * 180) / Math.PI);
       item = { type: 'arc', x: x0, y: y0, r, start: a, end: a + 90, style };
     }
     items.push(item);
@@ -80,7 +80,7 @@ export class DragShapeTool implements Tool {
     ed.setMessage(this.name === 'arrow' ? 'Drag to the tip' : `Radius ${r}`);
   }
 
-  up(ed: Editor, e: ToolEvent): void {
+  up(ed: ToolContext, e: ToolEvent): void {
     if (this.state === 'dragging' && !ed.figure.items[this.index]) {
       ed.cancelTransaction();
       this.state = 'pointing';
@@ -108,14 +108,14 @@ export class DragShapeTool implements Tool {
     this.state = 'idle';
   }
 
-  cancel(ed: Editor): boolean {
+  cancel(ed: ToolContext): boolean {
     if (this.state === 'idle') return false;
     if (this.state !== 'pointing') ed.cancelTransaction();
     this.state = 'idle';
     return true;
   }
 
-  exit(ed: Editor): void {
+  exit(ed: ToolContext): void {
     if (this.state === 'sweeping') {
       ed.commit();
       this.state = 'idle';
@@ -123,11 +123,11 @@ export class DragShapeTool implements Tool {
   }
 
   /** Set the arc's end angle from the pointer (counter-clockwise from its start). */
-  private sweep(ed: Editor, e: ToolEvent): void {
+  private sweep(ed: ToolContext, e: ToolEvent): void {
     const item = ed.figure.items[this.index] as ArcItem | undefined;
     if (!item || item.type !== 'arc') return;
     const [x, y] = ed.snapXY(e.doc.x, e.doc.y, e);
-    let end = round((Math.atan2(y - item.y, x - item.x) * 180) / Math.PI);
+    let end = placed((Math.atan2(y - item.y, x - item.x) * 180) / Math.PI);
     while (end <= item.start) end += 360;
     while (end - item.start > 360) end -= 360;
     const items = ed.figure.items.slice();
@@ -143,7 +143,7 @@ export class LabelTool implements Tool {
   readonly hint = 'Click where the label goes, then type its TeX';
   readonly state = 'idle' as const;
 
-  down(ed: Editor, e: ToolEvent): void {
+  down(ed: ToolContext, e: ToolEvent): void {
     if (e.button && e.button !== 0) return;
     const [x, y] = ed.snapXY(e.doc.x, e.doc.y, e);
     const fig = ed.figure;
@@ -157,7 +157,7 @@ export class LabelTool implements Tool {
     ed.select({ items: [fig.items.length], handles: [] });
     ed.host.editLabel(fig.items.length);
   }
-  move(ed: Editor, e: ToolEvent): void {
+  move(ed: ToolContext, e: ToolEvent): void {
     ed.hover(e);
   }
   up(): void {}
@@ -174,7 +174,7 @@ export class MarksTool implements Tool {
   state: 'idle' | 'adding' = 'idle';
   private index = -1;
 
-  down(ed: Editor, e: ToolEvent): void {
+  down(ed: ToolContext, e: ToolEvent): void {
     if (e.button && e.button !== 0) return;
     const [x, y] = ed.snapXY(e.doc.x, e.doc.y, e);
     const fig = ed.figure;
@@ -195,11 +195,11 @@ export class MarksTool implements Tool {
     ed.select({ items: [this.index], handles: [] });
     ed.setMessage('Click to add marks; Enter or Escape ends the list');
   }
-  move(ed: Editor, e: ToolEvent): void {
+  move(ed: ToolContext, e: ToolEvent): void {
     ed.hover(e);
   }
   up(): void {}
-  key(_ed: Editor, k: { key: string }): boolean {
+  key(_ed: ToolContext, k: { key: string }): boolean {
     if (k.key === 'Enter' && this.state === 'adding') {
       this.state = 'idle';
       return true;

@@ -1,7 +1,11 @@
-/** The interface every tool implements: a small state machine fed with pointer and key events. */
+/**
+ * The interface every tool implements (a small state machine fed with pointer and key events),
+ * and `ToolContext`, the part of the editor a tool sees.
+ */
+import type { Figure } from '../../figure/types.js';
 import type { DocPoint, ScreenPoint } from '../coords.js';
-import type { Editor } from '../editor.js';
-import type { ToolName } from '../state.js';
+import type { EditorHost } from '../host.js';
+import type { HandleRef, Selection, ToolName, UiState } from '../state.js';
 
 /** A pointer event as the editor receives it (screen coordinates in CSS pixels of the canvas). */
 export interface PointerInput {
@@ -42,6 +46,41 @@ export interface ToolOverlay {
   marquee?: [number, number, number, number];
 }
 
+/**
+ * What a tool may see and do: read the figure and the UI state it depends on, change the
+ * figure (inside a transaction for a drag: `mark`, `setFigure`s, `commit` or
+ * `cancelTransaction`), the selection and the status line, and ask the geometry questions of
+ * the view. The editor implements it; tools never see the whole editor.
+ */
+export interface ToolContext {
+  readonly figure: Figure;
+  readonly ui: Readonly<Pick<UiState, 'selection' | 'kind' | 'parameterization' | 'style'>>;
+  /** The text the next label starts with (the last one typed). */
+  readonly lastLabelText: string;
+  readonly host: Pick<EditorHost, 'editLabel'>;
+  /** Replace the figure: one undo step, or part of the transaction in progress. */
+  setFigure(f: Figure): void;
+  /** Start a transaction (a drag): its changes become one undo step. */
+  mark(): void;
+  /** End the transaction; returns whether it changed the figure. */
+  commit(): boolean;
+  /** Roll the transaction back. */
+  cancelTransaction(): void;
+  select(sel: Selection): void;
+  setMessage(message: string): void;
+  /** The tool's own overlay (its draft, its marquee) changed: repaint the overlay. */
+  overlayChanged(): void;
+  /** The pointer moved without a press: the hover handle and the coordinate readout follow it. */
+  hover(e: ToolEvent): void;
+  /** A document point snapped to the grid (unless snapping is off or Alt is held). */
+  snapXY(x: number, y: number, e?: PointerInput): [number, number];
+  docToScreen(x: number, y: number): ScreenPoint;
+  /** The handle under a screen point, or null. */
+  hitHandle(p: ScreenPoint, e?: PointerInput): HandleRef | null;
+  /** The index of the topmost item under a screen point, or -1. */
+  hitItem(p: ScreenPoint, e?: PointerInput): number;
+}
+
 /** A tool: a state machine over pointer and key events. */
 export interface Tool {
   readonly name: ToolName;
@@ -52,17 +91,17 @@ export interface Tool {
   /** The state machine's state, for tests and the status line. */
   readonly state: string;
   /** Called when the tool becomes active. */
-  enter?(ed: Editor): void;
+  enter?(ed: ToolContext): void;
   /** Called when another tool is chosen: finish or drop drafts. */
-  exit?(ed: Editor): void;
-  down(ed: Editor, e: ToolEvent): void;
-  move(ed: Editor, e: ToolEvent): void;
-  up(ed: Editor, e: ToolEvent): void;
-  doubleClick?(ed: Editor, e: ToolEvent): void;
+  exit?(ed: ToolContext): void;
+  down(ed: ToolContext, e: ToolEvent): void;
+  move(ed: ToolContext, e: ToolEvent): void;
+  up(ed: ToolContext, e: ToolEvent): void;
+  doubleClick?(ed: ToolContext, e: ToolEvent): void;
   /** Returns true when the tool used the key. */
-  key?(ed: Editor, k: KeyInput): boolean;
+  key?(ed: ToolContext, k: KeyInput): boolean;
   /** Escape: abandon what is in progress; returns true if there was something. */
-  cancel(ed: Editor): boolean;
+  cancel(ed: ToolContext): boolean;
   overlay?(): ToolOverlay | null;
 }
 

@@ -4,9 +4,11 @@
  * next to the TeX tab.
  */
 import type { Editor } from '../editor.js';
-import { EXPORT_FORMATS } from '../state.js';
+import { FORMATS } from '../../export/formats.js';
+import { EXPORT_TABS } from '../state.js';
 import type { ExportFormat } from '../state.js';
 import { h } from './dom.js';
+import { typedNumber } from './fields.js';
 import { BackendLoading } from '../io.js';
 
 /** Milliseconds the edits must pause before the export text is recomputed. */
@@ -29,29 +31,29 @@ export class ExportPanel {
     styUrl: string,
   ) {
     const tablist = h('div', { class: 'tabs', role: 'tablist', 'aria-label': 'Formats' });
-    for (const f of EXPORT_FORMATS) {
+    for (const f of EXPORT_TABS) {
       const tab = h(
         'button',
         {
           type: 'button',
           role: 'tab',
-          id: `tab-${f.id}`,
+          id: `tab-${f}`,
           'aria-controls': 'export-text',
           class: 'tab',
-          onclick: () => ed.dispatch('format', f.id),
+          onclick: () => ed.dispatch('format', f),
         },
-        f.label,
+        FORMATS[f].label,
       );
       tab.addEventListener('keydown', (e) => {
-        const i = EXPORT_FORMATS.findIndex((x) => x.id === ed.ui.exportFormat);
+        const i = EXPORT_TABS.indexOf(ed.ui.exportFormat);
         const d = e.key === 'ArrowRight' ? 1 : e.key === 'ArrowLeft' ? -1 : 0;
         if (!d) return;
         e.preventDefault();
-        const next = EXPORT_FORMATS[(i + d + EXPORT_FORMATS.length) % EXPORT_FORMATS.length];
-        ed.dispatch('format', next.id);
-        this.tabs.get(next.id)?.focus();
+        const next = EXPORT_TABS[(i + d + EXPORT_TABS.length) % EXPORT_TABS.length];
+        ed.dispatch('format', next);
+        this.tabs.get(next)?.focus();
       });
-      this.tabs.set(f.id, tab);
+      this.tabs.set(f, tab);
       tablist.append(tab);
     }
     this.text = h('textarea', {
@@ -67,7 +69,7 @@ export class ExportPanel {
     this.precision = h('input', { type: 'number', min: 0, max: 10, step: 1, class: 'num small', id: 'precision' });
     this.precision.value = String(ed.ui.precision);
     this.precision.addEventListener('change', () => {
-      ed.dispatch('precision', this.precision.value);
+      ed.dispatch('precision', typedNumber(this.precision.value));
       this.precision.value = String(ed.ui.precision); // a refused value (12, 2.5, empty) reverts
     });
     this.info = h('span', { class: 'export-info' });

@@ -1,5 +1,6 @@
 /** Small form controls for the inspector: labelled numbers, dimensions, selects and checks. */
 import type { Dimen, DimenUnit } from '../../figure/types.js';
+import { showNumber } from '../rounding.js';
 import { h } from './dom.js';
 
 export interface Field {
@@ -10,8 +11,6 @@ export interface Field {
 
 let uid = 0;
 const nextId = () => `f${++uid}`;
-
-const fmt = (v: number) => String(Number(v.toFixed(6)) + 0);
 
 /** A typed number: NaN for an empty field (Number('') would be 0) or anything not a finite number. */
 export function typedNumber(s: string): number {
@@ -37,10 +36,10 @@ export function numberField(
   input.addEventListener('change', () => {
     const v = typedNumber(input.value);
     if (!Number.isNaN(v)) set(v);
-    input.value = fmt(get()); // what was taken: a refused value (empty, out of range) reverts
+    input.value = showNumber(get()); // what was taken: a refused value (empty, out of range) reverts
   });
   const refresh = () => {
-    if (document.activeElement !== input) input.value = fmt(get());
+    if (document.activeElement !== input) input.value = showNumber(get());
   };
   refresh();
   return { el: h('div', { class: 'field' }, h('label', { for: id }, label), input), refresh };
@@ -102,14 +101,14 @@ export function dimenField(
     if (!Number.isNaN(v)) set({ value: v, unit: sel.value as DimenUnit });
     // what was taken: a refused value (empty, zero, too large for TeX) reverts
     const d = get();
-    input.value = fmt(d.value);
+    input.value = showNumber(d.value);
     sel.value = d.unit;
   };
   input.addEventListener('change', fire);
   sel.addEventListener('change', fire);
   const refresh = () => {
     const d = get();
-    if (document.activeElement !== input) input.value = fmt(d.value);
+    if (document.activeElement !== input) input.value = showNumber(d.value);
     if (!units.includes(d.unit)) sel.append(h('option', { value: d.unit }, d.unit));
     if (document.activeElement !== sel) sel.value = d.unit;
   };

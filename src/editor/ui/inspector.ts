@@ -6,6 +6,7 @@
  */
 import type { Dimen, Item, LabelItem, Style } from '../../figure/types.js';
 import type { Editor } from '../editor.js';
+import type { ActionArgs } from '../actions/action.js';
 import { selectedItems } from '../ops.js';
 import { hasPointList } from '../items.js';
 import { h } from './dom.js';
@@ -97,7 +98,7 @@ export class Inspector {
 
     if (!items.length) {
       const fig = () => ed.figure;
-      const pic = (patch: object) => ed.dispatch('picture', patch);
+      const pic = (patch: ActionArgs['picture']) => ed.dispatch('picture', patch);
       const units = ['PSunit', ...UNITS] as Dimen['unit'][];
       sections.push(
         section(
@@ -198,7 +199,7 @@ export class Inspector {
   private itemFields(i: number, add: (f: Field) => HTMLElement): HTMLElement[] {
     const ed = this.ed;
     const it = () => ed.figure.items[i] as Item;
-    const set = (patch: object) => ed.dispatch('item.set', { item: i, patch });
+    const set = (patch: Partial<Item>) => ed.dispatch('item.set', { item: i, patch });
     const num = (label: string, key: string) =>
       add(
         numberField(

@@ -7,6 +7,7 @@ import type { Editor } from '../editor.js';
 import { GUIDE0, GUIDE1, handleCount, handlePos, handlesOf, itemOffset } from '../items.js';
 import { h } from './dom.js';
 import { typedNumber } from './fields.js';
+import { showNumber } from '../rounding.js';
 
 const ROW = 28;
 const VISIBLE = 9;
@@ -112,8 +113,8 @@ export class PointsTable {
     const active = force ? null : document.activeElement;
     for (const [k, r] of this.rows) {
       const [x, y] = handlePos(it, this.hs[k]);
-      const fx = String(Number((x - ox).toFixed(6)) + 0),
-        fy = String(Number((y - oy).toFixed(6)) + 0);
+      const fx = showNumber(x - ox),
+        fy = showNumber(y - oy);
       if (r.x !== active && r.x.value !== fx) r.x.value = fx;
       if (r.y !== active && r.y.value !== fy) r.y.value = fy;
       r.tr.classList.toggle('selected', sel.has(this.hs[k]));

@@ -1,8 +1,7 @@
 /** The status line: the pointer's coordinates, the message, the zoom and the history depth. */
 import type { Editor } from '../editor.js';
+import { readout } from '../rounding.js';
 import { h } from './dom.js';
-
-const f = (v: number) => (Math.abs(v) < 1e-9 ? '0' : v.toFixed(3));
 
 export class StatusLine {
   readonly el: HTMLElement;
@@ -18,7 +17,7 @@ export class StatusLine {
   update(): void {
     const ui = this.ed.ui;
     const p = ui.pointer;
-    const c = p ? `x ${f(p.x)}  y ${f(p.y)}` : '';
+    const c = p ? `x ${readout(p.x)}  y ${readout(p.y)}` : '';
     if (this.coords.textContent !== c) this.coords.textContent = c;
     if (this.message.textContent !== ui.message) this.message.textContent = ui.message;
     // Zoom relative to actual size: 1bp shown as 96/72 CSS pixels.

@@ -3,13 +3,14 @@
  * the file commands. Every button dispatches an action; `sync()` reflects checked and enabled.
  */
 import type { Editor } from '../editor.js';
+import type { PlainActionName } from '../actions/action.js';
 import { TOOL_NAMES } from '../state.js';
 import { h, icon } from './dom.js';
 import { ICONS } from './icons.js';
 
 interface Bound {
   el: HTMLButtonElement;
-  action: string;
+  action: PlainActionName;
   toggle: boolean;
 }
 
@@ -22,7 +23,7 @@ export class Toolbar {
     extra: { examples: HTMLElement },
   ) {
     const btn = (
-      action: string,
+      action: PlainActionName,
       opts: { iconName?: string; text?: string; toggle?: boolean; cls?: string; name?: string } = {},
     ) => {
       const a = ed.action(action)!;
@@ -64,7 +65,7 @@ export class Toolbar {
       group('Tools', ...TOOL_NAMES.map((t) => btn(`tool.${t}`, { iconName: t, toggle: true, cls: 'tool' }))),
       group(
         'Spline kind',
-        ...['natural', 'closed', 'directed', 'parabolic'].map((k) =>
+        ...(['natural', 'closed', 'directed', 'parabolic'] as const).map((k) =>
           btn(`kind.${k}`, { text: k[0].toUpperCase() + k.slice(1), toggle: true, cls: 'kind' }),
         ),
       ),

@@ -3,8 +3,8 @@
  * normal of length proportional to the signed curvature k = (x'y'' - y'x'') / |v|^3, from the
  * library's exact derivatives.
  */
-import type { BezierPath } from '../../spline/types.js';
-import { derivativeAt, pointAt, secondDerivativeAt } from '../lib.js';
+import type { BezierPath } from '../../spline/index.js';
+import { derivativeAt, pointAt, secondDerivativeAt } from '../../spline/index.js';
 
 /**
  * Teeth as flat [x, y, tipX, tipY, ...] in the path's coordinates minus (ox, oy); the longest

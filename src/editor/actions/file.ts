@@ -1,0 +1,111 @@
+/** The actions on whole figures and files: new, examples, import, share, copy, download, export settings. */
+import { FORMATS, isExportFormat } from '../../export/formats.js';
+import { BackendLoading } from '../io.js';
+import { newFigure } from '../lib.js';
+import { sineExample } from '../example.js';
+import { mod } from './action.js';
+import type { ActionContext, AnyAction } from './action.js';
+
+/** The export text, or null (said in the status line) while its back end is still loading. */
+function exportOrSay(ed: ActionContext): string | null {
+  try {
+    return ed.exportText();
+  } catch (e) {
+    if (!(e instanceof BackendLoading)) throw e;
+    ed.setMessage('The exporter is still loading; try again in a moment');
+    return null;
+  }
+}
+
+/** The file actions, and the shortcut list. */
+export const FILE_ACTIONS: readonly AnyAction[] = [
+  {
+    name: 'new',
+    label: 'New',
+    group: 'File',
+    perform: (ed) => {
+      if (
+        ed.figure.items.length &&
+        !ed.host.confirm('Discard the current figure and start a new one? (Undo brings it back.)')
+      )
+        return;
+      ed.replaceFigure(newFigure());
+      ed.setMessage('New figure');
+    },
+  },
+  {
+    name: 'example',
+    label: 'Open an example',
+    group: 'File',
+    perform: (ed, { name, tex }) => {
+      if (
+        ed.figure.items.length &&
+        !ed.host.confirm('Replace the current figure with the example? (Undo brings it back.)')
+      )
+        return;
+      if (tex === null) {
+        ed.replaceFigure(sineExample());
+        ed.setMessage(`Example: ${name}`);
+      } else if (ed.importTeX(tex).figure) ed.setMessage(`Example: ${name}`);
+    },
+  },
+  {
+    name: 'import',
+    label: 'Import',
+    keys: 'Ctrl+O',
+    group: 'File',
+    perform: (ed) => ed.host.openImport(),
+    keyTest: (k) => mod(k) && k.key.toLowerCase() === 'o',
+  },
+  { name: 'share', label: 'Share link', group: 'File', perform: (ed) => ed.host.share() },
+  {
+    name: 'copy',
+    label: 'Copy',
+    keys: 'Ctrl+Shift+C',
+    group: 'File',
+    perform: (ed) => {
+      const text = exportOrSay(ed);
+      if (text !== null) {
+        ed.host.copyText(text);
+        ed.setMessage('Copied to the clipboard');
+      }
+    },
+    keyTest: (k) => mod(k) && !!k.shiftKey && k.key.toLowerCase() === 'c',
+  },
+  {
+    name: 'download',
+    label: 'Download',
+    keys: 'Ctrl+S',
+    group: 'File',
+    perform: (ed) => {
+      const f = FORMATS[ed.ui.exportFormat];
+      const text = exportOrSay(ed);
+      if (text !== null) ed.host.download(`figure${f.extension}`, text, f.mime);
+    },
+    keyTest: (k) => mod(k) && k.key.toLowerCase() === 's',
+  },
+  {
+    name: 'format',
+    label: 'Export format',
+    group: 'File',
+    perform: (ed, f) => {
+      if (isExportFormat(f)) ed.set({ exportFormat: f });
+    },
+  },
+  {
+    name: 'precision',
+    label: 'Precision',
+    group: 'File',
+    perform: (ed, n) => {
+      if (Number.isInteger(n) && n >= 0 && n <= 10) ed.set({ precision: n });
+    },
+  },
+  {
+    name: 'help',
+    label: 'Keyboard shortcuts',
+    keys: '?',
+    group: 'View',
+    perform: (ed) => ed.host.showHelp(),
+    keyTest: (k) => k.key === '?',
+  },
+];

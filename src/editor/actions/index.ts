@@ -1,0 +1,7 @@
+/** Every action of the editor, in the order the shortcut list shows them. */
+import type { AnyAction } from './action.js';
+import { EDIT_ACTIONS } from './edit.js';
+import { FILE_ACTIONS } from './file.js';
+import { VIEW_ACTIONS } from './view.js';
+
+export const ACTIONS: readonly AnyAction[] = [...VIEW_ACTIONS, ...EDIT_ACTIONS, ...FILE_ACTIONS];
