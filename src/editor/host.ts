@@ -19,10 +19,10 @@ export interface EditorHost {
 /** A host for tests: answers `confirm` with `answer` and records every call. */
 export function headlessHost(
   answer = true,
-): EditorHost & { calls: string[]; copied: string[]; downloads: { filename: string; text: string }[] } {
+): EditorHost & { calls: string[]; copied: string[]; downloads: { filename: string; text: string; mime: string }[] } {
   const calls: string[] = [];
   const copied: string[] = [];
-  const downloads: { filename: string; text: string }[] = [];
+  const downloads: { filename: string; text: string; mime: string }[] = [];
   return {
     calls,
     copied,
@@ -35,9 +35,9 @@ export function headlessHost(
       calls.push('copy');
       copied.push(t);
     },
-    download: (filename, text) => {
+    download: (filename, text, mime) => {
       calls.push(`download:${filename}`);
-      downloads.push({ filename, text });
+      downloads.push({ filename, text, mime });
     },
     openImport: () => {
       calls.push('import');

@@ -63,3 +63,18 @@ describe('DocStore', () => {
     expect(calls).toBe(HISTORY_LIMIT + 20);
   });
 });
+
+describe('DocStore notifications', () => {
+  it('tell a change of the document from a change of the history alone', () => {
+    const s = new DocStore(fig(1));
+    const got: boolean[] = [];
+    s.subscribe((c) => got.push(c.figure));
+    s.mark(); // Undo is off during a transaction
+    s.set(fig(2));
+    s.commit(); // and on again
+    s.mark();
+    s.cancel(); // nothing changed since the mark
+    s.undo();
+    expect(got).toEqual([false, true, false, false, false, true]);
+  });
+});

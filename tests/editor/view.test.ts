@@ -5,6 +5,7 @@ import { Verb } from '../../src/figure/scene.js';
 import type { ScenePath } from '../../src/figure/scene.js';
 import { spline } from '../../src/spline/index.js';
 import { flattenPath, pathDistance } from '../../src/editor/hit.js';
+import { sceneBounds } from '../../src/editor/view/paint-figure.js';
 import {
   fitCamera,
   toDoc,
@@ -116,6 +117,36 @@ describe('view', () => {
     for (let i = 0; i < poly.length; i += 2) expect(Math.hypot(poly[i] - 5, poly[i + 1] - 5)).toBeCloseTo(1, 9);
     expect(pathDistance(p, 5, 5)).toBe(0);
     expect(pathDistance(p, 0, 0)).toBeGreaterThan(5);
+  });
+
+  it("flattening: a segment after a closepath starts at the closed subpath's start (the current point)", () => {
+    const p: ScenePath = {
+      type: 'path',
+      verbs: Uint8Array.of(Verb.Move, Verb.Line, Verb.Line, Verb.Close, Verb.Line, Verb.Arc),
+      coords: Float64Array.of(0, 0, 1, 0, 1, 1, 5, 5, 8, 5, 1, 0, 90),
+      fill: null,
+      stroke: { width: 0.01, dash: null, gray: 0 },
+      item: 0,
+      role: 'curve',
+    };
+    const [tri, tail] = flattenPath(p);
+    expect([...tri]).toEqual([0, 0, 1, 0, 1, 1, 0, 0]);
+    expect([...tail.slice(0, 6)]).toEqual([0, 0, 5, 5, 9, 5]);
+    expect(pathDistance(p, 2.5, 2.5)).toBeLessThan(1e-9); // on the line from (0, 0) to (5, 5)
+  });
+
+  it("the paper's bounds take an arc's circle, not its radius and angles for a point", () => {
+    const p: ScenePath = {
+      type: 'path',
+      verbs: Uint8Array.of(Verb.Arc, Verb.Close),
+      coords: Float64Array.of(50, 50, 2, 0, 360),
+      fill: { gray: 0, rule: 'nonzero' },
+      stroke: null,
+      item: 0,
+      role: 'psmark',
+    };
+    const b = sceneBounds({ box: { x: 40, y: 40, width: 5, height: 5 }, unitBp: 1, elements: [p], warnings: [] });
+    expect(b).toEqual({ x0: 40, y0: 40, x1: 52, y1: 52 });
   });
 
   it('camera: screen and document round-trip; zoom keeps the point under the cursor; fit centres the box', () => {

@@ -1,5 +1,13 @@
 import { describe, expect, it } from 'vitest';
-import { dimenToBp, dimenToPt, dimenToSp, dimenToUnits, formatDimen, parseDimen } from '../../src/figure/dimen.js';
+import {
+  dimenEqual,
+  dimenToBp,
+  dimenToPt,
+  dimenToSp,
+  dimenToUnits,
+  formatDimen,
+  parseDimen,
+} from '../../src/figure/dimen.js';
 import type { Dimen } from '../../src/figure/types.js';
 
 const d = (value: number, unit: Dimen['unit']): Dimen => ({ value, unit });
@@ -32,6 +40,16 @@ describe('parseDimen', () => {
     for (const x of [d(0.5, 'pt'), d(1, 'truecm'), d(3.5, 'PSunit'), d(-2, 'dd')])
       expect(parseDimen(formatDimen(x))).toEqual(x);
     expect(formatDimen(d(1 / 3, 'mm'), 3)).toBe('0.333mm');
+  });
+});
+
+describe('dimenEqual', () => {
+  it('compares value and unit as written, and null only with null', () => {
+    expect(dimenEqual({ value: 1, unit: 'pt' }, { value: 1, unit: 'pt' })).toBe(true);
+    expect(dimenEqual({ value: 1, unit: 'cm' }, { value: 10, unit: 'mm' })).toBe(false);
+    expect(dimenEqual({ value: 1, unit: 'pt' }, { value: 1, unit: 'truept' })).toBe(false);
+    expect(dimenEqual(null, null)).toBe(true);
+    expect(dimenEqual(null, { value: 0, unit: 'pt' })).toBe(false);
   });
 });
 

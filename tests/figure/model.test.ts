@@ -5,6 +5,7 @@ import { figureFromJSON, figureToJSON } from '../../src/figure/json.js';
 import { cloneFigure, deepEqual, figuresEqual } from '../../src/figure/equal.js';
 import type { Figure, Item } from '../../src/figure/types.js';
 import { mulberry32, randomFigure } from '../tex/random-figure.js';
+import { parse, write } from '../../src/tex/index.js';
 
 function withItem(item: Partial<Item> & { type: Item['type'] }): Figure {
   const f = createFigure();
@@ -28,6 +29,14 @@ describe('defaults', () => {
     expect(defaultStyle()).not.toBe(defaultStyle());
     expect(stylesEqual(defaultStyle(), { ...defaultStyle(), fill: 0.5 })).toBe(false);
     expect(stylesEqual(defaultStyle(), defaultStyle())).toBe(true);
+  });
+
+  it('the reader and the writer start from it: a picture without state commands reads as it, and it writes none', () => {
+    const { figures, diagnostics } = parse('\\PSpicture{2pt}{2pt}\\spline{0 0 1 1 2 0}\\endPSpicture');
+    expect(diagnostics).toEqual([]);
+    expect(figures[0].items[0].style).toEqual(defaultStyle());
+    const tex = write(figures[0], { header: false });
+    expect(tex).toBe('{\\PSunit=1bp\n\\PSpicture{2pt}{2pt}\n\\spline{0 0 1 1 2 0}\n\\endPSpicture}\n');
   });
 
   it('createFigure is valid, 1bp unit, with options', () => {
