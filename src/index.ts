@@ -11,8 +11,10 @@ export * from './figure/index.js';
 // figure/ and spline/ both name a coordinate bound; the package's 2^15 - 1 is the public one.
 export { MAX_COORDINATE } from './figure/index.js';
 export { resolve } from './figure/resolve.js';
-export { Verb, VERB_ARITY } from './figure/scene.js';
+export { Verb, VERB_ARITY, forEachSegment } from './figure/scene.js';
 export type {
+  SegmentSink,
+  SceneArc,
   Scene,
   SceneElement,
   ScenePath,

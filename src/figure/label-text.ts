@@ -336,26 +336,23 @@ function convert(s: string, i: number, inGroup: boolean): [string, number] {
       const [arg, j] = readArg(s, i + 1);
       out += script(arg, c === '^' ? SUP : SUB, c);
       i = j;
-    } else if (c === '-' && s.startsWith('---', i)) {
-      out += '—';
-      i += 3;
-    } else if (c === '-' && s.startsWith('--', i)) {
-      out += '–';
-      i += 2;
-    } else if (c === '`' && s.startsWith('``', i)) {
-      out += '“';
-      i += 2;
-    } else if (c === "'" && s.startsWith("''", i)) {
-      out += '”';
-      i += 2;
     } else {
-      out += c;
-      i++;
+      const ligature = LIGATURES.find(([from]) => s.startsWith(from, i));
+      out += ligature ? ligature[1] : c;
+      i += ligature ? ligature[0].length : 1;
     }
   }
   while (stack.length) out = stack.pop() + out;
   return [out, i];
 }
+
+/** The ligatures of TeX's text fonts: the dashes and the double quotes (longest first). */
+const LIGATURES: readonly [string, string][] = [
+  ['---', '—'],
+  ['--', '–'],
+  ['``', '“'],
+  ["''", '”'],
+];
 
 /** Plain TeX's accents (The TeXbook, appendix B) as Unicode combining marks. */
 const ACCENT_SYMBOLS: Record<string, string> = {

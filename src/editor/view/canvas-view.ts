@@ -89,10 +89,11 @@ export class CanvasView {
       const scene = ed.scene,
         cam = ed.ui.camera;
       // The background (paper, grid, box) only when the view changed, never during a drag.
-      const key = backgroundKey(scene, cam, this.w, this.h, this.dpr, ed.ui.grid, pal);
+      const background = { scene, cam, w: this.w, h: this.h, dpr: this.dpr, grid: ed.ui.grid, pal };
+      const key = backgroundKey(background);
       if (key !== this.backgroundFor) {
         this.backgroundFor = key;
-        paintBackground(this.bctx, scene, cam, this.w, this.h, this.dpr, ed.ui.grid, pal);
+        paintBackground(this.bctx, background);
       }
       paintFigure(this.fctx, scene, cam, this.w, this.h, this.dpr, ed.labelEm);
     }

@@ -139,20 +139,24 @@ function paintLabel(ctx: CanvasRenderingContext2D, el: SceneLabel, cam: Camera, 
   ctx.fillText(el.text, 0, 0);
 }
 
+/** What the background shows: the Scene's box and bounds seen through the camera, the canvas size, grid and colours. */
+export interface BackgroundView {
+  scene: Scene;
+  cam: Camera;
+  /** The canvas in CSS pixels, and device pixels per CSS pixel. */
+  w: number;
+  h: number;
+  dpr: number;
+  grid: GridState;
+  pal: Palette;
+}
+
 /**
  * Paints the background layer: surround, paper, grid and the picture box. It changes only with
  * the view (camera, grid, box), so a drag never repaints it.
  */
-export function paintBackground(
-  ctx: CanvasRenderingContext2D,
-  scene: Scene,
-  cam: Camera,
-  w: number,
-  h: number,
-  dpr: number,
-  grid: GridState,
-  pal: Palette,
-): void {
+export function paintBackground(ctx: CanvasRenderingContext2D, view: BackgroundView): void {
+  const { scene, cam, w, h, dpr, grid, pal } = view;
   ctx.setTransform(1, 0, 0, 1, 0, 0);
   ctx.fillStyle = pal.surround;
   ctx.fillRect(0, 0, w * dpr, h * dpr);
@@ -182,15 +186,7 @@ export function paintBackground(
 }
 
 /** What the background depends on: repaint it when this changes. */
-export function backgroundKey(
-  scene: Scene,
-  cam: Camera,
-  w: number,
-  h: number,
-  dpr: number,
-  grid: GridState,
-  pal: Palette,
-): string {
+export function backgroundKey({ scene, cam, w, h, dpr, grid, pal }: BackgroundView): string {
   const b = sceneBounds(scene),
     x = scene.box;
   return `${cam.x},${cam.y},${cam.zoom},${w},${h},${dpr},${grid.show},${grid.step},${pal.surround},${b.x0},${b.y0},${b.x1},${b.y1},${x.x},${x.y},${x.width},${x.height}`;
