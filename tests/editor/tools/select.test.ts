@@ -1,8 +1,8 @@
 import { describe, it, expect } from 'vitest';
-import { makeEditor, click, dblclick, drag, down, move, up, key, mulberry32 } from './helpers.js';
-import { sineExample } from '../../src/editor/example.js';
-import type { SplineItem, ArrowItem } from '../../src/figure/types.js';
-import { splinePath } from '../../src/editor/lib.js';
+import { makeEditor, click, dblclick, drag, down, move, up, key, mulberry32 } from '../helpers.js';
+import { sineExample } from '../../../src/editor/example.js';
+import type { SplineItem, ArrowItem } from '../../../src/figure/types.js';
+import { splinePath } from '../../../src/editor/lib.js';
 
 const SPLINE = 2;
 const pts = (ed: ReturnType<typeof makeEditor>['ed']) => (ed.figure.items[SPLINE] as SplineItem).points;

@@ -1,10 +1,10 @@
 import { describe, it, expect } from 'vitest';
-import { makeEditor, click, dblclick, move, key } from './helpers.js';
-import { sineExample } from '../../src/editor/example.js';
-import type { PolylineItem, SplineItem } from '../../src/figure/types.js';
-import { newFigure } from '../../src/editor/lib.js';
-import { defaultStyle } from '../../src/figure/style.js';
-import { validateFigure } from '../../src/figure/validate.js';
+import { makeEditor, click, dblclick, move, key } from '../helpers.js';
+import { sineExample } from '../../../src/editor/example.js';
+import type { PolylineItem, SplineItem } from '../../../src/figure/types.js';
+import { newFigure } from '../../../src/editor/lib.js';
+import { defaultStyle } from '../../../src/figure/style.js';
+import { validateFigure } from '../../../src/figure/validate.js';
 
 describe('spline tool', () => {
   it('draws a spline click by click; Enter ends it as one undo step', () => {

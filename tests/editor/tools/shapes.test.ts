@@ -1,8 +1,8 @@
 import { describe, it, expect } from 'vitest';
-import { makeEditor, click, drag, down, move, key } from './helpers.js';
-import type { ArcItem, CircleItem, LabelItem, MarksItem } from '../../src/figure/types.js';
-import { newFigure } from '../../src/editor/lib.js';
-import { validateFigure } from '../../src/figure/validate.js';
+import { makeEditor, click, drag, down, move, key } from '../helpers.js';
+import type { ArcItem, CircleItem, LabelItem, MarksItem } from '../../../src/figure/types.js';
+import { newFigure } from '../../../src/editor/lib.js';
+import { validateFigure } from '../../../src/figure/validate.js';
 
 describe('shape tools', () => {
   it('circle: drag from the centre to the rim', () => {
