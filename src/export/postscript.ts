@@ -160,6 +160,9 @@ export class PostScriptPathSink implements SegmentSink {
   bezierCurveTo(c1x: number, c1y: number, c2x: number, c2y: number, x: number, y: number): void {
     this.b.num(c1x, 32).num(c1y, 32).num(c2x, 32).num(c2y, 32).num(x, 32).num(y).ascii(' curveto\n');
   }
+  bezierCurves(c: Float64Array, from: number, to: number): void {
+    for (let k = from; k < to; k += 6) this.bezierCurveTo(c[k], c[k + 1], c[k + 2], c[k + 3], c[k + 4], c[k + 5]);
+  }
   closePath(): void {
     this.b.ascii('closepath\n');
   }

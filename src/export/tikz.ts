@@ -109,6 +109,9 @@ class TikZPathSink implements SegmentSink {
     this.b.ascii(' .. ');
     this.point(x, y);
   }
+  bezierCurves(c: Float64Array, from: number, to: number): void {
+    for (let k = from; k < to; k += 6) this.bezierCurveTo(c[k], c[k + 1], c[k + 2], c[k + 3], c[k + 4], c[k + 5]);
+  }
   closePath(): void {
     this.b.ascii(' -- cycle');
   }

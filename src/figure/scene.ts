@@ -141,6 +141,15 @@ export interface SegmentSink {
   moveTo(x: number, y: number): void;
   lineTo(x: number, y: number): void;
   bezierCurveTo(c1x: number, c1y: number, c2x: number, c2y: number, x: number, y: number): void;
+  /**
+   * Optional: a run of consecutive Bezier segments in one call, `coords[from ... to)` holding
+   * c1x c1y c2x c2y x y for each (a spline's path is one run). With it, `forEachSegment` calls
+   * this once per run instead of `bezierCurveTo` per segment. It is for speed only: a sink's own
+   * loop calling its own `bezierCurveTo` is inlined, while the walker's one call site, once it has
+   * met more than four kinds of sink (an editor session does), makes a slow generic call for
+   * each segment, with six numbers to box.
+   */
+  bezierCurves?(coords: Float64Array, from: number, to: number): void;
   /** An arc, with its line from the current point to its start when `arc.connected` (not drawn before it). */
   arc(arc: SceneArc): void;
   closePath(): void;
@@ -183,23 +192,9 @@ export function normalizeArc(
   return a;
 }
 
-/** A blank SceneArc, to be filled by `normalizeArc`. @internal */
+/** A SceneArc to be filled by `normalizeArc` (a machine or a walk keeps one and reuses it). @internal */
 export function sceneArc(): SceneArc {
-  return {
-    cx: 0,
-    cy: 0,
-    r: 0,
-    a1: 0,
-    a2: 0,
-    clockwise: false,
-    end: 0,
-    sweep: 0,
-    x0: 0,
-    y0: 0,
-    x1: 0,
-    y1: 0,
-    connected: false,
-  };
+  return normalizeArc({} as SceneArc, 0, 0, 0, 0, 0, false, false);
 }
 
 const scratchArc = sceneArc();
@@ -228,8 +223,16 @@ export function forEachSegment(path: ScenePath, sink: SegmentSink): void {
         k += 2;
         break;
       case Verb.Curve:
-        sink.bezierCurveTo(c[k], c[k + 1], c[k + 2], c[k + 3], c[k + 4], c[k + 5]);
-        k += 6;
+        if (sink.bezierCurves) {
+          let j = i + 1;
+          while (j < verbs.length && verbs[j] === Verb.Curve) j++;
+          sink.bezierCurves(c, k, k + 6 * (j - i));
+          k += 6 * (j - i);
+          i = j - 1;
+        } else {
+          sink.bezierCurveTo(c[k], c[k + 1], c[k + 2], c[k + 3], c[k + 4], c[k + 5]);
+          k += 6;
+        }
         break;
       case Verb.Close:
         sink.closePath();

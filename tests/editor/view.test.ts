@@ -6,6 +6,7 @@ import type { ScenePath } from '../../src/figure/scene.js';
 import { spline } from '../../src/spline/index.js';
 import { flattenPath, pathDistance } from '../../src/editor/hit.js';
 import { sceneBounds } from '../../src/editor/view/paint-figure.js';
+import { psMark } from '../../src/figure/resolve-shapes.js';
 import {
   fitCamera,
   toDoc,
@@ -136,15 +137,7 @@ describe('view', () => {
   });
 
   it("the paper's bounds take an arc's circle, not its radius and angles for a point", () => {
-    const p: ScenePath = {
-      type: 'path',
-      verbs: Uint8Array.of(Verb.Arc, Verb.Close),
-      coords: Float64Array.of(50, 50, 2, 0, 360),
-      fill: { gray: 0, rule: 'nonzero' },
-      stroke: null,
-      item: 0,
-      role: 'psmark',
-    };
+    const p = psMark(50, 50, 2, 0, 0); // verbs Arc, Close; coords 50 50 2 0 360
     const b = sceneBounds({ box: { x: 40, y: 40, width: 5, height: 5 }, unitBp: 1, elements: [p], warnings: [] });
     expect(b).toEqual({ x0: 40, y0: 40, x1: 52, y1: 52 });
   });

@@ -42,6 +42,30 @@ describe('forEachSegment', () => {
     expect(r.calls).toEqual([['moveTo', 0, 1], ['lineTo', 2, 3], ['bezierCurveTo', 4, 5, 6, 7, 8, 9], ['closePath']]);
   });
 
+  it('gives a sink with bezierCurves each run of curves in one call, the same numbers', () => {
+    const p = path(
+      [Verb.Move, Verb.Curve, Verb.Curve, Verb.Line, Verb.Curve],
+      [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25],
+    );
+    const runs: number[][] = [];
+    const r = {
+      ...recorder(),
+      bezierCurves: (c: Float64Array, from: number, to: number) => runs.push([...c.slice(from, to)]),
+    };
+    forEachSegment(p, r);
+    expect(runs).toEqual([
+      [2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13],
+      [16, 17, 18, 19, 20, 21],
+    ]);
+    expect(r.calls).toEqual([
+      ['moveTo', 0, 1],
+      ['lineTo', 14, 15],
+    ]);
+    const plain = recorder();
+    forEachSegment(p, plain);
+    expect(plain.calls.filter((c) => c[0] === 'bezierCurveTo')).toHaveLength(3);
+  });
+
   it('says whether an arc has a current point before it: none at the start, one after a move, an arc or a close', () => {
     const r = recorder();
     forEachSegment(

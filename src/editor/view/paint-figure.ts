@@ -60,6 +60,9 @@ class BoundsSink implements SegmentSink {
     this.moveTo(c2x, c2y);
     this.moveTo(x, y);
   }
+  bezierCurves(c: Float64Array, from: number, to: number): void {
+    for (let k = from; k < to; k += 6) this.bezierCurveTo(c[k], c[k + 1], c[k + 2], c[k + 3], c[k + 4], c[k + 5]);
+  }
   arc(a: SceneArc): void {
     this.moveTo(a.cx - a.r, a.cy - a.r);
     this.moveTo(a.cx + a.r, a.cy + a.r);

@@ -131,6 +131,9 @@ class ControlTracer implements SegmentSink {
     this.seg++;
     this.moveTo(x, y);
   }
+  bezierCurves(c: Float64Array, from: number, to: number): void {
+    for (let k = from; k < to; k += 6) this.bezierCurveTo(c[k], c[k + 1], c[k + 2], c[k + 3], c[k + 4], c[k + 5]);
+  }
   arc(a: SceneArc): void {
     this.moveTo(a.x1, a.y1);
   }

@@ -93,6 +93,9 @@ class CanvasTracer implements SegmentSink {
     }
     this.ctx!.bezierCurveTo(c1x, c1y, c2x, c2y, x, y);
   }
+  bezierCurves(c: Float64Array, from: number, to: number): void {
+    for (let k = from; k < to; k += 6) this.bezierCurveTo(c[k], c[k + 1], c[k + 2], c[k + 3], c[k + 4], c[k + 5]);
+  }
 
   closePath(): void {
     this.flush();
