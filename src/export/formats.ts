@@ -26,7 +26,7 @@ export const FORMATS: Readonly<Record<ExportFormat, FormatInfo>> = {
 };
 
 /** The format names `exportFigure` knows. */
-export const EXPORT_FORMATS = Object.keys(FORMATS) as readonly ExportFormat[];
+export const EXPORT_FORMATS = /* @__PURE__ */ Object.keys(FORMATS) as readonly ExportFormat[];
 
 /** Whether a value names a format. */
 export function isExportFormat(name: unknown): name is ExportFormat {
@@ -34,6 +34,6 @@ export function isExportFormat(name: unknown): name is ExportFormat {
 }
 
 /** The usual file extension of each format. */
-export const FORMAT_EXTENSIONS = Object.fromEntries(EXPORT_FORMATS.map((f) => [f, FORMATS[f].extension])) as Readonly<
-  Record<ExportFormat, string>
->;
+export const FORMAT_EXTENSIONS = /* @__PURE__ */ Object.fromEntries(
+  EXPORT_FORMATS.map((f) => [f, FORMATS[f].extension]),
+) as Readonly<Record<ExportFormat, string>>;
