@@ -1,6 +1,7 @@
 /**
  * Command-line argument parsing for `pspictures`: options with and without values
- * (`--to svg`, `--to=svg`, `-o out.svg`, `--help`), `--` ending the options, `-` as a file.
+ * (`--to svg`, `--to=svg`, `-t svg`, `-tsvg`, `--help`), `--` ending the options, `-` as a file.
+ * Each command's options are one table (`OptionSpec[]`) that both the parser and the help read.
  * @internal
  */
 
@@ -8,10 +9,12 @@
 export interface OptionSpec {
   /** Long name without dashes: `to`. */
   name: string;
-  /** One-letter alias without the dash: `o`. */
+  /** One-letter alias without the dash: `t`. */
   short?: string;
-  /** Whether it takes a value. */
-  value: boolean;
+  /** The value's placeholder in the help (`FORMAT`); an option without one takes no value. */
+  value?: string;
+  /** What the option does, for the help; `\n` starts an indented continuation line. */
+  help: string;
 }
 
 /** The arguments read, or what was wrong with them. */
@@ -21,7 +24,7 @@ export type ParsedArgs =
 /**
  * Reads `argv` (without the command name) against the options of a command.
  *
- * @example parseArgs(['a.tex', '--to', 'svg'], [{ name: 'to', value: true }])
+ * @example parseArgs(['a.tex', '--to', 'svg'], [{ name: 'to', short: 't', value: 'FORMAT', help: '' }])
  */
 export function parseArgs(argv: readonly string[], specs: readonly OptionSpec[]): ParsedArgs {
   const positionals: string[] = [];
@@ -52,7 +55,7 @@ export function parseArgs(argv: readonly string[], specs: readonly OptionSpec[])
     }
     if (!spec) return { ok: false, error: `unknown option ${arg.startsWith('--') ? '--' + name : '-' + name}` };
     if (options.has(spec.name)) return { ok: false, error: `option --${spec.name} given twice` };
-    if (!spec.value) {
+    if (spec.value === undefined) {
       if (inline !== undefined) return { ok: false, error: `option --${spec.name} takes no value` };
       options.set(spec.name, true);
       continue;
@@ -68,6 +71,21 @@ export function parseArgs(argv: readonly string[], specs: readonly OptionSpec[])
 }
 
 /**
+ * The help's option list: one line per option, `-t, --to FORMAT` padded to a column, and the
+ * continuation lines of its text under that column.
+ */
+export function formatOptions(specs: readonly OptionSpec[]): string {
+  const heads = specs.map((s) => `${s.short ? `-${s.short}, ` : '    '}--${s.name}${s.value ? ' ' + s.value : ''}`);
+  const width = Math.max(...heads.map((h) => h.length)) + 2;
+  return specs
+    .map((s, i) => {
+      const [first, ...rest] = s.help.split('\n');
+      return [`  ${heads[i].padEnd(width)}${first}`, ...rest.map((l) => ' '.repeat(width + 2) + l)].join('\n');
+    })
+    .join('\n');
+}
+
+/**
  * A whole number from `min` to `max` given to an option, or an error message.
  *
  * @example parseInteger('5', 'precision', 0, 20) === 5
@@ -79,11 +97,26 @@ export function parseInteger(text: string, option: string, min: number, max: num
   return n;
 }
 
-/** A finite number (at least `min`) given to an option, or an error message. */
-export function parseDecimal(text: string, option: string, min: number, strict: boolean): number | string {
-  const n = Number(text);
-  if (text.trim() === '' || !Number.isFinite(n) || (strict ? n <= min : n < min)) {
-    return `--${option} needs a number ${strict ? 'above' : 'of at least'} ${min}, got "${text}"`;
-  }
-  return n;
+/** The range a decimal option accepts; `above` excludes `min` itself. */
+export interface DecimalRange {
+  min: number;
+  max: number;
+  above?: boolean;
+}
+
+/** How a range reads in a message and in the help: `above 0 and at most 1000`, `from 0 to 1000`. */
+export function describeRange({ min, max, above }: DecimalRange): string {
+  return above ? `above ${min} and at most ${max}` : `from ${min} to ${max}`;
+}
+
+/**
+ * A decimal number (`2`, `0.5`, `1e-2`) inside `range` given to an option, or an error message
+ * naming the range. `NaN`, `Infinity`, hexadecimal and empty text are not numbers here.
+ *
+ * @example parseDecimal('2', 'scale', { min: 0, max: 1000, above: true }) === 2
+ */
+export function parseDecimal(text: string, option: string, range: DecimalRange): number | string {
+  const n = /^[+-]?(\d+\.?\d*|\.\d+)(e[+-]?\d+)?$/i.test(text) ? Number(text) : NaN;
+  const inside = n <= range.max && (range.above ? n > range.min : n >= range.min);
+  return inside ? n : `--${option} needs a number ${describeRange(range)}, got "${text}"`;
 }

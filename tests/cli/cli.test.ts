@@ -1,35 +1,18 @@
 // The command line end to end: the CLI is compiled once into a private folder (never the
 // shared dist/) and spawned with node for every conversion, error path and exit status.
 import { describe, it, expect, beforeAll } from 'vitest';
-import { spawnSync } from 'node:child_process';
-import { copyFileSync, existsSync, mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
+import { existsSync, mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
-import { join, resolve as resolvePath } from 'node:path';
+import { join } from 'node:path';
 import { parse } from '../../src/tex/index.js';
 import { exportFigure } from '../../src/export/index.js';
+import { ROOT, compileCli, runCli, runShell } from './helpers.js';
 
-const ROOT = resolvePath(import.meta.dirname, '../..');
-let stage = '';
 let cli = '';
 let work = '';
 
 beforeAll(() => {
-  stage = mkdtempSync(join(tmpdir(), 'pspictures-cli-'));
-  // tsc emits even when some other file has a type error; the CLI's own files must be there.
-  spawnSync(
-    process.execPath,
-    [
-      join(ROOT, 'node_modules/typescript/bin/tsc'),
-      '-p',
-      join(ROOT, 'tsconfig.build.json'),
-      '--outDir',
-      join(stage, 'dist/lib'),
-    ],
-    { cwd: ROOT, encoding: 'utf8' },
-  );
-  copyFileSync(join(ROOT, 'package.json'), join(stage, 'package.json'));
-  cli = join(stage, 'dist/lib/cli.js');
-  if (!existsSync(cli)) throw new Error('the CLI did not compile');
+  cli = compileCli();
   work = mkdtempSync(join(tmpdir(), 'pspictures-cli-work-'));
   writeFileSync(join(work, 'one.tex'), ONE);
   writeFileSync(join(work, 'two.tex'), TWO);
@@ -57,21 +40,18 @@ const BAD = String.raw`\PSpicture{4\PSunit}{3\PSunit}
 \endPSpicture
 `;
 
-function pspictures(args: string[], input?: string) {
-  const r = spawnSync(process.execPath, [cli, ...args], { cwd: work, encoding: 'utf8', input });
-  return { status: r.status, stdout: r.stdout, stderr: r.stderr };
-}
+const pspictures = (args: string[], input?: string) => runCli(cli, work, args, input);
 
 describe('pspictures --help, --version', () => {
   it('prints help for the whole command and each subcommand, exit 0', () => {
     const all = pspictures(['--help']);
     expect(all.status).toBe(0);
-    expect(all.stdout).toMatch(/pspictures convert FILE\|- --to FORMAT/);
+    expect(all.stdout).toMatch(/pspictures convert FILE\.\.\. \[-t FORMAT\] \[-o OUT\]/);
     expect(all.stdout).toMatch(/pspictures check FILE/);
     expect(pspictures(['-h']).stdout).toBe(all.stdout);
     const convert = pspictures(['convert', '--help']);
     expect(convert.status).toBe(0);
-    for (const o of ['--to', '--precision', '--picture', '-o, --output', '--scale', '--margin'])
+    for (const o of ['-t, --to', '--precision', '--picture', '-o, --output', '--scale', '--margin'])
       expect(convert.stdout).toContain(o);
     const check = pspictures(['check', '--help']);
     expect(check.status).toBe(0);
@@ -173,9 +153,9 @@ describe('pspictures convert', () => {
       [[], /missing command/],
       [['draw'], /unknown command "draw"/],
       [['--frobnicate'], /unknown option --frobnicate/],
-      [['convert', 'one.tex'], /convert needs --to ps\|eps\|svg\|tikz\|tex/],
+      [['convert', 'one.tex'], /convert needs --to FORMAT \(ps\|eps\|svg\|tikz\|tex\), or -o FILE/],
       [['convert', '--to', 'svg'], /convert needs a FILE/],
-      [['convert', 'one.tex', 'two.tex', '--to', 'svg'], /convert takes one FILE, got 2/],
+      [['convert', 'one.tex', 'two.tex', '--to', 'svg'], /2 inputs need a folder to write into: -o DIR\//],
       [['convert', 'one.tex', '--to', 'pdf'], /unknown format "pdf"/],
       [['convert', 'one.tex', '--to'], /option --to needs a value/],
       [['convert', 'one.tex', '--to', 'svg', '--to', 'ps'], /option --to given twice/],
@@ -184,15 +164,20 @@ describe('pspictures convert', () => {
         /--precision needs a whole number from 0 to 20, got 21/,
       ],
       [['convert', 'one.tex', '--to', 'svg', '--precision', '2.5'], /--precision needs a whole number/],
-      [['convert', 'one.tex', '--to', 'svg', '--scale', '0'], /--scale needs a number above 0/],
+      [
+        ['convert', 'one.tex', '--to', 'svg', '--scale', '0'],
+        /--scale needs a number above 0 and at most 1000, got "0"/,
+      ],
       [['convert', 'one.tex', '--to', 'svg', '--margin', 'wide'], /--margin needs a number/],
       [['convert', 'one.tex', '--to', 'svg', '--picture', '0'], /--picture needs a whole number from 1/],
       [['convert', 'one.tex', '--to', 'svg', '--help=yes'], /option --help takes no value/],
       [['convert', 'one.tex', '--to', 'svg', '-x'], /unknown option -x/],
-      [['convert', 'missing.tex', '--to', 'svg'], /cannot read missing\.tex: ENOENT/],
-      [['convert', 'one.tex', '--to', 'svg', '-o', join('no', 'such', 'dir', 'out.svg')], /cannot write .*ENOENT/],
+      [['convert', 'missing.tex', '--to', 'svg'], /cannot read missing\.tex: no such file or directory/],
+      [
+        ['convert', 'one.tex', '--to', 'svg', '-o', join('no', 'such', 'dir', 'out.svg')],
+        /cannot write no\/such\/dir\/out\.svg: no such file or directory/,
+      ],
       [['check'], /check needs a FILE/],
-      [['check', 'a', 'b'], /check takes one FILE/],
       [['check', 'one.tex', '--precision', '2'], /unknown option --precision/],
     ];
     for (const [args, message] of cases) {
@@ -212,13 +197,10 @@ describe('pspictures convert into a pipe', () => {
       (_, i) => `${(i / 100).toFixed(2)} ${Math.sin(i / 100).toFixed(4)}`,
     ).join(' ');
     writeFileSync(join(work, 'long.tex'), `\\PSpicture{300bp}{10bp}\\spline{${points}}\\endPSpicture\n`);
-    const r = spawnSync(
-      'bash',
-      [
-        '-c',
-        `"${process.execPath}" "${cli}" convert long.tex --to svg | head -c 100 >/dev/null; echo "status \${PIPESTATUS[0]}"`,
-      ],
-      { cwd: work, encoding: 'utf8' },
+    const r = runShell(
+      cli,
+      work,
+      'eval "$CLI" convert long.tex --to svg | head -c 100 >/dev/null; echo "status ${PIPESTATUS[0]}"',
     );
     expect(r.stderr).toBe('');
     expect(r.stdout.trim()).toBe('status 0');

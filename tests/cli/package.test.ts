@@ -27,7 +27,7 @@ describe('npx pspictures from the packed tarball', () => {
   it('--help and --version', () => {
     const help = npx(['--help']);
     expect(help.status, help.stderr).toBe(0);
-    expect(help.stdout).toMatch(/pspictures convert FILE\|- --to FORMAT/);
+    expect(help.stdout).toMatch(/pspictures convert FILE\.\.\. \[-t FORMAT\] \[-o OUT\]/);
     const v = npx(['--version']);
     const pkg = JSON.parse(readFileSync(join(project, 'node_modules/pspictures/package.json'), 'utf8'));
     expect(v.stdout.trim()).toBe(`pspictures ${pkg.version}`);

@@ -1,0 +1,170 @@
+/**
+ * Writing the command's output files all or none. Each file is written to a temporary file in
+ * its target's folder and renamed over the target, so a reader never sees half a file and a
+ * failure leaves the old file whole. With several files, every temporary file is written
+ * first; an existing target is kept by a hard link until every rename has succeeded, so a
+ * rename failing half way puts back each file already replaced and removes each new one.
+ * A target that is a symbolic link is written through: the file it points to is replaced and
+ * the link stays, as editors do.
+ * @internal
+ */
+import {
+  closeSync,
+  copyFileSync,
+  fchmodSync,
+  fsyncSync,
+  linkSync,
+  lstatSync,
+  mkdirSync,
+  openSync,
+  readlinkSync,
+  renameSync,
+  rmdirSync,
+  statSync,
+  unlinkSync,
+  writeSync,
+} from 'node:fs';
+import { randomBytes } from 'node:crypto';
+import { basename, dirname, join, resolve } from 'node:path';
+
+/** One file to write. */
+export interface OutputFile {
+  path: string;
+  text: string;
+}
+
+/** A write that failed: which file, and the OS error (nothing was changed). */
+export class WriteError extends Error {
+  constructor(
+    readonly path: string,
+    override readonly cause: unknown,
+  ) {
+    super(`cannot write ${path}`);
+  }
+}
+
+/**
+ * The file a write to `path` replaces: `path` itself, or for a symbolic link (or a chain of
+ * them, dangling or not) the file it finally points to.
+ */
+export function writeTarget(path: string): string {
+  let target = resolve(path);
+  for (let hops = 0; hops < 40; hops++) {
+    let link: string;
+    try {
+      if (!lstatSync(target).isSymbolicLink()) return target;
+      link = readlinkSync(target);
+    } catch {
+      return target; // missing: the write creates it (or says why it cannot)
+    }
+    target = resolve(dirname(target), link);
+  }
+  return target; // a loop: opening it reports ELOOP
+}
+
+/**
+ * A name beside `target` that no other file has: `.name.<random>.<what>`, the name cut short
+ * so that a target near the 255-byte limit of a file name still has one.
+ */
+const sibling = (target: string, what: string) =>
+  join(dirname(target), `.${basename(target).slice(0, 100)}.${randomBytes(6).toString('hex')}.${what}`);
+
+function removeQuietly(path: string): void {
+  try {
+    unlinkSync(path);
+  } catch {
+    // already gone; nothing of the user's is lost by leaving a stray temporary name
+  }
+}
+
+/** Writes `text` to a new temporary file beside `target`, with the target's mode if it exists. */
+function writeTemporary(target: string, text: string): string {
+  const tmp = sibling(target, 'tmp');
+  let mode: number | undefined;
+  try {
+    mode = statSync(target).mode & 0o7777;
+  } catch {
+    mode = undefined;
+  }
+  const fd = openSync(tmp, 'wx', 0o666);
+  try {
+    if (mode !== undefined) fchmodSync(fd, mode);
+    const bytes = Buffer.from(text, 'utf8');
+    for (let at = 0; at < bytes.length;) at += writeSync(fd, bytes, at);
+    fsyncSync(fd);
+    closeSync(fd);
+  } catch (e) {
+    try {
+      closeSync(fd);
+    } catch {
+      // already closed: the close itself failed
+    }
+    removeQuietly(tmp);
+    throw e;
+  }
+  return tmp;
+}
+
+/** Keeps an existing target under a second name (a hard link, or a copy where links fail). */
+function keepOld(target: string): string | null {
+  try {
+    if (!lstatSync(target).isFile()) return null;
+  } catch {
+    return null; // no old file to keep
+  }
+  const old = sibling(target, 'old');
+  try {
+    linkSync(target, old);
+  } catch {
+    copyFileSync(target, old);
+  }
+  return old;
+}
+
+/**
+ * Writes every file or none: on failure, every target is as it was (old files whole, no new
+ * file) and a `WriteError` names the file that failed.
+ */
+export function writeAllOrNone(files: readonly OutputFile[]): void {
+  const targets = files.map((f) => writeTarget(f.path));
+  const temps: string[] = [];
+  const olds: (string | null)[] = [];
+  let renamed = 0;
+  let at = 0;
+  try {
+    for (; at < files.length; at++) temps.push(writeTemporary(targets[at], files[at].text));
+    for (at = 0; at < files.length; at++) olds.push(keepOld(targets[at]));
+    for (at = 0; at < files.length; at++, renamed++) renameSync(temps[at], targets[at]);
+  } catch (e) {
+    for (let j = 0; j < renamed; j++) {
+      try {
+        if (olds[j]) renameSync(olds[j]!, targets[j]);
+        else unlinkSync(targets[j]);
+      } catch {
+        // the folder changed under us: the kept old file stays beside the target
+      }
+    }
+    for (const t of temps.slice(renamed)) removeQuietly(t);
+    for (const o of olds.slice(renamed)) if (o) removeQuietly(o);
+    throw new WriteError(files[Math.min(at, files.length - 1)].path, e);
+  }
+  for (const o of olds) if (o) removeQuietly(o);
+}
+
+/**
+ * Creates the folder `dir` (and missing parents) and returns a function that removes what it
+ * created, for a write that then fails.
+ */
+export function makeFolder(dir: string): () => void {
+  const first = mkdirSync(dir, { recursive: true });
+  return () => {
+    if (first === undefined) return;
+    for (let d = resolve(dir); d.length >= first.length; d = dirname(d)) {
+      try {
+        rmdirSync(d);
+      } catch {
+        return; // not empty: something else is in it
+      }
+    }
+  };
+}
