@@ -5,7 +5,7 @@
  * (unknown options, files that cannot be read or written, a choice of picture left to make).
  */
 import { existsSync, readFileSync } from 'node:fs';
-import { dirname, join } from 'node:path';
+import { dirname, extname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { parse } from './tex/index.js';
 import { EXPORT_FORMATS } from './export/index.js';
@@ -17,6 +17,7 @@ const HELP = `pspictures: PSpicture TeX to PostScript, EPS, SVG, TikZ and back
 
 Usage:
   pspictures convert FILE... [-t FORMAT] [-o OUT]   convert the pictures in FILE (- reads stdin)
+  pspictures FILE... [-t FORMAT] [-o OUT]           the same: convert is the default command
   pspictures check FILE...                          print the diagnostics of each FILE
   pspictures -h | --help                            this help
   pspictures -v | --version                         the version
@@ -103,7 +104,9 @@ function main(argv: string[]): number {
   if (command === '--version' || command === '-v' || command === '-V') return (out(`pspictures ${version()}\n`), 0);
   if (command === 'convert') return convert(rest);
   if (command === 'check') return check(rest);
-  usage(command.startsWith('-') ? `unknown option ${command}` : `unknown command "${command}"`, HELP);
+  // As in pandoc, convert is the command when none is named: pspictures -t svg -o a.svg in.tex
+  if (command.startsWith('-') || extname(command) !== '' || existsSync(command)) return convert(argv);
+  usage(`unknown command "${command}"`, HELP);
 }
 
 watchStdout();

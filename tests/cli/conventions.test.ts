@@ -85,6 +85,20 @@ describe('choosing the format', () => {
   });
 });
 
+describe('convert is the default command', () => {
+  it('pspictures -t svg -o a.svg one.tex converts, as pandoc does; a word that is no file is an unknown command', () => {
+    const r = pspictures(['-t', 'svg', '-o', 'default.svg', 'one.tex']);
+    expect(r.status, r.stderr).toBe(0);
+    expect(read('default.svg')).toBe(expected(ONE, 'svg'));
+    expect(pspictures(['one.tex', '-t', 'tikz']).stdout).toBe(expected(ONE, 'tikz'));
+    const missing = pspictures(['missing.tex', '-t', 'svg']);
+    expect(missing.stderr).toBe('pspictures: cannot read missing.tex: no such file or directory\n');
+    const word = pspictures(['draw', '-t', 'svg']);
+    expect(word.status).toBe(2);
+    expect(word.stderr).toMatch(/unknown command "draw"/);
+  });
+});
+
 describe('-v, --version', () => {
   it("print package.json's version, one line, exit 0", () => {
     const { version } = JSON.parse(readFileSync(join(ROOT, 'package.json'), 'utf8'));

@@ -47,5 +47,9 @@ describe('npx pspictures from the packed tarball', () => {
     expect(check.stdout).toBe('fig.tex: 1 picture, 0 errors, 0 warnings\n');
     const bad = npx(['convert', 'fig.tex']);
     expect(bad.status).toBe(2);
+    // the issue's own words: the format from -o, convert as the default command
+    const short = npx(['-t', 'svg', '-o', 'a.svg', 'fig.tex']);
+    expect(short.status, short.stderr).toBe(0);
+    expect(readFileSync(join(project, 'a.svg'), 'utf8')).toBe(svg.stdout);
   });
 });

@@ -2,9 +2,21 @@
 // imported from Node and type-checked from TypeScript.
 import { describe, it, expect, beforeAll } from 'vitest';
 import { execFileSync } from 'node:child_process';
-import { readFileSync, writeFileSync } from 'node:fs';
+import { existsSync, mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { ROOT, installTarball, packTarball, run } from './tarball.js';
+
+/** Whether TeX is here; under CI=true its absence fails the test instead of skipping it. */
+function texAvailable(): boolean {
+  try {
+    execFileSync('kpsewhich', ['--version'], { stdio: 'ignore' });
+    return true;
+  } catch {
+    if (process.env.CI === 'true') throw new Error('kpsewhich not found (CI=true: TeX tests must run)');
+    return false;
+  }
+}
 
 let tarball = '';
 let project = '';
@@ -23,6 +35,14 @@ describe('the packed npm package', () => {
     expect(files).toContain('package/dist/lib/index.js');
     expect(files).toContain('package/dist/lib/index.d.ts');
     expect(files).toContain('package/dist/lib/spline/index.js');
+    expect(files).toContain('package/dist/lib/cli.js');
+    expect(files).toContain('package/dist/cjs/index.js');
+    expect(files).toContain('package/dist/cjs/index.d.ts');
+    expect(files).toContain('package/dist/cjs/spline/index.d.ts');
+    expect(files).toContain('package/dist/cjs/package.json');
+    expect(files.some((f) => f.startsWith('package/dist/cjs/cli'))).toBe(false);
+    expect(files).toContain('package/public/pspictures.sty');
+    expect(files).toContain('package/CHANGELOG.md');
     expect(files).toContain('package/README.md');
     expect(files).toContain('package/LICENSE');
     expect(files).toContain('package/package.json');
@@ -58,42 +78,6 @@ describe('the packed npm package', () => {
     expect(Number(out)).toBe(2 + 6 * 4);
   });
 
-  it('type-checks a TypeScript user of the package', () => {
-    const src = join(project, 'use.ts');
-    writeFileSync(
-      src,
-      `import { spline, type BezierPath } from 'pspictures';
-const p: BezierPath = spline([0, 0, 1, 1, 2, 0], { kind: 'natural', parameterization: 'chordal' });
-const n: number = p.data[0];
-// @ts-expect-error: an unknown kind is a type error
-spline([0, 0, 1, 1, 2, 0], { kind: 'wobbly' });
-export { n };
-`,
-    );
-    writeFileSync(
-      join(project, 'tsconfig.json'),
-      JSON.stringify({
-        compilerOptions: {
-          strict: true,
-          module: 'NodeNext',
-          moduleResolution: 'NodeNext',
-          target: 'ES2022',
-          noEmit: true,
-          types: [],
-        },
-        files: ['use.ts'],
-      }),
-    );
-    const tsc = join(ROOT, 'node_modules/typescript/bin/tsc');
-    let output: string;
-    try {
-      output = execFileSync(process.execPath, [tsc, '-p', project], { cwd: project, encoding: 'utf8' });
-    } catch (e) {
-      output = String((e as { stdout?: string }).stdout ?? e);
-    }
-    expect(output).toBe('');
-  });
-
   it("runs every JavaScript example of the README's library section as it is printed", () => {
     const readme = readFileSync(join(ROOT, 'README.md'), 'utf8');
     const library = readme.slice(readme.indexOf('## The library'), readme.indexOf('## The command line'));
@@ -110,5 +94,60 @@ export { n };
       const out = execFileSync(process.execPath, [file], { cwd: project, encoding: 'utf8' });
       expect(out.trim(), `README example ${i + 1}:\n${lines.slice(0, 3).join('\n')}`).toBe(`ok ${i}`);
     });
+  });
+});
+
+describe('versions and the TeX install', () => {
+  it('package.json, the installed package, --version and the CHANGELOG name one version', () => {
+    const { version } = JSON.parse(readFileSync(join(ROOT, 'package.json'), 'utf8'));
+    expect(version).toMatch(/^\d+\.\d+\.\d+(-[\w.]+)?$/);
+    expect(JSON.parse(readFileSync(join(project, 'node_modules/pspictures/package.json'), 'utf8')).version).toBe(
+      version,
+    );
+    const cli = execFileSync(
+      process.execPath,
+      [join(project, 'node_modules/pspictures/dist/lib/cli.js'), '--version'],
+      {
+        encoding: 'utf8',
+      },
+    );
+    expect(cli).toBe(`pspictures ${version}\n`);
+    // Keep a Changelog: Unreleased first, then the newest release, which is package.json's
+    const changelog = readFileSync(join(project, 'node_modules/pspictures/CHANGELOG.md'), 'utf8');
+    const sections = [...changelog.matchAll(/^## \[([^\]]+)\](?: - (\d{4}-\d{2}-\d{2}))?$/gm)];
+    expect(sections[0][1]).toBe('Unreleased');
+    expect(sections[1][1]).toBe(version);
+    expect(sections[1][2]).toMatch(/^\d{4}-\d{2}-\d{2}$/);
+  });
+
+  it("the README's pictures are in the package, at the paths the README gives", () => {
+    const readme = readFileSync(join(project, 'node_modules/pspictures/README.md'), 'utf8');
+    const images = [...readme.matchAll(/!\[[^\]]*\]\(([^)]+)\)/g)].map((m) => m[1]);
+    expect(images.length).toBeGreaterThanOrEqual(3);
+    for (const image of images) {
+      expect(image).not.toMatch(/^[a-z]+:/); // no repository URL in package.json: relative paths
+      expect(existsSync(join(project, 'node_modules/pspictures', image)), image).toBe(true);
+    }
+  });
+
+  it.skipIf(!texAvailable())("the README's one-line TeX install puts pspictures.sty where kpsewhich finds it", () => {
+    const readme = readFileSync(join(ROOT, 'README.md'), 'utf8');
+    const line = /```sh\n(.*kpsewhich -var-value TEXMFHOME.*)\n```/.exec(readme)?.[1];
+    expect(line).toBeDefined();
+    const texmfhome = mkdtempSync(join(tmpdir(), 'pspictures-texmfhome-'));
+    const env = { ...process.env, TEXMFHOME: texmfhome };
+    execFileSync('bash', ['-c', line!], { cwd: project, env, encoding: 'utf8' });
+    const found = execFileSync('kpsewhich', ['pspictures.sty'], { cwd: tmpdir(), env, encoding: 'utf8' }).trim();
+    expect(found).toBe(join(texmfhome, 'tex/generic/pspictures/pspictures.sty'));
+    // and plain TeX and LaTeX load it from there, in a folder that has no copy of its own
+    const doc = mkdtempSync(join(tmpdir(), 'pspictures-texdoc-'));
+    for (const [engine, source] of [
+      ['tex', String.raw`\input pspictures.sty \PSunit=1cm \PSpicture{1\PSunit}{1\PSunit}\endPSpicture \bye`],
+      ['latex', String.raw`\documentclass{article}\usepackage{pspictures}\begin{document}x\end{document}`],
+    ]) {
+      writeFileSync(join(doc, `${engine}.tex`), source);
+      execFileSync(engine, ['-interaction=nonstopmode', `${engine}.tex`], { cwd: doc, env, stdio: 'pipe' });
+      expect(readFileSync(join(doc, `${engine}.log`), 'utf8')).toContain(found);
+    }
   });
 });

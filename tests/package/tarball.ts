@@ -7,6 +7,7 @@ import { execFileSync } from 'node:child_process';
 import { cpSync, mkdtempSync, mkdirSync, readFileSync, writeFileSync, existsSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
+import { buildLib } from '../../scripts/build-lib.js';
 
 export const ROOT = resolve(import.meta.dirname, '../..');
 
@@ -16,22 +17,13 @@ const run = (cmd: string, args: string[], cwd: string) =>
 /** Stages, packs and returns the path of `pspictures-<version>.tgz`. */
 export function packTarball(): string {
   const stage = mkdtempSync(join(tmpdir(), 'pspictures-stage-'));
-  run(
-    process.execPath,
-    [
-      join(ROOT, 'node_modules/typescript/bin/tsc'),
-      '-p',
-      join(ROOT, 'tsconfig.build.json'),
-      '--outDir',
-      join(stage, 'dist/lib'),
-    ],
-    ROOT,
-  );
+  buildLib(join(stage, 'dist'));
   const pkg = JSON.parse(readFileSync(join(ROOT, 'package.json'), 'utf8'));
   delete pkg.devDependencies;
   delete pkg.scripts;
   writeFileSync(join(stage, 'package.json'), JSON.stringify(pkg, null, 2));
-  for (const f of ['README.md', 'LICENSE', 'public/pspictures.sty']) {
+  // what package.json's files name besides the build, and the LICENSE npm always packs
+  for (const f of [...(pkg.files as string[]).filter((f) => !f.startsWith('dist/')), 'LICENSE']) {
     if (existsSync(join(ROOT, f))) {
       mkdirSync(join(stage, f, '..'), { recursive: true });
       cpSync(join(ROOT, f), join(stage, f));
