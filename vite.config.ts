@@ -2,6 +2,7 @@
  * The editor's site: `npm start` serves public/index.html (which loads src/editor/main.ts) with
  * Vite's dev server; `npm run build:site` writes a static site with relative asset paths to
  * dist/site, which works from any static file server (or a subfolder of one).
+ * scripts/build-editor-html.ts builds the same page with these settings into one file.
  */
 import { defineConfig } from 'vite';
 import { fileURLToPath } from 'node:url';

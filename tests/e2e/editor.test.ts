@@ -7,33 +7,13 @@ import { readFileSync } from 'node:fs';
 import type { BrowserContext, Page } from 'playwright-core';
 import { browserAvailable, sharedSite, launch } from './browser.js';
 import { darkestNear, decodePng, lumaAt } from './png.js';
+import { exportText, pagePoint } from './page.js';
 
 const run = browserAvailable();
 const circles = readFileSync(new URL('../../public/examples/circles.tex', import.meta.url), 'utf8');
 
-/** Page coordinates of a document point. */
-async function pagePoint(page: Page, x: number, y: number): Promise<{ x: number; y: number }> {
-  return page.evaluate(
-    ([x, y]) => {
-      const ed = window.pspictures!.editor;
-      const r = window.pspictures!.view.overlayCanvas.getBoundingClientRect();
-      const s = ed.docToScreen(x, y);
-      return { x: r.left + s.x, y: r.top + s.y };
-    },
-    [x, y] as const,
-  );
-}
-
 async function splinePoints(page: Page, item = 2): Promise<number[]> {
   return page.evaluate((i) => (window.pspictures!.editor.figure.items[i] as { points: number[] }).points.slice(), item);
-}
-
-/** The export text once it has settled (it is recomputed off the frame path). */
-async function exportText(page: Page): Promise<string> {
-  await page.waitForFunction(
-    () => window.pspictures!.exportPanel.isCurrent() && !window.pspictures!.editor.store.inTransaction,
-  );
-  return page.getByRole('textbox', { name: 'Export', exact: true }).inputValue();
 }
 
 describe.skipIf(!run)('editor in Chromium', () => {
