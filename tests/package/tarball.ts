@@ -4,7 +4,7 @@
  * and install the tarball into an empty project. Used by the package and CLI tests.
  */
 import { execFileSync } from 'node:child_process';
-import { cpSync, mkdtempSync, mkdirSync, readFileSync, writeFileSync, existsSync } from 'node:fs';
+import { cpSync, mkdtempSync, mkdirSync, readFileSync, readdirSync, writeFileSync, existsSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
 import { buildLib } from '../../scripts/build-lib.js';
@@ -13,6 +13,17 @@ export const ROOT = resolve(import.meta.dirname, '../..');
 
 const run = (cmd: string, args: string[], cwd: string) =>
   execFileSync(cmd, args, { cwd, encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'] });
+
+/** A `files` entry as the paths it names: `public/*.sty` is each .sty file in public/. */
+function expand(entry: string): string[] {
+  const star = entry.lastIndexOf('*');
+  if (star < 0) return [entry];
+  const dir = entry.slice(0, entry.lastIndexOf('/', star));
+  const [before, after] = entry.slice(dir.length + 1).split('*');
+  return readdirSync(join(ROOT, dir))
+    .filter((name) => name.startsWith(before) && name.endsWith(after))
+    .map((name) => `${dir}/${name}`);
+}
 
 /** Stages, packs and returns the path of `pspictures-<version>.tgz`. */
 export function packTarball(): string {
@@ -23,7 +34,7 @@ export function packTarball(): string {
   delete pkg.scripts;
   writeFileSync(join(stage, 'package.json'), JSON.stringify(pkg, null, 2));
   // what package.json's files name besides the build, and the LICENSE npm always packs
-  for (const f of [...(pkg.files as string[]).filter((f) => !f.startsWith('dist/')), 'LICENSE']) {
+  for (const f of [...(pkg.files as string[]).filter((f) => !f.startsWith('dist/')).flatMap(expand), 'LICENSE']) {
     if (existsSync(join(ROOT, f))) {
       mkdirSync(join(stage, f, '..'), { recursive: true });
       cpSync(join(ROOT, f), join(stage, f));
