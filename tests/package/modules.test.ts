@@ -4,7 +4,7 @@
 // TypeScript's view of the package is checked against what Node then loads.
 import { describe, it, expect, beforeAll } from 'vitest';
 import { execFileSync, spawnSync } from 'node:child_process';
-import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
+import { cpSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { ROOT, installTarball, packTarball } from './tarball.js';
 
@@ -130,4 +130,38 @@ describe('TypeScript projects', () => {
       expect(node([js], dir)).toBe('14 20\n');
     }, 120_000);
   }
+});
+
+describe('why the CommonJS build', () => {
+  it('TypeScript refuses a CommonJS project (module node16) the ES build alone under a default condition', () => {
+    // a copy of the installed package whose exports offer only the ES build, as a default
+    const alt = join(project, 'esm-only');
+    cpSync(join(project, 'node_modules/pspictures'), join(alt, 'node_modules/pspictures'), { recursive: true });
+    const pkgFile = join(alt, 'node_modules/pspictures/package.json');
+    const pkg = JSON.parse(readFileSync(pkgFile, 'utf8'));
+    pkg.exports = {
+      '.': { types: './dist/lib/index.d.ts', default: './dist/lib/index.js' },
+      './spline': { types: './dist/lib/spline/index.d.ts', default: './dist/lib/spline/index.js' },
+    };
+    writeFileSync(pkgFile, JSON.stringify(pkg));
+    writeFileSync(join(alt, 'package.json'), JSON.stringify({ private: true, type: 'commonjs' }));
+    writeFileSync(join(alt, 'use.ts'), USE);
+    const compilerOptions = {
+      strict: true,
+      module: 'Node16',
+      moduleResolution: 'Node16',
+      target: 'ES2022',
+      lib: ['ES2022'],
+      noEmit: true,
+      types: [],
+    };
+    writeFileSync(join(alt, 'tsconfig.json'), JSON.stringify({ compilerOptions, files: ['use.ts'] }));
+    const tsc = spawnSync(process.execPath, [join(ROOT, 'node_modules/typescript/bin/tsc'), '-p', alt], {
+      encoding: 'utf8',
+    });
+    expect(tsc.status).not.toBe(0);
+    expect(tsc.stdout).toMatch(
+      /error TS1479: The current file is a CommonJS module whose imports will produce 'require' calls; however, the referenced file is an ECMAScript module/,
+    );
+  }, 120_000);
 });
