@@ -117,11 +117,30 @@ describe('TypeScript projects', () => {
         skipLibCheck: false,
       };
       writeFileSync(join(dir, 'tsconfig.json'), JSON.stringify({ compilerOptions, files: [p.file] }));
-      const tsc = spawnSync(process.execPath, [join(ROOT, 'node_modules/typescript/bin/tsc'), '-p', dir], {
-        encoding: 'utf8',
-      });
-      expect(tsc.stdout + tsc.stderr).toBe('');
+      const tsc = spawnSync(
+        process.execPath,
+        [join(ROOT, 'node_modules/typescript/bin/tsc'), '-p', dir, '--listFiles'],
+        {
+          encoding: 'utf8',
+        },
+      );
+      expect(
+        tsc.stdout
+          .split('\n')
+          .filter((l) => /error TS\d+/.test(l))
+          .join('\n') + tsc.stderr,
+      ).toBe('');
       expect(tsc.status).toBe(0);
+      // TypeScript read the types of the build Node loads for this module system (node10 knows
+      // no conditions: it reads main's neighbour, the CommonJS types, of the same declarations)
+      const build = p.type === 'module' && p.resolution !== 'Node10' ? 'lib' : 'cjs';
+      const types = tsc.stdout
+        .split('\n')
+        .filter((l) => l.includes('node_modules/pspictures/'))
+        .map((l) => l.replace(/.*node_modules\/pspictures\//, ''));
+      expect(types).toContain(`dist/${build}/index.d.ts`);
+      expect(types).toContain(`dist/${build}/spline/index.d.ts`);
+      expect(types.filter((f) => !f.startsWith(`dist/${build}/`))).toEqual([]);
       const js = join('out', p.file.replace(/ts$/, 'js'));
       // TypeScript wrote the module system of the project: require() for CommonJS, import for ESM
       expect(readFileSync(join(dir, js), 'utf8')).toMatch(
