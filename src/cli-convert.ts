@@ -12,7 +12,17 @@ import { resolve } from './figure/resolve.js';
 import { EXPORT_FORMATS, FORMAT_EXTENSIONS, exportScene, type ExportFormat } from './export/index.js';
 import { describeRange, formatOptions, parseArgs, parseDecimal, parseInteger } from './cli-args.js';
 import type { DecimalRange, OptionSpec } from './cli-args.js';
-import { Exit, INPUT_ERROR, USAGE_ERROR, describeOSError, err, out, printDiagnostics, readInput } from './cli-io.js';
+import {
+  Exit,
+  INPUT_ERROR,
+  USAGE_ERROR,
+  describeOSError,
+  err,
+  out,
+  outProduct,
+  printDiagnostics,
+  readInput,
+} from './cli-io.js';
 import { WriteError, makeFolder, writeAllOrNone, writeTarget, type OutputFile } from './cli-write.js';
 
 const SCALE: DecimalRange = { min: 0, max: 1000, above: true };
@@ -70,7 +80,8 @@ would replace an input are refused before anything is written.
 
 Files are written all or none: each to a temporary file in its folder, then renamed over
 the old one, so an error leaves every old file whole and no new file. A symbolic link is
-written through: the file it points to is replaced, and the link stays.
+written through: the file it points to is replaced, and the link stays. A device or FIFO
+(-o /dev/null) is written in place. A closed standard output is an error (exit 2).
 `;
 
 /** The options of one conversion, read and checked. */
@@ -224,7 +235,7 @@ export function convert(argv: string[]): number {
   const converted = inputs.map((file) => convertInput(file, s, output !== undefined));
   if (converted.some((c) => c === null)) return INPUT_ERROR;
   const done = converted as { name: string; pictures: [number, string][] }[];
-  if (output === undefined) return (out(done[0].pictures[0][1]), 0);
+  if (output === undefined) return (outProduct(done[0].pictures[0][1]), 0);
 
   const ext = FORMAT_EXTENSIONS[s.format];
   const files: OutputFile[] = [];

@@ -78,7 +78,8 @@ export function printDiagnostics(name: string, diagnostics: readonly Diagnostic[
  * Whether standard output was closed when the command started (`pspictures ... >&-`). Node
  * then opens /dev/null read-write in its place, so every write would succeed into nothing; a
  * shell's `>/dev/null` opens it write-only. Linux shows the open mode in /proc; elsewhere this
- * cannot be told and is false.
+ * cannot be told and is false. A parent that hands over /dev/null opened read-write (Python's
+ * `subprocess.DEVNULL`, Node's `stdio: 'ignore'`) looks the same.
  */
 export function stdoutClosed(): boolean {
   try {
@@ -92,13 +93,19 @@ export function stdoutClosed(): boolean {
   }
 }
 
-/** Writes to standard output, refusing (with exit status 2) when it is closed. */
-export function out(s: string): void {
+/** Writes text to standard output (help, summaries: a reader may discard them). */
+export const out = (s: string) => void process.stdout.write(s);
+
+/**
+ * Writes a command's product to standard output, refusing (exit status 2) when standard output
+ * is closed: the product would be lost with a status saying it was written.
+ */
+export function outProduct(s: string): void {
   if (stdoutClosed()) {
-    err('pspictures: cannot write to standard output: it is closed\n');
+    err('pspictures: cannot write to standard output: it is closed (give -o FILE, or >/dev/null to discard)\n');
     throw new Exit(USAGE_ERROR);
   }
-  process.stdout.write(s);
+  out(s);
 }
 
 /**

@@ -5,7 +5,8 @@
  * first; an existing target is kept by a hard link until every rename has succeeded, so a
  * rename failing half way puts back each file already replaced and removes each new one.
  * A target that is a symbolic link is written through: the file it points to is replaced and
- * the link stays, as editors do.
+ * the link stays, as editors do. A device or FIFO (`-o /dev/null`, `/dev/stdout` into a pipe)
+ * cannot be replaced: it is written in place, after the files.
  * @internal
  */
 import {
@@ -22,6 +23,7 @@ import {
   rmdirSync,
   statSync,
   unlinkSync,
+  writeFileSync,
   writeSync,
 } from 'node:fs';
 import { randomBytes } from 'node:crypto';
@@ -121,11 +123,34 @@ function keepOld(target: string): string | null {
   return old;
 }
 
+/** Whether `path` names a device, FIFO or socket (following links): written in place, not replaced. */
+function isSpecial(path: string): boolean {
+  try {
+    const st = statSync(path);
+    return !st.isFile() && !st.isDirectory();
+  } catch {
+    return false;
+  }
+}
+
 /**
  * Writes every file or none: on failure, every target is as it was (old files whole, no new
- * file) and a `WriteError` names the file that failed.
+ * file) and a `WriteError` names the file that failed. Devices and FIFOs are written last, in
+ * place (what went into one cannot be taken back).
  */
 export function writeAllOrNone(files: readonly OutputFile[]): void {
+  replaceAll(files.filter((f) => !isSpecial(f.path)));
+  for (const f of files.filter((f) => isSpecial(f.path))) {
+    try {
+      writeFileSync(f.path, f.text);
+    } catch (e) {
+      throw new WriteError(f.path, e);
+    }
+  }
+}
+
+/** Replaces the regular files (or creates them) all or none, through temporary files. */
+function replaceAll(files: readonly OutputFile[]): void {
   const targets = files.map((f) => writeTarget(f.path));
   const temps: string[] = [];
   const olds: (string | null)[] = [];

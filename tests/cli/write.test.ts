@@ -166,13 +166,16 @@ describe('-o through a symbolic link', () => {
 });
 
 describe('standard output closed or failing', () => {
-  it('closed (>&-): an error naming it, exit 2, not 0 with nothing written', () => {
+  it('closed (>&-): convert says so, exit 2, not 0 with nothing written', () => {
     const dir = folder();
-    for (const args of ['convert one.tex -t svg', 'check one.tex', '--help']) {
-      const r = runShell(cli, dir, `eval "$CLI" ${args} >&-`);
-      expect(r.status, args).toBe(2);
-      expect(r.stderr, args).toBe('pspictures: cannot write to standard output: it is closed\n');
-    }
+    const r = runShell(cli, dir, 'eval "$CLI" convert one.tex -t svg >&-');
+    expect(r.status).toBe(2);
+    expect(r.stderr).toBe(
+      'pspictures: cannot write to standard output: it is closed (give -o FILE, or >/dev/null to discard)\n',
+    );
+    // check's product is its status: with its summary discarded it still tells
+    expect(runShell(cli, dir, 'eval "$CLI" check one.tex >&-').status).toBe(0);
+    expect(runShell(cli, dir, 'eval "$CLI" check one.tex two.tex nope.tex >&-').status).toBe(2);
   });
 
   it('failing (/dev/full): an error naming it, exit 2; /dev/null is fine', () => {
@@ -221,5 +224,25 @@ describe('--scale and --margin outside a sane range', () => {
       expect(r.status, `${scale} ${margin}: ${r.stderr}`).toBe(0);
       expect(r.stdout).toBe(exportFigure(figure, 'svg', { scale: Number(scale), margin: Number(margin) }));
     }
+  });
+});
+
+describe('-o naming a device', () => {
+  it('/dev/null is written in place, never replaced by a file; /dev/full fails with its reason', () => {
+    const dir = folder();
+    const r = runCli(cli, dir, ['convert', 'one.tex', '-t', 'svg', '-o', '/dev/null']);
+    expect(r.status, r.stderr).toBe(0);
+    expect(statSync('/dev/null').isCharacterDevice()).toBe(true);
+    const full = runCli(cli, dir, ['convert', 'one.tex', '-t', 'svg', '-o', '/dev/full']);
+    expect(full.status).toBe(2);
+    expect(full.stderr).toBe('pspictures: cannot write /dev/full: no space left on device\n');
+    expect(statSync('/dev/full').isCharacterDevice()).toBe(true);
+  });
+
+  it('/dev/stdout into a pipe gets the picture', () => {
+    const dir = folder();
+    const r = runShell(cli, dir, 'eval "$CLI" convert one.tex -t svg -o /dev/stdout | cat');
+    expect(r.status, r.stderr).toBe(0);
+    expect(r.stdout).toBe(svg(ONE));
   });
 });
