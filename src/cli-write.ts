@@ -13,6 +13,7 @@ import {
   closeSync,
   copyFileSync,
   fchmodSync,
+  fchownSync,
   fsyncSync,
   linkSync,
   lstatSync,
@@ -26,6 +27,7 @@ import {
   writeFileSync,
   writeSync,
 } from 'node:fs';
+import type { Stats } from 'node:fs';
 import { randomBytes } from 'node:crypto';
 import { basename, dirname, join, resolve } from 'node:path';
 
@@ -79,18 +81,28 @@ function removeQuietly(path: string): void {
   }
 }
 
-/** Writes `text` to a new temporary file beside `target`, with the target's mode if it exists. */
+/**
+ * Writes `text` to a new temporary file beside `target`, with the target's mode and, where the
+ * user may give it (root), its owner, so the replaced file keeps both.
+ */
 function writeTemporary(target: string, text: string): string {
   const tmp = sibling(target, 'tmp');
-  let mode: number | undefined;
+  let old: Stats | undefined;
   try {
-    mode = statSync(target).mode & 0o7777;
+    old = statSync(target);
   } catch {
-    mode = undefined;
+    old = undefined;
   }
   const fd = openSync(tmp, 'wx', 0o666);
   try {
-    if (mode !== undefined) fchmodSync(fd, mode);
+    if (old) {
+      fchmodSync(fd, old.mode & 0o7777);
+      try {
+        if (old.uid !== process.getuid?.() || old.gid !== process.getgid?.()) fchownSync(fd, old.uid, old.gid);
+      } catch {
+        // only root may give a file away: it is then the writer's, as a new file is
+      }
+    }
     const bytes = Buffer.from(text, 'utf8');
     for (let at = 0; at < bytes.length;) at += writeSync(fd, bytes, at);
     fsyncSync(fd);

@@ -5,6 +5,7 @@
 import { describe, it, expect, beforeAll } from 'vitest';
 import {
   chmodSync,
+  chownSync,
   existsSync,
   lstatSync,
   mkdirSync,
@@ -20,7 +21,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { parse } from '../../src/tex/index.js';
 import { exportFigure } from '../../src/export/index.js';
-import { compileCli, runCli, runCliUnprivileged, runShell } from './helpers.js';
+import { IS_ROOT, compileCli, runCli, runCliUnprivileged, runShell } from './helpers.js';
 
 const ONE = String.raw`\PSpicture{4\PSunit}{3\PSunit}\spline{0 0 1 2 3 1}\endPSpicture`;
 const TWO = String.raw`\PSpicture{4\PSunit}{3\PSunit}\PSline{0 0 1 1}\endPSpicture
@@ -127,6 +128,16 @@ describe('all or none', () => {
     expect(read(dir, 'out.svg')).toBe(svg(ONE));
     expect(statSync(join(dir, 'out.svg')).mode & 0o777).toBe(0o640);
     expect(readdirSync(dir).sort()).toEqual(['one.tex', 'out.svg', 'two.tex']);
+  });
+
+  it.skipIf(!IS_ROOT)("root replacing another user's file keeps its owner", () => {
+    const dir = folder();
+    writeFileSync(join(dir, 'theirs.svg'), 'old\n');
+    chownSync(join(dir, 'theirs.svg'), 65534, 65534);
+    expect(runCli(cli, dir, ['convert', 'one.tex', '-o', 'theirs.svg']).status).toBe(0);
+    const st = statSync(join(dir, 'theirs.svg'));
+    expect([st.uid, st.gid]).toEqual([65534, 65534]);
+    expect(read(dir, 'theirs.svg')).toBe(svg(ONE));
   });
 });
 
