@@ -10,6 +10,13 @@ export interface MeasureOptions {
   minSampleMs?: number;
   /** Milliseconds of warm-up (untimed calls) before sampling, so the JIT has settled. Default 150. */
   warmupMs?: number;
+  /**
+   * The clock a sample reads: `wall` (performance.now()) or `cpu` (the process's user and
+   * system time, process.cpuUsage(), which other processes on a busy machine do not inflate;
+   * page faults count, as system time). Default: `cpu` when the runner was given `--cpu`
+   * (it sets PSPICTURES_BENCH_CLOCK), else `wall`.
+   */
+  clock?: 'wall' | 'cpu';
 }
 
 export interface Measurement {
@@ -21,6 +28,28 @@ export interface Measurement {
   /** Calls per sample and number of samples. */
   callsPerSample: number;
   samples: number;
+}
+
+/** Set by `npm run bench -- --cpu` (index.ts): measure() then reads the CPU clock by default. */
+export const CLOCK_VARIABLE = 'PSPICTURES_BENCH_CLOCK';
+
+function defaultClock(): 'wall' | 'cpu' {
+  return process.env[CLOCK_VARIABLE] === 'cpu' ? 'cpu' : 'wall';
+}
+
+/** Milliseconds of the process's CPU time (user and system). */
+function cpuNow(): number {
+  const { user, system } = process.cpuUsage();
+  return (user + system) / 1000;
+}
+
+/** Set by `npm run bench -- --tuned` for its second, tuned run (index.ts). */
+export const TUNED_VARIABLE = 'PSPICTURES_BENCH_TUNED';
+
+/** The label a benchmark puts on its tables: the plain process, or the labelled tuned run. */
+export function runLabel(): string {
+  const clock = defaultClock() === 'cpu' ? 'CPU time' : 'wall time';
+  return `${process.env[TUNED_VARIABLE] ? 'TUNED allocator, not what users get' : 'plain node process'}, ${clock}`;
 }
 
 /** A place for results so that the JIT cannot drop the measured work. */
@@ -43,24 +72,22 @@ export function median(values: number[]): number {
  * @example const m = measure(() => solveNatural(coords, out, scratch)); m.medianNs / n // ns per point
  */
 export function measure(fn: () => void, options: MeasureOptions = {}): Measurement {
-  const { samples = 11, minSampleMs = 20, warmupMs = 150 } = options;
-  // Start from a collected heap when the runner allows it (index.ts passes --expose-gc), so
-  // that one candidate's garbage is not collected on another's time.
-  (globalThis as { gc?: () => void }).gc?.();
+  const { samples = 11, minSampleMs = 20, warmupMs = 150, clock = defaultClock() } = options;
+  const now = clock === 'cpu' ? cpuNow : () => performance.now();
   // Warm up (untimed), so that the JIT has settled.
   let calls = 0;
-  let t0 = performance.now();
+  let t0 = now();
   do {
     fn();
     calls++;
-  } while (performance.now() - t0 < warmupMs || calls < 3);
+  } while (now() - t0 < warmupMs || calls < 3);
   // Then learn how long one call takes now, doubling a batch until it lasts a millisecond.
   let batch = 1;
   let perCall: number;
   for (;;) {
-    t0 = performance.now();
+    t0 = now();
     for (let i = 0; i < batch; i++) fn();
-    const elapsed = performance.now() - t0;
+    const elapsed = now() - t0;
     if (elapsed >= 1 || batch >= 1 << 20) {
       perCall = elapsed / batch;
       break;
@@ -70,9 +97,9 @@ export function measure(fn: () => void, options: MeasureOptions = {}): Measureme
   const callsPerSample = Math.max(1, Math.ceil(minSampleMs / Math.max(perCall, 1e-6)));
   const times: number[] = [];
   for (let s = 0; s < samples; s++) {
-    t0 = performance.now();
+    t0 = now();
     for (let i = 0; i < callsPerSample; i++) fn();
-    times.push(((performance.now() - t0) * 1e6) / callsPerSample);
+    times.push(((now() - t0) * 1e6) / callsPerSample);
   }
   return {
     medianNs: median(times),

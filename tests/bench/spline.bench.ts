@@ -1,15 +1,18 @@
 /**
- * Spline solve speed, ns per point, against d3-shape's curveNatural on the same points in the
- * same process. d3 draws into a context that only stores the numbers (the issue's baseline, a
- * reused store); our low-level solvers write into reused buffers; spline() allocates its result
- * each call, as users call it. The last two columns are the like-for-like comparison for
- * spline(): d3 drawing into a store allocated afresh each call (the same 2 + 6n numbers).
+ * Spline speed in ns per point, beside d3-shape's curveNatural drawing the same points into a
+ * reused store of numbers (the baseline, measured in the same process, interleaved):
+ * - solve: the allocation-free solvers (solveNatural, solveClosed) into a reused buffer;
+ * - spline(out): spline() writing into a caller's buffer (its checks, no allocation);
+ * - spline(): allocating its result each call, as most callers use it.
+ * Ratios: each over d3 (speed-up), and spline() over the solve (its cost of fresh memory). The
+ * last column counts the page faults of one spline() call (process.resourceUsage), which is
+ * where that cost goes at large n (docs/performance.md). Medians of interleaved samples.
  * Run alone: `npx tsx tests/bench/spline.bench.ts [n ...]`.
  */
 import { curveNatural } from 'd3-shape';
 import { solveClosed, solveNatural, spline, splineDataLength } from '../../src/spline/index.js';
 import type { Parameterization, SplineKind } from '../../src/spline/index.js';
-import { compare, consume, fmt, printTable } from './measure.js';
+import { compare, consume, fmt, printTable, runLabel } from './measure.js';
 
 /** A Canvas-like context that only stores the numbers it is given. */
 class StoringContext {
@@ -64,6 +67,21 @@ function makePoints(n: number): Float64Array {
   return p;
 }
 
+/** Minor page faults per call of `fn`, over enough calls to fill about 200 ms. */
+function faultsPerCall(fn: () => void, n: number): number {
+  const calls = Math.max(4, Math.round(2e7 / n));
+  const before = process.resourceUsage().minorPageFault;
+  for (let i = 0; i < calls; i++) fn();
+  return (process.resourceUsage().minorPageFault - before) / calls;
+}
+
+/** Whether this spline() writes into `options.out` (the code before it was added ignores it). */
+function writesIntoOut(): boolean {
+  const out = new Float64Array(8);
+  const options = { out } as Parameters<typeof spline>[1];
+  return spline(new Float64Array([0, 0, 1, 1]), options).data.buffer === out.buffer;
+}
+
 const sizes = process.argv
   .slice(2)
   .map(Number)
@@ -75,24 +93,27 @@ const CONFIGS: [SplineKind, Parameterization][] = [
   ['closed', 'uniform'],
   ['closed', 'chordal'],
 ];
+const hasOut = writesIntoOut();
 
 const rows: (string | number)[][] = [
   [
     'n',
     'kind',
     'knots',
-    'd3 ns/pt',
-    'solve ns/pt',
-    'x d3',
-    'spline() ns/pt',
-    'x d3',
-    'd3 fresh ns/pt',
-    'spline() x d3 fresh',
+    'd3',
+    'solve',
+    'spline(out)',
+    'spline()',
+    'solve x d3',
+    'spline() x d3',
+    'spline()/solve',
+    'out/solve',
+    'faults/call',
   ],
 ];
 let worstSolve = Infinity;
 let worstSpline = Infinity;
-let worstFresh = Infinity;
+let worstOverSolve = 0;
 for (const n of NS) {
   const pts = makePoints(n);
   const ctx = new StoringContext(2 + 6 * n);
@@ -104,57 +125,54 @@ for (const n of NS) {
     curve.lineEnd();
     consume(ctx.data[ctx.i - 1]);
   };
-  // The same drawing into a store allocated afresh each call, as spline() allocates its result.
-  const d3Fresh = () => {
-    const store = new StoringContext(2 + 6 * n);
-    const curve = curveNatural(store as unknown as CanvasRenderingContext2D);
-    curve.lineStart();
-    for (let i = 0; i < 2 * n; i += 2) curve.point(pts[i], pts[i + 1]);
-    curve.lineEnd();
-    consume(store.data[store.i - 1]);
-  };
-  const candidates: Record<string, () => void> = { 'd3 fresh': d3Fresh };
-  for (const [kind, param] of CONFIGS) {
+  const candidates: Record<string, () => void> = {};
+  const fresh: Record<string, () => void> = {};
+  for (const [kind, parameterization] of CONFIGS) {
     const out = new Float64Array(splineDataLength(kind, n));
     const solve = kind === 'closed' ? solveClosed : solveNatural;
-    candidates[`solve ${kind} ${param}`] = () => {
-      consume(solve(pts, out, param) + out[out.length - 3]);
+    const name = `${kind} ${parameterization}`;
+    candidates[`solve ${name}`] = () => {
+      consume(solve(pts, out, parameterization) + out[out.length - 3]);
     };
-    candidates[`spline ${kind} ${param}`] = () => {
-      const p = spline(pts, { kind, parameterization: param });
+    if (hasOut) {
+      const options = { kind, parameterization, out } as Parameters<typeof spline>[1];
+      candidates[`out ${name}`] = () => {
+        const p = spline(pts, options);
+        consume(p.data[p.data.length - 3]);
+      };
+    }
+    candidates[`spline ${name}`] = fresh[name] = () => {
+      const p = spline(pts, { kind, parameterization });
       consume(p.data[p.data.length - 3]);
     };
   }
   const { baseline, results } = compare(d3, candidates, { samples: n >= 1e6 ? 9 : 60, minSampleMs: 1, rounds: 3 });
-  const fresh = results['d3 fresh'];
-  for (const [kind, param] of CONFIGS) {
-    const s = results[`solve ${kind} ${param}`];
-    const f = results[`spline ${kind} ${param}`];
+  for (const [kind, parameterization] of CONFIGS) {
+    const name = `${kind} ${parameterization}`;
+    const s = results[`solve ${name}`];
+    const o = results[`out ${name}`];
+    const f = results[`spline ${name}`];
     worstSolve = Math.min(worstSolve, s.speedup);
     worstSpline = Math.min(worstSpline, f.speedup);
-    const overFresh = fresh.medianNs / f.medianNs;
-    worstFresh = Math.min(worstFresh, overFresh);
+    worstOverSolve = Math.max(worstOverSolve, f.medianNs / s.medianNs);
     rows.push([
       String(n),
       kind,
-      param,
+      parameterization,
       fmt(baseline.medianNs / n),
       fmt(s.medianNs / n, 2),
-      fmt(s.speedup),
+      o ? fmt(o.medianNs / n, 2) : 'n/a',
       fmt(f.medianNs / n, 2),
+      fmt(s.speedup),
       fmt(f.speedup),
-      fmt(fresh.medianNs / n),
-      fmt(overFresh),
+      fmt(f.medianNs / s.medianNs, 2),
+      o ? fmt(o.medianNs / s.medianNs, 2) : 'n/a',
+      fmt(faultsPerCall(fresh[name], n)),
     ]);
   }
 }
-printTable('Spline solve, median ns per point (d3-shape curveNatural measured in the same run)', rows);
-if (!process.env.MALLOC_TRIM_THRESHOLD_) {
-  console.log(
-    '\nnote: run through tests/bench/index.ts (npm run bench) for glibc settings that keep page faults out of spline()',
-  );
-}
+printTable(`Spline, median ns per point (${runLabel()}; d3-shape curveNatural in the same run)`, rows);
 console.log(
-  `\nworst speed-up over d3: low-level solve ${fmt(worstSolve)}x (target 10x), spline() ${fmt(worstSpline)}x (target 5x)` +
-    `; spline() over d3 into a fresh store ${fmt(worstFresh)}x`,
+  `\nworst: solve ${fmt(worstSolve)}x d3, spline() ${fmt(worstSpline)}x d3` +
+    `; spline() at most ${fmt(worstOverSolve, 2)} x the solve into a reused buffer`,
 );
