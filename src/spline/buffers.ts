@@ -54,28 +54,19 @@ export function describe(value: unknown): string {
 
 /**
  * Checks what a low-level solver can check in O(1): types, point count, parameterization and
- * buffer size. Returns the parameterization as a number (0 uniform, 1 chordal, 2 centripetal).
- * @internal
+ * buffer size. @internal
  */
 export function checkSolverArguments(
   kind: SplineKind,
   coords: Float64Array,
   out: Float64Array,
   parameterization: Parameterization,
-): number {
+): void {
   if (!(coords instanceof Float64Array)) throw new TypeError(`coords must be a Float64Array, got ${describe(coords)}`);
   if (!(out instanceof Float64Array)) throw new TypeError(`out must be a Float64Array, got ${describe(out)}`);
   if (coords.length % 2 !== 0)
     throw new RangeError(`coords must hold an even number of coordinates, got ${coords.length}`);
-  const knots =
-    parameterization === 'uniform'
-      ? 0
-      : parameterization === 'chordal'
-        ? 1
-        : parameterization === 'centripetal'
-          ? 2
-          : -1;
-  if (knots < 0) {
+  if (!PARAMETERIZATIONS.includes(parameterization)) {
     throw new RangeError(
       `parameterization must be one of ${PARAMETERIZATIONS.join(', ')}, got ${describe(parameterization)}`,
     );
@@ -86,5 +77,4 @@ export function checkSolverArguments(
   if (n > MAX_POINTS) throw new RangeError(`coords: at most ${MAX_POINTS} points, got ${n}`);
   const size = splineDataLength(kind, n);
   if (out.length < size) throw new RangeError(`out must hold at least ${size} numbers, got ${out.length}`);
-  return knots;
 }

@@ -1,6 +1,6 @@
 import type { Parameterization } from './types.js';
 import { checkSolverArguments } from './buffers.js';
-import { solveCyclicSystem } from './cyclic-system.js';
+import { solveCyclic } from './cyclic.js';
 
 /**
  * The closed spline through the points `coords` (at least 2): n segments, the last from a_n
@@ -19,6 +19,6 @@ export function solveClosed(
   out: Float64Array,
   parameterization: Parameterization = 'uniform',
 ): number {
-  const knots = checkSolverArguments('closed', coords, out, parameterization);
-  return solveCyclicSystem(coords, coords.length >> 1, knots, out);
+  checkSolverArguments('closed', coords, out, parameterization);
+  return solveCyclic(coords, coords.length >> 1, parameterization, out);
 }

@@ -1,6 +1,6 @@
 import type { Parameterization } from './types.js';
 import { checkSolverArguments } from './buffers.js';
-import { END_DIRECTED, solveOpenSystem } from './open-system.js';
+import { solveOpen } from './open.js';
 
 /**
  * The directed spline, as `\dspline`: `coords` is a_0 a_1 ... a_n a_{n+1} (at least 4 points);
@@ -21,6 +21,6 @@ export function solveDirected(
   out: Float64Array,
   parameterization: Parameterization = 'uniform',
 ): number {
-  const knots = checkSolverArguments('directed', coords, out, parameterization);
-  return solveOpenSystem(coords, 2, (coords.length >> 1) - 2, knots, END_DIRECTED, out);
+  checkSolverArguments('directed', coords, out, parameterization);
+  return solveOpen(coords, 2, (coords.length >> 1) - 2, parameterization, 'directed', out);
 }

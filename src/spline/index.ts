@@ -1,7 +1,7 @@
 /**
  * pspictures/spline: exact cubic splines through points (natural, closed, directed, parabolic;
  * uniform, chordal or centripetal knots) as Bezier paths, and Bezier path utilities.
- * Imports nothing outside this folder. The equations are derived in open-system.ts.
+ * Imports nothing outside this folder. The equations are derived in open.ts and cyclic.ts.
  */
 export type { BezierPath, Parameterization, SplineKind, SplineOptions } from './types.js';
 export { spline } from './spline.js';

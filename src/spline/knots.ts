@@ -34,28 +34,34 @@ export function computeKnotIntervals(
   parameterization: Parameterization,
   h: Float64Array,
 ): void {
-  const code = parameterization === 'uniform' ? 0 : parameterization === 'chordal' ? 1 : 2;
-  writeKnotIntervals(coords, offset, n, closed, code, h, 0, 1, true);
+  writeKnotIntervals(coords, offset, n, closed, parameterization, h, CONTIGUOUS);
 }
 
-/**
- * `computeKnotIntervals` into `h[start + stride * i]`, parameterization as a number
- * (0 uniform, 1 chordal, 2 centripetal), normalised to mean 1 when `normalize`. @internal
- */
+/** Where `writeKnotIntervals` puts interval i: `h[start + stride * i]`. @internal */
+export interface IntervalSlots {
+  start: number;
+  stride: number;
+}
+
+const CONTIGUOUS: IntervalSlots = { start: 0, stride: 1 };
+
+/** The slots the solvers keep h_i in (knot-rows.ts). @internal */
+export const SOLVER_SLOTS: IntervalSlots = { start: 5, stride: 6 };
+
+/** `computeKnotIntervals` into `h[slots.start + slots.stride * i]`. @internal */
 export function writeKnotIntervals(
   coords: Float64Array,
   offset: number,
   n: number,
   closed: boolean,
-  knots: number,
+  parameterization: Parameterization,
   h: Float64Array,
-  start: number,
-  stride: number,
-  normalize: boolean,
+  slots: IntervalSlots,
 ): void {
+  const { start, stride } = slots;
   const m = closed ? n : n - 1;
   const end = start + stride * m;
-  if (knots === 0) {
+  if (parameterization === 'uniform') {
     for (let p = start; p < end; p += stride) h[p] = 1;
     return;
   }
@@ -68,7 +74,7 @@ export function writeKnotIntervals(
     let c = Math.sqrt(dx * dx + dy * dy);
     // Below 1e-150 the squares may have underflowed, above 1e150 overflowed: hypot is exact.
     if (!(c > 1e-150 && c < 1e150) && (dx !== 0 || dy !== 0)) c = Math.hypot(dx, dy);
-    const v = knots === 2 ? Math.sqrt(c) : c;
+    const v = parameterization === 'centripetal' ? Math.sqrt(c) : c;
     h[p] = v;
     sum += v;
   }
@@ -76,11 +82,9 @@ export function writeKnotIntervals(
     for (let p = start; p < end; p += stride) h[p] = 1;
     return;
   }
-  const mean = sum / m;
-  const scale = normalize ? 1 / mean : 1;
-  const floor = normalize ? KNOT_FLOOR : KNOT_FLOOR * mean;
+  const scale = 1 / (sum / m);
   for (let p = start; p < end; p += stride) {
     const v = h[p] * scale;
-    h[p] = v < floor ? floor : v;
+    h[p] = v < KNOT_FLOOR ? KNOT_FLOOR : v;
   }
 }

@@ -1,6 +1,6 @@
 import type { Parameterization } from './types.js';
 import { checkSolverArguments } from './buffers.js';
-import { END_NATURAL, solveOpenSystem } from './open-system.js';
+import { solveOpen } from './open.js';
 
 /**
  * The natural spline through the points `coords` (`x0 y0 x1 y1 ...`, at least 2 points): zero
@@ -22,6 +22,6 @@ export function solveNatural(
   out: Float64Array,
   parameterization: Parameterization = 'uniform',
 ): number {
-  const knots = checkSolverArguments('natural', coords, out, parameterization);
-  return solveOpenSystem(coords, 0, coords.length >> 1, knots, END_NATURAL, out);
+  checkSolverArguments('natural', coords, out, parameterization);
+  return solveOpen(coords, 0, coords.length >> 1, parameterization, 'natural', out);
 }

@@ -1,6 +1,6 @@
 import type { Parameterization } from './types.js';
 import { checkSolverArguments } from './buffers.js';
-import { END_NATURAL, END_PARABOLIC, solveOpenSystem } from './open-system.js';
+import { solveOpen } from './open.js';
 
 /**
  * The parabolic-end spline through the points `coords` (at least 2): the manual's "third
@@ -21,8 +21,6 @@ export function solveParabolic(
   out: Float64Array,
   parameterization: Parameterization = 'uniform',
 ): number {
-  const knots = checkSolverArguments('parabolic', coords, out, parameterization);
-  const n = coords.length >> 1;
-  // With 2 points the two end conditions coincide and leave the system singular.
-  return solveOpenSystem(coords, 0, n, knots, n === 2 ? END_NATURAL : END_PARABOLIC, out);
+  checkSolverArguments('parabolic', coords, out, parameterization);
+  return solveOpen(coords, 0, coords.length >> 1, parameterization, 'parabolic', out);
 }

@@ -1,10 +1,8 @@
-import type { BezierPath, Parameterization, SplineOptions } from './types.js';
+import type { BezierPath, SplineOptions } from './types.js';
 import { splineDataLength } from './buffers.js';
-import { solveCyclicSystem } from './cyclic-system.js';
-import { END_DIRECTED, END_NATURAL, END_PARABOLIC, solveOpenSystem } from './open-system.js';
+import { solveCyclic } from './cyclic.js';
+import { solveOpen } from './open.js';
 import { checkCoordinates, readSplineOptions } from './validate.js';
-
-const KNOTS: Record<Parameterization, number> = { uniform: 0, chordal: 1, centripetal: 2 };
 
 /**
  * The cubic spline through a point list, as Bezier segments.
@@ -35,9 +33,8 @@ export function spline(coords: ArrayLike<number>, options?: SplineOptions): Bezi
   const points = checkCoordinates(coords, kind);
   const n = points.length >> 1;
   const data = new Float64Array(splineDataLength(kind, n));
-  const knots = KNOTS[parameterization];
-  if (kind === 'closed') solveCyclicSystem(points, n, knots, data);
-  else if (kind === 'directed') solveOpenSystem(points, 2, n - 2, knots, END_DIRECTED, data);
-  else solveOpenSystem(points, 0, n, knots, kind === 'natural' || n === 2 ? END_NATURAL : END_PARABOLIC, data);
+  if (kind === 'closed') solveCyclic(points, n, parameterization, data);
+  else if (kind === 'directed') solveOpen(points, 2, n - 2, parameterization, 'directed', data);
+  else solveOpen(points, 0, n, parameterization, kind, data);
   return { closed: kind === 'closed', data };
 }

@@ -90,7 +90,7 @@ const FILTER_SCALE = 2 ** 530;
  * within SPLINE_COORDINATE_LIMIT); false when one may not be, which the exact check then decides.
  * Each v * 2^530 is finite exactly when |v| < 1.797e308 / 2^530 = 5.1e148, and times 0 it is 0,
  * or NaN for an infinity or a NaN, which the sum keeps. One multiply-add per number and no
- * branch: four times faster here than two comparisons per number.
+ * branch (docs/performance.md has its measure).
  */
 function withinLimit(coords: Float64Array): boolean {
   const s = FILTER_SCALE;
