@@ -48,6 +48,9 @@ const CONTIGUOUS: IntervalSlots = { start: 0, stride: 1 };
 /** The slots the solvers keep h_i in (knot-rows.ts). @internal */
 export const SOLVER_SLOTS: IntervalSlots = { start: 5, stride: 6 };
 
+/** 2^600, by which subnormal intervals are raised (exactly) before they are divided by their mean. */
+const RAISE = 2 ** 600;
+
 /** `computeKnotIntervals` into `h[slots.start + slots.stride * i]`. @internal */
 export function writeKnotIntervals(
   coords: Float64Array,
@@ -82,7 +85,13 @@ export function writeKnotIntervals(
     for (let p = start; p < end; p += stride) h[p] = 1;
     return;
   }
-  const scale = 1 / (sum / m);
+  let mean = sum / m;
+  // Subnormal chords (spacing about 1e-310): 1 / mean would overflow to an infinity.
+  if (mean < 1 / RAISE) {
+    for (let p = start; p < end; p += stride) h[p] *= RAISE;
+    mean *= RAISE;
+  }
+  const scale = 1 / mean;
   for (let p = start; p < end; p += stride) {
     const v = h[p] * scale;
     h[p] = v < KNOT_FLOOR ? KNOT_FLOOR : v;

@@ -109,3 +109,53 @@ describe.each(KINDS)('%s spline, property tests', (kind) => {
     });
   });
 });
+
+describe('no valid input yields NaN, at any scale (seeded)', () => {
+  /** A random coordinate for the scale mode: subnormal, deep subnormal, tiny, huge, or each its own. */
+  function coordinate(rand: () => number, mode: number): number {
+    const sign = rand() < 0.5 ? -1 : 1;
+    if (mode === 0) return sign * rand() * 1e-308; // spacings about 1e-310: subnormal chords
+    if (mode === 1) return sign * Math.floor(rand() * 1000) * 5e-324; // deep subnormal, many repeats
+    if (mode === 2) return sign * rand() * 1e-290; // tiny but normal: squared chords underflow
+    if (mode === 3) return sign * rand() * 1e150; // huge: squared chords near the top of the range
+    return sign * 10 ** (-320 + rand() * 470); // mixed: every coordinate at its own scale
+  }
+  it.each(KINDS)('%s: finite and through every point, for every parameterization and scale', (kind) => {
+    const rand = mulberry32(97 + kind.length);
+    for (const parameterization of PARAMS) {
+      for (let c = 0; c < 150; c++) {
+        const mode = c % 5;
+        const n = (kind === 'directed' ? 4 : 2) + Math.floor(rand() * 12);
+        const input: number[] = [];
+        for (let i = 0; i < n; i++) {
+          if (i > 0 && rand() < 0.15) input.push(input[input.length - 2], input[input.length - 1]);
+          else input.push(coordinate(rand, mode), coordinate(rand, mode));
+        }
+        const { data, closed } = spline(input, { kind, parameterization });
+        expect(data.every(Number.isFinite), `${kind} ${parameterization} mode ${mode}: ${input}`).toBe(true);
+        const pts = kind === 'directed' ? input.slice(2, -2) : input;
+        const np = pts.length / 2;
+        for (let i = 0; i <= (closed ? np : np - 1); i++) {
+          expect(data[6 * i]).toBe(pts[2 * (i % np)]);
+          expect(data[6 * i + 1]).toBe(pts[2 * (i % np) + 1]);
+        }
+      }
+    }
+  });
+  it.each(PARAMS)(
+    'points 1e-310 apart (%s) give the unit-spaced curve scaled down, to subnormal rounding',
+    (parameterization) => {
+      const rand = mulberry32(101);
+      for (const kind of KINDS) {
+        const unit = randomPoints(rand, 8 + (kind === 'directed' ? 2 : 0), 5);
+        const base = spline(unit, { kind, parameterization }).data;
+        const tiny = spline(
+          unit.map((v) => v * 1e-310),
+          { kind, parameterization },
+        ).data;
+        const scale = Math.max(...Array.from(base, Math.abs));
+        for (let i = 0; i < base.length; i++) expect(Math.abs(tiny[i] / 1e-310 - base[i])).toBeLessThan(1e-6 * scale);
+      }
+    },
+  );
+});
