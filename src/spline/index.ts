@@ -3,7 +3,8 @@
  * uniform, chordal or centripetal knots) as Bezier paths, and Bezier path utilities.
  * Imports nothing outside this folder. The equations are derived in open.ts and cyclic.ts.
  */
-export type { BezierPath, Parameterization, SplineKind, SplineOptions } from './types.js';
+export type { BezierPath, Parameterization, SplineKind, SplineOptions, XYPoint } from './types.js';
+export type { PointList } from './validate.js';
 export { spline } from './spline.js';
 export { solveNatural } from './natural.js';
 export { solveClosed } from './closed.js';

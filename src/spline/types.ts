@@ -15,14 +15,16 @@ export type Parameterization = 'uniform' | 'chordal' | 'centripetal';
  * A path of cubic Bezier segments.
  *
  * `data` is `x0 y0`, then `c1x c1y c2x c2y x y` for each segment; a closed path's last
- * segment ends where the first began. So a path of `m` segments has `2 + 6m` numbers.
+ * segment ends where the first began. So a path of `m` segments has `2 + 6m` numbers. The
+ * fields are read-only: `spline()` hands the path to its caller and keeps nothing of it, and
+ * the Bezier utilities only read the paths they are given.
  * @example
  * const path: BezierPath = spline([0, 0, 1, 1, 2, 0]); // { closed: false, data: Float64Array(14) }
  * path.data.subarray(2, 8) // the first segment: c1x c1y c2x c2y x y, ending at the point (1, 1)
  */
 export interface BezierPath {
-  closed: boolean;
-  data: Float64Array;
+  readonly closed: boolean;
+  readonly data: Float64Array;
 }
 
 /**
@@ -34,6 +36,21 @@ export interface SplineOptions {
   kind?: SplineKind;
   /** Default `uniform`. */
   parameterization?: Parameterization;
+  /**
+   * A buffer to write the path into instead of allocating one: at least
+   * `splineDataLength(kind, pointCount)` numbers, not overlapping the coordinates. The result's
+   * `data` is then `out` itself, or a view of its first numbers when it is longer.
+   */
+  out?: Float64Array;
+}
+
+/**
+ * A point of a point list given as an object, as d3 and most drawing code hold points.
+ * @example spline([{ x: 0, y: 0 }, { x: 1, y: 1 }, { x: 2, y: 0 }])
+ */
+export interface XYPoint {
+  readonly x: number;
+  readonly y: number;
 }
 
 /**

@@ -1,4 +1,4 @@
-import type { Parameterization, SplineKind, SplineOptions } from './types.js';
+import type { Parameterization, SplineKind, SplineOptions, XYPoint } from './types.js';
 import { KINDS, MAX_POINTS, MIN_POINTS, PARAMETERIZATIONS, describe } from './buffers.js';
 
 /**
@@ -10,18 +10,20 @@ export const SPLINE_COORDINATE_LIMIT = 1e150;
 
 /**
  * Reads `spline()`'s options, filling the defaults (`natural`, `uniform`). Throws a TypeError
- * for options that are not an object or values that are not strings, a RangeError for an
- * unknown kind or parameterization.
+ * for options that are not an object, values that are not strings or an `out` that is not a
+ * Float64Array, a RangeError for an unknown kind or parameterization.
  *
- * @example readSplineOptions({ kind: 'closed' }) // { kind: 'closed', parameterization: 'uniform' }
+ * @example readSplineOptions({ kind: 'closed' }) // { kind: 'closed', parameterization: 'uniform', out: undefined }
  */
 export function readSplineOptions(options: SplineOptions | undefined): {
   kind: SplineKind;
   parameterization: Parameterization;
+  out: Float64Array | undefined;
 } {
-  if (options === undefined || options === null) return { kind: 'natural', parameterization: 'uniform' };
+  if (options === undefined || options === null)
+    return { kind: 'natural', parameterization: 'uniform', out: undefined };
   if (typeof options !== 'object') throw new TypeError(`options must be an object, got ${describe(options)}`);
-  const { kind = 'natural', parameterization = 'uniform' } = options;
+  const { kind = 'natural', parameterization = 'uniform', out } = options;
   if (typeof kind !== 'string') throw new TypeError(`options.kind must be a string, got ${describe(kind)}`);
   if (!KINDS.includes(kind))
     throw new RangeError(`options.kind must be one of ${KINDS.join(', ')}, got ${describe(kind)}`);
@@ -33,53 +35,113 @@ export function readSplineOptions(options: SplineOptions | undefined): {
       `options.parameterization must be one of ${PARAMETERIZATIONS.join(', ')}, got ${describe(parameterization)}`,
     );
   }
-  return { kind, parameterization };
+  if (out !== undefined && !(out instanceof Float64Array)) {
+    throw new TypeError(`options.out must be a Float64Array, got ${describe(out)}`);
+  }
+  return { kind, parameterization, out };
+}
+
+/** The forms of a point list: flat numbers, [x, y] pairs, {x, y} objects. */
+type Form = 'flat' | 'pairs' | 'objects';
+
+/**
+ * The form of a point list, told by its first element (a list without one is flat, so that
+ * its length is checked before any element is read).
+ */
+function formOf(coords: ArrayLike<unknown>): Form {
+  if (coords.length === 0 || coords instanceof Float64Array) return 'flat';
+  const first = coords[0];
+  if (typeof first === 'number' || first === undefined) return 'flat';
+  if (Array.isArray(first) || ArrayBuffer.isView(first)) return 'pairs';
+  if (first !== null && typeof first === 'object') return 'objects';
+  throw new TypeError(`coords[0] must be a number, an [x, y] pair or an {x, y} point, got ${describe(first)}`);
 }
 
 /**
- * Checks a coordinate list for `kind` and returns it as a Float64Array (the argument itself
- * when it already is one, else a copy). Throws a TypeError when `coords` is not array-like or
- * holds a non-number, a RangeError for an odd count, a NaN, an infinity, a magnitude above
+ * Checks a point list for `kind` and returns its coordinates as a Float64Array `x1 y1 x2 y2
+ * ...` (the argument itself when it already is one, else a copy). The list is flat numbers,
+ * `[x, y]` pairs or `{x, y}` objects, told by its first element. Throws a TypeError when
+ * `coords` is not array-like or holds an element of another form or a non-number, a
+ * RangeError for an odd count of flat numbers, a NaN, an infinity, a magnitude above
  * `SPLINE_COORDINATE_LIMIT`, fewer points than the kind needs (`MIN_POINTS`) or more than 350 million.
  *
- * @example checkCoordinates([0, 0, 1, 1], 'natural') // Float64Array [0, 0, 1, 1]
+ * @example
+ * checkCoordinates([0, 0, 1, 1], 'natural') // Float64Array [0, 0, 1, 1]
+ * checkCoordinates([[0, 0], [1, 1]], 'natural') // the same
+ * checkCoordinates([{ x: 0, y: 0 }, { x: 1, y: 1 }], 'natural') // the same
  */
-export function checkCoordinates(coords: ArrayLike<number>, kind: SplineKind): Float64Array {
+export function checkCoordinates(coords: PointList, kind: SplineKind): Float64Array {
   if (coords === null || typeof coords !== 'object') {
-    throw new TypeError(`coords must be an array-like of numbers, got ${describe(coords)}`);
+    throw new TypeError(
+      `coords must be an array-like of numbers, [x, y] pairs or {x, y} points, got ${describe(coords)}`,
+    );
   }
   const length = coords.length;
   if (typeof length !== 'number' || !Number.isInteger(length) || length < 0) {
     throw new TypeError(`coords must be an array-like of numbers (with an integer length), got ${describe(coords)}`);
   }
-  if (length % 2 !== 0)
+  const form = formOf(coords);
+  if (form === 'flat' && length % 2 !== 0)
     throw new RangeError(`coords must hold an even number of coordinates (x y pairs), got ${length}`);
-  const n = length / 2;
+  const n = form === 'flat' ? length / 2 : length;
+  const name = form === 'flat' ? 'coords' : 'points';
   const min = MIN_POINTS[kind];
   if (n < min) {
     throw new RangeError(
-      `coords: a ${kind} spline needs at least ${min} points${kind === 'directed' ? ' (the two guides included)' : ''}, got ${n}`,
+      `${name}: a ${kind} spline needs at least ${min} points${kind === 'directed' ? ' (the two guides included)' : ''}, got ${n}`,
     );
   }
-  if (n > MAX_POINTS) throw new RangeError(`coords: at most ${MAX_POINTS} points, got ${n}`);
+  if (n > MAX_POINTS) throw new RangeError(`${name}: at most ${MAX_POINTS} points, got ${n}`);
   if (coords instanceof Float64Array) {
     // The common case, and the one the editor's hot path takes: a branch-free filter, exact below.
     if (!withinLimit(coords)) {
       for (let i = 0; i < length; i++) {
         const v = coords[i];
-        if (!(v <= SPLINE_COORDINATE_LIMIT && v >= -SPLINE_COORDINATE_LIMIT)) throw badNumber(v, i);
+        if (!(v <= SPLINE_COORDINATE_LIMIT && v >= -SPLINE_COORDINATE_LIMIT)) throw badNumber(v, `coords[${i}]`);
       }
     }
     return coords;
   }
-  const result = new Float64Array(length);
-  for (let i = 0; i < length; i++) {
-    const v = coords[i];
-    if (typeof v !== 'number') throw new TypeError(`coords[${i}] must be a number, got ${describe(v)}`);
-    if (!(v <= SPLINE_COORDINATE_LIMIT && v >= -SPLINE_COORDINATE_LIMIT)) throw badNumber(v, i);
-    result[i] = v;
+  const result = new Float64Array(2 * n);
+  if (form === 'flat') {
+    const list = coords as ArrayLike<unknown>;
+    for (let i = 0; i < length; i++) result[i] = coordinate(list[i], 'coords', i, '');
+  } else if (form === 'pairs') {
+    const list = coords as ArrayLike<unknown>;
+    for (let i = 0; i < n; i++) {
+      const p = list[i] as ArrayLike<unknown>;
+      if (!(Array.isArray(p) || ArrayBuffer.isView(p))) throw wrongForm(p, i, 'an [x, y] pair');
+      if (p.length !== 2) throw new RangeError(`points[${i}] must be an [x, y] pair, got ${p.length} numbers`);
+      result[2 * i] = coordinate(p[0], 'points', i, '[0]');
+      result[2 * i + 1] = coordinate(p[1], 'points', i, '[1]');
+    }
+  } else {
+    const list = coords as ArrayLike<unknown>;
+    for (let i = 0; i < n; i++) {
+      const p = list[i] as Partial<XYPoint> | null;
+      if (p === null || typeof p !== 'object' || Array.isArray(p)) throw wrongForm(p, i, 'an {x, y} point');
+      result[2 * i] = coordinate(p.x, 'points', i, '.x');
+      result[2 * i + 1] = coordinate(p.y, 'points', i, '.y');
+    }
   }
   return result;
+}
+
+/** A point list in any of the forms `spline()` reads. */
+export type PointList = ArrayLike<number> | ArrayLike<readonly [number, number]> | ArrayLike<XYPoint>;
+
+/** One checked coordinate, named `${list}[${i}]${part}` in an error. */
+function coordinate(v: unknown, list: string, i: number, part: string): number {
+  if (typeof v !== 'number') {
+    const what = list === 'coords' && v !== null && typeof v === 'object' ? ' (coords[0] is a number)' : '';
+    throw new TypeError(`${list}[${i}]${part} must be a number${what}, got ${describe(v)}`);
+  }
+  if (!(v <= SPLINE_COORDINATE_LIMIT && v >= -SPLINE_COORDINATE_LIMIT)) throw badNumber(v, `${list}[${i}]${part}`);
+  return v;
+}
+
+function wrongForm(p: unknown, i: number, form: string): TypeError {
+  return new TypeError(`points[${i}] must be ${form} like points[0], got ${describe(p)}`);
 }
 
 /** 2^530: v * FILTER_SCALE overflows to an infinity for every |v| above 5.1e148 (below the limit). */
@@ -103,10 +165,10 @@ function withinLimit(coords: Float64Array): boolean {
   return acc === 0;
 }
 
-function badNumber(v: number, i: number): RangeError {
+function badNumber(v: number, name: string): RangeError {
   return new RangeError(
     v !== v || v === Infinity || v === -Infinity
-      ? `coords[${i}] must be finite, got ${v}`
-      : `coords[${i}] must be at most ${SPLINE_COORDINATE_LIMIT} in magnitude, got ${v}`,
+      ? `${name} must be finite, got ${v}`
+      : `${name} must be at most ${SPLINE_COORDINATE_LIMIT} in magnitude, got ${v}`,
   );
 }
