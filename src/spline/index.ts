@@ -20,3 +20,5 @@ export { splitSegment, splitPath } from './bezier-split.js';
 export { pathBounds, segmentBounds } from './bezier-bounds.js';
 export { nearestPoint } from './bezier-nearest.js';
 export { tracePath } from './trace.js';
+export { curveSpline } from './curve.js';
+export type { CurveContext, CurveSplineOptions, SplineCurve, SplineCurveFactory } from './curve.js';
