@@ -2,7 +2,7 @@ import type { BezierPath, SplineOptions, XYPoint } from './types.js';
 import { splineDataLength } from './buffers.js';
 import { solveCyclic } from './cyclic.js';
 import { solveOpen } from './open.js';
-import { checkCoordinates, readSplineOptions } from './validate.js';
+import { readCoordinates, readSplineOptions, releaseCoordinates } from './validate.js';
 import type { PointList } from './validate.js';
 
 /**
@@ -51,26 +51,30 @@ export function spline(points: ArrayLike<XYPoint>, options?: SplineOptions): Bez
 export function spline(points: PointList, options?: SplineOptions): BezierPath;
 export function spline(coords: PointList, options?: SplineOptions): BezierPath {
   const { kind, parameterization, out } = readSplineOptions(options);
-  const points = checkCoordinates(coords, kind);
-  const n = points.length >> 1;
-  const size = splineDataLength(kind, n);
-  let data: Float64Array;
-  if (out === undefined) data = new Float64Array(size);
-  else {
-    if (out.length < size) {
-      throw new RangeError(
-        `options.out must hold at least ${size} numbers (splineDataLength('${kind}', ${n})), got ${out.length}`,
-      );
+  const points = readCoordinates(coords, kind, true);
+  try {
+    const n = points.length >> 1;
+    const size = splineDataLength(kind, n);
+    let data: Float64Array;
+    if (out === undefined) data = new Float64Array(size);
+    else {
+      if (out.length < size) {
+        throw new RangeError(
+          `options.out must hold at least ${size} numbers (splineDataLength('${kind}', ${n})), got ${out.length}`,
+        );
+      }
+      if (overlaps(out, points)) {
+        throw new RangeError('options.out must not overlap coords: the solve would overwrite the points it reads');
+      }
+      data = out.length === size ? out : out.subarray(0, size);
     }
-    if (overlaps(out, points)) {
-      throw new RangeError('options.out must not overlap coords: the solve would overwrite the points it reads');
-    }
-    data = out.length === size ? out : out.subarray(0, size);
+    if (kind === 'closed') solveCyclic(points, n, parameterization, data);
+    else if (kind === 'directed') solveOpen(points, 2, n - 2, parameterization, 'directed', data);
+    else solveOpen(points, 0, n, parameterization, kind, data);
+    return { closed: kind === 'closed', data };
+  } finally {
+    releaseCoordinates(points);
   }
-  if (kind === 'closed') solveCyclic(points, n, parameterization, data);
-  else if (kind === 'directed') solveOpen(points, 2, n - 2, parameterization, 'directed', data);
-  else solveOpen(points, 0, n, parameterization, kind, data);
-  return { closed: kind === 'closed', data };
 }
 
 /** Whether two typed arrays share memory. */

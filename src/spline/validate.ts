@@ -71,6 +71,23 @@ function formOf(coords: ArrayLike<unknown>): Form {
  * checkCoordinates([{ x: 0, y: 0 }, { x: 1, y: 1 }], 'natural') // the same
  */
 export function checkCoordinates(coords: PointList, kind: SplineKind): Float64Array {
+  return readCoordinates(coords, kind, false);
+}
+
+/**
+ * The copy of a point list that is not a Float64Array, kept by `spline()` from one call to the
+ * next (the solve needs the coordinates only while it runs), up to SCRATCH_LIMIT numbers
+ * (1 MiB): fresh memory is what a call costs most (docs/performance.md).
+ */
+let scratch = new Float64Array(0);
+let scratchInUse = false;
+const SCRATCH_LIMIT = 2 ** 17;
+
+/**
+ * `checkCoordinates`, copying into the reused buffer when `reuse` and the buffer is free (a
+ * getter of a point list may call `spline()` again); `releaseCoordinates` frees it. @internal
+ */
+export function readCoordinates(coords: PointList, kind: SplineKind, reuse: boolean): Float64Array {
   if (coords === null || typeof coords !== 'object') {
     throw new TypeError(
       `coords must be an array-like of numbers, [x, y] pairs or {x, y} points, got ${describe(coords)}`,
@@ -102,7 +119,33 @@ export function checkCoordinates(coords: PointList, kind: SplineKind): Float64Ar
     }
     return coords;
   }
-  const result = new Float64Array(2 * n);
+  const size = 2 * n;
+  let result: Float64Array;
+  if (reuse && !scratchInUse && size <= SCRATCH_LIMIT) {
+    if (scratch.length < size) scratch = new Float64Array(Math.min(SCRATCH_LIMIT, Math.max(size, 2 * scratch.length)));
+    result = scratch.subarray(0, size);
+    scratchInUse = true;
+    try {
+      copyCoordinates(coords, form, n, result);
+    } catch (error) {
+      scratchInUse = false;
+      throw error;
+    }
+  } else {
+    result = new Float64Array(size);
+    copyCoordinates(coords, form, n, result);
+  }
+  return result;
+}
+
+/** Gives the reused buffer back after a solve that read `points`. @internal */
+export function releaseCoordinates(points: Float64Array): void {
+  if (points.buffer === scratch.buffer) scratchInUse = false;
+}
+
+/** Copies the n points of a list of the given form into `result`, checking each coordinate. */
+function copyCoordinates(coords: PointList, form: Form, n: number, result: Float64Array): void {
+  const length = coords.length;
   if (form === 'flat') {
     const list = coords as ArrayLike<unknown>;
     for (let i = 0; i < length; i++) result[i] = coordinate(list[i], 'coords', i, '');
@@ -124,7 +167,6 @@ export function checkCoordinates(coords: PointList, kind: SplineKind): Float64Ar
       result[2 * i + 1] = coordinate(p.y, 'points', i, '.y');
     }
   }
-  return result;
 }
 
 /** A point list in any of the forms `spline()` reads. */

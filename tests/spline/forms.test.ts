@@ -163,3 +163,37 @@ describe('spline(coords, { out }): writing into the caller buffer', () => {
     expect(Array.from(data)).toEqual(Array.from(spline([0, 0, 1, 1, 2, 0]).data));
   });
 });
+
+describe('the reused copy of a point list that is not a Float64Array', () => {
+  it('gives every call its own result, whatever came before: other sizes, forms and errors', () => {
+    const rand = mulberry32(91);
+    const lists = [3, 40, 7, 20000, 5, 70000, 2].map((n) => randomPoints(rand, n, 10));
+    const want = lists.map((l) => spline(new Float64Array(l), { parameterization: 'chordal' }).data);
+    const got = lists.map((l, i) => {
+      if (i % 2) expect(() => spline([...l.slice(0, 4), NaN, 0])).toThrow(/coords\[4\] must be finite/);
+      return spline(i % 3 ? l : toPairs(l), { parameterization: 'chordal' }).data;
+    });
+    got.forEach((data, i) => expect(Array.from(data)).toEqual(Array.from(want[i])));
+  });
+  it('is not taken by a call made from inside another (a getter of the list calling spline())', () => {
+    const inner = [0, 0, 5, 5, 9, 1];
+    let innerData: Float64Array | undefined;
+    const outer = {
+      length: 8,
+      0: 1,
+      1: 2,
+      2: 3,
+      3: 0,
+      4: 4,
+      5: 4,
+      6: 6,
+      get 7() {
+        innerData = spline(inner).data; // runs after the outer list's first seven numbers are copied
+        return 1;
+      },
+    } as ArrayLike<number>;
+    const data = spline(outer).data;
+    expect(Array.from(data)).toEqual(Array.from(spline(new Float64Array([1, 2, 3, 0, 4, 4, 6, 1])).data));
+    expect(Array.from(innerData!)).toEqual(Array.from(spline(new Float64Array(inner)).data));
+  });
+});
