@@ -75,6 +75,19 @@ function faultsPerCall(fn: () => void, n: number): number {
   return (process.resourceUsage().minorPageFault - before) / calls;
 }
 
+/** Whether this spline() reads [x, y] pairs (the code before they were added refuses them). */
+function readsPairs(): boolean {
+  try {
+    spline([
+      [0, 0],
+      [1, 1],
+    ] as never);
+    return true;
+  } catch {
+    return false;
+  }
+}
+
 /** Whether this spline() writes into `options.out` (the code before it was added ignores it). */
 function writesIntoOut(): boolean {
   const out = new Float64Array(8);
@@ -176,3 +189,35 @@ console.log(
   `\nworst: solve ${fmt(worstSolve)}x d3, spline() ${fmt(worstSpline)}x d3` +
     `; spline() at most ${fmt(worstOverSolve, 2)} x the solve into a reused buffer`,
 );
+
+// The input forms: spline() on the same points as a Float64Array (used as it is), a number[],
+// [x, y] pairs and {x, y} objects (copied and checked), natural chordal, beside d3 again.
+const formRows: (string | number)[][] = [['n', 'd3', 'Float64Array', 'number[]', '[x, y][]', '{x, y}[]']];
+for (const n of NS.filter((v) => v <= 1e5)) {
+  const pts = makePoints(n);
+  const flat = Array.from(pts);
+  const pairs = Array.from({ length: n }, (_, i) => [pts[2 * i], pts[2 * i + 1]] as [number, number]);
+  const objects = pairs.map(([x, y]) => ({ x, y }));
+  const ctx = new StoringContext(2 + 6 * n);
+  const d3 = () => {
+    ctx.reset();
+    const curve = curveNatural(ctx as unknown as CanvasRenderingContext2D);
+    curve.lineStart();
+    for (let i = 0; i < 2 * n; i += 2) curve.point(pts[i], pts[i + 1]);
+    curve.lineEnd();
+    consume(ctx.data[ctx.i - 1]);
+  };
+  const run = (list: Parameters<typeof spline>[0]) => () => {
+    const p = spline(list, { parameterization: 'chordal' });
+    consume(p.data[p.data.length - 3]);
+  };
+  const forms: Record<string, () => void> = { typed: run(pts), flat: run(flat) };
+  if (readsPairs()) Object.assign(forms, { pairs: run(pairs as never), objects: run(objects as never) });
+  const { baseline, results } = compare(d3, forms, { samples: 30, minSampleMs: 1, rounds: 3 });
+  formRows.push([
+    String(n),
+    fmt(baseline.medianNs / n),
+    ...['typed', 'flat', 'pairs', 'objects'].map((k) => (results[k] ? fmt(results[k].medianNs / n, 2) : 'n/a')),
+  ]);
+}
+printTable(`spline() by input form, natural chordal, median ns per point (${runLabel()})`, formRows);
