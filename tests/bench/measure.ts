@@ -69,7 +69,7 @@ export function median(values: number[]): number {
  * Times `fn`: warm-up, then `samples` samples of enough calls to fill `minSampleMs` each;
  * returns the median time per call.
  *
- * @example const m = measure(() => solveNatural(coords, out, scratch)); m.medianNs / n // ns per point
+ * @example const m = measure(() => solveNatural(coords, out)); m.medianNs / n // ns per point
  */
 export function measure(fn: () => void, options: MeasureOptions = {}): Measurement {
   const { samples = 11, minSampleMs = 20, warmupMs = 150, clock = defaultClock() } = options;
