@@ -96,37 +96,31 @@ export function solveCyclic(
  * r_i that has a border coefficient.
  */
 function border(coords: Float64Array, n: number, table: Float64Array, uniform: boolean, out: Float64Array): void {
-  const T = table.length;
-  const kB = 6 * n - 1; // h_{n-1}
-  const hB = uniform ? 1 : out[kB];
-  let c = uniform ? table[0] : out[4];
-  let h = uniform ? 1 : out[5];
+  const hB = uniform ? 1 : out[6 * n - 1]; // h_{n-1}
+  let c = factor(table, uniform, out, 0);
+  let h = interval(uniform, out, 0);
   let g = c * (h / hB);
   let M = g;
   let Px = out[2];
   let Py = out[3];
   let lam = -c;
   let head = 1; // rows 0 .. head-1 have a border coefficient
-  for (let i = 1, k = 6; i < n - 2 && (g !== 0 || lam !== 0); i++, k += 6) {
-    const ct = table[Math.min(i, T - 1)];
-    const ck = out[k + 4];
-    const hk = out[k + 5];
-    const hi = uniform ? 1 : hk;
-    c = uniform ? ct : ck;
-    g = -g * c * (hi / h);
-    if (g < TINY && g > -TINY) g = 0;
+  for (let i = 1; i < n - 2 && (g !== 0 || lam !== 0); i++) {
+    const hi = interval(uniform, out, i);
+    c = factor(table, uniform, out, i);
+    g = nextBorder(g, c, hi / h);
     h = hi;
     M += lam * g;
-    Px += lam * out[k + 2];
-    Py += lam * out[k + 3];
+    Px += lam * out[6 * i + 2];
+    Py += lam * out[6 * i + 3];
     lam = -lam * c;
     if (lam < TINY && lam > -TINY) lam = 0;
     head = i + 1;
   }
   // Row n-2, whose d_{i+1} is d_{n-1}, and row n-1 itself, times h_{n-2} h_{n-1}.
   const kN = 6 * (n - 2);
-  const hN = uniform ? 1 : out[kN + 5];
-  const cN = uniform ? table[Math.min(n - 2, T - 1)] : out[kN + 4];
+  const hN = interval(uniform, out, n - 2);
+  const cN = factor(table, uniform, out, n - 2);
   const gN = head === n - 2 ? -g * cN * (hN / h) : 0;
   const sN = hN * hN;
   const sB = hB * hB;
@@ -142,21 +136,34 @@ function border(coords: Float64Array, n: number, table: Float64Array, uniform: b
   out[kN + 2] -= gN * dx;
   out[kN + 3] -= gN * dy;
   // The same g_i again, now that d_{n-1} is known.
-  c = uniform ? table[0] : out[4];
-  h = uniform ? 1 : out[5];
-  g = c * (h / hB);
-  for (let i = 0, k = 0; i < head; i++, k += 6) {
+  h = interval(uniform, out, 0);
+  g = factor(table, uniform, out, 0) * (h / hB);
+  for (let i = 0; i < head; i++) {
     if (i > 0) {
-      const ct = table[Math.min(i, T - 1)];
-      const ck = out[k + 4];
-      const hk = out[k + 5];
-      const hi = uniform ? 1 : hk;
-      c = uniform ? ct : ck;
-      g = -g * c * (hi / h);
-      if (g < TINY && g > -TINY) g = 0;
+      const hi = interval(uniform, out, i);
+      g = nextBorder(g, factor(table, uniform, out, i), hi / h);
       h = hi;
     }
-    out[k + 2] -= g * dx;
-    out[k + 3] -= g * dy;
+    out[6 * i + 2] -= g * dx;
+    out[6 * i + 3] -= g * dy;
   }
+}
+
+/** The factor c_i of row i: from the table, or from its slot (both read, then one chosen). */
+function factor(table: Float64Array, uniform: boolean, out: Float64Array, i: number): number {
+  const tabled = table[Math.min(i, table.length - 1)];
+  const stored = out[6 * i + 4];
+  return uniform ? tabled : stored;
+}
+
+/** The interval h_i: 1, or from its slot (read either way). */
+function interval(uniform: boolean, out: Float64Array, i: number): number {
+  const stored = out[6 * i + 5];
+  return uniform ? 1 : stored;
+}
+
+/** g_i = -g_{i-1} c_i h_i / h_{i-1}, set to zero below TINY. */
+function nextBorder(g: number, c: number, ratio: number): number {
+  const next = -g * c * ratio;
+  return next < TINY && next > -TINY ? 0 : next;
 }

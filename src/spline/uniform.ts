@@ -67,56 +67,53 @@ export function forwardUniform(
   out[2] = rx;
   out[3] = ry;
   const last = n - 1;
+  const c = table[T - 1];
+  const c2 = c * c;
   let i = 1;
   let j = off + 2;
   let k = 6;
-  for (; i < last && i < T; i++, j += 2, k += 6) {
-    const c = table[i];
-    rx = (coords[j + 2] - coords[j - 2] - rx) * c;
-    ry = (coords[j + 3] - coords[j - 1] - ry) * c;
-    out[k] = coords[j];
-    out[k + 1] = coords[j + 1];
-    out[k + 2] = rx;
-    out[k + 3] = ry;
-  }
-  const c = table[T - 1];
-  const c2 = c * c;
-  // The points a_{i-1}, a_i carried from one step to the next: four loads a step, not eight.
-  let x0 = coords[j - 2],
-    y0 = coords[j - 1];
-  let x1 = coords[j],
-    y1 = coords[j + 1];
-  for (; i + 1 < last; i += 2, j = (j + 4) | 0, k = (k + 12) | 0) {
-    const x2 = coords[(j + 2) | 0],
-      y2 = coords[(j + 3) | 0];
-    const x3 = coords[(j + 4) | 0],
-      y3 = coords[(j + 5) | 0];
-    const tx = c * (x2 - x0);
-    const ty = c * (y2 - y0);
-    const sx = tx - c * rx;
-    const sy = ty - c * ry;
-    rx = c * (x3 - x1) - c * tx + c2 * rx;
-    ry = c * (y3 - y1) - c * ty + c2 * ry;
-    out[k] = x1;
-    out[(k + 1) | 0] = y1;
-    out[(k + 2) | 0] = sx;
-    out[(k + 3) | 0] = sy;
-    out[(k + 6) | 0] = x2;
-    out[(k + 7) | 0] = y2;
-    out[(k + 8) | 0] = rx;
-    out[(k + 9) | 0] = ry;
-    x0 = x2;
-    y0 = y2;
-    x1 = x3;
-    y1 = y3;
-  }
-  for (; i < last; i++, j += 2, k += 6) {
-    rx = (coords[j + 2] - coords[j - 2] - rx) * c;
-    ry = (coords[j + 3] - coords[j - 1] - ry) * c;
-    out[k] = coords[j];
-    out[k + 1] = coords[j + 1];
-    out[k + 2] = rx;
-    out[k + 3] = ry;
+  for (;;) {
+    // One row a step while the factor comes from the table, and for the last row when an odd
+    // number of rows is left after the two-row steps.
+    for (; i < last && (i < T || i === last - 1); i++, j += 2, k += 6) {
+      const ci = i < T ? table[i] : c;
+      rx = (coords[j + 2] - coords[j - 2] - rx) * ci;
+      ry = (coords[j + 3] - coords[j - 1] - ry) * ci;
+      out[k] = coords[j];
+      out[k + 1] = coords[j + 1];
+      out[k + 2] = rx;
+      out[k + 3] = ry;
+    }
+    if (i + 1 >= last) break;
+    // The points a_{i-1}, a_i carried from one step to the next: four loads a step, not eight.
+    let x0 = coords[j - 2],
+      y0 = coords[j - 1];
+    let x1 = coords[j],
+      y1 = coords[j + 1];
+    for (; i + 1 < last; i += 2, j = (j + 4) | 0, k = (k + 12) | 0) {
+      const x2 = coords[(j + 2) | 0],
+        y2 = coords[(j + 3) | 0];
+      const x3 = coords[(j + 4) | 0],
+        y3 = coords[(j + 5) | 0];
+      const tx = c * (x2 - x0);
+      const ty = c * (y2 - y0);
+      const sx = tx - c * rx;
+      const sy = ty - c * ry;
+      rx = c * (x3 - x1) - c * tx + c2 * rx;
+      ry = c * (y3 - y1) - c * ty + c2 * ry;
+      out[k] = x1;
+      out[(k + 1) | 0] = y1;
+      out[(k + 2) | 0] = sx;
+      out[(k + 3) | 0] = sy;
+      out[(k + 6) | 0] = x2;
+      out[(k + 7) | 0] = y2;
+      out[(k + 8) | 0] = rx;
+      out[(k + 9) | 0] = ry;
+      x0 = x2;
+      y0 = y2;
+      x1 = x3;
+      y1 = y3;
+    }
   }
   out[6 * last] = coords[off + 2 * last];
   out[6 * last + 1] = coords[off + 2 * last + 1];

@@ -67,6 +67,20 @@ function makePoints(n: number): Float64Array {
   return p;
 }
 
+/** d3-shape's curveNatural drawing the points into a reused store of numbers: the baseline. */
+function d3Natural(pts: Float64Array): () => void {
+  const n = pts.length / 2;
+  const ctx = new StoringContext(2 + 6 * n);
+  return () => {
+    ctx.reset();
+    const curve = curveNatural(ctx as unknown as CanvasRenderingContext2D);
+    curve.lineStart();
+    for (let i = 0; i < 2 * n; i += 2) curve.point(pts[i], pts[i + 1]);
+    curve.lineEnd();
+    consume(ctx.data[ctx.i - 1]);
+  };
+}
+
 /** Minor page faults per call of `fn`, over enough calls to fill about 200 ms. */
 function faultsPerCall(fn: () => void, n: number): number {
   const calls = Math.max(4, Math.round(2e7 / n));
@@ -129,15 +143,7 @@ let worstSpline = Infinity;
 let worstOverSolve = 0;
 for (const n of NS) {
   const pts = makePoints(n);
-  const ctx = new StoringContext(2 + 6 * n);
-  const d3 = () => {
-    ctx.reset();
-    const curve = curveNatural(ctx as unknown as CanvasRenderingContext2D);
-    curve.lineStart();
-    for (let i = 0; i < 2 * n; i += 2) curve.point(pts[i], pts[i + 1]);
-    curve.lineEnd();
-    consume(ctx.data[ctx.i - 1]);
-  };
+  const d3 = d3Natural(pts);
   const candidates: Record<string, () => void> = {};
   const fresh: Record<string, () => void> = {};
   for (const [kind, parameterization] of CONFIGS) {
@@ -198,15 +204,7 @@ for (const n of NS.filter((v) => v <= 1e5)) {
   const flat = Array.from(pts);
   const pairs = Array.from({ length: n }, (_, i) => [pts[2 * i], pts[2 * i + 1]] as [number, number]);
   const objects = pairs.map(([x, y]) => ({ x, y }));
-  const ctx = new StoringContext(2 + 6 * n);
-  const d3 = () => {
-    ctx.reset();
-    const curve = curveNatural(ctx as unknown as CanvasRenderingContext2D);
-    curve.lineStart();
-    for (let i = 0; i < 2 * n; i += 2) curve.point(pts[i], pts[i + 1]);
-    curve.lineEnd();
-    consume(ctx.data[ctx.i - 1]);
-  };
+  const d3 = d3Natural(pts);
   const run = (list: Parameters<typeof spline>[0]) => () => {
     const p = spline(list, { parameterization: 'chordal' });
     consume(p.data[p.data.length - 3]);
