@@ -25,9 +25,8 @@
  * spline's: the border work is about a hundred rows whatever n.
  */
 import type { Parameterization } from './types.js';
-import { writeKnotIntervals, SOLVER_SLOTS } from './knots.js';
 import { backUniform, forwardUniform, UNIFORM_TABLES } from './uniform.js';
-import { backKnots, firstRow, forwardKnots } from './knot-rows.js';
+import { backKnots, eliminateKnots } from './knot-rows.js';
 
 /**
  * Border terms below TINY = 2^-200 (6e-61 relative to their start at about 1; some 105 rows
@@ -65,12 +64,7 @@ export function solveCyclic(
   if (uniform) {
     forwardUniform(coords, 0, n, table, (coords[2] - coords[L]) * 0.25, (coords[3] - coords[L + 1]) * 0.25, out);
   } else {
-    firstRow(coords, 0, n, 'closed', parameterization, false, out);
-    if (!forwardKnots(coords, 0, n, parameterization, false, out[kL + 5], out)) {
-      writeKnotIntervals(coords, 0, n, true, parameterization, out, SOLVER_SLOTS);
-      firstRow(coords, 0, n, 'closed', parameterization, true, out);
-      forwardKnots(coords, 0, n, parameterization, true, out[kL + 5], out);
-    }
+    eliminateKnots(coords, 0, n, 'closed', parameterization, out);
   }
   border(coords, n, table, uniform, out);
   // d_{n-1} is in the slot of z_{n-1}, which the back substitution does not touch.

@@ -13,8 +13,8 @@
  * R_i = r_i Q_i = rhs_i Q_{i-1} - sub_i R_{i-1}: no division on the dependency chain, one
  * reciprocal 1/Q_i per row beside it. Q and R are rescaled together when Q leaves
  * [Q_LO, Q_HI]. The raw intervals are used while they lie in (H_LO, H_HI) and none is below
- * KNOT_FLOOR times the largest; otherwise the caller redoes the solve with the intervals
- * normalised to mean 1 and floored (knots.ts), which this pass then reads from their slots.
+ * KNOT_FLOOR times the largest; otherwise eliminateKnots redoes the elimination with the
+ * intervals normalised to mean 1 and floored (knots.ts), which the passes then read from their slots.
  *
  * One function serves every kind and parameterization, so the loops hold no branch that only
  * some of them take: V8 optimises a function for the paths it has seen, and a path taken later
@@ -28,7 +28,7 @@
  * 6i+3, c_i = sup_i Q_{i-1} / Q_i at 6i+4, h_i at 6i+5 (closed: h_{n-1} at 6(n-1)+5).
  */
 import type { Parameterization } from './types.js';
-import { KNOT_FLOOR } from './knots.js';
+import { KNOT_FLOOR, writeKnotIntervals } from './knots.js';
 
 /** Raw knot intervals outside (H_LO, H_HI) send the solve to the normalised intervals. */
 const H_LO = 1e-30;
@@ -43,6 +43,31 @@ export type FirstRow = 'natural' | 'parabolic' | 'directed' | 'closed';
 /** Knots other than uniform. */
 export type KnotKind = Exclude<Parameterization, 'uniform'>;
 
+/** Where the passes take the intervals from: computed from the points, or stored in their slots. */
+type Intervals = 'computed' | 'stored';
+
+/**
+ * Forward elimination of rows 0 .. n-2 of the n points `coords[off ..]` for chordal or
+ * centripetal knots: with the raw intervals, or, when they are unusable, again with the
+ * intervals normalised to mean 1 and floored (knots.ts). @internal
+ */
+export function eliminateKnots(
+  coords: Float64Array,
+  off: number,
+  n: number,
+  first: FirstRow,
+  parameterization: KnotKind,
+  out: Float64Array,
+): void {
+  const closed = first === 'closed';
+  firstRow(coords, off, n, first, parameterization, 'computed', out);
+  const extra = closed ? out[6 * n - 1] : out[5]; // h_{n-1} of a closed spline
+  if (forwardKnots(coords, off, n, parameterization, 'computed', extra, out)) return;
+  writeKnotIntervals(coords, out, { offset: off, count: n, closed, parameterization, start: 5, stride: 6 });
+  firstRow(coords, off, n, first, parameterization, 'stored', out);
+  forwardKnots(coords, off, n, parameterization, 'stored', extra, out);
+}
+
 /**
  * The interval of a chord (dx, dy) for `parameterization` (an overflow or underflow shows in the
  * range check of forwardKnots).
@@ -54,18 +79,19 @@ function interval(dx: number, dy: number, parameterization: KnotKind): number {
 
 /**
  * Row 0 of the n points `coords[off ..]` (directed: the guide before them at `off - 2`),
- * divided by its pivot, into its slots: a_0, r_0, c_0, and h_0 (closed: also h_{n-1}), which
- * are read from their slots instead when `normalized`. @internal
+ * divided by its pivot, into its slots: a_0, r_0, c_0, and h_0 (closed: also h_{n-1}), the
+ * intervals computed or read from their slots.
  */
-export function firstRow(
+function firstRow(
   coords: Float64Array,
   off: number,
   n: number,
   first: FirstRow,
   parameterization: KnotKind,
-  normalized: boolean,
+  intervals: Intervals,
   out: Float64Array,
 ): void {
+  const normalized = intervals === 'stored';
   const D0x = coords[off + 2] - coords[off];
   const D0y = coords[off + 3] - coords[off + 1];
   const h0 = normalized ? out[5] : interval(D0x, D0y, parameterization);
@@ -106,19 +132,20 @@ export function firstRow(
 }
 
 /**
- * Forward elimination of rows 1 .. n-2 from row 0 in its slots (firstRow). With `normalized`,
- * the intervals are read from their slots, else computed and stored. Returns false when the raw
- * intervals, these and `hExtra` (another interval of the spline), are unusable. @internal
+ * Forward elimination of rows 1 .. n-2 from row 0 in its slots (firstRow), the intervals
+ * computed and stored, or read from their slots. Returns false when computed intervals, these
+ * and `hExtra` (another interval of the spline), are unusable.
  */
-export function forwardKnots(
+function forwardKnots(
   coords: Float64Array,
   off: number,
   n: number,
   parameterization: KnotKind,
-  normalized: boolean,
+  intervals: Intervals,
   hExtra: number,
   out: Float64Array,
 ): boolean {
+  const normalized = intervals === 'stored';
   const centripetal = parameterization === 'centripetal';
   let hp = out[5];
   let sp = hp * hp;

@@ -34,34 +34,29 @@ export function computeKnotIntervals(
   parameterization: Parameterization,
   h: Float64Array,
 ): void {
-  writeKnotIntervals(coords, offset, n, closed, parameterization, h, CONTIGUOUS);
+  writeKnotIntervals(coords, h, { offset, count: n, closed, parameterization, start: 0, stride: 1 });
 }
 
-/** Where `writeKnotIntervals` puts interval i: `h[start + stride * i]`. @internal */
-export interface IntervalSlots {
+/**
+ * Which intervals `writeKnotIntervals` computes, and where it puts them: those of the `count`
+ * points `coords[offset ..]` (closed: back to the first too), interval i at
+ * `h[start + stride * i]`. @internal
+ */
+export interface IntervalLayout {
+  offset: number;
+  count: number;
+  closed: boolean;
+  parameterization: Parameterization;
   start: number;
   stride: number;
 }
 
-const CONTIGUOUS: IntervalSlots = { start: 0, stride: 1 };
-
-/** The slots the solvers keep h_i in (knot-rows.ts). @internal */
-export const SOLVER_SLOTS: IntervalSlots = { start: 5, stride: 6 };
-
 /** 2^600, by which subnormal intervals are raised (exactly) before they are divided by their mean. */
 const RAISE = 2 ** 600;
 
-/** `computeKnotIntervals` into `h[slots.start + slots.stride * i]`. @internal */
-export function writeKnotIntervals(
-  coords: Float64Array,
-  offset: number,
-  n: number,
-  closed: boolean,
-  parameterization: Parameterization,
-  h: Float64Array,
-  slots: IntervalSlots,
-): void {
-  const { start, stride } = slots;
+/** `computeKnotIntervals` with the layout of the result as an option. @internal */
+export function writeKnotIntervals(coords: Float64Array, h: Float64Array, layout: IntervalLayout): void {
+  const { offset, count: n, closed, parameterization, start, stride } = layout;
   const m = closed ? n : n - 1;
   const end = start + stride * m;
   if (parameterization === 'uniform') {

@@ -47,9 +47,8 @@
  * and h_i in the slots of z_i and w_i, so the solve needs no memory beyond its output.
  */
 import type { Parameterization } from './types.js';
-import { writeKnotIntervals, SOLVER_SLOTS } from './knots.js';
 import { backUniform, forwardUniform, UNIFORM_TABLES } from './uniform.js';
-import { backKnots, firstRow, forwardKnots } from './knot-rows.js';
+import { backKnots, eliminateKnots } from './knot-rows.js';
 
 /** How an open spline's ends are fixed. */
 export type OpenEnd = 'natural' | 'parabolic' | 'directed';
@@ -82,12 +81,7 @@ export function solveOpen(
     else forwardUniform(coords, off, n, table, coords[off] - coords[off - 2], coords[off + 1] - coords[off - 1], out);
     c = table[Math.min(n - 2, table.length - 1)];
   } else {
-    firstRow(coords, off, n, end, parameterization, false, out);
-    if (!forwardKnots(coords, off, n, parameterization, false, out[5], out)) {
-      writeKnotIntervals(coords, off, n, false, parameterization, out, SOLVER_SLOTS);
-      firstRow(coords, off, n, end, parameterization, true, out);
-      forwardKnots(coords, off, n, parameterization, true, out[5], out);
-    }
+    eliminateKnots(coords, off, n, end, parameterization, out);
     h = out[kL - 1];
     c = out[kL - 2];
   }
