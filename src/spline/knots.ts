@@ -34,28 +34,32 @@ export function computeKnotIntervals(
   parameterization: Parameterization,
   h: Float64Array,
 ): void {
-  const code = parameterization === 'uniform' ? 0 : parameterization === 'chordal' ? 1 : 2;
-  writeKnotIntervals(coords, offset, n, closed, code, h, 0, 1, true);
+  writeKnotIntervals(coords, h, { offset, count: n, closed, parameterization, start: 0, stride: 1 });
 }
 
 /**
- * `computeKnotIntervals` into `h[start + stride * i]`, parameterization as a number
- * (0 uniform, 1 chordal, 2 centripetal), normalised to mean 1 when `normalize`. @internal
+ * Which intervals `writeKnotIntervals` computes, and where it puts them: those of the `count`
+ * points `coords[offset ..]` (closed: back to the first too), interval i at
+ * `h[start + stride * i]`. @internal
  */
-export function writeKnotIntervals(
-  coords: Float64Array,
-  offset: number,
-  n: number,
-  closed: boolean,
-  knots: number,
-  h: Float64Array,
-  start: number,
-  stride: number,
-  normalize: boolean,
-): void {
+export interface IntervalLayout {
+  offset: number;
+  count: number;
+  closed: boolean;
+  parameterization: Parameterization;
+  start: number;
+  stride: number;
+}
+
+/** 2^600, by which subnormal intervals are raised (exactly) before they are divided by their mean. */
+const RAISE = 2 ** 600;
+
+/** `computeKnotIntervals` with the layout of the result as an option. @internal */
+export function writeKnotIntervals(coords: Float64Array, h: Float64Array, layout: IntervalLayout): void {
+  const { offset, count: n, closed, parameterization, start, stride } = layout;
   const m = closed ? n : n - 1;
   const end = start + stride * m;
-  if (knots === 0) {
+  if (parameterization === 'uniform') {
     for (let p = start; p < end; p += stride) h[p] = 1;
     return;
   }
@@ -68,7 +72,7 @@ export function writeKnotIntervals(
     let c = Math.sqrt(dx * dx + dy * dy);
     // Below 1e-150 the squares may have underflowed, above 1e150 overflowed: hypot is exact.
     if (!(c > 1e-150 && c < 1e150) && (dx !== 0 || dy !== 0)) c = Math.hypot(dx, dy);
-    const v = knots === 2 ? Math.sqrt(c) : c;
+    const v = parameterization === 'centripetal' ? Math.sqrt(c) : c;
     h[p] = v;
     sum += v;
   }
@@ -76,11 +80,15 @@ export function writeKnotIntervals(
     for (let p = start; p < end; p += stride) h[p] = 1;
     return;
   }
-  const mean = sum / m;
-  const scale = normalize ? 1 / mean : 1;
-  const floor = normalize ? KNOT_FLOOR : KNOT_FLOOR * mean;
+  let mean = sum / m;
+  // Subnormal chords (spacing about 1e-310): 1 / mean would overflow to an infinity.
+  if (mean < 1 / RAISE) {
+    for (let p = start; p < end; p += stride) h[p] *= RAISE;
+    mean *= RAISE;
+  }
+  const scale = 1 / mean;
   for (let p = start; p < end; p += stride) {
     const v = h[p] * scale;
-    h[p] = v < floor ? floor : v;
+    h[p] = v < KNOT_FLOOR ? KNOT_FLOOR : v;
   }
 }
