@@ -83,8 +83,10 @@ function reachable(graph: Graph, start: string): Set<string> {
   return seen;
 }
 
-/** The layer of a file: its folder, or the file itself at the top of src/. */
-const layer = (file: string) => (file.includes('/') ? file.slice(0, file.indexOf('/')) : file.replace(/\.ts$/, ''));
+/** The layer of a file: its folder, or the file itself at the top of src/ (the command line's
+ * files, cli.ts and its cli-*.ts parts, are one layer). */
+const layer = (file: string) =>
+  file.includes('/') ? file.slice(0, file.indexOf('/')) : file.replace(/\.ts$/, '').replace(/^cli-.*/, 'cli');
 
 /** What each layer may import besides itself (DESIGN.md: imports point down, type imports too). */
 const ALLOWED: Record<string, readonly string[]> = {
@@ -93,8 +95,7 @@ const ALLOWED: Record<string, readonly string[]> = {
   tex: ['figure', 'spline'],
   export: ['tex', 'figure', 'spline'],
   editor: ['export', 'tex', 'figure', 'spline'],
-  cli: ['cli-args', 'export', 'tex', 'figure', 'spline'],
-  'cli-args': ['export', 'tex', 'figure', 'spline'],
+  cli: ['export', 'tex', 'figure', 'spline'],
   index: ['export', 'tex', 'figure', 'spline'],
 };
 
