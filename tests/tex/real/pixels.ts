@@ -131,3 +131,109 @@ export async function renderSvg(
     await page.close();
   }
 }
+
+/** The result of `compareInk`: how many pixels of each rendering break each rule. */
+export interface InkComparison {
+  /** Pixels below the dark threshold, in a and in b. */
+  darkA: number;
+  darkB: number;
+  /** Dark pixels (below 96) of one with no pixel of the other below 192 within one pixel. */
+  dark: number;
+  /** Inked pixels (below 240) of one with no pixel of the other below 250 within one pixel. */
+  ink: number;
+  /** Pixels in flat regions of both (a fill's inside) whose grays differ by more than 24. */
+  gray: number;
+  /** A few offenders: [x, y from the top, which rule, 'a' or 'b']. */
+  worst: [number, number, string, string][];
+}
+
+/**
+ * Whether two renderings of the same page put the same ink within one pixel, over the top-left
+ * `w` x `h` pixels (the page's size, rounded down): every dark pixel of one has, among the other's 3 x 3 pixels around it, one
+ * at least a quarter inked; every inked pixel of one has an inked one of the other there; and
+ * where both are flat (the inside of a fill) the grays agree. Two renderers antialias a thin
+ * stroke differently (one pixel dark, or two gray), which these rules allow and a shifted,
+ * missing or wrongly filled shape does not.
+ */
+export function compareInk(a: Gray | InkRaster, b: Gray | InkRaster, w: number, h: number): InkComparison {
+  const A = 'lo' in a ? a : inkRaster(a, w, h),
+    B = 'lo' in b ? b : inkRaster(b, w, h);
+  if (A.w !== w || A.h !== h || B.w !== w || B.h !== h) throw new Error('compareInk: rasters of another size');
+  const W = w + 3; // the padded row
+  const out: InkComparison = { darkA: 0, darkB: 0, dark: 0, ink: 0, gray: 0, worst: [] };
+  const rule = (x: number, y: number, name: 'dark' | 'ink' | 'gray', which: string) => {
+    out[name]++;
+    if (out.worst.length < 8) out.worst.push([x, y, name, which]);
+  };
+  for (let y = 0; y < h - 1; y++) {
+    for (let x = 0; x < w - 1; x++) {
+      const p = (y + 1) * W + x + 1;
+      const va = A.v[p],
+        vb = B.v[p];
+      if (va < DARK) out.darkA++;
+      if (vb < DARK) out.darkB++;
+      if (va < DARK && B.lo[p] >= 192) rule(x, y, 'dark', 'a');
+      if (vb < DARK && A.lo[p] >= 192) rule(x, y, 'dark', 'b');
+      if (va < 240 && B.lo[p] >= 250) rule(x, y, 'ink', 'a');
+      if (vb < 240 && A.lo[p] >= 250) rule(x, y, 'ink', 'b');
+      // flat: the whole neighbourhood within 6 of the pixel, in both
+      const flat = A.hi[p] - va <= 6 && va - A.lo[p] <= 6 && B.hi[p] - vb <= 6 && vb - B.lo[p] <= 6;
+      if (flat && Math.abs(va - vb) > 24) rule(x, y, 'gray', 'both');
+    }
+  }
+  return out;
+}
+
+/** A raster prepared for `compareInk` (prepare a reference once to compare it with several). */
+export interface InkRaster {
+  w: number;
+  h: number;
+  /** The grays, over (w + 3) x (h + 3) pixels with a white border of one. */
+  v: Uint8Array;
+  /** The least and the greatest gray of each pixel's 3 x 3 neighbourhood. */
+  lo: Uint8Array;
+  hi: Uint8Array;
+}
+
+/**
+ * The top-left (w + 1) x (h + 1) pixels of a raster, white beyond its edge, with the extremes of
+ * each 3 x 3 neighbourhood (a row pass, then a column pass). Neighbours may lie one pixel beyond
+ * the compared w x h: the page's edge cuts them in one rendering and not in the other.
+ */
+export function inkRaster(g: Gray, w: number, h: number): InkRaster {
+  const W = w + 3,
+    H = h + 3;
+  const v = new Uint8Array(W * H).fill(255);
+  for (let y = 0; y < Math.min(h + 1, g.height); y++) {
+    const row = g.data.subarray(y * g.width, y * g.width + Math.min(w + 1, g.width));
+    v.set(row, (y + 1) * W + 1);
+  }
+  const rlo = new Uint8Array(W * H).fill(255),
+    rhi = new Uint8Array(W * H).fill(255);
+  for (let y = 0; y < H; y++) {
+    for (let x = 1; x < W - 1; x++) {
+      const p = y * W + x;
+      const l = v[p - 1],
+        c = v[p],
+        r = v[p + 1];
+      rlo[p] = l < c ? (l < r ? l : r) : c < r ? c : r;
+      rhi[p] = l > c ? (l > r ? l : r) : c > r ? c : r;
+    }
+  }
+  const lo = new Uint8Array(W * H).fill(255),
+    hi = new Uint8Array(W * H).fill(255);
+  for (let y = 1; y < H - 1; y++) {
+    for (let x = 0; x < W; x++) {
+      const p = y * W + x;
+      const u = rlo[p - W],
+        c = rlo[p],
+        d = rlo[p + W];
+      lo[p] = u < c ? (u < d ? u : d) : c < d ? c : d;
+      const U = rhi[p - W],
+        C = rhi[p],
+        D = rhi[p + W];
+      hi[p] = U > C ? (U > D ? U : D) : C > D ? C : D;
+    }
+  }
+  return { w, h, v, lo, hi };
+}

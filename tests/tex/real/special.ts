@@ -5,6 +5,7 @@
  */
 import { dimenToBp } from '../../../src/figure/dimen.js';
 import type { Figure } from '../../../src/figure/types.js';
+import { spline } from '../../../src/spline/index.js';
 
 /** The text of every `"` special in a dvips .ps file, in page order. */
 export function specials(ps: string): string[] {
@@ -112,6 +113,37 @@ export function latexPage(body: string, wBp: number, hBp: number): string {
     '\\end{document}',
     '',
   ].join('\n');
+}
+
+/** A curve a figure must draw: the solver's, within `tol`. */
+export interface Expected {
+  data: Float64Array | number[];
+  tol: number;
+  what: string;
+}
+
+/** The curves a figure's special must hold, in order, with the tolerance of each. */
+export function expectedCurves(f: Figure, maxSplinePoints = 48): Expected[] {
+  const out: Expected[] = [];
+  f.items.forEach((it, i) => {
+    if (it.type === 'spline') {
+      const coords =
+        it.kind === 'directed' && it.guides
+          ? [it.guides[0], it.guides[1], ...it.points, it.guides[2], it.guides[3]]
+          : it.points;
+      const byMacro =
+        it.parameterization === 'uniform' && it.kind !== 'parabolic' && coords.length / 2 <= maxSplinePoints;
+      // precomputed: printed with 5 decimals
+      out.push({
+        data: spline(coords, { kind: it.kind, parameterization: it.parameterization }).data,
+        tol: byMacro ? texTolerance(coords) : 6e-6,
+        what: `item ${i}: ${byMacro ? '' : 'precomputed '}${it.kind} ${it.parameterization} spline of ${coords.length / 2} points`,
+      });
+    } else if (it.type === 'ps') {
+      for (const c of curves(it.code)) out.push({ data: curveData(c), tol: 1e-9, what: `item ${i}: \\PS code` });
+    }
+  });
+  return out;
 }
 
 export { mulberry32 } from '../../seeded-random.js';

@@ -1,10 +1,10 @@
 /**
- * Running real TeX, dvips, Ghostscript, pdfLaTeX and pdftoppm for the tests in tests/tex/real:
- * temporary folders holding our `public/pspictures.sty`, the log lines that matter on failure,
- * and the tools check (locally a missing program skips; under CI=true it fails).
+ * Running real TeX (every engine), dvips, dvipdfmx, Ghostscript and pdftoppm for the tests in
+ * tests/tex/real: temporary folders holding our `public/pspictures.sty`, the log lines that matter
+ * on failure, and the tools check (locally a missing program skips; under CI=true it fails).
  */
 import { execFile, spawnSync } from 'node:child_process';
-import { copyFileSync, existsSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import { copyFileSync, existsSync, mkdtempSync, readFileSync, readdirSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -12,6 +12,8 @@ import { fileURLToPath } from 'node:url';
 export const STY = fileURLToPath(new URL('../../../public/pspictures.sty', import.meta.url));
 
 export type Engine = 'tex' | 'etex' | 'latex';
+/** Every TeX engine and format the tests run: the DVI ones above and the PDF ones. */
+export type AnyEngine = Engine | 'pdftex' | 'pdflatex' | 'luatex' | 'lualatex' | 'xetex' | 'xelatex';
 
 function hasTool(cmd: string): boolean {
   return spawnSync('sh', ['-c', `command -v ${cmd}`], { encoding: 'utf8' }).status === 0;
@@ -69,12 +71,7 @@ export interface TexResult {
 }
 
 /** Runs `engine` on `name.tex` in `dir` (non-stop, so errors are in the log, not a prompt). */
-export async function runTex(
-  engine: Engine | 'pdflatex',
-  dir: string,
-  name: string,
-  source: string,
-): Promise<TexResult> {
+export async function runTex(engine: AnyEngine, dir: string, name: string, source: string): Promise<TexResult> {
   writeFileSync(join(dir, `${name}.tex`), source);
   const r = await run(engine, ['-interaction=nonstopmode', '-halt-on-error', `${name}.tex`], dir);
   const logFile = join(dir, `${name}.log`);
@@ -85,7 +82,7 @@ export async function runTex(
 
 /** Runs TeX without stopping at errors (for the tests of the package's error messages). */
 export async function runTexCollectingErrors(
-  engine: Engine,
+  engine: AnyEngine,
   dir: string,
   name: string,
   source: string,
@@ -103,6 +100,12 @@ export async function dvips(dir: string, name: string): Promise<string> {
   const r = await run('dvips', ['-q', '-o', `${name}.ps`, `${name}.dvi`], dir);
   if (r.code !== 0) throw new Error(`dvips failed: ${r.out}`);
   return readFileSync(join(dir, `${name}.ps`), 'latin1');
+}
+
+/** dvipdfmx `name.dvi` to `name.pdf`. */
+export async function dvipdfmx(dir: string, name: string): Promise<void> {
+  const r = await run('dvipdfmx', ['-q', '-o', `${name}.pdf`, `${name}.dvi`], dir);
+  if (r.code !== 0) throw new Error(`dvipdfmx failed: ${r.out}`);
 }
 
 /** A grayscale raster (0 black .. 255 white), row by row. */
@@ -163,4 +166,33 @@ export async function pdftoppm(dir: string, file: string, dpi: number): Promise<
   const r = await run('pdftoppm', ['-gray', '-r', String(dpi), '-singlefile', file, 'page'], dir);
   if (r.code !== 0) throw new Error(`pdftoppm failed: ${r.out}`);
   return readPgm(readFileSync(join(dir, 'page.pgm')));
+}
+
+/** Every page of a PostScript file (Ghostscript) or a PDF (pdftoppm) at `dpi`, as gray rasters. */
+export async function renderPages(dir: string, file: string, dpi: number): Promise<Gray[]> {
+  const prefix = `${file.replace(/\.\w+$/, '')}-page`;
+  const r = file.endsWith('.pdf')
+    ? await run('pdftoppm', ['-gray', '-r', String(dpi), file, prefix], dir)
+    : await run(
+        'gs',
+        [
+          '-q',
+          '-dSAFER',
+          '-dBATCH',
+          '-dNOPAUSE',
+          '-sDEVICE=pgmraw',
+          `-r${dpi}`,
+          '-dTextAlphaBits=4',
+          '-dGraphicsAlphaBits=4',
+          `-sOutputFile=${prefix}-%04d.pgm`,
+          file,
+        ],
+        dir,
+      );
+  if (r.code !== 0) throw new Error(`rendering ${file} failed: ${r.out}`);
+  // pdftoppm numbers pages with as many digits as the last page has, gs with four
+  const pages = readdirSync(dir)
+    .filter((f) => f.startsWith(`${prefix}-`) && f.endsWith('.pgm'))
+    .sort((a, b) => Number(a.slice(prefix.length + 1, -4)) - Number(b.slice(prefix.length + 1, -4)));
+  return pages.map((f) => readPgm(readFileSync(join(dir, f))));
 }

@@ -7,13 +7,13 @@
 import { afterAll, describe, expect, it } from 'vitest';
 import type { Figure } from '../../../src/figure/types.js';
 import { validateFigure } from '../../../src/figure/validate.js';
-import { spline } from '../../../src/spline/index.js';
 import { write } from '../../../src/tex/index.js';
 import { EXAMPLES, style } from '../../export/examples.js';
 import { randomFigure } from '../../export/random-figures.js';
 import {
   curveData,
   curves,
+  expectedCurves,
   figureSizeBp,
   latexPage,
   maxDiff,
@@ -27,36 +27,6 @@ import { dvips, runTex, toolsAvailable, workDir, type Engine } from './tex-run.j
 const HAVE = toolsAvailable(['tex', 'etex', 'latex', 'dvips']);
 const dirs: Array<() => void> = [];
 afterAll(() => dirs.forEach((r) => r()));
-
-interface Expected {
-  data: Float64Array | number[];
-  tol: number;
-  what: string;
-}
-
-/** The curves a figure's special must hold, in order, with the tolerance of each. */
-export function expectedCurves(f: Figure, maxSplinePoints = 48): Expected[] {
-  const out: Expected[] = [];
-  f.items.forEach((it, i) => {
-    if (it.type === 'spline') {
-      const coords =
-        it.kind === 'directed' && it.guides
-          ? [it.guides[0], it.guides[1], ...it.points, it.guides[2], it.guides[3]]
-          : it.points;
-      const byMacro =
-        it.parameterization === 'uniform' && it.kind !== 'parabolic' && coords.length / 2 <= maxSplinePoints;
-      // precomputed: printed with 5 decimals
-      out.push({
-        data: spline(coords, { kind: it.kind, parameterization: it.parameterization }).data,
-        tol: byMacro ? texTolerance(coords) : 6e-6,
-        what: `item ${i}: ${byMacro ? '' : 'precomputed '}${it.kind} ${it.parameterization} spline of ${coords.length / 2} points`,
-      });
-    } else if (it.type === 'ps') {
-      for (const c of curves(it.code)) out.push({ data: curveData(c), tol: 1e-9, what: `item ${i}: \\PS code` });
-    }
-  });
-  return out;
-}
 
 /** Writes, compiles and reads back each figure: one page per figure. */
 async function roundTrip(engine: Engine, figs: Figure[], opts: { maxSplinePoints?: number } = {}): Promise<string[]> {
