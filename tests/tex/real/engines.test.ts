@@ -104,11 +104,21 @@ describe.skipIf(!HAVE)('every engine draws the same picture', () => {
   }, 400_000);
   afterAll(() => dirs.forEach((r) => r()));
 
-  it.each(PIPELINES)('%s compiles every page, warning of nothing', (p) => {
+  const BACKEND: Record<Pipeline, string> = {
+    'tex+dvips': 'dvips',
+    pdftex: 'pdftex',
+    pdflatex: 'pdftex',
+    lualatex: 'luatex',
+    'latex+dvipdfmx': 'dvipdfmx', // the package option [dvipdfmx]
+    xelatex: 'dvipdfmx',
+  };
+  it.each(PIPELINES)('%s compiles every page for its back end, warning of nothing', (p) => {
     const r = results.get(p)!;
     expect(r.pages.length).toBe(PAGES.length);
     expect(r.streams.length).toBe(PAGES.length);
     expect(r.log).not.toMatch(/PSpictures warning|Package pspictures Warning/);
+    const said = [...r.log.replace(/\n/g, '').matchAll(/drawing for (\w+)/g)].map((m) => m[1]);
+    expect(said).toEqual([BACKEND[p]]); // said once, in the log
   });
 
   const refs: InkRaster[] = [];

@@ -1,8 +1,9 @@
 /**
  * Reading back what a PDF engine wrote: the content stream of each page, in page order (the
- * objects, the page tree from the trailer's /Root, each page's /Contents; uncompressed streams, or
- * Flate ones), split into operators with their operands, and the curves among them (`m` then `c`),
- * the PDF counterpart of special.ts's `curves` for dvips.
+ * objects, also those packed in object streams, the page tree from the trailer's /Root, each
+ * page's /Contents; uncompressed streams, or Flate ones), split into operators with their
+ * operands, and the curves among them (`m` then `c`), the PDF counterpart of special.ts's `curves`
+ * for dvips.
  */
 import { inflateSync } from 'node:zlib';
 import type { PsCurve } from './special.js';
@@ -43,6 +44,18 @@ function objects(pdf: Buffer): Map<number, PdfObject> {
     } else {
       obj.stream = pdf.subarray(data, data + Number(len[1]));
       head.lastIndex = data + Number(len[1]);
+    }
+  }
+  // objects packed in object streams (PDF 1.5): "num offset" pairs, then the objects from /First
+  for (const o of [...out.values()]) {
+    if (!/\/Type\s*\/ObjStm\b/.test(o.dict) || !o.stream) continue;
+    const data = (/\/FlateDecode/.test(o.dict) ? inflateSync(o.stream) : o.stream).toString('latin1');
+    const count = Number(/\/N\s+(\d+)/.exec(o.dict)![1]),
+      first = Number(/\/First\s+(\d+)/.exec(o.dict)![1]);
+    const pairs = data.slice(0, first).trim().split(/\s+/).map(Number);
+    for (let k = 0; k < count; k++) {
+      const end = k + 1 < count ? pairs[2 * k + 3] : data.length - first;
+      out.set(pairs[2 * k], { dict: data.slice(first + pairs[2 * k + 1], first + end) });
     }
   }
   return out;
@@ -90,6 +103,8 @@ export function pageContents(pdf: Buffer): string[] {
 export interface PdfOp {
   op: string;
   args: (number | string)[];
+  /** The operands and the operator as written, one space apart. */
+  text: string;
 }
 
 const NUM = /^[+-]?(\d+\.?\d*|\.\d+)$/;
@@ -101,6 +116,7 @@ const NUM = /^[+-]?(\d+\.?\d*|\.\d+)$/;
 export function contentOps(content: string): PdfOp[] {
   const ops: PdfOp[] = [];
   let args: (number | string)[] = [];
+  let words: string[] = [];
   let i = 0;
   const n = content.length;
   const isWhite = (c: string) => c === ' ' || c === '\n' || c === '\r' || c === '\t' || c === '\f' || c === '\0';
@@ -126,24 +142,31 @@ export function contentOps(content: string): PdfOp[] {
     } else if (c === '%') {
       while (i < n && content[i] !== '\n' && content[i] !== '\r') i++;
     } else if (c === '(') {
-      args.push(readString());
+      const str = readString();
+      args.push(str);
+      words.push(str);
     } else if (c === '[' || c === ']' || c === '{' || c === '}') {
       args.push(c);
+      words.push(c);
       i++;
     } else if (c === '<') {
       const end = content.indexOf(content[i + 1] === '<' ? '>>' : '>', i);
-      args.push(content.slice(i, end + 1));
-      i = end + (content[i + 1] === '<' ? 2 : 1);
+      const tok = content.slice(i, end + (content[i + 1] === '<' ? 2 : 1));
+      args.push(tok);
+      words.push(tok);
+      i += tok.length;
     } else {
       const start = i;
       i++;
       while (i < n && !isWhite(content[i]) && !isDelim(content[i])) i++;
       const tok = content.slice(start, i);
+      words.push(tok);
       if (NUM.test(tok)) args.push(Number(tok));
       else if (tok[0] === '/' || tok === 'true' || tok === 'false' || tok === 'null') args.push(tok);
       else {
-        ops.push({ op: tok, args });
+        ops.push({ op: tok, args, text: words.join(' ') });
         args = [];
+        words = [];
       }
     }
   }

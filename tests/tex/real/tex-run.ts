@@ -10,10 +10,12 @@ import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
 export const STY = fileURLToPath(new URL('../../../public/pspictures.sty', import.meta.url));
+/** The shim with the original package's name, which loads pspictures.sty. */
+export const SPLINE_STY = fileURLToPath(new URL('../../../public/spline.sty', import.meta.url));
 
 export type Engine = 'tex' | 'etex' | 'latex';
 /** Every TeX engine and format the tests run: the DVI ones above and the PDF ones. */
-export type AnyEngine = Engine | 'pdftex' | 'pdflatex' | 'luatex' | 'lualatex' | 'xetex' | 'xelatex';
+export type AnyEngine = Engine | 'pdftex' | 'pdflatex' | 'luatex' | 'lualatex' | 'dvilualatex' | 'xetex' | 'xelatex';
 
 function hasTool(cmd: string): boolean {
   return spawnSync('sh', ['-c', `command -v ${cmd}`], { encoding: 'utf8' }).status === 0;
@@ -32,10 +34,11 @@ export function toolsAvailable(cmds: string[]): boolean {
   return false;
 }
 
-/** A fresh temporary folder with pspictures.sty in it; `remove()` deletes it. */
+/** A fresh temporary folder with pspictures.sty (and spline.sty) in it; `remove()` deletes it. */
 export function workDir(): { dir: string; remove: () => void } {
   const dir = mkdtempSync(join(tmpdir(), 'pspictures-tex-'));
   copyFileSync(STY, join(dir, 'pspictures.sty'));
+  copyFileSync(SPLINE_STY, join(dir, 'spline.sty'));
   return { dir, remove: () => rmSync(dir, { recursive: true, force: true }) };
 }
 
