@@ -69,7 +69,7 @@ const DROPPED: [string, string, string][] = [
   ['0 0 scale', 'scale', 'scales by 0'],
   ['100000 0 moveto 0 0 rlineto', 'rlineto', 'needs numbers below 100000'],
   ['0 0 1 0 99999 arc', 'arc', 'needs angles below 10000 degrees'],
-  [`${'gsave '.repeat(33)}`, 'gsave', 'gsave nested more than 32 deep'],
+  [`${'gsave '.repeat(33)}`, 'gsave', 'nests more than 32 deep'],
   // odd and long input ends, and fast: 10000 marks, a 100000-character word, 600 numbers
   ['[ '.repeat(10_000), '[', 'makes more than 500 operands'],
   [`${'x'.repeat(100_000)} 0 moveto`, 'x'.repeat(100_000), 'is not in the PostScript translated for PDF'],
