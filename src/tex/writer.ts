@@ -72,7 +72,7 @@ export function write(figure: Figure, options: WriteOptions = {}): string {
   if (header) {
     out.push(`% PSpicture written by pspictures; needs the macros of ${pkg}`);
     out.push(`% (plain TeX: \\input ${pkg}; LaTeX: \\usepackage{${pkg.replace(/\.sty$/, '')}})`);
-    out.push('% and tex or latex, then dvips (pdfTeX in PDF mode does not draw it).');
+    out.push('% and any engine: pdflatex, lualatex, xelatex, or tex/latex then dvips.');
   }
   out.push(`{\\PSunit=${dim(figure.unit)}`);
   out.push(`\\PSpicture{${dim(figure.width)}}{${dim(figure.height)}}`);

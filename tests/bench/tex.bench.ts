@@ -1,23 +1,24 @@
 /**
- * How long TeX takes to solve a spline with our pspictures.sty, against the precomputed form
- * the writer can emit instead (`\newpath\PS{... curveto ...}\stroke`), with an empty picture as
- * the baseline measured in the same run. Each document holds the picture REPEAT times, so the
- * engine's start-up is paid once; the table gives CPU milliseconds per picture above the empty
- * one (medians of interleaved runs).
- * Run alone: `npx tsx tests/bench/tex.bench.ts`.
+ * How long TeX takes to draw a spline with our pspictures.sty: solved by TeX (`\spline`) or in
+ * the precomputed form the writer can emit instead (`\newpath\PS{... curveto ...}\stroke`), under
+ * tex and etex (dvips) and under pdflatex and lualatex (PDF), there beside the same figure's TikZ
+ * export compiled by the same engine in the same run. Each document holds the picture REPEAT
+ * times, so the engine's start-up is paid once; the tables give CPU milliseconds per picture above
+ * an empty picture of the same package (medians of interleaved runs), and the time to load each
+ * package into an empty document.
+ * Run alone: `npm run bench -- tex` (or `npx tsx tests/bench/tex.bench.ts`).
  */
 import { spawnSync } from 'node:child_process';
 import { copyFileSync, mkdtempSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { exportFigure } from '../../src/export/index.js';
 import type { Figure } from '../../src/figure/types.js';
 import { defaultStyle } from '../../src/figure/style.js';
 import { write } from '../../src/tex/index.js';
-import { median } from './measure.js';
+import { median, printTable } from './measure.js';
 
-const REPEAT = 40;
-const RUNS = 7;
 const sty = fileURLToPath(new URL('../../public/pspictures.sty', import.meta.url));
 
 function figure(n: number): Figure {
@@ -33,18 +34,19 @@ function figure(n: number): Figure {
     items: n ? [{ type: 'spline', kind: 'natural', parameterization: 'uniform', points, style: defaultStyle() }] : [],
   };
 }
+const solved = (n: number) => write(figure(n), { maxSplinePoints: 1000 });
+const precomputed = (n: number) => write(figure(n), { maxSplinePoints: 3 });
+const tikz = (n: number) => exportFigure(figure(n), 'tikz');
 
 /**
- * Median wall times (ms) of `engine` on documents each holding one of `pictures` REPEAT times,
- * run in interleaved rounds (so drift in the machine's speed hits all of them alike).
+ * Median CPU times (ms) of `engine` on each document, run in interleaved rounds (so drift in the
+ * machine's speed hits all of them alike); the first round warms the caches and is not counted.
  */
-function times(dir: string, engine: string, pictures: string[]): number[] {
-  pictures.forEach((pic, k) => {
-    writeFileSync(join(dir, `b${k}.tex`), `\\input pspictures.sty\n${Array(REPEAT).fill(pic).join('\n')}\n\\bye\n`);
-  });
-  const t: number[][] = pictures.map(() => []);
-  for (let r = 0; r < RUNS + 1; r++) {
-    pictures.forEach((_, k) => {
+function times(dir: string, engine: string, docs: string[], runs: number): number[] {
+  docs.forEach((doc, k) => writeFileSync(join(dir, `b${k}.tex`), doc));
+  const t: number[][] = docs.map(() => []);
+  for (let r = 0; r < runs + 1; r++) {
+    docs.forEach((_, k) => {
       // CPU time (user + system) of the TeX process, from bash's getrusage: the machine may be
       // busy with other work, which wall time would count
       const p = spawnSync(
@@ -54,8 +56,7 @@ function times(dir: string, engine: string, pictures: string[]): number[] {
       );
       if (p.status !== 0) throw new Error(`${engine} failed (see ${dir}/b${k}.log)`);
       const [u, sys] = p.stderr.trim().split(/\s+/).slice(-2).map(Number);
-      const ms = (u + sys) * 1000;
-      if (r > 0) t[k].push(ms); // the first round warms the caches
+      if (r > 0) t[k].push((u + sys) * 1000);
     });
   }
   return t.map(median);
@@ -68,30 +69,75 @@ if (!have('tex') || !have('etex')) {
 }
 const dir = mkdtempSync(join(tmpdir(), 'pspictures-bench-'));
 copyFileSync(sty, join(dir, 'pspictures.sty'));
-const rows: string[][] = [];
-for (const engine of ['tex', 'etex']) {
-  for (const n of [10, 40, 400]) {
-    if (engine === 'tex' && n > 50) continue; // Knuth's tex has room for about 54 points
-    const [empty, solved, pre] = times(dir, engine, [
-      write(figure(0)),
-      write(figure(n), { maxSplinePoints: 1000 }),
-      write(figure(n), { maxSplinePoints: 3 }),
-    ]);
-    const per = (t: number) => ((t - empty) / REPEAT).toFixed(2);
-    rows.push([engine, String(n), per(solved), per(pre), (empty / REPEAT).toFixed(2), empty.toFixed(0)]);
+const ms = (t: number) => t.toFixed(2);
+
+// plain TeX, dvips's form: \spline and precomputed above an empty picture
+{
+  const REPEAT = 40,
+    RUNS = 7;
+  const plain = (pic: string) => `\\input pspictures.sty\n${Array(REPEAT).fill(pic).join('\n')}\n\\bye\n`;
+  const rows: string[][] = [['engine', 'points', '\\spline ms/picture', 'precomputed ms/picture']];
+  for (const engine of ['tex', 'etex']) {
+    for (const n of [10, 40, 400]) {
+      if (engine === 'tex' && n > 50) continue; // Knuth's tex has room for about 53 points
+      const [empty, s, p] = times(dir, engine, [plain(solved(0)), plain(solved(n)), plain(precomputed(n))], RUNS);
+      rows.push([engine, String(n), ms((s - empty) / REPEAT), ms((p - empty) / REPEAT)]);
+    }
   }
+  printTable(
+    `TeX CPU time per picture above an empty picture (dvips; median of ${RUNS} runs, ${REPEAT} pictures a document)`,
+    rows,
+  );
+}
+
+// LaTeX to PDF: ours beside TikZ, same engine, same run
+const latexEngines = ['pdflatex', 'lualatex'].filter(have);
+if (!latexEngines.length || spawnSync('kpsewhich', ['tikz.sty']).status !== 0) {
+  console.log('tex.bench: pdflatex/lualatex or TikZ not installed, the PDF comparison skipped');
+} else {
+  const REPEAT = 20,
+    RUNS = 5;
+  const doc = (pkg: string, pic = '', repeat = REPEAT) =>
+    `\\documentclass{article}\n${pkg ? `\\usepackage{${pkg}}\n` : ''}\\begin{document}\n` +
+    `${Array(repeat).fill(`${pic}\n\\par`).join('\n')}\n\\end{document}\n`;
+  const rows: string[][] = [
+    ['engine', 'points', '\\spline ms', 'precomputed ms', 'TikZ ms', 'TikZ / \\spline', 'TikZ / precomputed'],
+  ];
+  const loads: string[][] = [['engine', 'pspictures.sty ms', 'tikz.sty ms', 'TikZ / pspictures']];
+  for (const engine of latexEngines) {
+    const docs = [
+      doc('', '', 0),
+      doc('pspictures', '', 0),
+      doc('tikz', '', 0),
+      doc('pspictures', solved(0)),
+      doc('tikz', tikz(0)),
+    ];
+    for (const n of [10, 40, 400])
+      docs.push(doc('pspictures', solved(n)), doc('pspictures', precomputed(n)), doc('tikz', tikz(n)));
+    const t = times(dir, engine, docs, RUNS);
+    const [bare, loadOurs, loadTikz, emptyOurs, emptyTikz] = t;
+    loads.push([engine, ms(loadOurs - bare), ms(loadTikz - bare), ((loadTikz - bare) / (loadOurs - bare)).toFixed(1)]);
+    [10, 40, 400].forEach((n, i) => {
+      const [s, p, z] = t.slice(5 + 3 * i, 8 + 3 * i);
+      const per = [(s - emptyOurs) / REPEAT, (p - emptyOurs) / REPEAT, (z - emptyTikz) / REPEAT];
+      rows.push([
+        engine,
+        String(n),
+        ms(per[0]),
+        ms(per[1]),
+        ms(per[2]),
+        (per[2] / per[0]).toFixed(1),
+        (per[2] / per[1]).toFixed(1),
+      ]);
+    });
+  }
+  printTable(
+    `LaTeX to PDF: CPU time per picture above an empty picture of the same package, ours beside TikZ (median of ${RUNS} runs, ${REPEAT} pictures a document)`,
+    rows,
+  );
+  printTable(
+    `Loading the package into an empty document (median of ${RUNS} runs, above the document without it)`,
+    loads,
+  );
 }
 rmSync(dir, { recursive: true, force: true });
-const head = [
-  'engine',
-  'points',
-  '\\spline ms/picture',
-  'precomputed ms/picture',
-  'empty picture ms',
-  `empty document of ${REPEAT} ms (baseline)`,
-];
-const widths = head.map((h, i) => Math.max(h.length, ...rows.map((r) => r[i].length)));
-const line = (r: string[]) => r.map((c, i) => c.padStart(widths[i])).join('  ');
-console.log(`TeX CPU time per picture above an empty picture (median of ${RUNS} runs, ${REPEAT} pictures a document)`);
-console.log(line(head));
-for (const r of rows) console.log(line(r));

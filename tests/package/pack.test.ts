@@ -25,6 +25,8 @@ describe('the packed npm package', () => {
     expect(files).toContain('package/dist/lib/spline/index.js');
     expect(files).toContain('package/README.md');
     expect(files).toContain('package/LICENSE');
+    expect(files).toContain('package/public/pspictures.sty');
+    expect(files).toContain('package/public/spline.sty');
     expect(files).toContain('package/package.json');
     expect(files.some((f) => f.startsWith('package/src/') || f.startsWith('package/tests/'))).toBe(false);
     expect(files.some((f) => f.includes('/editor/'))).toBe(false);
@@ -50,6 +52,14 @@ describe('the packed npm package', () => {
     ];
     expect(data).toHaveLength(printed.length);
     data.forEach((v: number, i: number) => expect(Math.abs(v - printed[i])).toBeLessThan(3e-4));
+  });
+
+  it('resolves the TeX packages through the exports map', () => {
+    for (const sty of ['pspictures.sty', 'spline.sty']) {
+      const url = node(`console.log(import.meta.resolve('pspictures/${sty}'))`).trim();
+      expect(url).toMatch(new RegExp(`/node_modules/pspictures/public/${sty.replace('.', '\\.')}$`));
+      expect(readFileSync(new URL(url), 'latin1')).toContain(`\\Provides`);
+    }
   });
 
   it('offers the solver alone as pspictures/spline', () => {

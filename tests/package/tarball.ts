@@ -31,7 +31,7 @@ export function packTarball(): string {
   delete pkg.devDependencies;
   delete pkg.scripts;
   writeFileSync(join(stage, 'package.json'), JSON.stringify(pkg, null, 2));
-  for (const f of ['README.md', 'LICENSE', 'public/pspictures.sty']) {
+  for (const f of ['README.md', 'LICENSE', 'public/pspictures.sty', 'public/spline.sty']) {
     if (existsSync(join(ROOT, f))) {
       mkdirSync(join(stage, f, '..'), { recursive: true });
       cpSync(join(ROOT, f), join(stage, f));

@@ -21,6 +21,7 @@ describe('write', () => {
     const tex = write(fig([]));
     expect(tex.split('\n')[0]).toMatch(/^% .*pspictures\.sty/);
     expect(tex).toMatch(/dvips/);
+    expect(tex.split('\n')[2]).toBe('% and any engine: pdflatex, lualatex, xelatex, or tex/latex then dvips.');
     expect(tex).toContain('{\\PSunit=1bp\n\\PSpicture{10\\PSunit}{5\\PSunit}\n\\endPSpicture}\n');
     expect(write(fig([]), { header: false }).startsWith('{\\PSunit')).toBe(true);
     expect(write(fig([]), { package: 'spline.sty' })).toContain('\\input spline.sty');

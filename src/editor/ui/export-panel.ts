@@ -81,7 +81,13 @@ export class ExportPanel {
       },
       'pspictures.sty',
     );
-    this.texNote = h('p', { class: 'tex-note' }, 'Needs ', sty, ' \u00b7 tex or latex, then dvips');
+    this.texNote = h(
+      'p',
+      { class: 'tex-note', title: 'pdfLaTeX, LuaLaTeX, XeLaTeX, or LaTeX then dvips or dvipdfmx' },
+      'Needs ',
+      sty,
+      ' \u00b7 any TeX engine',
+    );
     this.el = h(
       'section',
       { class: 'export', 'aria-label': 'Output' },
