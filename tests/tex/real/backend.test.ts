@@ -70,6 +70,17 @@ async function drawn(engine: AnyEngine, source: string): Promise<Drawn> {
   return { log, form: 'pdf' };
 }
 
+/** `drawn` for each [engine, source], two at a time. */
+const drawnAll = (jobs: [AnyEngine, string][]) =>
+  limited(
+    2,
+    jobs.map(
+      ([engine, src]) =>
+        () =>
+          drawn(engine, src),
+    ),
+  );
+
 // (tex, pdftex, pdflatex, lualatex, latex [dvipdfmx] and xelatex: engines.test.ts)
 const CASES: [string, AnyEngine, string, string, Drawn['form']][] = [
   ['etex (pdfTeX in DVI mode)', 'etex', plain(''), 'dvips', 'dvips'],
@@ -96,14 +107,7 @@ ${plain('')}`,
 
 describe.skipIf(!HAVE)('the back end', () => {
   it('is found from the engine and its output, or named by the user', async () => {
-    const got = await limited(
-      2,
-      CASES.map(
-        ([, engine, src]) =>
-          () =>
-            drawn(engine, src),
-      ),
-    );
+    const got = await drawnAll(CASES.map(([, engine, src]) => [engine, src]));
     CASES.forEach(([name, , , backend, form], k) => {
       expect(got[k].log, name).toMatch(new RegExp(`(Package pspictures Info|PSpictures): drawing for ${backend}\\b`));
       expect(got[k].form, name).toBe(form);
@@ -156,14 +160,7 @@ describe.skipIf(!HAVE)('spline.sty, the original package name', () => {
     ],
   ];
   it('loads pspictures.sty: the documents compile unchanged, with no warning', async () => {
-    const got = await limited(
-      2,
-      shim.map(
-        ([, engine, src]) =>
-          () =>
-            drawn(engine, src),
-      ),
-    );
+    const got = await drawnAll(shim.map(([, engine, src]) => [engine, src]));
     shim.forEach(([name, , , form], k) => {
       expect(got[k].form, name).toBe(form);
       expect(got[k].log, name).not.toMatch(/Warning/);

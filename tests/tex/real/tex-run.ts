@@ -143,10 +143,9 @@ export function readPgm(buf: Buffer): Gray {
   return { width, height, data: new Uint8Array(buf.subarray(off, off + width * height)) };
 }
 
-/** Renders PostScript/EPS with Ghostscript at `dpi` to a gray raster of the page (or EPS box). */
-export async function ghostscript(dir: string, file: string, dpi: number, eps = false): Promise<Gray> {
-  const out = `${file}.pgm`;
-  const args = [
+/** Ghostscript's arguments for a gray raster at `dpi`, antialiased, of `file` into `out`. */
+function gsArgs(dpi: number, file: string, out: string, eps = false): string[] {
+  return [
     '-q',
     '-dSAFER',
     '-dBATCH',
@@ -159,7 +158,12 @@ export async function ghostscript(dir: string, file: string, dpi: number, eps = 
     `-sOutputFile=${out}`,
     file,
   ];
-  const r = await run('gs', args, dir);
+}
+
+/** Renders PostScript/EPS with Ghostscript at `dpi` to a gray raster of the page (or EPS box). */
+export async function ghostscript(dir: string, file: string, dpi: number, eps = false): Promise<Gray> {
+  const out = `${file}.pgm`;
+  const r = await run('gs', gsArgs(dpi, file, out, eps), dir);
   if (r.code !== 0) throw new Error(`gs failed on ${file}: ${r.out}`);
   return readPgm(readFileSync(join(dir, out)));
 }
@@ -176,22 +180,7 @@ export async function renderPages(dir: string, file: string, dpi: number): Promi
   const prefix = `${file.replace(/\.\w+$/, '')}-page`;
   const r = file.endsWith('.pdf')
     ? await run('pdftoppm', ['-gray', '-r', String(dpi), file, prefix], dir)
-    : await run(
-        'gs',
-        [
-          '-q',
-          '-dSAFER',
-          '-dBATCH',
-          '-dNOPAUSE',
-          '-sDEVICE=pgmraw',
-          `-r${dpi}`,
-          '-dTextAlphaBits=4',
-          '-dGraphicsAlphaBits=4',
-          `-sOutputFile=${prefix}-%04d.pgm`,
-          file,
-        ],
-        dir,
-      );
+    : await run('gs', gsArgs(dpi, file, `${prefix}-%04d.pgm`), dir);
   if (r.code !== 0) throw new Error(`rendering ${file} failed: ${r.out}`);
   // pdftoppm numbers pages with as many digits as the last page has, gs with four
   const pages = readdirSync(dir)
