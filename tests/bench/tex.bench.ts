@@ -95,31 +95,32 @@ const latexEngines = ['pdflatex', 'lualatex'].filter(have);
 if (!latexEngines.length || spawnSync('kpsewhich', ['tikz.sty']).status !== 0) {
   console.log('tex.bench: pdflatex/lualatex or TikZ not installed, the PDF comparison skipped');
 } else {
-  const REPEAT = 20,
-    RUNS = 5;
-  const doc = (pkg: string, pic = '', repeat = REPEAT) =>
+  // pictures a document: enough that the pictures' time stands well above the engine's start-up
+  // and its noise (lualatex's start-up alone is about a second of CPU)
+  const REPEAT: Record<number, number> = { 10: 200, 40: 100, 400: 20 },
+    RUNS = 7;
+  const doc = (pkg: string, pic: string, repeat: number) =>
     `\\documentclass{article}\n${pkg ? `\\usepackage{${pkg}}\n` : ''}\\begin{document}\n` +
     `${Array(repeat).fill(`${pic}\n\\par`).join('\n')}\n\\end{document}\n`;
   const rows: string[][] = [
     ['engine', 'points', '\\spline ms', 'precomputed ms', 'TikZ ms', 'TikZ / \\spline', 'TikZ / precomputed'],
   ];
   const loads: string[][] = [['engine', 'pspictures.sty ms', 'tikz.sty ms', 'TikZ / pspictures']];
+  const ns = [10, 40, 400];
   for (const engine of latexEngines) {
-    const docs = [
-      doc('', '', 0),
-      doc('pspictures', '', 0),
-      doc('tikz', '', 0),
-      doc('pspictures', solved(0)),
-      doc('tikz', tikz(0)),
-    ];
-    for (const n of [10, 40, 400])
-      docs.push(doc('pspictures', solved(n)), doc('pspictures', precomputed(n)), doc('tikz', tikz(n)));
+    const docs = [doc('', '', 0), doc('pspictures', '', 0), doc('tikz', '', 0)];
+    for (const n of ns) {
+      const r = REPEAT[n];
+      docs.push(doc('pspictures', solved(0), r), doc('tikz', tikz(0), r));
+      docs.push(doc('pspictures', solved(n), r), doc('pspictures', precomputed(n), r), doc('tikz', tikz(n), r));
+    }
     const t = times(dir, engine, docs, RUNS);
-    const [bare, loadOurs, loadTikz, emptyOurs, emptyTikz] = t;
+    const [bare, loadOurs, loadTikz] = t;
     loads.push([engine, ms(loadOurs - bare), ms(loadTikz - bare), ((loadTikz - bare) / (loadOurs - bare)).toFixed(1)]);
-    [10, 40, 400].forEach((n, i) => {
-      const [s, p, z] = t.slice(5 + 3 * i, 8 + 3 * i);
-      const per = [(s - emptyOurs) / REPEAT, (p - emptyOurs) / REPEAT, (z - emptyTikz) / REPEAT];
+    ns.forEach((n, i) => {
+      const [emptyOurs, emptyTikz, s, p, z] = t.slice(3 + 5 * i, 8 + 5 * i);
+      const r = REPEAT[n];
+      const per = [(s - emptyOurs) / r, (p - emptyOurs) / r, (z - emptyTikz) / r];
       rows.push([
         engine,
         String(n),
@@ -132,7 +133,7 @@ if (!latexEngines.length || spawnSync('kpsewhich', ['tikz.sty']).status !== 0) {
     });
   }
   printTable(
-    `LaTeX to PDF: CPU time per picture above an empty picture of the same package, ours beside TikZ (median of ${RUNS} runs, ${REPEAT} pictures a document)`,
+    `LaTeX to PDF: CPU time per picture above an empty picture of the same package, ours beside TikZ (median of ${RUNS} runs; ${ns.map((n) => `${REPEAT[n]} pictures of ${n} points`).join(', ')} a document)`,
     rows,
   );
   printTable(
