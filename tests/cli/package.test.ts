@@ -27,7 +27,7 @@ describe('npx pspictures from the packed tarball', () => {
   it('--help and --version', () => {
     const help = npx(['--help']);
     expect(help.status, help.stderr).toBe(0);
-    expect(help.stdout).toMatch(/pspictures convert FILE\|- --to FORMAT/);
+    expect(help.stdout).toMatch(/pspictures convert FILE\.\.\. \[-t FORMAT\] \[-o OUT\]/);
     const v = npx(['--version']);
     const pkg = JSON.parse(readFileSync(join(project, 'node_modules/pspictures/package.json'), 'utf8'));
     expect(v.stdout.trim()).toBe(`pspictures ${pkg.version}`);
@@ -47,5 +47,9 @@ describe('npx pspictures from the packed tarball', () => {
     expect(check.stdout).toBe('fig.tex: 1 picture, 0 errors, 0 warnings\n');
     const bad = npx(['convert', 'fig.tex']);
     expect(bad.status).toBe(2);
+    // the issue's own words: the format from -o, convert as the default command
+    const short = npx(['-t', 'svg', '-o', 'a.svg', 'fig.tex']);
+    expect(short.status, short.stderr).toBe(0);
+    expect(readFileSync(join(project, 'a.svg'), 'utf8')).toBe(svg.stdout);
   });
 });
