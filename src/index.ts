@@ -4,12 +4,44 @@
  * back ends. The editor (src/editor) is not part of the library.
  *
  * The data flow is Figure -> resolve() -> Scene -> back ends; `spline()` is the solver beneath.
+ * This file is the package's public surface, name by name (tests/package/api.test.ts pins it):
+ * a name leaves the internal barrels (figure/index.ts, export/index.ts, ...) only from here.
  * @packageDocumentation
  */
+
+// the solver and the Bezier path utilities: everything of pspictures/spline
 export * from './spline/index.js';
-export * from './figure/index.js';
-// figure/ and spline/ both name a coordinate bound; the package's 2^15 - 1 is the public one.
-export { MAX_COORDINATE } from './figure/index.js';
+
+// the Figure: the document model, its defaults, checks, copies, JSON and dimensions
+export { FIGURE_VERSION } from './figure/types.js';
+export type {
+  ArcItem,
+  ArrowItem,
+  CircleItem,
+  Coords,
+  Dimen,
+  DimenUnit,
+  Figure,
+  Item,
+  ItemType,
+  LabelItem,
+  LongpathItem,
+  MarkStyle,
+  MarksItem,
+  PolylineItem,
+  PostScriptItem,
+  SplineItem,
+  Style,
+} from './figure/types.js';
+export { createFigure, defaultStyle } from './figure/style.js';
+export type { CreateFigureOptions } from './figure/style.js';
+export { assertFigure, validateFigure, MAX_COORDINATE } from './figure/validate.js';
+export type { Problem } from './figure/validate.js';
+export { cloneFigure, figuresEqual } from './figure/equal.js';
+export { figureFromJSON, figureToJSON } from './figure/json.js';
+export { dimenToBp, dimenToPt, dimenToUnits, formatDimen, isDimenUnit, parseDimen } from './figure/dimen.js';
+
+// the Scene: what is drawn, and the one walker over its paths
 export { resolve } from './figure/resolve.js';
 export { Verb, VERB_ARITY, forEachSegment } from './figure/scene.js';
 export type {
@@ -24,5 +56,16 @@ export type {
   SceneFill,
   SceneWarning,
 } from './figure/scene.js';
-export * from './tex/index.js';
-export * from './export/index.js';
+
+// PSpicture TeX: the reader and the writer
+export { parse, parseFirst, parseFigure } from './tex/parser.js';
+export type { ParseResult } from './tex/parser.js';
+export type { Diagnostic } from './tex/diagnostics.js';
+export { write } from './tex/writer.js';
+export type { WriteOptions } from './tex/writer.js';
+
+// the back ends
+export { exportFigure, exportScene, svgPathData, toEPS, toPostScript, toSVG, toTikZ } from './export/index.js';
+export type { ExportOptions, SVGOptions } from './export/index.js';
+export { EXPORT_FORMATS, FORMATS, isExportFormat } from './export/formats.js';
+export type { ExportFormat, FormatInfo } from './export/formats.js';

@@ -1,3 +1,7 @@
+import { POW10, checkPrecision, slowFormat } from '../spline/decimal.js';
+
+export { POW10, checkPrecision, slowFormat };
+
 /**
  * Numbers as every writer prints them (TeX, PostScript, SVG, TikZ): rounded to `precision`
  * decimals (correctly, from the exact value of the double, ties away from zero), trailing zeros
@@ -44,8 +48,6 @@ export function formatNumber(x: number, precision = 5): string {
   return slowFormat(x, precision);
 }
 
-/** @internal Powers of ten, exact as doubles up to 10^22. */
-export const POW10: readonly number[] = Array.from({ length: 23 }, (_, i) => Number('1e' + i));
 const ZEROS: readonly string[] = Array.from({ length: 23 }, (_, i) => '0'.repeat(i));
 
 /**
@@ -58,28 +60,4 @@ const ZEROS: readonly string[] = Array.from({ length: 23 }, (_, i) => '0'.repeat
  */
 export function stylePrecision(precision: number): number {
   return Math.max(precision, 5);
-}
-
-/** @internal Throws a RangeError unless `precision` is an integer from 0 to 20 (`name` says whose). */
-export function checkPrecision(precision: number, name = 'formatNumber: precision'): void {
-  if (!Number.isInteger(precision) || precision < 0 || precision > 20) {
-    throw new RangeError(`${name} must be an integer from 0 to 20, got ${precision}`);
-  }
-}
-
-/**
- * @internal The exact path: `toFixed` rounds the exact value of the double (ECMAScript
- * Number.prototype.toFixed, step "n / 10^f - x is as close to zero as possible", ties to the
- * larger n, applied to |x|); from 1e21 on it would use exponent notation, but such doubles are
- * integers and BigInt prints them exactly.
- */
-export function slowFormat(x: number, precision: number): string {
-  let s = Math.abs(x) >= 1e21 ? BigInt(x).toString() : x.toFixed(precision);
-  if (s.indexOf('.') >= 0) {
-    let end = s.length;
-    while (s.charCodeAt(end - 1) === 48 /* 0 */) end--;
-    if (s.charCodeAt(end - 1) === 46 /* . */) end--;
-    s = s.slice(0, end);
-  }
-  return s === '-0' ? '0' : s;
 }

@@ -6,8 +6,8 @@ import {
   solveParabolic,
   spline,
   splineDataLength,
-  computeKnotIntervals,
 } from '../../src/spline/index.js';
+import { computeKnotIntervals } from '../../src/spline/knots.js';
 import type { Parameterization, SplineKind } from '../../src/spline/index.js';
 import { d2, mulberry32, randomPoints, segment } from './helpers.js';
 
