@@ -7,6 +7,7 @@
  * This file is the package's public surface, name by name (tests/package/api.test.ts pins it):
  * a name leaves the internal barrels (figure/index.ts, export/index.ts, ...) only from here.
  * @packageDocumentation
+ * @module pspictures
  */
 
 // the solver and the Bezier path utilities: everything of pspictures/spline

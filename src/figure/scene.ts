@@ -22,6 +22,7 @@ export type Verb = (typeof Verb)[keyof typeof Verb];
 /** Number of coordinates each verb consumes. */
 export const VERB_ARITY: readonly number[] = [2, 2, 6, 0, 5, 5];
 
+/** How a path is stroked. */
 export interface SceneStroke {
   /** Line width in picture units. */
   width: number;
@@ -33,8 +34,11 @@ export interface SceneStroke {
   gray: number;
 }
 
+/** How a path is filled. */
 export interface SceneFill {
+  /** Gray level, 0 black ... 1 white. */
   gray: number;
+  /** PostScript's `fill` (nonzero winding) or `eofill` (even-odd). */
   rule: 'nonzero' | 'evenodd';
 }
 
@@ -79,6 +83,7 @@ export interface SceneRaw {
   item: number;
 }
 
+/** One element of a Scene, in drawing order: a path, a label or raw PostScript. */
 export type SceneElement = ScenePath | SceneLabel | SceneRaw;
 
 /**
@@ -91,11 +96,15 @@ export function labelFontSize(scene: Pick<Scene, 'unitBp'>): number {
   return (10 * 72) / 72.27 / scene.unitBp;
 }
 
+/** Something of the Figure that `resolve()` could not draw as written, and why. */
 export interface SceneWarning {
+  /** The index of the item in `figure.items`. */
   item: number;
+  /** What was dropped or changed. */
   message: string;
 }
 
+/** What is drawn: the result of `resolve(figure)`, the input of every back end. */
 export interface Scene {
   /** The picture box: lower-left corner (x, y) and size, in picture units. */
   box: { x: number; y: number; width: number; height: number };
@@ -138,8 +147,11 @@ export interface SceneArc {
 
 /** What `forEachSegment` draws into: the Canvas path methods (d3's context), with PostScript arcs. */
 export interface SegmentSink {
+  /** Starts a subpath at (x, y). */
   moveTo(x: number, y: number): void;
+  /** A straight line from the current point to (x, y). */
   lineTo(x: number, y: number): void;
+  /** A cubic Bezier segment from the current point, with control points c1 and c2, to (x, y). */
   bezierCurveTo(c1x: number, c1y: number, c2x: number, c2y: number, x: number, y: number): void;
   /**
    * Optional: a run of consecutive Bezier segments in one call, `coords[from ... to)` holding
@@ -152,6 +164,7 @@ export interface SegmentSink {
   bezierCurves?(coords: Float64Array, from: number, to: number): void;
   /** An arc, with its line from the current point to its start when `arc.connected` (not drawn before it). */
   arc(arc: SceneArc): void;
+  /** Closes the subpath with a line back to its start. */
   closePath(): void;
 }
 

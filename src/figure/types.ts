@@ -44,6 +44,7 @@ export type Coords = number[];
 
 export type { SplineKind, Parameterization } from '../spline/types.js';
 import type { SplineKind, Parameterization } from '../spline/types.js';
+/** How point marks are drawn: not at all, as PostScript dots (`\PSmarks`), or as TeX characters. */
 export type MarkStyle = 'none' | 'ps' | 'tex';
 
 /**
@@ -170,9 +171,11 @@ export interface LongpathItem extends ItemBase {
   y: number;
 }
 
+/** One drawn thing of a Figure, told apart by its `type`. */
 export type Item =
   SplineItem | PolylineItem | CircleItem | ArcItem | ArrowItem | LabelItem | MarksItem | PostScriptItem | LongpathItem;
 
+/** The `type` of an Item: `spline`, `polyline`, `circle`, `arc`, `arrow`, `label`, `marks`, `postscript`, `longpath`. */
 export type ItemType = Item['type'];
 
 /** A PSpicture. */

@@ -6,6 +6,7 @@ import { readSplineOptions, SPLINE_COORDINATE_LIMIT } from './validate.js';
 
 /** What a curve draws into: a `PathContext` that can also draw a straight line (d3-path's path, a canvas, a Path2D). */
 export interface CurveContext extends PathContext {
+  /** A straight line from the current point to (x, y). */
   lineTo(x: number, y: number): void;
 }
 
@@ -15,10 +16,15 @@ export interface CurveContext extends PathContext {
  * `areaEnd`.
  */
 export interface SplineCurve {
+  /** An area begins: its top line and its base line follow. */
   areaStart(): void;
+  /** The area ends. */
   areaEnd(): void;
+  /** A line begins: its points follow. */
   lineStart(): void;
+  /** The line ends: the spline through its points is drawn into the context. */
   lineEnd(): void;
+  /** The next point of the line. */
   point(x: number, y: number): void;
 }
 

@@ -3,6 +3,8 @@
  * uniform, chordal or centripetal knots) as Bezier paths, and Bezier path utilities.
  * Imports nothing outside this folder. The equations are derived in open.ts and cyclic.ts.
  * This file is the public surface of pspictures/spline (tests/package/api.test.ts pins it).
+ * @packageDocumentation
+ * @module pspictures/spline
  */
 export type { BezierPath, Parameterization, SplineKind, SplineOptions, XYPoint } from './types.js';
 export type { PointList } from './validate.js';

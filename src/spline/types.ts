@@ -94,7 +94,10 @@ export interface NearestPoint {
  * ctx.stroke();
  */
 export interface PathContext {
+  /** Starts a subpath at (x, y). */
   moveTo(x: number, y: number): void;
+  /** A cubic Bezier segment from the current point, with control points c1 and c2, to (x, y). */
   bezierCurveTo(c1x: number, c1y: number, c2x: number, c2y: number, x: number, y: number): void;
+  /** Closes the subpath with a line back to its start. */
   closePath(): void;
 }
