@@ -44,7 +44,7 @@ export type Coords = number[];
 
 export type { SplineKind, Parameterization } from '../spline/types.js';
 import type { SplineKind, Parameterization } from '../spline/types.js';
-/** How point marks are drawn: not at all, as PostScript dots (`\PSmarks`), or as TeX characters. */
+/** How the points of an item are marked: `\putPSmarks` (PostScript dots), `\putTeXmarks` (TeX characters) or `\nomarks`. */
 export type MarkStyle = 'none' | 'ps' | 'tex';
 
 /**
