@@ -5,7 +5,11 @@ import { execFileSync } from 'node:child_process';
 import { existsSync, mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
+import { pathToFileURL } from 'node:url';
+import { gzipSync } from 'node:zlib';
+import { build } from 'vite';
 import { ROOT, installTarball, packTarball, run } from './tarball.js';
+import { D3_AREA_PATHS, D3_INPUTS, D3_LINE_PATHS, normalizePath } from '../spline/d3-natural.js';
 
 /** Whether TeX is here; under CI=true its absence fails the test instead of skipping it. */
 function texAvailable(): boolean {
@@ -104,6 +108,69 @@ describe('the packed npm package', () => {
       const out = execFileSync(process.execPath, [file], { cwd: project, encoding: 'utf8' });
       expect(out.trim(), `README example ${i + 1}:\n${lines.slice(0, 3).join('\n')}`).toBe(`ok ${i}`);
     });
+  });
+});
+
+/** What a bundler makes of `entry` (an ES module in the user's project): minified, one chunk. */
+async function bundle(name: string, entry: string): Promise<string> {
+  const file = join(project, `${name}.js`);
+  writeFileSync(file, entry);
+  const result = await build({
+    root: project,
+    configFile: false,
+    logLevel: 'silent',
+    build: { write: false, minify: true, lib: { entry: file, formats: ['es'], fileName: name } },
+  });
+  const outputs = (Array.isArray(result) ? result : [result]).flatMap((r) => ('output' in r ? r.output : []));
+  const chunks = outputs.filter((o) => o.type === 'chunk');
+  expect(chunks).toHaveLength(1);
+  return (chunks[0] as { code: string }).code;
+}
+
+describe('in a bundle and with d3, from the tarball', () => {
+  for (const from of ['pspictures', 'pspictures/spline']) {
+    it(`a Vite bundle of { spline } from '${from}' is under 7 KB gzipped, and solves`, async () => {
+      const code = await bundle(`spline-${from.replace('/', '-')}`, `export { spline } from '${from}';`);
+      const gzipped = gzipSync(code).length;
+      expect(gzipped).toBeLessThan(7 * 1024);
+      expect(gzipped).toBeGreaterThan(1024); // the solver is in it
+      // none of the rest of the library: the figure, the TeX reader, the back ends, pathData
+      expect(code).not.toMatch(/PSpicture|<svg|curveto|latin1Slice|TextDecoder/);
+      const out = join(project, `bundled-${from.replace('/', '-')}.mjs`);
+      writeFileSync(out, code);
+      const printed = execFileSync(
+        process.execPath,
+        [
+          '--input-type=module',
+          '-e',
+          `import { spline } from ${JSON.stringify(pathToFileURL(out).href)};
+          console.log(spline([0, 1, 3, 2, 4, 5, 8, 2, 10, 0]).data.length);`,
+        ],
+        { cwd: project, encoding: 'utf8' },
+      );
+      expect(Number(printed)).toBe(26);
+    }, 120_000);
+  }
+
+  it("d3.line().curve(curveSpline()) and d3.area() draw curveNatural's paths for d3's own test inputs", () => {
+    // d3-shape from this repository's dev dependencies, the package from the installed tarball
+    const d3 = pathToFileURL(join(ROOT, 'node_modules/d3-shape/dist/d3-shape.mjs')).href;
+    const out = node(`import { line, area, curveNatural } from ${JSON.stringify(d3)};
+      import { curveSpline } from 'pspictures/spline';
+      import { curveSpline as fromRoot } from 'pspictures';
+      const inputs = ${JSON.stringify(D3_INPUTS)};
+      const draw = (shape, curve, digits) => inputs.map((d) => shape().curve(curve).digits(digits)(d));
+      console.log(JSON.stringify({
+        ours: [draw(line, curveSpline(), 3), draw(area, curveSpline(), 3)],
+        theirs: [draw(line, curveNatural, 3), draw(area, curveNatural, 3)],
+        full: [draw(line, fromRoot(), null), draw(area, fromRoot(), null)],
+      }));`);
+    const { ours, theirs, full } = JSON.parse(out);
+    expect(ours).toEqual(theirs);
+    expect(ours[0][3]).toBe('M0,1C0.333,2,0.667,3,1,3C1.333,3,1.667,2,2,1');
+    // at full precision, the paths d3's own tests expect of curveNatural
+    expect(full[0].map(normalizePath)).toEqual(D3_LINE_PATHS);
+    expect(full[1].map(normalizePath)).toEqual(D3_AREA_PATHS);
   });
 });
 

@@ -4,29 +4,9 @@ import { path as d3path } from 'd3-path';
 import { curveSpline, spline, splineDataLength, tracePath } from '../../src/spline/index.js';
 import type { CurveContext, Parameterization, SplineKind } from '../../src/spline/index.js';
 import { mulberry32, randomPoints } from './helpers.js';
+import { D3_INPUTS } from './d3-natural.js';
 
 type Pt = [number, number];
-
-/** d3-shape's own inputs for curveNatural (test/curve/natural-test.js). */
-const D3_INPUTS: Pt[][] = [
-  [],
-  [[0, 1]],
-  [
-    [0, 1],
-    [1, 3],
-  ],
-  [
-    [0, 1],
-    [1, 3],
-    [2, 1],
-  ],
-  [
-    [0, 1],
-    [1, 3],
-    [2, 1],
-    [3, 3],
-  ],
-];
 
 /** A context recording every call, to compare drawings number by number. */
 function recorder(): CurveContext & { calls: (string | number)[][] } {
