@@ -197,6 +197,22 @@ describe('versions and the TeX install', () => {
     expect(sections[1][2]).toMatch(/^\d{4}-\d{2}-\d{2}$/);
   });
 
+  it('the README is ordered for the package page: install and the library first, then the CLI, TeX, the editor, the design', () => {
+    const readme = readFileSync(join(project, 'node_modules/pspictures/README.md'), 'utf8');
+    const sections = [...readme.matchAll(/^## (.+)$/gm)].map((m) => m[1]);
+    expect(sections).toEqual([
+      'The library',
+      'The command line',
+      'The TeX package',
+      'The editor',
+      'Development',
+      'Design',
+      'License',
+    ]);
+    const library = readme.slice(readme.indexOf('## The library'));
+    expect(library.indexOf('npm install pspictures')).toBeLessThan(library.indexOf('```js'));
+  });
+
   it("the README's pictures are in the package, at the paths the README gives", () => {
     const readme = readFileSync(join(project, 'node_modules/pspictures/README.md'), 'utf8');
     const images = [...readme.matchAll(/!\[[^\]]*\]\(([^)]+)\)/g)].map((m) => m[1]);
