@@ -16,18 +16,21 @@ export interface PathDataOptions {
   precision?: number;
 }
 
-/** Bytes a number can take on the fast path (sign, 16 integer digits, point, 20 decimals), and a separator. */
-const NUMBER_ROOM = 40;
-/** The output buffer kept from one call to the next, up to this size (bytes). */
-const KEEP = 1 << 20;
-let scratch: Uint8Array<ArrayBuffer> = new Uint8Array(1 << 12);
+/** Bytes a number takes on the fast path (sign, 10 integer digits, point, 20 decimals), with its separator. */
+const NUMBER_ROOM = 34;
+/**
+ * The bytes written before they are turned into text: a small buffer, reused, stays in the
+ * processor's cache, and V8 makes small one-byte strings and joins them (as a rope) fast.
+ */
+const CHUNK = 1 << 14;
+const scratch = new Uint8Array(CHUNK);
 
 /**
  * The SVG path data of a path: `M x0 y0`, then `C c1x c1y c2x c2y x y` for each segment, and
  * `Z` when it is closed; numbers separated by a space, the letters by nothing (`M0 1C1.262 ...`).
- * For an SVG `<path d>`, d3's `attr('d', ...)` or `new Path2D(d)`. The string is built in one
- * byte buffer and decoded once, so 10^5 points print several times faster than d3-path builds
- * the same path (docs/performance.md).
+ * For an SVG `<path d>`, d3's `attr('d', ...)` or `new Path2D(d)`. The digits are written into a
+ * small reused byte buffer, turned into text 16 KB at a time, as the SVG back end writes them:
+ * no string per number.
  *
  * @throws TypeError for a `path` that is not a BezierPath; RangeError for a `data` that does not
  *   hold 2 + 6m numbers, a coordinate that is NaN or infinite, or a precision outside 0 to 20
@@ -42,41 +45,30 @@ export function pathData(path: BezierPath, options?: PathDataOptions): string {
   const d = path.data;
   const scale = POW10[precision];
   const inverse = 1 / scale;
-  // room for numbers of four integer digits: one allocation for most paths, no copies
-  const estimate = d.length * (precision + 7) + NUMBER_ROOM;
-  let buf = estimate <= scratch.length ? scratch : new Uint8Array(estimate);
+  const buf = scratch;
+  let text = '';
   let len = 0;
-  for (let k = 0; k < d.length; k++) {
-    if (len + NUMBER_ROOM > buf.length) buf = grow(buf, len, NUMBER_ROOM);
-    if (k === 0)
-      buf[len++] = 77; // M
-    else if (k % 6 === 2)
-      buf[len++] = 67; // C, before each segment's first control point
-    else buf[len++] = 32;
-    const x = d[k];
-    const end = writeNumber(buf, len, x, scale, inverse, precision);
-    if (end >= 0) len = end;
-    else {
-      // the exact path: a near-tie, a large magnitude, or no number at all
-      if (!Number.isFinite(x)) throw new RangeError(`pathData: path.data[${k}] must be finite, got ${x}`);
-      const s = slowFormat(x, precision);
-      if (len + s.length > buf.length) buf = grow(buf, len, s.length);
-      for (let i = 0; i < s.length; i++) buf[len++] = s.charCodeAt(i);
+  for (let k = 0; k < d.length;) {
+    // M x0 y0, then C and six numbers a segment, after one check for room
+    if (len + 6 * NUMBER_ROOM > CHUNK) {
+      text += bytesToString(buf, len, true);
+      len = 0;
     }
+    buf[len++] = k === 0 ? 77 : 67; // M, C
+    for (const last = k === 0 ? 2 : k + 6; k < last; k++) {
+      const x = d[k];
+      const end = writeNumber(buf, len, x, scale, inverse, precision);
+      if (end >= 0) len = end;
+      else {
+        // the exact path: a near-tie, a large magnitude, or no number at all
+        if (!Number.isFinite(x)) throw new RangeError(`pathData: path.data[${k}] must be finite, got ${x}`);
+        text += bytesToString(buf, len, true) + slowFormat(x, precision);
+        len = 0;
+      }
+      buf[len++] = 32;
+    }
+    len--; // no space before the next letter
   }
-  if (path.closed) {
-    if (len + 1 > buf.length) buf = grow(buf, len, 1);
-    buf[len++] = 90; // Z
-  }
-  if (buf.length <= KEEP) scratch = buf;
-  return bytesToString(buf, len, true);
-}
-
-/** A buffer with room for `need` more bytes after the first `len` of `buf`, which it holds. */
-function grow(buf: Uint8Array, len: number, need: number): Uint8Array<ArrayBuffer> {
-  let size = buf.length * 2;
-  while (size < len + need) size *= 2;
-  const next = new Uint8Array(size);
-  next.set(buf.subarray(0, len));
-  return next;
+  text += bytesToString(buf, len, true);
+  return path.closed ? text + 'Z' : text;
 }
