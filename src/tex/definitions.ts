@@ -1,79 +1,151 @@
-/** `\def` and `\let`: the manual's path idioms for `\stroke` and `\newpath`; other definitions skipped. */
+/**
+ * Definitions in a document: `\def` and its kin, `\let`, LaTeX's `\newcommand` family and
+ * `\newenvironment`. The manual's path idioms (`\def\stroke{...}`, `\let\newpath=\relax`) set
+ * the reader's state, as the package's `\stroke` and `\newpath` mean; every other definition
+ * becomes a macro that the reader expands where it is used.
+ */
 import { readNewpathBody, readStrokeBody } from './idioms.js';
-import { isLetter } from './scanner.js';
-import type { Reader } from './parser.js';
+import type { Expander, Meaning } from './expander.js';
+import { readArgumentRaw, readDef, readNewcommand } from './macros.js';
+import type { Pos, ReaderState } from './reader-state.js';
+import { EOF } from './input.js';
+import { CAT_OTHER, CAT_SPACE, catOf, charToken, isCs, showTokens } from './tokens.js';
 
-// character codes as local constants: hot loops read them (imported bindings can be getters)
-const BACKSLASH = 92,
-  LBRACE = 123,
-  RBRACE = 125;
-
-/** `\def\cs<parameters>{body}`: `\stroke` and `\newpath` are understood, others skipped. */
-export function readDefinition(r: Reader, i: number, kind: string, j: number): number {
-  const s = r.src;
-  if (s.charCodeAt(j) !== BACKSLASH) {
-    r.warn(`\\${kind} without a control sequence to define`, i);
-    return j;
-  }
-  const e = r.nameEnd(j);
-  const name = s.slice(j + 1, e);
-  let k = e;
-  // parameter text (#1#2...) is short; a bounded scan keeps a run of bad \defs linear
-  const limit = Math.min(r.n, e + 256);
-  while (k < limit && s.charCodeAt(k) !== LBRACE && s.charCodeAt(k) !== RBRACE) k++;
-  if (k >= limit && k < r.n) {
-    r.warn(`\\${kind}\\${name}: no {definition} follows`, i);
-    return e;
-  }
-  const params = s.slice(e, k).trim();
-  const g = r.readGroup(k, `${kind}\\${name}`, 'definition');
-  if (typeof g === 'number') return g;
-  const body = s.slice(g.start, g.end);
-  if ((name === 'stroke' || name === 'newpath') && params === '') {
-    if (name === 'stroke') {
-      const m = readStrokeBody(body);
-      if (m) r.state = { ...r.state, fill: m.fill, stroke: m.stroke };
-      else
-        r.warn(
-          `\\${kind}\\stroke{${body.trim()}} is not one of the fill and stroke idioms; the curves are drawn as before`,
-          i,
-        );
-    } else {
-      const m = readNewpathBody(body);
-      if (m !== null) r.state = { ...r.state, newpath: m };
-      else r.warn(`\\${kind}\\newpath{${body.trim()}} is not understood; ignored`, i);
-    }
-  } else if (r.pic) {
-    r.warn(
-      `the definition of \\${name} inside the picture is ignored${name === 'markbox' ? ' (TeX marks keep their default shape)' : ''}`,
-      i,
-    );
-  }
-  return g.next;
+/** What a definition needs of the reader. */
+export interface DefinitionContext {
+  readonly ex: Expander;
+  readonly state: ReaderState;
+  setState(patch: Partial<ReaderState>): void;
+  /** Whether a picture is being read (definitions there are kept, but said). */
+  readonly inPicture: boolean;
+  /** Tokens at which a runaway definition stops (`\endPSpicture` in a picture). */
+  stop(t: number): boolean;
 }
 
-/** `\let\newpath=\relax`, `\let\stroke=\relax`. */
-export function readLet(r: Reader, i: number, j: number): number {
-  const s = r.src;
-  if (s.charCodeAt(j) !== BACKSLASH) return j;
-  const e = r.nameEnd(j);
-  const name = s.slice(j + 1, e);
-  let k = r.skipSpaces(e);
-  if (s.charCodeAt(k) === 61) k = r.skipSpaces(k + 1);
-  if (s.charCodeAt(k) !== BACKSLASH) {
-    if (name === 'stroke' || name === 'newpath')
-      r.warn(`\\let\\${name} to something other than \\relax is not understood; ignored`, i);
-    return k;
+const EQUALS = charToken(CAT_OTHER, 61);
+const IDIOMS = new Set(['stroke', 'newpath']);
+
+/** `\def`, `\gdef`, `\edef`, `\xdef` at `at`, with the prefixes read before it. */
+export function define(r: DefinitionContext, kind: string, at: Pos, global: boolean, long: boolean): void {
+  const ex = r.ex;
+  const t = ex.input.next();
+  const name = isCs(t) ? ex.name(t) : '';
+  ex.back(t);
+  if (IDIOMS.has(name)) return defineIdiom(r, kind, name, at);
+  const m = readDef(ex, kind, at, long, (x) => r.stop(x));
+  if (!m) return;
+  ex.define(m.name, { kind: 'macro', macro: m }, global || kind === 'gdef' || kind === 'xdef');
+}
+
+/** `\def\stroke{...}` or `\def\newpath{...}`: one of the manual's idioms, or a warning. */
+function defineIdiom(r: DefinitionContext, kind: string, name: string, at: Pos): void {
+  const ex = r.ex;
+  const m = readDef(ex, kind, at, true, (x) => r.stop(x));
+  if (!m) return;
+  const body = showTokens(m.body, ex.input.names);
+  if (m.params > 0) {
+    ex.report.warn(`\\${kind}\\${name} with parameters is not understood; ignored`, at);
+  } else if (name === 'stroke') {
+    const s = readStrokeBody(body);
+    if (s) r.setState({ fill: s.fill, stroke: s.stroke });
+    else
+      ex.report.warn(
+        `\\${kind}\\stroke{${body.trim()}} is not one of the fill and stroke idioms; the curves are drawn as before`,
+        at,
+      );
+  } else {
+    const s = readNewpathBody(body);
+    if (s !== null) r.setState({ newpath: s });
+    else ex.report.warn(`\\${kind}\\newpath{${body.trim()}} is not understood; ignored`, at);
   }
-  const e2 = r.nameEnd(k);
-  const target = s.slice(k + 1, e2);
-  const next = isLetter(s.charCodeAt(k + 1)) ? r.skipSpaces(e2) : e2;
-  if (name === 'stroke' || name === 'newpath') {
-    if (target === 'relax') {
-      r.state = name === 'stroke' ? { ...r.state, fill: null, stroke: false } : { ...r.state, newpath: false };
-    } else {
-      r.warn(`\\let\\${name}=\\${target} is not understood (only \\relax is); ignored`, i);
-    }
+}
+
+/** `\let\a=\b` (and `\let\a=b`, `\let\a\b`); `\stroke` and `\newpath` only to `\relax`. */
+export function letCommand(r: DefinitionContext, at: Pos, global: boolean): void {
+  const ex = r.ex;
+  const inp = ex.input;
+  const cs = inp.next();
+  if (!isCs(cs)) {
+    ex.back(cs);
+    return;
   }
-  return next;
+  const name = ex.name(cs);
+  // <optional spaces><optional => <one optional space>
+  let t = inp.next();
+  while (t !== EOF && !isCs(t) && catOf(t) === CAT_SPACE) t = inp.next();
+  if (t === EQUALS) {
+    t = inp.next();
+    if (t !== EOF && !isCs(t) && catOf(t) === CAT_SPACE) t = inp.next();
+  }
+  if (t === EOF) return;
+  if (IDIOMS.has(name)) {
+    if (isCs(t) && ex.name(t) === 'relax')
+      r.setState(name === 'stroke' ? { fill: null, stroke: false } : { newpath: false });
+    else
+      ex.report.warn(
+        `\\let\\${name}${isCs(t) ? `=\\${ex.name(t)}` : ' to something other than \\relax'} is not understood (only \\relax is); ignored`,
+        at,
+      );
+    return;
+  }
+  let m: Meaning | undefined;
+  if (isCs(t)) m = ex.meaning(t) ?? { kind: 'command', name: ex.name(t) };
+  else m = { kind: 'char', t };
+  ex.define(name, m, global);
+}
+
+/** `\newcommand` and its kin (`\renewcommand`, `\providecommand`, `\DeclareRobustCommand`). */
+export function newcommand(r: DefinitionContext, kind: string, at: Pos): void {
+  const ex = r.ex;
+  const m = readNewcommand(ex, kind, at, (x) => r.stop(x));
+  if (!m) return;
+  const defined = ex.scope.has(ex.input.names.token(m.name));
+  if (kind === 'providecommand' && defined) return;
+  if (kind === 'newcommand' && defined) {
+    ex.report.error(
+      `\\newcommand\\${m.name}: \\${m.name} is already defined (LaTeX stops here); the first definition stays`,
+      at,
+    );
+    return;
+  }
+  ex.define(m.name, { kind: 'macro', macro: m }, false);
+}
+
+/** `\newenvironment{name}[n][default]{begin}{end}`: the macros `\name` and `\endname`. */
+export function newenvironment(r: DefinitionContext, kind: string, at: Pos): void {
+  const ex = r.ex;
+  const g = readArgumentRaw(ex, null);
+  if (!g) {
+    ex.report.error(`\\${kind}: expected {environment name}`, at);
+    return;
+  }
+  const name = showTokens(g.list.t, ex.input.names).trim();
+  // the rest reads as \newcommand{\name}[n][default]{begin}, then {end}
+  const cs = ex.input.names.token(name);
+  ex.input.push([cs], [g.start], ex.input.origin);
+  const begin = readNewcommand(ex, kind, at, (x) => r.stop(x));
+  const end = readArgumentRaw(ex, (x) => r.stop(x));
+  if (!begin || !end) {
+    ex.report.error(`\\${kind}{${name}}: expected {begin code}{end code}`, at);
+    return;
+  }
+  ex.define(name, { kind: 'macro', macro: begin }, false);
+  ex.define(
+    'end' + name,
+    {
+      kind: 'macro',
+      macro: {
+        ...begin,
+        name: 'end' + name,
+        params: 0,
+        pattern: [],
+        optional: null,
+        body: end.list.t,
+        bodyAt: end.list.at,
+        bodyStart: end.start,
+        bodyEnd: end.end,
+      },
+    },
+    false,
+  );
 }

@@ -7,6 +7,8 @@ export interface Diagnostic {
   line: number;
   column: number;
   offset: number;
+  /** For a problem inside a macro's expansion: the macro, and where in its definition it arose. */
+  expansion?: { macro: string; line: number; column: number };
 }
 
 /** The most diagnostics one parse reports; a last warning says when more were dropped. */
@@ -24,13 +26,15 @@ export class DiagnosticSink {
 
   constructor(private readonly src: string) {}
 
-  add(severity: Diagnostic['severity'], message: string, offset: number): void {
+  add(severity: Diagnostic['severity'], message: string, offset: number, expansion?: Diagnostic['expansion']): void {
     if (this.list.length >= MAX_DIAGNOSTICS) {
       this.dropped++;
       return;
     }
     const { line, column } = this.position(offset);
-    this.list.push({ severity, message, line, column, offset });
+    const d: Diagnostic = { severity, message, line, column, offset };
+    if (expansion) d.expansion = expansion;
+    this.list.push(d);
   }
 
   /** Ends the collection: reports how many diagnostics were left out. */

@@ -1,15 +1,26 @@
 /** Reading the writer's comment block for a precomputed spline (see block.ts). */
 import { MAX_COORDINATE } from '../figure/validate.js';
 import { BLOCK_END, BLOCK_GUIDES, BLOCK_POINTS, BLOCK_START, readBlockHeader, readCommentNumbers } from './block.js';
-import type { BareItem } from './commands.js';
-import type { Reader } from './parser.js';
+import type { BareItem, Picture } from './reader-state.js';
+
+/** What reading a block needs: the source around it, and the picture. */
+export interface BlockContext {
+  readonly src: string;
+  readonly n: number;
+  readonly pic: Picture | null;
+  error(message: string, at: number): void;
+  warn(message: string, at: number): void;
+  addItem(bare: BareItem): void;
+  skipSpaces(i: number): number;
+  indexFrom(needle: string, from: number): number;
+}
 
 /**
  * Reads the `%pspictures-...` comment starting at `i` (its line ends at `end`). Returns the
  * offset after the block, or -1 when the comment is to be skipped as a plain comment (and, for
  * a broken block, the code inside read as ordinary TeX, so the drawing is not lost).
  */
-export function readBlock(r: Reader, i: number, end: number): number {
+export function readBlock(r: BlockContext, i: number, end: number): number {
   const s = r.src;
   const pic = r.pic!;
   if (s.startsWith(BLOCK_GUIDES, i)) {

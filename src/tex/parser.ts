@@ -1,20 +1,27 @@
 /**
  * The PSpicture reader: `parse(source)` finds every `\PSpicture ... \endPSpicture` in a TeX
  * source and reads its commands (the manual's "The Macros") into Figures, with diagnostics.
- * It keeps TeX's grouping for the registers and macros it tracks (`\PSunit`, `\PSlinewidth`,
- * `\PSmarkradius`, `\stroke`, `\newpath`): braces outside and inside pictures save and restore
- * them, and a picture is a group of its own.
+ * It reads as TeX does: the document's macros are expanded, its registers hold values, and
+ * braces, `\begingroup` and environments save and restore what they set (`\PSunit`,
+ * `\PSlinewidth`, the path macros, definitions); a picture is a group of its own. Text with no
+ * macro in it is read straight from the characters, so a plain document costs no expansion.
  */
 import { FIGURE_VERSION } from '../figure/types.js';
-import type { Dimen, Figure, Item, MarkStyle } from '../figure/types.js';
-import { dimenToSp, formatDimen, resolveRegister, scanDimen } from '../figure/dimen.js';
+import type { Dimen, Figure } from '../figure/types.js';
 import type { Diagnostic } from './diagnostics.js';
-import { Scanner, isLetter, isSpace, lookalike } from './scanner.js';
+import { isLetter, isSpace, lookalike } from './scanner.js';
 import { strokeCode } from './idioms.js';
-import { readDefinition, readLet } from './definitions.js';
+import { define, letCommand, newcommand, newenvironment, type DefinitionContext } from './definitions.js';
 import { readBlock } from './parse-block.js';
 import { PICTURE_COMMANDS } from './commands.js';
-import type { BareItem, Handler, Picture } from './commands.js';
+import type { Handler, Pos, ReaderState } from './reader-state.js';
+import { ArgumentReader } from './arguments.js';
+import { EOF, SKIP_BLANKS } from './input.js';
+import { allocate, arithmetic, assign, isAllocator, setLength, targetOf } from './registers.js';
+import { scanDimen } from './quantities.js';
+import { readArgumentRaw } from './macros.js';
+import { CAT_BEGIN, CAT_END, CAT_SPACE, catOf, isCs, showTokens } from './tokens.js';
+import { decodeTex, type Encoding } from './encoding.js';
 
 // character codes as local constants: hot loops read them (imported bindings can be getters)
 const BACKSLASH = 92,
@@ -26,20 +33,14 @@ const BACKSLASH = 92,
 export interface ParseResult {
   figures: Figure[];
   diagnostics: Diagnostic[];
+  /** How bytes were read (`parse(bytes)`), so a writer can keep the file's encoding; 'utf8' for a string. */
+  encoding: Encoding;
 }
 
-/** The state TeX groups save and restore. Replaced, never mutated, so a group saves a pointer. */
-export interface ReaderState {
-  unit: Dimen;
-  /** The register `\PSlinewidth` (TeX: a group restores it; the drawn width is `Picture.penWidth`). */
-  lineWidth: Dimen;
-  markRadius: Dimen;
-  marks: MarkStyle;
-  arrowheadLength: Dimen | null;
-  fill: number | null;
-  stroke: boolean;
-  newpath: boolean;
-  connect: boolean;
+/** Options of `parse`. */
+export interface ParseOptions {
+  /** How to read bytes: by default UTF-8 if they are valid UTF-8 (or as the document declares), else Latin-1. */
+  encoding?: Encoding;
 }
 
 /**
@@ -56,6 +57,9 @@ const OUTSIDE = new Set([
   'normalpaths',
 ]);
 
+/** Commands that do nothing the reader needs to know. */
+const IGNORED = new Set(['relax', 'par', 'ignorespaces', 'long', 'outer', 'protected', 'noindent', 'indent']);
+
 const INITIAL: ReaderState = {
   unit: { value: 1, unit: 'bp' },
   lineWidth: { value: 0.5, unit: 'pt' },
@@ -69,23 +73,33 @@ const INITIAL: ReaderState = {
 };
 
 /**
- * Reads every PSpicture of a TeX source. Never throws on any input: faults become diagnostics
- * (with 1-based line and column) and reading goes on after them.
+ * Reads every PSpicture of a TeX source, given as text or as the file's bytes (read as UTF-8,
+ * or Latin-1 when they are not valid UTF-8 or the document declares it; `options.encoding`
+ * chooses). Never throws on any input: faults become diagnostics (with 1-based line and
+ * column) and reading goes on after them.
  *
  * @example parse('\\PSpicture{10pt}{10pt}\\PSline{0 0 10 10}\\endPSpicture').figures[0].items[0].type === 'polyline'
  */
-export function parse(source: string): ParseResult {
-  if (typeof source !== 'string') throw new TypeError(`parse: source must be a string, got ${typeof source}`);
-  const r = new Reader(source);
+export function parse(source: string | Uint8Array, options: ParseOptions = {}): ParseResult {
+  let text: string;
+  let encoding: Encoding = 'utf8';
+  let note: { message: string; offset: number } | null = null;
+  if (typeof source === 'string') text = source;
+  else if (source instanceof Uint8Array) {
+    const d = decodeTex(source, options.encoding);
+    ({ text, encoding, note } = d);
+  } else throw new TypeError(`parse: source must be a string or a Uint8Array, got ${typeof source}`);
+  const r = new Reader(text);
+  if (note) r.warn(note.message, note.offset);
   r.run();
-  return { figures: r.figures, diagnostics: r.diags.finish() };
+  return { figures: r.figures, diagnostics: r.diags.finish(), encoding };
 }
 
 /**
  * The first picture of a source (and all diagnostics), or null when there is none.
  * @example parseFirst(tex).figure?.items.length
  */
-export function parseFirst(source: string): { figure: Figure | null; diagnostics: Diagnostic[] } {
+export function parseFirst(source: string | Uint8Array): { figure: Figure | null; diagnostics: Diagnostic[] } {
   const { figures, diagnostics } = parse(source);
   return { figure: figures[0] ?? null, diagnostics };
 }
@@ -94,7 +108,7 @@ export function parseFirst(source: string): { figure: Figure | null; diagnostics
  * The one picture of a source, for callers that want an exception: throws a SyntaxError
  * quoting the first error (with line and column) or saying that there is no picture.
  */
-export function parseFigure(source: string): Figure {
+export function parseFigure(source: string | Uint8Array): Figure {
   const { figures, diagnostics } = parse(source);
   const err = diagnostics.find((d) => d.severity === 'error');
   if (err) throw new SyntaxError(`parseFigure: line ${err.line}, column ${err.column}: ${err.message}`);
@@ -102,12 +116,26 @@ export function parseFigure(source: string): Figure {
   return figures[0];
 }
 
+/** The name of the token that closes an environment's group after its `\endname` (no document can write it). */
+const END_GROUP = '\u0000end:';
+
+/** What a group on the stack was opened by: a brace, `\begingroup`, or an environment's name. */
+type GroupKind = 0 | 1 | string;
+
 /** @internal the reader: one pass over the source */
-export class Reader extends Scanner {
-  readonly figures: Figure[] = [];
-  state: ReaderState = INITIAL;
-  readonly stack: ReaderState[] = [];
-  pic: Picture | null = null;
+export class Reader extends ArgumentReader implements DefinitionContext {
+  private readonly kinds: GroupKind[] = [];
+  /** Whether the next assignment is `\global`. */
+  private global = false;
+  private long = false;
+
+  constructor(src: string) {
+    super(src, INITIAL);
+  }
+
+  get inPicture(): boolean {
+    return this.pic !== null;
+  }
 
   run(): void {
     const s = this.src;
@@ -117,10 +145,12 @@ export class Reader extends Scanner {
       const c = s.charCodeAt(i);
       if (c === BACKSLASH) i = this.command(i);
       else if (c === LBRACE) {
-        this.stack.push(this.state);
+        this.openGroup(0);
         i++;
-      } else if (c === RBRACE) i = this.closeGroup(i);
-      else if (c === PERCENT) i = this.comment(i);
+      } else if (c === RBRACE) {
+        this.closeGroup(i);
+        i++;
+      } else if (c === PERCENT) i = this.comment(i);
       else if (this.pic) i = this.strayText(i);
       else {
         // text around the pictures: skip to the next character that matters
@@ -138,7 +168,13 @@ export class Reader extends Scanner {
     }
   }
 
-  private closeGroup(i: number): number {
+  private openGroup(kind: GroupKind): void {
+    this.stack.push(this.state);
+    this.kinds.push(kind);
+    this.ex.scope.enter();
+  }
+
+  private closeGroup(i: Pos): void {
     const pic = this.pic;
     if (pic && this.stack.length === pic.base) {
       this.error('missing \\endPSpicture before this } (the } closes a group opened before \\PSpicture)', i);
@@ -148,8 +184,9 @@ export class Reader extends Scanner {
       (this.pic ? this.error : this.warn).call(this, 'unbalanced }: no { to close', i);
     } else {
       this.state = this.stack.pop()!;
+      this.kinds.pop();
+      this.ex.scope.leave();
     }
-    return i + 1;
   }
 
   private comment(i: number): number {
@@ -176,109 +213,248 @@ export class Reader extends Scanner {
       const at = this.skipSpaces(start);
       let e = Math.min(i, at + 20);
       while (e > at && isSpace(s.charCodeAt(e - 1))) e--;
-      const quote = s.slice(at, e);
-      const note = lookalike(quote);
-      this.warn(`text "${quote}"${note ? ` (${note})` : ''} in the picture is not a picture command; ignored`, at);
+      this.strayWarning(s.slice(at, e), at);
     }
     return i;
   }
 
+  private strayWarning(quote: string, at: Pos): void {
+    const note = lookalike(quote);
+    this.warn(`text "${quote}"${note ? ` (${note})` : ''} in the picture is not a picture command; ignored`, at);
+  }
+
+  /** The control sequence at the backslash `i` of the source; returns where reading goes on. */
   private command(i: number): number {
     const s = this.src;
-    const e = this.nameEnd(i);
+    const inp = this.ex.input;
+    let e = i + 1;
+    const at = inp.atLetter;
+    while (e < this.n && (isLetter(s.charCodeAt(e)) || (at && s.charCodeAt(e) === 64))) e++;
+    if (e === i + 1) return Math.min(i + 2, this.n); // control symbols (\\, \{, \%, \ ...) are text
     const name = s.slice(i + 1, e);
-    const letters = e > i + 1 && isLetter(s.charCodeAt(i + 1));
-    const j = letters ? this.skipSpaces(e) : e;
-    if (!letters) return j; // control symbols (\\, \{, \%, \ ...) are text
+    inp.pos = this.skipSpaces(e);
+    inp.state = SKIP_BLANKS;
+    this.dispatch(inp.names.token(name), name, i);
+    if (inp.depth > 0) this.drain();
+    return inp.pos;
+  }
+
+  /** Reads the pending token lists (an expansion's), token by token, until the source is next. */
+  private drain(): void {
+    const ex = this.ex;
+    const inp = ex.input;
+    let stray = false;
+    while (inp.depth > 0) {
+      const t = inp.next();
+      if (t === EOF) return;
+      const pos = ex.pos();
+      if (isCs(t)) {
+        stray = false;
+        if (ex.expandOnce(t, pos)) continue;
+        this.dispatch(t, ex.name(t), pos);
+        continue;
+      }
+      const cat = catOf(t);
+      if (cat === CAT_BEGIN) this.openGroup(0);
+      else if (cat === CAT_END) this.closeGroup(pos);
+      else if (this.pic && cat !== CAT_SPACE && !stray) {
+        stray = true;
+        this.strayWarning(String.fromCharCode(t % 2 ** 21), pos);
+      }
+      if (cat === CAT_BEGIN || cat === CAT_END) stray = false;
+    }
+  }
+
+  /** One control sequence `t` (named `name`), read at `at`; its arguments follow in the input. */
+  private dispatch(t: number, name: string, at: Pos): void {
+    const ex = this.ex;
+    const m = ex.meaning(t);
+    const global = this.global;
+    const long = this.long;
+    this.global = this.long = false;
+    if (m) {
+      ex.noteThrough(m.kind === 'macro' ? m.macro.name : name);
+      if (m.kind === 'macro') return void ex.expandOnce(t, at);
+      if (m.kind === 'register') return assign(ex, { type: m.type, key: 'reg:' + m.key, name: m.name }, global, at);
+      if (m.kind === 'char') {
+        if (catOf(m.t) === CAT_BEGIN) this.openGroup(0);
+        else if (catOf(m.t) === CAT_END) this.closeGroup(at);
+        return;
+      }
+      name = m.name;
+    }
     switch (name) {
       case 'PSpicture':
-        return this.beginPicture(i, j);
+        return this.beginPicture(at);
       case 'endPSpicture':
-        return this.closePicture(i, j);
+        return this.closePicture(at, '\\endPSpicture');
       case 'begin':
-      case 'end': {
-        // LaTeX's environment form, \begin{PSpicture}{w}{h} ... \end{PSpicture}
-        const k = this.environmentEnd(i, name);
-        if (k >= 0) return name === 'begin' ? this.beginPicture(i, k) : this.closePicture(i, k);
-        break;
-      }
+      case 'end':
+        return this.environment(name, at);
       case 'PSunit':
       case 'PSlinewidth':
       case 'PSmarkradius':
-        return this.assign(i, name, j);
+        return this.assignPs(name, at);
       case 'def':
       case 'gdef':
       case 'edef':
       case 'xdef':
-        return readDefinition(this, i, name, j);
+        return define(this, name, at, global, long);
       case 'let':
-        return readLet(this, i, j);
+        return letCommand(this, at, global);
+      case 'global':
+      case 'long':
+        this.global = global || name === 'global';
+        this.long = long || name === 'long';
+        return;
+      case 'newcommand':
+      case 'renewcommand':
+      case 'providecommand':
+      case 'DeclareRobustCommand':
+        return newcommand(this, name, at);
+      case 'newenvironment':
+      case 'renewenvironment':
+        return newenvironment(this, name, at);
+      case 'advance':
+      case 'multiply':
+      case 'divide':
+        return arithmetic(ex, name, global, at);
+      case 'setlength':
+      case 'addtolength':
+        return setLength(ex, name, at);
+      case 'begingroup':
+        return this.openGroup(1);
+      case 'endgroup':
+        if (this.kinds[this.kinds.length - 1] === 1) this.closeGroup(at);
+        else this.warn('\\endgroup without a matching \\begingroup; ignored', at);
+        return;
+      case 'bgroup':
+        return this.openGroup(0);
+      case 'egroup':
+        return this.closeGroup(at);
+      case 'makeatletter':
+      case 'makeatother':
+        ex.input.atLetter = name === 'makeatletter';
+        return;
+      case 'documentclass':
+      case 'documentstyle':
+        ex.latex = true;
+        return;
+      case 'expandafter':
+      case 'csname':
+      case 'the':
+      case 'number':
+      case 'string':
+      case 'noexpand':
+        ex.expandOnce(t, at);
+        return;
     }
+    if (name.startsWith(END_GROUP)) return this.endEnvironment(name.slice(END_GROUP.length), at);
+    if (isAllocator(name)) return allocate(ex, name, at);
+    const target = targetOf(ex, t, at);
+    if (target) return assign(ex, target, global, at);
+    if (IGNORED.has(name)) return;
+    this.pictureCommand(name, at);
+  }
+
+  private pictureCommand(name: string, at: Pos): void {
     const handler: Handler | undefined = Object.prototype.hasOwnProperty.call(PICTURE_COMMANDS, name)
       ? PICTURE_COMMANDS[name]
       : undefined;
     if (this.pic) {
-      if (handler) return handler(this, this.pic, i, j);
+      if (handler) return handler(this, this.pic, at);
       if (name === 'newpath' || name === 'stroke') {
         const code =
           name === 'newpath' ? (this.state.newpath ? 'newpath' : '') : strokeCode(this.state.fill, this.state.stroke);
         if (code) this.addItem({ type: 'ps', code });
-        return j;
+        return;
       }
-      if (name === 'relax' || name === 'par' || name === 'ignorespaces') return j;
-      this.warn(`unknown command \\${name} in the picture; ignored`, i);
+      this.warn(`unknown command \\${name} in the picture; ignored`, at);
       // its arguments, if any, go with it
-      let k = j;
-      while (k < this.n && s.charCodeAt(this.skipWs(k)) === LBRACE) {
-        const g = this.readGroup(k, name);
-        if (typeof g === 'number') return g;
-        k = g.next;
+      const ex = this.ex;
+      for (;;) {
+        ex.skipSpaces(false);
+        const t = ex.input.next();
+        ex.back(t);
+        if (t === EOF || isCs(t) || catOf(t) !== CAT_BEGIN) return;
+        if (!readArgumentRaw(ex, (x) => this.stop(x))) return;
       }
-      return k;
     }
-    if (handler && OUTSIDE.has(name)) return handler(this, null as never, i, j);
-    if (handler) {
-      this.warn(`\\${name} is a picture command; outside \\PSpicture it is ignored`, i);
-    }
-    return j;
+    if (handler && OUTSIDE.has(name)) return handler(this, null as never, at);
+    if (handler) this.warn(`\\${name} is a picture command; outside \\PSpicture it is ignored`, at);
   }
 
-  /** `\endPSpicture` or `\end{PSpicture}` at `i`; reading goes on at `j`. */
-  private closePicture(i: number, j: number): number {
-    const end = this.endName(i);
+  protected override known(t: number): boolean {
+    const name = this.ex.name(t);
+    return super.known(t) || IGNORED.has(name) || Object.prototype.hasOwnProperty.call(PICTURE_COMMANDS, name);
+  }
+
+  /** `\begin{name}` or `\end{name}`: LaTeX's environments are groups; PSpicture is the picture. */
+  private environment(word: 'begin' | 'end', at: Pos): void {
+    const ex = this.ex;
+    const g = readArgumentRaw(ex, null);
+    if (!g) return;
+    const env = showTokens(g.list.t, ex.input.names).trim();
+    if (env === 'PSpicture') {
+      return word === 'begin' ? this.beginPicture(at) : this.closePicture(at, '\\end{PSpicture}');
+    }
+    const macro = ex.scope.get(ex.input.names.token(word === 'begin' ? env : 'end' + env));
+    if (word === 'begin') {
+      this.openGroup(env);
+      if (macro) ex.expandOnce(ex.input.names.token(env), at);
+      return;
+    }
+    if (macro) {
+      // \endname runs inside the group, which closes after it
+      ex.input.push(
+        [ex.input.names.token('end' + env), ex.input.names.token(END_GROUP + env)],
+        [g.start, g.start],
+        null,
+      );
+      return;
+    }
+    this.endEnvironment(env, at);
+  }
+
+  private endEnvironment(env: string, at: Pos): void {
+    if (this.kinds[this.kinds.length - 1] === env) this.closeGroup(at);
+    else if (env !== 'document') this.warn(`\\end{${env}} does not match the environment open here; ignored`, at);
+  }
+
+  /** `\endPSpicture` or `\end{PSpicture}` at `at`. */
+  private closePicture(at: Pos, end: string): void {
     if (!this.pic) {
-      this.warn(`${end} without ${end === '\\endPSpicture' ? '\\PSpicture' : '\\begin{PSpicture}'}`, i);
-      return j;
+      this.warn(`${end} without ${end === '\\endPSpicture' ? '\\PSpicture' : '\\begin{PSpicture}'}`, at);
+      return;
     }
     if (this.stack.length > this.pic.base) {
-      this.error(`${this.stack.length - this.pic.base} group(s) opened in the picture are not closed at ${end}`, i);
-      this.stack.length = this.pic.base;
+      this.error(`${this.stack.length - this.pic.base} group(s) opened in the picture are not closed at ${end}`, at);
     }
     this.endPicture();
-    return j;
   }
 
-  private beginPicture(i: number, j: number): number {
+  private beginPicture(at: Pos): void {
+    const ex = this.ex;
     if (this.pic) {
-      this.error('\\PSpicture inside a picture; ignored', i);
-      const a = this.readGroup(j, 'PSpicture', 'xdimen');
-      if (typeof a === 'number') return a;
-      const b = this.readGroup(a.next, 'PSpicture', 'ydimen');
-      return typeof b === 'number' ? b : b.next;
+      this.error('\\PSpicture inside a picture; ignored', at);
+      readArgumentRaw(ex, (x) => this.stop(x));
+      readArgumentRaw(ex, (x) => this.stop(x));
+      return;
     }
-    const width = this.dimenArg(j, 'PSpicture', 'xdimen');
-    const height = this.dimenArg(width.next, 'PSpicture', 'ydimen');
+    ex.through = typeof at === 'number' ? [] : [at.origin.name];
+    const width = this.dimen('PSpicture', 'xdimen');
+    const height = this.dimen('PSpicture', 'ydimen');
     const figure: Figure = {
       version: FIGURE_VERSION,
-      width: width.dimen,
-      height: height.dimen,
+      width: width?.dimen ?? zero(),
+      height: height?.dimen ?? zero(),
       unit: { ...this.state.unit },
       origin: [0, 0],
       items: [],
     };
     this.pic = {
       figure,
-      start: i,
+      start: typeof at === 'number' ? at : at.origin.useAt,
       base: this.stack.length,
       outer: this.state,
       origin: [0, 0],
@@ -286,149 +462,97 @@ export class Reader extends Scanner {
       pendingGuides: null,
       penWidth: this.state.lineWidth,
       dash: null,
+      through: new Set(),
+      throughAt: at,
     };
+    this.ex.scope.enter();
     this.stopAtEnd = true;
     // the PostScript starts fresh (no dash, the register's width) and \\PSpicture ends \\longpath;
     // marks, the arrowhead length and the path macros are TeX state and carry over, as in the package
     this.state = { ...this.state, connect: false };
-    return height.next;
   }
 
   endPicture(): void {
     const pic = this.pic!;
+    this.stack.length = pic.base;
+    this.kinds.length = pic.base;
+    this.ex.scope.leaveTo(pic.base + 1);
+    this.ex.scope.leave();
+    const through = this.ex.through;
+    if (through.length > 0) {
+      const names = through.map((x) => (x === 'csname' ? '\\csname' : '\\' + x)).join(', ');
+      this.warn(
+        `the picture is read through the document's macros and registers (${names}); written back, it is plain PSpicture TeX with their values, without them`,
+        pic.start,
+      );
+    }
+    this.ex.through = [];
     this.figures.push(pic.figure);
     this.state = pic.outer;
     this.pic = null;
     this.stopAtEnd = false;
   }
 
-  /** Reads `{dimen}`; a fault is reported and gives 0pt. */
-  dimenArg(i: number, cmd: string, what: string): { dimen: Dimen; next: number; ok: boolean } {
-    const g = this.readGroup(i, cmd, what);
-    if (typeof g === 'number') return { dimen: { value: 0, unit: 'pt' }, next: g, ok: false };
-    const d = this.dimenIn(g.start, g.end, cmd);
-    return { dimen: d ?? { value: 0, unit: 'pt' }, next: g.next, ok: d !== null };
-  }
-
-  /** A dimension filling `[start, end)`, registers resolved; null (reported) on a fault. */
-  dimenIn(start: number, end: number, cmd: string): Dimen | null {
-    const r = scanDimen(this.src, start, end);
-    if ('error' in r) {
-      const note = lookalike(this.src.slice(r.at, Math.min(end, r.at + 2)));
-      this.error(`\\${cmd}: ${r.error}${note ? ': ' + note : ''}`, r.at);
-      return null;
-    }
-    const rest = this.skipWs(r.end);
-    if (rest < end) {
-      this.error(`\\${cmd}: unexpected "${this.src.slice(rest, Math.min(end, rest + 20))}" after the dimension`, rest);
-      return null;
-    }
-    return this.resolve(r, start, cmd);
-  }
-
-  private resolve(
-    r: { value: number; unit: Dimen['unit'] | 'PSlinewidth' | 'PSmarkradius' },
-    at: number,
-    cmd: string,
-  ): Dimen | null {
-    const d = resolveRegister(r, this.state);
-    if (typeof d === 'string') {
-      this.error(`\\${cmd}: ${d}`, at);
-      return null;
-    }
-    // TeX stops at "Dimension too large" (|d| >= 16384pt); such a figure could not be written
-    try {
-      dimenToSp(d, this.state.unit);
-    } catch {
-      this.error(
-        `\\${cmd}: ${formatDimen(d)}${d.unit === 'PSunit' ? ` (with \\PSunit=${formatDimen(this.state.unit)})` : ''} is too large for TeX (at most 16383.99998pt)`,
-        at,
-      );
-      return null;
-    }
-    return d;
-  }
-
   /** `\PSunit=dimen` and the like, with or without `=`. */
-  private assign(i: number, name: string, j: number): number {
-    const s = this.src;
-    let k = j;
-    if (s.charCodeAt(k) === 61 /* = */) k = this.skipSpaces(k + 1);
-    const r = scanDimen(s, k);
+  private assignPs(name: string, at: Pos): void {
+    const ex = this.ex;
+    ex.skipSpaces(true);
+    const t = ex.nextExpanded();
+    if (!(t < 2 ** 25 && !isCs(t) && t % 2 ** 21 === 61)) ex.back(t);
+    const r = scanDimen(ex);
     if ('error' in r) {
       // outside a picture this may be \the\PSunit or the like in the text: only a warning
-      const note = lookalike(s.slice(r.at, r.at + 2));
+      const off = typeof r.at === 'number' ? r.at : r.at.at;
+      const note = lookalike(this.src.slice(off, off + 2));
       (this.pic ? this.error : this.warn).call(this, `\\${name}=: ${r.error}${note ? ': ' + note : ''}`, r.at);
-      return Math.max(k, r.at);
+      return;
     }
-    let d = this.resolve(r, k, name);
-    if (!d) return r.end;
+    let d: Dimen = r.dimen;
+    const valueAt = typeof at === 'number' ? this.valueStart(at, name) : at;
+    if (!this.fits(d, valueAt, name)) return;
     if (d.unit === 'PSunit') {
       const u = this.state.unit;
       d = { value: d.value * u.value, unit: u.unit };
     }
     if (name === 'PSunit' && !(d.value > 0)) {
-      // PostScript would scale the picture by zero or mirror it; every back end needs a scale
-      this.error(
-        `\\PSunit must be positive (it is the picture's scale), got ${d.value}${d.unit}; the unit stays ${this.state.unit.value}${this.state.unit.unit}`,
-        i,
-      );
+      this.negativeUnit(d, at);
     } else if (name === 'PSunit') {
       // \PSpicture copies \PSunit and scales its PostScript by it: a change inside the
       // picture would not move anything drawn, and the manual resets it outside only
       if (this.pic)
         this.warn(
           '\\PSunit changed inside a picture; the picture keeps the unit of its \\PSpicture, so this is ignored',
-          i,
+          at,
         );
       else this.state = { ...this.state, unit: d };
     } else if (name === 'PSlinewidth') {
       if (this.pic)
         this.warn(
           '\\PSlinewidth= inside a picture: read as \\setPSlinewidth (the package itself would change the register but not the drawn width)',
-          i,
+          at,
         );
       this.state = { ...this.state, lineWidth: d };
       if (this.pic) this.pic.penWidth = d;
     } else {
       this.state = { ...this.state, markRadius: d };
     }
-    return r.end;
   }
 
-  /** Adds an item with the current style and origin to the picture. */
-  addItem(bare: BareItem): void {
-    const item = bare as Item;
-    const pic = this.pic!;
-    const st = this.state;
-    // the arrowhead's default length is 10\PSlinewidth, the register, which a } may have set back
-    // while the drawn width stayed: then it is that length, given explicitly
-    const arrowhead =
-      st.arrowheadLength ??
-      (item.type === 'arrow' && !dimenEq(pic.penWidth, st.lineWidth)
-        ? { value: 10 * st.lineWidth.value, unit: st.lineWidth.unit }
-        : null);
-    item.style = {
-      lineWidth: { ...pic.penWidth },
-      dash: pic.dash && { ...pic.dash },
-      marks: st.marks,
-      markRadius: { ...st.markRadius },
-      arrowheadLength: arrowhead && { ...arrowhead },
-      fill: st.fill,
-      stroke: st.stroke,
-      newpath: st.newpath,
-      connect: st.connect,
-    };
-    const fo = pic.figure.origin;
-    if (pic.origin[0] !== fo[0] || pic.origin[1] !== fo[1]) item.origin = [pic.origin[0], pic.origin[1]];
-    if (pic.pendingGuides) {
-      if (item.type === 'spline' && !item.guides) item.guides = pic.pendingGuides;
-      pic.pendingGuides = null;
-    }
-    pic.figure.items.push(item);
+  /** Where the value of `\name=` starts, for a message about it. */
+  private valueStart(at: number, name: string): number {
+    let k = this.skipSpaces(at + 1 + name.length);
+    if (this.src.charCodeAt(k) === 61) k = this.skipSpaces(k + 1);
+    return k;
+  }
+
+  private negativeUnit(d: Dimen, at: Pos): void {
+    this.error(
+      `\\PSunit must be positive (it is the picture's scale), got ${d.value}${d.unit}; the unit stays ${this.state.unit.value}${this.state.unit.unit}`,
+      at,
+    );
   }
 }
 
-function dimenEq(a: Dimen, b: Dimen): boolean {
-  return a.value === b.value && a.unit === b.unit;
+function zero(): Dimen {
+  return { value: 0, unit: 'pt' };
 }

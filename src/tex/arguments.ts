@@ -1,0 +1,389 @@
+/**
+ * The reader's side of `CommandContext`: the arguments of the picture commands, read as the
+ * package's macros take them (`#1#2`: one token or a braced group). A braced argument in the
+ * source, outside any expansion, is read straight from the characters (the common case, and
+ * the fast one); anything else goes through the tokens and the expander.
+ */
+import type { Dimen, Figure, Item } from '../figure/types.js';
+import { dimenToSp, formatDimen } from '../figure/dimen.js';
+import { MAX_COORDINATE } from '../figure/validate.js';
+import type { BareItem, CommandContext, DimenArg, NumberList, Picture, Pos, ReaderState } from './reader-state.js';
+import { Scanner, lookalike } from './scanner.js';
+import { Expander, type Report } from './expander.js';
+import { MID_LINE, EOF } from './input.js';
+import { expandMacro, readArgumentRaw } from './macros.js';
+import { internal, isLayoutParameter, scanDimen, scanInt, theText } from './quantities.js';
+import {
+  CAT_OTHER,
+  CAT_SPACE,
+  END_OF_ARG,
+  PARAM_BASE,
+  catOf,
+  codeOf,
+  isCs,
+  showTokens,
+  type TokenList,
+} from './tokens.js';
+
+/** An argument read as tokens. */
+interface Arg {
+  list: TokenList;
+  start: number;
+  end: number;
+}
+
+/** @internal the argument readers and the state of the reader; parser.ts adds the main loop */
+export class ArgumentReader extends Scanner implements CommandContext, Report {
+  readonly figures: Figure[] = [];
+  state: ReaderState;
+  readonly stack: ReaderState[] = [];
+  pic: Picture | null = null;
+  readonly ex: Expander;
+
+  constructor(src: string, initial: ReaderState) {
+    super(src);
+    this.state = initial;
+    this.ex = new Expander(src, this, {
+      expandMacro: (ex, m, at) => expandMacro(ex, m, at, (t) => this.stop(t)),
+      the: theText,
+      scanInt,
+    });
+    this.ex.psDimen = (name) =>
+      name === 'PSunit'
+        ? this.state.unit
+        : name === 'PSlinewidth'
+          ? this.state.lineWidth
+          : name === 'PSmarkradius'
+            ? this.state.markRadius
+            : null;
+  }
+
+  setState(patch: Partial<ReaderState>): void {
+    this.state = { ...this.state, ...patch };
+  }
+
+  override error(message: string, at: Pos): void {
+    this.report('error', message, at);
+  }
+  override warn(message: string, at: Pos): void {
+    this.report('warning', message, at);
+  }
+
+  /** A diagnostic at the use of the outermost macro, naming where in its definition it arose. */
+  private report(severity: 'error' | 'warning', message: string, at: Pos): void {
+    if (typeof at === 'number') return this.diags.add(severity, message, at);
+    const o = at.origin;
+    const inBody = at.at >= o.bodyStart && at.at <= o.bodyEnd;
+    const p = this.diags.position(inBody ? at.at : o.defAt);
+    this.diags.add(
+      severity,
+      `${message} (in the expansion of \\${o.name}, defined at line ${p.line}, column ${p.column})`,
+      o.useAt,
+      {
+        macro: o.name,
+        line: p.line,
+        column: p.column,
+      },
+    );
+  }
+
+  /** Tokens that end a runaway argument early: the end of the picture. */
+  stop(t: number): boolean {
+    return this.pic !== null && this.ex.name(t) === 'endPSpicture';
+  }
+
+  /**
+   * An undelimited argument as tokens, or null (reported). A lone control sequence is taken
+   * when it can stand for a value (a macro, a register); a lone character only for text.
+   */
+  private argument(cmd: string, what: string, chars: boolean): Arg | null {
+    const ex = this.ex;
+    ex.skipSpaces(false);
+    const t = ex.input.next();
+    const pos = ex.pos();
+    ex.back(t);
+    const bare = t !== EOF && t !== END_OF_ARG && !(t < PARAM_BASE && !isCs(t) && (catOf(t) === 1 || catOf(t) === 2));
+    if (bare && (isCs(t) ? !this.standsForValue(t) : !chars)) {
+      this.error(`\\${cmd}: expected {${what}}`, pos);
+      return null;
+    }
+    const open = ex.input.at;
+    const a = readArgumentRaw(ex, (x) => this.stop(x));
+    if (a) return a;
+    const stopped = ex.input.next();
+    const stopPos = ex.pos();
+    ex.back(stopped);
+    if (t === EOF || t === END_OF_ARG || catOf(t) === 2) this.error(`\\${cmd}: expected {${what}}`, pos);
+    else if (what === 'TeX material' || what === 'PostScript' || stopped === EOF)
+      this.error(
+        `\\${cmd}: runaway ${what}: no } before ${stopped === EOF ? 'the end of the input' : '\\' + ex.name(stopped)}`,
+        typeof pos === 'number' ? open : pos,
+      );
+    else this.error(`\\${cmd}: missing } at the end of the ${what}`, stopPos);
+    return null;
+  }
+
+  private standsForValue(t: number): boolean {
+    const m = this.ex.meaning(t);
+    if (m) return m.kind === 'macro' || m.kind === 'register';
+    const name = this.ex.name(t);
+    return internalName(name) || this.ex.psDimen(name) !== null;
+  }
+
+  numbers(cmd: string, what = 'point list'): NumberList {
+    const inp = this.ex.input;
+    if (inp.depth === 0) {
+      const r = this.fastNumbers(this.skipWs(inp.pos));
+      if (r) {
+        inp.pos = r.next;
+        inp.state = MID_LINE;
+        return { nums: r.nums, ok: true };
+      }
+    }
+    const a = this.argument(cmd, what, false);
+    if (!a) return { nums: [], ok: false };
+    return this.items(a, cmd, what);
+  }
+
+  /**
+   * A point list of plain decimal numbers `{x y ...}` at `open`, read from the characters; null
+   * when it holds anything else (a macro, a decimal comma, a fault), which the tokens then read.
+   */
+  private fastNumbers(open: number): { nums: number[]; next: number } | null {
+    const s = this.src;
+    if (s.charCodeAt(open) !== 123) return null;
+    const nums: number[] = [];
+    let j = open + 1;
+    for (;;) {
+      j = this.skipWs(j);
+      if (j >= this.n) return null;
+      if (s.charCodeAt(j) === 125) return { nums, next: j + 1 };
+      const k = this.numberEnd(j);
+      if (k === j) return null;
+      const v = this.lastValue;
+      if (!(Math.abs(v) <= MAX_COORDINATE)) return null;
+      nums.push(v === 0 ? 0 : v);
+      j = k;
+    }
+  }
+
+  /** The items of a point list (split at spaces, as the package's `\PS@scan#1 ` does), each a number. */
+  private items(a: Arg, cmd: string, what: string): NumberList {
+    const nums: number[] = [];
+    let ok = true;
+    const t = a.list.t;
+    let k = 0;
+    while (k < t.length) {
+      while (k < t.length && isSpaceTok(t[k])) k++;
+      if (k >= t.length) break;
+      let e = k;
+      let depth = 0;
+      while (e < t.length && !(depth === 0 && isSpaceTok(t[e]))) {
+        if (!isCs(t[e]) && catOf(t[e]) === 1) depth++;
+        else if (!isCs(t[e]) && catOf(t[e]) === 2) depth--;
+        e++;
+      }
+      const v = this.item(a.list, k, e, cmd, what);
+      if (v === null) ok = false;
+      else nums.push(v);
+      k = e;
+    }
+    return { nums, ok };
+  }
+
+  /** One item of a point list: optional signs, then a decimal constant or an integer, nothing after. */
+  private item(list: TokenList, from: number, to: number, cmd: string, what: string): number | null {
+    const ex = this.ex;
+    let f = from,
+      e = to;
+    // `{1.5}` as a whole item loses its braces, as a delimited argument does
+    if (
+      e - f >= 2 &&
+      catOf(list.t[f]) === 1 &&
+      !isCs(list.t[f]) &&
+      catOf(list.t[e - 1]) === 2 &&
+      !isCs(list.t[e - 1])
+    ) {
+      f++;
+      e--;
+    }
+    const text = () => showTokens(list.t, ex.input.names, from, to);
+    ex.input.pushEnd(list.at[to - 1] ?? 0, ex.input.origin);
+    ex.input.push(list.t, list.at, ex.input.origin, f, e);
+    let negative = false;
+    let t = ex.nextExpanded();
+    const pos = ex.pos();
+    for (; ; t = ex.nextExpanded()) {
+      if (isOtherTok(t, 45)) negative = !negative;
+      else if (!isOtherTok(t, 43) && !isSpaceTok(t)) break;
+    }
+    let value: number | null = null;
+    let fault = '';
+    if (isCs(t)) {
+      const iv = internal(ex, t, pos);
+      if (iv && iv.type === 'count') value = iv.value;
+      else if (iv) fault = `\\${iv.name} is a dimension, not a number`;
+      else if (!this.known(t)) fault = `undefined control sequence \\${ex.name(t)}`;
+    } else {
+      let digits = '';
+      for (; ; t = ex.nextExpanded()) {
+        const c = t !== EOF && !isCs(t) && t < PARAM_BASE && catOf(t) === CAT_OTHER ? codeOf(t) : -1;
+        if (c >= 48 && c <= 57) digits += String.fromCharCode(c);
+        else if ((c === 46 || c === 44) && !digits.includes('.')) digits += '.';
+        else break;
+      }
+      ex.back(t);
+      if (digits !== '' && digits !== '.') value = Number(digits);
+    }
+    // after the number only spaces (TeX reads the package's unit next)
+    let rest = ex.nextExpanded();
+    while (isSpaceTok(rest)) rest = ex.nextExpanded();
+    if (rest !== END_OF_ARG) {
+      if (value !== null) value = null;
+      while (rest !== END_OF_ARG && rest !== EOF) rest = ex.input.next();
+    }
+    if (value === null) {
+      const quote = text();
+      const note = fault ? '' : lookalike(quote);
+      this.error(
+        fault
+          ? `\\${cmd}: ${fault} in the ${what}`
+          : `\\${cmd}: expected a number in the ${what}, got "${quote}"${note ? ': ' + note : ''}`,
+        pos,
+      );
+      return null;
+    }
+    if (negative) value = -value;
+    if (!(Math.abs(value) <= MAX_COORDINATE)) {
+      this.error(`\\${cmd}: ${text()} is beyond the largest coordinate 2^15 - 1 = ${MAX_COORDINATE}`, pos);
+      return null;
+    }
+    return value === 0 ? 0 : value;
+  }
+
+  /** Whether a control sequence means something to the reader or the document. */
+  protected known(t: number): boolean {
+    return this.ex.meaning(t) !== undefined;
+  }
+
+  text(cmd: string, what: string): string | null {
+    const inp = this.ex.input;
+    let text: string | null;
+    let at: Pos = inp.pos;
+    if (inp.depth === 0 && this.src.charCodeAt(this.skipWs(inp.pos)) === 123) {
+      const g = this.readGroup(inp.pos, cmd, what);
+      if (typeof g === 'number') {
+        inp.pos = g;
+        return null;
+      }
+      inp.pos = g.next;
+      inp.state = MID_LINE;
+      text = this.src.slice(g.start, g.end);
+      at = g.start;
+    } else {
+      const a = this.argument(cmd, what, true);
+      if (!a) return null;
+      text = showTokens(a.list.t, this.ex.input.names);
+      at = this.ex.pos();
+    }
+    if (text.includes('\uFFFD')) {
+      this.error(
+        `\\${cmd}: the ${what} holds U+FFFD, the mark of a character lost when the file was decoded with the wrong encoding; read the file's bytes (parse(bytes), or --encoding latin1)`,
+        at,
+      );
+      return null;
+    }
+    return text;
+  }
+
+  dimen(cmd: string, what: string): DimenArg | null {
+    const a = this.argument(cmd, what, false);
+    if (!a) return null;
+    const ex = this.ex;
+    ex.input.pushEnd(a.end, ex.input.origin);
+    ex.input.push(a.list.t, a.list.at, ex.input.origin);
+    const d = scanDimen(ex);
+    if ('error' in d) {
+      const off = typeof d.at === 'number' ? d.at : d.at.at;
+      const note = lookalike(this.src.slice(off, Math.min(a.end, off + 2)));
+      this.error(`\\${cmd}: ${d.error}${note ? ': ' + note : ''}`, d.at);
+      this.dropArg();
+      return null;
+    }
+    let rest = ex.nextExpanded();
+    while (isSpaceTok(rest)) rest = ex.nextExpanded();
+    if (rest !== END_OF_ARG && rest !== EOF) {
+      const pos = ex.pos();
+      const off = typeof pos === 'number' ? pos : pos.at;
+      this.error(`\\${cmd}: unexpected "${this.src.slice(off, Math.min(a.end, off + 20))}" after the dimension`, pos);
+      this.dropArg();
+      return null;
+    }
+    if (!this.fits(d.dimen, typeof a.start === 'number' ? a.start : 0, cmd)) return null;
+    return { dimen: d.dimen, raw: d.raw };
+  }
+
+  private dropArg(): void {
+    for (let t = this.ex.input.next(); t !== END_OF_ARG && t !== EOF; t = this.ex.input.next());
+  }
+
+  /** TeX stops at "Dimension too large" (|d| >= 16384pt); such a figure could not be written. */
+  fits(d: Dimen, at: Pos, cmd: string): boolean {
+    try {
+      dimenToSp(d, this.state.unit);
+      return true;
+    } catch {
+      this.error(
+        `\\${cmd}: ${formatDimen(d)}${d.unit === 'PSunit' ? ` (with \\PSunit=${formatDimen(this.state.unit)})` : ''} is too large for TeX (at most 16383.99998pt)`,
+        at,
+      );
+      return false;
+    }
+  }
+
+  addItem(bare: BareItem): void {
+    const item = bare as Item;
+    const pic = this.pic!;
+    const st = this.state;
+    // the arrowhead's default length is 10\PSlinewidth, the register, which a } may have set back
+    // while the drawn width stayed: then it is that length, given explicitly
+    const arrowhead =
+      st.arrowheadLength ??
+      (item.type === 'arrow' && !dimenEq(pic.penWidth, st.lineWidth)
+        ? { value: 10 * st.lineWidth.value, unit: st.lineWidth.unit }
+        : null);
+    item.style = {
+      lineWidth: { ...pic.penWidth },
+      dash: pic.dash && { ...pic.dash },
+      marks: st.marks,
+      markRadius: { ...st.markRadius },
+      arrowheadLength: arrowhead && { ...arrowhead },
+      fill: st.fill,
+      stroke: st.stroke,
+      newpath: st.newpath,
+      connect: st.connect,
+    };
+    const fo = pic.figure.origin;
+    if (pic.origin[0] !== fo[0] || pic.origin[1] !== fo[1]) item.origin = [pic.origin[0], pic.origin[1]];
+    if (pic.pendingGuides) {
+      if (item.type === 'spline' && !item.guides) item.guides = pic.pendingGuides;
+      pic.pendingGuides = null;
+    }
+    pic.figure.items.push(item);
+  }
+}
+
+function internalName(name: string): boolean {
+  return name === 'count' || name === 'dimen' || name === 'skip' || isLayoutParameter(name);
+}
+
+function isSpaceTok(t: number): boolean {
+  return t !== EOF && !isCs(t) && t < PARAM_BASE && catOf(t) === CAT_SPACE;
+}
+function isOtherTok(t: number, c: number): boolean {
+  return t !== EOF && !isCs(t) && t < PARAM_BASE && catOf(t) === CAT_OTHER && codeOf(t) === c;
+}
+
+function dimenEq(a: Dimen, b: Dimen): boolean {
+  return a.value === b.value && a.unit === b.unit;
+}

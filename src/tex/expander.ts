@@ -1,0 +1,301 @@
+/**
+ * TeX's expansion (The TeXbook, ch. 20) over the input stack: the meanings of control
+ * sequences (a document's macros, registers, `\let` copies; anything else is one of our
+ * commands or unknown), the expandable primitives (`\expandafter`, `\csname`, `\the`,
+ * `\number`, `\string`, `\noexpand`), arguments as TeX's undelimited parameters take them, and
+ * the budget that bounds an expansion.
+ */
+import type { Dimen } from '../figure/types.js';
+import type { Origin, Pos } from './reader-state.js';
+import { EOF, Input } from './input.js';
+import { Scope } from './scope.js';
+import {
+  CAT_BEGIN,
+  CAT_END,
+  CAT_OTHER,
+  CAT_SPACE,
+  END_OF_ARG,
+  LBRACE_TOKEN,
+  RBRACE_TOKEN,
+  SPACE,
+  catOf,
+  charToken,
+  codeOf,
+  isCs,
+  type TokenList,
+} from './tokens.js';
+
+/** What a control sequence means, when the document gave it a meaning. */
+export type Meaning =
+  | { kind: 'macro'; macro: Macro }
+  | { kind: 'register'; type: RegisterType; key: string; name: string }
+  /** One of our commands under another name (`\let\myline=\PSline`). */
+  | { kind: 'command'; name: string }
+  /** A character (`\let\bgroup={`). */
+  | { kind: 'char'; t: number };
+
+export type RegisterType = 'dimen' | 'count' | 'skip';
+
+/** A macro of the document: its parameter text and body, `#n` as `PARAM_BASE + n`. */
+export interface Macro {
+  name: string;
+  params: number;
+  /** The parameter text: delimiters and `#n` markers. */
+  pattern: number[];
+  body: number[];
+  bodyAt: number[];
+  /** LaTeX's default for an optional first argument (`\newcommand\x[2][default]{...}`). */
+  optional: TokenList | null;
+  /** Whether its arguments may hold `\par` (`\long\def`, `\newcommand` without `*`). */
+  long: boolean;
+  /** Set when its expansion ran out of budget: later uses expand to nothing. */
+  runaway?: boolean;
+  defAt: number;
+  bodyStart: number;
+  bodyEnd: number;
+}
+
+/** The parts of expansion that live in their own files, handed to the expander. */
+export interface ExpansionHooks {
+  expandMacro(ex: Expander, m: Macro, at: Pos): void;
+  /** `\the`: the text of the quantity that follows. */
+  the(ex: Expander, at: Pos): string;
+  scanInt(ex: Expander, at: Pos): number;
+}
+
+/** Tokens one outermost expansion may produce before it is stopped as endless. */
+export const EXPANSION_BUDGET = 1_000_000;
+/** Token lists that may be pending at once (TeX's input stack holds a few thousand). */
+export const MAX_DEPTH = 5000;
+
+/** Where diagnostics go. */
+export interface Report {
+  error(message: string, at: Pos): void;
+  warn(message: string, at: Pos): void;
+}
+
+/** @internal */
+export class Expander {
+  readonly input: Input;
+  readonly scope = new Scope();
+  /** Tokens produced by the outermost expansion under way, and by all of them. */
+  private used = 0;
+  private total = 0;
+  private readonly totalBudget: number;
+  /** Set when an expansion ran out of budget: the input after it is read from the source. */
+  exhausted = false;
+  /** Whether the document is LaTeX (`\documentclass`): the layout parameters' assumed values. */
+  latex = false;
+  /** The layout parameters whose assumed value was said. */
+  readonly assumed = new Set<string>();
+  /** The package's registers (`\PSunit`, ...), which live in the reader's state. */
+  psDimen: (name: string) => Dimen | null = () => null;
+  /** Macros and registers read since the last `takeThrough()`, for the picture's note. */
+  through: string[] = [];
+
+  constructor(
+    src: string,
+    readonly report: Report,
+    private readonly hooks: ExpansionHooks,
+  ) {
+    this.input = new Input(src);
+    this.totalBudget = 10 * EXPANSION_BUDGET + 20 * src.length;
+  }
+
+  /** The position of the token read last. */
+  pos(): Pos {
+    const inp = this.input;
+    return inp.origin ? { at: inp.at, origin: inp.origin } : inp.at;
+  }
+
+  name(t: number): string {
+    return this.input.names.name(t);
+  }
+
+  /** The document's meaning of a control sequence token, if it gave one. */
+  meaning(t: number): Meaning | undefined {
+    if (this.scope.size === 0) return undefined;
+    return this.scope.get(t) as Meaning | undefined;
+  }
+
+  define(name: string, m: Meaning | undefined, global: boolean): void {
+    this.scope.set(this.input.names.token(name), m, global);
+  }
+
+  /**
+   * Counts `n` tokens against the budget of the expansion under way; false (reported, and the
+   * pending input dropped) when it is spent.
+   */
+  charge(n: number, m: Macro, at: Pos): boolean {
+    if (this.input.depth === 0) this.used = 0;
+    this.used += n;
+    this.total += n;
+    if (this.used <= EXPANSION_BUDGET && this.total <= this.totalBudget && this.input.depth < MAX_DEPTH) return true;
+    const why =
+      this.input.depth >= MAX_DEPTH
+        ? `nests more than ${MAX_DEPTH} expansions deep`
+        : `produced more than ${this.used > EXPANSION_BUDGET ? '10^6 tokens' : `${this.totalBudget} tokens in all`}`;
+    this.report.error(
+      `\\${m.name}: the expansion ${why} (an endless recursion?); it is stopped here, and later uses of \\${m.name} are skipped`,
+      at,
+    );
+    m.runaway = true;
+    this.input.clear();
+    this.exhausted = true;
+    this.used = 0;
+    return false;
+  }
+
+  /** Notes that the reading went through a document's macro or register. */
+  noteThrough(name: string): void {
+    if (this.through.length < 64 && !this.through.includes(name)) this.through.push(name);
+  }
+
+  /**
+   * Expands `t` (just read, at `at`) once if it is expandable: a macro or an expandable
+   * primitive. Returns false, reading nothing more, when it is not.
+   */
+  expandOnce(t: number, at: Pos): boolean {
+    if (!isCs(t)) return false;
+    const m = this.meaning(t);
+    if (m) {
+      if (m.kind !== 'macro') return false;
+      this.noteThrough(m.macro.name);
+      this.hooks.expandMacro(this, m.macro, at);
+      return true;
+    }
+    switch (this.name(t)) {
+      case 'expandafter': {
+        const inp = this.input;
+        const a = inp.next();
+        const aAt = inp.at,
+          aOrigin = inp.origin;
+        const b = inp.next();
+        const bPos = this.pos();
+        const bAt = inp.at,
+          bOrigin = inp.origin;
+        if (!this.expandOnce(b, bPos)) inp.back(b, bAt, bOrigin);
+        inp.push([a], [aAt], aOrigin);
+        return true;
+      }
+      case 'csname':
+        this.csname(at);
+        return true;
+      case 'the':
+      case 'showthe':
+        this.pushChars(this.hooks.the(this, at), at);
+        return true;
+      case 'number':
+        this.pushChars(String(this.hooks.scanInt(this, at)), at);
+        return true;
+      case 'string': {
+        const s = this.input.next();
+        if (s === EOF) return true;
+        this.pushChars(isCs(s) ? '\\' + this.name(s) : String.fromCharCode(codeOf(s)), at);
+        return true;
+      }
+      case 'noexpand': {
+        // the next token is not expanded: as TeX, a macro so marked acts as \relax here
+        const s = this.input.next();
+        if (s !== EOF && !(isCs(s) && this.meaning(s)?.kind === 'macro')) this.input.back(s, this.input.at, null);
+        return true;
+      }
+    }
+    return false;
+  }
+
+  /** The next token, with everything expandable before it expanded. */
+  nextExpanded(): number {
+    for (;;) {
+      const t = this.input.next();
+      if (t === EOF || !isCs(t)) return t;
+      if (!this.expandOnce(t, this.pos())) return t;
+    }
+  }
+
+  /** Puts back the token read last (by `next` or `nextExpanded`). */
+  back(t: number): void {
+    this.input.back(t, this.input.at, this.input.origin);
+  }
+
+  /** `\csname ... \endcsname`: the control sequence of the characters between. */
+  private csname(at: Pos): void {
+    let name = '';
+    for (;;) {
+      const t = this.nextExpanded();
+      if (t === EOF || t === END_OF_ARG) {
+        this.report.error('\\csname: missing \\endcsname', at);
+        if (t === END_OF_ARG) this.back(t);
+        return;
+      }
+      if (isCs(t)) {
+        if (this.name(t) === 'endcsname') break;
+        this.report.error(`\\csname: \\${this.name(t)} cannot be part of a name; missing \\endcsname inserted`, at);
+        this.back(t);
+        break;
+      }
+      name += String.fromCharCode(codeOf(t));
+    }
+    const cs = this.input.names.token(name);
+    this.noteThrough('csname');
+    const where = typeof at === 'number' ? at : at.at;
+    this.input.push([cs], [where], typeof at === 'number' ? null : at.origin);
+  }
+
+  /** Pushes the characters of `s` as TeX's `\the` makes them (category 12, spaces 10). */
+  private pushChars(s: string, at: Pos): void {
+    const t: number[] = [];
+    const where: number[] = [];
+    const off = typeof at === 'number' ? at : at.at;
+    for (let k = 0; k < s.length; k++) {
+      const c = s.charCodeAt(k);
+      t.push(c === 32 ? SPACE : charToken(CAT_OTHER, c));
+      where.push(off);
+    }
+    this.input.push(t, where, typeof at === 'number' ? null : at.origin);
+  }
+
+  /** Skips space tokens (expanded), as TeX does before a keyword or an undelimited argument. */
+  skipSpaces(expand: boolean): void {
+    for (;;) {
+      const t = expand ? this.nextExpanded() : this.input.next();
+      if (t === SPACE || (t !== EOF && !isCs(t) && catOf(t) === CAT_SPACE)) continue;
+      this.back(t);
+      return;
+    }
+  }
+
+  /**
+   * Reads a balanced group whose `{` was just read, into `out` (without the braces). Stops at
+   * the end of the input, at `END_OF_ARG`, and at `stop` (which returns true for a token that
+   * ends the group early, as `\endPSpicture` in a picture); returns whether the `}` came.
+   */
+  readGroupTokens(out: TokenList, stop: ((t: number) => boolean) | null): boolean {
+    const inp = this.input;
+    let depth = 1;
+    for (;;) {
+      const t = inp.next();
+      if (t === EOF) return false;
+      if (t === END_OF_ARG || (stop && isCs(t) && stop(t))) {
+        this.back(t);
+        return false;
+      }
+      if (t === RBRACE_TOKEN || (!isCs(t) && t < END_OF_ARG && catOf(t) === CAT_END)) {
+        if (--depth === 0) return true;
+      } else if (t === LBRACE_TOKEN || (!isCs(t) && t < END_OF_ARG && catOf(t) === CAT_BEGIN)) depth++;
+      out.t.push(t);
+      out.at.push(inp.at);
+    }
+  }
+}
+
+/** The origin of an expansion used at `at` (its outermost use is the one in the source). */
+export function originOf(name: string, m: Macro, at: Pos): Origin {
+  return {
+    name,
+    defAt: m.defAt,
+    bodyStart: m.bodyStart,
+    bodyEnd: m.bodyEnd,
+    useAt: typeof at === 'number' ? at : at.origin.useAt,
+  };
+}
