@@ -87,3 +87,18 @@ export function parseDecimal(text: string, option: string, min: number, strict: 
   }
   return n;
 }
+
+/** The encodings `--encoding` takes. */
+export const ENCODINGS = ['utf8', 'latin1'] as const;
+
+/**
+ * The value of `--encoding` (`utf8`, `latin1`; `utf-8`, `latin-1`, `iso-8859-1` too), or an error message.
+ *
+ * @example parseEncoding('latin1') === 'latin1'
+ */
+export function parseEncoding(text: string): (typeof ENCODINGS)[number] | string {
+  const t = text.toLowerCase();
+  if (t === 'utf8' || t === 'utf-8') return 'utf8';
+  if (t === 'latin1' || t === 'latin-1' || t === 'iso-8859-1' || t === 'iso8859-1') return 'latin1';
+  return `--encoding needs utf8 or latin1, got "${text}"`;
+}

@@ -7,12 +7,12 @@
 import { existsSync, readFileSync, writeFileSync } from 'node:fs';
 import { dirname, extname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { parse } from './tex/index.js';
-import type { Diagnostic } from './tex/index.js';
+import { encodeTex, parse } from './tex/index.js';
+import type { Diagnostic, Encoding } from './tex/index.js';
 import { resolve } from './figure/resolve.js';
 import { EXPORT_FORMATS, FORMAT_EXTENSIONS, exportScene, type ExportFormat } from './export/index.js';
 import { write } from './tex/index.js';
-import { parseArgs, parseDecimal, parseInteger, type OptionSpec } from './cli-args.js';
+import { parseArgs, parseDecimal, parseEncoding, parseInteger, type OptionSpec } from './cli-args.js';
 
 const HELP = `pspictures: PSpicture TeX to PostScript, EPS, SVG, TikZ and back
 
@@ -39,6 +39,9 @@ Options:
   --precision N      decimals of the printed numbers, 0 to 20 (default 5)
   --scale S          size factor for eps, svg and tikz (default 1)
   --margin M         space around the picture box in picture units for eps, svg, tikz (default 0)
+  --encoding E       read FILE as utf8 or latin1 (default: UTF-8 if it is valid UTF-8 or as
+                     the document declares with inputenc, else Latin-1); --to tex writes
+                     in the encoding the input was read in
   -h, --help         show this help
 `;
 
@@ -49,7 +52,8 @@ Reads PSpicture TeX and prints its diagnostics to standard error as FILE:LINE:CO
 Exits with 1 when there are errors, 0 otherwise.
 
 Options:
-  -h, --help   show this help
+  --encoding E   read FILE as utf8 or latin1 (default: as for convert)
+  -h, --help     show this help
 `;
 
 const CONVERT_OPTIONS: OptionSpec[] = [
@@ -59,9 +63,13 @@ const CONVERT_OPTIONS: OptionSpec[] = [
   { name: 'precision', value: true },
   { name: 'scale', value: true },
   { name: 'margin', value: true },
+  { name: 'encoding', value: true },
   { name: 'help', short: 'h', value: false },
 ];
-const CHECK_OPTIONS: OptionSpec[] = [{ name: 'help', short: 'h', value: false }];
+const CHECK_OPTIONS: OptionSpec[] = [
+  { name: 'encoding', value: true },
+  { name: 'help', short: 'h', value: false },
+];
 
 /** Thrown to end the command with an exit status (the message has been printed). */
 class Exit extends Error {
@@ -70,7 +78,7 @@ class Exit extends Error {
   }
 }
 
-const out = (s: string) => process.stdout.write(s);
+const out = (s: string | Uint8Array) => process.stdout.write(s);
 const err = (s: string) => process.stderr.write(s);
 
 function usage(message: string, help: string): never {
@@ -93,10 +101,18 @@ function version(): string {
   return 'unknown';
 }
 
-function readInput(file: string): { name: string; text: string } {
+/** The encoding `--encoding` chooses, if given (a bad value is a usage error). */
+function encodingOption(o: Map<string, string | true>, help: string): Encoding | undefined {
+  if (!o.has('encoding')) return undefined;
+  const e = parseEncoding(o.get('encoding') as string);
+  return e === 'utf8' || e === 'latin1' ? e : usage(e, help);
+}
+
+/** The input's bytes: its encoding is the reader's to find (or `--encoding`'s to say). */
+function readInput(file: string): { name: string; text: Uint8Array } {
   try {
-    if (file === '-') return { name: '<stdin>', text: readFileSync(0, 'utf8') };
-    return { name: file, text: readFileSync(file, 'utf8') };
+    if (file === '-') return { name: '<stdin>', text: readFileSync(0) };
+    return { name: file, text: readFileSync(file) };
   } catch (e) {
     err(`pspictures: cannot read ${file}: ${(e as NodeJS.ErrnoException).code ?? (e as Error).message}\n`);
     throw new Exit(2);
@@ -118,8 +134,9 @@ function check(argv: string[]): number {
   if (a.options.has('help')) return (out(CHECK_HELP), 0);
   if (a.positionals.length !== 1)
     usage(a.positionals.length ? 'check takes one FILE' : 'check needs a FILE (or - for stdin)', CHECK_HELP);
+  const encoding = encodingOption(a.options, CHECK_HELP);
   const { name, text } = readInput(a.positionals[0]);
-  const { figures, diagnostics } = parse(text);
+  const { figures, diagnostics } = parse(text, { encoding });
   const errors = printDiagnostics(name, diagnostics);
   const warnings = diagnostics.length - errors;
   const plural = (n: number, w: string) => `${n} ${w}${n === 1 ? '' : 's'}`;
@@ -158,7 +175,7 @@ function convert(argv: string[]): number {
   }
 
   const { name, text } = readInput(a.positionals[0]);
-  const { figures, diagnostics } = parse(text);
+  const { figures, diagnostics, encoding } = parse(text, { encoding: encodingOption(o, CONVERT_HELP) });
   if (printDiagnostics(name, diagnostics) > 0) return 1;
   if (figures.length === 0) {
     err(`${name}: no \\PSpicture ... \\endPSpicture found\n`);
@@ -182,11 +199,12 @@ function convert(argv: string[]): number {
     );
     return 2;
   }
-  const results: string[] = [];
+  const results: Array<string | Uint8Array> = [];
   for (const k of chosen) {
     const figure = figures[k];
     if (format === 'tex') {
-      results.push(write(figure, { precision }));
+      // the TeX goes back into the author's file: in the encoding it was read in
+      results.push(encoding === 'utf8' ? write(figure, { precision }) : encodeTex(write(figure, { precision }), encoding));
       continue;
     }
     try {

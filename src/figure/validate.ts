@@ -137,6 +137,7 @@ function checkItem(it: Record<string, unknown>, p: string, add: Add): void {
         add(`${p}.align`, `must be one of ${ALIGNS.join(', ')}, got ${describe(it.align)}`);
       if (typeof it.text !== 'string') add(`${p}.text`, `must be a string, got ${describe(it.text)}`);
       else if (!bracesBalanced(it.text)) add(`${p}.text`, 'has unbalanced braces');
+      else if (it.text.includes(REPLACEMENT)) add(`${p}.text`, LOST_CHARACTER);
       else if (commentAtEnd(it.text)) add(`${p}.text`, COMMENT_AT_END);
       checkNumber(it.x, `${p}.x`, add);
       checkNumber(it.y, `${p}.y`, add);
@@ -150,6 +151,7 @@ function checkItem(it: Record<string, unknown>, p: string, add: Add): void {
     case 'ps':
       if (typeof it.code !== 'string') add(`${p}.code`, `must be a string, got ${describe(it.code)}`);
       else if (!bracesBalanced(it.code)) add(`${p}.code`, 'has unbalanced braces');
+      else if (it.code.includes(REPLACEMENT)) add(`${p}.code`, LOST_CHARACTER);
       else if (commentAtEnd(it.code)) add(`${p}.code`, COMMENT_AT_END);
       break;
     case 'longpath':
@@ -252,6 +254,11 @@ function checkPair(v: unknown, p: string, add: Add): void {
   checkNumber(v[0], `${p}[0]`, add);
   checkNumber(v[1], `${p}[1]`, add);
 }
+
+const REPLACEMENT = '\uFFFD';
+/** No writer writes U+FFFD: it marks a character already lost, which the TeX would carry on. */
+const LOST_CHARACTER =
+  'holds U+FFFD, the mark of a character lost when a file was decoded with the wrong encoding (read the file as Latin-1)';
 
 /**
  * Whether TeX material can be written as a macro argument: its braces balance (`\{`, `\}` and

@@ -53,12 +53,10 @@ function firstInvalidUtf8(b: Uint8Array): number {
       k++;
       continue;
     }
-    let need: number;
-    let min: number;
-    if (c >= 0xc2 && c <= 0xdf) ((need = 1), (min = 0x80));
-    else if (c >= 0xe0 && c <= 0xef) ((need = 2), (min = 0x800));
-    else if (c >= 0xf0 && c <= 0xf4) ((need = 3), (min = 0x10000));
-    else return k;
+    // the length of the sequence a lead byte starts, and the least code point it may hold
+    const need = c >= 0xc2 && c <= 0xdf ? 1 : c >= 0xe0 && c <= 0xef ? 2 : c >= 0xf0 && c <= 0xf4 ? 3 : 0;
+    if (need === 0) return k;
+    const min = need === 1 ? 0x80 : need === 2 ? 0x800 : 0x10000;
     if (k + need >= n) return k;
     let v = c & (0x3f >> need);
     for (let q = 1; q <= need; q++) {
