@@ -204,7 +204,9 @@ function convert(argv: string[]): number {
     const figure = figures[k];
     if (format === 'tex') {
       // the TeX goes back into the author's file: in the encoding it was read in
-      results.push(encoding === 'utf8' ? write(figure, { precision }) : encodeTex(write(figure, { precision }), encoding));
+      results.push(
+        encoding === 'utf8' ? write(figure, { precision }) : encodeTex(write(figure, { precision }), encoding),
+      );
       continue;
     }
     try {

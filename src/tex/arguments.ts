@@ -12,7 +12,7 @@ import { Scanner, lookalike } from './scanner.js';
 import { Expander, type Report } from './expander.js';
 import { MID_LINE, EOF } from './input.js';
 import { expandMacro, readArgumentRaw } from './macros.js';
-import { internal, isLayoutParameter, scanDimen, scanInt, theText } from './quantities.js';
+import { integerConstant, internal, isLayoutParameter, scanDimen, scanInt, theText } from './quantities.js';
 import {
   CAT_OTHER,
   CAT_SPACE,
@@ -224,6 +224,9 @@ export class ArgumentReader extends Scanner implements CommandContext, Report {
       if (iv && iv.type === 'count') value = iv.value;
       else if (iv) fault = `\\${iv.name} is a dimension, not a number`;
       else if (!this.known(t)) fault = `undefined control sequence \\${ex.name(t)}`;
+    } else if (isOtherTok(t, 34) || isOtherTok(t, 39) || isOtherTok(t, 96)) {
+      // "hex, 'octal, `c: TeX's integer constants are factors too
+      value = integerConstant(ex, t);
     } else {
       let digits = '';
       for (; ; t = ex.nextExpanded()) {
@@ -269,7 +272,7 @@ export class ArgumentReader extends Scanner implements CommandContext, Report {
   text(cmd: string, what: string): string | null {
     const inp = this.ex.input;
     let text: string | null;
-    let at: Pos = inp.pos;
+    let at: Pos;
     if (inp.depth === 0 && this.src.charCodeAt(this.skipWs(inp.pos)) === 123) {
       const g = this.readGroup(inp.pos, cmd, what);
       if (typeof g === 'number') {

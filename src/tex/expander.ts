@@ -50,6 +50,8 @@ export interface Macro {
   long: boolean;
   /** Set when its expansion ran out of budget: later uses expand to nothing. */
   runaway?: boolean;
+  /** One of plain TeX's and LaTeX's own (`\\space`), not the document's. */
+  builtin?: boolean;
   defAt: number;
   bodyStart: number;
   bodyEnd: number;
@@ -100,6 +102,30 @@ export class Expander {
   ) {
     this.input = new Input(src);
     this.totalBudget = 10 * EXPANSION_BUDGET + 20 * src.length;
+    // the few macros of plain TeX and LaTeX that documents' own macros build on
+    const names = this.input.names;
+    const builtin = (name: string, body: number[]): void =>
+      this.scope.set(names.token(name), {
+        kind: 'macro',
+        macro: {
+          name,
+          params: 0,
+          pattern: [],
+          body,
+          bodyAt: body.map(() => 0),
+          optional: null,
+          long: false,
+          defAt: 0,
+          bodyStart: -1,
+          bodyEnd: -1,
+          builtin: true,
+        },
+      });
+    builtin('space', [SPACE]);
+    builtin('empty', []);
+    builtin('@empty', []);
+    this.scope.set(names.token('bgroup'), { kind: 'char', t: LBRACE_TOKEN });
+    this.scope.set(names.token('egroup'), { kind: 'char', t: RBRACE_TOKEN });
   }
 
   /** The position of the token read last. */
@@ -114,7 +140,6 @@ export class Expander {
 
   /** The document's meaning of a control sequence token, if it gave one. */
   meaning(t: number): Meaning | undefined {
-    if (this.scope.size === 0) return undefined;
     return this.scope.get(t) as Meaning | undefined;
   }
 
@@ -127,7 +152,8 @@ export class Expander {
    * pending input dropped) when it is spent.
    */
   charge(n: number, m: Macro, at: Pos): boolean {
-    if (this.input.depth === 0) this.used = 0;
+    // a use read from the source begins an outermost expansion (a tail call leaves no list pending)
+    if (typeof at === 'number') this.used = 0;
     this.used += n;
     this.total += n;
     if (this.used <= EXPANSION_BUDGET && this.total <= this.totalBudget && this.input.depth < MAX_DEPTH) return true;
@@ -160,7 +186,7 @@ export class Expander {
     const m = this.meaning(t);
     if (m) {
       if (m.kind !== 'macro') return false;
-      this.noteThrough(m.macro.name);
+      if (!m.macro.builtin) this.noteThrough(m.macro.name);
       this.hooks.expandMacro(this, m.macro, at);
       return true;
     }

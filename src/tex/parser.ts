@@ -9,6 +9,7 @@
 import { FIGURE_VERSION } from '../figure/types.js';
 import type { Dimen, Figure } from '../figure/types.js';
 import type { Diagnostic } from './diagnostics.js';
+import { formatDimen } from '../figure/dimen.js';
 import { isLetter, isSpace, lookalike } from './scanner.js';
 import { strokeCode } from './idioms.js';
 import { define, letCommand, newcommand, newenvironment, type DefinitionContext } from './definitions.js';
@@ -273,7 +274,8 @@ export class Reader extends ArgumentReader implements DefinitionContext {
     const long = this.long;
     this.global = this.long = false;
     if (m) {
-      ex.noteThrough(m.kind === 'macro' ? m.macro.name : name);
+      if (m.kind === 'macro' ? !m.macro.builtin : m.kind === 'register')
+        ex.noteThrough(m.kind === 'macro' ? m.macro.name : name);
       if (m.kind === 'macro') return void ex.expandOnce(t, at);
       if (m.kind === 'register') return assign(ex, { type: m.type, key: 'reg:' + m.key, name: m.name }, global, at);
       if (m.kind === 'char') {
@@ -514,8 +516,17 @@ export class Reader extends ArgumentReader implements DefinitionContext {
       const u = this.state.unit;
       d = { value: d.value * u.value, unit: u.unit };
     }
-    if (name === 'PSunit' && !(d.value > 0)) {
-      this.negativeUnit(d, at);
+    if (name === 'PSunit' && d.value < 0 && !this.pic) {
+      // checked with tex, dvips and Ghostscript: `-u 72 mul 72.27 div dup scale` turns the
+      // drawing about the reference point, and the box (a rule of negative width) is empty
+      const abs: Dimen = { value: -d.value, unit: d.unit };
+      this.warn(
+        `\\PSunit=${formatDimen(d)} is negative: TeX turns the pictures by 180 degrees about their lower-left corner (a scale by ${formatDimen(d)}), outside their boxes, which it makes empty; they are read here with \\PSunit=${formatDimen(abs)}`,
+        at,
+      );
+      this.state = { ...this.state, unit: abs };
+    } else if (name === 'PSunit' && !(d.value > 0)) {
+      this.zeroUnit(d, at);
     } else if (name === 'PSunit') {
       // \PSpicture copies \PSunit and scales its PostScript by it: a change inside the
       // picture would not move anything drawn, and the manual resets it outside only
@@ -545,7 +556,7 @@ export class Reader extends ArgumentReader implements DefinitionContext {
     return k;
   }
 
-  private negativeUnit(d: Dimen, at: Pos): void {
+  private zeroUnit(d: Dimen, at: Pos): void {
     this.error(
       `\\PSunit must be positive (it is the picture's scale), got ${d.value}${d.unit}; the unit stays ${this.state.unit.value}${this.state.unit.unit}`,
       at,

@@ -137,7 +137,7 @@ function signs(ex: Expander): { negative: boolean; t: number } {
  * An integer constant after its first token `t`: decimal digits, `"hex`, `'octal`, `` `c ``;
  * one optional space after it is read. Null when `t` begins none.
  */
-function integerConstant(ex: Expander, t: number): number | null {
+export function integerConstant(ex: Expander, t: number): number | null {
   let radix = 10;
   if (isOther(t, 96)) {
     const c = ex.input.next();
