@@ -9,28 +9,23 @@ import { dimenToSp, formatDimen } from '../figure/dimen.js';
 import { MAX_COORDINATE } from '../figure/validate.js';
 import type { BareItem, CommandContext, DimenArg, NumberList, Picture, Pos, ReaderState } from './reader-state.js';
 import { Scanner, lookalike } from './scanner.js';
-import { Expander, type Report } from './expander.js';
+import { Expander, type Argument, type Report } from './expander.js';
 import { MID_LINE, EOF } from './input.js';
-import { expandMacro, readArgumentRaw } from './macros.js';
-import { integerConstant, internal, isLayoutParameter, scanDimen, scanInt, theText } from './quantities.js';
+import { expandMacro } from './macro-expansion.js';
 import {
-  CAT_OTHER,
-  CAT_SPACE,
-  END_OF_ARG,
-  PARAM_BASE,
-  catOf,
-  codeOf,
-  isCs,
-  showTokens,
-  type TokenList,
-} from './tokens.js';
-
-/** An argument read as tokens. */
-interface Arg {
-  list: TokenList;
-  start: number;
-  end: number;
-}
+  decimal,
+  integerConstant,
+  internal,
+  isLayoutParameter,
+  lastDecimal,
+  literalDimen,
+  literalNumber,
+  literalEnd,
+  scanDimen,
+  scanInt,
+  theText,
+} from './quantities.js';
+import { CAT_BEGIN, CAT_END, END_OF_ARG, catOf, isCat, isCs, isOther, isSpaceToken, showTokens } from './tokens.js';
 
 /** @internal the argument readers and the state of the reader; parser.ts adds the main loop */
 export class ArgumentReader extends Scanner implements CommandContext, Report {
@@ -44,7 +39,7 @@ export class ArgumentReader extends Scanner implements CommandContext, Report {
     super(src);
     this.state = initial;
     this.ex = new Expander(src, this, {
-      expandMacro: (ex, m, at) => expandMacro(ex, m, at, (t) => this.stop(t)),
+      expandMacro: (ex, m, at) => expandMacro(ex, m, at, this.stop),
       the: theText,
       scanInt,
     });
@@ -56,6 +51,7 @@ export class ArgumentReader extends Scanner implements CommandContext, Report {
           : name === 'PSmarkradius'
             ? this.state.markRadius
             : null;
+    this.endToken = this.ex.input.names.token('endPSpicture');
   }
 
   setState(patch: Partial<ReaderState>): void {
@@ -87,37 +83,41 @@ export class ArgumentReader extends Scanner implements CommandContext, Report {
     );
   }
 
+  /** The token `\endPSpicture`. */
+  private readonly endToken: number;
+
   /** Tokens that end a runaway argument early: the end of the picture. */
-  stop(t: number): boolean {
-    return this.pic !== null && this.ex.name(t) === 'endPSpicture';
-  }
+  readonly stop = (t: number): boolean => t === this.endToken && this.pic !== null;
 
   /**
    * An undelimited argument as tokens, or null (reported). A lone control sequence is taken
    * when it can stand for a value (a macro, a register); a lone character only for text.
    */
-  private argument(cmd: string, what: string, chars: boolean): Arg | null {
+  private argument(cmd: string, what: string, chars: boolean): Argument | null {
     const ex = this.ex;
+    const inp = ex.input;
     ex.skipSpaces(false);
-    const t = ex.input.next();
-    const pos = ex.pos();
-    ex.back(t);
-    const bare = t !== EOF && t !== END_OF_ARG && !(t < PARAM_BASE && !isCs(t) && (catOf(t) === 1 || catOf(t) === 2));
+    const t = inp.next();
+    // where the argument starts (made a position only for a message)
+    const open = inp.at;
+    const origin = inp.origin;
+    const bare = t !== EOF && t !== END_OF_ARG && !isCat(t, CAT_BEGIN) && !isCat(t, CAT_END);
     if (bare && (isCs(t) ? !this.standsForValue(t) : !chars)) {
-      this.error(`\\${cmd}: expected {${what}}`, pos);
+      ex.back(t);
+      this.error(`\\${cmd}: expected {${what}}`, ex.posAt(open, origin));
       return null;
     }
-    const open = ex.input.at;
-    const a = readArgumentRaw(ex, (x) => this.stop(x));
+    const a = ex.readArgumentFrom(t, this.stop);
     if (a) return a;
-    const stopped = ex.input.next();
+    const stopped = inp.next();
     const stopPos = ex.pos();
     ex.back(stopped);
-    if (t === EOF || t === END_OF_ARG || catOf(t) === 2) this.error(`\\${cmd}: expected {${what}}`, pos);
+    if (t === EOF || t === END_OF_ARG || catOf(t) === 2)
+      this.error(`\\${cmd}: expected {${what}}`, ex.posAt(open, origin));
     else if (what === 'TeX material' || what === 'PostScript' || stopped === EOF)
       this.error(
         `\\${cmd}: runaway ${what}: no } before ${stopped === EOF ? 'the end of the input' : '\\' + ex.name(stopped)}`,
-        typeof pos === 'number' ? open : pos,
+        ex.posAt(open, origin),
       );
     else this.error(`\\${cmd}: missing } at the end of the ${what}`, stopPos);
     return null;
@@ -168,22 +168,23 @@ export class ArgumentReader extends Scanner implements CommandContext, Report {
   }
 
   /** The items of a point list (split at spaces, as the package's `\PS@scan#1 ` does), each a number. */
-  private items(a: Arg, cmd: string, what: string): NumberList {
+  private items(a: Argument, cmd: string, what: string): NumberList {
     const nums: number[] = [];
     let ok = true;
-    const t = a.list.t;
-    let k = 0;
-    while (k < t.length) {
-      while (k < t.length && isSpaceTok(t[k])) k++;
-      if (k >= t.length) break;
+    const t = a.t;
+    let k = a.from;
+    while (k < a.to) {
+      while (k < a.to && isSpaceToken(t[k])) k++;
+      if (k >= a.to) break;
       let e = k;
       let depth = 0;
-      while (e < t.length && !(depth === 0 && isSpaceTok(t[e]))) {
-        if (!isCs(t[e]) && catOf(t[e]) === 1) depth++;
-        else if (!isCs(t[e]) && catOf(t[e]) === 2) depth--;
+      while (e < a.to && !(depth === 0 && isSpaceToken(t[e]))) {
+        if (isCat(t[e], CAT_BEGIN)) depth++;
+        else if (isCat(t[e], CAT_END)) depth--;
         e++;
       }
-      const v = this.item(a.list, k, e, cmd, what);
+      // an item of characters only expands to itself: its number is read from the tokens as they are
+      const v = literalNumber(t, k, e) ?? this.item(a, k, e, cmd, what);
       if (v === null) ok = false;
       else nums.push(v);
       k = e;
@@ -191,31 +192,29 @@ export class ArgumentReader extends Scanner implements CommandContext, Report {
     return { nums, ok };
   }
 
-  /** One item of a point list: optional signs, then a decimal constant or an integer, nothing after. */
-  private item(list: TokenList, from: number, to: number, cmd: string, what: string): number | null {
+  /**
+   * One item of a point list, `a.t[from..to)`: optional signs, then a decimal constant or an
+   * integer, nothing after.
+   */
+  private item(a: Argument, from: number, to: number, cmd: string, what: string): number | null {
     const ex = this.ex;
+    const inp = ex.input;
+    const list = a.t;
     let f = from,
       e = to;
     // `{1.5}` as a whole item loses its braces, as a delimited argument does
-    if (
-      e - f >= 2 &&
-      catOf(list.t[f]) === 1 &&
-      !isCs(list.t[f]) &&
-      catOf(list.t[e - 1]) === 2 &&
-      !isCs(list.t[e - 1])
-    ) {
+    if (e - f >= 2 && isCat(list[f], CAT_BEGIN) && isCat(list[e - 1], CAT_END)) {
       f++;
       e--;
     }
-    const text = () => showTokens(list.t, ex.input.names, from, to);
-    ex.input.pushEnd(list.at[to - 1] ?? 0, ex.input.origin);
-    ex.input.push(list.t, list.at, ex.input.origin, f, e);
+    inp.pushEnd(a.at[to - 1], inp.origin);
+    inp.push(list, a.at, inp.origin, f, e);
     let negative = false;
     let t = ex.nextExpanded();
     const pos = ex.pos();
     for (; ; t = ex.nextExpanded()) {
-      if (isOtherTok(t, 45)) negative = !negative;
-      else if (!isOtherTok(t, 43) && !isSpaceTok(t)) break;
+      if (isOther(t, 45)) negative = !negative;
+      else if (!isOther(t, 43) && !isSpaceToken(t)) break;
     }
     let value: number | null = null;
     let fault = '';
@@ -224,29 +223,19 @@ export class ArgumentReader extends Scanner implements CommandContext, Report {
       if (iv && iv.type === 'count') value = iv.value;
       else if (iv) fault = `\\${iv.name} is a dimension, not a number`;
       else if (!this.known(t)) fault = `undefined control sequence \\${ex.name(t)}`;
-    } else if (isOtherTok(t, 34) || isOtherTok(t, 39) || isOtherTok(t, 96)) {
+    } else if (isOther(t, 34) || isOther(t, 39) || isOther(t, 96)) {
       // "hex, 'octal, `c: TeX's integer constants are factors too
       value = integerConstant(ex, t);
-    } else {
-      let digits = '';
-      for (; ; t = ex.nextExpanded()) {
-        const c = t !== EOF && !isCs(t) && t < PARAM_BASE && catOf(t) === CAT_OTHER ? codeOf(t) : -1;
-        if (c >= 48 && c <= 57) digits += String.fromCharCode(c);
-        else if ((c === 46 || c === 44) && !digits.includes('.')) digits += '.';
-        else break;
-      }
-      ex.back(t);
-      if (digits !== '' && digits !== '.') value = Number(digits);
-    }
+    } else if (decimal(ex, t)) value = lastDecimal.value;
     // after the number only spaces (TeX reads the package's unit next)
     let rest = ex.nextExpanded();
-    while (isSpaceTok(rest)) rest = ex.nextExpanded();
+    while (isSpaceToken(rest)) rest = ex.nextExpanded();
     if (rest !== END_OF_ARG) {
       if (value !== null) value = null;
-      while (rest !== END_OF_ARG && rest !== EOF) rest = ex.input.next();
+      while (rest !== END_OF_ARG && rest !== EOF) rest = inp.next();
     }
     if (value === null) {
-      const quote = text();
+      const quote = showTokens(list, inp.names, from, to);
       const note = fault ? '' : lookalike(quote);
       this.error(
         fault
@@ -258,7 +247,10 @@ export class ArgumentReader extends Scanner implements CommandContext, Report {
     }
     if (negative) value = -value;
     if (!(Math.abs(value) <= MAX_COORDINATE)) {
-      this.error(`\\${cmd}: ${text()} is beyond the largest coordinate 2^15 - 1 = ${MAX_COORDINATE}`, pos);
+      this.error(
+        `\\${cmd}: ${showTokens(list, inp.names, from, to)} is beyond the largest coordinate 2^15 - 1 = ${MAX_COORDINATE}`,
+        pos,
+      );
       return null;
     }
     return value === 0 ? 0 : value;
@@ -286,7 +278,7 @@ export class ArgumentReader extends Scanner implements CommandContext, Report {
     } else {
       const a = this.argument(cmd, what, true);
       if (!a) return null;
-      text = showTokens(a.list.t, this.ex.input.names);
+      text = showTokens(a.t, this.ex.input.names, a.from, a.to);
       at = this.ex.pos();
     }
     if (text.includes('\uFFFD')) {
@@ -300,11 +292,21 @@ export class ArgumentReader extends Scanner implements CommandContext, Report {
   }
 
   dimen(cmd: string, what: string): DimenArg | null {
+    const inp = this.ex.input;
+    if (inp.depth === 0) {
+      const open = this.skipWs(inp.pos);
+      const d = literalDimen(this.ex, this.src, open);
+      if (d) {
+        inp.pos = literalEnd;
+        inp.state = MID_LINE;
+        return this.fits(d.dimen, d.sp, open + 1, cmd) ? { dimen: d.dimen, raw: d.raw } : null;
+      }
+    }
     const a = this.argument(cmd, what, false);
     if (!a) return null;
     const ex = this.ex;
     ex.input.pushEnd(a.end, ex.input.origin);
-    ex.input.push(a.list.t, a.list.at, ex.input.origin);
+    ex.input.push(a.t, a.at, ex.input.origin, a.from, a.to);
     const d = scanDimen(ex);
     if ('error' in d) {
       const off = typeof d.at === 'number' ? d.at : d.at.at;
@@ -314,7 +316,7 @@ export class ArgumentReader extends Scanner implements CommandContext, Report {
       return null;
     }
     let rest = ex.nextExpanded();
-    while (isSpaceTok(rest)) rest = ex.nextExpanded();
+    while (isSpaceToken(rest)) rest = ex.nextExpanded();
     if (rest !== END_OF_ARG && rest !== EOF) {
       const pos = ex.pos();
       const off = typeof pos === 'number' ? pos : pos.at;
@@ -322,7 +324,7 @@ export class ArgumentReader extends Scanner implements CommandContext, Report {
       this.dropArg();
       return null;
     }
-    if (!this.fits(d.dimen, typeof a.start === 'number' ? a.start : 0, cmd)) return null;
+    if (!this.fits(d.dimen, d.sp, a.start, cmd)) return null;
     return { dimen: d.dimen, raw: d.raw };
   }
 
@@ -330,8 +332,12 @@ export class ArgumentReader extends Scanner implements CommandContext, Report {
     for (let t = this.ex.input.next(); t !== END_OF_ARG && t !== EOF; t = this.ex.input.next());
   }
 
-  /** TeX stops at "Dimension too large" (|d| >= 16384pt); such a figure could not be written. */
-  fits(d: Dimen, at: Pos, cmd: string): boolean {
+  /**
+   * TeX stops at "Dimension too large" (|d| >= 16384pt); such a figure could not be written.
+   * `sp` is the value as TeX computed it; near the limit the figure's own dimension decides.
+   */
+  fits(d: Dimen, sp: number, at: Pos, cmd: string): boolean {
+    if (Math.abs(sp) < 2 ** 30 - 2 ** 22) return true;
     try {
       dimenToSp(d, this.state.unit);
       return true;
@@ -378,13 +384,6 @@ export class ArgumentReader extends Scanner implements CommandContext, Report {
 
 function internalName(name: string): boolean {
   return name === 'count' || name === 'dimen' || name === 'skip' || isLayoutParameter(name);
-}
-
-function isSpaceTok(t: number): boolean {
-  return t !== EOF && !isCs(t) && t < PARAM_BASE && catOf(t) === CAT_SPACE;
-}
-function isOtherTok(t: number, c: number): boolean {
-  return t !== EOF && !isCs(t) && t < PARAM_BASE && catOf(t) === CAT_OTHER && codeOf(t) === c;
 }
 
 function dimenEq(a: Dimen, b: Dimen): boolean {

@@ -6,7 +6,7 @@
  */
 import { readNewpathBody, readStrokeBody } from './idioms.js';
 import type { Expander, Meaning } from './expander.js';
-import { readArgumentRaw, readDef, readNewcommand } from './macros.js';
+import { readDef, readNewcommand } from './macro-definition.js';
 import type { Pos, ReaderState } from './reader-state.js';
 import { EOF } from './input.js';
 import { CAT_OTHER, CAT_SPACE, catOf, charToken, isCs, showTokens } from './tokens.js';
@@ -19,7 +19,7 @@ export interface DefinitionContext {
   /** Whether a picture is being read (definitions there are kept, but said). */
   readonly inPicture: boolean;
   /** Tokens at which a runaway definition stops (`\endPSpicture` in a picture). */
-  stop(t: number): boolean;
+  readonly stop: (t: number) => boolean;
 }
 
 const EQUALS = charToken(CAT_OTHER, 61);
@@ -32,7 +32,7 @@ export function define(r: DefinitionContext, kind: string, at: Pos, global: bool
   const name = isCs(t) ? ex.name(t) : '';
   ex.back(t);
   if (IDIOMS.has(name)) return defineIdiom(r, kind, name, at);
-  const m = readDef(ex, kind, at, long, (x) => r.stop(x));
+  const m = readDef(ex, kind, at, long, r.stop);
   if (!m) return;
   ex.define(m.name, { kind: 'macro', macro: m }, global || kind === 'gdef' || kind === 'xdef');
 }
@@ -40,7 +40,7 @@ export function define(r: DefinitionContext, kind: string, at: Pos, global: bool
 /** `\def\stroke{...}` or `\def\newpath{...}`: one of the manual's idioms, or a warning. */
 function defineIdiom(r: DefinitionContext, kind: string, name: string, at: Pos): void {
   const ex = r.ex;
-  const m = readDef(ex, kind, at, true, (x) => r.stop(x));
+  const m = readDef(ex, kind, at, true, r.stop);
   if (!m) return;
   const body = showTokens(m.body, ex.input.names);
   if (m.params > 0) {
@@ -89,7 +89,7 @@ export function letCommand(r: DefinitionContext, at: Pos, global: boolean): void
     return;
   }
   let m: Meaning | undefined;
-  if (isCs(t)) m = ex.meaning(t) ?? { kind: 'command', name: ex.name(t) };
+  if (isCs(t)) m = ex.meaning(t) ?? { kind: 'command', t };
   else m = { kind: 'char', t };
   ex.define(name, m, global);
 }
@@ -97,9 +97,9 @@ export function letCommand(r: DefinitionContext, at: Pos, global: boolean): void
 /** `\newcommand` and its kin (`\renewcommand`, `\providecommand`, `\DeclareRobustCommand`). */
 export function newcommand(r: DefinitionContext, kind: string, at: Pos): void {
   const ex = r.ex;
-  const m = readNewcommand(ex, kind, at, (x) => r.stop(x));
+  const m = readNewcommand(ex, kind, at, r.stop);
   if (!m) return;
-  const defined = ex.scope.has(ex.input.names.token(m.name));
+  const defined = ex.meaning(ex.input.names.token(m.name)) !== undefined;
   if (kind === 'providecommand' && defined) return;
   if (kind === 'newcommand' && defined) {
     ex.report.error(
@@ -114,22 +114,23 @@ export function newcommand(r: DefinitionContext, kind: string, at: Pos): void {
 /** `\newenvironment{name}[n][default]{begin}{end}`: the macros `\name` and `\endname`. */
 export function newenvironment(r: DefinitionContext, kind: string, at: Pos): void {
   const ex = r.ex;
-  const g = readArgumentRaw(ex, null);
+  const inp = ex.input;
+  const g = ex.readArgument(null);
   if (!g) {
     ex.report.error(`\\${kind}: expected {environment name}`, at);
     return;
   }
-  const name = showTokens(g.list.t, ex.input.names).trim();
+  const name = showTokens(g.t, inp.names, g.from, g.to).trim();
   // the rest reads as \newcommand{\name}[n][default]{begin}, then {end}
-  const cs = ex.input.names.token(name);
-  ex.input.push([cs], [g.start], ex.input.origin);
-  const begin = readNewcommand(ex, kind, at, (x) => r.stop(x));
-  const end = readArgumentRaw(ex, (x) => r.stop(x));
+  inp.pushOne(inp.names.token(name), g.start, inp.origin);
+  const begin = readNewcommand(ex, kind, at, r.stop);
+  const end = ex.readArgument(r.stop);
   if (!begin || !end) {
     ex.report.error(`\\${kind}{${name}}: expected {begin code}{end code}`, at);
     return;
   }
   ex.define(name, { kind: 'macro', macro: begin }, false);
+  const body = ex.copyList(end);
   ex.define(
     'end' + name,
     {
@@ -140,8 +141,8 @@ export function newenvironment(r: DefinitionContext, kind: string, at: Pos): voi
         params: 0,
         pattern: [],
         optional: null,
-        body: end.list.t,
-        bodyAt: end.list.at,
+        body: body.t,
+        bodyAt: body.at,
         bodyStart: end.start,
         bodyEnd: end.end,
       },

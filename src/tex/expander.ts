@@ -14,6 +14,7 @@ import {
   CAT_END,
   CAT_OTHER,
   CAT_SPACE,
+  CS_BASE,
   END_OF_ARG,
   LBRACE_TOKEN,
   RBRACE_TOKEN,
@@ -30,7 +31,7 @@ export type Meaning =
   | { kind: 'macro'; macro: Macro }
   | { kind: 'register'; type: RegisterType; key: string; name: string }
   /** One of our commands under another name (`\let\myline=\PSline`). */
-  | { kind: 'command'; name: string }
+  | { kind: 'command'; t: number }
   /** A character (`\let\bgroup={`). */
   | { kind: 'char'; t: number };
 
@@ -80,6 +81,8 @@ export interface Report {
 export class Expander {
   readonly input: Input;
   readonly scope = new Scope();
+  /** The recorder of tokens that may be given back (see `Taken`). */
+  readonly taken: Taken;
   /** Tokens produced by the outermost expansion under way, and by all of them. */
   private used = 0;
   private total = 0;
@@ -101,11 +104,12 @@ export class Expander {
     private readonly hooks: ExpansionHooks,
   ) {
     this.input = new Input(src);
+    this.taken = new Taken(this.input);
     this.totalBudget = 10 * EXPANSION_BUDGET + 20 * src.length;
     // the few macros of plain TeX and LaTeX that documents' own macros build on
     const names = this.input.names;
     const builtin = (name: string, body: number[]): void =>
-      this.scope.set(names.token(name), {
+      this.scope.setMeaning(names.token(name) - CS_BASE, {
         kind: 'macro',
         macro: {
           name,
@@ -124,8 +128,8 @@ export class Expander {
     builtin('space', [SPACE]);
     builtin('empty', []);
     builtin('@empty', []);
-    this.scope.set(names.token('bgroup'), { kind: 'char', t: LBRACE_TOKEN });
-    this.scope.set(names.token('egroup'), { kind: 'char', t: RBRACE_TOKEN });
+    this.scope.setMeaning(names.token('bgroup') - CS_BASE, { kind: 'char', t: LBRACE_TOKEN });
+    this.scope.setMeaning(names.token('egroup') - CS_BASE, { kind: 'char', t: RBRACE_TOKEN });
   }
 
   /** The position of the token read last. */
@@ -134,17 +138,22 @@ export class Expander {
     return inp.origin ? { at: inp.at, origin: inp.origin } : inp.at;
   }
 
+  /** The position of offset `at` in the expansion `origin` (null: the source). */
+  posAt(at: number, origin: Origin | null): Pos {
+    return origin ? { at, origin } : at;
+  }
+
   name(t: number): string {
     return this.input.names.name(t);
   }
 
   /** The document's meaning of a control sequence token, if it gave one. */
   meaning(t: number): Meaning | undefined {
-    return this.scope.get(t) as Meaning | undefined;
+    return this.scope.meaning(t - CS_BASE) as Meaning | undefined;
   }
 
   define(name: string, m: Meaning | undefined, global: boolean): void {
-    this.scope.set(this.input.names.token(name), m, global);
+    this.scope.setMeaning(this.input.names.token(name) - CS_BASE, m, global);
   }
 
   /**
@@ -186,8 +195,7 @@ export class Expander {
     const m = this.meaning(t);
     if (m) {
       if (m.kind !== 'macro') return false;
-      if (!m.macro.builtin) this.noteThrough(m.macro.name);
-      this.hooks.expandMacro(this, m.macro, at);
+      this.expandMacro(m.macro, at);
       return true;
     }
     switch (this.name(t)) {
@@ -201,7 +209,7 @@ export class Expander {
         const bAt = inp.at,
           bOrigin = inp.origin;
         if (!this.expandOnce(b, bPos)) inp.back(b, bAt, bOrigin);
-        inp.push([a], [aAt], aOrigin);
+        inp.pushOne(a, aAt, aOrigin);
         return true;
       }
       case 'csname':
@@ -228,6 +236,12 @@ export class Expander {
       }
     }
     return false;
+  }
+
+  /** Expands a use of the macro `m` at `at`. */
+  expandMacro(m: Macro, at: Pos): void {
+    if (!m.builtin) this.noteThrough(m.name);
+    this.hooks.expandMacro(this, m, at);
   }
 
   /** The next token, with everything expandable before it expanded. */
@@ -264,21 +278,19 @@ export class Expander {
     }
     const cs = this.input.names.token(name);
     this.noteThrough('csname');
-    const where = typeof at === 'number' ? at : at.at;
-    this.input.push([cs], [where], typeof at === 'number' ? null : at.origin);
+    this.input.pushOne(cs, typeof at === 'number' ? at : at.at, typeof at === 'number' ? null : at.origin);
   }
 
   /** Pushes the characters of `s` as TeX's `\the` makes them (category 12, spaces 10). */
   private pushChars(s: string, at: Pos): void {
-    const t: number[] = [];
-    const where: number[] = [];
+    const inp = this.input;
     const off = typeof at === 'number' ? at : at.at;
+    const from = inp.arenaTop;
     for (let k = 0; k < s.length; k++) {
       const c = s.charCodeAt(k);
-      t.push(c === 32 ? SPACE : charToken(CAT_OTHER, c));
-      where.push(off);
+      inp.append(c === 32 ? SPACE : charToken(CAT_OTHER, c), off);
     }
-    this.input.push(t, where, typeof at === 'number' ? null : at.origin);
+    inp.pushArena(from, inp.arenaTop, typeof at === 'number' ? null : at.origin);
   }
 
   /** Skips space tokens (expanded), as TeX does before a keyword or an undelimited argument. */
@@ -292,11 +304,12 @@ export class Expander {
   }
 
   /**
-   * Reads a balanced group whose `{` was just read, into `out` (without the braces). Stops at
-   * the end of the input, at `END_OF_ARG`, and at `stop` (which returns true for a token that
-   * ends the group early, as `\endPSpicture` in a picture); returns whether the `}` came.
+   * Reads a balanced group whose `{` was just read, appending it (without the braces) to the
+   * arena. Stops at the end of the input, at `END_OF_ARG`, and at `stop` (which returns true for
+   * a token that ends the group early, as `\endPSpicture` in a picture); returns whether the `}`
+   * came.
    */
-  readGroupTokens(out: TokenList, stop: ((t: number) => boolean) | null): boolean {
+  readGroupTokens(stop: ((t: number) => boolean) | null): boolean {
     const inp = this.input;
     let depth = 1;
     for (;;) {
@@ -306,22 +319,118 @@ export class Expander {
         this.back(t);
         return false;
       }
-      if (t === RBRACE_TOKEN || (!isCs(t) && t < END_OF_ARG && catOf(t) === CAT_END)) {
-        if (--depth === 0) return true;
-      } else if (t === LBRACE_TOKEN || (!isCs(t) && t < END_OF_ARG && catOf(t) === CAT_BEGIN)) depth++;
-      out.t.push(t);
-      out.at.push(inp.at);
+      if (t < CS_BASE) {
+        const cat = catOf(t);
+        if (cat === CAT_END) {
+          if (--depth === 0) return true;
+        } else if (cat === CAT_BEGIN) depth++;
+      }
+      inp.append(t, inp.at);
     }
+  }
+
+  /**
+   * An undelimited argument, not expanded: one token or a braced group (without its braces),
+   * as `t[from..to)` with offsets `at`: where it lies when the group is whole in the list being
+   * read, else appended to the arena; `start` and `end` are its offsets in the source. Null at
+   * the end of the input, of an argument, before a `}`, or at a runaway group.
+   */
+  readArgument(stop: ((t: number) => boolean) | null): Argument | null {
+    this.skipSpaces(false);
+    return this.readArgumentFrom(this.input.next(), stop);
+  }
+
+  /** `readArgument` when its first token, `t`, has been read (the spaces before it skipped). */
+  readArgumentFrom(t: number, stop: ((t: number) => boolean) | null): Argument | null {
+    const inp = this.input;
+    if (t === EOF || t === END_OF_ARG || (t < CS_BASE && catOf(t) === CAT_END)) {
+      this.back(t);
+      return null;
+    }
+    const start = inp.at;
+    const from = inp.arenaTop;
+    if (t < CS_BASE && catOf(t) === CAT_BEGIN) {
+      if (inp.skipGroupInList(stop)) {
+        return { t: inp.groupT, at: inp.groupAt, from: inp.groupFrom, to: inp.groupTo, start: start + 1, end: inp.at };
+      }
+      if (!this.readGroupTokens(stop)) return null;
+      return { t: inp.arenaT, at: inp.arenaAt, from, to: inp.arenaTop, start: start + 1, end: inp.at };
+    }
+    inp.append(t, start);
+    return { t: inp.arenaT, at: inp.arenaAt, from, to: inp.arenaTop, start, end: start };
+  }
+
+  /** The tokens of an argument as a list of its own (for a definition, which outlives the arena). */
+  copyList(a: Argument): TokenList {
+    return { t: a.t.slice(a.from, a.to), at: a.at.slice(a.from, a.to) };
+  }
+
+  /**
+   * The origin of an expansion of `m` used at `at` (its outermost use is the one in the
+   * source). A recursion that uses the same macro again at the same place shares one object.
+   */
+  originOf(m: Macro, at: Pos): Origin {
+    const useAt = typeof at === 'number' ? at : at.origin.useAt;
+    const o = this.lastOrigin;
+    if (o && this.lastMacro === m && o.useAt === useAt) return o;
+    this.lastMacro = m;
+    return (this.lastOrigin = { name: m.name, defAt: m.defAt, bodyStart: m.bodyStart, bodyEnd: m.bodyEnd, useAt });
+  }
+  private lastOrigin: Origin | null = null;
+  private lastMacro: Macro | null = null;
+}
+
+/**
+ * Tokens read (unexpanded) and to be given back if what they began turns out not to be read:
+ * a use of a macro that does not match, a parameter text with no body. One per expander,
+ * reused: reading that records never expands, so it never begins again before it is done.
+ */
+export class Taken {
+  private readonly t: number[] = [];
+  private readonly at: number[] = [];
+  length = 0;
+  constructor(private readonly input: Input) {}
+  begin(): void {
+    this.length = 0;
+  }
+  /** The next token, recorded (the end of the input or of an argument is put back instead). */
+  next(): number {
+    const inp = this.input;
+    const t = inp.next();
+    if (t !== EOF && t !== END_OF_ARG) {
+      const k = this.length++;
+      if (k < this.t.length) {
+        this.t[k] = t;
+        this.at[k] = inp.at;
+      } else {
+        this.t.push(t);
+        this.at.push(inp.at);
+      }
+    } else inp.back(t, inp.at, inp.origin);
+    return t;
+  }
+  /** Puts back the token `next` returned last, unrecorded. */
+  unread(t: number): void {
+    if (t === EOF || t === END_OF_ARG) return;
+    this.length--;
+    this.input.back(t, this.input.at, this.input.origin);
+  }
+  /** Pushes everything recorded back onto the input. */
+  giveBack(): void {
+    const inp = this.input;
+    const from = inp.arenaTop;
+    inp.appendAll(this.t, this.at, 0, this.length);
+    inp.pushArena(from, inp.arenaTop, inp.origin);
+    this.length = 0;
   }
 }
 
-/** The origin of an expansion used at `at` (its outermost use is the one in the source). */
-export function originOf(name: string, m: Macro, at: Pos): Origin {
-  return {
-    name,
-    defAt: m.defAt,
-    bodyStart: m.bodyStart,
-    bodyEnd: m.bodyEnd,
-    useAt: typeof at === 'number' ? at : at.origin.useAt,
-  };
+/** An argument read: its tokens `t[from..to)` with their offsets `at`, at `start..end` of the source. */
+export interface Argument {
+  t: number[];
+  at: number[];
+  from: number;
+  to: number;
+  start: number;
+  end: number;
 }

@@ -11,7 +11,9 @@ import { UNIT_RATIOS, dimenToSp } from '../figure/dimen.js';
 import type { Expander } from './expander.js';
 import { EOF } from './input.js';
 import type { Pos } from './reader-state.js';
-import { CAT_LETTER, CAT_OTHER, CAT_SPACE, END_OF_ARG, PARAM_BASE, catOf, codeOf, isCs } from './tokens.js';
+import { isLetter } from './scanner.js';
+import { MAX_COORDINATE } from '../figure/validate.js';
+import { CAT_LETTER, CAT_OTHER, CS_BASE, END_OF_ARG, catOf, codeOf, isCs, isOther, isSpaceToken } from './tokens.js';
 
 /** A dimension read: its value as a Dimen (as written where it can be), in sp, and how it was written. */
 export interface ScannedDimen {
@@ -47,21 +49,18 @@ const ASSUMED: Readonly<Record<string, { plain: Dimen; latex: Dimen }>> = {
   columnwidth: { plain: { value: 6.5, unit: 'in' }, latex: { value: 345, unit: 'pt' } },
 };
 
+/** The layout parameters above. */
+export const LAYOUT_PARAMETERS: readonly string[] = Object.keys(ASSUMED);
+
 /** Whether `name` is one of the layout parameters above. */
 export function isLayoutParameter(name: string): boolean {
   return Object.prototype.hasOwnProperty.call(ASSUMED, name);
 }
 
-function isOther(t: number, c: number): boolean {
-  return !isCs(t) && t < PARAM_BASE && codeOf(t) === c && catOf(t) === CAT_OTHER;
-}
-function isSpaceToken(t: number): boolean {
-  return t !== EOF && !isCs(t) && t < PARAM_BASE && catOf(t) === CAT_SPACE;
-}
+/** The digit 0-9 of a token of category 12, else -1. */
 function digit(t: number): number {
-  if (isCs(t) || t >= PARAM_BASE || t === EOF) return -1;
-  const c = codeOf(t);
-  return catOf(t) === CAT_OTHER && c >= 48 && c <= 57 ? c - 48 : -1;
+  const d = t - CAT_OTHER * 2 ** 21 - 48;
+  return d >= 0 && d <= 9 ? d : -1;
 }
 
 /**
@@ -91,7 +90,7 @@ export function internal(ex: Expander, t: number, at: Pos): Internal | null {
   if (ps) return { type: 'dimen', value: ps, sp: toSp(ps, ex), name };
   if (isLayoutParameter(name)) {
     ex.noteThrough(name);
-    const set = ex.scope.get('param:' + name) as Internal | undefined;
+    const set = ex.scope.value('param:' + name) as Internal | undefined;
     if (set) return set;
     const d = ex.latex ? ASSUMED[name].latex : ASSUMED[name].plain;
     if (!ex.assumed.has(name)) {
@@ -107,19 +106,31 @@ export function internal(ex: Expander, t: number, at: Pos): Internal | null {
 }
 
 function registerValue(ex: Expander, type: string, key: string, name: string): Internal {
-  const v = ex.scope.get('reg:' + key) as Internal | undefined;
+  const v = ex.scope.value('reg:' + key) as Internal | undefined;
   if (v) return v;
   return type === 'count'
     ? { type: 'count', value: 0 }
     : { type: 'dimen', value: { value: 0, unit: 'pt' }, sp: 0, name };
 }
 
+/** The last dimension `toSp` converted, and its value: the state's `\PSunit` is read again and again. */
+let lastDimen: Dimen | null = null;
+let lastSp = 0;
+
 function toSp(d: Dimen, ex: Expander): number {
+  if (d === lastDimen) return lastSp;
+  let sp: number;
   try {
-    return dimenToSp(d, ex.psDimen('PSunit') ?? undefined);
+    sp = dimenToSp(d, ex.psDimen('PSunit') ?? undefined);
   } catch {
-    return 0;
+    sp = 0;
   }
+  // the state's dimensions are replaced, never changed, so the same object has the same value
+  if (d.unit !== 'PSunit') {
+    lastDimen = d;
+    lastSp = sp;
+  }
+  return sp;
 }
 
 /** Optional signs and spaces (expanded): whether the sign is negative, and the token after. */
@@ -153,7 +164,7 @@ export function integerConstant(ex: Expander, t: number): number | null {
   let tok = radix === 10 ? t : ex.nextExpanded();
   for (; ; tok = ex.nextExpanded()) {
     let d = digit(tok);
-    if (radix === 16 && d < 0 && !isCs(tok) && tok < PARAM_BASE && tok !== EOF) {
+    if (radix === 16 && d < 0 && tok >= 0 && tok < CS_BASE) {
       const c = codeOf(tok);
       if (c >= 65 && c <= 70 && (catOf(tok) === CAT_LETTER || catOf(tok) === CAT_OTHER)) d = c - 55;
     }
@@ -190,29 +201,53 @@ export function scanInt(ex: Expander, at: Pos): number {
   return negative ? -v : v;
 }
 
-/** A decimal constant after its first token `t` (`12`, `1.5`, `1,5`, `.5`), as text, or null. */
-function decimalText(ex: Expander, t: number): string | null {
-  let text = '';
+/** The decimal constant `decimal` read last: its value, and its integer part and fraction (units of 2^-16) as TeX keeps them. */
+export const lastDecimal = { value: 0, int: 0, frac: 0 };
+/** The digits of the constant being read (reused: reading one expands nothing that reads another). */
+const digitBuf: number[] = [];
+const POW10: readonly number[] = Array.from({ length: 23 }, (_, i) => Number('1e' + i));
+
+/**
+ * A decimal constant after its first token `t` (`12`, `1.5`, `1,5`, `.5`, `2.`), expanded as
+ * TeX reads it; its value goes to `lastDecimal`. The token after it is put back; false (and
+ * `t` put back) when `t` begins none.
+ */
+export function decimal(ex: Expander, t: number): boolean {
   let tok = t;
-  let point = false;
+  let n = 0;
+  let point = -1;
   for (; ; tok = ex.nextExpanded()) {
     const d = digit(tok);
-    if (d >= 0) text += String.fromCharCode(48 + d);
-    else if (!point && (isOther(tok, 46) || isOther(tok, 44))) {
-      point = true;
-      text += '.';
-    } else break;
+    if (d >= 0) digitBuf[n++] = d;
+    else if (point < 0 && (isOther(tok, 46) || isOther(tok, 44))) point = n;
+    else break;
   }
   ex.back(tok);
-  return text === '' || text === '.' ? null : text;
+  if (n === 0) return false;
+  decimalValue(n, point);
+  return true;
 }
 
-/** tex.web 102: a decimal fraction rounded to units of 2^-16. */
-function roundDecimals(digits: string): number {
+/** The value of the `n` digits in `digitBuf` with the point before digit `point` (-1: none), into `lastDecimal`. */
+function decimalValue(n: number, point: number): void {
+  const ints = point < 0 ? n : point;
+  let int = 0;
+  for (let k = 0; k < ints; k++) int = int * 10 + digitBuf[k];
+  // tex.web 102: the fraction's first 17 digits, rounded to units of 2^-16
   let a = 0;
-  for (let k = Math.min(digits.length, 17) - 1; k >= 0; k--)
-    a = Math.floor((a + (digits.charCodeAt(k) - 48) * 131072) / 10);
-  return Math.floor((a + 1) / 2);
+  for (let k = Math.min(n, ints + 17) - 1; k >= ints; k--) a = Math.floor((a + digitBuf[k] * 131072) / 10);
+  lastDecimal.int = int;
+  lastDecimal.frac = Math.floor((a + 1) / 2);
+  if (n <= 15) {
+    // mantissa / 10^decimals: one correctly rounded division of exact doubles, equal to Number(text)
+    let mantissa = 0;
+    for (let k = 0; k < n; k++) mantissa = mantissa * 10 + digitBuf[k];
+    lastDecimal.value = mantissa / POW10[n - ints];
+  } else {
+    let text = '';
+    for (let k = 0; k < n; k++) text += (k === ints ? '.' : '') + digitBuf[k];
+    lastDecimal.value = Number(text);
+  }
 }
 
 /** TeX's product of a factor (integer part and 2^-16 fraction) with a dimension in sp (tex.web 455). */
@@ -238,17 +273,22 @@ export function spToPt(sp: number): number {
   return neg && v !== 0 ? -v : v;
 }
 
-/** Reads the keyword `kw` (letters, any case, expanded); on a mismatch every token goes back. */
+/** The tokens a keyword matched so far, given back on a mismatch (reused: a keyword reads no other). */
+const kwT: number[] = [];
+const kwAt: number[] = [];
+
+/**
+ * Reads the keyword `kw` (lower-case letters; a character token of either case matches,
+ * expanded), skipping spaces before it; on a mismatch the tokens after the spaces go back.
+ */
 export function keyword(ex: Expander, kw: string): boolean {
-  const read: number[] = [];
-  const where: number[] = [];
-  const origins: ReturnType<Expander['pos']>[] = [];
+  const inp = ex.input;
+  let n = 0;
   for (let k = 0; k < kw.length; k++) {
     const t = ex.nextExpanded();
-    if (t !== EOF && !isCs(t) && t < PARAM_BASE && (codeOf(t) | 32) === kw.charCodeAt(k)) {
-      read.push(t);
-      where.push(ex.input.at);
-      origins.push(ex.pos());
+    if (t >= 0 && t < CS_BASE && (codeOf(t) | 32) === kw.charCodeAt(k)) {
+      kwT[n] = t;
+      kwAt[n++] = inp.at;
       continue;
     }
     if (k === 0 && isSpaceToken(t)) {
@@ -257,10 +297,30 @@ export function keyword(ex: Expander, kw: string): boolean {
       continue;
     }
     ex.back(t);
-    if (read.length) ex.input.push(read, where, ex.input.origin);
+    if (n > 0) {
+      const from = inp.arenaTop;
+      inp.appendAll(kwT, kwAt, 0, n);
+      inp.pushArena(from, inp.arenaTop, inp.origin);
+    }
     return false;
   }
   return true;
+}
+
+/** The first letter (lower case) of the next non-space token, expanded, put back; -1 if it is no letter. */
+function peekLetter(ex: Expander): number {
+  let t = ex.nextExpanded();
+  while (isSpaceToken(t)) t = ex.nextExpanded();
+  ex.back(t);
+  const c = t >= 0 && t < CS_BASE ? codeOf(t) | 32 : -1;
+  return c >= 97 && c <= 122 ? c : -1;
+}
+
+function same(d: ScannedDimen): ScannedDimen {
+  return d;
+}
+function negate(d: ScannedDimen): ScannedDimen {
+  return { dimen: { value: d.dimen.value === 0 ? 0 : -d.dimen.value, unit: d.dimen.unit }, sp: -d.sp, raw: d.raw };
 }
 
 const PHYSICAL = ['pt', 'bp', 'mm', 'cm', 'in', 'pc', 'dd', 'cc', 'sp'];
@@ -272,12 +332,8 @@ const PHYSICAL = ['pt', 'bp', 'mm', 'cm', 'in', 'pc', 'dd', 'cc', 'sp'];
 export function scanDimen(ex: Expander): ScannedDimen | ScanError {
   const { negative, t } = signs(ex);
   const pos = ex.pos();
-  const sign = (d: ScannedDimen): ScannedDimen => {
-    if (!negative) return d;
-    return { dimen: { value: d.dimen.value === 0 ? 0 : -d.dimen.value, unit: d.dimen.unit }, sp: -d.sp, raw: d.raw };
-  };
-  let factorText: string | null = null;
-  let factorInt: number | null = null;
+  const sign = negative ? negate : same;
+  let int: number, frac: number, value: number;
   if (isCs(t)) {
     const iv = internal(ex, t, pos);
     if (!iv) {
@@ -286,23 +342,16 @@ export function scanDimen(ex: Expander): ScannedDimen | ScanError {
     }
     if (iv.type === 'dimen')
       return sign({ dimen: { ...iv.value }, sp: iv.sp, raw: { value: 1, unit: '\\' + iv.name } });
-    factorInt = iv.value;
-  } else {
-    factorText = decimalText(ex, t);
-    if (factorText === null) {
-      const v = isOther(t, 34) || isOther(t, 39) || isOther(t, 96) ? integerConstant(ex, t) : null;
-      if (v === null) {
-        if (!(isOther(t, 34) || isOther(t, 39) || isOther(t, 96))) ex.back(t);
-        return { error: 'expected a number', at: pos };
-      }
-      factorInt = v;
-    }
-  }
-  const text = factorText ?? String(factorInt);
-  const dot = text.indexOf('.');
-  const int = Number(dot < 0 ? text : text.slice(0, dot) || '0');
-  const frac = dot < 0 ? 0 : roundDecimals(text.slice(dot + 1));
-  const value = Number(text.endsWith('.') ? text.slice(0, -1) : text);
+    int = value = iv.value;
+    frac = 0;
+  } else if (isOther(t, 34) || isOther(t, 39) || isOther(t, 96)) {
+    const v = integerConstant(ex, t);
+    if (v === null) return { error: 'expected a number', at: pos };
+    int = value = v;
+    frac = 0;
+  } else if (decimal(ex, t)) {
+    ({ int, frac, value } = lastDecimal);
+  } else return { error: 'expected a number', at: pos };
   // the unit: an internal dimension, or a keyword
   const u = ex.nextExpanded();
   let unitTok = u;
@@ -314,33 +363,129 @@ export function scanDimen(ex: Expander): ScannedDimen | ScanError {
       ex.back(unitTok);
       return { error: `expected a unit, got \\${ex.name(unitTok)}`, at: uPos };
     }
-    const sp = times(int, frac, iv.sp);
-    const raw = { value, unit: '\\' + iv.name };
-    if (iv.name === 'PSunit') return sign({ dimen: { value, unit: 'PSunit' }, sp, raw });
-    const scaled = value * iv.value.value;
-    return sign({ dimen: { value: scaled === 0 ? 0 : scaled, unit: iv.value.unit }, sp, raw });
+    return sign(timesInternal(int, frac, value, iv));
   }
   ex.back(unitTok);
-  for (const [kw, v] of FONT_UNITS) {
-    if (keyword(ex, kw)) {
-      const sp = times(int, frac, v);
-      optionalSpace(ex);
-      return sign({ dimen: { value: spToPt(sp), unit: 'pt' }, sp, raw: { value, unit: kw } });
+  // each keyword is tried only when the next letter can begin it (tex.web 453-458 tries them in turn)
+  const first = peekLetter(ex);
+  if (first === 101 /* e */) {
+    for (const [kw, v] of FONT_UNITS) {
+      if (keyword(ex, kw)) {
+        optionalSpace(ex);
+        return sign(fontDimen(int, frac, value, kw, v));
+      }
     }
   }
-  const isTrue = keyword(ex, 'true');
+  const isTrue = first === 116 /* t */ && keyword(ex, 'true');
+  const letter = isTrue ? peekLetter(ex) : first;
   for (const name of PHYSICAL) {
-    if (keyword(ex, name)) {
+    if (name.charCodeAt(0) === letter && keyword(ex, name)) {
       optionalSpace(ex);
-      const unit = ((isTrue ? 'true' : '') + name) as DimenUnit;
-      const dimen: Dimen = { value: value === 0 ? 0 : value, unit };
-      return sign({ dimen, sp: physicalSp(int, frac, name), raw: { value, unit: name } });
+      return sign(physicalDimen(int, frac, value, name, isTrue));
     }
   }
   const bad = ex.nextExpanded();
   const at = ex.pos();
   ex.back(bad);
   return { error: 'expected a unit (pt, bp, mm, cm, in, pc, dd, cc, sp, em, ex or \\PSunit)', at };
+}
+
+/** A factor (`int` + `frac` / 2^16, written `value`) times a physical unit, `true` or not. */
+function physicalDimen(int: number, frac: number, value: number, name: string, isTrue: boolean): ScannedDimen {
+  const unit = ((isTrue ? 'true' : '') + name) as DimenUnit;
+  return {
+    dimen: { value: value === 0 ? 0 : value, unit },
+    sp: physicalSp(int, frac, name),
+    raw: { value, unit: name },
+  };
+}
+
+/** A factor times `em` or `ex` (`unitSp` in sp). */
+function fontDimen(int: number, frac: number, value: number, kw: string, unitSp: number): ScannedDimen {
+  const sp = times(int, frac, unitSp);
+  return { dimen: { value: spToPt(sp), unit: 'pt' }, sp, raw: { value, unit: kw } };
+}
+
+/** A factor times an internal dimension (`3\PSunit` stays a multiple of `\PSunit`). */
+function timesInternal(int: number, frac: number, value: number, iv: Internal & { type: 'dimen' }): ScannedDimen {
+  const sp = times(int, frac, iv.sp);
+  const raw = { value, unit: '\\' + iv.name };
+  if (iv.name === 'PSunit') return { dimen: { value, unit: 'PSunit' }, sp, raw };
+  const scaled = value * iv.value.value;
+  return { dimen: { value: scaled === 0 ? 0 : scaled, unit: iv.value.unit }, sp, raw };
+}
+
+/**
+ * The number an item of a point list holds when it is made of character tokens only (the
+ * arena's `t[from..to)`: signs, digits, one `.` or `,`), as reading it through the expander
+ * would give it; null for anything else (a macro, a register, a fault, too large).
+ */
+export function literalNumber(t: readonly number[], from: number, to: number): number | null {
+  let k = from;
+  let negative = false;
+  for (; k < to && (isOther(t[k], 45) || isOther(t[k], 43)); k++) if (isOther(t[k], 45)) negative = !negative;
+  let n = 0;
+  let point = -1;
+  for (; k < to; k++) {
+    const d = digit(t[k]);
+    if (d >= 0) digitBuf[n++] = d;
+    else if (point < 0 && (isOther(t[k], 46) || isOther(t[k], 44))) point = n;
+    else return null;
+  }
+  if (n === 0) return null;
+  decimalValue(n, point);
+  const v = lastDecimal.value;
+  if (!(v <= MAX_COORDINATE)) return null;
+  return negative && v !== 0 ? -v : v;
+}
+
+/** The offset after the `}` of the dimension `literalDimen` read last. */
+export let literalEnd = 0;
+
+/**
+ * A dimension written out in a group at `i` of the source, `{8cm}`, `{-1,5 true in}`,
+ * `{3\PSunit}`: what `scanDimen` reads from its tokens (the same value, in the same form),
+ * without making them; `literalEnd` is where the group ends. Null for anything else (a
+ * macro, a register, a line break, a comment), which the tokens then read.
+ */
+export function literalDimen(ex: Expander, s: string, i: number): ScannedDimen | null {
+  if (s.charCodeAt(i) !== 123) return null;
+  let k = i + 1;
+  let negative = false;
+  for (let c = s.charCodeAt(k); c === 32 || c === 45 || c === 43; c = s.charCodeAt(++k))
+    if (c === 45) negative = !negative;
+  let n = 0;
+  let point = -1;
+  for (let c = s.charCodeAt(k); ; c = s.charCodeAt(++k)) {
+    if (c >= 48 && c <= 57) digitBuf[n++] = c - 48;
+    else if (point < 0 && (c === 46 || c === 44)) point = n;
+    else break;
+  }
+  if (n === 0) return null;
+  decimalValue(n, point);
+  const { int, frac, value } = lastDecimal;
+  while (s.charCodeAt(k) === 32) k++;
+  let d: ScannedDimen;
+  if (s.startsWith('\\PSunit', k) && !isLetter(s.charCodeAt(k + 7))) {
+    const iv = internal(ex, ex.input.names.token('PSunit'), k);
+    if (iv?.type !== 'dimen') return null;
+    d = timesInternal(int, frac, value, iv);
+    k += 7;
+  } else {
+    const isTrue = (s.charCodeAt(k) | 32) === 116 && s.slice(k, k + 4).toLowerCase() === 'true';
+    if (isTrue) for (k += 4; s.charCodeAt(k) === 32; k++);
+    const unit = s.slice(k, k + 2).toLowerCase();
+    if (isLetter(s.charCodeAt(k + 2))) return null;
+    const font = isTrue ? undefined : FONT_UNITS.find(([kw]) => kw === unit);
+    if (font) d = fontDimen(int, frac, value, unit, font[1]);
+    else if (PHYSICAL.includes(unit)) d = physicalDimen(int, frac, value, unit, isTrue);
+    else return null;
+    k += 2;
+  }
+  while (s.charCodeAt(k) === 32) k++;
+  if (s.charCodeAt(k) !== 125) return null;
+  literalEnd = k + 1;
+  return negative ? negate(d) : d;
 }
 
 /** A factor times a physical unit in sp, as tex.web 458 converts it (infinite values capped). */

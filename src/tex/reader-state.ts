@@ -75,10 +75,6 @@ export interface Picture {
    */
   penWidth: Dimen;
   dash: Dimen | null;
-  /** The macros and registers the picture was read through (for the one note at its end). */
-  through: Set<string>;
-  /** Where the first of them was used. */
-  throughAt: Pos;
 }
 
 /** A point list read; `ok` is false when it held a fault (already reported). */

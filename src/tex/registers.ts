@@ -18,7 +18,6 @@ import {
   type ScannedDimen,
 } from './quantities.js';
 import { CAT_OTHER, END_OF_ARG, catOf, codeOf, isCs, charToken } from './tokens.js';
-import { readArgumentRaw } from './macros.js';
 
 /** A register or parameter to assign: where its value is kept. */
 export interface Target {
@@ -39,10 +38,8 @@ const ALLOCATORS: Readonly<Record<string, RegisterType>> = {
   skipdef: 'skip',
 };
 
-/** Whether `name` allocates or names a register (`\newdimen`, `\countdef`, ...). */
-export function isAllocator(name: string): boolean {
-  return Object.prototype.hasOwnProperty.call(ALLOCATORS, name);
-}
+/** The commands that allocate or name a register (`\newdimen`, `\countdef`, ...). */
+export const ALLOCATOR_NAMES: readonly string[] = Object.keys(ALLOCATORS);
 
 let serial = 0;
 
@@ -52,8 +49,8 @@ export function allocate(ex: Expander, kind: string, at: Pos): void {
   let t = ex.input.next();
   if (kind === 'newlength' && !isCs(t) && t !== EOF && catOf(t) === 1) {
     ex.back(t);
-    const g = readArgumentRaw(ex, null);
-    t = g && g.list.t.length === 1 ? g.list.t[0] : -1;
+    const g = ex.readArgument(null);
+    t = g && g.to - g.from === 1 ? g.t[g.from] : -1;
   }
   if (!isCs(t)) {
     ex.report.error(`\\${kind}: expected the control sequence to allocate`, at);
@@ -68,7 +65,7 @@ export function allocate(ex: Expander, kind: string, at: Pos): void {
   } else key = `${type}@${name}#${++serial}`;
   // allocation is global in plain TeX and LaTeX
   ex.define(name, { kind: 'register', type, key, name }, true);
-  if (!kind.endsWith('def')) ex.scope.set('reg:' + key, zero(type, name), true);
+  if (!kind.endsWith('def')) ex.scope.setValue('reg:' + key, zero(type, name), true);
 }
 
 function zero(type: RegisterType, name: string): Internal {
@@ -139,7 +136,7 @@ function skipGlue(ex: Expander): void {
 export function assign(ex: Expander, target: Target, global: boolean, at: Pos): void {
   equals(ex);
   const v = readValue(ex, target, `${target.name}=`, at);
-  if (v) ex.scope.set(target.key, v, global);
+  if (v) ex.scope.setValue(target.key, v, global);
 }
 
 /** `\advance`, `\multiply`, `\divide` `<target> [by] <value>`. */
@@ -152,7 +149,7 @@ export function arithmetic(ex: Expander, op: string, global: boolean, at: Pos): 
     return;
   }
   keyword(ex, 'by');
-  const old = (ex.scope.get(target.key) as Internal | undefined) ?? zero(target.type, target.name);
+  const old = (ex.scope.value(target.key) as Internal | undefined) ?? zero(target.type, target.name);
   let next: Internal | null;
   if (op === 'advance') {
     const v = readValue(ex, target, op, at);
@@ -170,7 +167,7 @@ export function arithmetic(ex: Expander, op: string, global: boolean, at: Pos): 
     const f = (x: number) => (op === 'multiply' ? x * k : Math.trunc(x / k));
     next = old.type === 'count' ? { type: 'count', value: f(old.value) } : withSp(old, f(old.sp), target.name);
   }
-  ex.scope.set(target.key, next, global);
+  ex.scope.setValue(target.key, next, global);
 }
 
 function withSp(_old: Internal, sp: number, name: string): Internal {
@@ -179,16 +176,17 @@ function withSp(_old: Internal, sp: number, name: string): Internal {
 
 /** LaTeX's `\setlength{\x}{value}` and `\addtolength{\x}{value}`. */
 export function setLength(ex: Expander, cmd: string, at: Pos): void {
-  const g = readArgumentRaw(ex, null);
-  const t = g && g.list.t.length === 1 ? g.list.t[0] : -1;
+  const inp = ex.input;
+  const g = ex.readArgument(null);
+  const t = g && g.to - g.from === 1 ? g.t[g.from] : -1;
   const target = t >= 0 ? targetOf(ex, t, at) : null;
-  const value = readArgumentRaw(ex, null);
+  const value = ex.readArgument(null);
   if (!target || !value) {
     ex.report.error(`\\${cmd}: expected {\\length}{value}`, at);
     return;
   }
-  ex.input.pushEnd(value.end, ex.input.origin);
-  ex.input.push(value.list.t, value.list.at, ex.input.origin);
+  inp.pushEnd(value.end, inp.origin);
+  inp.push(value.t, value.at, inp.origin, value.from, value.to);
   const d = scanDimen(ex);
   if ('error' in d) {
     ex.report.error(`\\${cmd}: ${d.error}`, d.at);
@@ -199,10 +197,10 @@ export function setLength(ex: Expander, cmd: string, at: Pos): void {
   dropToEnd(ex);
   let v = dimenValue(ex, d, target.name);
   if (cmd === 'addtolength') {
-    const old = ex.scope.get(target.key) as Internal | undefined;
+    const old = ex.scope.value(target.key) as Internal | undefined;
     v = withSp(v, (old && old.type === 'dimen' ? old.sp : 0) + (v.type === 'dimen' ? v.sp : 0), target.name);
   }
-  ex.scope.set(target.key, v, false);
+  ex.scope.setValue(target.key, v, false);
 }
 
 /** Reads up to the `END_OF_ARG` of an argument pushed as input; true if nothing but spaces was there. */

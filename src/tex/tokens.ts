@@ -29,14 +29,27 @@ export const END_OF_ARG = 18 * CAT_SHIFT;
 export function charToken(cat: number, code: number): number {
   return cat * CAT_SHIFT + code;
 }
+/** The category of a character token (of EOF, -1: -1). */
 export function catOf(t: number): number {
-  return Math.floor(t / CAT_SHIFT);
+  return t >> 21;
 }
 export function codeOf(t: number): number {
-  return t % CAT_SHIFT;
+  return t & (CAT_SHIFT - 1);
 }
 export function isCs(t: number): boolean {
   return t >= CS_BASE && t < PARAM_BASE;
+}
+/** Whether `t` is a character token of category `cat` (EOF and control sequences are none). */
+export function isCat(t: number, cat: number): boolean {
+  return t >= 0 && t < CS_BASE && t >> 21 === cat;
+}
+/** Whether `t` is the character `code` of category 12 (other), as `-`, `=` or a digit. */
+export function isOther(t: number, code: number): boolean {
+  return t === CAT_OTHER * CAT_SHIFT + code;
+}
+/** A space token (category 10; the lexer makes every space the character 32). */
+export function isSpaceToken(t: number): boolean {
+  return t >= 0 && t < CS_BASE && t >> 21 === CAT_SPACE;
 }
 
 export const SPACE = charToken(CAT_SPACE, 32);
@@ -76,24 +89,72 @@ export function catcode(c: number, atLetter: boolean): number {
   return CAT_OTHER;
 }
 
-/** Control sequence names by index: a token holds the index, a map finds it. */
+/**
+ * Control sequence names by index: a token holds the index, an open-addressing hash table of
+ * the names' characters finds it, so a name read from the source is found without making a
+ * string of it (one is made only when the name is new).
+ */
 export class Names {
-  private readonly ids = new Map<string, number>();
   private readonly list: string[] = [];
+  /** Slot -> index + 1 (0: empty); its size is a power of two, at most half full. */
+  private slots = new Int32Array(256);
 
+  /** The token of `name`. */
   token(name: string): number {
-    let id = this.ids.get(name);
-    if (id === undefined) {
-      id = this.list.length;
-      this.list.push(name);
-      this.ids.set(name, id);
+    return this.tokenOf(name, 0, name.length);
+  }
+
+  /** The token of the name `src.slice(from, to)`; a one-character name may be given as its `code`. */
+  tokenOf(src: string, from: number, to: number, code = -1): number {
+    const single = code >= 0;
+    let h = 0;
+    if (single) h = Math.imul(h ^ code, 0x01000193);
+    else for (let k = from; k < to; k++) h = Math.imul(h ^ src.charCodeAt(k), 0x01000193);
+    const slots = this.slots;
+    const mask = slots.length - 1;
+    for (let q = h & mask; ; q = (q + 1) & mask) {
+      const id = slots[q] - 1;
+      if (id < 0) break;
+      const name = this.list[id];
+      if (single ? name.length === 1 && name.charCodeAt(0) === code : sameChars(name, src, from, to)) {
+        return CS_BASE + id;
+      }
     }
+    const name = single ? String.fromCharCode(code) : src.slice(from, to);
+    const id = this.list.length;
+    this.list.push(name);
+    if (2 * this.list.length > slots.length) this.rehash();
+    else this.place(h, id);
     return CS_BASE + id;
   }
 
   name(t: number): string {
     return this.list[t - CS_BASE];
   }
+
+  private place(h: number, id: number): void {
+    const slots = this.slots;
+    const mask = slots.length - 1;
+    let q = h & mask;
+    while (slots[q] !== 0) q = (q + 1) & mask;
+    slots[q] = id + 1;
+  }
+
+  private rehash(): void {
+    this.slots = new Int32Array(this.slots.length * 2);
+    for (let id = 0; id < this.list.length; id++) {
+      const name = this.list[id];
+      let h = 0;
+      for (let k = 0; k < name.length; k++) h = Math.imul(h ^ name.charCodeAt(k), 0x01000193);
+      this.place(h, id);
+    }
+  }
+}
+
+function sameChars(name: string, src: string, from: number, to: number): boolean {
+  if (name.length !== to - from) return false;
+  for (let k = 0; k < name.length; k++) if (name.charCodeAt(k) !== src.charCodeAt(from + k)) return false;
+  return true;
 }
 
 /** A token list with the source offset of each token. */
