@@ -9,23 +9,14 @@ import { dimenToSp, formatDimen } from '../figure/dimen.js';
 import { MAX_COORDINATE } from '../figure/validate.js';
 import type { BareItem, CommandContext, DimenArg, NumberList, Picture, Pos, ReaderState } from './reader-state.js';
 import { Scanner, lookalike } from './scanner.js';
-import { Expander, type Argument, type Report } from './expander.js';
+import { Expander, type Report } from './expander.js';
 import { MID_LINE, EOF } from './input.js';
 import { expandMacro } from './macro-expansion.js';
-import {
-  decimal,
-  integerConstant,
-  internal,
-  isLayoutParameter,
-  lastDecimal,
-  literalDimen,
-  literalNumber,
-  literalEnd,
-  scanDimen,
-  scanInt,
-  theText,
-} from './quantities.js';
+import { decimal, integerConstant, lastDecimal, literalNumber } from './numbers.js';
+import { internal, isLayoutParameter, scanInt, theText } from './internals.js';
+import { literalDimen, literalEnd, scanDimen } from './quantities.js';
 import { CAT_BEGIN, CAT_END, END_OF_ARG, catOf, isCat, isCs, isOther, isSpaceToken, showTokens } from './tokens.js';
+import { readArgumentFrom, type Argument } from './unexpanded.js';
 
 /** @internal the argument readers and the state of the reader; parser.ts adds the main loop */
 export class ArgumentReader extends Scanner implements CommandContext, Report {
@@ -107,7 +98,7 @@ export class ArgumentReader extends Scanner implements CommandContext, Report {
       this.error(`\\${cmd}: expected {${what}}`, ex.posAt(open, origin));
       return null;
     }
-    const a = ex.readArgumentFrom(t, this.stop);
+    const a = readArgumentFrom(ex.input, t, this.stop);
     if (a) return a;
     const stopped = inp.next();
     const stopPos = ex.pos();

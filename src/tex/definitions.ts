@@ -10,6 +10,7 @@ import { readDef, readNewcommand } from './macro-definition.js';
 import type { Pos, ReaderState } from './reader-state.js';
 import { EOF } from './input.js';
 import { CAT_OTHER, CAT_SPACE, catOf, charToken, isCs, showTokens } from './tokens.js';
+import { readArgument, copyList } from './unexpanded.js';
 
 /** What a definition needs of the reader. */
 export interface DefinitionContext {
@@ -115,7 +116,7 @@ export function newcommand(r: DefinitionContext, kind: string, at: Pos): void {
 export function newenvironment(r: DefinitionContext, kind: string, at: Pos): void {
   const ex = r.ex;
   const inp = ex.input;
-  const g = ex.readArgument(null);
+  const g = readArgument(ex.input, null);
   if (!g) {
     ex.report.error(`\\${kind}: expected {environment name}`, at);
     return;
@@ -124,13 +125,13 @@ export function newenvironment(r: DefinitionContext, kind: string, at: Pos): voi
   // the rest reads as \newcommand{\name}[n][default]{begin}, then {end}
   inp.pushOne(inp.names.token(name), g.start, inp.origin);
   const begin = readNewcommand(ex, kind, at, r.stop);
-  const end = ex.readArgument(r.stop);
+  const end = readArgument(ex.input, r.stop);
   if (!begin || !end) {
     ex.report.error(`\\${kind}{${name}}: expected {begin code}{end code}`, at);
     return;
   }
   ex.define(name, { kind: 'macro', macro: begin }, false);
-  const body = ex.copyList(end);
+  const body = copyList(end);
   ex.define(
     'end' + name,
     {

@@ -20,6 +20,7 @@ import {
   isCs,
   type TokenList,
 } from './tokens.js';
+import { readArgument, readGroupTokens } from './unexpanded.js';
 
 export const LBRACKET = charToken(CAT_OTHER, 91);
 const RBRACKET = charToken(CAT_OTHER, 93);
@@ -127,7 +128,7 @@ export function readDef(
   }
   const bodyStart = inp.at + 1;
   const from = inp.arenaTop;
-  if (!ex.readGroupTokens(stop)) {
+  if (!readGroupTokens(ex.input, stop)) {
     ex.report.error(
       `\\${kind}\\${name}: runaway definition: no } before the end of the ${inp.depth ? 'argument' : 'input'}`,
       at,
@@ -204,7 +205,7 @@ export function readNewcommand(ex: Expander, kind: string, at: Pos, stop: (t: nu
   let cs = t;
   if (isCat(t, CAT_BEGIN)) {
     const from = inp.arenaTop;
-    ex.readGroupTokens(stop);
+    readGroupTokens(ex.input, stop);
     cs = inp.arenaTop - from === 1 ? inp.arenaT[from] : -1;
   }
   if (!isCs(cs)) {
@@ -222,7 +223,7 @@ export function readNewcommand(ex: Expander, kind: string, at: Pos, stop: (t: nu
     if (!readBracketed(ex, kind, at)) return null;
     optional = { t: inp.arenaT.slice(from, inp.arenaTop), at: inp.arenaAt.slice(from, inp.arenaTop) };
   } else ex.back(p);
-  const arg = ex.readArgument(stop);
+  const arg = readArgument(ex.input, stop);
   if (!arg) {
     ex.report.error(`\\${kind}\\${name}: expected {definition}`, at);
     return null;

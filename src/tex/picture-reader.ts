@@ -14,6 +14,7 @@ import { MID_LINE } from './input.js';
 import type { Pos } from './reader-state.js';
 import { scanDimen } from './quantities.js';
 import { isOther, showTokens } from './tokens.js';
+import { readArgument } from './unexpanded.js';
 
 /** The name of the token that closes an environment's group after its `\endname` (no document can write it). */
 export const END_GROUP = '\u0000end:';
@@ -69,7 +70,7 @@ export class PictureReader extends ArgumentReader {
       inp.pos = start + env.length + 1;
       inp.state = MID_LINE;
     } else {
-      const g = ex.readArgument(null);
+      const g = readArgument(ex.input, null);
       if (!g) return;
       env = showTokens(g.t, inp.names, g.from, g.to).trim();
       start = g.start;
@@ -125,8 +126,8 @@ export class PictureReader extends ArgumentReader {
     const ex = this.ex;
     if (this.pic) {
       this.error('\\PSpicture inside a picture; ignored', at);
-      ex.readArgument(this.stop);
-      ex.readArgument(this.stop);
+      readArgument(ex.input, this.stop);
+      readArgument(ex.input, this.stop);
       return;
     }
     ex.through = typeof at === 'number' ? [] : [at.origin.name];

@@ -11,11 +11,12 @@ import { define, letCommand, newcommand, newenvironment, type DefinitionContext 
 import { strokeCode } from './idioms.js';
 import { EOF, SKIP_BLANKS } from './input.js';
 import { END_GROUP, PictureReader } from './picture-reader.js';
-import { LAYOUT_PARAMETERS } from './quantities.js';
+import { LAYOUT_PARAMETERS } from './internals.js';
 import type { Handler, Pos, ReaderState } from './reader-state.js';
 import { ALLOCATOR_NAMES, allocate, arithmetic, assign, setLength, targetOf } from './registers.js';
 import { isLetter, isSpace, lookalike } from './scanner.js';
 import { CAT_BEGIN, CAT_END, CAT_SPACE, CS_BASE, catOf, codeOf, isCs } from './tokens.js';
+import { readArgument } from './unexpanded.js';
 
 // character codes as local constants: hot loops read them (imported bindings can be getters)
 const BACKSLASH = 92,
@@ -286,7 +287,7 @@ export class Reader extends PictureReader implements DefinitionContext {
       const t = ex.input.next();
       ex.back(t);
       if (t === EOF || isCs(t) || catOf(t) !== CAT_BEGIN) return;
-      if (!ex.readArgument(this.stop)) return;
+      if (!readArgument(ex.input, this.stop)) return;
     }
   }
 

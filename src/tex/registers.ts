@@ -8,16 +8,11 @@ import type { Dimen } from '../figure/types.js';
 import type { Expander, RegisterType } from './expander.js';
 import { EOF } from './input.js';
 import type { Pos } from './reader-state.js';
-import {
-  isLayoutParameter,
-  keyword,
-  scanDimen,
-  scanInt,
-  spToPt,
-  type Internal,
-  type ScannedDimen,
-} from './quantities.js';
+import { keyword, spToPt } from './numbers.js';
+import { isLayoutParameter, scanInt, type Internal } from './internals.js';
+import { scanDimen, type ScannedDimen } from './quantities.js';
 import { CAT_OTHER, END_OF_ARG, catOf, codeOf, isCs, charToken } from './tokens.js';
+import { readArgument } from './unexpanded.js';
 
 /** A register or parameter to assign: where its value is kept. */
 export interface Target {
@@ -49,7 +44,7 @@ export function allocate(ex: Expander, kind: string, at: Pos): void {
   let t = ex.input.next();
   if (kind === 'newlength' && !isCs(t) && t !== EOF && catOf(t) === 1) {
     ex.back(t);
-    const g = ex.readArgument(null);
+    const g = readArgument(ex.input, null);
     t = g && g.to - g.from === 1 ? g.t[g.from] : -1;
   }
   if (!isCs(t)) {
@@ -177,10 +172,10 @@ function withSp(_old: Internal, sp: number, name: string): Internal {
 /** LaTeX's `\setlength{\x}{value}` and `\addtolength{\x}{value}`. */
 export function setLength(ex: Expander, cmd: string, at: Pos): void {
   const inp = ex.input;
-  const g = ex.readArgument(null);
+  const g = readArgument(ex.input, null);
   const t = g && g.to - g.from === 1 ? g.t[g.from] : -1;
   const target = t >= 0 ? targetOf(ex, t, at) : null;
-  const value = ex.readArgument(null);
+  const value = readArgument(ex.input, null);
   if (!target || !value) {
     ex.report.error(`\\${cmd}: expected {\\length}{value}`, at);
     return;
