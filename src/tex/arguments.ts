@@ -12,8 +12,9 @@ import { Scanner, lookalike } from './scanner.js';
 import { Expander, type Report } from './expander.js';
 import { MID_LINE, EOF } from './input.js';
 import { expandMacro } from './macro-expansion.js';
+import { BRANCH_WORDS, CONDITIONALS, expandConditional } from './conditionals.js';
 import { decimal, integerConstant, lastDecimal, literalNumber } from './numbers.js';
-import { internal, isLayoutParameter, scanInt, theText } from './internals.js';
+import { internal, isLayoutParameter, scanInt, theText, unknownValue } from './internals.js';
 import { literalDimen, literalEnd, scanDimen } from './quantities.js';
 import { CAT_BEGIN, CAT_END, END_OF_ARG, catOf, isCat, isCs, isOther, isSpaceToken, showTokens } from './tokens.js';
 import { readArgumentFrom, type Argument } from './unexpanded.js';
@@ -29,11 +30,18 @@ export class ArgumentReader extends Scanner implements CommandContext, Report {
   constructor(src: string, initial: ReaderState) {
     super(src);
     this.state = initial;
-    this.ex = new Expander(src, this, {
-      expandMacro: (ex, m, at) => expandMacro(ex, m, at, this.stop),
-      the: theText,
-      scanInt,
-    });
+    this.ex = new Expander(
+      src,
+      this,
+      {
+        expandMacro: (ex, m, at) => expandMacro(ex, m, at, this.stop),
+        the: theText,
+        scanInt,
+        conditional: expandConditional,
+        isPrimitive: (t) => this.ownCommand(t),
+      },
+      [...CONDITIONALS, ...BRANCH_WORDS],
+    );
     this.ex.psDimen = (name) =>
       name === 'PSunit'
         ? this.state.unit
@@ -54,6 +62,9 @@ export class ArgumentReader extends Scanner implements CommandContext, Report {
   }
   override warn(message: string, at: Pos): void {
     this.report('warning', message, at);
+  }
+  where(at: Pos): string {
+    return `line ${this.diags.position(typeof at === 'number' ? at : at.origin.useAt).line}`;
   }
 
   /** A diagnostic at the use of the outermost macro, naming where in its definition it arose. */
@@ -211,7 +222,8 @@ export class ArgumentReader extends Scanner implements CommandContext, Report {
     let fault = '';
     if (isCs(t)) {
       const iv = internal(ex, t, pos);
-      if (iv && iv.type === 'count') value = iv.value;
+      if (iv?.type === 'count') value = iv.value;
+      else if (iv?.type === 'unknown') fault = unknownValue(iv);
       else if (iv) fault = `\\${iv.name} is a dimension, not a number`;
       else if (!this.known(t)) fault = `undefined control sequence \\${ex.name(t)}`;
     } else if (isOther(t, 34) || isOther(t, 39) || isOther(t, 96)) {
@@ -249,7 +261,12 @@ export class ArgumentReader extends Scanner implements CommandContext, Report {
 
   /** Whether a control sequence means something to the reader or the document. */
   protected known(t: number): boolean {
-    return this.ex.meaning(t) !== undefined;
+    return this.ex.meaning(t) !== undefined || this.ex.isPrimitive(t);
+  }
+
+  /** Whether `t` is one of the reader's own control sequences (reader.ts knows them). */
+  protected ownCommand(_t: number): boolean {
+    return false;
   }
 
   text(cmd: string, what: string): string | null {

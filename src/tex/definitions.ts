@@ -151,3 +151,48 @@ export function newenvironment(r: DefinitionContext, kind: string, at: Pos): voi
     false,
   );
 }
+
+/**
+ * `\newif\ifname`: the switch `\ifname` (false at first), and `\nametrue`, `\namefalse`, which
+ * `\let` it to `\iftrue` or `\iffalse`, as plain TeX and LaTeX define them.
+ */
+export function newif(r: DefinitionContext, at: Pos): void {
+  const ex = r.ex;
+  const t = ex.input.next();
+  const name = isCs(t) ? ex.name(t) : '';
+  if (!name.startsWith('if') || name.length < 3) {
+    ex.report.error(`\\newif: expected \\if<name>, got ${isCs(t) ? '\\' + name : 'no control sequence'}`, at);
+    if (!isCs(t)) ex.back(t);
+    return;
+  }
+  const names = ex.input.names;
+  const [ifTrue, ifFalse, let_] = [names.token('iftrue'), names.token('iffalse'), names.token('let')];
+  ex.define(name, { kind: 'command', t: ifFalse }, false);
+  const defAt = typeof at === 'number' ? at : at.at;
+  for (const [word, value] of [
+    ['true', ifTrue],
+    ['false', ifFalse],
+  ] as const) {
+    const body = [let_, t, value];
+    ex.define(
+      name.slice(2) + word,
+      {
+        kind: 'macro',
+        macro: {
+          name: name.slice(2) + word,
+          params: 0,
+          pattern: [],
+          body,
+          bodyAt: body.map(() => defAt),
+          optional: null,
+          long: false,
+          defAt,
+          bodyStart: -1,
+          bodyEnd: -1,
+          builtin: true,
+        },
+      },
+      false,
+    );
+  }
+}

@@ -63,7 +63,32 @@ export interface ExpansionHooks {
   /** `\the`: the text of the quantity that follows. */
   the(ex: Expander, at: Pos): string;
   scanInt(ex: Expander, at: Pos): number;
+  /** A conditional, `\else`, `\or` or `\fi` (its primitive's name), read at `at`. */
+  conditional(ex: Expander, name: string, at: Pos): void;
+  /** Whether a control sequence the document gave no meaning is one of TeX's or the reader's (`\relax`, `\PSline`). */
+  isPrimitive(t: number): boolean;
 }
+
+/** A conditional whose text is being read: its true branch, its `\else` branch, or a case of `\ifcase`. */
+export interface OpenConditional {
+  kind: 'then' | 'else' | 'case';
+  name: string;
+  at: Pos;
+}
+
+/** The expandable primitives, by what expanding them does. */
+const EXPANDABLE: Readonly<Record<string, number>> = {
+  expandafter: 1,
+  csname: 2,
+  the: 3,
+  showthe: 3,
+  number: 4,
+  romannumeral: 5,
+  string: 6,
+  noexpand: 7,
+};
+/** The code of a conditional (`\ifx`, ...) or a word ending a branch in `EXPANDABLE`'s table. */
+const CONDITIONAL = 8;
 
 /** Tokens one outermost expansion may produce before it is stopped as endless. */
 export const EXPANSION_BUDGET = 1_000_000;
@@ -74,6 +99,8 @@ export const MAX_DEPTH = 5000;
 export interface Report {
   error(message: string, at: Pos): void;
   warn(message: string, at: Pos): void;
+  /** Where `at` is, for a message: `line 3`. */
+  where(at: Pos): string;
 }
 
 /** @internal */
@@ -96,11 +123,23 @@ export class Expander {
   psDimen: (name: string) => Dimen | null = () => null;
   /** Macros and registers read since the last `takeThrough()`, for the picture's note. */
   through: string[] = [];
+  /** Whether a picture is being read (set by the reader): a fault of evaluation is an error there. */
+  inPicture = false;
+  /** Faults of evaluation met outside pictures (not reported), and the last one's message. */
+  faults = 0;
+  lastFault = '';
+  /** The conditionals open, innermost last. */
+  readonly conditions: OpenConditional[] = [];
+  /** How many were open when the outermost expansion under way began (an endless one is cut back to it). */
+  private conditionsBase = 0;
+  /** What each control sequence does when expanded, by index: `EXPANDABLE`'s codes (0: a macro or nothing). */
+  private readonly expandable: number[] = [];
 
   constructor(
     src: string,
     readonly report: Report,
     private readonly hooks: ExpansionHooks,
+    conditionalNames: readonly string[],
   ) {
     this.input = new Input(src);
     this.taken = new Taken(this.input);
@@ -127,6 +166,8 @@ export class Expander {
     builtin('space', [SPACE]);
     builtin('empty', []);
     builtin('@empty', []);
+    for (const [name, code] of Object.entries(EXPANDABLE)) this.expandable[names.token(name) - CS_BASE] = code;
+    for (const name of conditionalNames) this.expandable[names.token(name) - CS_BASE] = CONDITIONAL;
     this.scope.setMeaning(names.token('bgroup') - CS_BASE, { kind: 'char', t: LBRACE_TOKEN });
     this.scope.setMeaning(names.token('egroup') - CS_BASE, { kind: 'char', t: RBRACE_TOKEN });
   }
@@ -161,7 +202,10 @@ export class Expander {
    */
   charge(n: number, m: Macro, at: Pos): boolean {
     // a use read from the source begins an outermost expansion (a tail call leaves no list pending)
-    if (typeof at === 'number') this.used = 0;
+    if (typeof at === 'number') {
+      this.used = 0;
+      this.conditionsBase = this.conditions.length;
+    }
     this.used += n;
     this.total += n;
     if (this.used <= EXPANSION_BUDGET && this.total <= this.totalBudget && this.input.depth < MAX_DEPTH) return true;
@@ -175,9 +219,25 @@ export class Expander {
     );
     m.runaway = true;
     this.input.clear();
+    // the \fi of conditionals the dropped lists opened will never come
+    this.conditions.length = Math.min(this.conditions.length, this.conditionsBase);
     this.exhausted = true;
     this.used = 0;
     return false;
+  }
+
+  /**
+   * A quantity that could not be evaluated (an unknown one, a missing number): an error in a
+   * picture, which it would draw wrong; outside one it is TeX's business (a document reads
+   * `\the\year`, which the reader does not know), counted but not said: a register set from it
+   * holds a value the reader does not know, said where a picture uses it.
+   */
+  fault(message: string, at: Pos): void {
+    if (this.inPicture) this.report.error(message, at);
+    else {
+      this.faults++;
+      this.lastFault = message;
+    }
   }
 
   /** Notes that the reading went through a document's macro or register. */
@@ -191,15 +251,21 @@ export class Expander {
    */
   expandOnce(t: number, at: Pos): boolean {
     if (!isCs(t)) return false;
+    const written = t;
     const m = this.meaning(t);
     if (m) {
-      if (m.kind !== 'macro') return false;
-      this.expandMacro(m.macro, at);
-      return true;
+      if (m.kind === 'macro') {
+        this.expandMacro(m.macro, at);
+        return true;
+      }
+      // a primitive under another name (\let\ea=\expandafter, \newif's switches)
+      if (m.kind !== 'command') return false;
+      t = m.t;
     }
-    switch (this.name(t)) {
-      case 'expandafter': {
-        const inp = this.input;
+    const inp = this.input;
+    switch (this.expandable[t - CS_BASE]) {
+      case 1: {
+        // \expandafter
         const a = inp.next();
         const aAt = inp.at,
           aOrigin = inp.origin;
@@ -211,30 +277,45 @@ export class Expander {
         inp.pushOne(a, aAt, aOrigin);
         return true;
       }
-      case 'csname':
+      case 2:
         this.csname(at);
         return true;
-      case 'the':
-      case 'showthe':
+      case 3:
         this.pushChars(this.hooks.the(this, at), at);
         return true;
-      case 'number':
+      case 4:
         this.pushChars(String(this.hooks.scanInt(this, at)), at);
         return true;
-      case 'string': {
-        const s = this.input.next();
+      case 5:
+        this.pushChars(roman(this.hooks.scanInt(this, at)), at);
+        return true;
+      case 6: {
+        // \string
+        const s = inp.next();
         if (s === EOF) return true;
         this.pushChars(isCs(s) ? '\\' + this.name(s) : String.fromCharCode(codeOf(s)), at);
         return true;
       }
-      case 'noexpand': {
-        // the next token is not expanded: as TeX, a macro so marked acts as \relax here
-        const s = this.input.next();
-        if (s !== EOF && !(isCs(s) && this.meaning(s)?.kind === 'macro')) this.input.back(s, this.input.at, null);
+      case 7: {
+        // \noexpand: the next token is not expanded: as TeX, a macro so marked acts as \relax here
+        const s = inp.next();
+        if (s !== EOF && !(isCs(s) && this.meaning(s)?.kind === 'macro')) inp.back(s, inp.at, null);
+        return true;
+      }
+      case CONDITIONAL: {
+        const name = this.name(t);
+        // a picture drawn by a test is written back as drawn, without the test: its note says so
+        if (name !== 'else' && name !== 'fi' && name !== 'or') this.noteThrough(this.name(written));
+        this.hooks.conditional(this, name, at);
         return true;
       }
     }
     return false;
+  }
+
+  /** Whether a control sequence with no meaning of the document's is one of TeX's or the reader's. */
+  isPrimitive(t: number): boolean {
+    return this.expandable[t - CS_BASE] !== undefined || this.hooks.isPrimitive(t);
   }
 
   /** Expands a use of the macro `m` at `at`. */
@@ -315,4 +396,26 @@ export class Expander {
   }
   private lastOrigin: Origin | null = null;
   private lastMacro: Macro | null = null;
+}
+
+/** TeX's `\romannumeral`: lower-case roman numerals, nothing for n <= 0. */
+function roman(n: number): string {
+  const digits: ReadonlyArray<readonly [number, string]> = [
+    [1000, 'm'],
+    [900, 'cm'],
+    [500, 'd'],
+    [400, 'cd'],
+    [100, 'c'],
+    [90, 'xc'],
+    [50, 'l'],
+    [40, 'xl'],
+    [10, 'x'],
+    [9, 'ix'],
+    [5, 'v'],
+    [4, 'iv'],
+    [1, 'i'],
+  ];
+  let out = '';
+  for (const [v, s] of digits) for (; n >= v; n -= v) out += s;
+  return out;
 }

@@ -8,13 +8,21 @@
 import type { Dimen } from '../figure/types.js';
 import { dimenToSp } from '../figure/dimen.js';
 import type { Expander } from './expander.js';
-import { EOF } from './input.js';
 import type { Pos } from './reader-state.js';
 import { integerConstant, negativeSigns, signs, spToPt } from './numbers.js';
 import { isCs } from './tokens.js';
 
 /** An internal quantity: the value of a register or parameter. */
-export type Internal = { type: 'count'; value: number } | { type: 'dimen'; value: Dimen; sp: number; name: string };
+export type Internal =
+  | { type: 'count'; value: number }
+  | { type: 'dimen'; value: Dimen; sp: number; name: string }
+  /** A register set, outside a picture, from something the reader could not evaluate. */
+  | { type: 'unknown'; name: string; why: string };
+
+/** What to say when a picture needs the value of a register the reader does not know. */
+export function unknownValue(iv: Internal & { type: 'unknown' }): string {
+  return `\\${iv.name} holds a value the reader does not know: ${iv.why}`;
+}
 
 /** Values of the layout parameters a document reads without setting them: plain TeX's, LaTeX's article. */
 const ASSUMED: Readonly<Record<string, { plain: Dimen; latex: Dimen }>> = {
@@ -112,11 +120,15 @@ export function scanInt(ex: Expander, at: Pos): number {
   const pos = ex.pos();
   let v: number | null = null;
   const iv = isCs(t) ? internal(ex, t, pos) : null;
+  if (iv?.type === 'unknown') {
+    ex.fault(unknownValue(iv), at);
+    return 0;
+  }
   if (iv) v = iv.type === 'count' ? iv.value : iv.sp;
   else if (!isCs(t)) v = integerConstant(ex, t);
   if (v === null) {
     ex.back(t);
-    ex.report.error('expected a number', at);
+    ex.fault(isCs(t) ? `expected a number, got \\${ex.name(t)}` : 'expected a number', at);
     return 0;
   }
   return negative ? -v : v;
@@ -126,10 +138,15 @@ export function scanInt(ex: Expander, at: Pos): number {
 export function theText(ex: Expander, at: Pos): string {
   const t = ex.input.next();
   const iv = internal(ex, t, ex.pos());
-  if (!iv) {
-    if (t !== EOF) ex.back(t);
-    ex.report.error('\\the: expected a register or a dimension parameter', at);
-    return '';
+  if (!iv || iv.type === 'unknown') {
+    // as TeX: the token is used up, and the value is 0
+    ex.fault(
+      iv
+        ? `\\the: ${unknownValue(iv)}`
+        : `\\the: expected a register or a dimension parameter${isCs(t) ? `, got \\${ex.name(t)}` : ''}`,
+      at,
+    );
+    return '0';
   }
   if (iv.type === 'count') return String(iv.value);
   return `${formatPt(spToPt(iv.sp))}pt`;

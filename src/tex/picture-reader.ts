@@ -131,6 +131,7 @@ export class PictureReader extends ArgumentReader {
       return;
     }
     ex.through = typeof at === 'number' ? [] : [at.origin.name];
+    ex.inPicture = true;
     const width = this.dimen('PSpicture', 'xdimen');
     const height = this.dimen('PSpicture', 'ydimen');
     const figure: Figure = {
@@ -166,6 +167,7 @@ export class PictureReader extends ArgumentReader {
     this.ex.scope.leaveTo(pic.base + 1);
     this.ex.scope.leave();
     this.noteThrough(pic.start);
+    this.ex.inPicture = false;
     this.figures.push(pic.figure);
     this.state = pic.outer;
     this.pic = null;

@@ -8,7 +8,7 @@ import type { Dimen, DimenUnit } from '../figure/types.js';
 import { UNIT_RATIOS } from '../figure/dimen.js';
 import type { Expander } from './expander.js';
 import { isLetter } from './scanner.js';
-import { internal, type Internal } from './internals.js';
+import { internal, unknownValue, type Internal } from './internals.js';
 import {
   charsDecimal,
   decimal,
@@ -80,8 +80,9 @@ export function scanDimen(ex: Expander): ScannedDimen | ScanError {
     const iv = internal(ex, t, pos);
     if (!iv) {
       ex.back(t);
-      return { error: 'expected a number', at: pos };
+      return { error: `expected a number, got \\${ex.name(t)}`, at: pos };
     }
+    if (iv.type === 'unknown') return { error: unknownValue(iv), at: pos };
     if (iv.type === 'dimen')
       return sign({ dimen: { ...iv.value }, sp: iv.sp, raw: { value: 1, unit: '\\' + iv.name } });
     int = value = iv.value;
@@ -101,6 +102,7 @@ export function scanDimen(ex: Expander): ScannedDimen | ScanError {
   const uPos = ex.pos();
   if (isCs(unitTok)) {
     const iv = internal(ex, unitTok, uPos);
+    if (iv?.type === 'unknown') return { error: unknownValue(iv), at: uPos };
     if (!iv || iv.type !== 'dimen') {
       ex.back(unitTok);
       return { error: `expected a unit, got \\${ex.name(unitTok)}`, at: uPos };

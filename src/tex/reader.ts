@@ -7,7 +7,8 @@
  */
 import { readBlock } from './parse-block.js';
 import { PICTURE_COMMANDS } from './commands.js';
-import { define, letCommand, newcommand, newenvironment, type DefinitionContext } from './definitions.js';
+import { define, letCommand, newcommand, newenvironment, newif, type DefinitionContext } from './definitions.js';
+import { BRANCH_WORDS, CONDITIONALS } from './conditionals.js';
 import { strokeCode } from './idioms.js';
 import { EOF, SKIP_BLANKS } from './input.js';
 import { END_GROUP, PictureReader } from './picture-reader.js';
@@ -106,7 +107,18 @@ const ACTIONS: ReadonlyArray<readonly [string, Action]> = [
   ['makeatother', (r) => void (r.ex.input.atLetter = false)],
   ['documentclass', (r) => void (r.ex.latex = true)],
   ['documentstyle', (r) => void (r.ex.latex = true)],
-  ...['expandafter', 'csname', 'the', 'number', 'string', 'noexpand'].map((name): [string, Action] => [name, expand]),
+  ...[
+    'expandafter',
+    'csname',
+    'the',
+    'number',
+    'romannumeral',
+    'string',
+    'noexpand',
+    ...CONDITIONALS,
+    ...BRANCH_WORDS,
+  ].map((name): [string, Action] => [name, expand]),
+  ['newif', (r, _t, at) => newif(r, at)],
   ...IGNORED.map((name): [string, Action] => [name, () => {}]),
   ['newpath', (r) => r.pathMacro('newpath')],
   ['stroke', (r) => r.pathMacro('stroke')],
@@ -253,7 +265,9 @@ export class Reader extends PictureReader implements DefinitionContext {
         else if (catOf(m.t) === CAT_END) this.closeGroup(at);
         return;
       }
-      // one of our commands under another name
+      // one of our commands under another name (an expandable one is expanded as itself, so a
+      // switch of \newif is named as written)
+      if (ex.expandOnce(t, at)) return;
       t = m.t;
     }
     const action = this.actions[t - CS_BASE];
@@ -291,7 +305,7 @@ export class Reader extends PictureReader implements DefinitionContext {
     }
   }
 
-  protected override known(t: number): boolean {
-    return super.known(t) || this.actions[t - CS_BASE] !== undefined;
+  protected override ownCommand(t: number): boolean {
+    return this.actions[t - CS_BASE] !== undefined;
   }
 }

@@ -93,16 +93,36 @@ function equals(ex: Expander): void {
   }
 }
 
-/** The value for `target`, read from the input; null (reported) on a fault. */
+/**
+ * The value for `target`, read from the input. On a fault (an error in a picture, see
+ * `Expander.fault`): null in a picture, where the register keeps its value; outside one, the
+ * value is unknown, and says why where a picture reads it.
+ */
 function readValue(ex: Expander, target: Target, cmd: string, at: Pos): Internal | null {
-  if (target.type === 'count') return { type: 'count', value: scanInt(ex, at) };
-  const d = scanDimen(ex);
-  if ('error' in d) {
-    ex.report.error(`\\${cmd}: ${d.error}`, d.at);
-    return null;
+  const faults = ex.faults;
+  let v: Internal | null;
+  if (target.type === 'count') v = { type: 'count', value: scanInt(ex, at) };
+  else {
+    const d = scanDimen(ex);
+    if ('error' in d) {
+      ex.fault(`\\${cmd}: ${d.error}`, d.at);
+      v = null;
+    } else {
+      if (target.type === 'skip') skipGlue(ex);
+      v = dimenValue(ex, d, target.name);
+    }
   }
-  if (target.type === 'skip') skipGlue(ex);
-  return dimenValue(ex, d, target.name);
+  if (ex.faults === faults) return v;
+  return ex.inPicture ? null : unknown(ex, target.name, at);
+}
+
+/** A value the reader does not know, set at `at` from what `ex.lastFault` says. */
+function unknown(ex: Expander, name: string, at: Pos): Internal {
+  return {
+    type: 'unknown',
+    name,
+    why: `it was set at ${ex.report.where(at)} from what the reader cannot evaluate (${ex.lastFault})`,
+  };
 }
 
 /** A dimension as a register keeps it: a `\PSunit` multiple becomes its value now, as in TeX. */
@@ -139,7 +159,7 @@ export function arithmetic(ex: Expander, op: string, global: boolean, at: Pos): 
   const t = ex.nextExpanded();
   const target = targetOf(ex, t, ex.pos());
   if (!target) {
-    ex.report.error(`\\${op}: expected a register${isCs(t) ? `, got \\${ex.name(t)}` : ''}`, at);
+    ex.fault(`\\${op}: expected a register${isCs(t) ? `, got \\${ex.name(t)}` : ''}`, at);
     ex.back(t);
     return;
   }
@@ -150,22 +170,35 @@ export function arithmetic(ex: Expander, op: string, global: boolean, at: Pos): 
     const v = readValue(ex, target, op, at);
     if (!v) return;
     next =
-      old.type === 'count' && v.type === 'count'
-        ? { type: 'count', value: old.value + v.value }
-        : withSp(old, (old.type === 'dimen' ? old.sp : 0) + (v.type === 'dimen' ? v.sp : 0), target.name);
+      old.type === 'unknown' || v.type === 'unknown'
+        ? old.type === 'unknown'
+          ? old
+          : v
+        : old.type === 'count' && v.type === 'count'
+          ? { type: 'count', value: old.value + v.value }
+          : withSp((old.type === 'dimen' ? old.sp : 0) + (v.type === 'dimen' ? v.sp : 0), target.name);
   } else {
+    const faults = ex.faults;
     const k = scanInt(ex, at);
-    if (op === 'divide' && k === 0) {
+    if (ex.faults !== faults) next = ex.inPicture ? null : unknown(ex, target.name, at);
+    else if (op === 'divide' && k === 0) {
       ex.report.error(`\\divide: division of \\${target.name} by 0`, at);
       return;
+    } else {
+      const f = (x: number) => (op === 'multiply' ? x * k : Math.trunc(x / k));
+      next =
+        old.type === 'unknown'
+          ? old
+          : old.type === 'count'
+            ? { type: 'count', value: f(old.value) }
+            : withSp(f(old.sp), target.name);
     }
-    const f = (x: number) => (op === 'multiply' ? x * k : Math.trunc(x / k));
-    next = old.type === 'count' ? { type: 'count', value: f(old.value) } : withSp(old, f(old.sp), target.name);
+    if (!next) return;
   }
   ex.scope.setValue(target.key, next, global);
 }
 
-function withSp(_old: Internal, sp: number, name: string): Internal {
+function withSp(sp: number, name: string): Internal {
   return { type: 'dimen', value: { value: spToPt(sp), unit: 'pt' }, sp, name };
 }
 
@@ -184,8 +217,9 @@ export function setLength(ex: Expander, cmd: string, at: Pos): void {
   inp.push(value.t, value.at, inp.origin, value.from, value.to);
   const d = scanDimen(ex);
   if ('error' in d) {
-    ex.report.error(`\\${cmd}: ${d.error}`, d.at);
+    ex.fault(`\\${cmd}: ${d.error}`, d.at);
     dropToEnd(ex);
+    if (!ex.inPicture) ex.scope.setValue(target.key, unknown(ex, target.name, at), false);
     return;
   }
   skipGlue(ex);
@@ -193,7 +227,8 @@ export function setLength(ex: Expander, cmd: string, at: Pos): void {
   let v = dimenValue(ex, d, target.name);
   if (cmd === 'addtolength') {
     const old = ex.scope.value(target.key) as Internal | undefined;
-    v = withSp(v, (old && old.type === 'dimen' ? old.sp : 0) + (v.type === 'dimen' ? v.sp : 0), target.name);
+    if (old?.type === 'unknown') v = old;
+    else v = withSp((old?.type === 'dimen' ? old.sp : 0) + (v.type === 'dimen' ? v.sp : 0), target.name);
   }
   ex.scope.setValue(target.key, v, false);
 }
