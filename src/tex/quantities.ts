@@ -5,7 +5,7 @@
  * straight from the characters of a dimension written out in the source.
  */
 import type { Dimen, DimenUnit } from '../figure/types.js';
-import { UNIT_RATIOS } from '../figure/dimen.js';
+import { UNIT_RATIOS, dimenToSp } from '../figure/dimen.js';
 import type { Expander } from './expander.js';
 import { isLetter } from './scanner.js';
 import { internal, unknownValue, type Internal } from './internals.js';
@@ -155,8 +155,20 @@ function timesInternal(int: number, frac: number, value: number, iv: Internal & 
   const sp = times(int, frac, iv.sp);
   const raw = { value, unit: '\\' + iv.name };
   if (iv.name === 'PSunit') return { dimen: { value, unit: 'PSunit' }, sp, raw };
+  // in the register's unit when that is TeX's value (0.5\hsize = 3.25in), else TeX's value in pt
+  // (0.3\textwidth is 0.3 rounded to 2^-16 times 345pt: 103.50105pt, not 103.5pt)
   const scaled = value * iv.value.value;
-  return { dimen: { value: scaled === 0 ? 0 : scaled, unit: iv.value.unit }, sp, raw };
+  const dimen: Dimen = { value: scaled === 0 ? 0 : scaled, unit: iv.value.unit };
+  return { dimen: sameSp(dimen, sp) ? dimen : { value: spToPt(sp), unit: 'pt' }, sp, raw };
+}
+
+/** Whether `d` is `sp` in TeX's arithmetic. */
+function sameSp(d: Dimen, sp: number): boolean {
+  try {
+    return dimenToSp(d) === sp;
+  } catch {
+    return false;
+  }
 }
 
 /** The offset after the `}` of the dimension `literalDimen` read last. */

@@ -12,10 +12,9 @@ import { copyFileSync, readFileSync, readdirSync } from 'node:fs';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { parse } from '../../../src/tex/index.js';
-import { spline } from '../../../src/spline/index.js';
 import { dimenToPt } from '../../../src/figure/dimen.js';
-import type { Figure } from '../../../src/figure/types.js';
 import { curveData, curves, maxDiff, specials, texTolerance } from './special.js';
+import { expectedCurves } from './figure-curves.js';
 import { dvips, runTex, toolsAvailable, workDir } from './tex-run.js';
 
 const CORPUS = fileURLToPath(new URL('../corpus/', import.meta.url));
@@ -24,17 +23,6 @@ const FILES = readdirSync(CORPUS).filter((f) => f.endsWith('.tex'));
 const HAVE = toolsAvailable(['tex', 'latex', 'dvips']);
 const dirs: Array<() => void> = [];
 afterAll(() => dirs.forEach((r) => r()));
-
-/** The control points the figure's uniform splines must have, in drawing order. */
-function expectedCurves(f: Figure): number[][] {
-  const out: number[][] = [];
-  for (const it of f.items) {
-    if (it.type !== 'spline') continue;
-    const coords = it.guides ? [it.guides[0], it.guides[1], ...it.points, it.guides[2], it.guides[3]] : it.points;
-    out.push(Array.from(spline(coords, { kind: it.kind, parameterization: it.parameterization }).data));
-  }
-  return out;
-}
 
 describe.skipIf(!HAVE)('the corpus in real TeX', () => {
   it('has at least ten documents', () => expect(FILES.length).toBeGreaterThanOrEqual(10));
