@@ -1,15 +1,18 @@
 /**
- * Spline solve speed, ns per point, against d3-shape's curveNatural on the same points in the
- * same process. d3 draws into a context that only stores the numbers (the issue's baseline, a
- * reused store); our low-level solvers write into reused buffers; spline() allocates its result
- * each call, as users call it. The last two columns are the like-for-like comparison for
- * spline(): d3 drawing into a store allocated afresh each call (the same 2 + 6n numbers).
+ * Spline speed in ns per point, beside d3-shape's curveNatural drawing the same points into a
+ * reused store of numbers (the baseline, measured in the same process, interleaved):
+ * - solve: the allocation-free solvers (solveNatural, solveClosed) into a reused buffer;
+ * - spline(out): spline() writing into a caller's buffer (its checks, no allocation);
+ * - spline(): allocating its result each call, as most callers use it.
+ * Ratios: each over d3 (speed-up), and spline() over the solve (its cost of fresh memory). The
+ * last column counts the page faults of one spline() call (process.resourceUsage), which is
+ * where that cost goes at large n (docs/performance.md). Medians of interleaved samples.
  * Run alone: `npx tsx tests/bench/spline.bench.ts [n ...]`.
  */
 import { curveNatural } from 'd3-shape';
 import { solveClosed, solveNatural, spline, splineDataLength } from '../../src/spline/index.js';
 import type { Parameterization, SplineKind } from '../../src/spline/index.js';
-import { compare, consume, fmt, printTable } from './measure.js';
+import { compare, consume, fmt, printTable, runLabel } from './measure.js';
 
 /** A Canvas-like context that only stores the numbers it is given. */
 class StoringContext {
@@ -64,6 +67,48 @@ function makePoints(n: number): Float64Array {
   return p;
 }
 
+/** d3-shape's curveNatural drawing the points into a reused store of numbers: the baseline. */
+function d3Natural(pts: Float64Array): () => void {
+  const n = pts.length / 2;
+  const ctx = new StoringContext(2 + 6 * n);
+  return () => {
+    ctx.reset();
+    const curve = curveNatural(ctx as unknown as CanvasRenderingContext2D);
+    curve.lineStart();
+    for (let i = 0; i < 2 * n; i += 2) curve.point(pts[i], pts[i + 1]);
+    curve.lineEnd();
+    consume(ctx.data[ctx.i - 1]);
+  };
+}
+
+/** Minor page faults per call of `fn`, over enough calls to fill about 200 ms. */
+function faultsPerCall(fn: () => void, n: number): number {
+  const calls = Math.max(4, Math.round(2e7 / n));
+  const before = process.resourceUsage().minorPageFault;
+  for (let i = 0; i < calls; i++) fn();
+  return (process.resourceUsage().minorPageFault - before) / calls;
+}
+
+/** Whether this spline() reads [x, y] pairs (the code before they were added refuses them). */
+function readsPairs(): boolean {
+  try {
+    spline([
+      [0, 0],
+      [1, 1],
+    ] as never);
+    return true;
+  } catch {
+    return false;
+  }
+}
+
+/** Whether this spline() writes into `options.out` (the code before it was added ignores it). */
+function writesIntoOut(): boolean {
+  const out = new Float64Array(8);
+  const options = { out } as Parameters<typeof spline>[1];
+  return spline(new Float64Array([0, 0, 1, 1]), options).data.buffer === out.buffer;
+}
+
 const sizes = process.argv
   .slice(2)
   .map(Number)
@@ -75,86 +120,102 @@ const CONFIGS: [SplineKind, Parameterization][] = [
   ['closed', 'uniform'],
   ['closed', 'chordal'],
 ];
+const hasOut = writesIntoOut();
 
 const rows: (string | number)[][] = [
   [
     'n',
     'kind',
     'knots',
-    'd3 ns/pt',
-    'solve ns/pt',
-    'x d3',
-    'spline() ns/pt',
-    'x d3',
-    'd3 fresh ns/pt',
-    'spline() x d3 fresh',
+    'd3',
+    'solve',
+    'spline(out)',
+    'spline()',
+    'solve x d3',
+    'spline() x d3',
+    'spline()/solve',
+    'out/solve',
+    'faults/call',
   ],
 ];
 let worstSolve = Infinity;
 let worstSpline = Infinity;
-let worstFresh = Infinity;
+let worstOverSolve = 0;
 for (const n of NS) {
   const pts = makePoints(n);
-  const ctx = new StoringContext(2 + 6 * n);
-  const d3 = () => {
-    ctx.reset();
-    const curve = curveNatural(ctx as unknown as CanvasRenderingContext2D);
-    curve.lineStart();
-    for (let i = 0; i < 2 * n; i += 2) curve.point(pts[i], pts[i + 1]);
-    curve.lineEnd();
-    consume(ctx.data[ctx.i - 1]);
-  };
-  // The same drawing into a store allocated afresh each call, as spline() allocates its result.
-  const d3Fresh = () => {
-    const store = new StoringContext(2 + 6 * n);
-    const curve = curveNatural(store as unknown as CanvasRenderingContext2D);
-    curve.lineStart();
-    for (let i = 0; i < 2 * n; i += 2) curve.point(pts[i], pts[i + 1]);
-    curve.lineEnd();
-    consume(store.data[store.i - 1]);
-  };
-  const candidates: Record<string, () => void> = { 'd3 fresh': d3Fresh };
-  for (const [kind, param] of CONFIGS) {
+  const d3 = d3Natural(pts);
+  const candidates: Record<string, () => void> = {};
+  const fresh: Record<string, () => void> = {};
+  for (const [kind, parameterization] of CONFIGS) {
     const out = new Float64Array(splineDataLength(kind, n));
     const solve = kind === 'closed' ? solveClosed : solveNatural;
-    candidates[`solve ${kind} ${param}`] = () => {
-      consume(solve(pts, out, param) + out[out.length - 3]);
+    const name = `${kind} ${parameterization}`;
+    candidates[`solve ${name}`] = () => {
+      consume(solve(pts, out, parameterization) + out[out.length - 3]);
     };
-    candidates[`spline ${kind} ${param}`] = () => {
-      const p = spline(pts, { kind, parameterization: param });
+    if (hasOut) {
+      const options = { kind, parameterization, out } as Parameters<typeof spline>[1];
+      candidates[`out ${name}`] = () => {
+        const p = spline(pts, options);
+        consume(p.data[p.data.length - 3]);
+      };
+    }
+    candidates[`spline ${name}`] = fresh[name] = () => {
+      const p = spline(pts, { kind, parameterization });
       consume(p.data[p.data.length - 3]);
     };
   }
   const { baseline, results } = compare(d3, candidates, { samples: n >= 1e6 ? 9 : 60, minSampleMs: 1, rounds: 3 });
-  const fresh = results['d3 fresh'];
-  for (const [kind, param] of CONFIGS) {
-    const s = results[`solve ${kind} ${param}`];
-    const f = results[`spline ${kind} ${param}`];
+  for (const [kind, parameterization] of CONFIGS) {
+    const name = `${kind} ${parameterization}`;
+    const s = results[`solve ${name}`];
+    const o = results[`out ${name}`];
+    const f = results[`spline ${name}`];
     worstSolve = Math.min(worstSolve, s.speedup);
     worstSpline = Math.min(worstSpline, f.speedup);
-    const overFresh = fresh.medianNs / f.medianNs;
-    worstFresh = Math.min(worstFresh, overFresh);
+    worstOverSolve = Math.max(worstOverSolve, f.medianNs / s.medianNs);
     rows.push([
       String(n),
       kind,
-      param,
+      parameterization,
       fmt(baseline.medianNs / n),
       fmt(s.medianNs / n, 2),
-      fmt(s.speedup),
+      o ? fmt(o.medianNs / n, 2) : 'n/a',
       fmt(f.medianNs / n, 2),
+      fmt(s.speedup),
       fmt(f.speedup),
-      fmt(fresh.medianNs / n),
-      fmt(overFresh),
+      fmt(f.medianNs / s.medianNs, 2),
+      o ? fmt(o.medianNs / s.medianNs, 2) : 'n/a',
+      fmt(faultsPerCall(fresh[name], n)),
     ]);
   }
 }
-printTable('Spline solve, median ns per point (d3-shape curveNatural measured in the same run)', rows);
-if (!process.env.MALLOC_TRIM_THRESHOLD_) {
-  console.log(
-    '\nnote: run through tests/bench/index.ts (npm run bench) for glibc settings that keep page faults out of spline()',
-  );
-}
+printTable(`Spline, median ns per point (${runLabel()}; d3-shape curveNatural in the same run)`, rows);
 console.log(
-  `\nworst speed-up over d3: low-level solve ${fmt(worstSolve)}x (target 10x), spline() ${fmt(worstSpline)}x (target 5x)` +
-    `; spline() over d3 into a fresh store ${fmt(worstFresh)}x`,
+  `\nworst: solve ${fmt(worstSolve)}x d3, spline() ${fmt(worstSpline)}x d3` +
+    `; spline() at most ${fmt(worstOverSolve, 2)} x the solve into a reused buffer`,
 );
+
+// The input forms: spline() on the same points as a Float64Array (used as it is), a number[],
+// [x, y] pairs and {x, y} objects (copied and checked), natural chordal, beside d3 again.
+const formRows: (string | number)[][] = [['n', 'd3', 'Float64Array', 'number[]', '[x, y][]', '{x, y}[]']];
+for (const n of NS.filter((v) => v <= 1e5)) {
+  const pts = makePoints(n);
+  const flat = Array.from(pts);
+  const pairs = Array.from({ length: n }, (_, i) => [pts[2 * i], pts[2 * i + 1]] as [number, number]);
+  const objects = pairs.map(([x, y]) => ({ x, y }));
+  const d3 = d3Natural(pts);
+  const run = (list: Parameters<typeof spline>[0]) => () => {
+    const p = spline(list, { parameterization: 'chordal' });
+    consume(p.data[p.data.length - 3]);
+  };
+  const forms: Record<string, () => void> = { typed: run(pts), flat: run(flat) };
+  if (readsPairs()) Object.assign(forms, { pairs: run(pairs as never), objects: run(objects as never) });
+  const { baseline, results } = compare(d3, forms, { samples: 30, minSampleMs: 1, rounds: 3 });
+  formRows.push([
+    String(n),
+    fmt(baseline.medianNs / n),
+    ...['typed', 'flat', 'pairs', 'objects'].map((k) => (results[k] ? fmt(results[k].medianNs / n, 2) : 'n/a')),
+  ]);
+}
+printTable(`spline() by input form, natural chordal, median ns per point (${runLabel()})`, formRows);
