@@ -69,7 +69,9 @@ export class ArgumentReader extends Scanner implements CommandContext, Report {
 
   /** A diagnostic at the use of the outermost macro, naming where in its definition it arose. */
   private report(severity: 'error' | 'warning', message: string, at: Pos): void {
-    if (typeof at === 'number') return this.diags.add(severity, message, at);
+    // a full list only counts what comes (an endless expansion may warn at every step)
+    if (typeof at === 'number' || this.diags.full)
+      return this.diags.add(severity, message, typeof at === 'number' ? at : 0);
     const o = at.origin;
     const inBody = at.at >= o.bodyStart && at.at <= o.bodyEnd;
     const p = this.diags.position(inBody ? at.at : o.defAt);
@@ -175,6 +177,8 @@ export class ArgumentReader extends Scanner implements CommandContext, Report {
     let ok = true;
     const t = a.t;
     let k = a.from;
+    // the items after the one being read stay where they are while it expands
+    this.ex.input.holds++;
     while (k < a.to) {
       while (k < a.to && isSpaceToken(t[k])) k++;
       if (k >= a.to) break;
@@ -191,6 +195,7 @@ export class ArgumentReader extends Scanner implements CommandContext, Report {
       else nums.push(v);
       k = e;
     }
+    this.ex.input.holds--;
     return { nums, ok };
   }
 

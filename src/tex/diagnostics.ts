@@ -26,8 +26,13 @@ export class DiagnosticSink {
 
   constructor(private readonly src: string) {}
 
+  /** Whether the list is full: what is added now is only counted. */
+  get full(): boolean {
+    return this.list.length >= MAX_DIAGNOSTICS;
+  }
+
   add(severity: Diagnostic['severity'], message: string, offset: number, expansion?: Diagnostic['expansion']): void {
-    if (this.list.length >= MAX_DIAGNOSTICS) {
+    if (this.full) {
       this.dropped++;
       return;
     }

@@ -8,7 +8,11 @@
  * with its arguments put in, tokens given back) are appended to one arena, two parallel arrays
  * of token and source offset that are emptied when the reader is back in the source (`release`,
  * called by the main loop only, when no list is pending and nothing holds a range of it). A
- * macro's body keeps arrays of its own. The stack's frames are objects kept for reuse.
+ * list pushed when no pending list lies in the arena and no reader holds a range of it
+ * (`holds`) is moved to the arena's start: a macro that ends by using itself with arguments
+ * (`\def\b#1{#1#1}\b\b`) then runs in the arena's first tokens, as TeX frees a list once read,
+ * instead of growing it by its whole expansion. A macro's body keeps arrays of its own. The
+ * stack's frames are objects kept for reuse.
  */
 import type { Origin } from './reader-state.js';
 import { CAT_BEGIN, CAT_END, CAT_LETTER, CS_BASE, END_OF_ARG, Names, SPACE, catcode, charToken } from './tokens.js';
@@ -58,6 +62,13 @@ export class Input {
   readonly arenaT: number[] = [];
   readonly arenaAt: number[] = [];
   arenaTop = 0;
+  /**
+   * Readers holding a range of the arena that is not a pending list (a point list whose items
+   * are read one by one): while there are any, nothing in it is moved.
+   */
+  holds = 0;
+  /** How many of the pending lists lie in the arena. */
+  private arenaFrames = 0;
 
   constructor(readonly src: string) {
     this.n = src.length;
@@ -66,9 +77,18 @@ export class Input {
 
   /** How many token lists are pending above the source (finished ones are dropped first). */
   get depth(): number {
-    const fs = this.frames;
-    while (this.top > 0 && fs[this.top - 1].i >= fs[this.top - 1].end) this.top--;
+    this.dropFinished();
     return this.top;
+  }
+
+  /** Drops the finished lists on top of the stack. */
+  private dropFinished(): void {
+    const fs = this.frames;
+    while (this.top > 0 && fs[this.top - 1].i >= fs[this.top - 1].end) this.pop();
+  }
+
+  private pop(): void {
+    if (this.frames[--this.top].t === this.arenaT) this.arenaFrames--;
   }
 
   /** The next token (not expanded), or EOF. */
@@ -83,7 +103,7 @@ export class Input {
         this.last = f;
         return f.t[f.i++];
       }
-      this.top--;
+      this.pop();
     }
     this.origin = null;
     this.last = null;
@@ -170,10 +190,26 @@ export class Input {
     f.i = from;
     f.end = to;
     f.origin = origin;
+    if (t === this.arenaT) this.arenaFrames++;
   }
 
-  /** Pushes the arena's tokens `[from, to)`. */
+  /**
+   * Pushes the arena's tokens `[from, to)`, a list just built at its top. When nothing else in
+   * the arena is pending or held, everything below the list is read and done with: the list
+   * moves to the arena's start, so a chain of expansions reuses the same tokens' room.
+   */
   pushArena(from: number, to: number, origin: Origin | null): void {
+    this.dropFinished();
+    if (from > 0 && to === this.arenaTop && this.arenaFrames === 0 && this.holds === 0) {
+      const { arenaT, arenaAt } = this;
+      for (let k = from; k < to; k++) {
+        arenaT[k - from] = arenaT[k];
+        arenaAt[k - from] = arenaAt[k];
+      }
+      to -= from;
+      from = 0;
+      this.arenaTop = to;
+    }
     this.push(this.arenaT, this.arenaAt, origin, from, to);
   }
 
@@ -188,7 +224,7 @@ export class Input {
     this.last = null;
     const fs = this.frames;
     // a finished list is popped first, so a macro that ends by calling itself does not pile up
-    while (this.top > 0 && fs[this.top - 1].i >= fs[this.top - 1].end) this.top--;
+    this.dropFinished();
     if (this.top === fs.length) {
       const oneT = [0],
         oneAt = [0];
@@ -225,6 +261,7 @@ export class Input {
   /** Drops every pending token list (after an expansion went wrong). */
   clear(): void {
     this.top = 0;
+    this.arenaFrames = 0;
     this.last = null;
     this.undoPos = -1;
   }

@@ -34,10 +34,6 @@ export function expandMacro(ex: Expander, m: Macro, at: Pos, stop: (t: number) =
   }
   const taken = ex.taken;
   taken.begin();
-  const fail = (why: string): void => {
-    ex.report.error(`\\${m.name}: ${why}; it is not expanded`, at);
-    taken.giveBack();
-  };
   let n = 0;
   if (m.optional) {
     const t = nextNonSpace(ex);
@@ -54,7 +50,7 @@ export function expandMacro(ex: Expander, m: Macro, at: Pos, stop: (t: number) =
   const p = m.pattern;
   let k = 0;
   while (k < p.length && p[k] < PARAM_BASE + 1) {
-    if (taken.next() !== p[k]) return fail(`use of \\${m.name} does not match its definition`);
+    if (taken.next() !== p[k]) return fail(ex, m, at, `use of \\${m.name} does not match its definition`);
     k++;
   }
   while (k < p.length) {
@@ -66,14 +62,14 @@ export function expandMacro(ex: Expander, m: Macro, at: Pos, stop: (t: number) =
     if (e === k) {
       const t = nextNonSpace(ex);
       if (t === EOF || t === END_OF_ARG || isCat(t, CAT_END) || (isCs(t) && stop(t)))
-        return fail(`missing argument ${n}`);
-      if (t === inp.par && !m.long) return fail('a paragraph ended before its argument was complete');
+        return fail(ex, m, at, `missing argument ${n}`);
+      if (t === inp.par && !m.long) return fail(ex, m, at, 'a paragraph ended before its argument was complete');
       if (isCat(t, CAT_BEGIN)) {
-        if (!group(ex, m.long, stop)) return fail(`runaway argument ${n}`);
+        if (!group(ex, m.long, stop)) return fail(ex, m, at, `runaway argument ${n}`);
       } else inp.append(t, inp.at);
       argTo[n] = inp.arenaTop;
     } else if (!delimited(ex, p, k, e, m.long, stop)) {
-      return fail(`runaway argument ${n}: its delimiter never comes`);
+      return fail(ex, m, at, `runaway argument ${n}: its delimiter never comes`);
     } else stripBraces(ex, n);
     k = e;
   }
@@ -94,6 +90,12 @@ export function expandMacro(ex: Expander, m: Macro, at: Pos, stop: (t: number) =
     } else inp.append(tok, m.bodyAt[b]);
   }
   inp.pushArena(from, inp.arenaTop, ex.originOf(m, at));
+}
+
+/** A use of `m` that cannot be expanded: reported, and its tokens given back to be read as they are. */
+function fail(ex: Expander, m: Macro, at: Pos, why: string): void {
+  ex.report.error(`\\${m.name}: ${why}; it is not expanded`, at);
+  ex.taken.giveBack();
 }
 
 /** The first token after the spaces before an undelimited argument (all recorded). */

@@ -109,6 +109,28 @@ describe('macros', () => {
     }
   });
 
+  it('a macro that uses itself with arguments runs in place: one error at the budget, the picture read on', () => {
+    // \b\b gives \b\b again: TeX loops for ever in constant memory; each step's list takes the
+    // room of the one read before it, so reaching the budget reads 10^6 tokens, not keeps them
+    const r = parse(String.raw`\def\b#1{#1#1}\PSpicture{1pt}{1pt}\b\b[\PSline{0 0 1 1}\endPSpicture`);
+    const e = r.diagnostics.filter((d) => d.severity === 'error');
+    expect(e).toHaveLength(1);
+    expect(e[0].message).toMatch(/^\\b: the expansion produced more than 10\^6 tokens/);
+    expect(r.figures[0].items).toEqual([expect.objectContaining({ type: 'polyline', points: [0, 0, 1, 1] })]);
+  });
+
+  it('macros with arguments inside a point list that itself came from a macro read every item', () => {
+    // the list lies among the expansion's tokens while each of its items expands \p: what the
+    // items after it hold must not be overwritten by \p's expansions
+    const f = one(
+      String.raw`\def\p#1#2{#1#2}\def\q#1{#1}\def\ten#1{#1#1#1#1#1#1#1#1#1#1}\def\curve#1{\spline{#1}}` +
+        P(
+          String.raw`\curve{\ten{0} 1 \p{0}{.5} \q{1} \p{2}{\q{3}} 4 \ten{0}.\ten{0}1 \p{5}{,6} \q{\q{7}} \p{-}{8} 9 \ten{0}}`,
+        ),
+    );
+    expect(f.items[0]).toMatchObject({ type: 'spline', points: [0, 1, 0.5, 1, 23, 4, 1e-11, 5.6, 7, -8, 9, 0] });
+  });
+
   it('an error inside an expansion is at the use, with the line and column in the definition', () => {
     const r = parse('\\def\\ax{%\n  \\PSarrow{1 1 1 1}}\n\\PSpicture{1pt}{1pt}\n   \\ax\\endPSpicture');
     expect(r.diagnostics[0]).toMatchObject({
