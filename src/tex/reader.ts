@@ -5,6 +5,7 @@
  * one (a macro is expanded, the pending lists it leaves read token by token), else what the
  * reader does at it (`ACTIONS`: structure, definitions, registers, the picture commands).
  */
+import { defaultStyle } from '../figure/style.js';
 import { readBlock } from './parse-block.js';
 import { PICTURE_COMMANDS } from './commands.js';
 import { define, letCommand, newcommand, newenvironment, newif, type DefinitionContext } from './definitions.js';
@@ -32,16 +33,18 @@ const GLOBAL = 1,
 /** What the reader does at one of its control sequences, read as `t` at `at` after `prefix`. */
 type Action = (r: Reader, t: number, at: Pos, prefix: number) => void;
 
+// the manual's drawing state at the start (figure/style.ts), with \PSunit=1bp
+const START = defaultStyle();
 const INITIAL: ReaderState = {
   unit: { value: 1, unit: 'bp' },
-  lineWidth: { value: 0.5, unit: 'pt' },
-  markRadius: { value: 1, unit: 'pt' },
-  marks: 'none',
-  arrowheadLength: null,
-  fill: null,
-  stroke: true,
-  newpath: true,
-  connect: false,
+  lineWidth: START.lineWidth,
+  markRadius: START.markRadius,
+  marks: START.marks,
+  arrowheadLength: START.arrowheadLength,
+  fill: START.fill,
+  stroke: START.stroke,
+  newpath: START.newpath,
+  connect: START.connect,
 };
 
 /**
