@@ -12,8 +12,7 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { parse } from '../../../src/tex/index.js';
 import { dimenToPt, dimenToSp } from '../../../src/figure/dimen.js';
 import type { Figure } from '../../../src/figure/types.js';
-import { curveData, curves, maxDiff, specials, texTolerance } from './special.js';
-import { expectedCurves } from './figure-curves.js';
+import { curveData, curves, expectedCurves, maxDiff, specials } from './special.js';
 import { dvips, runTex, toolsAvailable, workDir } from './tex-run.js';
 
 /** One picture: the definitions it needs (global, before it) and its TeX (in a group of its own). */
@@ -195,7 +194,7 @@ for (const [engine, cases] of [
       const got = curves(codes[k]).map(curveData);
       expect(want.length, 'curves').toBeGreaterThan(0);
       expect(got.length, 'curves').toBe(want.length);
-      want.forEach((c, j) => expect(maxDiff(got[j], c), `curve ${j + 1}`).toBeLessThan(texTolerance(c)));
+      want.forEach((c, j) => expect(maxDiff(got[j], c.data), `curve ${j + 1}: ${c.what}`).toBeLessThan(c.tol));
     });
   });
 }

@@ -13,8 +13,7 @@ import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { parse } from '../../../src/tex/index.js';
 import { dimenToPt } from '../../../src/figure/dimen.js';
-import { curveData, curves, maxDiff, specials, texTolerance } from './special.js';
-import { expectedCurves } from './figure-curves.js';
+import { curveData, curves, expectedCurves, maxDiff, specials } from './special.js';
 import { dvips, runTex, toolsAvailable, workDir } from './tex-run.js';
 
 const CORPUS = fileURLToPath(new URL('../corpus/', import.meta.url));
@@ -60,7 +59,7 @@ describe.skipIf(!HAVE)('the corpus in real TeX', () => {
       const got = curves(codes[k]).map(curveData);
       expect(got.length, `picture ${k + 1}: curves`).toBe(want.length);
       want.forEach((w, c) =>
-        expect(maxDiff(got[c], w), `picture ${k + 1}, curve ${c + 1}`).toBeLessThan(texTolerance(w)),
+        expect(maxDiff(got[c], w.data), `picture ${k + 1}, curve ${c + 1}: ${w.what}`).toBeLessThan(w.tol),
       );
     });
   });
