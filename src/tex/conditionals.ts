@@ -7,7 +7,8 @@
  * a switch (`\ifsolutions \spline{...}\fi`) is read as TeX draws it. TeX's modes and boxes
  * (`\ifmmode`, `\ifvoid`, ...) are not the reader's: such a test is false, with a warning.
  */
-import type { Expander, Meaning, OpenConditional as Open } from './expander.js';
+import type { Expander } from './expander.js';
+import type { Meaning, OpenConditional as Open } from './meanings.js';
 import { EOF } from './input.js';
 import { scanInt } from './internals.js';
 import type { Pos } from './reader-state.js';

@@ -5,7 +5,8 @@
  * becomes a macro that the reader expands where it is used.
  */
 import { readNewpathBody, readStrokeBody } from './idioms.js';
-import type { Expander, Meaning } from './expander.js';
+import type { Expander } from './expander.js';
+import type { Meaning } from './meanings.js';
 import { readDef, readNewcommand } from './macro-definition.js';
 import type { Pos, ReaderState } from './reader-state.js';
 import { EOF } from './input.js';

@@ -10,6 +10,7 @@ import type { Origin, Pos } from './reader-state.js';
 import { EOF, Input } from './input.js';
 import { Scope } from './scope.js';
 import { Taken } from './unexpanded.js';
+import type { Macro, Meaning, OpenConditional, Report } from './meanings.js';
 import {
   CAT_OTHER,
   CAT_SPACE,
@@ -22,40 +23,7 @@ import {
   charToken,
   codeOf,
   isCs,
-  type TokenList,
 } from './tokens.js';
-
-/** What a control sequence means, when the document gave it a meaning. */
-export type Meaning =
-  | { kind: 'macro'; macro: Macro }
-  | { kind: 'register'; type: RegisterType; key: string; name: string }
-  /** One of our commands under another name (`\let\myline=\PSline`). */
-  | { kind: 'command'; t: number }
-  /** A character (`\let\bgroup={`). */
-  | { kind: 'char'; t: number };
-
-export type RegisterType = 'dimen' | 'count' | 'skip';
-
-/** A macro of the document: its parameter text and body, `#n` as `PARAM_BASE + n`. */
-export interface Macro {
-  name: string;
-  params: number;
-  /** The parameter text: delimiters and `#n` markers. */
-  pattern: number[];
-  body: number[];
-  bodyAt: number[];
-  /** LaTeX's default for an optional first argument (`\newcommand\x[2][default]{...}`). */
-  optional: TokenList | null;
-  /** Whether its arguments may hold `\par` (`\long\def`, `\newcommand` without `*`). */
-  long: boolean;
-  /** Set when its expansion ran out of budget: later uses expand to nothing. */
-  runaway?: boolean;
-  /** One of plain TeX's and LaTeX's own (`\\space`), not the document's. */
-  builtin?: boolean;
-  defAt: number;
-  bodyStart: number;
-  bodyEnd: number;
-}
 
 /** The parts of expansion that live in their own files, handed to the expander. */
 export interface ExpansionHooks {
@@ -67,13 +35,6 @@ export interface ExpansionHooks {
   conditional(ex: Expander, name: string, at: Pos): void;
   /** Whether a control sequence the document gave no meaning is one of TeX's or the reader's (`\relax`, `\PSline`). */
   isPrimitive(t: number): boolean;
-}
-
-/** A conditional whose text is being read: its true branch, its `\else` branch, or a case of `\ifcase`. */
-export interface OpenConditional {
-  kind: 'then' | 'else' | 'case';
-  name: string;
-  at: Pos;
 }
 
 /** The expandable primitives, by what expanding them does. */
@@ -94,14 +55,6 @@ const CONDITIONAL = 8;
 export const EXPANSION_BUDGET = 1_000_000;
 /** Token lists that may be pending at once (TeX's input stack holds a few thousand). */
 export const MAX_DEPTH = 5000;
-
-/** Where diagnostics go. */
-export interface Report {
-  error(message: string, at: Pos): void;
-  warn(message: string, at: Pos): void;
-  /** Where `at` is, for a message: `line 3`. */
-  where(at: Pos): string;
-}
 
 /** @internal */
 export class Expander {

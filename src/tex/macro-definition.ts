@@ -4,7 +4,8 @@
  * `\newcommand` family with an optional first argument (The TeXbook, ch. 20; LaTeX's
  * `\newcommand[n][default]`). Their use is macro-expansion.ts.
  */
-import type { Expander, Macro } from './expander.js';
+import type { Expander } from './expander.js';
+import type { Macro } from './meanings.js';
 import { EOF } from './input.js';
 import type { Pos } from './reader-state.js';
 import {

@@ -6,7 +6,8 @@
  * put in, pushed as input. Arguments and the result live in the input's arena, so a use
  * allocates nothing.
  */
-import type { Expander, Macro } from './expander.js';
+import type { Expander } from './expander.js';
+import type { Macro } from './meanings.js';
 import { EOF } from './input.js';
 import type { Pos } from './reader-state.js';
 import { LBRACKET, readBracketed } from './macro-definition.js';

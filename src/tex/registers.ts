@@ -5,7 +5,8 @@
  * (`\hsize=15cm`), whose value then replaces the one assumed.
  */
 import type { Dimen } from '../figure/types.js';
-import type { Expander, RegisterType } from './expander.js';
+import type { Expander } from './expander.js';
+import type { RegisterType } from './meanings.js';
 import { EOF } from './input.js';
 import type { Pos } from './reader-state.js';
 import { keyword, spToPt } from './numbers.js';
