@@ -6,7 +6,7 @@
  */
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { spawnSync } from 'node:child_process';
-import { mkdtempSync, rmSync, writeFileSync } from 'node:fs';
+import { mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join, resolve as resolvePath } from 'node:path';
 import { pathToFileURL } from 'node:url';
@@ -96,6 +96,18 @@ describe('pspictures and Latin-1 files', () => {
     expect(again.figures.map((f) => f.items)).toEqual(old.figures.map((f) => f.items));
     // and converting it again writes the very same bytes
     expect(pspictures(['convert', 'note-new.tex', '--to', 'tex']).stdout.equals(tex)).toBe(true);
+  });
+
+  it('-o FILE gets the same Latin-1 bytes as standard output, and so does each file of a folder', () => {
+    const tex = pspictures(['convert', 'note.tex', '--to', 'tex']).stdout;
+    expect(pspictures(['convert', 'note.tex', '--to', 'tex', '-o', 'out.tex']).status).toBe(0);
+    expect(readFileSync(join(work, 'out.tex')).equals(tex)).toBe(true);
+    expect(pspictures(['convert', 'note.tex', 'note-utf8.tex', '--to', 'tex', '-o', 'texdir/']).status).toBe(0);
+    expect(readFileSync(join(work, 'texdir', 'note.tex')).equals(tex)).toBe(true);
+    // the UTF-8 file's picture stays UTF-8
+    const utf8 = readFileSync(join(work, 'texdir', 'note-utf8.tex'));
+    expect(utf8.includes(Buffer.from('\\RTX{Bølge æøå}', 'utf8'))).toBe(true);
+    expect(utf8.includes(FFFD_UTF8)).toBe(false);
   });
 
   it('the other formats get the letters right (SVG is UTF-8), never U+FFFD', () => {
