@@ -177,8 +177,8 @@ export function dimenToSp(d: Dimen, psunit?: Dimen): number {
   if (!Number.isFinite(value)) throw new RangeError(`dimenToSp: value must be finite, got ${value}`);
   const neg = value < 0;
   const [intText, fracText = ''] = decimalDigits(Math.abs(value));
-  let cur = Number(intText);
-  let f = roundDecimals(fracText);
+  const cur = Number(intText);
+  const f = roundDecimals(fracText);
   const unit = d.unit.startsWith('true') ? d.unit.slice(4) : d.unit;
   let sp: number;
   if (unit === 'PSunit') {
@@ -190,24 +190,33 @@ export function dimenToSp(d: Dimen, psunit?: Dimen): number {
   } else if (unit === 'sp') {
     sp = cur; // TeX drops the fraction of sp
   } else {
-    const ratio = UNIT_RATIOS[unit];
-    if (!ratio) throw new RangeError(`dimenToSp: unknown unit ${d.unit}`);
-    const [num, den] = ratio;
-    if (num !== 1 || den !== 1) {
-      const x = cur * num;
-      const q = Math.floor(x / den);
-      const rem = x - q * den;
-      cur = q;
-      f = Math.floor((num * f + 65536 * rem) / den);
-      cur += Math.floor(f / 65536);
-      f %= 65536;
-    }
-    if (cur >= 16384) throw new RangeError(`dimenToSp: ${formatDimen(d)} is too large for TeX (max 16383.99998pt)`);
-    sp = cur * 65536 + f;
+    if (!UNIT_RATIOS[unit]) throw new RangeError(`dimenToSp: unknown unit ${d.unit}`);
+    sp = unitSp(cur, f, unit);
   }
   if (Math.abs(sp) >= 2 ** 30)
     throw new RangeError(`dimenToSp: ${formatDimen(d)} is too large for TeX (max 16383.99998pt)`);
   return neg && sp !== 0 ? -sp : sp;
+}
+
+/**
+ * A factor `int + frac / 2^16` times a physical unit (`pt`, `cm`, ...; not `sp`), in sp, rounded
+ * as tex.web 458 rounds it: the integer part times the unit's ratio to pt first, then the
+ * fraction with the remainder. 2^30 and more is too large for TeX.
+ */
+export function unitSp(int: number, frac: number, unit: string): number {
+  const [num, den] = UNIT_RATIOS[unit];
+  let cur = int;
+  let f = frac;
+  if (num !== 1 || den !== 1) {
+    const x = cur * num;
+    const q = Math.floor(x / den);
+    const rem = x - q * den;
+    cur = q;
+    f = Math.floor((num * f + 65536 * rem) / den);
+    cur += Math.floor(f / 65536);
+    f %= 65536;
+  }
+  return cur * 65536 + f;
 }
 
 /** A dimension in TeX points (its scaled points / 65536). @example dimenToPt({ value: 1, unit: 'in' }) // 72.26999 */

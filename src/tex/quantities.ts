@@ -5,7 +5,7 @@
  * straight from the characters of a dimension written out in the source.
  */
 import type { Dimen, DimenUnit } from '../figure/types.js';
-import { UNIT_RATIOS, dimenToSp } from '../figure/dimen.js';
+import { dimenToSp, unitSp } from '../figure/dimen.js';
 import type { Expander } from './expander.js';
 import { isLetter } from './scanner.js';
 import { internal, unknownValue, type Internal } from './internals.js';
@@ -215,18 +215,5 @@ export function literalDimen(ex: Expander, s: string, i: number): ScannedDimen |
 
 /** A factor times a physical unit in sp, as tex.web 458 converts it (infinite values capped). */
 function physicalSp(int: number, frac: number, unit: string): number {
-  const [num, den] = UNIT_RATIOS[unit];
-  if (unit === 'sp') return int;
-  let cur = int;
-  let f = frac;
-  if (num !== 1 || den !== 1) {
-    const x = cur * num;
-    const q = Math.floor(x / den);
-    const rem = x - q * den;
-    cur = q;
-    f = Math.floor((num * f + 65536 * rem) / den);
-    cur += Math.floor(f / 65536);
-    f %= 65536;
-  }
-  return cur * 65536 + f;
+  return unit === 'sp' ? int : unitSp(int, frac, unit);
 }

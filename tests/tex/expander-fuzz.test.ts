@@ -6,9 +6,9 @@
  * writes as plain TeX and parse reads back as it was.
  */
 import { describe, expect, it } from 'vitest';
-import { MAX_DIAGNOSTICS, parse, write } from '../../src/tex/index.js';
-import { validateFigure } from '../../src/figure/validate.js';
+import { MAX_DIAGNOSTICS, parse } from '../../src/tex/index.js';
 import { mulberry32 } from './random-figure.js';
+import { expectWrittenBack } from './written-back.js';
 
 const PIECES = [
   // definitions: recursive, doubling, delimited, growing, an optional argument, \edef, \let
@@ -109,13 +109,7 @@ describe('the expander on random macro programs', () => {
       }
       for (const f of r.figures) {
         pictures++;
-        expect(validateFigure(f), src).toEqual([]);
-        const again = parse(write(f));
-        expect(
-          again.diagnostics.filter((d) => !/ after \\longpath starts with \\newpath/.test(d.message)),
-          src,
-        ).toEqual([]);
-        expect(again.figures[0], src).toEqual(f);
+        expectWrittenBack(f, src);
       }
     }
     // the programs explore: many draw, and many run away and are stopped by the budget

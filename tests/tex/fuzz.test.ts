@@ -1,8 +1,8 @@
 /** Token soup: parse never throws, and whatever it reads, write() writes and parse() reads back. */
 import { describe, expect, it } from 'vitest';
-import { parse, write } from '../../src/tex/index.js';
-import { validateFigure } from '../../src/figure/validate.js';
+import { parse } from '../../src/tex/index.js';
 import { mulberry32 } from './random-figure.js';
+import { expectWrittenBack } from './written-back.js';
 
 const TOKENS = [
   '\\PSpicture',
@@ -78,14 +78,7 @@ describe('token soup', () => {
       }
       for (const f of r.figures) {
         figures++;
-        expect(validateFigure(f), s).toEqual([]);
-        const again = parse(write(f));
-        // (the one warning the TeX of a valid figure can earn: curves joined after \longpath with \newpath on)
-        expect(
-          again.diagnostics.filter((d) => !/ after \\longpath starts with \\newpath/.test(d.message)),
-          s,
-        ).toEqual([]);
-        expect(again.figures[0], s).toEqual(f);
+        expectWrittenBack(f, s);
       }
     }
     expect(figures).toBeGreaterThan(500);
