@@ -10,7 +10,7 @@ import { fileURLToPath } from 'node:url';
 import { parse } from './tex/index.js';
 import { EXPORT_FORMATS } from './export/index.js';
 import { formatOptions, parseArgs, type OptionSpec } from './cli-args.js';
-import { convert } from './cli-convert.js';
+import { ENCODING_OPTION, checkedEncoding, convert } from './cli-convert.js';
 import { Exit, INPUT_ERROR, USAGE_ERROR, err, out, printDiagnostics, readInput, watchStdout } from './cli-io.js';
 
 const HELP = `pspictures: PSpicture TeX to PostScript, EPS, SVG, TikZ and back
@@ -27,7 +27,7 @@ Run "pspictures convert --help" or "pspictures check --help" for their options.
 Exit status: 0 success, 1 errors in the input, 2 bad usage or a file that cannot be read or written.
 `;
 
-const CHECK_OPTIONS: OptionSpec[] = [{ name: 'help', short: 'h', help: 'show this help' }];
+const CHECK_OPTIONS: OptionSpec[] = [ENCODING_OPTION, { name: 'help', short: 'h', help: 'show this help' }];
 
 const CHECK_HELP = `Usage: pspictures check FILE...
 
@@ -69,10 +69,13 @@ function check(argv: string[]): number {
   if (!a.ok) usage(a.error, CHECK_HELP);
   if (a.options.has('help')) return (out(CHECK_HELP), 0);
   if (a.positionals.length === 0) usage('check needs a FILE (or - for stdin)', CHECK_HELP);
+  const encoding = a.options.has('encoding')
+    ? checkedEncoding(a.options.get('encoding') as string, (m) => usage(m, CHECK_HELP))
+    : undefined;
   const total = { files: 0, pictures: 0, errors: 0, warnings: 0, unreadable: 0 };
   let report = '';
   for (const file of a.positionals) {
-    let input: { name: string; text: string };
+    let input: { name: string; bytes: Uint8Array };
     try {
       input = readInput(file);
     } catch (e) {
@@ -80,7 +83,7 @@ function check(argv: string[]): number {
       total.unreadable++;
       continue;
     }
-    const { figures, diagnostics } = parse(input.text);
+    const { figures, diagnostics } = parse(input.bytes, { encoding });
     const errors = printDiagnostics(input.name, diagnostics);
     const warnings = diagnostics.length - errors;
     report += `${input.name}: ${summary(figures.length, errors, warnings)}\n`;
