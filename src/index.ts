@@ -60,7 +60,9 @@ export type {
 
 // PSpicture TeX: the reader and the writer
 export { parse, parseFirst, parseFigure } from './tex/parser.js';
-export type { ParseResult } from './tex/parser.js';
+export type { ParseResult, ParseOptions } from './tex/parser.js';
+export { decodeTex, encodeTex } from './tex/encoding.js';
+export type { Encoding, Decoded } from './tex/encoding.js';
 export type { Diagnostic } from './tex/diagnostics.js';
 export { write } from './tex/writer.js';
 export type { WriteOptions } from './tex/writer.js';

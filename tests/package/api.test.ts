@@ -78,6 +78,8 @@ const ROOT_VALUES = [
   'parseFigure',
   'parseFirst',
   'write',
+  'decodeTex',
+  'encodeTex',
   // the back ends
   'EXPORT_FORMATS',
   'FORMATS',
@@ -122,6 +124,9 @@ const ROOT_TYPES = [
   'SceneWarning',
   'SegmentSink',
   'ParseResult',
+  'ParseOptions',
+  'Encoding',
+  'Decoded',
   'Diagnostic',
   'WriteOptions',
   'ExportOptions',
