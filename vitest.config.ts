@@ -9,5 +9,7 @@ export default defineConfig({
     testTimeout: 60_000,
     hookTimeout: 120_000,
     pool: 'forks',
+    // the editor's TeX reader is a lazy chunk; headless editor tests read TeX at once
+    setupFiles: ['tests/setup-reader.ts'],
   },
 });

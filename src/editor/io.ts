@@ -4,8 +4,8 @@
  */
 import type { Figure } from '../figure/types.js';
 import type { Scene } from '../figure/scene.js';
-import { parse, write } from '../tex/index.js';
-import type { Diagnostic } from '../tex/index.js';
+import { write } from '../tex/writer.js';
+import type { Diagnostic, parse as Parse } from '../tex/index.js';
 import { toSVG } from '../export/svg.js';
 import type { ExportOptions } from '../export/options.js';
 import type { ExportFormat } from './state.js';
@@ -45,6 +45,28 @@ export class BackendLoading extends Error {
 
 export type { Diagnostic };
 
+/**
+ * The TeX reader (macros, registers, encodings: about 15 KB gzipped) is a chunk of its own too:
+ * a first paint draws the autosave or the built-in example, never TeX. It loads with the back
+ * ends after the first paint; whatever imports TeX awaits `loadReader()` first.
+ */
+let reader: typeof Parse | null = null;
+let readerLoading: Promise<void> | null = null;
+
+/** Loads the TeX reader (once; later calls share the first load). */
+export function loadReader(): Promise<void> {
+  readerLoading ??= import('../tex/index.js').then(
+    (tex) => {
+      reader = tex.parse;
+    },
+    (e: unknown) => {
+      readerLoading = null;
+      throw e;
+    },
+  );
+  return readerLoading;
+}
+
 /** What an import gives: the figure (or null), the reader's diagnostics, the number of pictures. */
 export interface ImportResult {
   /** The imported figure, or null when the source had errors or no picture. */
@@ -59,9 +81,25 @@ export interface ImportResult {
  * Warnings do not stop an import; errors do, and are listed with their line numbers.
  */
 export function importTeX(source: string, picture = 0): ImportResult {
-  let r: ReturnType<typeof parse>;
+  if (!reader) {
+    void loadReader();
+    return {
+      figure: null,
+      diagnostics: [
+        {
+          severity: 'error',
+          message: 'the TeX reader is still loading; try again in a moment',
+          line: 1,
+          column: 1,
+          offset: 0,
+        },
+      ],
+      count: 0,
+    };
+  }
+  let r: ReturnType<typeof Parse>;
   try {
-    r = parse(source);
+    r = reader(source);
   } catch (e) {
     return {
       figure: null,

@@ -11,7 +11,7 @@ import { CanvasView } from './view/canvas-view.js';
 import { Toolbar } from './ui/toolbar.js';
 import { Inspector } from './ui/inspector.js';
 import { ExportPanel } from './ui/export-panel.js';
-import { loadBackends } from './io.js';
+import { loadBackends, loadReader } from './io.js';
 import { StatusLine } from './ui/status.js';
 import { helpDialog, ImportDialog } from './ui/dialogs.js';
 import { examplesMenu } from './ui/examples.js';
@@ -207,7 +207,8 @@ function start(): void {
 
   // A dropped or pasted text: its picture is imported; with errors or several pictures the
   // Import dialog shows them (and the picker).
-  const importText = (text: string) => {
+  const importText = async (text: string) => {
+    await loadReader();
     const r = editor.importTeX(text);
     if (!r.figure || r.count > 1) (importDialog ??= new ImportDialog(editor)).open(text, r.diagnostics, r.count);
   };
@@ -226,7 +227,7 @@ function start(): void {
     const file = e.dataTransfer?.files?.[0];
     const text = file ? await file.text() : e.dataTransfer?.getData('text/plain');
     if (!text) return;
-    importText(text);
+    void importText(text);
   });
 
   // Paste TeX into the export panel, or anywhere outside a text field: its picture is imported.
@@ -236,7 +237,7 @@ function start(): void {
     const text = e.clipboardData?.getData('text/plain') ?? '';
     if (!/\\PSpicture/.test(text)) return;
     e.preventDefault();
-    importText(text);
+    void importText(text);
   });
 
   // The empty state, on the canvas itself.
@@ -285,6 +286,9 @@ function start(): void {
   setTimeout(() => {
     loadBackends().catch(() => {
       /* said when a tab needs them */
+    });
+    loadReader().catch(() => {
+      /* said by an import that needs it */
     });
   }, 0);
 }

@@ -3,7 +3,7 @@
  * listed with their line numbers; the figure is replaced only by a successful import).
  */
 import type { Editor } from '../editor.js';
-import type { Diagnostic } from '../io.js';
+import { loadReader, type Diagnostic } from '../io.js';
 import { h } from './dom.js';
 
 function dialog(title: string, ...body: HTMLElement[]): HTMLDialogElement {
@@ -104,7 +104,7 @@ export class ImportDialog {
         file,
         this.picture,
         h('span', { class: 'tb-spacer' }),
-        h('button', { type: 'button', class: 'btn primary', onclick: () => this.run() }, 'Import picture'),
+        h('button', { type: 'button', class: 'btn primary', onclick: () => void this.run() }, 'Import picture'),
       ),
       this.list,
     );
@@ -163,7 +163,8 @@ export class ImportDialog {
     s.setSelectionRange(d.offset, Math.min(s.value.length, d.offset + 1));
   }
 
-  private run(): void {
+  private async run(): Promise<void> {
+    await loadReader();
     const pick = this.picture.hidden ? 0 : Number(this.picture.value);
     const r = this.ed.importTeX(this.source.value, pick);
     if (r.figure) {

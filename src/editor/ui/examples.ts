@@ -4,6 +4,7 @@
  * of the site, fetched when chosen (not carried in the bundle).
  */
 import type { Editor } from '../editor.js';
+import { loadReader } from '../io.js';
 import { h } from './dom.js';
 import circles from '../../../public/examples/circles.tex?url';
 import cosine from '../../../public/examples/cosine-directed.tex?url';
@@ -36,6 +37,7 @@ export function examplesMenu(ed: Editor): HTMLElement {
         const r = await fetch(ex[1]);
         if (!r.ok) throw new Error(`HTTP ${r.status}`);
         tex = await r.text();
+        await loadReader();
       }
     } catch (e) {
       ed.setMessage(`Could not load the example (${(e as Error).message})`);

@@ -1,0 +1,5 @@
+// The editor loads its TeX reader after the first paint (src/editor/io.ts: loadReader); headless
+// editor tests import TeX at once, so each test file starts with the reader loaded.
+import { loadReader } from '../src/editor/io.js';
+
+await loadReader();
