@@ -173,3 +173,14 @@ export function psString(s: string): string {
   }
   return out + ')';
 }
+
+/**
+ * Text for a PostScript comment, which ends at a line feed, a carriage return or a form feed:
+ * every control character (and DEL) becomes a space, so nothing after it can run as code.
+ *
+ * @example psComment('a\f(/tmp/x) (w) file') === 'a (/tmp/x) (w) file'
+ */
+export function psComment(s: string): string {
+  // eslint-disable-next-line no-control-regex
+  return s.replace(/[\u0000-\u001f\u007f]+/g, ' ');
+}

@@ -6,6 +6,7 @@
 import { Verb } from '../figure/scene.js';
 import type { Scene, ScenePath, SceneLabel } from '../figure/scene.js';
 import { labelBody } from '../figure/resolve-labels.js';
+import { withoutControlCharacters } from '../figure/validate.js';
 import { TextBuffer } from '../figure/text-buffer.js';
 import { arcSweep, capacityFor, checkScene, resolveOptions, styleFormat, type ExportOptions } from './options.js';
 
@@ -13,13 +14,15 @@ const DEG = Math.PI / 180;
 
 /**
  * The TikZ code of a Scene (needs `\usepackage{tikz}`). Line widths and dashes are in `bp`
- * (times `scale`); raw PostScript is left out with a comment.
+ * (times `scale`); raw PostScript is left out with a comment. Its bounding box is the picture
+ * box (plus the margin), as the PSpicture's TeX box is: what is drawn past it overlaps the text
+ * around, as it does with the package (TikZ, like TeX, does not clip); `clip` clips to the box.
  *
  * @example toTikZ(resolve(figure))
  */
 export function toTikZ(scene: Scene, options?: ExportOptions): string {
   checkScene(scene, 'toTikZ');
-  const { precision, scale, margin } = resolveOptions(options, 'toTikZ');
+  const { precision, scale, margin, clip } = resolveOptions(options, 'toTikZ');
   const b = new TextBuffer(precision, capacityFor(scene, precision));
   const s = scene.unitBp * scale;
   const { box } = scene;
@@ -40,6 +43,7 @@ export function toTikZ(scene: Scene, options?: ExportOptions): string {
   b.ascii(`\\useasboundingbox (${f(box.x - margin)},${f(box.y - margin)}) rectangle (`).ascii(
     `${f(box.x + box.width + margin)},${f(box.y + box.height + margin)});\n`,
   );
+  if (clip) b.ascii(`\\clip (${f(box.x)},${f(box.y)}) rectangle (${f(box.x + box.width)},${f(box.y + box.height)});\n`);
   const color = (g: number) => (g === 0 ? 'black' : grays.get(g)!);
   for (const e of scene.elements) {
     if (e.type === 'path') writePath(e, b, s, color);
@@ -148,7 +152,7 @@ const ANCHORS: Record<SceneLabel['baseline'], Record<SceneLabel['anchor'], strin
 };
 
 function writeNode(l: SceneLabel, b: TextBuffer): void {
-  const body = labelBody(l.tex);
+  const body = withoutControlCharacters(labelBody(l.tex));
   b.ascii('\\node[anchor=').ascii(ANCHORS[l.baseline][l.anchor]).ascii(',inner sep=0pt,outer sep=0pt');
   if (l.rotate !== 0) b.ascii(',rotate=').num(-l.rotate); // TikZ turns counter-clockwise
   b.ascii('] at (').num(l.x, 44).num(l.y).ascii(') {').text(body);

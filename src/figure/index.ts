@@ -12,7 +12,7 @@ export {
   dimenToBp,
   dimenToUnits,
 } from './dimen.js';
-export { validateFigure, assertFigure, bracesBalanced, MAX_COORDINATE } from './validate.js';
+export { validateFigure, assertFigure, bracesBalanced, controlCharacter, MAX_COORDINATE } from './validate.js';
 export type { Problem } from './validate.js';
 export { figureToJSON, figureFromJSON } from './json.js';
 export { deepClone, deepEqual, cloneFigure, cloneItem, figuresEqual } from './equal.js';

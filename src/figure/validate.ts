@@ -135,9 +135,7 @@ function checkItem(it: Record<string, unknown>, p: string, add: Add): void {
     case 'label':
       if (!ALIGNS.includes(it.align as string))
         add(`${p}.align`, `must be one of ${ALIGNS.join(', ')}, got ${describe(it.align)}`);
-      if (typeof it.text !== 'string') add(`${p}.text`, `must be a string, got ${describe(it.text)}`);
-      else if (!bracesBalanced(it.text)) add(`${p}.text`, 'has unbalanced braces');
-      else if (commentAtEnd(it.text)) add(`${p}.text`, COMMENT_AT_END);
+      checkTeXMaterial(it.text, `${p}.text`, add);
       checkNumber(it.x, `${p}.x`, add);
       checkNumber(it.y, `${p}.y`, add);
       if (it.align === 'rotate') checkNumber(it.angle, `${p}.angle`, add);
@@ -148,15 +146,22 @@ function checkItem(it: Record<string, unknown>, p: string, add: Add): void {
       checkCoords(it.points, `${p}.points`, add, 1);
       break;
     case 'ps':
-      if (typeof it.code !== 'string') add(`${p}.code`, `must be a string, got ${describe(it.code)}`);
-      else if (!bracesBalanced(it.code)) add(`${p}.code`, 'has unbalanced braces');
-      else if (commentAtEnd(it.code)) add(`${p}.code`, COMMENT_AT_END);
+      checkTeXMaterial(it.code, `${p}.code`, add);
       break;
     case 'longpath':
       checkNumber(it.x, `${p}.x`, add);
       checkNumber(it.y, `${p}.y`, add);
       break;
   }
+}
+
+/** A label's text or `\\PS` code: TeX the writer can put in a macro argument, and read back. */
+function checkTeXMaterial(v: unknown, p: string, add: Add): void {
+  if (typeof v !== 'string') return add(p, `must be a string, got ${describe(v)}`);
+  const control = controlCharacter(v);
+  if (control) add(p, control.message);
+  else if (!bracesBalanced(v)) add(p, 'has unbalanced braces');
+  else if (commentAtEnd(v)) add(p, COMMENT_AT_END);
 }
 
 /**
@@ -274,6 +279,44 @@ export function bracesBalanced(s: string): boolean {
     else if (c === 125 && --depth < 0) return false;
   }
   return depth === 0;
+}
+
+/** Control characters TeX material may hold: tab and the line breaks (LF, CR). */
+// eslint-disable-next-line no-control-regex
+const CONTROL = /[\u0000-\u0008\u000b\u000c\u000e-\u001f\u007f-\u009f]/;
+const CONTROL_NAMES: Record<number, string> = {
+  0: 'a null character',
+  7: 'a bell character',
+  8: 'a backspace',
+  11: 'a vertical tab',
+  12: 'a form feed',
+  27: 'an escape character',
+  127: 'a delete character',
+};
+
+/**
+ * The first control character of TeX material (a label's text, `\PS` code) other than a tab or
+ * a line break, with the message that refuses it, or null. TeX reads most of them as invalid
+ * characters (plain TeX makes the form feed an `\outer` \par, which stops a macro argument),
+ * and a form feed or a vertical tab would end the PostScript comment a label is written into.
+ *
+ * @example controlCharacter('a\fb')  // { index: 1, message: 'holds a form feed (U+000C) at character 2: ...' }
+ */
+export function controlCharacter(s: string): { index: number; message: string } | null {
+  const m = CONTROL.exec(s);
+  if (!m) return null;
+  const c = m[0].charCodeAt(0);
+  const hex = `U+${c.toString(16).toUpperCase().padStart(4, '0')}`;
+  const name = CONTROL_NAMES[c] ? `${CONTROL_NAMES[c]} (${hex})` : `the control character ${hex}`;
+  return {
+    index: m.index,
+    message: `holds ${name} at character ${m.index + 1}: TeX material may hold tabs and line breaks, no other control characters`,
+  };
+}
+
+/** TeX material with every control character `controlCharacter` refuses made a space (for writers given unchecked text). */
+export function withoutControlCharacters(s: string): string {
+  return CONTROL.test(s) ? s.replace(new RegExp(CONTROL.source, 'g'), ' ') : s;
 }
 
 const COMMENT_AT_END =

@@ -5,6 +5,7 @@
 import type { Dimen, Figure, Item, LabelItem } from '../figure/types.js';
 import type { Reader, ReaderState } from './parser.js';
 import { formatDimen } from '../figure/dimen.js';
+import { controlCharacter } from '../figure/validate.js';
 
 /** An item as read, before the reader gives it the style in force. */
 export type BareItem = Item extends infer T
@@ -141,12 +142,19 @@ function label(align: LabelItem['align'], cmd: string): Handler {
     const g = r.readGroup(k, cmd, 'TeX material');
     if (typeof g === 'number') return g;
     const p = r.readNumbers(g.next, cmd, 'point');
-    if (!p.ok || !exactly(r, cmd, p.nums, 2, i, 'x y')) return p.next;
+    if (!p.ok || !exactly(r, cmd, p.nums, 2, i, 'x y') || !plainText(r, cmd, g.start, g.end)) return p.next;
     const item: BareItem = { type: 'label', align, text: r.src.slice(g.start, g.end), x: p.nums[0], y: p.nums[1] };
     if (angle !== undefined) item.angle = angle;
     r.addItem(item);
     return p.next;
   };
+}
+
+/** Refuses an argument holding a control character (validateFigure's rule), at the character. */
+function plainText(r: Reader, cmd: string, start: number, end: number): boolean {
+  const c = controlCharacter(r.src.slice(start, end));
+  if (c) r.error(`\\${cmd}: the argument ${c.message}`, start + c.index);
+  return !c;
 }
 
 function dimenSetter(
@@ -223,7 +231,7 @@ export const PICTURE_COMMANDS: Readonly<Record<string, Handler>> = {
   PS(r, _pic, _i, j) {
     const g = r.readGroup(j, 'PS', 'PostScript');
     if (typeof g === 'number') return g;
-    r.addItem({ type: 'ps', code: r.src.slice(g.start, g.end) });
+    if (plainText(r, 'PS', g.start, g.end)) r.addItem({ type: 'ps', code: r.src.slice(g.start, g.end) });
     return g.next;
   },
   llcoords(r, pic, i, j) {
