@@ -1,10 +1,12 @@
 /**
  * Options shared by the back ends, and the few numbers they must agree on.
  */
-import type { Scene, SceneLabel } from '../figure/scene.js';
+import type { Scene } from '../figure/scene.js';
 import { checkPrecision, formatNumber, stylePrecision } from '../figure/number.js';
 
 export { stylePrecision };
+export { anchorFraction, labelBaselineShift, labelFontSize } from '../figure/label-extent.js';
+export { arcSweep } from '../figure/drawn-bounds.js';
 
 /** Options of every back end; each field has a default. */
 export interface ExportOptions {
@@ -14,6 +16,12 @@ export interface ExportOptions {
   scale?: number;
   /** Space added around the picture box, in picture units (EPS, SVG, TikZ); default 0. */
   margin?: number;
+  /**
+   * Clip the drawing to the picture box (EPS, SVG, TikZ), as a box of the picture's size in a
+   * document shows it; default false: the SVG viewBox and the EPS %%BoundingBox grow to cover
+   * everything drawn (TeX does not clip, so what overshoots the box shows in the document too).
+   */
+  clip?: boolean;
 }
 
 /** `formatNumber` at the `stylePrecision` of `precision`, for the numbers that are not coordinates. @internal */
@@ -24,13 +32,14 @@ export function styleFormat(precision: number): (x: number) => string {
 
 /** @internal the options with defaults, checked */
 export function resolveOptions(options: ExportOptions | undefined, who: string): Required<ExportOptions> {
-  const { precision = 5, scale = 1, margin = 0 } = options ?? {};
+  const { precision = 5, scale = 1, margin = 0, clip = false } = options ?? {};
   checkPrecision(precision, `${who}: options.precision`);
   if (!(Number.isFinite(scale) && scale > 0))
     throw new RangeError(`${who}: options.scale must be a positive number, got ${scale}`);
   if (!(Number.isFinite(margin) && margin >= 0))
     throw new RangeError(`${who}: options.margin must be a number >= 0, got ${margin}`);
-  return { precision, scale, margin };
+  if (typeof clip !== 'boolean') throw new TypeError(`${who}: options.clip must be true or false, got ${String(clip)}`);
+  return { precision, scale, margin, clip };
 }
 
 /** @internal throws a TypeError unless `scene` looks like a Scene */
@@ -38,33 +47,6 @@ export function checkScene(scene: Scene, who: string): void {
   if (!scene || !Array.isArray(scene.elements) || !scene.box || !(scene.unitBp > 0)) {
     throw new TypeError(`${who}: scene must be a Scene (from resolve())`);
   }
-}
-
-/** Labels are set in a 10pt font (TeX's default size), here in picture units. */
-export function labelFontSize(scene: Scene): number {
-  return (10 * 72) / 72.27 / scene.unitBp;
-}
-
-/**
- * Where a label's baseline starts, before rotation, relative to its point: text centred
- * vertically (the package's `\LTX`, `\RTX`, `\CTX`, `\TX`) has its baseline 0.3 em below the
- * point, about the middle of a lowercase-and-capitals line.
- */
-export function labelBaselineShift(label: SceneLabel, fontSize: number): number {
-  return label.baseline === 'middle' ? -0.3 * fontSize : 0;
-}
-
-/** The fraction of the text's width that lies before the anchor point. */
-export function anchorFraction(anchor: SceneLabel['anchor']): number {
-  return anchor === 'start' ? 0 : anchor === 'middle' ? 0.5 : 1;
-}
-
-/** The sweep of PostScript `arc` (ccw, >= 0) or `arcn` (cw, <= 0) from a1 to a2, in degrees. */
-export function arcSweep(a1: number, a2: number, clockwise: boolean): number {
-  let end = a2;
-  if (!clockwise && end < a1) end += 360 * Math.ceil((a1 - end) / 360);
-  else if (clockwise && end > a1) end -= 360 * Math.ceil((end - a1) / 360);
-  return end - a1;
 }
 
 /** @internal a first size for the output buffer: enough for the paths' numbers, so it rarely grows */

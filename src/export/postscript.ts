@@ -7,7 +7,9 @@ import { Verb } from '../figure/scene.js';
 import type { Scene, ScenePath, SceneStroke } from '../figure/scene.js';
 import { TextBuffer } from '../figure/text-buffer.js';
 import { capacityFor, checkScene, resolveOptions, stylePrecision, styleFormat, type ExportOptions } from './options.js';
-import { writeEpsLabels } from './postscript-labels.js';
+import { psComment, writeEpsLabels } from './postscript-labels.js';
+import { boxBounds, exportBounds } from '../figure/drawn-bounds.js';
+import type { Bounds } from '../figure/drawn-bounds.js';
 
 /**
  * The PostScript program of a Scene, as the package would ship it: user space at the picture
@@ -22,27 +24,28 @@ export function toPostScript(scene: Scene, options?: ExportOptions): string {
   const b = new TextBuffer(precision, capacityFor(scene, precision));
   b.ascii('% pspictures: the PostScript of a PSpicture, as the package ships it in its \\special\n');
   b.ascii("% (origin at the picture box's lower-left corner, in units of \\PSunit)\n");
-  writeSetup(scene, b, scale, 0);
+  writeSetup(scene, b, scale, 0, boxBounds(scene));
   writeBody(scene, b, true);
   return b.toString();
 }
 
 /**
  * A complete Encapsulated PostScript file of a Scene: DSC header with `%%BoundingBox` and
- * `%%HiResBoundingBox` of the picture box (plus the margin), the program of `toPostScript`,
+ * `%%HiResBoundingBox` around the picture box and everything drawn (or, with `clip`, the
+ * picture box, the drawing clipped to it), plus the margin, the program of `toPostScript`,
  * and the labels set in Times-Roman (an approximation of the TeX).
  *
  * @example toEPS(resolve(figure), { margin: 0.2 })
  */
 export function toEPS(scene: Scene, options?: ExportOptions & { title?: string }): string {
   checkScene(scene, 'toEPS');
-  const { precision, scale, margin } = resolveOptions(options, 'toEPS');
-  const { box } = scene;
+  const { precision, scale, margin, clip } = resolveOptions(options, 'toEPS');
+  const v = exportBounds(scene, clip);
   const s = scene.unitBp * scale;
-  const w = (box.width + 2 * margin) * s;
-  const h = (box.height + 2 * margin) * s;
+  const w = (v.x1 - v.x0 + 2 * margin) * s;
+  const h = (v.y1 - v.y0 + 2 * margin) * s;
   const b = new TextBuffer(precision, capacityFor(scene, precision));
-  const title = (options?.title ?? 'PSpicture').replace(/[\r\n]+/g, ' ');
+  const title = psComment(options?.title ?? 'PSpicture');
   b.ascii('%!PS-Adobe-3.0 EPSF-3.0\n');
   b.ascii(`%%BoundingBox: 0 0 ${Math.ceil(w - 1e-9)} ${Math.ceil(h - 1e-9)}\n`);
   const fine = styleFormat(precision);
@@ -62,21 +65,36 @@ export function toEPS(scene: Scene, options?: ExportOptions & { title?: string }
     );
   b.ascii('%%BeginProlog\n%%EndProlog\n%%BeginSetup\n%%EndSetup\n');
   b.ascii('gsave\n');
-  writeSetup(scene, b, scale, margin);
+  writeSetup(scene, b, scale, margin, v);
+  if (clip) writeClip(scene, b);
   writeBody(scene, b, false);
   writeEpsLabels(scene, b);
   b.ascii('grestore\nshowpage\n%%Trailer\n%%EOF\n');
   return b.toString();
 }
 
-/** `U U scale` and the translate that puts the box's lower-left corner (less the margin) at 0 0. */
-function writeSetup(scene: Scene, b: TextBuffer, scale: number, margin: number): void {
+/** `U U scale` and the translate that puts the lower-left corner of `bounds` (less the margin) at 0 0. */
+function writeSetup(scene: Scene, b: TextBuffer, scale: number, margin: number, bounds: Bounds): void {
   const f = styleFormat(b.precision);
   const s = scene.unitBp * scale;
   if (s !== 1) b.ascii(`${f(s)} ${f(s)} scale\n`);
-  const tx = margin - scene.box.x;
-  const ty = margin - scene.box.y;
+  const tx = margin - bounds.x0;
+  const ty = margin - bounds.y0;
   if (tx !== 0 || ty !== 0) b.ascii(`${f(tx)} ${f(ty)} translate\n`);
+}
+
+/** The picture box as the clipping path (`clip: true`). */
+function writeClip(scene: Scene, b: TextBuffer): void {
+  const { x, y, width, height } = scene.box;
+  b.ascii('newpath ')
+    .pair(x, y)
+    .ascii(' moveto ')
+    .pair(x + width, y)
+    .ascii(' lineto ');
+  b.pair(x + width, y + height)
+    .ascii(' lineto ')
+    .pair(x, y + height)
+    .ascii(' lineto closepath clip newpath\n');
 }
 
 /** The paths and raw code, tracking the graphics state so each setting is written when it changes. */
@@ -103,11 +121,7 @@ function writeBody(scene: Scene, b: TextBuffer, labelComments: boolean): void {
     }
     if (e.type === 'label') {
       if (labelComments) {
-        b.ascii('% label at ')
-          .pair(e.x, e.y)
-          .ascii(': ')
-          .text(e.tex.replace(/[\r\n]+/g, ' '))
-          .ascii('\n');
+        b.ascii('% label at ').pair(e.x, e.y).ascii(': ').text(psComment(e.tex)).ascii('\n');
       }
       continue;
     }

@@ -1,5 +1,6 @@
 /**
- * SVG: a standalone document whose `viewBox` is the picture box, y pointing up as in the
+ * SVG: a standalone document whose `viewBox` covers the picture box and everything drawn
+ * (or, with `clip`, the picture box, the drawing clipped to it), y pointing up as in the
  * picture (the drawing sits in a `scale(1,-1)` group, so path numbers are the Scene's), with
  * stroke widths, dashes, fills, arrowheads and marks as paths, and labels as `<text>`.
  */
@@ -15,6 +16,7 @@ import {
   type ExportOptions,
 } from './options.js';
 import { writeSvgPathData } from './svg-path.js';
+import { exportBounds } from '../figure/drawn-bounds.js';
 
 /** Options of `toSVG`. */
 export interface SVGOptions extends ExportOptions {
@@ -30,22 +32,31 @@ export interface SVGOptions extends ExportOptions {
  */
 export function toSVG(scene: Scene, options?: SVGOptions): string {
   checkScene(scene, 'toSVG');
-  const { precision, scale, margin } = resolveOptions(options, 'toSVG');
+  const { precision, scale, margin, clip } = resolveOptions(options, 'toSVG');
   const b = new TextBuffer(precision, capacityFor(scene, precision));
   if (options?.bare) {
     for (const e of scene.elements) if (e.type === 'path') writePath(e, b);
     return b.toString();
   }
   const { box } = scene;
-  const w = box.width + 2 * margin;
-  const h = box.height + 2 * margin;
+  const v = exportBounds(scene, clip);
+  const w = v.x1 - v.x0 + 2 * margin;
+  const h = v.y1 - v.y0 + 2 * margin;
   const s = scene.unitBp * scale;
   const f = styleFormat(precision);
   b.ascii('<?xml version="1.0" encoding="UTF-8"?>\n');
   b.ascii(`<svg xmlns="http://www.w3.org/2000/svg" version="1.1" width="${f(w * s)}pt" height="${f(h * s)}`);
-  // The viewBox is the picture box (plus margin) seen through the y flip of the drawing group.
-  b.ascii(`pt" viewBox="${f(box.x - margin)} ${f(-(box.y + box.height + margin))} ${f(w)} ${f(h)}">\n`);
+  // The viewBox is what is drawn and the picture box (plus margin), through the y flip of the drawing group.
+  b.ascii(`pt" viewBox="${f(v.x0 - margin)} ${f(-(v.y1 + margin))} ${f(w)} ${f(h)}">\n`);
   b.ascii('<!-- pspictures: y points up inside the group, as in the picture; units are \\PSunit -->\n');
+  if (clip) {
+    b.ascii('<clipPath id="pspictures-box"><rect x="')
+      .ascii(f(box.x))
+      .ascii('" y="')
+      .ascii(f(-(box.y + box.height)));
+    b.ascii('" width="').ascii(f(box.width)).ascii('" height="').ascii(f(box.height)).ascii('"/></clipPath>\n');
+    b.ascii('<g clip-path="url(#pspictures-box)">\n');
+  }
   b.ascii('<g transform="scale(1,-1)" stroke-linecap="butt" stroke-linejoin="miter" stroke-miterlimit="10">\n');
   for (const e of scene.elements) {
     if (e.type === 'path') writePath(e, b);
@@ -53,6 +64,7 @@ export function toSVG(scene: Scene, options?: SVGOptions): string {
   }
   b.ascii('</g>\n');
   writeLabels(scene, b);
+  if (clip) b.ascii('</g>\n');
   b.ascii('</svg>\n');
   return b.toString();
 }

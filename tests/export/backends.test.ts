@@ -92,7 +92,7 @@ describe('back ends agree on geometry to the last digit', () => {
 });
 
 describe('SVG', () => {
-  it('is well-formed XML for every example and random figure, with a viewBox equal to the picture box', () => {
+  it('is well-formed XML for every example and random figure; clipped, its viewBox is the picture box', () => {
     const rnd = mulberry32(99);
     const figures = [...Object.values(EXAMPLES), ...Array.from({ length: 100 }, () => randomFigure(rnd))];
     for (const f of figures) {
@@ -102,7 +102,7 @@ describe('SVG', () => {
       expect(elements[0]).toBe('svg');
     }
     const scene = resolve(EXAMPLES.closedSplines);
-    const s = toSVG(scene);
+    const s = toSVG(scene, { clip: true });
     expect(s).toMatch(/viewBox="-1 -1 6 2"/); // box (-1,-1) 6x2, flipped: y from -(-1+2) = -1
     expect(s).toContain(`width="${formatNumber(6 * scene.unitBp)}pt" height="${formatNumber(2 * scene.unitBp)}pt"`);
     expect(s).toContain('transform="scale(1,-1)"');
@@ -132,7 +132,7 @@ describe('SVG', () => {
     expect(bare.startsWith('<path d="M3 2C3.47609')).toBe(true);
     expect(bare).not.toContain('<svg');
     expect(bare.split('\n').filter(Boolean)).toHaveLength(3);
-    const m = toSVG(scene, { margin: 1, scale: 2 });
+    const m = toSVG(scene, { margin: 1, scale: 2, clip: true });
     expect(m).toContain('viewBox="-1 -6 12 7"');
     expect(m).toContain(`width="${formatNumber(12 * scene.unitBp * 2)}pt"`);
   });
@@ -154,9 +154,9 @@ describe('PostScript and EPS', () => {
     expect(sine).toContain('% label at 0 1: $x$\\hss');
   });
 
-  it('EPS has a complete DSC header and the bounding box of the picture (and margin)', () => {
+  it('EPS has a complete DSC header; clipped, the bounding box of the picture (and margin)', () => {
     const scene = resolve(EXAMPLES.closedSplines);
-    const eps = toEPS(scene, { margin: 0.5 });
+    const eps = toEPS(scene, { margin: 0.5, clip: true });
     const lines = eps.split('\n');
     expect(lines[0]).toBe('%!PS-Adobe-3.0 EPSF-3.0');
     const w = 7 * scene.unitBp,
@@ -239,12 +239,12 @@ describe("a low precision rounds the coordinates, not the picture's scale, size,
       expect(text).toContain('gsave 0.8 setgray fill grestore stroke');
       expect(text).toContain('newpath 0 0 moveto\n7 0 lineto\n7 2 lineto\nclosepath\n'); // coordinates rounded
     }
-    expect(toEPS(scene, { precision: 0 })).toContain(
+    expect(toEPS(scene, { precision: 0, clip: true })).toContain(
       `%%HiResBoundingBox: 0 0 ${formatNumber(7.4 * scene.unitBp, 5)} ${formatNumber(2.4 * scene.unitBp, 5)}\n`,
     );
   });
-  it("SVG: the size and viewBox are the picture's, the stroke is not of width 0", () => {
-    const svg = toSVG(scene, { precision: 0 });
+  it("SVG: the size and viewBox are the picture's (clipped), the stroke is not of width 0", () => {
+    const svg = toSVG(scene, { precision: 0, clip: true });
     expect(svg).toContain(`viewBox="0 -2.4 7.4 2.4"`);
     expect(svg).toContain(`width="${formatNumber(7.4 * scene.unitBp, 5)}pt"`);
     expect(svg).toMatch(/stroke-width="0\.0\d+"/);
