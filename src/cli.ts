@@ -10,6 +10,7 @@ import { fileURLToPath } from 'node:url';
 import { parse } from './tex/index.js';
 import type { Diagnostic } from './tex/index.js';
 import { resolve } from './figure/resolve.js';
+import { figureWarnings } from './figure/check.js';
 import { EXPORT_FORMATS, FORMAT_EXTENSIONS, exportScene, type ExportFormat } from './export/index.js';
 import { write } from './tex/index.js';
 import { parseArgs, parseDecimal, parseInteger, type OptionSpec } from './cli-args.js';
@@ -39,13 +40,18 @@ Options:
   --precision N      decimals of the printed numbers, 0 to 20 (default 5)
   --scale S          size factor for eps, svg and tikz (default 1)
   --margin M         space around the picture box in picture units for eps, svg, tikz (default 0)
+  --clip             clip the drawing to the picture box (eps, svg, tikz); without it the eps
+                     and svg bounds cover everything drawn
   -h, --help         show this help
 `;
 
 const CHECK_HELP = `Usage: pspictures check FILE|-
 
 Reads PSpicture TeX and prints its diagnostics to standard error as FILE:LINE:COL: message
-(warnings as FILE:LINE:COL: warning: message), then a summary to standard output.
+(warnings as FILE:LINE:COL: warning: message), then a summary to standard output. It also
+warns (FILE: picture K, item N: warning: ...) about raw code: \\PS PostScript beyond drawing
+paths, and labels whose TeX reads or writes files, runs programs, defines commands or loops;
+and about a drawing that reaches past its picture box.
 Exits with 1 when there are errors, 0 otherwise.
 
 Options:
@@ -59,6 +65,7 @@ const CONVERT_OPTIONS: OptionSpec[] = [
   { name: 'precision', value: true },
   { name: 'scale', value: true },
   { name: 'margin', value: true },
+  { name: 'clip', value: false },
   { name: 'help', short: 'h', value: false },
 ];
 const CHECK_OPTIONS: OptionSpec[] = [{ name: 'help', short: 'h', value: false }];
@@ -121,7 +128,13 @@ function check(argv: string[]): number {
   const { name, text } = readInput(a.positionals[0]);
   const { figures, diagnostics } = parse(text);
   const errors = printDiagnostics(name, diagnostics);
-  const warnings = diagnostics.length - errors;
+  let warnings = diagnostics.length - errors;
+  figures.forEach((f, k) =>
+    figureWarnings(f).forEach((w) => {
+      warnings++;
+      err(`${name}: picture ${k + 1}${w.item === undefined ? '' : `, item ${w.item + 1}`}: warning: ${w.message}\n`);
+    }),
+  );
   const plural = (n: number, w: string) => `${n} ${w}${n === 1 ? '' : 's'}`;
   out(`${name}: ${plural(figures.length, 'picture')}, ${plural(errors, 'error')}, ${plural(warnings, 'warning')}\n`);
   return errors > 0 ? 1 : 0;
@@ -152,7 +165,7 @@ function convert(argv: string[]): number {
   const picture = o.has('picture') ? num(parseInteger(o.get('picture') as string, 'picture', 1, 1e9)) : null;
   // -o - is standard output, as the input - is standard input
   const output = o.get('output') === '-' ? undefined : (o.get('output') as string | undefined);
-  for (const opt of ['scale', 'margin']) {
+  for (const opt of ['scale', 'margin', 'clip']) {
     if (o.has(opt) && (format === 'tex' || format === 'ps'))
       err(`pspictures: warning: --${opt} applies to eps, svg and tikz, not to --to ${format}; ignored\n`);
   }
@@ -192,7 +205,7 @@ function convert(argv: string[]): number {
     try {
       const scene = resolve(figure);
       for (const w of scene.warnings) err(`${name}: picture ${k + 1}, item ${w.item + 1}: warning: ${w.message}\n`);
-      results.push(exportScene(scene, format, { precision, scale, margin }));
+      results.push(exportScene(scene, format, { precision, scale, margin, clip: o.has('clip') }));
     } catch (e) {
       if (!(e instanceof RangeError || e instanceof TypeError)) throw e;
       err(`${name}: picture ${k + 1}: ${e.message}\n`);

@@ -237,7 +237,9 @@ describe('pspictures check', () => {
     const r = pspictures(['check', 'two.tex']);
     expect(r.status).toBe(0);
     expect(r.stderr).toMatch(/^two\.tex:3:49: warning: unknown command \\foo in the picture; ignored$/m);
-    expect(r.stdout).toBe('two.tex: 2 pictures, 0 errors, 1 warning\n');
+    // and the raw PostScript of picture 1 (src/figure/check.ts)
+    expect(r.stderr).toMatch(/^two\.tex: picture 1, item 2: warning: \\PS code uses a string, show: /m);
+    expect(r.stdout).toBe('two.tex: 2 pictures, 0 errors, 2 warnings\n');
   });
 
   it('errors: FILE:LINE:COL: message, exit 1; stdin is <stdin>', () => {
