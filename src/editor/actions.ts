@@ -22,6 +22,7 @@ import { newFigure } from './lib.js';
 import { validateFigure, validateStyle } from '../figure/validate.js';
 import { sineExample } from './example.js';
 import { BackendLoading } from './io.js';
+import { checkSetting } from './settings.js';
 
 /** A user command: what buttons, shortcuts and menus dispatch. */
 export interface Action {
@@ -363,8 +364,8 @@ const viewActions: Action[] = [
     label: 'Grid step',
     group: 'View',
     perform: (ed, s) => {
-      const step = Number(s);
-      if (step > 0 && Number.isFinite(step)) ed.set({ grid: { ...ed.ui.grid, step } });
+      const step = checkSetting('gridStep', s);
+      if (step !== null) ed.set({ grid: { ...ed.ui.grid, step } });
     },
   },
   view('controlPolygon', 'Control polygon', 'H', 'h', 'showControlPolygon'),
@@ -412,6 +413,7 @@ const fileActions: Action[] = [
     keyTest: (k) => mod(k) && k.key.toLowerCase() === 'o',
   },
   { name: 'share', label: 'Share link', group: 'File', perform: (ed) => ed.host.share() },
+  { name: 'history', label: 'Recent figures', group: 'File', perform: (ed) => ed.host.openHistory() },
   {
     name: 'copy',
     label: 'Copy',
@@ -444,7 +446,8 @@ const fileActions: Action[] = [
     label: 'Export format',
     group: 'File',
     perform: (ed, f) => {
-      if (EXPORT_FORMATS.some((x) => x.id === f)) ed.set({ exportFormat: f as never }, { chrome: true, doc: true });
+      const exportFormat = checkSetting('exportFormat', f);
+      if (exportFormat !== null) ed.set({ exportFormat }, { chrome: true, doc: true });
     },
   },
   {
@@ -452,8 +455,8 @@ const fileActions: Action[] = [
     label: 'Precision',
     group: 'File',
     perform: (ed, p) => {
-      const n = Number(p);
-      if (Number.isInteger(n) && n >= 0 && n <= 10) ed.set({ precision: n }, { chrome: true, doc: true });
+      const precision = checkSetting('precision', p);
+      if (precision !== null) ed.set({ precision }, { chrome: true, doc: true });
     },
   },
   {

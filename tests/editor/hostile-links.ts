@@ -1,0 +1,55 @@
+/**
+ * Share links as an attacker makes them, built in Node with zlib (the same deflate-raw the
+ * editor's DecompressionStream reads): a figure of n points that repeats every 1,500 points (so
+ * 10^6 points fit in a link of about 92 KB and 10^7 in about 888 KB), and a "zip bomb" whose
+ * 272 KB inflate to 200 MiB.
+ */
+import { constants, deflateRawSync } from 'node:zlib';
+
+/** The hash of a share link holding `json` (deflated, base64url), as the editor writes one. */
+export function linkOf(json: string | Buffer, runs = false): string {
+  // runs: zlib's run-length strategy, as fast on 200 MiB of one byte and as small
+  const options = runs ? { level: 9, strategy: constants.Z_RLE } : { level: 9 };
+  return `#z=${deflateRawSync(json, options).toString('base64url')}`;
+}
+
+const STYLE = JSON.stringify({
+  lineWidth: { value: 0.5, unit: 'pt' },
+  dash: null,
+  marks: 'none',
+  markRadius: { value: 1, unit: 'pt' },
+  arrowheadLength: null,
+  fill: null,
+  stroke: true,
+  newpath: true,
+  connect: false,
+});
+
+/** The JSON of a valid figure holding one polyline of `n` points, 10 x 6 units of 1 cm. */
+export function pointsJson(n: number): Buffer {
+  const period = 1500;
+  const one: string[] = [];
+  for (let k = 0; k < period; k++) one.push(`${((k * 7919) % 1000) / 100},${((k * 104729) % 600) / 100}`);
+  const block = Buffer.from(one.join(',') + ',');
+  const head = Buffer.from(
+    '{"version":1,"width":{"value":10,"unit":"PSunit"},"height":{"value":6,"unit":"PSunit"},' +
+      '"unit":{"value":1,"unit":"truecm"},"origin":[0,0],"items":[{"type":"polyline","closed":false,"points":[',
+  );
+  const parts: Buffer[] = [head];
+  for (let i = 0; i + period <= n; i += period) parts.push(block);
+  const rest = n % period;
+  if (rest) parts.push(Buffer.from(one.slice(0, rest).join(',') + ','));
+  parts.push(Buffer.from(`0,0],"style":${STYLE}}]}`)); // the last point closes the list
+  return Buffer.concat(parts);
+}
+
+/** A share link of a figure of `n` (+1) points. */
+export function pointsLink(n: number): string {
+  return linkOf(pointsJson(n - 1));
+}
+
+/** A link whose 272 KB inflate to 200 MiB: a label's text of spaces, never ending. */
+export function bombLink(mib = 200): string {
+  const head = Buffer.from('{"version":1,"items":[{"type":"label","align":"center","x":0,"y":0,"text":"');
+  return linkOf(Buffer.concat([head, Buffer.alloc(mib * 1024 * 1024, 32)]), true);
+}
