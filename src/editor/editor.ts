@@ -162,6 +162,7 @@ export class Editor {
 
   /** Replace the whole figure as one undo step (New, Import, a shared link) and fit the view. */
   replaceFigure(f: Figure): void {
+    this.host.replacing?.(this.store.figure);
     this.tool.cancel(this);
     this.ui.selection = EMPTY_SELECTION;
     this.store.set(f);

@@ -1,3 +1,5 @@
+import type { Figure } from '../figure/types.js';
+
 /**
  * What the editor asks of the page it runs in: dialogs, the clipboard, downloads. The browser
  * page implements it with the DOM; tests use `headlessHost()`, which records the calls.
@@ -14,6 +16,10 @@ export interface EditorHost {
   showHelp(): void;
   /** Focus the text of label item `item` for editing. */
   editLabel(item: number): void;
+  /** Open the list of recent figures (the local history). */
+  openHistory(): void;
+  /** The whole figure is about to be replaced (New, Import, an example): the page keeps `previous`. */
+  replacing?(previous: Figure): void;
 }
 
 /** A host for tests: answers `confirm` with `answer` and records every call. */
@@ -50,6 +56,9 @@ export function headlessHost(
     },
     editLabel: (i) => {
       calls.push(`editLabel:${i}`);
+    },
+    openHistory: () => {
+      calls.push('history');
     },
   };
 }

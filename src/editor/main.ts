@@ -6,7 +6,10 @@
 import { Editor } from './editor.js';
 import { sineExample } from './example.js';
 import type { EditorHost } from './host.js';
-import { decodeShare, deserialize, encodeShare, serialize, STORAGE_KEY } from './persist.js';
+import { readAutosave, WorkKeeper } from './work-keeper.js';
+import { importForeign } from './foreign.js';
+import type { Origin } from './foreign.js';
+import { FIGURE_LIMITS, formatBytes } from '../figure/limits.js';
 import { CanvasView } from './view/canvas-view.js';
 import { Toolbar } from './ui/toolbar.js';
 import { Inspector } from './ui/inspector.js';
@@ -14,34 +17,44 @@ import { ExportPanel } from './ui/export-panel.js';
 import { loadBackends } from './io.js';
 import { StatusLine } from './ui/status.js';
 import { helpDialog, ImportDialog } from './ui/dialogs.js';
+import { askAboutRawCode } from './ui/trust-dialog.js';
+import { openHistoryDialog } from './ui/history-dialog.js';
+import { Banner } from './ui/banner.js';
+import { SharedLinks } from './ui/shared-links.js';
 import { examplesMenu } from './ui/examples.js';
 import { h, typingInto } from './ui/dom.js';
 import styUrl from '../../public/pspictures.sty?url';
 
 declare global {
   interface Window {
-    pspictures?: { editor: Editor; view: CanvasView; exportPanel: ExportPanel; syncChrome: () => void };
+    pspictures?: {
+      editor: Editor;
+      view: CanvasView;
+      exportPanel: ExportPanel;
+      syncChrome: () => void;
+      keeper: WorkKeeper;
+      links: SharedLinks;
+    };
   }
 }
 
+/** The figure to start with: the autosave's, or the example (saying why when a save could not be read). */
 function restore(): {
   figure: ReturnType<typeof sineExample>;
-  saved: ReturnType<typeof deserialize> | null;
+  saved: ReturnType<typeof readAutosave>['saved'];
   note: string;
 } {
-  try {
-    const text = localStorage.getItem(STORAGE_KEY);
-    if (text) {
-      const saved = deserialize(text);
-      return { figure: saved.figure, saved, note: 'Restored your last figure' };
-    }
-  } catch (e) {
+  const { saved, problem } = readAutosave(localStorage);
+  if (saved) {
+    const notes = saved.notes.length ? ` (${saved.notes.join('; ')})` : '';
+    return { figure: saved.figure, saved, note: `Restored your last figure${notes}` };
+  }
+  if (problem)
     return {
       figure: sineExample(),
       saved: null,
-      note: `Could not restore the saved figure (${(e as Error).message}); showing the example`,
+      note: `Could not restore the saved figure (${problem}); it is kept aside, and the example is shown`,
     };
-  }
   return {
     figure: sineExample(),
     saved: null,
@@ -53,9 +66,16 @@ function start(): void {
   const { figure, saved, note } = restore();
   let importDialog: ImportDialog | null = null;
   let help: HTMLDialogElement | null = null;
-  // Read by the host's callbacks, which exist before the inspector does (it needs the editor).
-  // eslint-disable-next-line prefer-const
+  // Read by the host's callbacks, which exist before they do (they need the editor).
+  /* eslint-disable prefer-const */
   let inspector: Inspector;
+  let keeper: WorkKeeper;
+  let links: SharedLinks;
+  /* eslint-enable prefer-const */
+  // TeX from someone else (pasted, dropped, in the Import dialog) is checked for size and raw code first
+  const importFrom = (origin: Origin) => (text: string, picture: number) =>
+    importForeign(editor, text, picture, (found) => askAboutRawCode(found, origin));
+  const openImportDialog = () => (importDialog ??= new ImportDialog(editor, importFrom('import')));
   const host: EditorHost = {
     confirm: (m) => window.confirm(m),
     copyText: (t) => {
@@ -72,17 +92,10 @@ function start(): void {
       a.remove();
       setTimeout(() => URL.revokeObjectURL(url), 1000);
     },
-    openImport: () => (importDialog ??= new ImportDialog(editor)).open(),
-    share: async () => {
-      const hash = await encodeShare((linked = editor.figure));
-      history.replaceState(null, '', `${location.pathname}${location.search}${hash}`);
-      try {
-        await navigator.clipboard.writeText(location.href);
-        editor.setMessage('Share link copied (and in the address bar)');
-      } catch {
-        editor.setMessage('Share link in the address bar');
-      }
-    },
+    openImport: () => openImportDialog().open(),
+    share: () => void links.share(),
+    openHistory: () => openHistoryDialog(editor, keeper),
+    replacing: (previous) => keeper.replacing(previous),
     showHelp: () => (help ??= helpDialog(editor)).showModal(),
     // After the press that placed the label: the browser focuses the canvas on mousedown.
     editLabel: () => {
@@ -92,10 +105,8 @@ function start(): void {
   };
 
   const editor = new Editor({ figure, host, viewport: { width: 0, height: 0 } });
-  // The figure the share link in the address bar holds: once the figure differs, the link is
-  // stale and leaves the address bar, so a reload restores the autosave, not the older link.
-  let linked: unknown = null;
   if (saved) {
+    // each setting as the UI would take it (persist.ts checked them; a bad one is absent)
     editor.set({
       exportFormat: saved.exportFormat ?? 'tex',
       precision: saved.precision ?? 5,
@@ -103,13 +114,20 @@ function start(): void {
     });
   }
   editor.setMessage(note);
+  keeper = new WorkKeeper(editor, {
+    storage: localStorage,
+    setTimer: (fn, ms) => window.setTimeout(fn, ms),
+    clearTimer: (id) => clearTimeout(id),
+  });
 
   const toolbar = new Toolbar(editor, { examples: examplesMenu(editor) });
   inspector = new Inspector(editor);
   const exportPanel = new ExportPanel(editor, styUrl);
   const status = new StatusLine(editor);
   const surface = h('div', { class: 'surface' });
-  const stage = h('main', { class: 'stage' }, surface);
+  const banner = new Banner();
+  const stage = h('main', { class: 'stage' }, surface, banner.el);
+  links = new SharedLinks(editor, keeper, banner);
   const side = h('aside', { class: 'side' }, inspector.el, exportPanel.el);
   const app = document.getElementById('app')!;
   app.replaceChildren(toolbar.el, h('div', { class: 'body' }, stage, side), status.el);
@@ -125,7 +143,6 @@ function start(): void {
   let chromeRaf = 0;
   let lastFormat = editor.ui.exportFormat,
     lastPrecision = editor.ui.precision;
-  let saveTimer = 0;
   const syncChrome = () => {
     chromeRaf = 0;
     toolbar.sync();
@@ -141,36 +158,12 @@ function start(): void {
   editor.subscribe((d) => {
     if (d.chrome && !chromeRaf) chromeRaf = requestAnimationFrame(syncChrome);
     if (d.doc) {
-      if (linked && linked !== editor.figure) {
-        linked = null;
-        history.replaceState(null, '', location.pathname + location.search);
-      }
+      links.docChanged();
       exportPanel.schedule();
-      clearTimeout(saveTimer);
-      saveTimer = window.setTimeout(save, 400);
+      keeper.docChanged();
     }
   });
-  function save(): void {
-    if (editor.store.inTransaction) {
-      saveTimer = window.setTimeout(save, 400);
-      return;
-    }
-    try {
-      localStorage.setItem(
-        STORAGE_KEY,
-        serialize({
-          figure: editor.figure,
-          exportFormat: editor.ui.exportFormat,
-          precision: editor.ui.precision,
-          gridStep: editor.ui.grid.step,
-          snap: editor.ui.grid.snap,
-        }),
-      );
-    } catch (e) {
-      editor.setMessage(`Autosave failed: ${(e as Error).message}`);
-    }
-  }
-  addEventListener('pagehide', save);
+  addEventListener('pagehide', () => keeper.flush());
 
   addEventListener('keydown', (e) => {
     if (typingInto(e.target)) {
@@ -207,9 +200,10 @@ function start(): void {
 
   // A dropped or pasted text: its picture is imported; with errors or several pictures the
   // Import dialog shows them (and the picker).
-  const importText = (text: string) => {
-    const r = editor.importTeX(text);
-    if (!r.figure || r.count > 1) (importDialog ??= new ImportDialog(editor)).open(text, r.diagnostics, r.count);
+  const importText = async (text: string, origin: Origin) => {
+    const r = await importFrom(origin)(text, 0);
+    if (r.cancelled) return;
+    if (!r.figure || r.count > 1) openImportDialog().open(text, r.diagnostics, r.count);
   };
 
   // Drop a .tex file anywhere on the page.
@@ -224,9 +218,15 @@ function start(): void {
     e.preventDefault();
     document.body.classList.remove('dropping');
     const file = e.dataTransfer?.files?.[0];
+    if (file && file.size > FIGURE_LIMITS.sourceChars) {
+      editor.setMessage(
+        `Import failed: the file is ${formatBytes(file.size)}, more than the ${formatBytes(FIGURE_LIMITS.sourceChars)} the editor reads`,
+      );
+      return;
+    }
     const text = file ? await file.text() : e.dataTransfer?.getData('text/plain');
     if (!text) return;
-    importText(text);
+    await importText(text, 'drop');
   });
 
   // Paste TeX into the export panel, or anywhere outside a text field: its picture is imported.
@@ -236,7 +236,7 @@ function start(): void {
     const text = e.clipboardData?.getData('text/plain') ?? '';
     if (!/\\PSpicture/.test(text)) return;
     e.preventDefault();
-    importText(text);
+    void importText(text, 'paste');
   });
 
   // The empty state, on the canvas itself.
@@ -264,20 +264,11 @@ function start(): void {
   });
   syncEmpty();
 
-  // A share link wins over the autosave (which stays one Undo away).
-  if (location.hash) {
-    decodeShare(location.hash)
-      .then((f) => {
-        if (f) {
-          editor.replaceFigure(f);
-          linked = editor.figure;
-          editor.setMessage('Opened the shared figure');
-        }
-      })
-      .catch((e) => editor.setMessage(`The link's figure could not be read: ${(e as Error).message}`));
-  }
+  // A share link is opened as a shared figure: looked at, not saved until it is edited, the
+  // user's own figure one click away (work-keeper.ts).
+  if (location.hash) void links.open(location.hash);
 
-  window.pspictures = { editor, view, exportPanel, syncChrome };
+  window.pspictures = { editor, view, exportPanel, syncChrome, keeper, links };
   view.frame();
   syncChrome();
   document.documentElement.dataset.ready = 'true';

@@ -3,10 +3,11 @@
  * listed with their line numbers; the figure is replaced only by a successful import).
  */
 import type { Editor } from '../editor.js';
-import type { Diagnostic } from '../io.js';
+import type { Diagnostic, ImportResult } from '../io.js';
 import { h } from './dom.js';
 
-function dialog(title: string, ...body: HTMLElement[]): HTMLDialogElement {
+/** A dialog with a title and a close button, added to the page (shown by the caller). */
+export function dialog(title: string, ...body: HTMLElement[]): HTMLDialogElement {
   const d = h(
     'dialog',
     { class: 'dialog', 'aria-label': title },
@@ -71,7 +72,12 @@ export class ImportDialog {
   private list: HTMLElement;
   private picture: HTMLSelectElement;
 
-  constructor(private ed: Editor) {
+  /** `importer` does the import (the page's checks size and raw code first); default: the editor's own. */
+  constructor(
+    private ed: Editor,
+    private importer: (source: string, picture: number) => ImportResult | Promise<ImportResult> = (t, p) =>
+      ed.importTeX(t, p),
+  ) {
     this.source = h('textarea', {
       class: 'import-source',
       rows: 12,
@@ -104,7 +110,7 @@ export class ImportDialog {
         file,
         this.picture,
         h('span', { class: 'tb-spacer' }),
-        h('button', { type: 'button', class: 'btn primary', onclick: () => this.run() }, 'Import picture'),
+        h('button', { type: 'button', class: 'btn primary', onclick: () => void this.run() }, 'Import picture'),
       ),
       this.list,
     );
@@ -163,9 +169,10 @@ export class ImportDialog {
     s.setSelectionRange(d.offset, Math.min(s.value.length, d.offset + 1));
   }
 
-  private run(): void {
+  private async run(): Promise<void> {
     const pick = this.picture.hidden ? 0 : Number(this.picture.value);
-    const r = this.ed.importTeX(this.source.value, pick);
+    const r = await this.importer(this.source.value, pick);
+    if ((r as { cancelled?: boolean }).cancelled) return;
     if (r.figure) {
       const warnings = r.diagnostics.filter((d) => d.severity === 'warning');
       this.show(warnings);

@@ -8,9 +8,13 @@ import { EXPORT_FORMATS } from '../state.js';
 import type { ExportFormat } from '../state.js';
 import { h } from './dom.js';
 import { BackendLoading } from '../io.js';
+import { formatBytes } from '../../figure/limits.js';
 
 /** Milliseconds the edits must pause before the export text is recomputed. */
 export const EXPORT_DELAY = 120;
+
+/** The most of the export text the panel shows (laying out a megabyte takes seconds). */
+export const PREVIEW_CHARS = 128 * 1024;
 
 export class ExportPanel {
   readonly el: HTMLElement;
@@ -156,7 +160,12 @@ export class ExportPanel {
     this.lastCostMs = performance.now() - t0;
     this.shownFor = ed.figure;
     this.text.dataset.key = key;
-    if (this.text.value !== text) this.text.value = text;
+    // A text area lays out all its text: a long export (a figure of many points) is shown in
+    // part, and Copy and Download, which take the text from the editor, give all of it.
+    const shown = text.length > PREVIEW_CHARS ? text.slice(0, text.lastIndexOf('\n', PREVIEW_CHARS) + 1) : text;
+    if (shown.length < text.length)
+      this.info.textContent = `Showing the first ${formatBytes(shown.length)} of ${formatBytes(text.length)}: Copy and Download give all of it. ${this.info.textContent}`;
+    if (this.text.value !== shown) this.text.value = shown;
   }
 
   /** Whether the text shown is the current figure's (tests wait for this). */

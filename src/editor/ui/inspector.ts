@@ -12,6 +12,8 @@ import { h } from './dom.js';
 import { checkField, dimenField, numberField, pairField, selectField, textField, UNITS } from './fields.js';
 import type { Field } from './fields.js';
 import { PointsTable } from './points-table.js';
+import { itemRawCode } from '../../figure/raw-code.js';
+import { rawCodeMark } from './trust-dialog.js';
 
 const NAMES: Record<Item['type'], string> = {
   spline: 'Spline',
@@ -162,6 +164,8 @@ export class Inspector {
       const many = items.length > 1;
       const title = many ? `${items.length} items` : NAMES[first.type];
       const body: (HTMLElement | null)[] = [];
+      if (!many && (first.type === 'ps' || first.type === 'label'))
+        body.push(add(rawCodeMark(() => (ed.figure.items[items[0]] ? itemRawCode(ed.figure.items[items[0]]) : []))));
       if (!many) body.push(...this.itemFields(items[0], add));
       const splines = items.filter((i) => ed.figure.items[i]?.type === 'spline');
       if (splines.length) {

@@ -82,6 +82,7 @@ export class Toolbar {
         'File',
         btn('new', { text: 'New', cls: 'text' }),
         btn('import', { text: 'Import', cls: 'text' }),
+        btn('history', { text: 'Recent', cls: 'text' }),
         extra.examples,
         btn('share', { iconName: 'share' }),
         btn('help', { iconName: 'help' }),

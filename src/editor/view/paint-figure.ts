@@ -6,6 +6,7 @@ import type { Scene, SceneLabel } from '../../figure/scene.js';
 import type { Camera } from '../coords.js';
 import type { GridState } from '../state.js';
 import { traceScenePath } from './trace.js';
+import { isHeavyPath } from './heavy-paths.js';
 
 export interface Palette {
   surround: string;
@@ -31,6 +32,9 @@ export const DARK: Palette = {
 };
 
 export const LABEL_FONT = '"Latin Modern Roman", "CMU Serif", "Computer Modern", "Times New Roman", Times, serif';
+
+/** Marks filled as one path at most (a run of marks of one gray is filled in such pieces). */
+const MARK_RUN = 256;
 
 const boundsCache = new WeakMap<Scene, { x0: number; y0: number; x1: number; y1: number }>();
 
@@ -209,7 +213,8 @@ export function paintFigure(
       const gray = el.fill.gray;
       ctx.beginPath();
       let j = i;
-      for (; j < els.length; j++) {
+      // (in runs of at most MARK_RUN: Chromium's closePath costs the length of the path so far)
+      for (; j < els.length && j - i < MARK_RUN; j++) {
         const m = els[j];
         if (
           m.type !== 'path' ||
@@ -231,18 +236,21 @@ export function paintFigure(
     if (el.type === 'path') {
       ctx.beginPath();
       traceScenePath(el, ctx, devicePixel);
-      if (el.fill) {
+      // a path that would take seconds to rasterize is drawn as a hairline outline (heavy-paths.ts)
+      const heavy = isHeavyPath(el, cam.zoom * dpr, (w + h) * dpr);
+      if (el.fill && !heavy) {
         const g = Math.round(el.fill.gray * 255);
         ctx.fillStyle = `rgb(${g},${g},${g})`;
         ctx.fill(el.fill.rule);
       }
-      if (el.stroke) {
-        const g = Math.round(el.stroke.gray * 255);
+      const stroke = el.stroke ?? (heavy && el.fill ? { gray: el.fill.gray, width: 0, dash: null } : null);
+      if (stroke) {
+        const g = Math.round(stroke.gray * 255);
         ctx.strokeStyle = `rgb(${g},${g},${g})`;
         // Never thinner than a device pixel, so hairlines stay visible when zoomed out.
-        ctx.lineWidth = Math.max(el.stroke.width, 0.75 / (cam.zoom * dpr));
-        ctx.setLineDash(el.stroke.dash ?? []);
-        ctx.lineDashOffset = el.stroke.dashOffset ?? 0;
+        ctx.lineWidth = heavy ? devicePixel : Math.max(stroke.width, 0.75 / (cam.zoom * dpr));
+        ctx.setLineDash(stroke.dash ?? []);
+        ctx.lineDashOffset = el.stroke?.dashOffset ?? 0;
         ctx.stroke();
       }
     } else if (el.type === 'label') {
