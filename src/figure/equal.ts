@@ -11,7 +11,11 @@ export function deepClone<T>(x: T): T {
     const out: Record<string, unknown> = {};
     for (const k of Object.keys(x)) {
       const v = (x as Record<string, unknown>)[k];
-      if (v !== undefined) out[k] = deepClone(v);
+      if (v === undefined) continue;
+      // an own "__proto__" (JSON.parse makes one) is copied as data, never set as the prototype
+      if (k === '__proto__')
+        Object.defineProperty(out, k, { value: deepClone(v), enumerable: true, writable: true, configurable: true });
+      else out[k] = deepClone(v);
     }
     return out as T;
   }

@@ -43,8 +43,8 @@ describe.skipIf(!run)('EPS and PostScript in Ghostscript', () => {
       const [x0, y0, x1, y1] = drawn!.slice(1).map(Number);
       const declared = /%%HiResBoundingBox: 0 0 ([\d.]+) ([\d.]+)/.exec(eps)!.slice(1).map(Number);
       expect(x1 - x0, name).toBeGreaterThan(1);
-      // Only the sine's label at the top edge and wide strokes may stick out, and then by a little.
-      const slack = name === 'sine' || name === 'square' || name === 'whiteCover' ? 12 : 1;
+      // The bounds cover labels and strokes too (drawn-bounds.ts): only the device's rounding is left.
+      const slack = 0.6;
       expect(x0, name).toBeGreaterThanOrEqual(-slack);
       expect(y0, name).toBeGreaterThanOrEqual(-slack);
       expect(x1, name).toBeLessThanOrEqual(declared[0] + slack);
