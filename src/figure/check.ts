@@ -50,7 +50,7 @@ export function figureWarnings(figure: Figure, scene: Scene = resolve(figure)): 
   if (sides.length) {
     const by = sides.map((k) => `${k} by ${formatNumber(o[k], 3)}`).join(', ');
     out.push({
-      message: `the drawing reaches past the picture box (${by} \\PSunit): TeX does not clip it, so it overlaps what is around the picture; the SVG and EPS exports include it (or clip it to the box with --clip)`,
+      message: `the drawing reaches past the picture box (${by} \\PSunit): TeX does not clip it, so it overlaps what is around the picture; the SVG and EPS exports include it (or clip it to the box: --clip, or clip: true in the library)`,
     });
   }
   return out;

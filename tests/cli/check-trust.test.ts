@@ -62,6 +62,6 @@ describe('pspictures check: raw code and the picture box', () => {
     expect(pspictures(['convert', '-', '--to', 'eps', '--clip'], tex).stdout).toContain('closepath clip newpath');
     const ps = pspictures(['convert', '-', '--to', 'ps', '--clip'], tex);
     expect(ps.stderr).toBe('pspictures: warning: --clip applies to eps, svg and tikz, not to --to ps; ignored\n');
-    expect(pspictures(['convert', '--help'], '').stdout).toMatch(/--clip {13}clip the drawing to the picture box/);
+    expect(pspictures(['convert', '--help'], '').stdout).toMatch(/--clip +clip the drawing to the picture box/);
   });
 });

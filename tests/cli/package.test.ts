@@ -27,7 +27,7 @@ describe('npx pspictures from the packed tarball', () => {
   it('--help and --version', () => {
     const help = npx(['--help']);
     expect(help.status, help.stderr).toBe(0);
-    expect(help.stdout).toMatch(/pspictures convert FILE\|- --to FORMAT/);
+    expect(help.stdout).toMatch(/pspictures convert FILE\.\.\. \[-t FORMAT\] \[-o OUT\]/);
     const v = npx(['--version']);
     const pkg = JSON.parse(readFileSync(join(project, 'node_modules/pspictures/package.json'), 'utf8'));
     expect(v.stdout.trim()).toBe(`pspictures ${pkg.version}`);
@@ -40,12 +40,18 @@ describe('npx pspictures from the packed tarball', () => {
     const eps = npx(['convert', 'fig.tex', '--to', 'eps', '-o', 'fig.eps']);
     expect(eps.status, eps.stderr).toBe(0);
     expect(readFileSync(join(project, 'fig.eps'), 'utf8')).toMatch(
-      /^%!PS-Adobe-3\.0 EPSF-3\.0\n%%BoundingBox: 0 0 114 86\n/,
+      // the spline rises to y = 5 over a 3-unit box: the bounds cover it (issue 10)
+      /^%!PS-Adobe-3\.0 EPSF-3\.0\n%%BoundingBox: 0 0 114 144\n/,
     );
     const check = npx(['check', 'fig.tex']);
     expect(check.status).toBe(0);
-    expect(check.stdout).toBe('fig.tex: 1 picture, 0 errors, 0 warnings\n');
+    expect(check.stdout).toBe('fig.tex: 1 picture, 0 errors, 1 warning\n');
+    expect(check.stderr).toMatch(/^fig\.tex: picture 1: warning: the drawing reaches past the picture box/);
     const bad = npx(['convert', 'fig.tex']);
     expect(bad.status).toBe(2);
+    // the issue's own words: the format from -o, convert as the default command
+    const short = npx(['-t', 'svg', '-o', 'a.svg', 'fig.tex']);
+    expect(short.status, short.stderr).toBe(0);
+    expect(readFileSync(join(project, 'a.svg'), 'utf8')).toBe(svg.stdout);
   });
 });
