@@ -22,5 +22,13 @@ export type {
   SceneFill,
   SceneWarning,
 } from './figure/scene.js';
+// Figures from someone else: raw code, the warnings `pspictures check` prints, what is drawn, the limits.
+export { findRawCode, withoutRawCode, SAFE_POSTSCRIPT, UNSAFE_TEX } from './figure/raw-code.js';
+export type { RawCode } from './figure/raw-code.js';
+export { figureWarnings } from './figure/check.js';
+export type { FigureWarning } from './figure/check.js';
+export { drawnBounds } from './figure/drawn-bounds.js';
+export type { Bounds } from './figure/drawn-bounds.js';
+export { FIGURE_LIMITS } from './figure/limits.js';
 export * from './tex/index.js';
 export * from './export/index.js';

@@ -12,6 +12,7 @@ import { parse } from '../../src/tex/index.js';
 import { defaultStyle } from '../../src/figure/style.js';
 import type { Item } from '../../src/figure/types.js';
 import { EXAMPLES } from '../export/examples.js';
+import * as lib from '../../src/index.js';
 
 const ps = (code: string): Item => ({ type: 'ps', code, style: defaultStyle() });
 const label = (text: string): Item => ({ type: 'label', align: 'center', text, x: 0, y: 0, style: defaultStyle() });
@@ -144,5 +145,16 @@ describe('raw code from someone else', () => {
     expect(w[1].message).toBe(
       "the label's TeX uses \\input (reads or writes files, or runs programs); check it before running TeX",
     );
+  });
+
+  it('the library exports the analysis, the warnings, the drawn bounds and the limits', () => {
+    expect(lib.findRawCode).toBe(findRawCode);
+    expect(lib.withoutRawCode).toBe(withoutRawCode);
+    expect(lib.figureWarnings).toBe(figureWarnings);
+    expect(lib.SAFE_POSTSCRIPT.has('curveto')).toBe(true);
+    expect(lib.UNSAFE_TEX.input).toMatch(/files/);
+    expect(lib.FIGURE_LIMITS).toMatchObject({ points: 200_000, items: 10_000, decodedBytes: 32 * 1024 * 1024 });
+    const scene = lib.resolve(parse(String.raw`\PSpicture{4cm}{2cm}\spline{0 0 1 3 2 0}\endPSpicture`).figures[0]);
+    expect(lib.drawnBounds(scene)!.y1).toBeGreaterThan(2);
   });
 });
