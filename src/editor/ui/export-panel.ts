@@ -5,6 +5,7 @@
  */
 import type { Editor } from '../editor.js';
 import { EXPORT_FORMATS } from '../state.js';
+import { MAX_PANEL_PRECISION } from '../settings.js';
 import type { ExportFormat } from '../state.js';
 import { h } from './dom.js';
 import { BackendLoading } from '../io.js';
@@ -68,7 +69,14 @@ export class ExportPanel {
       wrap: 'off',
     });
     this.text.setAttribute('aria-readonly', 'true');
-    this.precision = h('input', { type: 'number', min: 0, max: 10, step: 1, class: 'num small', id: 'precision' });
+    this.precision = h('input', {
+      type: 'number',
+      min: 0,
+      max: MAX_PANEL_PRECISION,
+      step: 1,
+      class: 'num small',
+      id: 'precision',
+    });
     this.precision.value = String(ed.ui.precision);
     this.precision.addEventListener('change', () => {
       ed.dispatch('precision', this.precision.value);
