@@ -124,8 +124,12 @@ export class LinkError extends Error {}
 export interface DecodeOptions {
   /** Cancels the reading: the promise rejects with an `AbortError` DOMException. */
   signal?: AbortSignal;
-  /** Called as the reading goes, with the fraction of the link read (0 to 1). */
-  onProgress?: (fraction: number) => void;
+  /**
+   * Called as the reading goes, with the fraction read (0 to 1; NaN for a deflated link, whose
+   * unpacked size is known only at its end: the inflater takes its input well ahead of the
+   * reading) and the bytes of the figure's JSON read so far.
+   */
+  onProgress?: (fraction: number, read: number) => void;
 }
 
 /** Compressed bytes handed to the inflater at a time, and text handed to the reader. */
@@ -172,7 +176,7 @@ export async function decodeShare(hash: string, options: DecodeOptions = {}): Pr
   const pause = async (fraction: number) => {
     if (signal?.aborted) throw signal.reason ?? new DOMException('cancelled', 'AbortError');
     if (performance.now() - last < SLICE_MS) return;
-    onProgress?.(fraction);
+    onProgress?.(fraction, decoded);
     await yieldToPage();
     if (signal?.aborted) throw signal.reason ?? new DOMException('cancelled', 'AbortError');
     last = performance.now();
@@ -192,7 +196,7 @@ export async function decodeShare(hash: string, options: DecodeOptions = {}): Pr
     if (plain) {
       for (let i = 0; i < bytes.length; i += INPUT_PIECE)
         await feed(bytes.subarray(i, i + INPUT_PIECE), Math.min(1, (i + INPUT_PIECE) / bytes.length));
-    } else await inflate(bytes, feed);
+    } else await inflate(bytes, (chunk) => feed(chunk, NaN)); // its unpacked size is unknown
     reader.push(text.decode());
     value = reader.end();
   } catch (e) {
@@ -203,7 +207,7 @@ export async function decodeShare(hash: string, options: DecodeOptions = {}): Pr
     // what the inflater throws for data that is not deflate, or is cut short
     throw new LinkError(`the link is damaged (its compressed data does not inflate: ${(e as Error).message})`);
   }
-  onProgress?.(1);
+  onProgress?.(1, decoded);
   try {
     return figureFromJSON(value);
   } catch (e) {
@@ -214,10 +218,10 @@ export async function decodeShare(hash: string, options: DecodeOptions = {}): Pr
 }
 
 /**
- * Inflates deflate-raw bytes as a stream, handing each piece of output to `feed` with the
- * fraction of the input taken so far; stops (and cancels the inflater) when `feed` throws.
+ * Inflates deflate-raw bytes as a stream, handing each piece of output to `feed`; stops (and
+ * cancels the inflater) when `feed` throws.
  */
-async function inflate(bytes: Uint8Array, feed: (chunk: Uint8Array, fraction: number) => Promise<void>): Promise<void> {
+async function inflate(bytes: Uint8Array, feed: (chunk: Uint8Array) => Promise<void>): Promise<void> {
   let taken = 0;
   const input = new ReadableStream<Uint8Array>({
     pull(c) {
@@ -233,7 +237,7 @@ async function inflate(bytes: Uint8Array, feed: (chunk: Uint8Array, fraction: nu
     for (;;) {
       const { done, value } = await out.read();
       if (done) return;
-      await feed(value, Math.min(1, taken / bytes.length));
+      await feed(value);
     }
   } catch (e) {
     out.cancel().catch(() => undefined);

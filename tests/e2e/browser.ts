@@ -108,3 +108,26 @@ export async function recordCspViolations(page: Page): Promise<() => Promise<str
   });
   return () => page.evaluate(() => (window as unknown as { __cspViolations: string[] }).__cspViolations.slice());
 }
+
+/** A browser on the editor at the shared site, with the page's errors and CSP violations recorded. */
+export interface EditorSession {
+  site: { url: string; close: () => Promise<void> };
+  browser: { context: BrowserContext; close: () => Promise<void> };
+  page: Page;
+  /** The page's uncaught errors, as they come. */
+  errors: string[];
+  violations: () => Promise<string[]>;
+}
+
+/** Opens the editor (the shared site) in a fresh browser and waits until it is ready. */
+export async function openEditor(): Promise<EditorSession> {
+  const site = await sharedSite();
+  const browser = await launch();
+  const page = browser.context.pages()[0] ?? (await browser.context.newPage());
+  const errors: string[] = [];
+  page.on('pageerror', (e) => errors.push(e.message));
+  const violations = await recordCspViolations(page);
+  await page.goto(site.url);
+  await page.waitForSelector('html[data-ready]');
+  return { site, browser, page, errors, violations };
+}

@@ -6,7 +6,8 @@
  */
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
 import type { BrowserContext, Page } from 'playwright-core';
-import { browserAvailable, launch, recordCspViolations, sharedSite } from './browser.js';
+import { browserAvailable, openEditor } from './browser.js';
+import { exportText as tex } from './page.js';
 import { linkOf } from '../editor/hostile-links.js';
 import { parse } from '../../src/tex/index.js';
 
@@ -18,13 +19,6 @@ const RAW = String.raw`\PSunit=1cm \PSpicture{4\PSunit}{3\PSunit}
 \CTX{\input /etc/hostname}{2 2.7}
 \CTX{$x$}{2 0.2}
 \endPSpicture`;
-
-async function tex(page: Page): Promise<string> {
-  await page.waitForFunction(
-    () => window.pspictures!.exportPanel.isCurrent() && !window.pspictures!.editor.store.inTransaction,
-  );
-  return page.getByRole('textbox', { name: 'Export', exact: true }).inputValue();
-}
 
 /** Pastes `text` on the page, as Ctrl+V over the figure does. */
 async function paste(page: Page, text: string): Promise<void> {
@@ -40,16 +34,10 @@ describe.skipIf(!run)('raw code from someone else in Chromium', () => {
   let browser: { context: BrowserContext; close: () => Promise<void> };
   let page: Page;
   let violations: () => Promise<string[]>;
-  const errors: string[] = [];
+  let errors: string[] = [];
 
   beforeAll(async () => {
-    site = await sharedSite();
-    browser = await launch();
-    page = browser.context.pages()[0] ?? (await browser.context.newPage());
-    page.on('pageerror', (e) => errors.push(e.message));
-    violations = await recordCspViolations(page);
-    await page.goto(site.url);
-    await page.waitForSelector('html[data-ready]');
+    ({ site, browser, page, errors, violations } = await openEditor());
     // the user's own figure: an edit, saved
     await page.evaluate(() => window.pspictures!.editor.select({ items: [0], handles: [] }));
     await page.getByRole('img', { name: 'Figure' }).focus();

@@ -5,32 +5,20 @@
  */
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
 import type { BrowserContext, Page } from 'playwright-core';
-import { browserAvailable, launch, recordCspViolations, sharedSite } from './browser.js';
+import { browserAvailable, launch, openEditor, sharedSite } from './browser.js';
+import { exportText as tex } from './page.js';
 
 const run = browserAvailable();
-
-async function tex(page: Page): Promise<string> {
-  await page.waitForFunction(
-    () => window.pspictures!.exportPanel.isCurrent() && !window.pspictures!.editor.store.inTransaction,
-  );
-  return page.getByRole('textbox', { name: 'Export', exact: true }).inputValue();
-}
 
 describe.skipIf(!run)('the page under its Content-Security-Policy', () => {
   let site: { url: string; close: () => Promise<void> };
   let browser: { context: BrowserContext; close: () => Promise<void> };
   let page: Page;
   let violations: () => Promise<string[]>;
-  const errors: string[] = [];
+  let errors: string[] = [];
 
   beforeAll(async () => {
-    site = await sharedSite();
-    browser = await launch();
-    page = browser.context.pages()[0] ?? (await browser.context.newPage());
-    page.on('pageerror', (e) => errors.push(e.message));
-    violations = await recordCspViolations(page);
-    await page.goto(site.url);
-    await page.waitForSelector('html[data-ready]');
+    ({ site, browser, page, errors, violations } = await openEditor());
   }, 120_000);
 
   afterAll(async () => {

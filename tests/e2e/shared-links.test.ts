@@ -7,18 +7,12 @@
  */
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
 import type { BrowserContext, Page } from 'playwright-core';
-import { browserAvailable, launch, recordCspViolations, sharedSite } from './browser.js';
+import { browserAvailable, openEditor } from './browser.js';
 import { bombLink, linkOf, pointsLink } from '../editor/hostile-links.js';
+import { exportText as tex } from './page.js';
+import { defaultStyle } from '../../src/figure/style.js';
 
 const run = browserAvailable();
-
-/** The export panel's TeX once it is current. */
-async function tex(page: Page): Promise<string> {
-  await page.waitForFunction(
-    () => window.pspictures!.exportPanel.isCurrent() && !window.pspictures!.editor.store.inTransaction,
-  );
-  return page.getByRole('textbox', { name: 'Export', exact: true }).inputValue();
-}
 
 /** The figure the autosave holds, as JSON text (null: none). */
 async function saved(page: Page): Promise<string | null> {
@@ -50,17 +44,7 @@ const OTHER = {
       x: 2,
       y: 1.5,
       r: 1,
-      style: {
-        lineWidth: { value: 0.5, unit: 'pt' },
-        dash: null,
-        marks: 'none',
-        markRadius: { value: 1, unit: 'pt' },
-        arrowheadLength: null,
-        fill: null,
-        stroke: true,
-        newpath: true,
-        connect: false,
-      },
+      style: defaultStyle(),
     },
   ],
 };
@@ -70,18 +54,12 @@ describe.skipIf(!run)('share links and the autosave in Chromium', () => {
   let browser: { context: BrowserContext; close: () => Promise<void> };
   let page: Page;
   let violations: () => Promise<string[]>;
-  const errors: string[] = [];
+  let errors: string[] = [];
   let mine = '';
   let mineSaved: string | null = null;
 
   beforeAll(async () => {
-    site = await sharedSite();
-    browser = await launch();
-    page = browser.context.pages()[0] ?? (await browser.context.newPage());
-    page.on('pageerror', (e) => errors.push(e.message));
-    violations = await recordCspViolations(page);
-    await page.goto(site.url);
-    await page.waitForSelector('html[data-ready]');
+    ({ site, browser, page, errors, violations } = await openEditor());
   }, 120_000);
 
   afterAll(async () => {
@@ -185,15 +163,22 @@ describe.skipIf(!run)('share links and the autosave in Chromium', () => {
       const before = await tex(page);
       // The editor's answer, from the link handed to it (what the page does on a hashchange) to
       // the message; the browser's own handling of a URL of up to a megabyte is not the page's.
-      const ms = await page.evaluate(async (h) => {
-        const t0 = performance.now();
-        await window.pspictures!.links.open(h);
-        return performance.now() - t0;
-      }, hash);
-      expect(await message(page), name).toMatch(want);
-      expect(await message(page), name).toMatch(/Your figure is as it was/);
+      // The median of three, on a machine shared with other work.
+      const runs: number[] = [];
+      for (let r = 0; r < 3; r++) {
+        runs.push(
+          await page.evaluate(async (h) => {
+            const t0 = performance.now();
+            await window.pspictures!.links.open(h);
+            return performance.now() - t0;
+          }, hash),
+        );
+        expect(await message(page), name).toMatch(want);
+        expect(await message(page), name).toMatch(/Your figure is as it was/);
+      }
+      const ms = runs.sort((a, b) => a - b)[1];
       expect(ms, name).toBeLessThan(2000);
-      console.log(`${name}: the editor answered in ${Math.round(ms)} ms`);
+      console.log(`${name}: the editor answered in ${Math.round(ms)} ms (median; ${runs.map(Math.round).join(', ')})`);
       expect(await tex(page), name).toBe(before);
       // pasted into the address bar, the same answer (after the browser's own work on the URL)
       const total = await page.evaluate(async (h) => {
@@ -205,7 +190,20 @@ describe.skipIf(!run)('share links and the autosave in Chromium', () => {
         return performance.now() - t0;
       }, hash);
       expect(await message(page), name).toMatch(want);
-      console.log(`${name}: through the address bar, ${Math.round(total)} ms`);
+      // beside it, Chromium's own work on the same # in a page of the site that runs no script
+      const blank = await browser.context.newPage();
+      await blank.goto(`${site.url}no-such-page`);
+      const bare = await blank.evaluate(async (h) => {
+        const t0 = performance.now();
+        const changed = new Promise((r) => addEventListener('hashchange', r, { once: true }));
+        location.hash = h;
+        await changed;
+        return performance.now() - t0;
+      }, hash);
+      await blank.close();
+      console.log(
+        `${name}: through the address bar, ${Math.round(total)} ms; a page without script takes ${Math.round(bare)} ms for the same # alone`,
+      );
       expect(await tex(page), name).toBe(before);
       await openInTab(page, '');
     }
@@ -223,10 +221,31 @@ describe.skipIf(!run)('share links and the autosave in Chromium', () => {
     await cdp.send('Emulation.setCPUThrottlingRate', { rate: 8 });
     try {
       await openInTab(page, hash);
-      const cancel = page.getByRole('button', { name: 'Cancel', exact: true });
-      await cancel.waitFor({ timeout: 20_000 });
-      await page.waitForFunction(() => (document.querySelector('.banner progress') as HTMLProgressElement)?.value > 0);
-      await cancel.click();
+      // Cancel is pressed from inside the page once the banner says how much is read: Playwright's
+      // own click takes round trips to the busy page, and on a loaded machine the reading could end first
+      const pressed = await page.evaluate(
+        () =>
+          new Promise<{ shown: boolean; busy: boolean; text: string }>((done) => {
+            const look = () => {
+              const banner = document.querySelector<HTMLElement>('.banner');
+              const bar = banner?.querySelector<HTMLProgressElement>('progress');
+              const button = [...(banner?.querySelectorAll<HTMLButtonElement>('button') ?? [])].find(
+                (b) => b.textContent === 'Cancel',
+              );
+              if (!banner || !bar || !button) return void setTimeout(look, 2);
+              const r = button.getBoundingClientRect();
+              const shown = r.width > 0 && r.height > 0 && !banner.hidden && !bar.hidden;
+              // a deflated link's size is known only at its end: the bar is busy, the text counts
+              const busy = !bar.hasAttribute('value');
+              const text = banner.querySelector('.banner-text')!.textContent!;
+              button.click();
+              done({ shown, busy, text });
+            };
+            look();
+          }),
+      );
+      expect(pressed).toMatchObject({ shown: true, busy: true });
+      expect(pressed.text).toMatch(/^Opening the shared figure\u2026 \d+(\.\d)? (KB|MiB) read$/);
       await page.waitForFunction(() => /cancelled/.test(window.pspictures!.editor.ui.message), undefined, {
         timeout: 20_000,
       });

@@ -5,6 +5,7 @@
  * 272 KB inflate to 200 MiB.
  */
 import { constants, deflateRawSync } from 'node:zlib';
+import { defaultStyle } from '../../src/figure/style.js';
 
 /** The hash of a share link holding `json` (deflated, base64url), as the editor writes one. */
 export function linkOf(json: string | Buffer, runs = false): string {
@@ -13,17 +14,7 @@ export function linkOf(json: string | Buffer, runs = false): string {
   return `#z=${deflateRawSync(json, options).toString('base64url')}`;
 }
 
-const STYLE = JSON.stringify({
-  lineWidth: { value: 0.5, unit: 'pt' },
-  dash: null,
-  marks: 'none',
-  markRadius: { value: 1, unit: 'pt' },
-  arrowheadLength: null,
-  fill: null,
-  stroke: true,
-  newpath: true,
-  connect: false,
-});
+const STYLE = JSON.stringify(defaultStyle());
 
 /** The JSON of a valid figure holding one polyline of `n` points, 10 x 6 units of 1 cm. */
 export function pointsJson(n: number): Buffer {

@@ -104,12 +104,22 @@ describe('share links', () => {
 
   it('reports progress, and a cancel stops the reading with an AbortError', async () => {
     const hash = pointsLink(150_000);
-    const seen: number[] = [];
-    const f = await decodeShare(hash, { onProgress: (x) => seen.push(x) });
+    const seen: [number, number][] = [];
+    const f = await decodeShare(hash, { onProgress: (x, read) => seen.push([x, read]) });
     expect(f!.items[0].type).toBe('polyline');
     expect(seen.length).toBeGreaterThan(1);
-    expect(seen[seen.length - 1]).toBe(1);
-    for (let i = 1; i < seen.length; i++) expect(seen[i]).toBeGreaterThanOrEqual(seen[i - 1]);
+    // a deflated link's unpacked size is known at its end: no fraction until then, the bytes read grow
+    expect(seen[seen.length - 1]).toEqual([1, pointsJson(149_999).length]);
+    for (let i = 0; i < seen.length - 1; i++) expect(seen[i][0]).toBeNaN();
+    for (let i = 1; i < seen.length; i++) expect(seen[i][1]).toBeGreaterThan(seen[i - 1][1]);
+    // a plain link's fraction is that of the text read
+    const plain: number[] = [];
+    await decodeShare(`#j=${pointsJson(149_999).toString('base64url')}`, { onProgress: (x) => plain.push(x) });
+    expect(plain.length).toBeGreaterThan(1);
+    expect(plain[0]).toBeGreaterThan(0);
+    expect(plain[0]).toBeLessThan(1);
+    for (let i = 1; i < plain.length; i++) expect(plain[i]).toBeGreaterThanOrEqual(plain[i - 1]);
+    expect(plain[plain.length - 1]).toBe(1);
     const ac = new AbortController();
     const e = await decodeShare(hash, { signal: ac.signal, onProgress: () => ac.abort() }).catch((x: unknown) => x);
     expect(e).toBeInstanceOf(DOMException);

@@ -44,10 +44,12 @@ export class Banner {
     this.el.hidden = false;
   }
 
-  /** Updates the bar only (while the text and buttons stay). */
-  progress(fraction: number): void {
+  /** Updates the bar (NaN: busy, no fraction) and, if given, the text; the buttons stay. */
+  progress(fraction: number, text?: string): void {
     this.bar.hidden = false;
-    this.bar.value = fraction;
+    if (Number.isNaN(fraction)) this.bar.removeAttribute('value');
+    else this.bar.value = fraction;
+    if (text !== undefined) this.text.textContent = text;
   }
 
   hide(): void {

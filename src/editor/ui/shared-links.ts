@@ -13,6 +13,7 @@ import { decodeShare, encodeShare } from '../persist.js';
 import { admit, droppedNote } from '../foreign.js';
 import { askAboutRawCode } from './trust-dialog.js';
 import type { Banner } from './banner.js';
+import { formatBytes } from '../../figure/limits.js';
 
 const SHARE_HASH = /^#?[zj]=/;
 
@@ -57,9 +58,10 @@ export class SharedLinks {
     try {
       const figure = await decodeShare(hash, {
         signal: reading.signal,
-        onProgress: (f) => {
-          if (shown) this.banner.progress(f);
-          else this.banner.show('Opening the shared figure\u2026', [{ label: 'Cancel', run: cancel }], f);
+        onProgress: (f, read) => {
+          const text = `Opening the shared figure\u2026 ${formatBytes(read)} read`;
+          if (shown) this.banner.progress(f, text);
+          else this.banner.show(text, [{ label: 'Cancel', run: cancel }], f);
           shown = true;
         },
       });
