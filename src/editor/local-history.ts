@@ -4,7 +4,7 @@
  * storage next to the autosave, so a figure replaced by mistake is still there after a reload.
  */
 import type { Figure } from '../figure/types.js';
-import { figureToJSON } from './lib.js';
+import { figureToJSON } from '../figure/json.js';
 import { deserialize } from './persist.js';
 
 /** The local storage key of the history. */

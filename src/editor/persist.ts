@@ -11,7 +11,7 @@
  */
 import type { Figure } from '../figure/types.js';
 import { decodedSizeProblem, FIGURE_LIMITS, figureSize, sizeProblem } from '../figure/limits.js';
-import { figureFromJSON, figureToJSON } from './lib.js';
+import { figureFromJSON, figureToJSON } from '../figure/json.js';
 import { checkSetting, SETTING_NAMES, settingRule } from './settings.js';
 import type { Settings } from './settings.js';
 import { FigureLimitError, JsonReader } from './json-reader.js';

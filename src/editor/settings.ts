@@ -4,8 +4,9 @@
  * so a stored value the UI would refuse (a grid step of -1, 9999 digits, "yes" for a checkbox,
  * HTML for a format) is refused on the way in as well.
  */
-import { EXPORT_FORMATS } from './state.js';
+import { EXPORT_TABS } from './state.js';
 import type { ExportFormat } from './state.js';
+import { isExportFormat } from '../export/formats.js';
 
 /** The settings and their types. */
 export interface Settings {
@@ -26,8 +27,8 @@ export const MAX_GRID_STEP = 1e6;
 
 const RULES: { [K in SettingName]: { check: (v: unknown) => Settings[K] | null; says: string } } = {
   exportFormat: {
-    check: (v) => EXPORT_FORMATS.find((f) => f.id === v)?.id ?? null,
-    says: `one of ${EXPORT_FORMATS.map((f) => f.id).join(', ')}`,
+    check: (v) => (isExportFormat(v) ? v : null),
+    says: `one of ${EXPORT_TABS.join(', ')}`,
   },
   precision: {
     check: (v) => {

@@ -5,7 +5,7 @@ import type { Scene } from '../figure/scene.js';
 import { checkPrecision, formatNumber, stylePrecision } from '../figure/number.js';
 
 export { stylePrecision };
-export { anchorFraction, labelBaselineShift, labelFontSize } from '../figure/label-extent.js';
+export { anchorFraction, labelBaselineShift } from '../figure/label-extent.js';
 export { arcSweep } from '../figure/drawn-bounds.js';
 
 /** Options of every back end; each field has a default. */

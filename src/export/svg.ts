@@ -4,18 +4,18 @@
  * picture (the drawing sits in a `scale(1,-1)` group, so path numbers are the Scene's), with
  * stroke widths, dashes, fills, arrowheads and marks as paths, and labels as `<text>`.
  */
+import { forEachSegment, labelFontSize } from '../figure/scene.js';
 import type { Scene, ScenePath } from '../figure/scene.js';
 import { TextBuffer } from '../figure/text-buffer.js';
 import {
   capacityFor,
   checkScene,
   labelBaselineShift,
-  labelFontSize,
   resolveOptions,
   styleFormat,
   type ExportOptions,
 } from './options.js';
-import { writeSvgPathData } from './svg-path.js';
+import { SvgPathSink } from './svg-path.js';
 import { exportBounds } from '../figure/drawn-bounds.js';
 
 /** Options of `toSVG`. */
@@ -34,8 +34,9 @@ export function toSVG(scene: Scene, options?: SVGOptions): string {
   checkScene(scene, 'toSVG');
   const { precision, scale, margin, clip } = resolveOptions(options, 'toSVG');
   const b = new TextBuffer(precision, capacityFor(scene, precision));
+  const path = new SvgPathSink(b);
   if (options?.bare) {
-    for (const e of scene.elements) if (e.type === 'path') writePath(e, b);
+    for (const e of scene.elements) if (e.type === 'path') writePath(e, b, path);
     return b.toString();
   }
   const { box } = scene;
@@ -59,7 +60,7 @@ export function toSVG(scene: Scene, options?: SVGOptions): string {
   }
   b.ascii('<g transform="scale(1,-1)" stroke-linecap="butt" stroke-linejoin="miter" stroke-miterlimit="10">\n');
   for (const e of scene.elements) {
-    if (e.type === 'path') writePath(e, b);
+    if (e.type === 'path') writePath(e, b, path);
     else if (e.type === 'raw') b.ascii('<!-- raw PostScript (item ').num(e.item).ascii(') is not drawn in SVG -->\n');
   }
   b.ascii('</g>\n');
@@ -74,7 +75,8 @@ export function svgPathData(scene: Scene, options?: Pick<ExportOptions, 'precisi
   checkScene(scene, 'svgPathData');
   const { precision } = resolveOptions(options, 'svgPathData');
   const b = new TextBuffer(precision, capacityFor(scene, precision));
-  for (const e of scene.elements) if (e.type === 'path') writeSvgPathData(e, b);
+  const path = new SvgPathSink(b);
+  for (const e of scene.elements) if (e.type === 'path') forEachSegment(e, path);
   return b.toString();
 }
 
@@ -86,9 +88,9 @@ export function grayColor(g: number): string {
   return '#' + v + v + v;
 }
 
-function writePath(p: ScenePath, b: TextBuffer): void {
+function writePath(p: ScenePath, b: TextBuffer, path: SvgPathSink): void {
   b.ascii('<path d="');
-  writeSvgPathData(p, b);
+  forEachSegment(p, path);
   b.ascii('" fill="');
   if (p.fill) {
     b.ascii(grayColor(p.fill.gray));

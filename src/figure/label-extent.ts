@@ -5,15 +5,8 @@
  * since no font is at hand here: `labelExtent` is the one function the exported bounds (the SVG
  * viewBox, the EPS %%BoundingBox, `check`'s warning) ask, so a real TeX-like layout can replace it.
  */
+import { labelFontSize } from './scene.js';
 import type { SceneLabel } from './scene.js';
-
-/** The label font size in big points: TeX's default 10pt. */
-const LABEL_PT = 10;
-
-/** Labels are set in a 10pt font (TeX's default size), here in picture units. */
-export function labelFontSize(scene: { unitBp: number }): number {
-  return (LABEL_PT * 72) / 72.27 / scene.unitBp;
-}
 
 /**
  * Where a label's baseline starts, before rotation, relative to its point: text centred

@@ -61,7 +61,8 @@ describe('autosave', () => {
       ['format', '<b>'],
     ] as const) {
       const before = JSON.stringify([ed.ui.grid, ed.ui.precision, ed.ui.exportFormat]);
-      ed.dispatch(name, bad);
+      // (typed actions take a number or a format; a value from outside may still be anything)
+      ed.dispatch(name, bad as never);
       expect(JSON.stringify([ed.ui.grid, ed.ui.precision, ed.ui.exportFormat]), name).toBe(before);
     }
   });

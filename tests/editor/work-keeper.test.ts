@@ -74,7 +74,7 @@ function setup(savedFigure: Figure | null = sineExample()) {
 
 const nudge = (ed: Editor) => {
   ed.select({ items: [0], handles: [] });
-  ed.dispatch('nudge', { key: 'ArrowRight', code: 'ArrowRight' });
+  ed.dispatch('nudge', { dx: 1, dy: 0 });
 };
 
 describe('WorkKeeper: the autosave, the history and shared figures', () => {
