@@ -44,3 +44,20 @@ export function bombLink(mib = 200): string {
   const head = Buffer.from('{"version":1,"items":[{"type":"label","align":"center","x":0,"y":0,"text":"');
   return linkOf(Buffer.concat([head, Buffer.alloc(mib * 1024 * 1024, 32)]), true);
 }
+
+/** `text` with one to three random edits (a character replaced, removed or inserted from `alphabet`). */
+export function mutateText(text: string, rnd: () => number, alphabet: string): string {
+  let t = text;
+  for (let m = 1 + Math.floor(rnd() * 3); m > 0; m--) {
+    const at = Math.floor(rnd() * t.length);
+    const op = rnd();
+    const ch = alphabet[Math.floor(rnd() * alphabet.length)];
+    t =
+      op < 0.4
+        ? t.slice(0, at) + ch + t.slice(at + 1)
+        : op < 0.7
+          ? t.slice(0, at) + t.slice(at + 1)
+          : t.slice(0, at) + ch + t.slice(at);
+  }
+  return t;
+}

@@ -1,3 +1,4 @@
+import { mutateText } from './hostile-links.js';
 import { describe, it, expect } from 'vitest';
 import { JsonReader, FigureLimitError } from '../../src/editor/json-reader.js';
 import { FIGURE_LIMITS } from '../../src/figure/limits.js';
@@ -96,18 +97,7 @@ describe('JsonReader', () => {
     const good = JSON.stringify(sineExample());
     const alphabet = '{}[],:"\\ 0123456789.eE+-truefalsn\u0000\u001f';
     for (let k = 0; k < 3000; k++) {
-      let t = good;
-      for (let m = 1 + Math.floor(rand() * 3); m > 0; m--) {
-        const at = Math.floor(rand() * t.length);
-        const op = rand();
-        const ch = alphabet[Math.floor(rand() * alphabet.length)];
-        t =
-          op < 0.4
-            ? t.slice(0, at) + ch + t.slice(at + 1)
-            : op < 0.7
-              ? t.slice(0, at) + t.slice(at + 1)
-              : t.slice(0, at) + ch + t.slice(at);
-      }
+      const t = mutateText(good, rand, alphabet);
       const want = parsed(t);
       const got = read(t, rand);
       expect(got, t).toEqual(want);

@@ -4,6 +4,7 @@
  * hostile autosave JSON. Each input is answered, within a time bound, by a figure, by null (not
  * a share link) or by a LinkError with its reason; a save loads with only settings the UI allows.
  */
+import { mutateText } from './hostile-links.js';
 import { describe, it, expect } from 'vitest';
 import { deflateRawSync } from 'node:zlib';
 import { decodeShare, deserialize, LinkError, serialize } from '../../src/editor/persist.js';
@@ -74,18 +75,7 @@ describe('share links of random and hostile bytes (seeded fuzz)', () => {
     const rnd = mulberry32(9);
     const alphabet = '{}[],:"\\ 0123456789.eE+-truefalsn\u0000\u001f\u00e9\ud800';
     for (let k = 0; k < 400; k++) {
-      let t = json;
-      for (let m = 1 + Math.floor(rnd() * 3); m > 0; m--) {
-        const at = Math.floor(rnd() * t.length);
-        const ch = alphabet[Math.floor(rnd() * alphabet.length)];
-        const op = rnd();
-        t =
-          op < 0.4
-            ? t.slice(0, at) + ch + t.slice(at + 1)
-            : op < 0.7
-              ? t.slice(0, at) + t.slice(at + 1)
-              : t.slice(0, at) + ch + t.slice(at);
-      }
+      const t = mutateText(json, rnd, alphabet);
       let want: 'figure' | 'error';
       try {
         figureFromJSON(new TextDecoder().decode(new TextEncoder().encode(t)));
