@@ -122,7 +122,8 @@ describe.skipIf(!HAVE)('pixels: TeX + dvips + Ghostscript against SVG, EPS and T
           const { dir, remove } = workDir();
           dirs.push(remove);
           tex[i + j] = await texRaster(dir, f);
-          writeFileSync(join(dir, 'fig.eps'), toEPS(resolve(f)));
+          // TeX's page is the picture box, which cuts what overshoots it: the exports clipped to it
+          writeFileSync(join(dir, 'fig.eps'), toEPS(resolve(f), { clip: true }));
           eps[i + j] = await ghostscript(dir, 'fig.eps', DPI, true);
         }),
       );
@@ -134,9 +135,9 @@ describe.skipIf(!HAVE)('pixels: TeX + dvips + Ghostscript against SVG, EPS and T
       const a = tex[i];
       // random figures may lie outside their box: nothing to compare
       if (name.startsWith('random') && a.data.every((v) => v >= 96)) continue;
-      const svg = await renderSvg(browser!, toSVG(resolve(f)), w, h, a.width, a.height, DPI / 72);
+      const svg = await renderSvg(browser!, toSVG(resolve(f), { clip: true }), w, h, a.width, a.height, DPI / 72);
       expectClose(`${name}: SVG (Chromium)`, compareRasters(a, svg));
-      // Ghostscript crops the EPS to its %%HiResBoundingBox: the picture box itself
+      // Ghostscript crops the EPS to its %%HiResBoundingBox: with clip, the picture box itself
       expectClose(`${name}: EPS (Ghostscript)`, compareRasters(a, eps[i]));
       expectClose(`${name}: TikZ (pdfLaTeX, pdftoppm)`, compareRasters(a, tk[i]));
     }
