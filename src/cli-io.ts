@@ -54,10 +54,13 @@ export function describeOSError(e: unknown): string {
 /** The name an input is shown by in messages (`<stdin>` for `-`). */
 export const inputName = (file: string) => (file === '-' ? '<stdin>' : file);
 
-/** Reads an input file (`-`: standard input) as text, or ends the command saying why it cannot. */
-export function readInput(file: string): { name: string; text: string } {
+/**
+ * Reads an input file (`-`: standard input) as bytes, or ends the command saying why it cannot.
+ * Its encoding is the TeX reader's to find (or `--encoding`'s to say).
+ */
+export function readInput(file: string): { name: string; bytes: Uint8Array } {
   try {
-    return { name: inputName(file), text: readFileSync(file === '-' ? 0 : file, 'utf8') };
+    return { name: inputName(file), bytes: readFileSync(file === '-' ? 0 : file) };
   } catch (e) {
     err(`pspictures: cannot read ${inputName(file)}: ${describeOSError(e)}\n`);
     throw new Exit(USAGE_ERROR);
@@ -100,12 +103,12 @@ export const out = (s: string) => void process.stdout.write(s);
  * Writes a command's product to standard output, refusing (exit status 2) when standard output
  * is closed: the product would be lost with a status saying it was written.
  */
-export function outProduct(s: string): void {
+export function outProduct(s: string | Uint8Array): void {
   if (stdoutClosed()) {
     err('pspictures: cannot write to standard output: it is closed (give -o FILE, or >/dev/null to discard)\n');
     throw new Exit(USAGE_ERROR);
   }
-  out(s);
+  process.stdout.write(s);
 }
 
 /**

@@ -161,6 +161,7 @@ function checkTeXMaterial(v: unknown, p: string, add: Add): void {
   const control = controlCharacter(v);
   if (control) add(p, control.message);
   else if (!bracesBalanced(v)) add(p, 'has unbalanced braces');
+  else if (v.includes(REPLACEMENT)) add(p, LOST_CHARACTER);
   else if (commentAtEnd(v)) add(p, COMMENT_AT_END);
 }
 
@@ -257,6 +258,11 @@ function checkPair(v: unknown, p: string, add: Add): void {
   checkNumber(v[0], `${p}[0]`, add);
   checkNumber(v[1], `${p}[1]`, add);
 }
+
+const REPLACEMENT = '\uFFFD';
+/** No writer writes U+FFFD: it marks a character already lost, which the TeX would carry on. */
+const LOST_CHARACTER =
+  'holds U+FFFD, the mark of a character lost when a file was decoded with the wrong encoding (read the file as Latin-1)';
 
 /**
  * Whether TeX material can be written as a macro argument: its braces balance (`\{`, `\}` and

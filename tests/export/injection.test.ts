@@ -50,7 +50,8 @@ describe('PostScript injection through a label', () => {
     ]);
     const { figures, diagnostics } = parse(`\\PSpicture{100bp}{50bp}\\RTX{${LABEL}}{10 25}\\endPSpicture`);
     expect(figures[0].items).toEqual([]);
-    expect(diagnostics).toEqual([
+    // (the reader then reads the point as stray text, with a warning of its own)
+    expect(diagnostics.filter((d) => d.severity === 'error')).toEqual([
       expect.objectContaining({
         severity: 'error',
         line: 1,
