@@ -68,7 +68,9 @@ export async function buildEditorHtml(out: string): Promise<number> {
     checkInlinable(style, 'style');
     const policy = singleFilePolicy(script, style);
     // functions as replacements: a $ in the code must stay a $
+    // the site's own policy (script-src 'self') gives way to the one for the inlined code
     html = html
+      .replace(/\s*<meta\s+http-equiv="Content-Security-Policy"[^>]*>/i, '')
       .replace(scripts[0][0], () => '')
       .replace(styles[0][0], () => `<style>${style}</style>\n`)
       .replace(

@@ -69,6 +69,10 @@ export const CONVERT_OPTIONS: OptionSpec[] = [
     value: 'M',
     help: `space around the picture box for eps, svg and tikz, in picture units,\n${describeRange(MARGIN)} (default 0)`,
   },
+  {
+    name: 'clip',
+    help: 'clip the drawing to the picture box (eps, svg, tikz); without it the eps\nand svg bounds cover everything drawn',
+  },
   ENCODING_OPTION,
   { name: 'help', short: 'h', help: 'show this help' },
 ];
@@ -102,6 +106,7 @@ interface Settings {
   precision: number;
   scale: number;
   margin: number;
+  clip: boolean;
   picture: number | null;
   /** `--encoding`, if given. */
   encoding: Encoding | undefined;
@@ -154,10 +159,11 @@ function readSettings(o: Map<string, string | true>, file: string | undefined): 
       : 5,
     scale: o.has('scale') ? checked(parseDecimal(text('scale'), 'scale', SCALE)) : 1,
     margin: o.has('margin') ? checked(parseDecimal(text('margin'), 'margin', MARGIN)) : 0,
+    clip: o.has('clip'),
     picture: o.has('picture') ? checked(parseInteger(text('picture'), 'picture', 1, 1e9)) : null,
     encoding: o.has('encoding') ? checkedEncoding(text('encoding'), usage) : undefined,
   };
-  for (const opt of ['scale', 'margin']) {
+  for (const opt of ['scale', 'margin', 'clip']) {
     if (o.has(opt) && (format === 'tex' || format === 'ps'))
       err(`pspictures: warning: --${opt} applies to eps, svg and tikz, not to --to ${format}; ignored\n`);
   }
@@ -176,7 +182,7 @@ function render(name: string, k: number, figure: Figure, s: Settings, encoding: 
   try {
     const scene = resolve(figure);
     for (const w of scene.warnings) err(`${name}: picture ${k + 1}, item ${w.item + 1}: warning: ${w.message}\n`);
-    return exportScene(scene, s.format, { precision: s.precision, scale: s.scale, margin: s.margin });
+    return exportScene(scene, s.format, { precision: s.precision, scale: s.scale, margin: s.margin, clip: s.clip });
   } catch (e) {
     if (!(e instanceof RangeError || e instanceof TypeError)) throw e;
     err(`${name}: picture ${k + 1}: ${e.message}\n`);

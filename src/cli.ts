@@ -8,6 +8,7 @@ import { existsSync, readFileSync } from 'node:fs';
 import { dirname, extname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { parse } from './tex/index.js';
+import { figureWarnings } from './figure/check.js';
 import { EXPORT_FORMATS } from './export/index.js';
 import { formatOptions, parseArgs, type OptionSpec } from './cli-args.js';
 import { ENCODING_OPTION, checkedEncoding, convert } from './cli-convert.js';
@@ -33,8 +34,11 @@ const CHECK_HELP = `Usage: pspictures check FILE...
 
 Reads PSpicture TeX (- is standard input) and prints its diagnostics to standard error as
 FILE:LINE:COL: message (warnings as FILE:LINE:COL: warning: message), then a summary line
-for each FILE to standard output (and a total for several). Exits with 1 when there are
-errors, 2 when a FILE cannot be read (the others are still checked), 0 otherwise.
+for each FILE to standard output (and a total for several). It also warns (FILE: picture K,
+item N: warning: ...) about raw code: \\PS PostScript beyond drawing paths, and labels whose
+TeX reads or writes files, runs programs, defines commands or loops; and about a drawing that
+reaches past its picture box. Exits with 1 when there are errors, 2 when a FILE cannot be read
+(the others are still checked), 0 otherwise.
 
 Options:
 ${formatOptions(CHECK_OPTIONS)}
@@ -85,7 +89,15 @@ function check(argv: string[]): number {
     }
     const { figures, diagnostics } = parse(input.bytes, { encoding });
     const errors = printDiagnostics(input.name, diagnostics);
-    const warnings = diagnostics.length - errors;
+    let warnings = diagnostics.length - errors;
+    figures.forEach((f, k) =>
+      figureWarnings(f).forEach((w) => {
+        warnings++;
+        err(
+          `${input.name}: picture ${k + 1}${w.item === undefined ? '' : `, item ${w.item + 1}`}: warning: ${w.message}\n`,
+        );
+      }),
+    );
     report += `${input.name}: ${summary(figures.length, errors, warnings)}\n`;
     total.files++;
     total.pictures += figures.length;

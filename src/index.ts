@@ -72,3 +72,12 @@ export { exportFigure, exportScene, svgPathData, toEPS, toPostScript, toSVG, toT
 export type { ExportOptions, SVGOptions } from './export/index.js';
 export { EXPORT_FORMATS, FORMATS, isExportFormat } from './export/formats.js';
 export type { ExportFormat, FormatInfo } from './export/formats.js';
+
+// Figures from someone else: raw code, the warnings `pspictures check` prints, what is drawn, the limits.
+export { findRawCode, withoutRawCode, SAFE_POSTSCRIPT, UNSAFE_TEX } from './figure/raw-code.js';
+export type { RawCode } from './figure/raw-code.js';
+export { figureWarnings } from './figure/check.js';
+export type { FigureWarning } from './figure/check.js';
+export { drawnBounds } from './figure/drawn-bounds.js';
+export type { Bounds } from './figure/drawn-bounds.js';
+export { FIGURE_LIMITS } from './figure/limits.js';

@@ -167,6 +167,7 @@ export class Editor implements ActionContext {
 
   /** Replace the whole figure as one undo step (New, Import, a shared link) and fit the view. */
   replaceFigure(f: Figure): void {
+    this.host.replacing?.(this.store.figure);
     this.tool.cancel(this);
     this.set({ selection: EMPTY_SELECTION });
     this.store.set(f);

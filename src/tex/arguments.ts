@@ -6,7 +6,7 @@
  */
 import type { Dimen, Figure, Item } from '../figure/types.js';
 import { dimenToSp, formatDimen } from '../figure/dimen.js';
-import { MAX_COORDINATE } from '../figure/validate.js';
+import { controlCharacter, MAX_COORDINATE } from '../figure/validate.js';
 import type { BareItem, CommandContext, DimenArg, NumberList, Picture, Pos, ReaderState } from './reader-state.js';
 import { Scanner, lookalike } from './scanner.js';
 import { Expander } from './expander.js';
@@ -300,6 +300,12 @@ export class ArgumentReader extends Scanner implements CommandContext, Report {
         `\\${cmd}: the ${what} holds U+FFFD, the mark of a character lost when the file was decoded with the wrong encoding; read the file's bytes (parse(bytes), or --encoding latin1)`,
         at,
       );
+      return null;
+    }
+    // validateFigure's rule, at the character: a form feed would end a PostScript comment
+    const control = controlCharacter(text);
+    if (control) {
+      this.error(`\\${cmd}: the argument ${control.message}`, typeof at === 'number' ? at + control.index : at);
       return null;
     }
     return text;

@@ -61,6 +61,8 @@ describe.skipIf(!run)('the single-file editor from file://', () => {
     expect(csp).not.toContain('unsafe-eval');
     expect(html).not.toMatch(/<script[^>]*\ssrc=|<link[^>]*rel="(stylesheet|modulepreload)"/);
     expect(html.match(/<script\b/g)).toHaveLength(1);
+    // one policy: the site's own (script-src 'self') would block the inlined script
+    expect(html.match(/http-equiv="Content-Security-Policy"/g)).toHaveLength(1);
   });
 
   it('loads on the sine example and exports every format, with no request beyond the file itself', async () => {

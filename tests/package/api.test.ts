@@ -80,6 +80,14 @@ const ROOT_VALUES = [
   'write',
   'decodeTex',
   'encodeTex',
+  // figures from someone else
+  'FIGURE_LIMITS',
+  'SAFE_POSTSCRIPT',
+  'UNSAFE_TEX',
+  'drawnBounds',
+  'figureWarnings',
+  'findRawCode',
+  'withoutRawCode',
   // the back ends
   'EXPORT_FORMATS',
   'FORMATS',
@@ -133,6 +141,9 @@ const ROOT_TYPES = [
   'SVGOptions',
   'ExportFormat',
   'FormatInfo',
+  'RawCode',
+  'FigureWarning',
+  'Bounds',
 ];
 
 const ENTRIES = ['src/index.ts', 'src/spline/index.ts'].map((entry) => join(ROOT, entry));

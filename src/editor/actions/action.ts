@@ -43,6 +43,7 @@ export type ActionArgs = { [T in ToolName as `tool.${T}`]: void } & { [K in Spli
   example: { name: string; tex: string | null };
   import: void;
   share: void;
+  history: void;
   copy: void;
   download: void;
   format: ExportFormat;
