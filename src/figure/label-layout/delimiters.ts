@@ -1,0 +1,77 @@
+/**
+ * Characters that grow: delimiters and radical signs chosen as TeX's var_delimiter chooses them
+ * (The TeXbook, Appendix G, rule 19, and \S 706-717 of tex.web: the small character, then each
+ * larger size of the extension font, then an extensible one built to the size needed), and the
+ * big operators in their text and display sizes. A grown glyph is drawn as the base glyph
+ * scaled into the size's box.
+ */
+import { hpack, kern, type BoxNode, type CharNode } from './boxes.js';
+import { BIG_OPS, DELIMITERS } from './metrics-data.js';
+import type { Setter } from './setter.js';
+import { sigma } from './sizes.js';
+
+/** The base glyph of `ch` scaled to fill a box of width `w`, height `h`, depth `d` (pt). */
+function grown(s: Setter, ch: string, size: number, w: number, h: number, d: number, uniform: boolean): CharNode {
+  const base = s.char('math', ch, size);
+  const g = s.metrics.glyph('math', ch, size);
+  const inkTop = (g?.top ?? 0.75) * size,
+    inkBottom = (g?.bottom ?? -0.25) * size;
+  const sy = (h + d) / Math.max(1e-6, inkTop - inkBottom);
+  const sx = uniform ? sy : Math.max(1, w / Math.max(1e-6, base.width));
+  // the scaled ink runs from -d to h: its baseline sits `raise` above the box's
+  const raise = h - sy * inkTop;
+  return { ...base, width: Math.max(w, base.width * sx), height: h, depth: d, sx, sy, raise, italic: 0 };
+}
+
+/**
+ * A delimiter box at least `needed` pt in height plus depth (or the largest there is), centred
+ * on the axis of `size`; '.' is the null delimiter (\nulldelimiterspace, 1.2pt).
+ * `extSize` is the size of the extension font (the text size: TeX's cmex10 at every style).
+ */
+export function delimiterBox(s: Setter, ch: string, size: number, extSize: number, needed: number): BoxNode {
+  if (ch === '.') return hpack([kern(1.2)]);
+  const small = s.char('math', ch, size);
+  let best: CharNode = small;
+  const spec = DELIMITERS[ch];
+  if (small.height + small.depth < needed && spec) {
+    const { sizes } = spec;
+    let found = false;
+    for (let i = 0; i < sizes.length; i += 3) {
+      const [w, h, d] = [sizes[i], sizes[i + 1], sizes[i + 2]].map((v) => (v / 1000) * extSize);
+      best = grown(s, ch, size, w, h, d, false);
+      if (h + d >= needed) {
+        found = true;
+        break;
+      }
+    }
+    if (!found && spec.ext) {
+      const last = sizes.length
+        ? sizes.slice(-3).map((v) => (v / 1000) * extSize)
+        : [small.width, small.height, small.depth];
+      const h = Math.min(last[1], needed / 2);
+      best = grown(s, ch, size, last[0], h, needed - h, false);
+    }
+  }
+  const b = hpack([best]);
+  // centred on the axis: (height - depth) / 2 is the axis height
+  b.shift = (b.height - b.depth) / 2 - sigma(22, size);
+  return b;
+}
+
+/** A radical sign for a body of `needed` pt (height plus depth): not shifted (the radical rule places it). */
+export function radicalSign(s: Setter, size: number, extSize: number, needed: number): CharNode {
+  const b = delimiterBox(s, '√', size, extSize, needed);
+  return b.list[0] as CharNode;
+}
+
+/** A big operator at the text or display size of the extension font, or null if it is not one. */
+export function bigOperator(s: Setter, ch: string, display: boolean, extSize: number): CharNode | null {
+  const m = BIG_OPS[ch];
+  if (!m) return null;
+  const o = display ? 4 : 0;
+  const [w, h, d, ic] = [m[o], m[o + 1], m[o + 2], m[o + 3]].map((v) => (v / 1000) * extSize);
+  const g = grown(s, ch, extSize, w, h, d, true);
+  // the drawn glyph spans the operator's width and its italic correction
+  const base = s.char('math', ch, extSize).width;
+  return { ...g, width: w, italic: ic, sx: (w + ic) / Math.max(1e-6, base) };
+}

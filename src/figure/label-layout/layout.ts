@@ -1,0 +1,159 @@
+/**
+ * The label layout's face: a label's TeX set in a box as the package sets it (`\hbox{...}`,
+ * or `\hbox to0pt{...}` for `\TX`), flattened into positioned glyphs and rules that every back
+ * end draws, with the box's width, height and depth for placing it.
+ */
+import { hpack, setWidth, type BoxNode, type Node } from './boxes.js';
+import { builtinMetrics, type FaceId, type LabelMetrics } from './metrics.js';
+import { Setter } from './setter.js';
+import { NORMAL_SIZE } from './sizes.js';
+import { textList } from './text.js';
+import { tokenize } from './tokens.js';
+
+/** A glyph placed at (x, y): the left end of its baseline, pt from the box's reference point, y up. */
+export interface PlacedGlyph {
+  x: number;
+  y: number;
+  face: FaceId;
+  ch: string;
+  /** Font size, pt. */
+  size: number;
+  /** Horizontal and vertical scale of the drawn glyph (grown delimiters, display operators); 1 when absent. */
+  sx?: number;
+  sy?: number;
+  /** An unknown command's name: drawn in a distinct colour. */
+  unknown?: boolean;
+}
+
+/** A filled rectangle: lower-left corner and size, pt, y up. */
+export interface PlacedRule {
+  x: number;
+  y: number;
+  width: number;
+  height: number;
+}
+
+/** A label's layout: its box (pt, from the reference point on its baseline) and what to draw. */
+export interface LabelLayout {
+  width: number;
+  height: number;
+  depth: number;
+  glyphs: PlacedGlyph[];
+  rules: PlacedRule[];
+  /** Problems found while setting it (unknown commands, missing arguments), one message each. */
+  warnings: string[];
+}
+
+export interface LayoutOptions {
+  /** Where glyph metrics come from; default the built-in Latin Modern model. */
+  metrics?: LabelMetrics;
+  /** `\TX`'s box of width zero (`\hbox to0pt`): the TeX's glue places it. */
+  zeroWidth?: boolean;
+  /** The text size, pt; default 10 (`\normalsize` of a 10pt document). */
+  size?: number;
+}
+
+/**
+ * Lays out the TeX of a label as TeX would set it in an `\hbox` at 10pt.
+ *
+ * @example layoutLabel('$x_1$').width  // about 9.3 (pt)
+ */
+export function layoutLabel(tex: string, options: LayoutOptions = {}): LabelLayout {
+  if (typeof tex !== 'string') throw new TypeError(`layoutLabel: tex must be a string, got ${typeof tex}`);
+  const { metrics = builtinMetrics, zeroWidth = false, size = NORMAL_SIZE } = options;
+  if (!(size > 0 && size < 1000))
+    throw new RangeError(`layoutLabel: options.size must be a size in pt above 0, got ${size}`);
+  const s = new Setter(metrics);
+  const box = hpack(textList(s, tokenize(tex), { face: 'rm', size }), zeroWidth ? 0 : undefined);
+  const out: LabelLayout = {
+    width: box.width,
+    height: box.height,
+    depth: box.depth,
+    glyphs: [],
+    rules: [],
+    warnings: s.warnings,
+  };
+  flatten(box, 0, 0, out);
+  return out;
+}
+
+/** Draws box `b` with its reference point at (x, y) into `out`. */
+function flatten(b: BoxNode, x: number, y: number, out: LabelLayout): void {
+  if (b.t === 'hbox') {
+    let cx = x;
+    for (const n of b.list) {
+      place(n, cx, y, b, out, false);
+      cx += n.t === 'glue' ? setWidth(n, b) : n.width;
+    }
+    return;
+  }
+  let cy = y + b.height;
+  for (const n of b.list) {
+    if (n.t === 'glue' || n.t === 'kern') {
+      cy -= n.t === 'glue' ? setWidth(n, b) : n.width;
+      continue;
+    }
+    cy -= n.height;
+    place(n, x, cy, b, out, true);
+    cy -= n.depth;
+  }
+}
+
+function place(n: Node, x: number, y: number, parent: BoxNode, out: LabelLayout, vertical: boolean): void {
+  switch (n.t) {
+    case 'char': {
+      if (n.ch === ' ') return;
+      const g: PlacedGlyph = { x, y: y + (n.raise ?? 0), face: n.face, ch: n.ch, size: n.size };
+      if (n.sx !== undefined && n.sx !== 1) g.sx = n.sx;
+      if (n.sy !== undefined && n.sy !== 1) g.sy = n.sy;
+      if (n.unknown) g.unknown = true;
+      out.glyphs.push(g);
+      return;
+    }
+    case 'rule':
+      if (n.width > 0 && n.height + n.depth > 0)
+        out.rules.push({ x, y: y - n.depth, width: n.width, height: n.height + n.depth });
+      return;
+    case 'glue':
+      if (n.leader) {
+        const w = setWidth(n, parent);
+        if (w > 0) out.rules.push({ x, y: y - n.leader.depth, width: w, height: n.leader.height + n.leader.depth });
+      }
+      return;
+    case 'kern':
+      return;
+    case 'hbox':
+    case 'vbox':
+      // in an hlist a box's shift moves it down; in a vlist, right
+      if (vertical) flatten(n, x + n.shift, y, out);
+      else flatten(n, x, y - n.shift, out);
+  }
+}
+
+/** Offset of the box's reference point from the label's point, pt: where `\LTX`, `\RTX`, `\CTX`, `\TX`, `\rotateRTX` put it. */
+export function labelOffset(
+  layout: Pick<LabelLayout, 'width' | 'height' | 'depth'>,
+  align: 'left' | 'right' | 'center' | 'zero' | 'rotate',
+): { dx: number; dy: number } {
+  if (align === 'rotate') return { dx: 0, dy: 0 };
+  // the box centred vertically on the point (pspictures.sty's \PS@place)
+  const dy = -(layout.height - layout.depth) / 2;
+  const dx = align === 'left' ? -layout.width : align === 'center' ? -layout.width / 2 : 0;
+  return { dx, dy };
+}
+
+const caches = new WeakMap<LabelMetrics, Map<string, LabelLayout>>();
+
+/** `layoutLabel` remembered per metrics, text and box (up to 5,000 labels; the oldest go first). */
+export function cachedLayout(tex: string, zeroWidth: boolean, metrics: LabelMetrics = builtinMetrics): LabelLayout {
+  let m = caches.get(metrics);
+  if (!m) caches.set(metrics, (m = new Map()));
+  const key = (zeroWidth ? '0' : '1') + tex;
+  let l = m.get(key);
+  if (!l) {
+    l = layoutLabel(tex, { metrics, zeroWidth });
+    if (m.size >= 5000) m.delete(m.keys().next().value!);
+    m.set(key, l);
+  }
+  return l;
+}

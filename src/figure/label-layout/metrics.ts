@@ -1,0 +1,75 @@
+/**
+ * Glyph metrics for the label layout, taken in through one small interface: in Node the
+ * built-in model measured from Latin Modern (metrics-data.ts, written by
+ * scripts/label-metrics.py), in the browser the real faces measured once with the canvas.
+ */
+import { MATH_FACES, TEXT_FACES } from './metrics-data.js';
+
+/**
+ * A face of the layout: the text faces of LaTeX's default fonts (`rm` Computer Modern Roman,
+ * `it` italic, `bf` bold extended, `sl` slanted, `tt` typewriter, `sc` small caps) and `math`,
+ * a math face holding the italic letters, Greek and the symbols.
+ */
+export type FaceId = 'rm' | 'it' | 'bf' | 'sl' | 'tt' | 'sc' | 'math';
+
+/** One glyph in em units of its face: advance, ink box (y up from the baseline), italic correction. */
+export interface Glyph {
+  width: number;
+  left: number;
+  bottom: number;
+  right: number;
+  top: number;
+  italic: number;
+}
+
+/**
+ * Where the layout gets its glyphs: null when the face has no such character. `size` (pt) lets
+ * a model use a face's design for that size (Computer Modern's 7 and 5 pt designs are wider).
+ */
+export interface LabelMetrics {
+  glyph(face: FaceId, ch: string, size?: number): Glyph | null;
+}
+
+type Table = Map<string, Glyph>;
+const tables = new Map<string, Table>();
+
+function table(key: string): Table | undefined {
+  let t = tables.get(key);
+  if (t) return t;
+  const math = key.startsWith('math');
+  const data = math ? MATH_FACES[key] : TEXT_FACES[key];
+  if (!data) return undefined;
+  const face = key.replace(/\d+$/, '');
+  const n = math ? 6 : 5;
+  t = new Map();
+  let i = 0;
+  for (const ch of data.chars) {
+    const m = data.m;
+    const k = i * n;
+    t.set(ch, {
+      width: m[k] / 1000,
+      left: m[k + 1] / 1000,
+      bottom: m[k + 2] / 1000,
+      right: m[k + 3] / 1000,
+      top: m[k + 4] / 1000,
+      // Text faces: the ink beyond the advance, which is what TeX's italic correction measures.
+      italic: n === 6 ? m[k + 5] / 1000 : face === 'it' || face === 'sl' ? Math.max(0, m[k + 3] - m[k]) / 1000 : 0,
+    });
+    i++;
+  }
+  tables.set(key, t);
+  return t;
+}
+
+/** The built-in model: Latin Modern's glyphs, as measured by scripts/label-metrics.py, at the design nearest below the size. */
+export const builtinMetrics: LabelMetrics = {
+  glyph(face, ch, size = 10) {
+    const design = size < 6.5 ? '5' : size < 9.5 ? '7' : '';
+    return (design && table(face + design)?.get(ch)) || table(face)!.get(ch) || null;
+  },
+};
+
+/** The characters of a face in the built-in model (what a browser measurement measures). */
+export function builtinCharacters(face: FaceId): string[] {
+  return [...table(face)!.keys()];
+}

@@ -1,0 +1,116 @@
+/**
+ * What the text and math typesetters share: the metrics, the warnings of the label, the
+ * character boxes (with a stand-in for a character no face has), and dimensions and glue read
+ * as TeX reads them.
+ */
+import { glue, type CharNode, type GlueNode } from './boxes.js';
+import type { FaceId, LabelMetrics } from './metrics.js';
+import { exEm } from './sizes.js';
+import type { Tokens } from './tokens.js';
+
+/** The text state that groups save and restore: face and size (pt). */
+export interface TextState {
+  face: FaceId;
+  size: number;
+}
+
+/** pt per unit (The TeXbook, chapter 10). */
+const UNITS: Record<string, number> = {
+  pt: 1,
+  bp: 72.27 / 72,
+  mm: 72.27 / 25.4,
+  cm: 72.27 / 2.54,
+  in: 72.27,
+  pc: 12,
+  dd: 1238 / 1157,
+  cc: (12 * 1238) / 1157,
+  sp: 1 / 65536,
+};
+
+export class Setter {
+  readonly warnings: string[] = [];
+  constructor(readonly metrics: LabelMetrics) {}
+
+  warn(message: string): void {
+    if (!this.warnings.includes(message)) this.warnings.push(message);
+  }
+
+  /** The box of one character; a character the face lacks comes from the math or roman face, else is a '?' with a warning. */
+  char(face: FaceId, ch: string, size: number): CharNode {
+    const m = this.metrics;
+    const other: FaceId = face !== 'math' ? 'math' : 'rm';
+    const own = m.glyph(face, ch, size);
+    const g = own ?? m.glyph(other, ch, size);
+    if (!g) {
+      this.warn(
+        `no glyph for '${ch}' (U+${ch.codePointAt(0)!.toString(16).toUpperCase().padStart(4, '0')}): shown as '?'`,
+      );
+      return this.char('rm', '?', size);
+    }
+    const used: FaceId = own ? face : other;
+    return {
+      t: 'char',
+      face: used,
+      ch,
+      size,
+      width: g.width * size,
+      height: Math.max(0, g.top) * size,
+      depth: Math.max(0, -g.bottom) * size,
+      italic: g.italic * size,
+    };
+  }
+
+  /** An unknown command shown as its name, in the typewriter face (flagged for a distinct colour). */
+  unknown(name: string, size: number): CharNode[] {
+    this.warn(`unknown command \\${name}: shown as its name`);
+    return [...`\\${name}`].map((ch) => ({ ...this.char('tt', ch, size), unknown: true }));
+  }
+
+  /**
+   * A dimension (`4pt`, `-.5em`, `1.2\fontdimen`-free forms only); em and ex of `st`'s face;
+   * `mu` when `mu` (the math unit, pt) is given. Missing: 0 with a warning.
+   */
+  dimen(ts: Tokens, st: TextState, what: string, mu?: number): number {
+    const n = ts.number();
+    if (n === null) {
+      this.warn(`${what}: a dimension is missing (read as 0pt)`);
+      return 0;
+    }
+    ts.keyword('true');
+    const { ex, em } = exEm(st.face, st.size);
+    for (const [unit, f] of [...Object.entries(UNITS), ['em', em] as const, ['ex', ex] as const]) {
+      if (ts.keyword(unit)) return n * f;
+    }
+    if (mu !== undefined && ts.keyword('mu')) return n * mu;
+    this.warn(`${what}: a unit is missing after ${n} (read as pt)`);
+    return n;
+  }
+
+  /** Glue: a dimension, then optional `plus` and `minus` parts, finite or fil, fill, filll. */
+  glue(ts: Tokens, st: TextState, what: string, mu?: number): GlueNode {
+    const g = glue(this.dimen(ts, st, what, mu));
+    for (const part of ['plus', 'minus'] as const) {
+      if (!ts.keyword(part)) continue;
+      let amount: number, order: number;
+      const save = ts.i;
+      const n = ts.number();
+      if (n !== null && ts.keyword('fil')) {
+        order = 1;
+        while (ts.keyword('l')) order++;
+        amount = n;
+      } else {
+        ts.i = save;
+        amount = this.dimen(ts, st, what, mu);
+        order = 0;
+      }
+      if (part === 'plus') {
+        g.stretch = amount;
+        g.stretchOrder = Math.min(order, 3);
+      } else {
+        g.shrink = amount;
+        g.shrinkOrder = Math.min(order, 3);
+      }
+    }
+    return g;
+  }
+}
