@@ -1,25 +1,22 @@
 /**
  * SVG: a standalone document whose `viewBox` is the picture box, y pointing up as in the
  * picture (the drawing sits in a `scale(1,-1)` group, so path numbers are the Scene's), with
- * stroke widths, dashes, fills, arrowheads and marks as paths, and labels as `<text>`.
+ * stroke widths, dashes, fills, arrowheads and marks as paths, and labels as the label layout
+ * sets them (svg-labels.ts).
  */
 import type { Scene, ScenePath } from '../figure/scene.js';
 import { TextBuffer } from '../figure/text-buffer.js';
-import {
-  capacityFor,
-  checkScene,
-  labelBaselineShift,
-  labelFontSize,
-  resolveOptions,
-  styleFormat,
-  type ExportOptions,
-} from './options.js';
+import { capacityFor, checkScene, resolveOptions, styleFormat, type ExportOptions } from './options.js';
 import { writeSvgPathData } from './svg-path.js';
+import { writeSvgLabels } from './svg-labels.js';
+import type { TypesetLabels } from './typeset-labels.js';
 
 /** Options of `toSVG`. */
 export interface SVGOptions extends ExportOptions {
   /** Only the `<path>` elements (in picture coordinates, y up), no document around them. */
   bare?: boolean;
+  /** Labels typeset by TeX (`await typesetLabels(scene)`): their glyph outlines instead of text. */
+  labels?: TypesetLabels;
 }
 
 /**
@@ -52,7 +49,7 @@ export function toSVG(scene: Scene, options?: SVGOptions): string {
     else if (e.type === 'raw') b.ascii('<!-- raw PostScript (item ').num(e.item).ascii(') is not drawn in SVG -->\n');
   }
   b.ascii('</g>\n');
-  writeLabels(scene, b);
+  writeSvgLabels(scene, b, escapeXml, options?.labels);
   b.ascii('</svg>\n');
   return b.toString();
 }
@@ -92,25 +89,6 @@ function writePath(p: ScenePath, b: TextBuffer): void {
     }
   }
   b.ascii('"/>\n');
-}
-
-function writeLabels(scene: Scene, b: TextBuffer): void {
-  const labels = scene.elements.filter((e) => e.type === 'label');
-  if (labels.length === 0) return;
-  const fs = labelFontSize(scene);
-  const f = styleFormat(b.precision);
-  b.ascii('<g font-family="Times, \'Times New Roman\', serif" font-size="').ascii(f(fs)).ascii('" fill="#000000">\n');
-  for (const l of labels) {
-    // Outside the flipped group: y is negated; SVG's rotate() turns clockwise on screen.
-    const x = l.x;
-    const y = -l.y;
-    b.ascii('<text x="').num(x).ascii('" y="').num(y).ascii('" text-anchor="').ascii(l.anchor);
-    const shift = -labelBaselineShift(l, fs);
-    if (shift !== 0) b.ascii('" dy="').ascii(f(shift));
-    if (l.rotate !== 0) b.ascii('" transform="rotate(').num(l.rotate).char(32).pair(x, y).ascii(')');
-    b.ascii('">').text(escapeXml(l.text)).ascii('</text>\n');
-  }
-  b.ascii('</g>\n');
 }
 
 /**

@@ -123,6 +123,7 @@ export function resolve(figure: Figure): Scene {
           text: texToText(item.text),
           ...labelPlacement(item),
           item: index,
+          align: item.align,
         });
         return;
       case 'longpath':

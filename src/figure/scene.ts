@@ -7,6 +7,7 @@
  * Every back end (canvas, SVG, PostScript, EPS, TikZ) draws a Scene and nothing else, so they
  * agree on geometry to the last printed digit.
  */
+import type { LabelLayout } from './label-layout/layout.js';
 
 /**
  * Path verbs, one per entry of `ScenePath.verbs`; each takes `VERB_ARITY[verb]` coords:
@@ -67,6 +68,10 @@ export interface SceneLabel {
   /** Clockwise rotation about the anchor point, in degrees. */
   rotate: number;
   item: number;
+  /** The command that placed it (`\LTX` left, `\RTX` right, `\CTX` center, `\TX` zero, `\rotateRTX` rotate). */
+  align?: 'left' | 'right' | 'center' | 'zero' | 'rotate';
+  /** Its layout (box and glyphs, pt), once `layoutScene` has set it. */
+  layout?: LabelLayout;
 }
 
 /** PostScript the resolver could not interpret: passed through to PostScript and EPS only. */
