@@ -93,6 +93,8 @@ Object.assign(SYMBOL, {
   '÷': 0o270,
   '∓': 0o261,
 });
+/** @internal Adobe's Symbol encoding of the Greek letters and math symbols, for the label layout's EPS. */
+export const SYMBOL_CODES: Readonly<Record<string, number>> = SYMBOL;
 
 /**
  * A label's text as alternating font and string: `[psfR (x = ) psfS (a)]`. Latin-1 characters

@@ -7,7 +7,7 @@ import { Verb } from '../figure/scene.js';
 import type { Scene, ScenePath, SceneStroke } from '../figure/scene.js';
 import { TextBuffer } from '../figure/text-buffer.js';
 import { capacityFor, checkScene, resolveOptions, stylePrecision, styleFormat, type ExportOptions } from './options.js';
-import { writeEpsLabels } from './postscript-labels.js';
+import { writeEpsLabels } from './eps-label-layout.js';
 
 /**
  * The PostScript program of a Scene, as the package would ship it: user space at the picture

@@ -11,6 +11,7 @@ import type { FaceId } from '../figure/label-layout/metrics.js';
 import { labelFrame, labelLayoutOf } from '../figure/label-layout/scene-labels.js';
 import type { Scene, SceneLabel } from '../figure/scene.js';
 import type { TextBuffer } from '../figure/text-buffer.js';
+import { formatNumber } from '../figure/number.js';
 import { styleFormat } from './options.js';
 import { typesetKey, type TypesetLabels } from './typeset-labels.js';
 
@@ -35,7 +36,13 @@ export function writeSvgLabels(
     // Outside the flipped group: y is negated; SVG's rotate() turns clockwise on screen.
     b.ascii('<g transform="translate(').pair(l.x, -l.y).char(41);
     if (l.rotate !== 0) b.ascii(' rotate(').num(l.rotate).char(41);
-    b.ascii(' scale(').ascii(f(k)).ascii(') translate(').ascii(f(dx)).char(32).ascii(f(-dy)).ascii(')">\n');
+    b.ascii(' scale(')
+      .ascii(formatNumber(k, 10))
+      .ascii(') translate(')
+      .ascii(f(dx))
+      .char(32)
+      .ascii(f(-dy))
+      .ascii(')">\n');
     if (tex) {
       // TeX's glyphs and rules, in bp with y down from the reference point
       b.ascii('<g transform="scale(')

@@ -110,9 +110,11 @@ describe('SVG', () => {
 
   it('escapes all text, and sets labels with their anchor and rotation', () => {
     const svg = toSVG(resolve(EXAMPLES.labels));
-    expect(svg).toContain('<text x="2" y="-3" text-anchor="end" dy="0.10544">left &amp; &lt;b&gt;</text>');
-    expect(svg).toContain('>centre &quot;q&quot;</text>');
-    expect(svg).toMatch(/text-anchor="start" transform="rotate\(30 4 -3\)">turned<\/text>/);
+    // each glyph of the layout is a <text>, escaped: `left \& <b>` ends at (2, 3)
+    expect(svg).toMatch(/<g transform="translate\(2 -3\) scale\(0\.03514\d*\) translate\(-\d+\.\d+ /);
+    for (const ch of ['&amp;', '&lt;', '&gt;', '&quot;']) expect(svg).toContain(`>${ch}</text>`);
+    expect(svg).toContain('<g transform="translate(4 -3) rotate(30) scale(');
+    for (const raw of ['>&</text>', '><</text>', '>"</text>']) expect(svg).not.toContain(raw);
     expect(escapeXml('a<b>&"\'\u0001')).toBe('a&lt;b&gt;&amp;&quot;&apos;');
   });
 
@@ -166,10 +168,12 @@ describe('PostScript and EPS', () => {
     for (const c of ['%%Creator: pspictures', '%%EndComments', '%%EOF', 'showpage']) expect(eps).toContain(c);
     expect(eps).toContain('1.5 1.5 translate'); // margin - box corner
     const labels = toEPS(resolve(EXAMPLES.labels));
-    expect(labels).toContain('approximation of the TeX');
-    expect(labels).toContain('gsave 2 3 translate [psfR (left & <b>)] 1 -0.10544 pslabel grestore');
-    expect(labels).toContain('-30 rotate [psfR (turned)] 0 0 pslabel');
-    expect(labels).toContain('[psfS (a) psfR (\\262)]'); // α from Symbol, ² in Latin-1
+    expect(labels).toContain('the label layout drawn in the standard fonts');
+    expect(labels).toMatch(/gsave 2 3 translate 0\.03514\d* dup scale -\d+\.\d+ -\d+\.\d+ translate\n/);
+    expect(labels).toMatch(/ \/pl-R \(&\) pg\n/);
+    expect(labels).toContain('gsave 4 3 translate -30 rotate ');
+    expect(labels).toMatch(/ 0\.2 10 \/pl-S \(a\) pg\n/); // math italic α: Symbol, slanted
+    expect(labels).toMatch(/ 7 \/pl-R \(2\) pg\n/); // the superscript at 7pt
     expect(psRuns('∞ ≤ ✓ (x)')).toBe('[psfS (\\245) psfR ( ) psfS (\\243) psfR ( ? \\(x\\))]');
     expect(psString('a(b)\\é✓')).toBe('(a\\(b\\)\\\\\\351?)');
 

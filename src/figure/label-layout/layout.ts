@@ -18,6 +18,8 @@ export interface PlacedGlyph {
   ch: string;
   /** Font size, pt. */
   size: number;
+  /** Its advance in the layout, pt. */
+  width: number;
   /** Horizontal and vertical scale of the drawn glyph (grown delimiters, display operators); 1 when absent. */
   sx?: number;
   sy?: number;
@@ -103,7 +105,7 @@ function place(n: Node, x: number, y: number, parent: BoxNode, out: LabelLayout,
   switch (n.t) {
     case 'char': {
       if (n.ch === ' ') return;
-      const g: PlacedGlyph = { x, y: y + (n.raise ?? 0), face: n.face, ch: n.ch, size: n.size };
+      const g: PlacedGlyph = { x, y: y + (n.raise ?? 0), face: n.face, ch: n.ch, size: n.size, width: n.width };
       if (n.sx !== undefined && n.sx !== 1) g.sx = n.sx;
       if (n.sy !== undefined && n.sy !== 1) g.sy = n.sy;
       if (n.unknown) g.unknown = true;
