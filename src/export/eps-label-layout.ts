@@ -5,6 +5,7 @@
  * each glyph centred in the advance the layout gave it.
  * @internal
  */
+import { builtinMetrics } from '../figure/label-layout/metrics.js';
 import { labelFrame, labelLayoutOf } from '../figure/label-layout/scene-labels.js';
 import type { PlacedGlyph } from '../figure/label-layout/layout.js';
 import type { Scene, SceneLabel } from '../figure/scene.js';
@@ -39,6 +40,18 @@ export function writeEpsLabels(scene: Scene, b: TextBuffer): void {
     '  /pl-w exch def gsave translate pl-f [pl-z pl-sx mul 0 pl-z pl-k mul pl-z pl-sy mul 0 0] makefont setfont\n',
   );
   b.ascii('  pl-w pl-s stringwidth pop sub 2 div 0 moveto pl-s show grestore } def\n');
+  // ... ink-box pf: a math glyph's ink fitted to the layout's ink box (the substitute fonts'
+  // shapes differ: Symbol's operators and radical stand on the baseline where Computer Modern's hang)
+  b.ascii('/pf { /pl-s exch def findfont /pl-f exch def /pl-t exch def /pl-r exch def /pl-b exch def /pl-l exch def\n');
+  b.ascii(
+    '  /pl-z exch def /pl-k exch def pop pop pop gsave translate pl-f [pl-z 0 pl-z pl-k mul pl-z 0 0] makefont setfont\n',
+  );
+  b.ascii('  newpath 0 0 moveto pl-s false charpath flattenpath pathbbox\n');
+  b.ascii('  /pl-y2 exch def /pl-x2 exch def /pl-y1 exch def /pl-x1 exch def newpath pl-l pl-b translate\n');
+  b.ascii(
+    '  pl-r pl-l sub pl-x2 pl-x1 sub div pl-t pl-b sub pl-y2 pl-y1 sub div scale pl-x1 neg pl-y1 neg translate\n',
+  );
+  b.ascii('  0 0 moveto pl-s show grestore } def\n');
   for (const l of labels) {
     const layout = labelLayoutOf(l);
     const { k, dx, dy } = labelFrame(l, layout, scene.unitBp);
@@ -47,34 +60,16 @@ export function writeEpsLabels(scene: Scene, b: TextBuffer): void {
     b.ascii(formatNumber(k, 10)).ascii(' dup scale ').ascii(f(dx)).char(32).ascii(f(dy)).ascii(' translate\n');
     for (const g of layout.glyphs) {
       const [font, code, slant] = psGlyph(g);
-      const sx = g.sx ?? 1;
-      // Symbol's radical stands on the baseline where TeX's hangs below it; its arrow sits lower than an accent
-      const lift = g.ch === '√' ? -0.9 * (g.sy ?? 1) : g.ch === '\u20d7' ? 0.3 : 0;
-      b.ascii(f(g.x))
-        .char(32)
-        .ascii(f(g.y + lift * g.size))
-        .char(32)
-        .ascii(f(g.width))
-        .char(32)
-        .ascii(f(sx))
-        .char(32);
-      b.ascii(f(g.sy ?? 1))
-        .char(32)
-        .ascii(f(slant))
-        .char(32)
-        .ascii(f(g.size))
-        .ascii(` /pl-${font} (${code}) pg\n`);
+      const sx = g.sx ?? 1,
+        sy = g.sy ?? 1;
+      b.ascii([g.x, g.y, g.width, sx, sy, slant, g.size].map(f).join(' '));
+      const ink = g.face === 'math' ? builtinMetrics.glyph('math', g.ch, g.size) : null;
+      if (ink && ink.right > ink.left && ink.top > ink.bottom) {
+        const box = [ink.left * g.size * sx, ink.bottom * g.size * sy, ink.right * g.size * sx, ink.top * g.size * sy];
+        b.char(32).ascii(box.map(f).join(' ')).ascii(` /pl-${font} (${code}) pf\n`);
+      } else b.ascii(` /pl-${font} (${code}) pg\n`);
     }
-    for (const r of layout.rules) {
-      b.ascii(f(r.x))
-        .char(32)
-        .ascii(f(r.y))
-        .char(32)
-        .ascii(f(r.width))
-        .char(32)
-        .ascii(f(r.height))
-        .ascii(' rectfill\n');
-    }
+    for (const r of layout.rules) b.ascii([r.x, r.y, r.width, r.height].map(f).join(' ')).ascii(' rectfill\n');
     b.ascii('grestore\n');
   }
   b.ascii('end\n');
