@@ -13,6 +13,7 @@ import { resolve } from './figure/resolve.js';
 import { EXPORT_FORMATS, FORMAT_EXTENSIONS, exportScene, type ExportFormat } from './export/index.js';
 import { write } from './tex/index.js';
 import { parseArgs, parseDecimal, parseInteger, type OptionSpec } from './cli-args.js';
+import { exportLabels } from './export/labels-option.js';
 
 const HELP = `pspictures: PSpicture TeX to PostScript, EPS, SVG, TikZ and back
 
@@ -39,6 +40,8 @@ Options:
   --precision N      decimals of the printed numbers, 0 to 20 (default 5)
   --scale S          size factor for eps, svg and tikz (default 1)
   --margin M         space around the picture box in picture units for eps, svg, tikz (default 0)
+  --labels layout|tex  how svg sets labels: our layout (default), or real TeX's glyph
+                     outlines (runs latex and dvisvgm)
   -h, --help         show this help
 `;
 
@@ -59,6 +62,7 @@ const CONVERT_OPTIONS: OptionSpec[] = [
   { name: 'precision', value: true },
   { name: 'scale', value: true },
   { name: 'margin', value: true },
+  { name: 'labels', value: true },
   { name: 'help', short: 'h', value: false },
 ];
 const CHECK_OPTIONS: OptionSpec[] = [{ name: 'help', short: 'h', value: false }];
@@ -127,7 +131,7 @@ function check(argv: string[]): number {
   return errors > 0 ? 1 : 0;
 }
 
-function convert(argv: string[]): number {
+async function convert(argv: string[]): Promise<number> {
   const a = parseArgs(argv, CONVERT_OPTIONS);
   if (!a.ok) usage(a.error, CONVERT_HELP);
   const o = a.options;
@@ -191,10 +195,21 @@ function convert(argv: string[]): number {
     }
     try {
       const scene = resolve(figure);
+      const labelled = await exportLabels(scene, format, o.get('labels') as string | undefined, {
+        precision,
+        scale,
+        margin,
+      });
       for (const w of scene.warnings) err(`${name}: picture ${k + 1}, item ${w.item + 1}: warning: ${w.message}\n`);
-      results.push(exportScene(scene, format, { precision, scale, margin }));
+      results.push(labelled ?? exportScene(scene, format, { precision, scale, margin }));
     } catch (e) {
-      if (!(e instanceof RangeError || e instanceof TypeError)) throw e;
+      if (e instanceof Error && e.message.startsWith('--labels')) usage(e.message, CONVERT_HELP);
+      if (!(
+        e instanceof RangeError ||
+        e instanceof TypeError ||
+        (e instanceof Error && e.message.startsWith('typesetLabels'))
+      ))
+        throw e;
       err(`${name}: picture ${k + 1}: ${e.message}\n`);
       return 1;
     }
@@ -222,7 +237,7 @@ function numbered(file: string, k: number, ext: string): string {
   return e ? `${file.slice(0, -e.length)}-${k}${e}` : `${file}-${k}${ext}`;
 }
 
-function main(argv: string[]): number {
+function main(argv: string[]): number | Promise<number> {
   const [command, ...rest] = argv;
   if (command === undefined) usage('missing command', HELP);
   if (command === '--help' || command === '-h' || command === 'help') return (out(HELP), 0);
@@ -241,7 +256,7 @@ process.stdout.on('error', (e: NodeJS.ErrnoException) => {
 
 let status: number;
 try {
-  status = main(process.argv.slice(2));
+  status = await main(process.argv.slice(2));
 } catch (e) {
   if (!(e instanceof Exit)) throw e;
   status = e.status;

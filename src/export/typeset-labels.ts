@@ -58,7 +58,7 @@ export async function typesetLabels(scene: Scene, options: TypesetOptions = {}):
   try {
     const body = keys.map((k, i) => {
       const box = k[0] === '0' ? '\\hbox to0pt' : '\\hbox';
-      return `\\setbox0=${box}{${k.slice(1)}}\\typeout{PSLABEL ${i} \\the\\wd0\\space\\the\\ht0\\space\\the\\dp0}\\shipout\\hbox{\\box0}\n`;
+      return `\\setbox0=${box}{${k.slice(1)}}\\typeout{PSLABEL ${i} \\the\\wd0,\\the\\ht0,\\the\\dp0}\\shipout\\hbox{\\box0}\n`;
     });
     fs.writeFileSync(
       join(dir, 'labels.tex'),
@@ -76,7 +76,7 @@ export async function typesetLabels(scene: Scene, options: TypesetOptions = {}):
     if (d.code === 'ENOENT') throw new Error(missing(dvisvgm));
     if (d.code !== 0) throw new Error(`typesetLabels: dvisvgm failed: ${d.out.slice(-500)}`);
     const bp = 72 / 72.27;
-    for (const m of log.matchAll(/^PSLABEL (\d+) ([-\d.]+)pt ([-\d.]+)pt ([-\d.]+)pt/gm)) {
+    for (const m of log.matchAll(/^PSLABEL (\d+) ([-\d.]+)pt,([-\d.]+)pt,([-\d.]+)pt/gm)) {
       const i = Number(m[1]);
       const [width, height, depth] = [m[2], m[3], m[4]].map(Number);
       const svg = fs.readFileSync(join(dir, `label-${i + 1}.svg`), 'utf8');
@@ -90,6 +90,8 @@ export async function typesetLabels(scene: Scene, options: TypesetOptions = {}):
         label.rects.push({ x: Number(r[1]), y: Number(r[2]) - top, width: Number(r[4]), height: Number(r[3]) });
       result.labels.set(keys[i], label);
     }
+    if (result.labels.size !== keys.length)
+      throw new Error(`typesetLabels: TeX set ${result.labels.size} of ${keys.length} labels`);
     return result;
   } finally {
     fs.rmSync(dir, { recursive: true, force: true });

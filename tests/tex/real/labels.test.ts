@@ -12,9 +12,10 @@ import { chromium, type Browser } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { resolve } from '../../../src/figure/resolve.js';
 import { toEPS, toSVG } from '../../../src/export/index.js';
+import { typesetLabels } from '../../../src/export/typeset-labels.js';
 import { parse } from '../../../src/tex/index.js';
 import { LABEL_CASES } from './label-cases.js';
-import { renderSvg } from './pixels.js';
+import { compareRasters, renderSvg } from './pixels.js';
 import { dvips, ghostscript, runTex, toolsAvailable, workDir, type Gray } from './tex-run.js';
 
 const CHROMIUM = process.env.CHROMIUM_PATH ?? '/usr/bin/chromium';
@@ -91,6 +92,16 @@ function cellInk(g: Gray, f: Ink, i: number): Ink | null {
   const toX = (x: number) => ((x - f.x0) / sx - px) * PT_PER_CM;
   const toY = (y: number) => (H - (y - f.y0) / sy - py) * PT_PER_CM;
   return { x0: toX(x0), x1: toX(x1), y0: toY(y1), y1: toY(y0) };
+}
+
+/** The raster inside a box (the frame), for comparing two renderings registered by their frames. */
+function crop(g: Gray, b: Ink): Gray {
+  const width = b.x1 - b.x0 + 1,
+    height = b.y1 - b.y0 + 1;
+  const data = new Uint8Array(width * height);
+  for (let y = 0; y < height; y++)
+    data.set(g.data.subarray((b.y0 + y) * g.width + b.x0, (b.y0 + y) * g.width + b.x0 + width), y * width);
+  return { width, height, data };
 }
 
 let browser: Browser | undefined;
