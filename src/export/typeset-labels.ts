@@ -76,10 +76,16 @@ export async function typesetLabels(scene: Scene, options: TypesetOptions = {}):
     if (d.code === 'ENOENT') throw new Error(missing(dvisvgm));
     if (d.code !== 0) throw new Error(`typesetLabels: dvisvgm failed: ${d.out.slice(-500)}`);
     const bp = 72 / 72.27;
+    // dvisvgm pads the page numbers of the file names to the width of the last one
+    const pages = new Map<number, string>();
+    for (const file of fs.readdirSync(dir)) {
+      const n = /^label-(\d+)\.svg$/.exec(file);
+      if (n) pages.set(Number(n[1]), file);
+    }
     for (const m of log.matchAll(/^PSLABEL (\d+) ([-\d.]+)pt,([-\d.]+)pt,([-\d.]+)pt/gm)) {
       const i = Number(m[1]);
       const [width, height, depth] = [m[2], m[3], m[4]].map(Number);
-      const svg = fs.readFileSync(join(dir, `label-${i + 1}.svg`), 'utf8');
+      const svg = fs.readFileSync(join(dir, pages.get(i + 1) ?? `label-${i + 1}.svg`), 'utf8');
       const label: TypesetLabel = { width, height, depth, glyphs: [], rules: [], warnings: [], uses: [], rects: [] };
       // dvisvgm puts the box's top-left corner at (0, 0); the reference point is height below it
       const top = height * bp;
