@@ -78,10 +78,15 @@ export class Setter {
     }
     ts.keyword('true');
     const { ex, em } = exEm(st.face, st.size);
+    // TeX takes one optional space after the unit
+    const unitEnd = (v: number) => {
+      if (ts.peek()?.k === 'space') ts.next();
+      return v;
+    };
     for (const [unit, f] of [...Object.entries(UNITS), ['em', em] as const, ['ex', ex] as const]) {
-      if (ts.keyword(unit)) return n * f;
+      if (ts.keyword(unit)) return unitEnd(n * f);
     }
-    if (mu !== undefined && ts.keyword('mu')) return n * mu;
+    if (mu !== undefined && ts.keyword('mu')) return unitEnd(n * mu);
     this.warn(`${what}: a unit is missing after ${n} (read as pt)`);
     return n;
   }

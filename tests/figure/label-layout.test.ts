@@ -1,0 +1,99 @@
+import { describe, expect, it } from 'vitest';
+import { labelOffset, layoutLabel } from '../../src/figure/label-layout/index.js';
+
+const L = (tex: string, zeroWidth = false) => layoutLabel(tex, { zeroWidth });
+
+describe('label layout', () => {
+  it('raises a superscript and lowers a subscript by the font parameters', () => {
+    const x = L('$x$'),
+      sup = L('$x^2$'),
+      sub = L('$x_1$');
+    expect(sup.height).toBeGreaterThan(x.height + 3);
+    expect(sub.depth).toBeGreaterThan(1.2);
+    const two = sup.glyphs.find((g) => g.ch === '2')!;
+    expect(two.size).toBe(7);
+    expect(two.y).toBeCloseTo(3.63, 1); // sigma_14 of the 10pt symbol font
+  });
+
+  it('stacks a fraction taller than its line, with a rule on the axis', () => {
+    const f = L('$\\frac{a}{b}$');
+    expect(f.height).toBeGreaterThan(L('$ab$').height + 0.5);
+    expect(f.depth).toBeGreaterThan(L('$ab$').depth + 2);
+    expect(f.rules).toHaveLength(1);
+    expect(f.rules[0].y + f.rules[0].height / 2).toBeCloseTo(2.5, 1); // the axis height
+  });
+
+  it('sets operator names upright and letters italic, with TeX spacing', () => {
+    const s = L('$\\sin x$');
+    expect(s.glyphs.slice(0, 3).map((g) => [g.face, g.ch])).toEqual([
+      ['rm', 's'],
+      ['rm', 'i'],
+      ['rm', 'n'],
+    ]);
+    expect(s.glyphs[3]).toMatchObject({ face: 'math', ch: '𝑥' });
+    // a thin space (3mu = 1.667pt) between the Op and the Ord
+    expect(s.glyphs[3].x - (s.glyphs[2].x + s.glyphs[2].width)).toBeCloseTo(10 / 6, 2);
+    // a medium space around + and a thick one around =
+    const p = L('$a+b=c$');
+    const gap = (i: number) => p.glyphs[i + 1].x - (p.glyphs[i].x + p.glyphs[i].width);
+    expect(gap(0)).toBeCloseTo(20 / 9, 2);
+    expect(Math.abs(gap(2) - 25 / 9)).toBeLessThan(0.2); // b's italic correction comes first
+  });
+
+  it('sets glue: \\hskip, \\quad, \\hbox to with \\hss and \\hrulefill', () => {
+    expect(L('\\hskip4pt x').glyphs[0].x).toBeCloseTo(4, 6);
+    expect(L('a\\quad b').glyphs[1].x).toBeCloseTo(L('a').width + 10, 2);
+    const rule = L('\\hbox to 1cm{\\hrulefill}');
+    expect(rule.width).toBeCloseTo(28.45, 2);
+    expect(rule.rules[0].width).toBeCloseTo(28.45, 2);
+    // \TX: a box of width zero; \hss on both sides centres the text on the point
+    const c = L('\\hss Square\\hss', true);
+    expect(c.width).toBe(0);
+    expect(c.glyphs[0].x).toBeCloseTo(-L('Square').width / 2, 6);
+    expect(L('\\hss x', true).glyphs[0].x).toBeCloseTo(-L('x').width, 6);
+  });
+
+  it('stacks \\vbox lines with baselineskip and \\strut', () => {
+    const v = L('\\vbox{\\hbox{ab}\\hbox{cd}}');
+    const [a, c] = [v.glyphs[0], v.glyphs[2]];
+    expect(a.y - c.y).toBeCloseTo(12, 6);
+    const s = L('\\strut x');
+    expect(s.height).toBeCloseTo(8.4, 6);
+    expect(s.depth).toBeCloseTo(3.6, 6);
+  });
+
+  it('shows an unknown command as its name and warns', () => {
+    const u = L('a \\foo{b}');
+    expect(u.warnings).toEqual(['unknown command \\foo: shown as its name']);
+    expect(
+      u.glyphs
+        .filter((g) => g.unknown)
+        .map((g) => g.ch)
+        .join(''),
+    ).toBe('\\foo');
+    expect(u.glyphs.at(-1)!.ch).toBe('b');
+    expect(L('$\\frac{1}$').warnings).toEqual([]);
+    expect(L('$x^$').warnings[0]).toMatch(/missing its argument/);
+    expect(L('$x').warnings[0]).toMatch(/\$ is missing/);
+    expect(L('\\hskip x').warnings[0]).toMatch(/dimension is missing/);
+    expect(() => layoutLabel(3 as unknown as string)).toThrow(TypeError);
+  });
+
+  it('grows \\left( \\right) and sets display limits above and below', () => {
+    const small = L('$(x)$');
+    const big = L('$\\left(\\frac{a}{b}\\right)$');
+    expect(big.height + big.depth).toBeGreaterThan(small.height + small.depth + 1.5);
+    const t = L('$\\sum_{i=1}^n$'),
+      d = L('$\\displaystyle\\sum_{i=1}^n$');
+    expect(d.height).toBeGreaterThan(t.height + 5);
+    expect(d.width).toBeLessThan(t.width);
+  });
+
+  it('places boxes as \\LTX \\RTX \\CTX \\TX and \\rotateRTX do', () => {
+    const box = { width: 10, height: 7, depth: 3 };
+    expect(labelOffset(box, 'left')).toEqual({ dx: -10, dy: -2 });
+    expect(labelOffset(box, 'right')).toEqual({ dx: 0, dy: -2 });
+    expect(labelOffset(box, 'center')).toEqual({ dx: -5, dy: -2 });
+    expect(labelOffset(box, 'rotate')).toEqual({ dx: 0, dy: 0 });
+  });
+});
