@@ -16,9 +16,15 @@ describe('label layout', () => {
   });
 
   it('stacks a fraction taller than its line, with a rule on the axis', () => {
-    const f = L('$\\frac{a}{b}$');
-    expect(f.height).toBeGreaterThan(L('$ab$').height + 0.5);
-    expect(f.depth).toBeGreaterThan(L('$ab$').depth + 2);
+    // Rule 15 in text style: the numerator raised by sigma_9 (3.94pt), the denominator lowered
+    // by sigma_12 (3.45pt), both at least theta clear of the rule. latex gives \frac{a}{b} a
+    // height of 6.95pt (sigma_9 + the height of a 7pt a) and a depth of 3.45pt (sigma_12): the
+    // height of $ab$ (6.94pt, the b), but more than 10pt from top to bottom.
+    const f = L('$\\frac{a}{b}$'),
+      line = L('$ab$');
+    expect(Math.abs(f.height - 6.95)).toBeLessThan(0.1);
+    expect(Math.abs(f.depth - 3.45)).toBeLessThan(0.1);
+    expect(f.height + f.depth).toBeGreaterThan(line.height + line.depth + 3);
     expect(f.rules).toHaveLength(1);
     expect(f.rules[0].y + f.rules[0].height / 2).toBeCloseTo(2.5, 1); // the axis height
   });
