@@ -4,7 +4,9 @@
  * SVG in Chromium and our EPS in Ghostscript, all at 300 dpi. In each cell, the ink box of each
  * rendering: ours within 15% of TeX's in width and height, and placed within 1 pt of it (its
  * left edge and its vertical middle, relative to the label's point). The picture's frame
- * registers the three rasters. Prints the table.
+ * registers the three rasters. Then `--labels tex` (TeX's glyph outlines placed in our SVG),
+ * rendered with the page's margins so that it registers with TeX's page by geometry: within a
+ * pixel of TeX's rendering. Prints the table.
  */
 import { writeFileSync } from 'node:fs';
 import { join } from 'node:path';
@@ -28,6 +30,8 @@ const CELL_W = 7,
 const W = COLS * CELL_W,
   H = ROWS * CELL_H;
 const PT_PER_CM = 72.27 / 2.54;
+/** The page's left and top margins (\oddsidemargin, \topmargin with the 1in offsets removed): where the picture's box starts. */
+const MARGIN_PT = 2;
 
 /** The label's point: 0.3 cm into its cell, at the cell's middle height (y up, cm). */
 function point(i: number): [number, number] {
@@ -94,16 +98,6 @@ function cellInk(g: Gray, f: Ink, i: number): Ink | null {
   return { x0: toX(x0), x1: toX(x1), y0: toY(y1), y1: toY(y0) };
 }
 
-/** The raster inside a box (the frame), for comparing two renderings registered by their frames. */
-function crop(g: Gray, b: Ink): Gray {
-  const width = b.x1 - b.x0 + 1,
-    height = b.y1 - b.y0 + 1;
-  const data = new Uint8Array(width * height);
-  for (let y = 0; y < height; y++)
-    data.set(g.data.subarray((b.y0 + y) * g.width + b.x0, (b.y0 + y) * g.width + b.x0 + width), y * width);
-  return { width, height, data };
-}
-
 let browser: Browser | undefined;
 const cleanup: Array<() => void> = [];
 beforeAll(async () => {
@@ -122,7 +116,7 @@ describe.skipIf(!HAVE)(
       cleanup.push(remove);
       const doc =
         '\\documentclass{article}\\usepackage{pspictures}\\pagestyle{empty}\n' +
-        '\\hoffset=-1in \\voffset=-1in \\oddsidemargin=2pt \\topmargin=2pt \\headheight=0pt \\headsep=0pt \\topskip=0pt \\parindent=0pt\n' +
+        `\\hoffset=-1in \\voffset=-1in \\oddsidemargin=${MARGIN_PT}pt \\topmargin=${MARGIN_PT}pt \\headheight=0pt \\headsep=0pt \\topskip=0pt \\parindent=0pt\n` +
         `\\textheight=${H + 1}cm \\textwidth=${W + 1}cm\n` +
         `\\special{papersize=${W + 1}cm,${H + 1}cm}\\begin{document}\n${source}\n\\end{document}\n`;
       const tex = await runTex('latex', dir, 'labels', doc);
@@ -179,20 +173,37 @@ describe.skipIf(!HAVE)(
       });
       expect(failures, rows.join('\n')).toEqual([]);
 
-      // --labels tex: TeX's own glyph outlines, no <text>; the rendering TeX's within a pixel
-      const typeset = toSVG(scene, { margin: 0.2, labels: await typesetLabels(scene) });
+      // --labels tex: TeX's own glyph outlines, no <text>; the rendering TeX's within a pixel.
+      // Registered by geometry, not by a search for the frame: the SVG's margin is the page's, so
+      // the picture's box lands where TeX put it on the page, to the fraction of a pixel.
+      const margin = MARGIN_PT / PT_PER_CM;
+      const typeset = toSVG(scene, { margin, labels: await typesetLabels(scene) });
       expect(typeset).not.toContain('<text');
       expect((typeset.match(/<use /g) ?? []).length).toBeGreaterThan(300);
-      const exact = await renderSvg(browser!, typeset, svgPt[0], svgPt[1], svg.width, svg.height, DPI / 72);
-      const c = compareRasters(crop(ref, frames[0]), crop(exact, frame(exact)));
+      const pagePt = [(W + 2 * margin) * PT_PER_CM * (72 / 72.27), (H + 2 * margin) * PT_PER_CM * (72 / 72.27)];
+      const exact = await renderSvg(
+        browser!,
+        typeset,
+        pagePt[0],
+        pagePt[1],
+        Math.ceil((pagePt[0] * DPI) / 72),
+        Math.ceil((pagePt[1] * DPI) / 72),
+        DPI / 72,
+      );
+      // Every dark pixel of each within 1 px of a pixel the other has inked (a quarter covered:
+      // Ghostscript draws thin strokes darker than Chromium, see pixels.ts); a whole pixel's
+      // displacement of a glyph fails this. The same comparison with dark pixels on both sides
+      // is printed beside it.
+      const c = compareRasters(ref, exact, 0, 6, 192);
+      const strict = compareRasters(ref, exact);
       rows.push(
-        `--labels tex against TeX at ${DPI} dpi: ${c.darkA} and ${c.darkB} dark px, ` +
-          `${(100 * c.beyond1).toFixed(3)}% beyond 1 px, max ${c.maxDist.toFixed(2)} px`,
+        `--labels tex against TeX (dvips, gs) at ${DPI} dpi: ${c.darkA} and ${c.darkB} dark px; ` +
+          `beyond 1 px of the other's ink: ${(100 * c.beyond1).toFixed(3)}%, max ${c.maxDist.toFixed(2)} px ` +
+          `(beyond 1 px of the other's dark pixels: ${(100 * strict.beyond1).toFixed(3)}%, max ${strict.maxDist.toFixed(2)} px)`,
       );
       console.log(rows.join('\n'));
-      // Not yet within a pixel (1.2% of dark pixels beyond 1 px on this page): measured and
-      // printed, not asserted, until the difference is understood (see the README).
-      expect(c.darkB).toBeGreaterThan(0.8 * c.darkA);
+      expect(c.beyond1, JSON.stringify(c.worst)).toBe(0);
+      expect(c.maxDist).toBeLessThanOrEqual(1);
     }, 180_000);
   },
 );

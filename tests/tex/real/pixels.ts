@@ -26,23 +26,27 @@ export interface Comparison {
 }
 
 /**
- * Pixel distance from each dark pixel of a to the dark pixels of b and back (Euclidean, capped);
- * row y of b is row y - shiftB of a.
+ * Pixel distance from each dark pixel of a to the pixels of b darker than `inked` and back
+ * (Euclidean, capped); row y of b is row y - shiftB of a. With `inked` lighter than dark (192:
+ * a quarter covered), a thin stroke that one renderer leaves half gray where the other makes it
+ * dark is not counted as missing, while a glyph moved by a whole pixel still is.
  */
-export function compareRasters(a: Gray, b: Gray, shiftB = 0, cap = 6): Comparison {
+export function compareRasters(a: Gray, b: Gray, shiftB = 0, cap = 6, inked = DARK): Comparison {
   const w = Math.max(a.width, b.width),
     h = Math.max(a.height, b.height);
-  const mask = (g: Gray, shift: number) => {
+  const mask = (g: Gray, shift: number, below: number) => {
     const m = new Uint8Array(w * h);
     for (let y = 0; y < g.height; y++) {
       const ys = y - shift;
       if (ys < 0 || ys >= h) continue;
-      for (let x = 0; x < g.width; x++) if (g.data[y * g.width + x] < DARK) m[ys * w + x] = 1;
+      for (let x = 0; x < g.width; x++) if (g.data[y * g.width + x] < below) m[ys * w + x] = 1;
     }
     return m;
   };
-  const ma = mask(a, 0),
-    mb = mask(b, shiftB);
+  const ma = mask(a, 0, DARK),
+    mb = mask(b, shiftB, DARK);
+  const ia = inked === DARK ? ma : mask(a, 0, inked),
+    ib = inked === DARK ? mb : mask(b, shiftB, inked);
   const offsets: [number, number, number][] = [];
   for (let dy = -cap; dy <= cap; dy++) {
     for (let dx = -cap; dx <= cap; dx++) {
@@ -80,8 +84,8 @@ export function compareRasters(a: Gray, b: Gray, shiftB = 0, cap = 6): Compariso
     }
     return n;
   };
-  const darkA = oneWay(ma, mb, 'a');
-  const darkB = oneWay(mb, ma, 'b');
+  const darkA = oneWay(ma, ib, 'a');
+  const darkB = oneWay(mb, ia, 'b');
   const n = Math.max(1, darkA + darkB);
   return { darkA, darkB, maxDist, beyond1: far / n, beyond2: far2 / n, worst };
 }
