@@ -6,24 +6,29 @@ import type { Figure } from '../figure/types.js';
 import type { Scene } from '../figure/scene.js';
 import { parse, write } from '../tex/index.js';
 import type { Diagnostic } from '../tex/index.js';
-import { toSVG } from '../export/svg.js';
 import type { ExportOptions } from '../export/options.js';
 import type { ExportFormat } from './state.js';
 
 type Backend = (scene: Scene, options: ExportOptions) => string;
 
 /**
- * The PostScript, EPS and TikZ back ends are a chunk of their own (about 3 KB gzipped), not in
- * the page's first download: the page starts loading it once it has painted (main.ts), so it
- * is there long before anyone opens those tabs. TeX and SVG are always at hand.
+ * The SVG, PostScript, EPS and TikZ back ends are chunks of their own, not in the page's first
+ * download (SVG and EPS draw labels with the label layout and its metrics table, which come
+ * with them): the page starts loading them once it has painted (main.ts), so they are there
+ * long before anyone opens those tabs. TeX is always at hand.
  */
-const lazy: Partial<Record<'ps' | 'eps' | 'tikz', Backend>> = {};
+const lazy: Partial<Record<'svg' | 'ps' | 'eps' | 'tikz', Backend>> = {};
 let loading: Promise<void> | null = null;
 
-/** Loads the PostScript, EPS and TikZ back ends (once; later calls share the first load). */
+/** Loads the SVG, PostScript, EPS and TikZ back ends (once; later calls share the first load). */
 export function loadBackends(): Promise<void> {
-  loading ??= Promise.all([import('../export/postscript.js'), import('../export/tikz.js')]).then(
-    ([ps, tikz]) => {
+  loading ??= Promise.all([
+    import('../export/svg.js'),
+    import('../export/postscript.js'),
+    import('../export/tikz.js'),
+  ]).then(
+    ([svg, ps, tikz]) => {
+      lazy.svg = svg.toSVG;
       lazy.ps = ps.toPostScript;
       lazy.eps = ps.toEPS;
       lazy.tikz = tikz.toTikZ;
@@ -92,7 +97,6 @@ export function exportText(figure: Figure, scene: Scene, format: ExportFormat, p
   if (cache && cache.figure === figure && cache.format === format && cache.precision === precision) return cache.text;
   let text: string;
   if (format === 'tex') text = write(figure, { precision });
-  else if (format === 'svg') text = toSVG(scene, { precision });
   else {
     const backend = lazy[format];
     if (!backend) throw new BackendLoading(loadBackends());

@@ -5,8 +5,10 @@
  * each glyph centred in the advance the layout gave it.
  * @internal
  */
+import { plainLetter } from '../figure/label-layout/faces.js';
 import { builtinMetrics } from '../figure/label-layout/metrics.js';
-import { labelFrame, labelLayoutOf } from '../figure/label-layout/scene-labels.js';
+import { labelFrame } from '../figure/label-layout/geometry.js';
+import { labelLayoutOf } from '../figure/label-layout/scene-labels.js';
 import type { PlacedGlyph } from '../figure/label-layout/layout.js';
 import type { Scene, SceneLabel } from '../figure/scene.js';
 import type { TextBuffer } from '../figure/text-buffer.js';
@@ -105,12 +107,10 @@ function psGlyph(g: PlacedGlyph): [string, string, number] {
     return [font, bytes(g.ch), slant];
   }
   // math italic letters and Greek (Unicode's mathematical italic) back to their plain letters
-  if (c >= 0x1d434 && c <= 0x1d467)
-    return ['I', bytes(String.fromCharCode((c - 0x1d434 < 26 ? 65 : 71) + c - 0x1d434)), 0];
-  if (c === 0x210e) return ['I', 'h', 0];
-  if (c >= 0x1d6fc && c <= 0x1d71b) {
-    const greek = 'αβγδεζηθικλμνξοπρςστυφχψω∂ϵϑϰϕϱϖ'[c - 0x1d6fc];
-    const code = SYMBOL_CODES[greek];
+  const plain = plainLetter(g.ch);
+  if (plain !== null && c < 0x1d6fc) return ['I', bytes(plain), 0];
+  if (plain !== null) {
+    const code = SYMBOL_CODES[plain];
     if (code !== undefined) return ['S', escape(code), 0.2];
   }
   if (g.ch === '−') return ['S', escape(0x2d), 0];

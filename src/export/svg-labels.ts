@@ -8,7 +8,8 @@
 import { FACE_CSS, UNKNOWN_COLOR } from '../figure/label-layout/faces.js';
 import type { LabelLayout } from '../figure/label-layout/layout.js';
 import type { FaceId } from '../figure/label-layout/metrics.js';
-import { labelFrame, labelLayoutOf } from '../figure/label-layout/scene-labels.js';
+import { labelFrame } from '../figure/label-layout/geometry.js';
+import { labelLayoutOf } from '../figure/label-layout/scene-labels.js';
 import type { Scene, SceneLabel } from '../figure/scene.js';
 import type { TextBuffer } from '../figure/text-buffer.js';
 import { formatNumber } from '../figure/number.js';

@@ -5,7 +5,7 @@
  * Node modules are loaded when it is called; the rest of the back ends stay pure).
  */
 import type { LabelLayout } from '../figure/label-layout/layout.js';
-import { labelAlign } from '../figure/label-layout/scene-labels.js';
+import { labelAlign } from '../figure/label-layout/geometry.js';
 import type { Scene, SceneLabel } from '../figure/scene.js';
 
 /** One label as TeX set it: its box (pt) and its glyphs and rules in bp, y down from its reference point. */

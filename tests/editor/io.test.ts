@@ -9,18 +9,19 @@ import { sineExample } from '../../src/editor/example.js';
 import { resolve } from '../../src/figure/resolve.js';
 
 describe('export back ends loaded after the first paint', () => {
-  it('TeX and SVG are there at once; PostScript, EPS and TikZ say they are loading, then are there', async () => {
+  it('TeX is there at once; SVG, PostScript, EPS and TikZ say they are loading, then are there', async () => {
     const figure = sineExample();
     const scene = resolve(figure);
     expect(exportText(figure, scene, 'tex', 5)).toMatch(/\\spline\{/);
-    expect(exportText(figure, scene, 'svg', 5)).toMatch(/^<\?xml/);
     let waiting: BackendLoading | null = null;
-    try {
-      exportText(figure, scene, 'eps', 5);
-    } catch (e) {
-      waiting = e as BackendLoading;
+    for (const format of ['svg', 'eps'] as const) {
+      try {
+        exportText(figure, scene, format, 5);
+      } catch (e) {
+        waiting = e as BackendLoading;
+      }
+      expect(waiting).toBeInstanceOf(BackendLoading);
     }
-    expect(waiting).toBeInstanceOf(BackendLoading);
     expect(waiting!.message).toMatch(/still loading/);
     // Copy while loading: a message, nothing copied, nothing thrown
     const host = headlessHost();
@@ -31,6 +32,7 @@ describe('export back ends loaded after the first paint', () => {
     expect(ed.ui.message).toBe('The exporter is still loading; try again in a moment');
     await waiting!.done;
     expect(loadBackends()).toBe(loadBackends()); // one load, shared
+    expect(exportText(figure, scene, 'svg', 5)).toMatch(/^<\?xml/);
     expect(exportText(figure, scene, 'eps', 5)).toMatch(/^%!PS-Adobe-3\.0 EPSF/);
     expect(exportText(figure, scene, 'ps', 5)).toMatch(/curveto/);
     ed.dispatch('copy');

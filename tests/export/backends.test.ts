@@ -172,7 +172,8 @@ describe('PostScript and EPS', () => {
     expect(labels).toMatch(/gsave 2 3 translate 0\.03514\d* dup scale -\d+\.\d+ -\d+\.\d+ translate\n/);
     expect(labels).toMatch(/ \/pl-R \(&\) pg\n/);
     expect(labels).toContain('gsave 4 3 translate -30 rotate ');
-    expect(labels).toMatch(/ 0\.2 10 \/pl-S \(a\) pg\n/); // math italic α: Symbol, slanted
+    // math italic α: Symbol, slanted, its ink fitted to the layout's ink box (pf)
+    expect(labels).toMatch(/ 0\.2 10( -?[\d.]+){4} \/pl-S \(a\) pf\n/);
     expect(labels).toMatch(/ 7 \/pl-R \(2\) pg\n/); // the superscript at 7pt
     expect(psRuns('∞ ≤ ✓ (x)')).toBe('[psfS (\\245) psfR ( ) psfS (\\243) psfR ( ? \\(x\\))]');
     expect(psString('a(b)\\é✓')).toBe('(a\\(b\\)\\\\\\351?)');

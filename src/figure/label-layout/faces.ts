@@ -40,3 +40,18 @@ export function canvasFont(face: FaceId, px: number): string {
   const f = FACE_CSS[face];
   return `${f.style === 'normal' ? '' : f.style + ' '}${f.weight === 'bold' ? 'bold ' : ''}${px}px ${f.family}`;
 }
+
+/** Greek of Unicode's mathematical italic block (U+1D6FC on), as plain letters. */
+const ITALIC_GREEK = 'αβγδεζηθικλμνξοπρςστυφχψω∂ϵϑϰϕϱϖ';
+
+/**
+ * A math italic letter as the plain letter a text font has (`𝑥` to `x`, `𝛼` to `α`), for a back
+ * end that draws it from an italic face; null for any other character.
+ */
+export function plainLetter(ch: string): string | null {
+  const c = ch.codePointAt(0)!;
+  if (c >= 0x1d434 && c <= 0x1d467) return String.fromCharCode((c - 0x1d434 < 26 ? 65 : 71) + c - 0x1d434);
+  if (c === 0x210e) return 'h';
+  if (c >= 0x1d6fc && c <= 0x1d71b) return ITALIC_GREEK[c - 0x1d6fc];
+  return null;
+}

@@ -132,18 +132,6 @@ function place(n: Node, x: number, y: number, parent: BoxNode, out: LabelLayout,
   }
 }
 
-/** Offset of the box's reference point from the label's point, pt: where `\LTX`, `\RTX`, `\CTX`, `\TX`, `\rotateRTX` put it. */
-export function labelOffset(
-  layout: Pick<LabelLayout, 'width' | 'height' | 'depth'>,
-  align: 'left' | 'right' | 'center' | 'zero' | 'rotate',
-): { dx: number; dy: number } {
-  if (align === 'rotate') return { dx: 0, dy: 0 };
-  // the box centred vertically on the point (pspictures.sty's \PS@place)
-  const dy = -(layout.height - layout.depth) / 2;
-  const dx = align === 'left' ? -layout.width : align === 'center' ? -layout.width / 2 : 0;
-  return { dx, dy };
-}
-
 const caches = new WeakMap<LabelMetrics, Map<string, LabelLayout>>();
 
 /** `layoutLabel` remembered per metrics, text and box (up to 5,000 labels; the oldest go first). */
