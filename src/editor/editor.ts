@@ -20,6 +20,7 @@ import { exportText, importTeX } from './io.js';
 import type { ImportResult } from './io.js';
 import type { ExportFormat } from './state.js';
 import type { EditorHost } from './host.js';
+import type { LabelEngine } from './labels.js';
 import { headlessHost } from './host.js';
 import { changedItem, ScenePatch } from './scene-patch.js';
 import { handleCount } from './items.js';
@@ -260,6 +261,18 @@ export class Editor {
     return (e?.pointerType === 'touch' ? px * 2 : px) / this.ui.camera.zoom;
   }
 
+  /**
+   * The labels' layout (box, glyphs, rules), for the canvas, hit testing and the selection
+   * outline; null until the page has loaded the label layout (after its first paint).
+   */
+  labels: LabelEngine | null = null;
+
+  /** Sets the label engine (the page: the built-in table's, then the measured faces'). */
+  setLabels(labels: LabelEngine | null): void {
+    this.labels = labels;
+    this.invalidate({ figure: true, overlay: true });
+  }
+
   /** The label font size (10pt) in document units. */
   get labelEm(): number {
     return (10 * 72) / 72.27 / this.scene.unitBp;
@@ -279,7 +292,7 @@ export class Editor {
 
   hitItem(p: ScreenPoint, e?: PointerInput): number {
     const d = this.toDoc(p);
-    return hitItem(this.scene, d.x, d.y, this.tolerance(e, 5), this.labelEm);
+    return hitItem(this.scene, d.x, d.y, this.tolerance(e, 5), this.labelEm, this.labels);
   }
 
   /** Update the hover handle and the coordinate readout. */

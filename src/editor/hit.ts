@@ -3,9 +3,11 @@
  * Paths are flattened once per Scene (cached) so a click on a 10,000-point curve stays cheap.
  */
 import type { Figure } from '../figure/types.js';
-import type { Scene, ScenePath } from '../figure/scene.js';
+import { labelFrame } from '../figure/label-layout/geometry.js';
+import type { Scene, SceneLabel, ScenePath } from '../figure/scene.js';
 import { Verb } from '../figure/scene.js';
 import { handleCoords } from './items.js';
+import type { LabelEngine } from './labels.js';
 import type { HandleRef, Selection } from './state.js';
 
 /** Squared distance from (px, py) to the segment (ax, ay)-(bx, by), and the parameter there. */
@@ -172,26 +174,62 @@ export function pathDistance(p: ScenePath, px: number, py: number): number {
   return Math.sqrt(best);
 }
 
-/** Rough box of a label's text, in document units, for a font of `em` document units. */
-export function labelBox(x: number, y: number, text: string, anchor: string, em: number) {
-  const w = Math.max(1, text.length) * em * 0.55;
-  const x0 = anchor === 'start' ? x : anchor === 'middle' ? x - w / 2 : x - w;
-  return { x0, y0: y - em * 0.6, x1: x0 + w, y1: y + em * 0.6 };
+/** A label's box as its four corners in document units: lower left, lower right, upper right, upper left. */
+export type Quad = [number, number][];
+
+/**
+ * Where a label is, in document units: with its layout, the box TeX sets it in (for a `\TX`
+ * box of width zero, the extent of what it draws), turned with the label; without (before the
+ * layout has loaded), a rough box of its plain text for a font of `em` document units.
+ */
+export function labelQuad(scene: Scene, el: SceneLabel, em: number, labels: LabelEngine | null): Quad {
+  if (labels) return labelFrame(el, labels.layout(el), scene.unitBp).extent;
+  const w = Math.max(1, el.text.length) * em * 0.55;
+  const x0 = el.anchor === 'start' ? el.x : el.anchor === 'middle' ? el.x - w / 2 : el.x - w;
+  const y0 = el.y - em * 0.6,
+    y1 = el.y + em * 0.6;
+  return [
+    [x0, y0],
+    [x0 + w, y0],
+    [x0 + w, y1],
+    [x0, y1],
+  ];
+}
+
+/** Whether (px, py) lies within `tol` of the rectangle `q` (a box, possibly turned). */
+export function insideQuad(q: Quad, px: number, py: number, tol: number): boolean {
+  const [ox, oy] = q[0];
+  const ux = q[1][0] - ox,
+    uy = q[1][1] - oy,
+    vx = q[3][0] - ox,
+    vy = q[3][1] - oy;
+  const lu = Math.hypot(ux, uy),
+    lv = Math.hypot(vx, vy);
+  // the point's coordinates along the box's sides, in document units
+  const a = lu > 0 ? ((px - ox) * ux + (py - oy) * uy) / lu : 0;
+  const b = lv > 0 ? ((px - ox) * vx + (py - oy) * vy) / lv : 0;
+  return a >= -tol && a <= lu + tol && b >= -tol && b <= lv + tol;
 }
 
 /**
- * The topmost item whose drawing passes within `tol` of (px, py), or -1.
- * `em` is the label font size in document units.
+ * The topmost item whose drawing passes within `tol` of (px, py), or -1. `em` is the label font
+ * size in document units, `labels` the label engine (null until it has loaded).
  */
-export function hitItem(scene: Scene, px: number, py: number, tol: number, em: number): number {
+export function hitItem(
+  scene: Scene,
+  px: number,
+  py: number,
+  tol: number,
+  em: number,
+  labels: LabelEngine | null = null,
+): number {
   for (let i = scene.elements.length - 1; i >= 0; i--) {
     const el = scene.elements[i];
     if (el.type === 'path') {
       const w = el.stroke ? el.stroke.width / 2 : 0;
       if (pathDistance(el, px, py) <= tol + w) return el.item;
     } else if (el.type === 'label') {
-      const b = labelBox(el.x, el.y, el.text, el.anchor, em);
-      if (px >= b.x0 - tol && px <= b.x1 + tol && py >= b.y0 - tol && py <= b.y1 + tol) return el.item;
+      if (insideQuad(labelQuad(scene, el, em, labels), px, py, tol)) return el.item;
     }
   }
   return -1;

@@ -12,6 +12,7 @@ import { Toolbar } from './ui/toolbar.js';
 import { Inspector } from './ui/inspector.js';
 import { ExportPanel } from './ui/export-panel.js';
 import { loadBackends } from './io.js';
+import { loadLabels } from './labels.js';
 import { StatusLine } from './ui/status.js';
 import { helpDialog, ImportDialog } from './ui/dialogs.js';
 import { examplesMenu } from './ui/examples.js';
@@ -281,11 +282,22 @@ function start(): void {
   view.frame();
   syncChrome();
   document.documentElement.dataset.ready = 'true';
-  // the PostScript, EPS and TikZ exporters come after the first paint (their own small chunk)
+  // the SVG, PostScript, EPS and TikZ exporters, the label layout and the web font come after
+  // the first paint (chunks and files of their own)
   setTimeout(() => {
     loadBackends().catch(() => {
       /* said when a tab needs them */
     });
+    const measurer = document.createElement('canvas').getContext('2d');
+    if (measurer)
+      loadLabels(
+        (labels) => {
+          editor.setLabels(labels);
+          document.documentElement.dataset.labels = labels.measured ? 'measured' : 'table';
+        },
+        measurer,
+        document.fonts ?? null,
+      ).catch((e: unknown) => editor.setMessage(`The label layout could not be loaded: ${(e as Error).message}`));
   }, 0);
 }
 

@@ -8,13 +8,13 @@
 import { FACE_CSS, UNKNOWN_COLOR } from '../figure/label-layout/faces.js';
 import type { LabelLayout } from '../figure/label-layout/layout.js';
 import type { FaceId } from '../figure/label-layout/metrics.js';
-import { labelFrame } from '../figure/label-layout/geometry.js';
+import { labelFrame, labelKey } from '../figure/label-layout/geometry.js';
 import { labelLayoutOf } from '../figure/label-layout/scene-labels.js';
 import type { Scene, SceneLabel } from '../figure/scene.js';
 import type { TextBuffer } from '../figure/text-buffer.js';
 import { formatNumber } from '../figure/number.js';
 import { styleFormat } from './options.js';
-import { typesetKey, type TypesetLabels } from './typeset-labels.js';
+import type { TypesetLabels } from './typeset-labels.js';
 
 /** Writes the labels (nothing without labels). */
 export function writeSvgLabels(
@@ -31,7 +31,7 @@ export function writeSvgLabels(
     .ascii(typeset ? ' xmlns:xlink="http://www.w3.org/1999/xlink"' : '')
     .ascii('>\n');
   for (const l of labels) {
-    const tex = typeset?.labels.get(typesetKey(l));
+    const tex = typeset?.labels.get(labelKey(l));
     const layout: LabelLayout = tex ?? labelLayoutOf(l);
     const { k, dx, dy } = labelFrame(l, layout, scene.unitBp);
     // Outside the flipped group: y is negated; SVG's rotate() turns clockwise on screen.

@@ -5,7 +5,7 @@
  * Node modules are loaded when it is called; the rest of the back ends stay pure).
  */
 import type { LabelLayout } from '../figure/label-layout/layout.js';
-import { labelAlign } from '../figure/label-layout/geometry.js';
+import { labelKey } from '../figure/label-layout/geometry.js';
 import type { Scene, SceneLabel } from '../figure/scene.js';
 
 /** One label as TeX set it: its box (pt) and its glyphs and rules in bp, y down from its reference point. */
@@ -14,7 +14,7 @@ export interface TypesetLabel extends LabelLayout {
   rects: { x: number; y: number; width: number; height: number }[];
 }
 
-/** What `typesetLabels` gives: each label by `typesetKey`, and the glyph outlines they use (SVG path data, bp). */
+/** What `typesetLabels` gives: each label by `labelKey`, and the glyph outlines they use (SVG path data, bp). */
 export interface TypesetLabels {
   labels: Map<string, TypesetLabel>;
   glyphs: Map<string, string>;
@@ -28,11 +28,6 @@ export interface TypesetOptions {
   dvisvgm?: string;
 }
 
-/** The key of a label in `TypesetLabels.labels`: its TeX and whether its box has width zero (`\TX`). */
-export function typesetKey(l: SceneLabel): string {
-  return (labelAlign(l) === 'zero' ? '0' : '1') + l.tex;
-}
-
 /**
  * Typesets the Scene's labels with TeX; rejects with a message naming the missing program, or
  * TeX's first error and the label it came from.
@@ -41,7 +36,7 @@ export function typesetKey(l: SceneLabel): string {
  */
 export async function typesetLabels(scene: Scene, options: TypesetOptions = {}): Promise<TypesetLabels> {
   const { preamble = '\\documentclass{article}', latex = 'latex', dvisvgm = 'dvisvgm' } = options;
-  const keys = [...new Set(scene.elements.filter((e): e is SceneLabel => e.type === 'label').map(typesetKey))];
+  const keys = [...new Set(scene.elements.filter((e): e is SceneLabel => e.type === 'label').map(labelKey))];
   const result: TypesetLabels = { labels: new Map(), glyphs: new Map() };
   if (keys.length === 0) return result;
   const { execFile } = await import('node:child_process');

@@ -94,7 +94,7 @@ export class CanvasView {
         this.backgroundFor = key;
         paintBackground(this.bctx, scene, cam, this.w, this.h, this.dpr, ed.ui.grid, pal);
       }
-      paintFigure(this.fctx, scene, cam, this.w, this.h, this.dpr, ed.labelEm);
+      paintFigure(this.fctx, scene, cam, this.w, this.h, this.dpr, ed.labelEm, ed.labels);
     }
     const t1 = performance.now();
     if (this.dirtyOverlay) {
@@ -111,6 +111,7 @@ export class CanvasView {
         OVERLAY_COLORS,
         ed.labelEm,
         ed.store.inTransaction,
+        ed.labels,
       );
     }
     const t2 = performance.now();

@@ -2,9 +2,11 @@
  * The figure layer: the surround, the white paper, the grid, the picture box and the Scene,
  * black on white as it will print (dark mode changes only the surround).
  */
-import type { Scene, SceneLabel } from '../../figure/scene.js';
+import type { Scene } from '../../figure/scene.js';
 import type { Camera } from '../coords.js';
 import type { GridState } from '../state.js';
+import type { LabelEngine } from '../labels.js';
+import { paintLabel } from './paint-labels.js';
 import { traceScenePath } from './trace.js';
 
 export interface Palette {
@@ -29,8 +31,6 @@ export const DARK: Palette = {
   gridMajor: 'rgba(40,60,90,0.2)',
   box: '#8a93a3',
 };
-
-export const LABEL_FONT = '"Latin Modern Roman", "CMU Serif", "Computer Modern", "Times New Roman", Times, serif';
 
 const boundsCache = new WeakMap<Scene, { x0: number; y0: number; x1: number; y1: number }>();
 
@@ -111,19 +111,6 @@ export function sceneTransform(ctx: CanvasRenderingContext2D, cam: Camera, dpr: 
   ctx.setTransform(z, 0, 0, -z, -cam.x * z, cam.y * z);
 }
 
-function paintLabel(ctx: CanvasRenderingContext2D, el: SceneLabel, cam: Camera, dpr: number, em: number): void {
-  const x = (el.x - cam.x) * cam.zoom * dpr,
-    y = (cam.y - el.y) * cam.zoom * dpr;
-  ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-  ctx.translate(x / dpr, y / dpr);
-  if (el.rotate) ctx.rotate((el.rotate * Math.PI) / 180);
-  ctx.font = `italic ${Math.max(1, em * cam.zoom)}px ${LABEL_FONT}`;
-  ctx.textAlign = el.anchor === 'start' ? 'left' : el.anchor === 'end' ? 'right' : 'center';
-  ctx.textBaseline = el.baseline === 'middle' ? 'middle' : 'alphabetic';
-  ctx.fillStyle = '#000';
-  ctx.fillText(el.text, 0, 0);
-}
-
 /**
  * Paints the background layer: surround, paper, grid and the picture box. It changes only with
  * the view (camera, grid, box), so a drag never repaints it.
@@ -184,7 +171,7 @@ export function backgroundKey(
 /**
  * Paints the figure layer (transparent, over the background): the Scene, black on white as it
  * will print. `w`, `h` are CSS pixels; the canvas is `w * dpr` by `h * dpr`; `em` is the label
- * font size in scene units.
+ * font size in scene units; `labels` the label engine (null until it has loaded).
  */
 export function paintFigure(
   ctx: CanvasRenderingContext2D,
@@ -194,6 +181,7 @@ export function paintFigure(
   h: number,
   dpr: number,
   em: number,
+  labels: LabelEngine | null = null,
 ): void {
   ctx.setTransform(1, 0, 0, 1, 0, 0);
   ctx.clearRect(0, 0, w * dpr, h * dpr);
@@ -246,7 +234,7 @@ export function paintFigure(
         ctx.stroke();
       }
     } else if (el.type === 'label') {
-      paintLabel(ctx, el, cam, dpr, em);
+      paintLabel(ctx, scene, el, cam, dpr, em, labels);
       sceneTransform(ctx, cam, dpr);
     }
   }

@@ -12,7 +12,8 @@ import { draftPath, splinePath, tracePath } from '../lib.js';
 import type { UiState } from '../state.js';
 import type { ToolOverlay } from '../tools/tool.js';
 import { combTeeth } from './comb.js';
-import { labelBox } from '../hit.js';
+import { labelQuad } from '../hit.js';
+import type { LabelEngine } from '../labels.js';
 import { sceneTransform } from './paint-figure.js';
 import { traceScenePath } from './trace.js';
 
@@ -147,6 +148,7 @@ export function paintOverlay(
   col: OverlayColors,
   em = 0.35,
   dragging = false,
+  labels: LabelEngine | null = null,
 ): void {
   const cam: Camera = ui.camera;
   ctx.setTransform(1, 0, 0, 1, 0, 0);
@@ -218,14 +220,35 @@ export function paintOverlay(
     }
   }
 
-  // Selected labels: a dashed box around their text.
+  // Selected labels: a dashed outline 2 px outside their box.
   for (const el of scene.elements) {
     if (el.type !== 'label' || !items.has(el.item)) continue;
-    const b = labelBox(el.x, el.y, el.text, el.anchor, em);
+    const q = labelQuad(scene, el, em, labels);
+    const ux = q[1][0] - q[0][0],
+      uy = q[1][1] - q[0][1],
+      vx = q[3][0] - q[0][0],
+      vy = q[3][1] - q[0][1];
+    const lu = Math.hypot(ux, uy) || 1,
+      lv = Math.hypot(vx, vy) || 1;
+    const pu = (2 * px) / lu,
+      pv = (2 * px) / lv;
+    ctx.beginPath();
+    for (const [i, [a, b]] of [
+      [0, [-pu, -pv]],
+      [1, [pu, -pv]],
+      [2, [pu, pv]],
+      [3, [-pu, pv]],
+    ] as const) {
+      const x = q[i][0] + a * ux + b * vx,
+        y = q[i][1] + a * uy + b * vy;
+      if (i === 0) ctx.moveTo(x, y);
+      else ctx.lineTo(x, y);
+    }
+    ctx.closePath();
     ctx.setLineDash([3 * px, 2 * px]);
     ctx.strokeStyle = col.accent;
     ctx.lineWidth = px;
-    ctx.strokeRect(b.x0 - 2 * px, b.y0 - 2 * px, b.x1 - b.x0 + 4 * px, b.y1 - b.y0 + 4 * px);
+    ctx.stroke();
     ctx.setLineDash([]);
   }
 

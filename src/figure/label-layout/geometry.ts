@@ -28,6 +28,11 @@ export function labelAlign(l: SceneLabel): LabelItem['align'] {
   return l.anchor === 'start' ? 'right' : l.anchor === 'end' ? 'left' : 'center';
 }
 
+/** A label's key for its layout: its TeX and whether its box has width zero (`\TX`). */
+export function labelKey(l: SceneLabel): string {
+  return (labelAlign(l) === 'zero' ? '0' : '1') + l.tex;
+}
+
 /** Offset of the box's reference point from the label's point, pt: where `\LTX`, `\RTX`, `\CTX`, `\TX`, `\rotateRTX` put it. */
 export function labelOffset(
   layout: Pick<LabelBox, 'width' | 'height' | 'depth'>,

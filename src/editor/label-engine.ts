@@ -1,0 +1,62 @@
+/**
+ * The part of the label machinery the page fetches after its first paint: the label layout
+ * with its metrics table, the canvas metrics, and the web font (KaTeX's Computer Modern faces,
+ * SIL Open Font License, from the katex package; Vite copies the files beside the page).
+ */
+import { labelAlign } from '../figure/label-layout/geometry.js';
+import { cachedLayout } from '../figure/label-layout/layout.js';
+import { builtinMetrics, type LabelMetrics } from '../figure/label-layout/metrics.js';
+import type { LabelEngine } from './labels.js';
+import { WEB_FACES } from './view/label-faces.js';
+import { paintLayout } from './view/paint-layout.js';
+import mainRegular from 'katex/dist/fonts/KaTeX_Main-Regular.woff2?url';
+import mainItalic from 'katex/dist/fonts/KaTeX_Main-Italic.woff2?url';
+import mainBold from 'katex/dist/fonts/KaTeX_Main-Bold.woff2?url';
+import mathItalic from 'katex/dist/fonts/KaTeX_Math-Italic.woff2?url';
+import typewriter from 'katex/dist/fonts/KaTeX_Typewriter-Regular.woff2?url';
+import size1 from 'katex/dist/fonts/KaTeX_Size1-Regular.woff2?url';
+import ams from 'katex/dist/fonts/KaTeX_AMS-Regular.woff2?url';
+import caligraphic from 'katex/dist/fonts/KaTeX_Caligraphic-Regular.woff2?url';
+
+export { builtinMetrics };
+export { canvasMetrics } from './view/canvas-metrics.js';
+
+const URLS: Record<string, string> = {
+  'Main-Regular': mainRegular,
+  'Main-Italic': mainItalic,
+  'Main-Bold': mainBold,
+  'Math-Italic': mathItalic,
+  'Typewriter-Regular': typewriter,
+  'Size1-Regular': size1,
+  'AMS-Regular': ams,
+  'Caligraphic-Regular': caligraphic,
+};
+
+/** The labels laid out with `metrics` (cached per metrics, text and box) and painted from their layout. */
+export function labelEngine(metrics: LabelMetrics, measured: boolean): LabelEngine {
+  const layout = (l: Parameters<LabelEngine['layout']>[0]) => cachedLayout(l.tex, labelAlign(l) === 'zero', metrics);
+  return {
+    layout,
+    measured,
+    paint: (ctx, scene, el, px) => paintLayout(ctx, scene, el, layout(el), px),
+  };
+}
+
+/**
+ * Adds the web font's faces to `fonts` and waits until each has loaded or failed; returns how
+ * many loaded. A face that fails (offline, or a page whose policy allows no font) is left out,
+ * and the canvas falls back to the system stack after it. A file inlined as a data: URL (the
+ * single-file editor, whose policy allows no font) is not tried.
+ */
+export async function loadWebFonts(fonts: FontFaceSet): Promise<number> {
+  const faces = WEB_FACES.filter((f) => !URLS[f.file].startsWith('data:')).map((f) => {
+    const face = new FontFace(f.family, `url(${JSON.stringify(URLS[f.file])}) format("woff2")`, {
+      style: f.style,
+      weight: f.weight,
+    });
+    fonts.add(face);
+    return face.load();
+  });
+  const results = await Promise.allSettled(faces);
+  return results.filter((r) => r.status === 'fulfilled').length;
+}

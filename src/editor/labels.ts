@@ -1,0 +1,38 @@
+/**
+ * The labels' layout in the editor, loaded after the first paint (label-engine.ts and the
+ * metrics table are a chunk of their own, the web font its own files): first the layout from
+ * the built-in table, then, once the web font has loaded or failed, the layout from the faces
+ * the canvas really draws with (measured once). Until the first step the canvas shows each
+ * label's plain text.
+ */
+import type { LabelLayout } from '../figure/label-layout/layout.js';
+import type { Scene, SceneLabel } from '../figure/scene.js';
+import type { TextMeasurer } from './view/canvas-metrics.js';
+
+/** A label's layout (box, glyphs and rules, pt). */
+export type LabelLayoutOf = (l: SceneLabel) => LabelLayout;
+
+/** The labels' layout and their painter, once loaded. */
+export interface LabelEngine {
+  layout: LabelLayoutOf;
+  /** Paints a label; the context's transform has the label's point at the origin (device pixels), `px` device pixels per scene unit. */
+  paint(ctx: CanvasRenderingContext2D, scene: Scene, el: SceneLabel, px: number): void;
+  /** Whether the layout comes from the faces measured in the page (else the built-in table). */
+  measured: boolean;
+}
+
+/**
+ * Loads the label layout and the web font, calling `use` with the engine of the built-in
+ * table, then with the measured one. `measurer` is a canvas context to measure with; `fonts` where the web
+ * font's faces go (the page's `document.fonts`), or null for none.
+ */
+export async function loadLabels(
+  use: (engine: LabelEngine) => void,
+  measurer: TextMeasurer,
+  fonts: FontFaceSet | null,
+): Promise<void> {
+  const m = await import('./label-engine.js');
+  use(m.labelEngine(m.builtinMetrics, false));
+  if (fonts) await m.loadWebFonts(fonts);
+  use(m.labelEngine(m.canvasMetrics(measurer), true));
+}

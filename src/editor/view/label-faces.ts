@@ -1,0 +1,103 @@
+/**
+ * How the canvas draws a glyph of the label layout: the character and the CSS font of each
+ * (face, character), the KaTeX faces (the web font, Computer Modern's shapes) first and the
+ * system stack of the SVG back end after them. KaTeX keeps its math italic letters at the plain
+ * letters' code points (KaTeX_Math), its big operators in KaTeX_Size1, its calligraphic and
+ * blackboard capitals at A-Z; a character the first family lacks falls through to the next.
+ * The canvas measures exactly what it draws (canvas-metrics.ts), so the layout fits the face
+ * the stack resolves to, web font or not.
+ */
+import { FACE_CSS, plainLetter } from '../../figure/label-layout/faces.js';
+import type { FaceId } from '../../figure/label-layout/metrics.js';
+
+/** What to draw for a glyph: the text, the CSS font without its size, and a slant (\sl). */
+export interface CanvasGlyph {
+  text: string;
+  /** `style variant weight` and the family, around the size: `${before}${px}px${after}`. */
+  before: string;
+  after: string;
+  /** Horizontal shear per unit of height (the slanted face is the roman one, sheared). */
+  slant: number;
+}
+
+const KATEX: Record<FaceId, string> = {
+  rm: 'KaTeX_Main',
+  it: 'KaTeX_Main',
+  bf: 'KaTeX_Main',
+  sl: 'KaTeX_Main',
+  tt: 'KaTeX_Typewriter',
+  sc: 'KaTeX_Main',
+  math: 'KaTeX_Main, KaTeX_AMS',
+};
+
+const BIG = new Set([...'∑∏∐∫∮⋃⋂⋁⋀⨁⨂⨀⨄']);
+
+/**
+ * Math characters whose place relative to the baseline is TeX's own (the radical sign hangs
+ * below it, its height the thickness of the bar; KaTeX_Main's stands on it): the layout keeps
+ * the built-in table's box for them and the canvas fits the drawn ink into it.
+ */
+export const FITTED: ReadonlySet<string> = new Set(['√']);
+
+function font(family: string, style: string, weight: string, variant = 'normal'): [string, string] {
+  return [`${style} ${variant} ${weight} `, `px ${family}`];
+}
+
+function canvasGlyphOf(face: FaceId, ch: string): CanvasGlyph {
+  const css = FACE_CSS[face];
+  if (face === 'math') {
+    const plain = plainLetter(ch);
+    if (plain !== null) {
+      const [before, after] = font(
+        `KaTeX_Math, ${(/[A-Za-z]/.test(plain) ? FACE_CSS.it : css).family}`,
+        'italic',
+        'normal',
+      );
+      return { text: plain, before, after, slant: 0 };
+    }
+    const c = ch.codePointAt(0)!;
+    const upper = (base: number) => String.fromCharCode(65 + c - base);
+    if (c >= 0x1d49c && c <= 0x1d4b5) {
+      const [before, after] = font(`KaTeX_Caligraphic, ${css.family}`, 'normal', 'normal');
+      return { text: upper(0x1d49c), before, after, slant: 0 };
+    }
+    if (c >= 0x1d538 && c <= 0x1d551) {
+      const [before, after] = font(`KaTeX_AMS, ${css.family}`, 'normal', 'normal');
+      return { text: upper(0x1d538), before, after, slant: 0 };
+    }
+    const first = BIG.has(ch) ? 'KaTeX_Size1' : KATEX.math;
+    const [before, after] = font(`${first}, ${css.family}`, 'normal', 'normal');
+    return { text: ch, before, after, slant: 0 };
+  }
+  // \sl: the roman face sheared (KaTeX has no slanted face, and a synthetic oblique would pick the italic one)
+  const base = face === 'sl' ? FACE_CSS.rm : css;
+  const [before, after] = font(
+    `${KATEX[face]}, ${base.family}`,
+    face === 'sl' ? 'normal' : base.style,
+    base.weight,
+    face === 'sc' ? 'small-caps' : 'normal',
+  );
+  return { text: ch, before, after, slant: face === 'sl' ? 1 / 6 : 0 };
+}
+
+const cache = new Map<string, CanvasGlyph>();
+
+/** The canvas's way of drawing `ch` of `face` (cached). */
+export function canvasGlyph(face: FaceId, ch: string): CanvasGlyph {
+  const key = face + ch;
+  let g = cache.get(key);
+  if (!g) cache.set(key, (g = canvasGlyphOf(face, ch)));
+  return g;
+}
+
+/** The KaTeX faces the canvas uses, as CSS font descriptors (family, style, weight) with their file's name. */
+export const WEB_FACES: readonly { family: string; style: string; weight: string; file: string }[] = [
+  { family: 'KaTeX_Main', style: 'normal', weight: 'normal', file: 'Main-Regular' },
+  { family: 'KaTeX_Main', style: 'italic', weight: 'normal', file: 'Main-Italic' },
+  { family: 'KaTeX_Main', style: 'normal', weight: 'bold', file: 'Main-Bold' },
+  { family: 'KaTeX_Math', style: 'italic', weight: 'normal', file: 'Math-Italic' },
+  { family: 'KaTeX_Typewriter', style: 'normal', weight: 'normal', file: 'Typewriter-Regular' },
+  { family: 'KaTeX_Size1', style: 'normal', weight: 'normal', file: 'Size1-Regular' },
+  { family: 'KaTeX_AMS', style: 'normal', weight: 'normal', file: 'AMS-Regular' },
+  { family: 'KaTeX_Caligraphic', style: 'normal', weight: 'normal', file: 'Caligraphic-Regular' },
+];
