@@ -61,10 +61,10 @@ function table(key: string): Table | undefined {
   return t;
 }
 
-/** The built-in model: Latin Modern's glyphs, as measured by scripts/label-metrics.py, at the design nearest below the size. */
+/** The built-in model: Latin Modern's glyphs, as measured by scripts/label-metrics.py, at the design (5, 7 or 10pt) nearest the size. */
 export const builtinMetrics: LabelMetrics = {
   glyph(face, ch, size = 10) {
-    const design = size < 6.5 ? '5' : size < 9.5 ? '7' : '';
+    const design = size <= 6 ? '5' : size <= 8.5 ? '7' : '';
     return (design && table(face + design)?.get(ch)) || table(face)!.get(ch) || null;
   },
 };

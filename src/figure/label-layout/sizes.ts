@@ -61,9 +61,9 @@ export function exEm(face: FaceId, size: number): { ex: number; em: number } {
   return { ex: (p[3] / 1000) * size, em: (p[4] / 1000) * size };
 }
 
-/** sigma_n (1..22) of the math symbol font at `size`, pt (the 10, 7 or 5 pt design nearest below). */
+/** sigma_n (1..22) of the math symbol font at `size`, pt (from the 10, 7 or 5 pt design nearest the size). */
 export function sigma(n: number, size: number): number {
-  const row = size >= 9.5 ? SIGMA[0] : size >= 6.5 ? SIGMA[1] : SIGMA[2];
+  const row = size > 8.5 ? SIGMA[0] : size > 6 ? SIGMA[1] : SIGMA[2];
   return (row[n - 1] / 1000) * size;
 }
 

@@ -1,0 +1,147 @@
+/**
+ * Labels in the editor in Chromium: the first download stays under 60 KB gzipped without the
+ * label layout, which comes after the first paint with the web font (KaTeX's faces); then the
+ * canvas draws each label's layout inside its box, the metrics measured from the faces agree
+ * with the built-in table, and the SVG the editor exports is the library's.
+ */
+import { gzipSync } from 'node:zlib';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import type { BrowserContext, Page } from 'playwright-core';
+import { browserAvailable, launch, sharedSite } from './browser.js';
+import { LABEL_CASES } from '../tex/real/label-cases.js';
+import { layoutLabel } from '../../src/figure/label-layout/index.js';
+import { parse } from '../../src/tex/index.js';
+import { resolve } from '../../src/figure/resolve.js';
+import { toSVG } from '../../src/export/svg.js';
+
+const run = browserAvailable();
+
+describe.skipIf(!run)('labels in the editor (Chromium)', () => {
+  let site: { url: string; close: () => Promise<void> };
+  let browser: { context: BrowserContext; close: () => Promise<void> };
+  let page: Page;
+  const errors: string[] = [];
+
+  beforeAll(async () => {
+    site = await sharedSite();
+    browser = await launch();
+    page = browser.context.pages()[0] ?? (await browser.context.newPage());
+    page.on('pageerror', (e) => errors.push(e.message));
+    await page.goto(site.url);
+    await page.waitForSelector('html[data-ready]');
+  }, 120_000);
+
+  afterAll(async () => {
+    await browser?.close();
+    await site?.close();
+  });
+
+  it('the first download is under 60 KB gzipped and holds no label layout; it follows with the web font', async () => {
+    const html = await (await fetch(site.url)).text();
+    const refs = [...html.matchAll(/(?:src|href)="\.\/([^"]+\.(?:js|css))"/g)].map((m) => m[1]);
+    expect(refs.some((r) => r.endsWith('.js'))).toBe(true);
+    let total = gzipSync(html, { level: 9 }).length;
+    for (const r of refs) {
+      const body = Buffer.from(await (await fetch(site.url + r)).arrayBuffer());
+      total += gzipSync(body, { level: 9 }).length;
+      // the metrics table (its Latin Modern interword glue row) is not in the first download
+      expect(body.includes('333,167,111,431,1e3') || body.includes('333, 167, 111, 431, 1000')).toBe(false);
+    }
+    expect(total).toBeLessThan(60 * 1024);
+    await page.waitForSelector('html[data-labels=measured]', { timeout: 30_000 });
+    const fonts = await page.evaluate(() =>
+      [...document.fonts].filter((f) => f.family.startsWith('KaTeX')).map((f) => f.status),
+    );
+    expect(fonts.length).toBe(8);
+    expect(fonts.every((s) => s === 'loaded')).toBe(true);
+  });
+
+  it('measured metrics agree with the built-in table: box widths of the 50 comparison labels', async () => {
+    await page.waitForSelector('html[data-labels=measured]', { timeout: 30_000 });
+    const widths = await page.evaluate((cases) => {
+      const ed = window.pspictures!.editor;
+      return cases.map(
+        (tex) =>
+          ed.labels!.layout({
+            tex,
+            align: 'right',
+            x: 0,
+            y: 0,
+            rotate: 0,
+            anchor: 'start',
+            baseline: 'middle',
+          } as never).width,
+      );
+    }, LABEL_CASES);
+    const ratios = LABEL_CASES.map((t, i) => widths[i] / layoutLabel(t).width);
+    const worst = Math.max(...ratios.map((r) => Math.abs(r - 1)));
+    console.log(
+      `measured (KaTeX in Chromium) / built-in (Latin Modern) label widths: median ${ratios
+        .slice()
+        .sort((a, b) => a - b)
+        [ratios.length >> 1].toFixed(
+          4,
+        )}, worst ${(100 * worst).toFixed(1)}% (${LABEL_CASES[ratios.findIndex((r) => Math.abs(r - 1) === worst)]})`,
+    );
+    // text sizes agree to a fraction of a percent; script sizes less well: KaTeX has one design
+    // for all sizes where the table has Latin Modern's wider 7 and 5 pt designs (\frac12: 7.6%)
+    expect(worst).toBeLessThan(0.1);
+    expect(Math.abs(ratios[LABEL_CASES.indexOf('Figure 2: the sine')] - 1)).toBeLessThan(0.01);
+  });
+
+  it('the canvas draws a label inside its box, the outline follows it; the exported SVG is the library’s', async () => {
+    await page.waitForSelector('html[data-labels=measured]', { timeout: 30_000 });
+    const tex =
+      '\\PSunit=1cm \\PSpicture{6\\PSunit}{3\\PSunit}\\RTX{$\\displaystyle\\sum_{i=1}^n x_i^2$}{1 1.5}\\endPSpicture';
+    const r = await page.evaluate(async (tex) => {
+      const { editor: ed, view } = window.pspictures!;
+      ed.importTeX(tex);
+      ed.fit();
+      view.frame();
+      const label = ed.scene.elements.find((e) => e.type === 'label')!;
+      const layout = ed.labels!.layout(label as never);
+      // the box's corners on screen (CSS px) from the same geometry the outline uses
+      const cam = ed.ui.camera;
+      const k = 72 / 72.27 / ed.scene.unitBp;
+      const dy = -(layout.height - layout.depth) / 2;
+      const x0 = (1 - cam.x) * cam.zoom,
+        x1 = (1 + layout.width * k - cam.x) * cam.zoom;
+      const yTop = (cam.y - (1.5 + (layout.height + dy) * k)) * cam.zoom,
+        yBot = (cam.y - (1.5 + (-layout.depth + dy) * k)) * cam.zoom;
+      const c = view.figureCanvas;
+      const d = c.getContext('2d')!.getImageData(0, 0, c.width, c.height).data;
+      const dpr = c.width / c.clientWidth;
+      let ix0 = Infinity,
+        ix1 = -1,
+        iy0 = Infinity,
+        iy1 = -1;
+      for (let y = 0; y < c.height; y++)
+        for (let x = 0; x < c.width; x++)
+          if (d[4 * (y * c.width + x) + 3] > 128) {
+            ix0 = Math.min(ix0, x);
+            ix1 = Math.max(ix1, x + 1);
+            iy0 = Math.min(iy0, y);
+            iy1 = Math.max(iy1, y + 1);
+          }
+      ed.dispatch('format', 'svg');
+      await new Promise((r) => setTimeout(r, 300));
+      return {
+        box: [x0, x1, yTop, yBot],
+        ink: [ix0 / dpr, ix1 / dpr, iy0 / dpr, iy1 / dpr],
+        svg: ed.exportText('svg'),
+      };
+    }, tex);
+    const [x0, x1, y0, y1] = r.box,
+      [i0, i1, j0, j1] = r.ink;
+    // the ink lies in the box (a pixel of anti-aliasing) and fills most of its width and height
+    expect(i0).toBeGreaterThanOrEqual(x0 - 2);
+    expect(i1).toBeLessThanOrEqual(x1 + 2);
+    expect(j0).toBeGreaterThanOrEqual(y0 - 2);
+    expect(j1).toBeLessThanOrEqual(y1 + 2);
+    expect(i1 - i0).toBeGreaterThan(0.8 * (x1 - x0));
+    expect(j1 - j0).toBeGreaterThan(0.8 * (y1 - y0));
+    // the editor's SVG is the library's (built-in metrics): the same file from the same figure
+    expect(r.svg).toBe(toSVG(resolve(parse(tex).figures[0]), { precision: 5 }));
+    expect(errors).toEqual([]);
+  });
+});

@@ -1,0 +1,139 @@
+// Labels in the editor: once the label engine has loaded (the page does it after its first
+// paint), the canvas draws each label's layout, and the hit box and selection outline are the
+// label's box placed as \LTX \RTX \CTX \TX and \rotateRTX place it.
+import { describe, expect, it } from 'vitest';
+import { labelQuad, insideQuad } from '../../src/editor/hit.js';
+import { labelEngine } from '../../src/editor/label-engine.js';
+import { canvasMetrics } from '../../src/editor/view/canvas-metrics.js';
+import { paintLabel } from '../../src/editor/view/paint-labels.js';
+import { builtinMetrics, layoutLabel } from '../../src/figure/label-layout/index.js';
+import { parse } from '../../src/tex/index.js';
+import type { SceneLabel } from '../../src/figure/scene.js';
+import { click, makeEditor } from './helpers.js';
+
+const CM = 72.27 / 2.54; // pt per cm
+const engine = labelEngine(builtinMetrics, false);
+
+function editorWith(labels: string) {
+  const { figures } = parse(`\\PSunit=1cm \\PSpicture{6\\PSunit}{4\\PSunit}${labels}\\endPSpicture`);
+  const { ed } = makeEditor(figures[0]);
+  ed.setLabels(engine);
+  const els = ed.scene.elements.filter((e): e is SceneLabel => e.type === 'label');
+  return { ed, els };
+}
+
+const xs = (q: [number, number][]) => q.map((p) => p[0]);
+const ys = (q: [number, number][]) => q.map((p) => p[1]);
+
+describe('labels in the editor', () => {
+  it('the hit box is the layout box, placed by \\RTX \\LTX \\CTX', () => {
+    const { ed, els } = editorWith('\\RTX{\\bf Fig. 1: the sine}{1 2}\\LTX{$x^2$}{5 1}\\CTX{$\\frac12$}{3 3}');
+    const w = layoutLabel('\\bf Fig. 1: the sine').width / CM;
+    const q = labelQuad(ed.scene, els[0], ed.labelEm, ed.labels);
+    expect(Math.min(...xs(q))).toBeCloseTo(1, 5);
+    expect(Math.max(...xs(q))).toBeCloseTo(1 + w, 5);
+    // centred vertically on the point: height and depth split about it
+    const f = layoutLabel('\\bf Fig. 1: the sine');
+    expect(Math.max(...ys(q)) - 2).toBeCloseTo((f.height + f.depth) / 2 / CM, 5);
+    // \LTX ends at its point, \CTX is centred on it
+    expect(Math.max(...xs(labelQuad(ed.scene, els[1], ed.labelEm, ed.labels)))).toBeCloseTo(5, 5);
+    const c = xs(labelQuad(ed.scene, els[2], ed.labelEm, ed.labels));
+    expect((Math.min(...c) + Math.max(...c)) / 2).toBeCloseTo(3, 5);
+    // a click on the end of the long label hits it; just past its box, nothing
+    expect(ed.hitItem(ed.docToScreen(1 + w - 0.05, 2))).toBe(0);
+    expect(ed.hitItem(ed.docToScreen(1 + w + 0.4, 2))).toBe(-1);
+    click(ed, 1 + w - 0.05, 2);
+    expect(ed.ui.selection.items).toEqual([0]);
+  });
+
+  it('a turned label (\\rotateRTX) is hit along its turned box; a \\TX box by what it draws', () => {
+    const { ed, els } = editorWith('\\rotateRTX{90}{a long word}{2 3}\\TX{\\hss left of it}{5 1}');
+    const w = layoutLabel('a long word').width / CM;
+    // 90 degrees clockwise: the text runs down from its point
+    expect(ed.hitItem(ed.docToScreen(2.05, 3 - w + 0.1))).toBe(0);
+    expect(ed.hitItem(ed.docToScreen(2 + w - 0.1, 3.05))).toBe(-1);
+    // \TX: a box of width zero; its text ends at the point
+    const q = labelQuad(ed.scene, els[1], ed.labelEm, ed.labels);
+    expect(Math.max(...xs(q))).toBeCloseTo(5, 4);
+    expect(Math.min(...xs(q))).toBeCloseTo(5 - layoutLabel('left of it').width / CM, 4);
+    expect(ed.hitItem(ed.docToScreen(4.5, 1))).toBe(1);
+    expect(insideQuad(q, 5.3, 1, 0.01)).toBe(false);
+  });
+
+  it('before the engine has loaded, a rough box of the plain text', () => {
+    const { ed, els } = editorWith('\\RTX{$x$}{1 1}');
+    ed.setLabels(null);
+    const q = labelQuad(ed.scene, els[0], ed.labelEm, null);
+    expect(Math.min(...xs(q))).toBe(1);
+    expect(ed.hitItem(ed.docToScreen(1.05, 1))).toBe(0);
+  });
+
+  it('the canvas draws the layout: each glyph at its place in device pixels, rules as rectangles', () => {
+    const { ed, els } = editorWith('\\RTX{$\\frac{a}{b}$}{1 1}');
+    const calls: { op: string; args: number[]; text?: string; font?: string }[] = [];
+    let font = '';
+    const ctx = {
+      setTransform: (...a: number[]) => calls.push({ op: 'setTransform', args: a }),
+      rotate: () => {},
+      scale: () => {},
+      save: () => {},
+      restore: () => {},
+      transform: () => {},
+      measureText: () => ({ width: 0 }),
+      fillText: (text: string, x: number, y: number) => calls.push({ op: 'fillText', args: [x, y], text, font }),
+      fillRect: (...a: number[]) => calls.push({ op: 'fillRect', args: a }),
+      set font(f: string) {
+        font = f;
+      },
+      get font() {
+        return font;
+      },
+      fillStyle: '',
+    } as unknown as CanvasRenderingContext2D;
+    const cam = ed.ui.camera;
+    paintLabel(ctx, ed.scene, els[0], cam, 2, ed.labelEm, ed.labels);
+    const layout = layoutLabel('$\\frac{a}{b}$');
+    const texts = calls.filter((c) => c.op === 'fillText');
+    // KaTeX_Math draws the math italic a and b at the plain letters' code points
+    expect(texts.map((t) => t.text)).toEqual(['a', 'b']);
+    expect(texts[0].font).toMatch(/^italic normal normal [\d.]+px KaTeX_Math, /);
+    const s = (cam.zoom * 2) / CM; // device pixels per pt (PSunit 1cm)
+    const dy = -(layout.height - layout.depth) / 2;
+    expect(texts[0].args[0]).toBeCloseTo(layout.glyphs[0].x * s, 4);
+    expect(texts[0].args[1]).toBeCloseTo(-(layout.glyphs[0].y + dy) * s, 4);
+    const rects = calls.filter((c) => c.op === 'fillRect');
+    expect(rects).toHaveLength(1);
+    expect(rects[0].args[2]).toBeCloseTo(layout.rules[0].width * s, 4);
+    // the transform puts the label's point at the origin, in device pixels
+    const t = calls[0].args;
+    const p = ed.docToScreen(1, 1);
+    expect([t[4], t[5]]).toEqual([p.x * 2, p.y * 2]);
+  });
+
+  it('metrics measured from the canvas, the table where it cannot measure', () => {
+    const measured = canvasMetrics({
+      font: '',
+      measureText: (t: string) => ({
+        width: t === 'x' ? 57 : 0,
+        actualBoundingBoxLeft: -2,
+        actualBoundingBoxRight: 55,
+        actualBoundingBoxAscent: 43,
+        actualBoundingBoxDescent: 1,
+      }),
+    });
+    // the math italic x is measured as KaTeX_Math's x, at 100px
+    expect(measured.glyph('math', '𝑥')).toEqual({
+      width: 0.57,
+      left: 0.02,
+      bottom: -0.01,
+      right: 0.55,
+      top: 0.43,
+      italic: builtinMetrics.glyph('math', '𝑥')!.italic,
+    });
+    // a width of 0 (nothing measured): the table's glyph; a character the table lacks: none
+    expect(measured.glyph('rm', 'a')).toEqual(builtinMetrics.glyph('rm', 'a'));
+    expect(measured.glyph('rm', '\u4e00')).toBeNull();
+    // the radical keeps TeX's place (hanging below the baseline)
+    expect(measured.glyph('math', '√')).toEqual(builtinMetrics.glyph('math', '√'));
+  });
+});
