@@ -75,13 +75,10 @@ describe.skipIf(!run)('labels in the editor (Chromium)', () => {
     }, LABEL_CASES);
     const ratios = LABEL_CASES.map((t, i) => widths[i] / layoutLabel(t).width);
     const worst = Math.max(...ratios.map((r) => Math.abs(r - 1)));
+    const median = [...ratios].sort((p, q) => p - q)[ratios.length >> 1];
+    const worstLabel = LABEL_CASES[ratios.findIndex((r) => Math.abs(r - 1) === worst)];
     console.log(
-      `measured (KaTeX in Chromium) / built-in (Latin Modern) label widths: median ${ratios
-        .slice()
-        .sort((a, b) => a - b)
-        [ratios.length >> 1].toFixed(
-          4,
-        )}, worst ${(100 * worst).toFixed(1)}% (${LABEL_CASES[ratios.findIndex((r) => Math.abs(r - 1) === worst)]})`,
+      `measured (KaTeX in Chromium) / built-in (Latin Modern) label widths: median ${median.toFixed(4)}, worst ${(100 * worst).toFixed(1)}% (${worstLabel})`,
     );
     // text sizes agree to a fraction of a percent; script sizes less well: KaTeX has one design
     // for all sizes where the table has Latin Modern's wider 7 and 5 pt designs (\frac12: 7.6%)
