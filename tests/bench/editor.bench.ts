@@ -1,6 +1,7 @@
 /**
  * The editor in real Chromium: frame time while dragging one point of a natural spline of 10,
- * 1,000 and 10,000 points, 3 rounds (sizes interleaved), medians over the rounds.
+ * 1,000 and 10,000 points, and of 1,000 points with 200 labels beside it (drawn from the label
+ * layout), 3 rounds (cases interleaved), medians over the rounds.
  * - The frame, timed in the page per phase: the pointer event (the tool writes the figure), the
  *   re-solve into the Scene, the paint of each layer, the chrome (inspector with its points
  *   table, status line), the page's style and layout (forced), and the canvases' raster (a
@@ -63,16 +64,27 @@ interface Round {
   dropped: number;
   renderedFrames: number;
 }
-const SIZES = [10, 1000, 10000];
-const rounds = new Map<number, Round[]>(SIZES.map((n) => [n, []]));
+// The cases: spline points, and labels beside the spline (200 labels of the comparison with TeX,
+// drawn from their layout once it has loaded).
+// p95 targets, ms: the 1,000-point drag's budget, and a 60 Hz frame for the 10,000 points and for
+// the labels (each label's glyphs are drawn on every frame of the drag).
+const CASES: { name: string; points: number; labels: number; target?: number }[] = [
+  { name: '10', points: 10, labels: 0 },
+  { name: '1000', points: 1000, labels: 0, target: 4 },
+  { name: '10000', points: 10000, labels: 0, target: 16 },
+  { name: '1000 + 200 labels', points: 1000, labels: 200, target: 16.7 },
+];
+const rounds = new Map<string, Round[]>(CASES.map((c) => [c.name, []]));
+await page.waitForSelector('html[data-labels=measured]', { timeout: 60_000 });
+const { LABEL_CASES } = await import('../tex/real/label-cases.js');
 // tsx (esbuild, keepNames) wraps named functions in __name(): give the page one.
 await page.evaluate('window.__name = (f) => f');
 for (let round = 0; round < ROUNDS; round++) {
-  for (const n of SIZES) {
-    rounds.get(n)!.push(
+  for (const c of CASES) {
+    rounds.get(c.name)!.push(
       await page
         .evaluate(
-          ({ n, FRAMES, PHASES }) => {
+          ({ n, labels, FRAMES, PHASES, LABEL_CASES }) => {
             const { editor: ed, view, exportPanel, syncChrome } = window.pspictures!;
             const pts: number[] = [];
             for (let k = 0; k < n; k++) {
@@ -89,6 +101,15 @@ for (let round = 0; round < ROUNDS; round++) {
                 style: ed.ui.style,
               } as never,
             ];
+            for (let k = 0; k < labels; k++)
+              fig.items.push({
+                type: 'label',
+                align: 'right',
+                text: LABEL_CASES[k % LABEL_CASES.length],
+                x: (k % 10) * 0.7,
+                y: -1.2 + Math.floor(k / 10) * 0.12,
+                style: ed.ui.style,
+              } as never);
             ed.replaceFigure(fig);
             ed.set({ grid: { ...ed.ui.grid, snap: false } });
             const mid = n >> 1;
@@ -203,7 +224,7 @@ for (let round = 0; round < ROUNDS; round++) {
               renderedFrames: 0,
             };
           },
-          { n, FRAMES, PHASES },
+          { n: c.points, labels: c.labels, FRAMES, PHASES, LABEL_CASES },
         )
         .then(async (res) => {
           // The same drag as the page lives it: real mouse events (CDP), which Chromium aligns to the
@@ -282,7 +303,6 @@ const med = (v: number[]) => [...v].sort((a, b) => a - b)[v.length >> 1];
 /** The median over the rounds of a statistic of each round. */
 const overRounds = (rs: Round[], pick: (r: Round) => number) => med(rs.map(pick));
 const ms = (v: number) => (v < 10 ? v.toFixed(2) : v.toFixed(1));
-const TARGET: Record<number, number> = { 1000: 4, 10000: 16 };
 const frameRows: string[][] = [
   [
     'points',
@@ -298,12 +318,12 @@ const frameRows: string[][] = [
     'export text after (updates in drag)',
   ],
 ];
-for (const n of SIZES) {
-  const rs = rounds.get(n)!;
+for (const c of CASES) {
+  const rs = rounds.get(c.name)!;
   const p95 = overRounds(rs, (r) => q(r.total, 0.95));
-  const t = TARGET[n];
+  const t = c.target;
   frameRows.push([
-    String(n),
+    c.name,
     ms(overRounds(rs, (r) => q(r.total, 0.5))),
     ms(p95),
     t ? `< ${t}` : '',
@@ -325,10 +345,10 @@ The export text is off the frame path: recomputed once after the drag.`,
   frameRows,
 );
 const phaseRows: string[][] = [['points', ...PHASES.map((p) => `${p} p50/p95`)]];
-for (const n of SIZES) {
-  const rs = rounds.get(n)!;
+for (const c of CASES) {
+  const rs = rounds.get(c.name)!;
   phaseRows.push([
-    String(n),
+    c.name,
     ...PHASES.map(
       (p) => `${ms(overRounds(rs, (r) => q(r.phase[p], 0.5)))}/${ms(overRounds(rs, (r) => q(r.phase[p], 0.95)))}`,
     ),

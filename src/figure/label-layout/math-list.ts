@@ -131,6 +131,36 @@ const DELIMITER_NAMES: Record<string, string> = {
   uparrow: '↑',
   downarrow: '↓',
 };
+/** `\displaystyle` and friends: the style each sets. */
+const STYLE_COMMANDS: Record<string, number> = { displaystyle: D, textstyle: T, scriptstyle: S, scriptscriptstyle: SS };
+
+/** `\mathord` ... `\mathinner`: the class of the atom each makes of its argument. */
+const CLASS_COMMANDS: Record<string, MathClass> = {
+  mathord: Ord,
+  mathop: Op,
+  mathbin: Bin,
+  mathrel: Rel,
+  mathopen: Open,
+  mathclose: Close,
+  mathpunct: Punct,
+  mathinner: Inner,
+};
+
+/** `\textit` and friends in math: the face of their text. */
+const TEXT_FACE_COMMANDS: Record<string, FaceId> = {
+  textit: 'it',
+  emph: 'it',
+  textbf: 'bf',
+  textsl: 'sl',
+  texttt: 'tt',
+  textsc: 'sc',
+};
+
+/** Glue of `n` mu (`\,` `\:` `\;` `\!` `\quad` in math). */
+function mu(n: number): MathItem[] {
+  return [{ k: 'glue', node: kern(n), mu: true }];
+}
+
 const MACROS: Record<string, string> = {
   bmod: '\\mathbin{\\mathrm{mod}}',
   iff: '\\;\\Longleftrightarrow\\;',
@@ -156,18 +186,6 @@ function buildList(c: Ctx, ts: Tokens): MathItem[] {
   let list: MathItem[] = [];
   // A generalized fraction (\over, \atop, \choose) takes what came before as its numerator.
   let frac: Fraction | null = null;
-  const last = (): Atom | null => {
-    const a = list[list.length - 1];
-    return a?.k === 'atom' ? a : null;
-  };
-  const scriptBase = (which: 'sup' | 'sub'): Atom => {
-    const a = last();
-    if (a && !a[which]) return a;
-    if (a) c.s.warn(which === 'sup' ? 'double superscript: write {x^a}^b' : 'double subscript: write {x_a}_b');
-    const e: Atom = { k: 'atom', cls: Ord, nucleus: null, sup: null, sub: null };
-    list.push(e);
-    return e;
-  };
   while (!ts.done) {
     const t = ts.next()!;
     switch (t.k) {
@@ -175,7 +193,7 @@ function buildList(c: Ctx, ts: Tokens): MathItem[] {
         break;
       case 'char':
         if (t.c === "'") {
-          primes(c, ts, scriptBase('sup'));
+          primes(c, ts, scriptBase(c, list, 'sup'));
           break;
         }
         list.push(charAtom(c, t.c));
@@ -187,7 +205,7 @@ function buildList(c: Ctx, ts: Tokens): MathItem[] {
         break;
       case 'sup':
       case 'sub': {
-        const a = scriptBase(t.k);
+        const a = scriptBase(c, list, t.k);
         a[t.k] = field(c, ts);
         break;
       }
@@ -211,7 +229,7 @@ function buildList(c: Ctx, ts: Tokens): MathItem[] {
           break;
         }
         if (t.name === 'limits' || t.name === 'nolimits' || t.name === 'displaylimits') {
-          const a = last();
+          const a = lastAtom(list);
           if (a?.cls === Op) a.limits = t.name === 'limits' ? true : t.name === 'nolimits' ? false : null;
           else c.s.warn(`\\${t.name} must follow a big operator such as \\sum`);
           break;
@@ -229,6 +247,22 @@ function buildList(c: Ctx, ts: Tokens): MathItem[] {
     return [frac];
   }
   return list;
+}
+
+/** The last item of `list` if it is an atom. */
+function lastAtom(list: MathItem[]): Atom | null {
+  const a = list[list.length - 1];
+  return a?.k === 'atom' ? a : null;
+}
+
+/** The atom a `^` or `_` attaches to: the last one if it has no such script yet, else a new empty one. */
+function scriptBase(c: Ctx, list: MathItem[], which: 'sup' | 'sub'): Atom {
+  const a = lastAtom(list);
+  if (a && !a[which]) return a;
+  if (a) c.s.warn(which === 'sup' ? 'double superscript: write {x^a}^b' : 'double subscript: write {x_a}_b');
+  const e: Atom = { k: 'atom', cls: Ord, nucleus: null, sup: null, sub: null };
+  list.push(e);
+  return e;
 }
 
 function ord(nucleus: Field, cls: MathClass = Ord): Atom {
@@ -374,28 +408,14 @@ function command(c: Ctx, name: string, ts: Tokens): MathItem[] {
   }
   const accent = MATH_ACCENTS[name];
   if (accent) return [{ ...ord({ k: 'list', list: argList(c, ts) }), accent, ...(name.startsWith('wide') ? {} : {}) }];
-  const style = ({ displaystyle: D, textstyle: T, scriptstyle: S, scriptscriptstyle: SS } as Record<string, number>)[
-    name
-  ];
+  const style = STYLE_COMMANDS[name];
   if (style !== undefined) return [{ k: 'style', style }];
-  const cls = (
-    {
-      mathord: Ord,
-      mathop: Op,
-      mathbin: Bin,
-      mathrel: Rel,
-      mathopen: Open,
-      mathclose: Close,
-      mathpunct: Punct,
-      mathinner: Inner,
-    } as Record<string, MathClass>
-  )[name];
+  const cls = CLASS_COMMANDS[name];
   if (cls !== undefined) {
     const a = ord({ k: 'list', list: argList(c, ts) }, cls);
     if (cls === Op) a.limits = null;
     return [a];
   }
-  const mu = (n: number, nonscript = false): MathItem[] => [{ k: 'glue', node: kern(n), mu: true, nonscript }];
   switch (name) {
     case ',':
       return mu(3);
@@ -501,10 +521,7 @@ function command(c: Ctx, name: string, ts: Tokens): MathItem[] {
     case 'textnormal':
     case 'emph':
     case 'operatorname': {
-      const face =
-        (
-          { textit: 'it', emph: 'it', textbf: 'bf', textsl: 'sl', texttt: 'tt', textsc: 'sc' } as Record<string, FaceId>
-        )[name] ?? (name === 'text' ? c.st.face : 'rm');
+      const face = TEXT_FACE_COMMANDS[name] ?? (name === 'text' ? c.st.face : 'rm');
       const f: Field = { k: 'text', tokens: ts.arg(), st: { ...c.st, face }, scaled: true };
       if (name === 'operatorname') return [{ k: 'atom', cls: Op, nucleus: f, sup: null, sub: null, limits: false }];
       return [ord(f)];

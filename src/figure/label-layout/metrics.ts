@@ -61,11 +61,21 @@ function table(key: string): Table | undefined {
   return t;
 }
 
+/** Per face, its tables at the 10, 7 and 5 pt designs (null where Latin Modern has no such design), once built. */
+const designs = new Map<FaceId, (Table | null)[]>();
+
+function designsOf(face: FaceId): (Table | null)[] {
+  let d = designs.get(face);
+  if (!d) designs.set(face, (d = [table(face)!, table(face + '7') ?? null, table(face + '5') ?? null]));
+  return d;
+}
+
 /** The built-in model: Latin Modern's glyphs, as measured by scripts/label-metrics.py, at the design (5, 7 or 10pt) nearest the size. */
 export const builtinMetrics: LabelMetrics = {
   glyph(face, ch, size = 10) {
-    const design = size <= 6 ? '5' : size <= 8.5 ? '7' : '';
-    return (design && table(face + design)?.get(ch)) || table(face)!.get(ch) || null;
+    const d = designsOf(face);
+    const design = size <= 6 ? d[2] : size <= 8.5 ? d[1] : null;
+    return design?.get(ch) ?? d[0]!.get(ch) ?? null;
   },
 };
 

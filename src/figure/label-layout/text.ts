@@ -145,12 +145,26 @@ export function textList(s: Setter, tokens: Token[], st0: TextState): Node[] {
   return out;
 }
 
+/** The ligatures by their first character. */
+const LIGATURES_BY_FIRST = new Map<string, (readonly [string, string])[]>();
+for (const l of LIGATURES) {
+  const list = LIGATURES_BY_FIRST.get(l[0][0]);
+  if (list) list.push(l);
+  else LIGATURES_BY_FIRST.set(l[0][0], [l]);
+}
+
+/** Whether `ch` is a capital A-Z (after which a period does not end a sentence). */
+function isCapital(ch: string): boolean {
+  const c = ch.charCodeAt(0);
+  return ch.length === 1 && c >= 65 && c <= 90;
+}
+
 /** One text character (with the ligatures that start with it); returns the new space factor. */
 function textChar(s: Setter, c: string, ts: Tokens, st: TextState, out: Node[]): number {
   let ch = c;
-  if (st.face !== 'tt') {
-    for (const [seq, lig] of LIGATURES) {
-      if (seq[0] !== c) continue;
+  const ligatures = st.face !== 'tt' ? LIGATURES_BY_FIRST.get(c) : undefined;
+  if (ligatures) {
+    for (const [seq, lig] of ligatures) {
       let ok = true;
       for (let k = 1; k < seq.length; k++) {
         const u = ts.list[ts.i + k - 1];
@@ -166,12 +180,12 @@ function textChar(s: Setter, c: string, ts: Tokens, st: TextState, out: Node[]):
   out.push(s.char(st.face, ch, st.size));
   if (ch === '.' || ch === '?' || ch === '!') {
     const prev = out[out.length - 2];
-    return prev?.t === 'char' && /[A-Z]/.test(prev.ch) ? 1000 : 3000;
+    return prev?.t === 'char' && isCapital(prev.ch) ? 1000 : 3000;
   }
   if (ch === ',') return 1250;
   if (ch === ';') return 1500;
   if (ch === ':') return 2000;
-  return /[A-Z]/.test(ch) ? 999 : 1000;
+  return isCapital(ch) ? 999 : 1000;
 }
 
 /** A box argument: `\hbox{..}`, `\hbox to 1cm{..}`, `\vbox{..}`, `\vtop{..}`; null if none follows. */

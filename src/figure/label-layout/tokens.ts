@@ -16,6 +16,16 @@ export type Token =
   | { k: 'active' }
   | { k: 'tab' };
 
+/** A letter of a control word (TeX's category 11, with @ as in a package). */
+function isLetter(c: number): boolean {
+  return (c >= 65 && c <= 90) || (c >= 97 && c <= 122) || c === 64;
+}
+
+/** White space: space, tab, line feed, carriage return, form feed. */
+function isSpace(c: number): boolean {
+  return c === 32 || (c >= 9 && c <= 13);
+}
+
 /** Tokens of a label's TeX. */
 export function tokenize(s: string): Token[] {
   const out: Token[] = [];
@@ -25,13 +35,13 @@ export function tokenize(s: string): Token[] {
     const c = s[i];
     if (c === '\\') {
       let j = i + 1;
-      while (j < n && /[A-Za-z@]/.test(s[j])) j++;
+      while (j < n && isLetter(s.charCodeAt(j))) j++;
       if (j === i + 1) {
         // a control symbol; `\` at the very end stands for itself
         const sym = j < n ? String.fromCodePoint(s.codePointAt(j)!) : '\\';
         out.push({ k: 'cs', name: sym });
         i = j + sym.length;
-        if (sym === ' ') while (i < n && /\s/.test(s[i]) && s[i] !== '\n') i++;
+        if (sym === ' ') while (i < n && isSpace(s.charCodeAt(i)) && s[i] !== '\n') i++;
       } else {
         out.push({ k: 'cs', name: s.slice(i + 1, j) });
         i = j;
@@ -45,8 +55,8 @@ export function tokenize(s: string): Token[] {
       while (i < n && (s[i] === ' ' || s[i] === '\t')) i++;
       continue;
     }
-    if (/\s/.test(c)) {
-      while (i < n && /\s/.test(s[i])) i++;
+    if (isSpace(s.charCodeAt(i))) {
+      while (i < n && isSpace(s.charCodeAt(i))) i++;
       if (out.length === 0 || out[out.length - 1].k !== 'space') out.push({ k: 'space' });
       continue;
     }
@@ -59,7 +69,7 @@ export function tokenize(s: string): Token[] {
     else if (c === '_') out.push({ k: 'sub' });
     else if (c === '~') out.push({ k: 'active' });
     else if (c === '&') out.push({ k: 'tab' });
-    else out.push({ k: 'char', c: ch, cat: /[A-Za-z]/.test(ch) ? 'letter' : 'other' });
+    else out.push({ k: 'char', c: ch, cat: isLetter(c.charCodeAt(0)) && c !== '@' ? 'letter' : 'other' });
   }
   return out;
 }
