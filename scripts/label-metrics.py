@@ -28,7 +28,13 @@ TEXT_FACES = {
     'sl': ('lm/lmromanslant10-regular.otf', 'rm-lmr10'),
     'tt': ('lm/lmmono10-regular.otf', 'rm-lmtt10'),
     'sc': ('lm/lmromancaps10-regular.otf', 'rm-lmcsc10'),
+    'sf': ('lm/lmsans10-regular.otf', 'rm-lmss10'),
 }
+# The text faces' kerning pairs, from the T1-encoded Latin Modern TFM files (the typewriter face has none).
+KERN_TFMS = {'rm': 'ec-lmr10', 'it': 'ec-lmri10', 'bf': 'ec-lmbx10', 'sl': 'ec-lmro10', 'sc': 'ec-lmcsc10', 'sf': 'ec-lmss10'}
+# T1 slots whose characters the layout sets (ASCII letters, digits, punctuation; the quotes and ligatures).
+T1_CHARS = {c: chr(c) for c in range(0x21, 0x7F) if chr(c) not in '"<>\\^_{|}~\'`'}
+T1_CHARS.update({0x27: '\u2019', 0x60: '\u2018', 0x1B: '\ufb00', 0x1C: '\ufb01', 0x1D: '\ufb02', 0x1E: '\ufb03', 0x1F: '\ufb04'})
 # The designs for script (7pt) and scriptscript (5pt) sizes, where Latin Modern has them.
 OPTICAL_FACES = {
     'rm7': 'lm/lmroman7-regular.otf',
@@ -129,6 +135,25 @@ def tfm(name):
     block = block[:block.index('\n   )')]
     for i, (k, v) in enumerate(re.findall(r'\((\w+(?: D \d+)?) R (-?[\d.]+)\)', block)):
         dimen[i + 1] = float(v)
+    kerns = {}
+    if '(LIGTABLE' in pl:
+        table = pl[pl.index('(LIGTABLE'):]
+        table = table[:table.index('\n   )')]
+        labels, stopped = [], False
+        for line in table.split('\n'):
+            m = re.match(r'\s*\(LABEL (C|O) (\S+)\)', line)
+            if m:
+                if stopped:
+                    labels, stopped = [], False
+                labels.append(ord(m.group(2)) if m.group(1) == 'C' else int(m.group(2), 8))
+                continue
+            m = re.match(r'\s*\(KRN (C|O) (\S+) R (-?[\d.]+)\)', line)
+            if m:
+                right = ord(m.group(2)) if m.group(1) == 'C' else int(m.group(2), 8)
+                for left in labels:
+                    kerns.setdefault((left, right), float(m.group(3)))
+            if '(STOP)' in line:
+                stopped = True
     chars = {}
     for m in re.finditer(r'\(CHARACTER O (\d+)\n(.*?)\n   \)', pl, re.S):
         body = m.group(2)
@@ -139,7 +164,7 @@ def tfm(name):
         d['next'] = int(n.group(1), 8) if n else None
         d['ext'] = 'VARCHAR' in body
         chars[int(m.group(1), 8)] = d
-    return dimen, chars
+    return dimen, chars, kerns
 
 
 def main():
@@ -154,7 +179,7 @@ def main():
     for face, (path, tfmname) in TEXT_FACES.items():
         chars, nums = measure(path, TEXT_CHARS)
         lines.append(f'  {face}: {{ chars: {js_string(chars)}, m: [{",".join(map(str, nums))}] }},')
-        d, _ = tfm(tfmname)
+        d, _, _ = tfm(tfmname)
         params[face] = [e(d[2]), e(d[3]), e(d[4]), e(d[5]), e(d[6]), e(d[7])]
     for face, path in OPTICAL_FACES.items():
         chars, nums = measure(path, TEXT_CHARS)
@@ -178,10 +203,10 @@ def main():
     lines.append('/** sigma_1 .. sigma_22 of the math symbol font at text (10pt), script (7pt) and scriptscript (5pt) size. */')
     lines.append('export const SIGMA: readonly (readonly number[])[] = [')
     for size in (10, 7, 5):
-        d, _ = tfm(f'lmsy{size}')
+        d, _, _ = tfm(f'lmsy{size}')
         lines.append('  [' + ','.join(str(e(d[i])) for i in range(1, 23)) + '],')
     lines.append('];')
-    dex, cex = tfm('lmex10')
+    dex, cex, _ = tfm('lmex10')
     lines.append('')
     lines.append('/** xi_8 .. xi_13 of the math extension font: rule thickness and big operator spacing. */')
     lines.append('export const XI: readonly number[] = [' + ','.join(str(e(dex[i])) for i in range(8, 14)) + '];')
@@ -207,6 +232,18 @@ def main():
         dsp = cex[t['next']]
         nums = [e(t['wd']), e(t['ht']), e(t['dp']), e(t['ic']), e(dsp['wd']), e(dsp['ht']), e(dsp['dp']), e(dsp['ic'])]
         lines.append(f'  {js_string(ch)}: [{",".join(map(str, nums))}],')
+    lines.append('};')
+    lines.append('')
+    lines.append('/** Kerning pairs of the text faces: each pair of characters, and its kern (1/1000 em), as TeX kerns them. */')
+    lines.append('export const KERNS: Record<string, { pairs: string; k: readonly number[] }> = {')
+    for face, name in KERN_TFMS.items():
+        _, _, kerns = tfm(name)
+        pairs, ks = '', []
+        for (a, b), v in sorted(kerns.items()):
+            if a in T1_CHARS and b in T1_CHARS and e(v) != 0:
+                pairs += T1_CHARS[a] + T1_CHARS[b]
+                ks.append(e(v))
+        lines.append(f'  {face}: {{ pairs: {js_string(pairs)}, k: [{",".join(map(str, ks))}] }},')
     lines.append('};')
     out = 'src/figure/label-layout/metrics-data.ts'
     with open(out, 'w', encoding='utf-8') as fh:

@@ -17,6 +17,7 @@ import typewriter from 'katex/dist/fonts/KaTeX_Typewriter-Regular.woff2?url';
 import size1 from 'katex/dist/fonts/KaTeX_Size1-Regular.woff2?url';
 import ams from 'katex/dist/fonts/KaTeX_AMS-Regular.woff2?url';
 import caligraphic from 'katex/dist/fonts/KaTeX_Caligraphic-Regular.woff2?url';
+import sansSerif from 'katex/dist/fonts/KaTeX_SansSerif-Regular.woff2?url';
 
 export { builtinMetrics };
 export { canvasMetrics } from './view/canvas-metrics.js';
@@ -30,6 +31,7 @@ const URLS: Record<string, string> = {
   'Size1-Regular': size1,
   'AMS-Regular': ams,
   'Caligraphic-Regular': caligraphic,
+  'SansSerif-Regular': sansSerif,
 };
 
 /** The labels laid out with `metrics` (cached per metrics, text and box) and painted from their layout. */

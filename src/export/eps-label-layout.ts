@@ -1,6 +1,6 @@
 /**
  * EPS labels from the label layout: the same glyph positions and rules as the SVG, drawn with
- * the standard PostScript fonts (Times-Roman, -Italic, -Bold, Courier, and Symbol for Greek
+ * the standard PostScript fonts (Times-Roman, -Italic, -Bold, Courier, Helvetica for sans serif, and Symbol for Greek
  * and the math symbols; an oblique Times for slanted text and Symbol's Greek for math italic),
  * each glyph centred in the advance the layout gave it.
  * @internal
@@ -28,6 +28,7 @@ export function writeEpsLabels(scene: Scene, b: TextBuffer): void {
     ['I', 'Times-Italic'],
     ['B', 'Times-Bold'],
     ['T', 'Courier'],
+    ['H', 'Helvetica'],
   ]) {
     b.ascii(`/${font} findfont dup length dict begin { 1 index /FID ne { def } { pop pop } ifelse } forall\n`);
     b.ascii(`/Encoding ISOLatin1Encoding def currentdict end /pl-${name} exch definefont pop\n`);
@@ -84,6 +85,7 @@ const FACE_FONTS: Record<string, [string, number]> = {
   sl: ['R', 0.167],
   tt: ['T', 0],
   sc: ['R', 0],
+  sf: ['H', 0],
 };
 
 /** The math accents as the standard fonts have them. */

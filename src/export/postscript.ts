@@ -52,7 +52,8 @@ export function toEPS(scene: Scene, options?: ExportOptions & { title?: string }
   const labels = scene.elements.some((e) => e.type === 'label');
   b.ascii(
     labels
-      ? '%%LanguageLevel: 2\n%%DocumentNeededResources: font Times-Roman\n%%+ font Symbol\n'
+      ? '%%LanguageLevel: 2\n%%DocumentNeededResources: font Times-Roman\n%%+ font Times-Italic\n%%+ font Times-Bold\n' +
+          '%%+ font Courier\n%%+ font Helvetica\n%%+ font Symbol\n'
       : '%%LanguageLevel: 1\n',
   );
   b.ascii('%%EndComments\n');

@@ -13,6 +13,7 @@ import { layoutLabel } from '../../src/figure/label-layout/index.js';
 import { parse } from '../../src/tex/index.js';
 import { resolve } from '../../src/figure/resolve.js';
 import { toSVG } from '../../src/export/svg.js';
+import { WEB_FACES } from '../../src/editor/view/label-faces.js';
 
 const run = browserAvailable();
 
@@ -52,7 +53,7 @@ describe.skipIf(!run)('labels in the editor (Chromium)', () => {
     const fonts = await page.evaluate(() =>
       [...document.fonts].filter((f) => f.family.startsWith('KaTeX')).map((f) => f.status),
     );
-    expect(fonts.length).toBe(8);
+    expect(fonts.length).toBe(WEB_FACES.length);
     expect(fonts.every((s) => s === 'loaded')).toBe(true);
   });
 
@@ -137,6 +138,34 @@ describe.skipIf(!run)('labels in the editor (Chromium)', () => {
     expect(j1).toBeLessThanOrEqual(y1 + 2);
     expect(i1 - i0).toBeGreaterThan(0.8 * (x1 - x0));
     expect(j1 - j0).toBeGreaterThan(0.8 * (y1 - y0));
+    // a run of labels drawn once into a layer and reused (a drag of another item) gives the same pixels
+    const same = await page.evaluate(() => {
+      const { editor: ed, view } = window.pspictures!;
+      const cases = ['$x_1$', '\\bf Fig. 1', '$\\frac12$', 'time (s)'];
+      let tex = '\\PSunit=1cm \\PSpicture{6\\PSunit}{3\\PSunit}\\spline{0 0 3 2 6 0}';
+      for (let k = 0; k < 24; k++) tex += `\\RTX{${cases[k % 4]}}{${(k % 6) * 1} ${0.3 + Math.floor(k / 6) * 0.7}}`;
+      ed.importTeX(tex + '\\endPSpicture');
+      ed.fit();
+      const c = view.figureCanvas;
+      const shot = () => {
+        ed.invalidate({ figure: true });
+        view.frame();
+        return c.getContext('2d')!.getImageData(0, 0, c.width, c.height).data;
+      };
+      const direct = shot();
+      shot(); // the same run a second time: painted into its layer
+      const layered = shot(); // from the layer
+      let most = 0,
+        ink = 0;
+      for (let i = 0; i < direct.length; i++) {
+        most = Math.max(most, Math.abs(direct[i] - layered[i]));
+        if (i % 4 === 3 && direct[i] > 128) ink++;
+      }
+      return { most, ink };
+    });
+    expect(same.ink).toBeGreaterThan(1000);
+    // (where a glyph's edge lies on the curve, 8-bit compositing of the layer rounds once more)
+    expect(same.most).toBeLessThanOrEqual(2);
     // the editor's SVG is the library's (built-in metrics): the same file from the same figure
     expect(r.svg).toBe(toSVG(resolve(parse(tex).figures[0]), { precision: 5 }));
     expect(errors).toEqual([]);

@@ -95,6 +95,21 @@ describe('label layout', () => {
     expect(d.width).toBeLessThan(t.width);
   });
 
+  it('kerns text as TeX does, and sets \\sf in the sans serif face', () => {
+    // latex: \hbox{AV} is 13.8889pt (A and V, 7.5pt each, kerned by -1.1111pt), \hbox{To} 11.3889pt
+    expect(L('AV').width).toBeCloseTo(13.889, 2);
+    expect(L('To').width).toBeCloseTo(11.389, 2);
+    expect(L('AV').width).toBeCloseTo(L('A').width + L('V').width - 1.111, 2);
+    // no kern across a font change or in the typewriter face
+    expect(L('A{\\bf V}').width).toBeCloseTo(L('A').width + L('\\bf V').width, 6);
+    expect(L('\\tt AV').width).toBeCloseTo(2 * L('\\tt A').width, 6);
+    // latex: \hbox{\sf Sans serif} 39.8334pt, \hbox{\textsf{Fig. 1}} 25.3056pt
+    expect(L('\\sf Sans serif').width).toBeCloseTo(39.833, 1);
+    expect(L('\\textsf{Fig. 1}').width).toBeCloseTo(25.306, 1);
+    expect(new Set(L('\\sf Sans').glyphs.map((g) => g.face))).toEqual(new Set(['sf']));
+    expect(L('$\\mathsf{A}x$').glyphs.map((g) => g.face)).toEqual(['sf', 'math']);
+  });
+
   it('places boxes as \\LTX \\RTX \\CTX \\TX and \\rotateRTX do', () => {
     const box = { width: 10, height: 7, depth: 3 };
     expect(labelOffset(box, 'left')).toEqual({ dx: -10, dy: -2 });

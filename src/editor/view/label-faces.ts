@@ -27,6 +27,7 @@ const KATEX: Record<FaceId, string> = {
   sl: 'KaTeX_Main',
   tt: 'KaTeX_Typewriter',
   sc: 'KaTeX_Main',
+  sf: 'KaTeX_SansSerif',
   math: 'KaTeX_Main, KaTeX_AMS',
 };
 
@@ -100,4 +101,5 @@ export const WEB_FACES: readonly { family: string; style: string; weight: string
   { family: 'KaTeX_Size1', style: 'normal', weight: 'normal', file: 'Size1-Regular' },
   { family: 'KaTeX_AMS', style: 'normal', weight: 'normal', file: 'AMS-Regular' },
   { family: 'KaTeX_Caligraphic', style: 'normal', weight: 'normal', file: 'Caligraphic-Regular' },
+  { family: 'KaTeX_SansSerif', style: 'normal', weight: 'normal', file: 'SansSerif-Regular' },
 ];

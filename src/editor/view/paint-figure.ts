@@ -2,11 +2,11 @@
  * The figure layer: the surround, the white paper, the grid, the picture box and the Scene,
  * black on white as it will print (dark mode changes only the surround).
  */
-import type { Scene } from '../../figure/scene.js';
+import type { Scene, SceneLabel } from '../../figure/scene.js';
 import type { Camera } from '../coords.js';
 import type { GridState } from '../state.js';
 import type { LabelEngine } from '../labels.js';
-import { paintLabel } from './paint-labels.js';
+import { paintLabelRun } from './paint-labels.js';
 import { traceScenePath } from './trace.js';
 
 export interface Palette {
@@ -234,7 +234,11 @@ export function paintFigure(
         ctx.stroke();
       }
     } else if (el.type === 'label') {
-      paintLabel(ctx, scene, el, cam, dpr, em, labels);
+      // the run of labels from here, painted (or taken from its layer) in one go
+      let j = i;
+      while (j < els.length && els[j].type === 'label') j++;
+      paintLabelRun(ctx, scene, els.slice(i, j) as SceneLabel[], i, cam, w, h, dpr, em, labels);
+      i = j - 1;
       sceneTransform(ctx, cam, dpr);
     }
   }

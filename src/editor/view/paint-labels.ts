@@ -1,6 +1,9 @@
 /**
  * Labels on the canvas: drawn by the label engine (paint-layout.ts) once it has loaded after the
- * first paint; before, each label is its plain text in an italic serif at its point.
+ * first paint; before, each label is its plain text in an italic serif at its point. A run of
+ * labels that stays as it was from one frame to the next (while another item is dragged) is
+ * drawn once into a layer of its own and that layer is reused: a figure's hundreds of labels
+ * are hundreds of glyphs each frame otherwise.
  */
 import type { Scene, SceneLabel } from '../../figure/scene.js';
 import type { Camera } from '../coords.js';
@@ -39,4 +42,63 @@ export function paintLabel(
     ctx.scale(dpr, dpr);
     paintPlainLabel(ctx, el, cam, em);
   }
+}
+
+/** What a run of labels' pixels depend on: the engine, the view and the label elements themselves. */
+type RunKey = readonly unknown[];
+
+interface RunLayer {
+  key: RunKey;
+  /** The layer holds the run painted for `key` (else the key was only seen once). */
+  painted: boolean;
+  canvas: OffscreenCanvas | null;
+}
+
+const layers = new WeakMap<CanvasRenderingContext2D, Map<number, RunLayer>>();
+
+const sameKey = (a: RunKey, b: RunKey) => a.length === b.length && a.every((v, i) => v === b[i]);
+
+/**
+ * Paints the labels `els` (consecutive in the Scene, from element `start`): directly, or from
+ * their layer when the same run was seen unchanged in the frame before. `w`, `h` are the
+ * canvas's CSS size. Leaves the transform at device pixels.
+ */
+export function paintLabelRun(
+  ctx: CanvasRenderingContext2D,
+  scene: Scene,
+  els: readonly SceneLabel[],
+  start: number,
+  cam: Camera,
+  w: number,
+  h: number,
+  dpr: number,
+  em: number,
+  labels: LabelEngine | null,
+): void {
+  const paintAll = (c: CanvasRenderingContext2D | OffscreenCanvasRenderingContext2D) => {
+    for (const el of els) paintLabel(c as CanvasRenderingContext2D, scene, el, cam, dpr, em, labels);
+  };
+  if (!labels || els.length < 8 || typeof OffscreenCanvas === 'undefined') return paintAll(ctx);
+  let runs = layers.get(ctx);
+  if (!runs) layers.set(ctx, (runs = new Map()));
+  const key: RunKey = [labels, scene.unitBp, cam.x, cam.y, cam.zoom, w, h, dpr, ...els];
+  const run = runs.get(start);
+  if (!run || !sameKey(run.key, key)) {
+    // seen for the first time: painted directly (a pan or zoom changes the key every frame)
+    runs.set(start, { key, painted: false, canvas: run?.canvas ?? null });
+    return paintAll(ctx);
+  }
+  const W = Math.round(w * dpr),
+    H = Math.round(h * dpr);
+  if (!run.painted) {
+    if (!run.canvas || run.canvas.width !== W || run.canvas.height !== H) run.canvas = new OffscreenCanvas(W, H);
+    const lc = run.canvas.getContext('2d');
+    if (!lc) return paintAll(ctx);
+    lc.setTransform(1, 0, 0, 1, 0, 0);
+    lc.clearRect(0, 0, W, H);
+    paintAll(lc);
+    run.painted = true;
+  }
+  ctx.setTransform(1, 0, 0, 1, 0, 0);
+  ctx.drawImage(run.canvas!, 0, 0);
 }

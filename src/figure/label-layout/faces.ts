@@ -25,6 +25,11 @@ export const FACE_CSS: Readonly<
     weight: 'normal',
   },
   sc: { family: `"LM Roman Caps 10", "Latin Modern Roman Caps", ${SERIF}`, style: 'normal', weight: 'normal' },
+  sf: {
+    family: '"LM Sans 10", "Latin Modern Sans", "CMU Sans Serif", "Helvetica Neue", Helvetica, Arial, sans-serif',
+    style: 'normal',
+    weight: 'normal',
+  },
   math: {
     family: '"Latin Modern Math", "STIX Two Math", "Cambria Math", "CMU Serif", "DejaVu Serif", serif',
     style: 'normal',

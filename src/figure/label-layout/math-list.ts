@@ -88,12 +88,12 @@ export const D = 0,
   SS = 6;
 
 /** The alphabet of letters and digits: math italic, or a text face, or calligraphic, blackboard. */
-type Alphabet = 'it' | 'rm' | 'bf' | 'tt' | 'sl' | 'cal' | 'bb';
+type Alphabet = 'it' | 'rm' | 'bf' | 'tt' | 'sl' | 'sf' | 'cal' | 'bb';
 const ALPHABETS: Record<string, Alphabet> = {
   mathrm: 'rm',
   mathit: 'it',
   mathbf: 'bf',
-  mathsf: 'rm',
+  mathsf: 'sf',
   mathtt: 'tt',
   mathcal: 'cal',
   mathbb: 'bb',
@@ -107,7 +107,7 @@ const ALPHABETS: Record<string, Alphabet> = {
   sl: 'sl',
   cal: 'cal',
   mit: 'it',
-  sf: 'rm',
+  sf: 'sf',
 };
 
 const BIG_SIZES: Record<string, number> = { big: 8.5, Big: 11.5, bigg: 14.5, Bigg: 17.5 };
@@ -154,6 +154,7 @@ const TEXT_FACE_COMMANDS: Record<string, FaceId> = {
   textsl: 'sl',
   texttt: 'tt',
   textsc: 'sc',
+  textsf: 'sf',
 };
 
 /** Glue of `n` mu (`\,` `\:` `\;` `\!` `\quad` in math). */
@@ -276,7 +277,8 @@ function charAtom(c: Ctx, ch: string): Atom {
     if (a === 'it' || a === 'cal' || a === 'bb') return ord({ k: 'sym', face: 'math', ch: mathLetter(ch, a) });
     return ord({ k: 'sym', face: a, ch });
   }
-  if (/[0-9]/.test(ch)) return ord({ k: 'sym', face: a === 'bf' || a === 'tt' || a === 'sl' ? a : 'rm', ch });
+  if (/[0-9]/.test(ch))
+    return ord({ k: 'sym', face: a === 'bf' || a === 'tt' || a === 'sl' || a === 'sf' ? a : 'rm', ch });
   const m = MATH_CHARS[ch];
   if (m) return ord({ k: 'sym', face: 'math', ch: m[1] }, m[0]);
   return ord({ k: 'sym', face: 'math', ch });
@@ -517,6 +519,7 @@ function command(c: Ctx, name: string, ts: Tokens): MathItem[] {
     case 'textsl':
     case 'texttt':
     case 'textsc':
+    case 'textsf':
     case 'textup':
     case 'textnormal':
     case 'emph':

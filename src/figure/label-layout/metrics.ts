@@ -3,14 +3,15 @@
  * built-in model measured from Latin Modern (metrics-data.ts, written by
  * scripts/label-metrics.py), in the browser the real faces measured once with the canvas.
  */
-import { MATH_FACES, TEXT_FACES } from './metrics-data.js';
+import { KERNS, MATH_FACES, TEXT_FACES } from './metrics-data.js';
 
 /**
  * A face of the layout: the text faces of LaTeX's default fonts (`rm` Computer Modern Roman,
- * `it` italic, `bf` bold extended, `sl` slanted, `tt` typewriter, `sc` small caps) and `math`,
+ * `it` italic, `bf` bold extended, `sl` slanted, `tt` typewriter, `sc` small caps, `sf` sans
+ * serif) and `math`,
  * a math face holding the italic letters, Greek and the symbols.
  */
-export type FaceId = 'rm' | 'it' | 'bf' | 'sl' | 'tt' | 'sc' | 'math';
+export type FaceId = 'rm' | 'it' | 'bf' | 'sl' | 'tt' | 'sc' | 'sf' | 'math';
 
 /** One glyph in em units of its face: advance, ink box (y up from the baseline), italic correction. */
 export interface Glyph {
@@ -28,6 +29,8 @@ export interface Glyph {
  */
 export interface LabelMetrics {
   glyph(face: FaceId, ch: string, size?: number): Glyph | null;
+  /** The kern TeX puts between `left` and `right` of a text face, em (0 for none); absent: no kerning. */
+  kern?(face: FaceId, left: string, right: string): number;
 }
 
 type Table = Map<string, Glyph>;
@@ -70,12 +73,31 @@ function designsOf(face: FaceId): (Table | null)[] {
   return d;
 }
 
+/** Per text face, its kerning pairs (the two characters joined) in em, once built. */
+const kernTables = new Map<FaceId, Map<string, number>>();
+
+function kernsOf(face: FaceId): Map<string, number> {
+  let t = kernTables.get(face);
+  if (t) return t;
+  t = new Map();
+  const data = KERNS[face];
+  if (data) {
+    const chars = [...data.pairs];
+    for (let i = 0; i < data.k.length; i++) t.set(chars[2 * i] + chars[2 * i + 1], data.k[i] / 1000);
+  }
+  kernTables.set(face, t);
+  return t;
+}
+
 /** The built-in model: Latin Modern's glyphs, as measured by scripts/label-metrics.py, at the design (5, 7 or 10pt) nearest the size. */
 export const builtinMetrics: LabelMetrics = {
   glyph(face, ch, size = 10) {
     const d = designsOf(face);
     const design = size <= 6 ? d[2] : size <= 8.5 ? d[1] : null;
     return design?.get(ch) ?? d[0]!.get(ch) ?? null;
+  },
+  kern(face, left, right) {
+    return kernsOf(face).get(left + right) ?? 0;
   },
 };
 

@@ -20,7 +20,7 @@ const FACES: Record<string, FaceId> = {
   sl: 'sl',
   tt: 'tt',
   sc: 'sc',
-  sf: 'rm',
+  sf: 'sf',
   normalfont: 'rm',
   rmfamily: 'rm',
   upshape: 'rm',
@@ -30,7 +30,7 @@ const FACES: Record<string, FaceId> = {
   bfseries: 'bf',
   ttfamily: 'tt',
   scshape: 'sc',
-  sffamily: 'rm',
+  sffamily: 'sf',
 };
 
 /** `\textbf{...}` and friends: the face of the argument. */
@@ -39,7 +39,7 @@ const TEXT_FACE_COMMANDS: Record<string, FaceId | 'em'> = {
   textup: 'rm',
   textnormal: 'rm',
   textmd: 'rm',
-  textsf: 'rm',
+  textsf: 'sf',
   textit: 'it',
   textsl: 'sl',
   textbf: 'bf',
@@ -177,9 +177,14 @@ function textChar(s: Setter, c: string, ts: Tokens, st: TextState, out: Node[]):
       }
     }
   }
+  // TeX's kern between two characters of one font (AV, To, 1.)
+  const prev = out[out.length - 1];
+  if (prev?.t === 'char' && prev.face === st.face && prev.size === st.size && !prev.unknown) {
+    const k = s.metrics.kern?.(st.face, prev.ch, ch) ?? 0;
+    if (k !== 0) out.push(kern(k * st.size));
+  }
   out.push(s.char(st.face, ch, st.size));
   if (ch === '.' || ch === '?' || ch === '!') {
-    const prev = out[out.length - 2];
     return prev?.t === 'char' && isCapital(prev.ch) ? 1000 : 3000;
   }
   if (ch === ',') return 1250;
