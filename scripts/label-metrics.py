@@ -245,6 +245,25 @@ def main():
                 ks.append(e(v))
         lines.append(f'  {face}: {{ pairs: {js_string(pairs)}, k: [{",".join(map(str, ks))}] }},')
     lines.append('};')
+    # The math italic letters' kerns with the skew character (octal 177 of lmmi10): how far an
+    # accent over each moves right (The TeXbook, Appendix G, rule 12). OML slots: Greek from 013.
+    oml = {c: chr((0x1D434 if c < 0x61 else 0x1D44E - 0x61 + 0x41) + c - 0x41) for c in range(0x41, 0x5B)}
+    oml.update({c: chr(0x1D44E + c - 0x61) for c in range(0x61, 0x7B) if c != 0x68})
+    oml[0x68] = '\u210e'
+    # OML's Greek (013-047) by TeX's names, as symbols.ts codes them (Unicode's math italic)
+    ours = {n: 0x1D6FC + i for i, n in enumerate('alpha beta gamma delta varepsilon zeta eta theta iota kappa lambda mu nu xi omicron pi rho varsigma sigma tau upsilon varphi chi psi omega'.split())}
+    ours.update({'epsilon': 0x1D716, 'vartheta': 0x1D717, 'phi': 0x1D719, 'varrho': 0x1D71A, 'varpi': 0x1D71B})
+    names = 'alpha beta gamma delta epsilon zeta eta theta iota kappa lambda mu nu xi pi rho sigma tau upsilon phi chi psi omega varepsilon vartheta varpi varrho varsigma varphi'.split()
+    oml.update({0o13 + i: chr(ours[n]) for i, n in enumerate(names)})
+    _, _, mkern = tfm('lmmi10')
+    pairs, ks = '', []
+    for (a, b), v in sorted(mkern.items()):
+        if b == 0o177 and a in oml and e(v) != 0:
+            pairs += oml[a]
+            ks.append(e(v))
+    lines.append('')
+    lines.append('/** The skew of an accent over a math italic letter (its kern with the skew character), 1/1000 em. */')
+    lines.append(f'export const SKEW: {{ chars: string; k: readonly number[] }} = {{ chars: {js_string(pairs)}, k: [{",".join(map(str, ks))}] }};')
     out = 'src/figure/label-layout/metrics-data.ts'
     with open(out, 'w', encoding='utf-8') as fh:
         fh.write('\n'.join(lines) + '\n')

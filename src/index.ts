@@ -24,3 +24,22 @@ export type {
 } from './figure/scene.js';
 export * from './tex/index.js';
 export * from './export/index.js';
+export {
+  layoutLabel,
+  layoutScene,
+  labelOffset,
+  labelFrame,
+  builtinMetrics,
+  builtinCharacters,
+} from './figure/label-layout/index.js';
+export type {
+  LabelLayout,
+  PlacedGlyph,
+  PlacedRule,
+  LayoutOptions,
+  FaceId,
+  Glyph,
+  LabelMetrics,
+} from './figure/label-layout/index.js';
+export { typesetLabels } from './export/typeset-labels.js';
+export type { TypesetLabel, TypesetLabels, TypesetOptions } from './export/typeset-labels.js';

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { labelOffset, layoutLabel } from '../../src/figure/label-layout/index.js';
+import { builtinMetrics, labelOffset, layoutLabel } from '../../src/figure/label-layout/index.js';
 
 const L = (tex: string, zeroWidth = false) => layoutLabel(tex, { zeroWidth });
 
@@ -108,6 +108,20 @@ describe('label layout', () => {
     expect(L('\\textsf{Fig. 1}').width).toBeCloseTo(25.306, 1);
     expect(new Set(L('\\sf Sans').glyphs.map((g) => g.face))).toEqual(new Set(['sf']));
     expect(L('$\\mathsf{A}x$').glyphs.map((g) => g.face)).toEqual(['sf', 'math']);
+  });
+
+  it('skews an accent over a math italic letter by its kern with the skewchar; \\widehat grows', () => {
+    // latex: the ^ of $\hat{A}$ starts 2.639pt in (centred on the 7.5pt A, then 1.389pt right), so
+    // its 5pt box is centred at 5.139pt; of $\hat x$ at 3.135pt
+    const hat = builtinMetrics.glyph('math', 'ˆ')!;
+    const centre = (tex: string) => {
+      const g = L(tex).glyphs.find((u) => u.ch === 'ˆ')!;
+      return g.x + (10 * (hat.left + hat.right) * (g.sx ?? 1)) / 2;
+    };
+    expect(Math.abs(centre('$\\hat{A}$') - 5.139)).toBeLessThan(0.05);
+    expect(Math.abs(centre('$\\hat x$') - 3.135)).toBeLessThan(0.05);
+    expect(L('$\\hat{AB}$').glyphs.find((u) => u.ch === 'ˆ')!.sx).toBeUndefined();
+    expect(L('$\\widehat{AB}$').glyphs.find((u) => u.ch === 'ˆ')!.sx).toBeGreaterThan(1.5);
   });
 
   it('places boxes as \\LTX \\RTX \\CTX \\TX and \\rotateRTX do', () => {

@@ -46,6 +46,8 @@ export function canvasMetrics(ctx: TextMeasurer, fallback: LabelMetrics = builti
     return { width, left, bottom, right, top, italic };
   };
   return {
+    kern: fallback.kern?.bind(fallback),
+    skew: fallback.skew?.bind(fallback),
     glyph(face, ch) {
       const key = face + ch;
       let g = cache.get(key);

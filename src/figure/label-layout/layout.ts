@@ -58,7 +58,7 @@ export interface LayoutOptions {
 /**
  * Lays out the TeX of a label as TeX would set it in an `\hbox` at 10pt.
  *
- * @example layoutLabel('$x_1$').width  // about 9.3 (pt)
+ * @example layoutLabel('$x_1$').width  // 10.2 (pt), as latex sets it
  */
 export function layoutLabel(tex: string, options: LayoutOptions = {}): LabelLayout {
   if (typeof tex !== 'string') throw new TypeError(`layoutLabel: tex must be a string, got ${typeof tex}`);

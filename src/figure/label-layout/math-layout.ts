@@ -299,6 +299,14 @@ function radical(c: Ctx, a: Atom, style: number): BoxNode {
   return hpack([kern(5 * mu), { ...r, shift: -0.6 * (root.height - root.depth) }, kern(-10 * mu), root]);
 }
 
+/** The character of a field that is one symbol (`x`, `{x}`), else null. */
+function singleSymbol(f: Field | null): string | null {
+  if (f?.k === 'sym') return f.ch;
+  if (f?.k !== 'list' || f.list.length !== 1) return null;
+  const a = f.list[0];
+  return a.k === 'atom' && !a.sup && !a.sub && !a.accent && !a.radical && !a.over ? singleSymbol(a.nucleus) : null;
+}
+
 /** Rule 12: an accent centred over the nucleus, lowered by the smaller of its height and the x-height. */
 function accentBox(c: Ctx, a: Atom, style: number): BoxNode {
   const size = sizeOf(style, c.z);
@@ -308,10 +316,12 @@ function accentBox(c: Ctx, a: Atom, style: number): BoxNode {
   const delta = Math.min(x.height, Math.abs(sigma(5, size)));
   // the accent's ink centred on the nucleus's (TeX centres the accent's box; the same for symmetric accents)
   const inkMid = g ? ((g.left + g.right) / 2) * size : acc.width / 2;
-  const wide =
-    a.accent === 'ˆ' || a.accent === '˜' ? Math.max(1, Math.min(3, (0.9 * x.width) / Math.max(1e-6, acc.width))) : 1;
+  const wide = a.wide ? Math.max(1, Math.min(3, (0.9 * x.width) / Math.max(1e-6, acc.width))) : 1;
   const accNode: CharNode = wide > 1 ? { ...acc, sx: wide, width: acc.width * wide } : acc;
-  const accBox = { ...hpack([accNode]), shift: x.width / 2 - inkMid * wide };
+  // over one character, TeX moves the accent right by the character's skew (its kern with the skewchar)
+  const one = singleSymbol(a.nucleus);
+  const skew = one ? (c.s.metrics.skew?.(one) ?? 0) * size : 0;
+  const accBox = { ...hpack([accNode]), shift: x.width / 2 - inkMid * wide + skew };
   const box = vpack([accBox, kern(-delta), x]);
   box.width = x.width;
   return box;

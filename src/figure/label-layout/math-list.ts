@@ -48,6 +48,8 @@ export interface Atom {
   /** Big operator: drawn from the extension font's sizes. */
   big?: boolean;
   accent?: string;
+  /** `\widehat`, `\widetilde`: the accent grows with its nucleus. */
+  wide?: boolean;
   over?: 'overline' | 'underline';
   /** Radical (`\sqrt`), with its degree. */
   radical?: { degree: MathItem[] | null };
@@ -409,7 +411,7 @@ function command(c: Ctx, name: string, ts: Tokens): MathItem[] {
     return [];
   }
   const accent = MATH_ACCENTS[name];
-  if (accent) return [{ ...ord({ k: 'list', list: argList(c, ts) }), accent, ...(name.startsWith('wide') ? {} : {}) }];
+  if (accent) return [{ ...ord({ k: 'list', list: argList(c, ts) }), accent, wide: name.startsWith('wide') }];
   const style = STYLE_COMMANDS[name];
   if (style !== undefined) return [{ k: 'style', style }];
   const cls = CLASS_COMMANDS[name];

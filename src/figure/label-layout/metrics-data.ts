@@ -1010,3 +1010,14 @@ export const KERNS: Record<string, { pairs: string; k: readonly number[] }> = {
     ],
   },
 };
+
+/** The skew of an accent over a math italic letter (its kern with the skew character), 1/1000 em. */
+export const SKEW: { chars: string; k: readonly number[] } = {
+  chars:
+    '\u{1d6fc}\u{1d6fd}\u{1d6ff}\u{1d716}\u{1d701}\u{1d702}\u{1d703}\u{1d704}\u{1d707}\u{1d708}\u{1d709}\u{1d70c}\u{1d70f}\u{1d710}\u{1d719}\u{1d712}\u{1d713}\u{1d700}\u{1d717}\u{1d71a}\u{1d70d}\u{1d711}\u{1d434}\u{1d435}\u{1d436}\u{1d437}\u{1d438}\u{1d439}\u{1d43a}\u{1d43b}\u{1d43c}\u{1d43d}\u{1d43e}\u{1d43f}\u{1d440}\u{1d441}\u{1d442}\u{1d443}\u{1d444}\u{1d445}\u{1d446}\u{1d447}\u{1d448}\u{1d44b}\u{1d44d}\u{1d450}\u{1d451}\u{1d452}\u{1d453}\u{1d454}\u210e\u{1d459}\u{1d45c}\u{1d45d}\u{1d45e}\u{1d45f}\u{1d460}\u{1d461}\u{1d462}\u{1d463}\u{1d464}\u{1d465}\u{1d466}\u{1d467}',
+  k: [
+    28, 83, 56, 56, 83, 56, 83, 56, 28, 28, 111, 83, 28, 28, 83, 56, 111, 83, 83, 83, 83, 83, 139, 83, 83, 56, 83, 83,
+    83, 56, 111, 167, 56, 28, 83, 83, 83, 83, 83, 83, 83, 83, 28, 83, 83, 56, 167, 56, 167, 28, -28, 83, 56, 83, 83, 56,
+    56, 83, 28, 28, 83, 28, 56, 56,
+  ],
+};

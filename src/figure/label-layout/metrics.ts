@@ -3,7 +3,7 @@
  * built-in model measured from Latin Modern (metrics-data.ts, written by
  * scripts/label-metrics.py), in the browser the real faces measured once with the canvas.
  */
-import { KERNS, MATH_FACES, TEXT_FACES } from './metrics-data.js';
+import { KERNS, MATH_FACES, SKEW, TEXT_FACES } from './metrics-data.js';
 
 /**
  * A face of the layout: the text faces of LaTeX's default fonts (`rm` Computer Modern Roman,
@@ -31,6 +31,8 @@ export interface LabelMetrics {
   glyph(face: FaceId, ch: string, size?: number): Glyph | null;
   /** The kern TeX puts between `left` and `right` of a text face, em (0 for none); absent: no kerning. */
   kern?(face: FaceId, left: string, right: string): number;
+  /** How far right an accent over the math character `ch` moves (TeX's skew), em; absent: none. */
+  skew?(ch: string): number;
 }
 
 type Table = Map<string, Glyph>;
@@ -99,7 +101,20 @@ export const builtinMetrics: LabelMetrics = {
   kern(face, left, right) {
     return kernsOf(face).get(left + right) ?? 0;
   },
+  skew(ch) {
+    return skews().get(ch) ?? 0;
+  },
 };
+
+let skewTable: Map<string, number> | null = null;
+
+function skews(): Map<string, number> {
+  if (!skewTable) {
+    skewTable = new Map();
+    [...SKEW.chars].forEach((ch, i) => skewTable!.set(ch, SKEW.k[i] / 1000));
+  }
+  return skewTable;
+}
 
 /** The characters of a face in the built-in model (what a browser measurement measures). */
 export function builtinCharacters(face: FaceId): string[] {
