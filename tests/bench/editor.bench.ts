@@ -373,13 +373,14 @@ await build({
   build: { outDir: out, emptyOutDir: true },
 });
 // What the page downloads before its first paint (index.html and what it references), and the
-// chunks it fetches after (the PostScript, EPS and TikZ exporters) counted apart.
+// chunks it fetches after (the exporters and the label layout) and the web font counted apart.
 const indexHtml = readFileSync(join(out, 'index.html'), 'utf8');
 let js = 0,
   css = 0,
   html = 0,
   raw = 0,
-  later = 0;
+  later = 0,
+  fonts = 0;
 const walk = (d: string) => {
   for (const name of readdirSync(d)) {
     const p = join(d, name);
@@ -388,6 +389,10 @@ const walk = (d: string) => {
       continue;
     }
     const body = readFileSync(p);
+    if (name.endsWith('.woff2')) {
+      fonts += body.length; // compressed already
+      continue;
+    }
     const gz = gzipSync(body, { level: 9 }).length;
     if (name.endsWith('.js') && !indexHtml.includes(name)) later += gz;
     else if (name.endsWith('.js')) {
@@ -400,5 +405,5 @@ const walk = (d: string) => {
 walk(out);
 rmSync(out, { recursive: true, force: true });
 console.log(
-  `Bundle gzipped, before first paint: JS ${(js / 1024).toFixed(1)} KB (${(raw / 1024).toFixed(1)} KB raw), CSS ${(css / 1024).toFixed(1)} KB, HTML ${(html / 1024).toFixed(1)} KB; total ${((js + css + html) / 1024).toFixed(1)} KB (target < 60 KB); fetched after the first paint: ${(later / 1024).toFixed(1)} KB (PostScript, EPS and TikZ exporters); pspictures.sty and the examples' TeX are separate downloads on demand`,
+  `Bundle gzipped, before first paint: JS ${(js / 1024).toFixed(1)} KB (${(raw / 1024).toFixed(1)} KB raw), CSS ${(css / 1024).toFixed(1)} KB, HTML ${(html / 1024).toFixed(1)} KB; total ${((js + css + html) / 1024).toFixed(1)} KB (target < 60 KB); fetched after the first paint: ${(later / 1024).toFixed(1)} KB (SVG, PostScript, EPS and TikZ exporters, the label layout with its metrics) and the web font, ${(fonts / 1024).toFixed(1)} KB of woff2; pspictures.sty and the examples' TeX are separate downloads on demand`,
 );
