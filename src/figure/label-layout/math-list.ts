@@ -27,7 +27,7 @@ import {
   mathLetter,
   type MathClass,
 } from './symbols.js';
-import { Tokens, tokenize, type Token } from './tokens.js';
+import { Tokens, tokenize, tokensOf, type Token } from './tokens.js';
 
 /** A nucleus, superscript or subscript. */
 export type Field =
@@ -396,13 +396,13 @@ function command(c: Ctx, name: string, ts: Tokens): MathItem[] {
       {
         k: 'atom',
         cls: Op,
-        nucleus: { k: 'text', tokens: tokenize(name), st: { ...c.st, face: 'rm' }, scaled: true },
+        nucleus: { k: 'text', tokens: tokensOf(name), st: { ...c.st, face: 'rm' }, scaled: true },
         sup: null,
         sub: null,
         limits: OPERATOR_NAMES[name] ? null : false,
       },
     ];
-  if (name in MACROS) return buildList(c, new Tokens(tokenize(MACROS[name])));
+  if (name in MACROS) return buildList(c, new Tokens(tokensOf(MACROS[name])));
   if (name in ALPHABETS) {
     const alphabet = ALPHABETS[name];
     if (name.startsWith('math') || name === 'boldsymbol' || name === 'bm')

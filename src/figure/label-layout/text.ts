@@ -10,7 +10,7 @@ import type { FaceId } from './metrics.js';
 import type { Setter, TextState } from './setter.js';
 import { baselineSkip, exEm, SIZE_COMMANDS, spaceOf } from './sizes.js';
 import { LIGATURES, TEXT_ACCENTS, TEXT_SYMBOLS } from './symbols.js';
-import { Tokens, tokenize, type Token } from './tokens.js';
+import { Tokens, tokensOf, type Token } from './tokens.js';
 
 /** Font switches: the face each selects (`\em` toggles between italic and roman). */
 const FACES: Record<string, FaceId> = {
@@ -271,7 +271,7 @@ function textCommand(s: Setter, name: string, ts: Tokens, st: TextState, out: No
     return true;
   }
   if (name in MACROS) {
-    out.push(...textList(s, tokenize(MACROS[name]), st));
+    out.push(...textList(s, tokensOf(MACROS[name]), st));
     return true;
   }
   if (name in TEXT_SYMBOLS) {

@@ -74,6 +74,15 @@ export function tokenize(s: string): Token[] {
   return out;
 }
 
+const constant = new Map<string, Token[]>();
+
+/** The tokens of a fixed text (a macro's body, an operator's name), tokenized once; never to be changed. */
+export function tokensOf(s: string): Token[] {
+  let t = constant.get(s);
+  if (!t) constant.set(s, (t = tokenize(s)));
+  return t;
+}
+
 /** A cursor over tokens, with TeX's ways of reading arguments, numbers and dimensions. */
 export class Tokens {
   i = 0;
