@@ -41,5 +41,5 @@ export type {
   Glyph,
   LabelMetrics,
 } from './figure/label-layout/index.js';
-export { typesetLabels } from './export/typeset-labels.js';
+export { typesetLabels, TypesetError } from './export/typeset-labels.js';
 export type { TypesetLabel, TypesetLabels, TypesetOptions } from './export/typeset-labels.js';

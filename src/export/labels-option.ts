@@ -10,17 +10,22 @@ import type { ExportOptions } from './options.js';
 import { toSVG } from './svg.js';
 import { typesetLabels } from './typeset-labels.js';
 
-/** The SVG with TeX's labels for `labels === 'tex'`, else null (export as usual); throws on a bad choice. */
+/** How labels are set: by the label layout, or by real TeX (SVG only). */
+export const LABEL_CHOICES = ['layout', 'tex'] as const;
+export type LabelChoice = (typeof LABEL_CHOICES)[number];
+
+/**
+ * The SVG with TeX's labels for `labels === 'tex'`, else null (export as usual). Rejects with a
+ * TypesetError when TeX is missing or refuses a label, and a RangeError for `tex` with a format
+ * other than SVG (the command line refuses that combination before it gets here).
+ */
 export async function exportLabels(
   scene: Scene,
   format: ExportFormat,
-  labels: string | undefined,
+  labels: LabelChoice,
   options: ExportOptions,
 ): Promise<string | null> {
-  if (labels !== undefined && labels !== 'tex' && labels !== 'layout')
-    throw new Error(`--labels must be layout or tex, got ${JSON.stringify(labels)}`);
-  if (labels === 'tex' && format !== 'svg')
-    throw new Error(`--labels tex applies to --to svg only, not --to ${format}`);
+  if (labels === 'tex' && format !== 'svg') throw new RangeError(`labels set by TeX are for svg only, not ${format}`);
   layoutScene(scene);
   if (labels !== 'tex') return null;
   return toSVG(scene, { ...options, labels: await typesetLabels(scene) });

@@ -28,8 +28,13 @@ export interface TypesetOptions {
   dvisvgm?: string;
 }
 
+/** Why TeX could not set the labels: a program missing, or TeX's error and the label it stopped at. */
+export class TypesetError extends Error {
+  override name = 'TypesetError';
+}
+
 /**
- * Typesets the Scene's labels with TeX; rejects with a message naming the missing program, or
+ * Typesets the Scene's labels with TeX; rejects (TypesetError) with a message naming the missing program, or
  * TeX's first error and the label it came from.
  *
  * @example toSVG(scene, { labels: await typesetLabels(scene) })
@@ -60,16 +65,16 @@ export async function typesetLabels(scene: Scene, options: TypesetOptions = {}):
       `${preamble}\n\\pagestyle{empty}\\begin{document}\n${body.join('')}\\end{document}\n`,
     );
     const t = await run(latex, ['-interaction=nonstopmode', '-halt-on-error', 'labels.tex'], dir);
-    if (t.code === 'ENOENT') throw new Error(missing(latex));
+    if (t.code === 'ENOENT') throw new TypesetError(missing(latex));
     const log = fs.existsSync(join(dir, 'labels.log')) ? fs.readFileSync(join(dir, 'labels.log'), 'latin1') : t.out;
     if (t.code !== 0) {
       const done = [...log.matchAll(/^PSLABEL (\d+)/gm)].length;
       const error = /^! .*$/m.exec(log)?.[0] ?? t.out.slice(-500);
-      throw new Error(`typesetLabels: TeX stopped at label ${JSON.stringify(keys[done]?.slice(1))}: ${error}`);
+      throw new TypesetError(`typesetLabels: TeX stopped at label ${JSON.stringify(keys[done]?.slice(1))}: ${error}`);
     }
     const d = await run(dvisvgm, ['--no-fonts', '--page=1-', '--bbox=none', '-o', 'label-%p.svg', 'labels.dvi'], dir);
-    if (d.code === 'ENOENT') throw new Error(missing(dvisvgm));
-    if (d.code !== 0) throw new Error(`typesetLabels: dvisvgm failed: ${d.out.slice(-500)}`);
+    if (d.code === 'ENOENT') throw new TypesetError(missing(dvisvgm));
+    if (d.code !== 0) throw new TypesetError(`typesetLabels: dvisvgm failed: ${d.out.slice(-500)}`);
     const bp = 72 / 72.27;
     // dvisvgm pads the page numbers of the file names to the width of the last one
     const pages = new Map<number, string>();
@@ -92,7 +97,7 @@ export async function typesetLabels(scene: Scene, options: TypesetOptions = {}):
       result.labels.set(keys[i], label);
     }
     if (result.labels.size !== keys.length)
-      throw new Error(`typesetLabels: TeX set ${result.labels.size} of ${keys.length} labels`);
+      throw new TypesetError(`typesetLabels: TeX set ${result.labels.size} of ${keys.length} labels`);
     return result;
   } finally {
     fs.rmSync(dir, { recursive: true, force: true });

@@ -1,9 +1,10 @@
 /**
  * pspictures/spline: exact cubic splines through points (natural, closed, directed, parabolic;
  * uniform, chordal or centripetal knots) as Bezier paths, and Bezier path utilities.
- * Imports nothing outside this folder. The equations are derived in open-system.ts.
+ * Imports nothing outside this folder. The equations are derived in open.ts and cyclic.ts.
  */
-export type { BezierPath, Parameterization, SplineKind, SplineOptions } from './types.js';
+export type { BezierPath, Parameterization, SplineKind, SplineOptions, XYPoint } from './types.js';
+export type { PointList } from './validate.js';
 export { spline } from './spline.js';
 export { solveNatural } from './natural.js';
 export { solveClosed } from './closed.js';
@@ -19,3 +20,5 @@ export { splitSegment, splitPath } from './bezier-split.js';
 export { pathBounds, segmentBounds } from './bezier-bounds.js';
 export { nearestPoint } from './bezier-nearest.js';
 export { tracePath } from './trace.js';
+export { curveSpline } from './curve.js';
+export type { CurveContext, CurveSplineOptions, SplineCurve, SplineCurveFactory } from './curve.js';

@@ -1,35 +1,18 @@
 // The command line end to end: the CLI is compiled once into a private folder (never the
 // shared dist/) and spawned with node for every conversion, error path and exit status.
 import { describe, it, expect, beforeAll } from 'vitest';
-import { spawnSync } from 'node:child_process';
-import { copyFileSync, existsSync, mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
+import { existsSync, mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
-import { join, resolve as resolvePath } from 'node:path';
+import { join } from 'node:path';
 import { parse } from '../../src/tex/index.js';
 import { exportFigure } from '../../src/export/index.js';
+import { ROOT, compileCli, runCli, runShell } from './helpers.js';
 
-const ROOT = resolvePath(import.meta.dirname, '../..');
-let stage = '';
 let cli = '';
 let work = '';
 
 beforeAll(() => {
-  stage = mkdtempSync(join(tmpdir(), 'pspictures-cli-'));
-  // tsc emits even when some other file has a type error; the CLI's own files must be there.
-  spawnSync(
-    process.execPath,
-    [
-      join(ROOT, 'node_modules/typescript/bin/tsc'),
-      '-p',
-      join(ROOT, 'tsconfig.build.json'),
-      '--outDir',
-      join(stage, 'dist/lib'),
-    ],
-    { cwd: ROOT, encoding: 'utf8' },
-  );
-  copyFileSync(join(ROOT, 'package.json'), join(stage, 'package.json'));
-  cli = join(stage, 'dist/lib/cli.js');
-  if (!existsSync(cli)) throw new Error('the CLI did not compile');
+  cli = compileCli();
   work = mkdtempSync(join(tmpdir(), 'pspictures-cli-work-'));
   writeFileSync(join(work, 'one.tex'), ONE);
   writeFileSync(join(work, 'two.tex'), TWO);
@@ -57,21 +40,18 @@ const BAD = String.raw`\PSpicture{4\PSunit}{3\PSunit}
 \endPSpicture
 `;
 
-function pspictures(args: string[], input?: string) {
-  const r = spawnSync(process.execPath, [cli, ...args], { cwd: work, encoding: 'utf8', input });
-  return { status: r.status, stdout: r.stdout, stderr: r.stderr };
-}
+const pspictures = (args: string[], input?: string) => runCli(cli, work, args, input);
 
 describe('pspictures --help, --version', () => {
   it('prints help for the whole command and each subcommand, exit 0', () => {
     const all = pspictures(['--help']);
     expect(all.status).toBe(0);
-    expect(all.stdout).toMatch(/pspictures convert FILE\|- --to FORMAT/);
+    expect(all.stdout).toMatch(/pspictures convert FILE\.\.\. \[-t FORMAT\] \[-o OUT\]/);
     expect(all.stdout).toMatch(/pspictures check FILE/);
     expect(pspictures(['-h']).stdout).toBe(all.stdout);
     const convert = pspictures(['convert', '--help']);
     expect(convert.status).toBe(0);
-    for (const o of ['--to', '--precision', '--picture', '-o, --output', '--scale', '--margin'])
+    for (const o of ['-t, --to', '--precision', '--picture', '-o, --output', '--scale', '--margin'])
       expect(convert.stdout).toContain(o);
     const check = pspictures(['check', '--help']);
     expect(check.status).toBe(0);
@@ -173,9 +153,9 @@ describe('pspictures convert', () => {
       [[], /missing command/],
       [['draw'], /unknown command "draw"/],
       [['--frobnicate'], /unknown option --frobnicate/],
-      [['convert', 'one.tex'], /convert needs --to ps\|eps\|svg\|tikz\|tex/],
+      [['convert', 'one.tex'], /convert needs --to FORMAT \(ps\|eps\|svg\|tikz\|tex\), or -o FILE/],
       [['convert', '--to', 'svg'], /convert needs a FILE/],
-      [['convert', 'one.tex', 'two.tex', '--to', 'svg'], /convert takes one FILE, got 2/],
+      [['convert', 'one.tex', 'two.tex', '--to', 'svg'], /2 inputs need a folder to write into: -o DIR\//],
       [['convert', 'one.tex', '--to', 'pdf'], /unknown format "pdf"/],
       [['convert', 'one.tex', '--to'], /option --to needs a value/],
       [['convert', 'one.tex', '--to', 'svg', '--to', 'ps'], /option --to given twice/],
@@ -184,15 +164,20 @@ describe('pspictures convert', () => {
         /--precision needs a whole number from 0 to 20, got 21/,
       ],
       [['convert', 'one.tex', '--to', 'svg', '--precision', '2.5'], /--precision needs a whole number/],
-      [['convert', 'one.tex', '--to', 'svg', '--scale', '0'], /--scale needs a number above 0/],
+      [
+        ['convert', 'one.tex', '--to', 'svg', '--scale', '0'],
+        /--scale needs a number above 0 and at most 1000, got "0"/,
+      ],
       [['convert', 'one.tex', '--to', 'svg', '--margin', 'wide'], /--margin needs a number/],
       [['convert', 'one.tex', '--to', 'svg', '--picture', '0'], /--picture needs a whole number from 1/],
       [['convert', 'one.tex', '--to', 'svg', '--help=yes'], /option --help takes no value/],
       [['convert', 'one.tex', '--to', 'svg', '-x'], /unknown option -x/],
-      [['convert', 'missing.tex', '--to', 'svg'], /cannot read missing\.tex: ENOENT/],
-      [['convert', 'one.tex', '--to', 'svg', '-o', join('no', 'such', 'dir', 'out.svg')], /cannot write .*ENOENT/],
+      [['convert', 'missing.tex', '--to', 'svg'], /cannot read missing\.tex: no such file or directory/],
+      [
+        ['convert', 'one.tex', '--to', 'svg', '-o', join('no', 'such', 'dir', 'out.svg')],
+        /cannot write no\/such\/dir\/out\.svg: no such file or directory/,
+      ],
       [['check'], /check needs a FILE/],
-      [['check', 'a', 'b'], /check takes one FILE/],
       [['check', 'one.tex', '--precision', '2'], /unknown option --precision/],
     ];
     for (const [args, message] of cases) {
@@ -212,13 +197,10 @@ describe('pspictures convert into a pipe', () => {
       (_, i) => `${(i / 100).toFixed(2)} ${Math.sin(i / 100).toFixed(4)}`,
     ).join(' ');
     writeFileSync(join(work, 'long.tex'), `\\PSpicture{300bp}{10bp}\\spline{${points}}\\endPSpicture\n`);
-    const r = spawnSync(
-      'bash',
-      [
-        '-c',
-        `"${process.execPath}" "${cli}" convert long.tex --to svg | head -c 100 >/dev/null; echo "status \${PIPESTATUS[0]}"`,
-      ],
-      { cwd: work, encoding: 'utf8' },
+    const r = runShell(
+      cli,
+      work,
+      'eval "$CLI" convert long.tex --to svg | head -c 100 >/dev/null; echo "status ${PIPESTATUS[0]}"',
     );
     expect(r.stderr).toBe('');
     expect(r.stdout.trim()).toBe('status 0');
@@ -250,79 +232,4 @@ describe('pspictures check', () => {
     expect(r.stderr.split('\n')[0]).toBe('<stdin>:2:15: \\PSline: expected a number in the point list, got "x"');
     expect(r.stdout).toMatch(/<stdin>: 1 picture, 2 errors, 0 warnings/);
   });
-});
-
-describe('pspictures convert --labels', () => {
-  const LABELS = String.raw`\PSunit=1cm \PSpicture{4\PSunit}{2\PSunit}\RTX{$x_1$}{1 1}\LTX{\bf Fig. 1}{3 1}\endPSpicture`;
-  const hasTeX = ['latex', 'dvisvgm'].every(
-    (p) => spawnSync('sh', ['-c', `command -v ${p}`], { encoding: 'utf8' }).status === 0,
-  );
-
-  it('a bad choice, or tex for another format than svg: usage errors (exit 2), nothing written', () => {
-    writeFileSync(join(work, 'labels.tex'), LABELS);
-    const bad = pspictures(['convert', 'labels.tex', '--to', 'svg', '--labels', 'fancy']);
-    expect(bad.status).toBe(2);
-    expect(bad.stderr).toMatch(/--labels must be layout or tex, got "fancy"/);
-    expect(bad.stdout).toBe('');
-    const eps = pspictures(['convert', 'labels.tex', '--to', 'eps', '--labels', 'tex', '-o', 'labels.eps']);
-    expect(eps.status).toBe(2);
-    expect(eps.stderr).toMatch(/--labels tex applies to --to svg only, not --to eps/);
-    expect(existsSync(join(work, 'labels.eps'))).toBe(false);
-  });
-
-  it('layout (the default) sets the labels itself; their warnings are listed', () => {
-    writeFileSync(join(work, 'labels.tex'), LABELS);
-    const plain = pspictures(['convert', 'labels.tex', '--to', 'svg']);
-    const layout = pspictures(['convert', 'labels.tex', '--to', 'svg', '--labels', 'layout']);
-    expect(layout.status).toBe(0);
-    expect(layout.stdout).toBe(plain.stdout);
-    expect(layout.stdout).toContain('<text');
-    writeFileSync(
-      join(work, 'unknown.tex'),
-      String.raw`\PSpicture{4\PSunit}{2\PSunit}\RTX{a \foo b}{1 1}\endPSpicture`,
-    );
-    const w = pspictures(['convert', 'unknown.tex', '--to', 'svg']);
-    expect(w.status).toBe(0);
-    expect(w.stderr).toBe('unknown.tex: picture 1, item 1: warning: label: unknown command \\foo: shown as its name\n');
-  });
-
-  it('without TeX: a clear message naming what to install, exit 1, nothing written', () => {
-    writeFileSync(join(work, 'labels.tex'), LABELS);
-    const r = spawnSync(
-      process.execPath,
-      [cli, 'convert', 'labels.tex', '--to', 'svg', '--labels', 'tex', '-o', 'x.svg'],
-      {
-        cwd: work,
-        encoding: 'utf8',
-        env: { ...process.env, PATH: join(work, 'no-such-bin') },
-      },
-    );
-    expect(r.status).toBe(1);
-    expect(r.stderr).toMatch(
-      /^labels\.tex: picture 1: typesetLabels: latex was not found: labels typeset by TeX need TeX Live's latex and dvisvgm/,
-    );
-    expect(existsSync(join(work, 'x.svg'))).toBe(false);
-  });
-
-  it.skipIf(!hasTeX)(
-    'tex: TeX\u2019s glyph outlines, no <text>; a label TeX refuses stops it with TeX\u2019s error',
-    () => {
-      writeFileSync(join(work, 'labels.tex'), LABELS);
-      const r = pspictures(['convert', 'labels.tex', '--to', 'svg', '--labels', 'tex']);
-      expect(r.status, r.stderr).toBe(0);
-      expect(r.stdout).not.toContain('<text');
-      expect((r.stdout.match(/<use /g) ?? []).length).toBe(7); // x 1, and F i g . 1 (a space is no glyph)
-      expect(r.stdout).toMatch(/<path id="[^"]+" d="M/);
-      writeFileSync(
-        join(work, 'refused.tex'),
-        String.raw`\PSpicture{4\PSunit}{2\PSunit}\RTX{ok}{1 1}\RTX{$x^$}{2 1}\endPSpicture`,
-      );
-      const e = pspictures(['convert', 'refused.tex', '--to', 'svg', '--labels', 'tex', '-o', 'refused.svg']);
-      expect(e.status).toBe(1);
-      expect(e.stderr).toMatch(
-        /refused\.tex: picture 1: typesetLabels: TeX stopped at label "\$x\^\$": ! Missing \{ inserted\./,
-      );
-      expect(existsSync(join(work, 'refused.svg'))).toBe(false);
-    },
-  );
 });
