@@ -1,7 +1,7 @@
 // Builds the editor as one HTML file that works opened straight from disk (file://), where a
 // browser fetches no module script, chunk or asset: Vite builds the site with the exporters'
-// chunk inlined into the one script and every asset (the examples' TeX, pspictures.sty) as a
-// data: URL, and this script puts the script and the style sheet into the page, allowed by
+// chunk inlined into the one script and every asset (the examples' TeX, pspictures.sty, the
+// labels' web font) as a data: URL, and this script puts the script and the style sheet into the page, allowed by
 // their hashes in a Content-Security-Policy (no 'unsafe-inline' or 'unsafe-eval' for scripts).
 //   npx tsx scripts/build-editor-html.ts [OUT]     (OUT defaults to dist/pspictures-editor.html)
 import { createHash } from 'node:crypto';
@@ -18,7 +18,7 @@ const sha256 = (text: string) => `'sha256-${createHash('sha256').update(text, 'u
 /**
  * The policy of the single file: nothing from anywhere but what it holds. Style attributes
  * (the points table positions its rows by them) stay allowed; style elements need the hash
- * where a browser knows style-src-elem.
+ * where a browser knows style-src-elem. Fonts come from data: URLs only (the labels' web font).
  */
 export function singleFilePolicy(script: string, style: string): string {
   return [
@@ -27,6 +27,7 @@ export function singleFilePolicy(script: string, style: string): string {
     "style-src 'unsafe-inline'",
     `style-src-elem ${sha256(style)}`,
     'img-src data: blob:',
+    'font-src data:',
     'connect-src data:',
     "object-src 'none'",
     "base-uri 'none'",

@@ -47,11 +47,11 @@ export function labelEngine(metrics: LabelMetrics, measured: boolean): LabelEngi
 /**
  * Adds the web font's faces to `fonts` and waits until each has loaded or failed; returns how
  * many loaded. A face that fails (offline, or a page whose policy allows no font) is left out,
- * and the canvas falls back to the system stack after it. A file inlined as a data: URL (the
- * single-file editor, whose policy allows no font) is not tried.
+ * and the canvas falls back to the system stack after it. In the single-file editor the files
+ * are data: URLs inside the page.
  */
 export async function loadWebFonts(fonts: FontFaceSet): Promise<number> {
-  const faces = WEB_FACES.filter((f) => !URLS[f.file].startsWith('data:')).map((f) => {
+  const faces = WEB_FACES.map((f) => {
     const face = new FontFace(f.family, `url(${JSON.stringify(URLS[f.file])}) format("woff2")`, {
       style: f.style,
       weight: f.weight,

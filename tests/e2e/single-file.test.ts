@@ -1,8 +1,9 @@
 /**
  * The single-file editor (dist/pspictures-editor.html) opened straight from disk, as a file://
  * URL: it must draw, export in every format (the exporters' chunk is inlined), open the
- * examples and offer pspictures.sty (inlined as data: URLs), all under its own CSP, which
- * allows its one script and style sheet by their hashes and nothing from anywhere else.
+ * examples and offer pspictures.sty (inlined as data: URLs), set its labels with the web font
+ * (inlined too), all under its own CSP, which allows its one script and style sheet by their
+ * hashes, fonts from data: URLs, and nothing from anywhere else.
  */
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
 import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
@@ -13,6 +14,7 @@ import type { BrowserContext, Page } from 'playwright-core';
 import { browserAvailable, launch } from './browser.js';
 import { exportText, pagePoint } from './page.js';
 import { buildEditorHtml } from '../../scripts/build-editor-html.js';
+import { WEB_FACES } from '../../src/editor/view/label-faces.js';
 
 const run = browserAvailable();
 const sty = readFileSync(new URL('../../public/pspictures.sty', import.meta.url), 'utf8');
@@ -56,6 +58,7 @@ describe.skipIf(!run)('the single-file editor from file://', () => {
     const csp = /<meta http-equiv="Content-Security-Policy" content="([^"]+)"/.exec(html)?.[1] ?? '';
     const directives = new Map(csp.split('; ').map((d) => [d.split(' ')[0], d.split(' ').slice(1)]));
     expect(directives.get('default-src')).toEqual(["'none'"]);
+    expect(directives.get('font-src')).toEqual(['data:']);
     expect(directives.get('script-src')).toHaveLength(1);
     expect(directives.get('script-src')![0]).toMatch(/^'sha256-[A-Za-z0-9+/]+=*'$/);
     expect(csp).not.toContain('unsafe-eval');
@@ -75,6 +78,16 @@ describe.skipIf(!run)('the single-file editor from file://', () => {
       expect(await exportText(page), name).toMatch(re);
     }
     await page.getByRole('tab', { name: 'PSpicture TeX', exact: true }).click();
+    expect(requests.filter((u) => u !== pathToFileURL(file).href && !u.startsWith('data:'))).toEqual([]);
+    expect(errors).toEqual([]);
+  });
+
+  it('sets the labels with the web font carried in the file, measured from its faces', async () => {
+    await page.waitForSelector('html[data-labels=measured]', { timeout: 60_000 });
+    const fonts = await page.evaluate(() =>
+      [...document.fonts].filter((f) => f.family.startsWith('KaTeX')).map((f) => f.status),
+    );
+    expect(fonts).toEqual(WEB_FACES.map(() => 'loaded'));
     expect(requests.filter((u) => u !== pathToFileURL(file).href && !u.startsWith('data:'))).toEqual([]);
     expect(errors).toEqual([]);
   });
