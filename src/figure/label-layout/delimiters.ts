@@ -35,21 +35,19 @@ export function delimiterBox(s: Setter, ch: string, size: number, extSize: numbe
   const spec = DELIMITERS[ch];
   if (small.height + small.depth < needed && spec) {
     const { sizes } = spec;
-    let found = false;
-    for (let i = 0; i < sizes.length; i += 3) {
-      const [w, h, d] = [sizes[i], sizes[i + 1], sizes[i + 2]].map((v) => (v / 1000) * extSize);
-      best = grown(s, ch, size, w, h, d, false);
-      if (h + d >= needed) {
-        found = true;
-        break;
-      }
-    }
-    if (!found && spec.ext) {
-      const last = sizes.length
-        ? sizes.slice(-3).map((v) => (v / 1000) * extSize)
-        : [small.width, small.height, small.depth];
-      const h = Math.min(last[1], needed / 2);
-      best = grown(s, ch, size, last[0], h, needed - h, false);
+    const k = extSize / 1000;
+    // the first size tall enough, else the largest (or, for an extensible one, built to the need)
+    let i = 0;
+    while (i + 3 < sizes.length && (sizes[i + 1] + sizes[i + 2]) * k < needed) i += 3;
+    const enough = i < sizes.length && (sizes[i + 1] + sizes[i + 2]) * k >= needed;
+    if (enough || !spec.ext) {
+      if (i < sizes.length) best = grown(s, ch, size, sizes[i] * k, sizes[i + 1] * k, sizes[i + 2] * k, false);
+    } else {
+      const [w, hl] = sizes.length
+        ? [sizes[sizes.length - 3] * k, sizes[sizes.length - 2] * k]
+        : [small.width, small.height];
+      const h = Math.min(hl, needed / 2);
+      best = grown(s, ch, size, w, h, needed - h, false);
     }
   }
   const b = hpack([best]);
