@@ -6,8 +6,8 @@
  * @internal
  */
 import { FACE_CSS, UNKNOWN_COLOR } from '../figure/label-layout/faces.js';
-import type { LabelLayout } from '../figure/label-layout/layout.js';
-import type { FaceId } from '../figure/label-layout/metrics.js';
+import type { LabelLayout, PlacedGlyph } from '../figure/label-layout/layout.js';
+import { builtinMetrics, designOf, type FaceId } from '../figure/label-layout/metrics.js';
 import { labelFrame, labelKey } from '../figure/label-layout/geometry.js';
 import { labelLayoutOf } from '../figure/label-layout/scene-labels.js';
 import type { Scene, SceneLabel } from '../figure/scene.js';
@@ -94,17 +94,36 @@ function writeGlyphs(
     }
     b.ascii('<text');
     if (g.sx !== undefined || g.sy !== undefined) {
-      b.ascii(' transform="translate(').ascii(f(g.x)).char(32).ascii(f(-g.y)).ascii(') scale(');
-      b.ascii(f(g.sx ?? 1))
+      const [a, d, ex, ey] = scaledGlyph(g);
+      b.ascii(' transform="translate(')
+        .ascii(f(g.x + ex))
         .char(32)
-        .ascii(f(g.sy ?? 1))
-        .ascii(')"');
+        .ascii(f(-(g.y + ey)))
+        .ascii(') scale(');
+      b.ascii(f(a)).char(32).ascii(f(d)).ascii(')"');
     } else b.ascii(' x="').ascii(f(g.x)).ascii('" y="').ascii(f(-g.y)).char(34);
     if (g.size !== 10) b.ascii(' font-size="').ascii(f(g.size)).char(34);
     if (g.unknown) b.ascii(' fill="').ascii(UNKNOWN_COLOR).char(34);
     b.ascii('>').text(escape(g.ch)).ascii('</text>\n');
   }
   if (face !== null) b.ascii('</g>\n');
+}
+
+/**
+ * The scale and offset (pt, y up) that draw a scaled math glyph (a grown delimiter, a prime)
+ * into its ink box. The box is the table's ink at the glyph's size, which at script sizes is
+ * Latin Modern Math's script design (ssty); SVG text draws the base design, so its ink is
+ * fitted into the box. At 10pt they are one glyph: the scale is the glyph's own.
+ */
+function scaledGlyph(g: PlacedGlyph): [number, number, number, number] {
+  const sx = g.sx ?? 1,
+    sy = g.sy ?? 1;
+  const want = g.face === 'math' && designOf(g.size) !== 0 ? builtinMetrics.glyph('math', g.ch, g.size) : null;
+  const drawn = want ? builtinMetrics.glyph('math', g.ch, 10) : null;
+  if (!want || !drawn || !(drawn.right > drawn.left && drawn.top > drawn.bottom)) return [sx, sy, 0, 0];
+  const a = (sx * (want.right - want.left)) / (drawn.right - drawn.left),
+    d = (sy * (want.top - want.bottom)) / (drawn.top - drawn.bottom);
+  return [a, d, (sx * want.left - a * drawn.left) * g.size, (sy * want.bottom - d * drawn.bottom) * g.size];
 }
 
 function writeTypesetDefs(t: TypesetLabels, b: TextBuffer): void {

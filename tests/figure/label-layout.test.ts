@@ -124,6 +124,19 @@ describe('label layout', () => {
     expect(L('$\\widehat{AB}$').glyphs.find((u) => u.ch === 'ˆ')!.sx).toBeGreaterThan(1.5);
   });
 
+  it("sets a prime as TeX's \\prime: its box and its ink where latex puts them", () => {
+    // latex: $f'(x)$ is 7.518pt high (the prime's box: 0.556em of cmsy7 raised 3.63pt) and
+    // $f'$ 8.778pt wide, $f$ 5.972pt: the 7pt prime adds 2.306pt and \scriptspace
+    const l = L("$f'(x)$");
+    expect(Math.abs(l.height - 7.518)).toBeLessThan(0.02);
+    expect(Math.abs(L("$f'$").width - L('$f$').width - (8.778 - 5.972))).toBeLessThan(0.02);
+    const g = l.glyphs.find((u) => u.ch === '\u2032')!;
+    const ink = builtinMetrics.glyph('math', '\u2032', 7)!;
+    // the drawn ink spans cmsy7's prime ink, 0.041 to 0.559em above the superscript's baseline
+    expect(g.y + ink.bottom * 7 * g.sy! - 3.63).toBeCloseTo(0.041 * 7, 2);
+    expect(g.y + ink.top * 7 * g.sy! - 3.63).toBeCloseTo(0.559 * 7, 2);
+  });
+
   it('places boxes as \\LTX \\RTX \\CTX \\TX and \\rotateRTX do', () => {
     const box = { width: 10, height: 7, depth: 3 };
     expect(labelOffset(box, 'left')).toEqual({ dx: -10, dy: -2 });

@@ -8,6 +8,7 @@
 import { hpack, kern, type BoxNode, type CharNode } from './boxes.js';
 import { BIG_OPS, DELIMITERS } from './metrics-data.js';
 import type { Setter } from './setter.js';
+import { designOf } from './metrics.js';
 import { sigma } from './sizes.js';
 
 /** The base glyph of `ch` scaled to fill a box of width `w`, height `h`, depth `d` (pt). */
@@ -72,4 +73,30 @@ export function bigOperator(s: Setter, ch: string, display: boolean, extSize: nu
   // the drawn glyph spans the operator's width and its italic correction
   const base = s.char('math', ch, extSize).width;
   return { ...g, width: w, italic: ic, sx: (w + ic) / Math.max(1e-6, base) };
+}
+
+/** TeX's \prime (cmsy, from its AFM files): the advance at the 10, 7 and 5pt designs, and its ink's bottom and top (em). */
+const PRIME = { width: [0.275, 0.329, 0.44], bottom: 0.041, top: 0.559 };
+
+/**
+ * The prime of `f'`: TeX's \prime is a tall glyph made for superscripts, the Unicode prime
+ * (U+2032) a small one already raised for the base line. The box is TeX's (its advance, height
+ * 0.556em, no depth); the drawn glyph is the face's prime scaled and lowered so that its ink
+ * fills TeX's ink.
+ */
+export function primeChar(s: Setter, size: number): CharNode {
+  const base = s.char('math', '\u2032', size);
+  const g = s.metrics.glyph('math', '\u2032', size);
+  if (!g || !(g.top > g.bottom)) return base;
+  const k = (PRIME.top - PRIME.bottom) / (g.top - g.bottom);
+  return {
+    ...base,
+    width: PRIME.width[designOf(size)] * size,
+    height: 0.556 * size,
+    depth: 0,
+    italic: 0,
+    sx: k,
+    sy: k,
+    raise: (PRIME.bottom - k * g.bottom) * size,
+  };
 }

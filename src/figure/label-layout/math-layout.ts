@@ -4,7 +4,7 @@
  * at the size of the current style, xi_n the extension font's (sizes.ts).
  */
 import { hpack, kern, rule, vpack, type BoxNode, type CharNode, type Node } from './boxes.js';
-import { bigOperator, delimiterBox, radicalSign } from './delimiters.js';
+import { bigOperator, delimiterBox, primeChar, radicalSign } from './delimiters.js';
 import {
   D,
   mathList,
@@ -17,6 +17,7 @@ import {
   type LeftRight,
   type MathItem,
 } from './math-list.js';
+import type { FaceId } from './metrics.js';
 import type { Setter, TextState } from './setter.js';
 import { scriptSizes, sigma, xi } from './sizes.js';
 import { Bin, Close, Inner, Op, Open, Ord, Punct, Rel, type MathClass } from './symbols.js';
@@ -132,13 +133,18 @@ function toHlist(c: Ctx, list: MathItem[], style0: number): Node[] {
   return out;
 }
 
+/** The box of a math symbol: the prime is TeX's (see primeChar), the others the face's. */
+function symChar(c: Ctx, face: FaceId, ch: string, size: number): CharNode {
+  return face === 'math' && ch === '\u2032' ? primeChar(c.s, size) : c.s.char(face, ch, size);
+}
+
 /** A field in a style as a box (TeX's clean_box). */
 function fieldBox(c: Ctx, f: Field | null, style: number): BoxNode {
   if (!f) return hpack([]);
   const size = sizeOf(style, c.z);
   switch (f.k) {
     case 'sym': {
-      const ch = c.s.char(f.face, f.ch, size);
+      const ch = symChar(c, f.face, f.ch, size);
       return hpack(ch.italic ? [ch, kern(ch.italic)] : [ch]);
     }
     case 'list': {
@@ -178,7 +184,7 @@ function atom(c: Ctx, a: Atom, style: number): BoxNode {
     delta = r.delta;
   } else if (a.nucleus?.k === 'sym') {
     // Rule 17: a character; its italic correction goes after it when there is no subscript
-    const ch = c.s.char(a.nucleus.face, a.nucleus.ch, size);
+    const ch = symChar(c, a.nucleus.face, a.nucleus.ch, size);
     x = hpack(ch.italic && !a.sub ? [ch, kern(ch.italic)] : [ch]);
     if (a.sub) delta = ch.italic;
     charBox = true;

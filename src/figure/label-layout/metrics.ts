@@ -91,12 +91,16 @@ function kernsOf(face: FaceId): Map<string, number> {
   return t;
 }
 
+/** Which of Computer Modern's designs sets a size: 0 the 10pt design, 1 the 7pt, 2 the 5pt (the nearest). */
+export function designOf(size: number): 0 | 1 | 2 {
+  return size <= 6 ? 2 : size <= 8.5 ? 1 : 0;
+}
+
 /** The built-in model: Latin Modern's glyphs, as measured by scripts/label-metrics.py, at the design (5, 7 or 10pt) nearest the size. */
 export const builtinMetrics: LabelMetrics = {
   glyph(face, ch, size = 10) {
     const d = designsOf(face);
-    const design = size <= 6 ? d[2] : size <= 8.5 ? d[1] : null;
-    return design?.get(ch) ?? d[0]!.get(ch) ?? null;
+    return d[designOf(size)]?.get(ch) ?? d[0]!.get(ch) ?? null;
   },
   kern(face, left, right) {
     return kernsOf(face).get(left + right) ?? 0;

@@ -5,7 +5,7 @@
  * symbol font at its nearest design size, xi of the extension font) in pt at a given size.
  */
 import { SIGMA, TEXT_PARAMS, XI } from './metrics-data.js';
-import type { FaceId } from './metrics.js';
+import { designOf, type FaceId } from './metrics.js';
 
 /** The size of normal text, pt: a 10pt document, as the labels of a paper are set. */
 export const NORMAL_SIZE = 10;
@@ -63,7 +63,7 @@ export function exEm(face: FaceId, size: number): { ex: number; em: number } {
 
 /** sigma_n (1..22) of the math symbol font at `size`, pt (from the 10, 7 or 5 pt design nearest the size). */
 export function sigma(n: number, size: number): number {
-  const row = size > 8.5 ? SIGMA[0] : size > 6 ? SIGMA[1] : SIGMA[2];
+  const row = SIGMA[designOf(size)];
   return (row[n - 1] / 1000) * size;
 }
 

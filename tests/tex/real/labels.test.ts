@@ -6,9 +6,11 @@
  * left edge and its vertical middle, relative to the label's point). The picture's frame
  * registers the three rasters. Then `--labels tex` (TeX's glyph outlines placed in our SVG),
  * rendered with the page's margins so that it registers with TeX's page by geometry: within a
- * pixel of TeX's rendering. Prints the table.
+ * pixel of TeX's rendering (dvips and Ghostscript), and, rendered like with like (TeX's page
+ * through dvisvgm, both in Chromium), every dark pixel of each on the other's ink. Prints the table.
  */
-import { writeFileSync } from 'node:fs';
+import { spawnSync } from 'node:child_process';
+import { readFileSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { chromium, type Browser } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
@@ -21,7 +23,7 @@ import { compareRasters, renderSvg } from './pixels.js';
 import { dvips, ghostscript, runTex, toolsAvailable, workDir, type Gray } from './tex-run.js';
 
 const CHROMIUM = process.env.CHROMIUM_PATH ?? '/usr/bin/chromium';
-const HAVE = toolsAvailable(['latex', 'dvips', 'gs', CHROMIUM]);
+const HAVE = toolsAvailable(['latex', 'dvips', 'dvisvgm', 'gs', CHROMIUM]);
 const DPI = 300;
 const COLS = 2,
   ROWS = Math.ceil(LABEL_CASES.length / COLS);
@@ -96,6 +98,19 @@ function cellInk(g: Gray, f: Ink, i: number): Ink | null {
   const toX = (x: number) => ((x - f.x0) / sx - px) * PT_PER_CM;
   const toY = (y: number) => (H - (y - f.y0) / sy - py) * PT_PER_CM;
   return { x0: toX(x0), x1: toX(x1), y0: toY(y1), y1: toY(y0) };
+}
+
+/** TeX's page (`name.dvi`) as SVG through dvisvgm, glyphs as paths, with its size in bp. */
+async function dvisvgmPage(dir: string, name: string): Promise<{ svg: string; wBp: number; hBp: number }> {
+  const r = spawnSync('dvisvgm', ['--no-fonts', '--bbox=papersize', '-o', `${name}-page.svg`, `${name}.dvi`], {
+    cwd: dir,
+    encoding: 'utf8',
+  });
+  if (r.status !== 0) throw new Error(`dvisvgm failed: ${r.stderr}`);
+  const svg = readFileSync(join(dir, `${name}-page.svg`), 'utf8');
+  const size = /<svg[^>]* width='([\d.]+)pt' height='([\d.]+)pt'/.exec(svg);
+  if (!size) throw new Error(`dvisvgm's page has no size in pt: ${svg.slice(0, 300)}`);
+  return { svg, wBp: Number(size[1]), hBp: Number(size[2]) };
 }
 
 let browser: Browser | undefined;
@@ -201,9 +216,32 @@ describe.skipIf(!HAVE)(
           `beyond 1 px of the other's ink: ${(100 * c.beyond1).toFixed(3)}%, max ${c.maxDist.toFixed(2)} px ` +
           `(beyond 1 px of the other's dark pixels: ${(100 * strict.beyond1).toFixed(3)}%, max ${strict.maxDist.toFixed(2)} px)`,
       );
+      // Like with like: TeX's page through dvisvgm (its glyphs, and the frame through its
+      // PostScript specials), rendered in Chromium as ours, by the same measure.
+      const page = await dvisvgmPage(dir, 'labels');
+      const texInChromium = await renderSvg(
+        browser!,
+        page.svg,
+        page.wBp,
+        page.hBp,
+        Math.ceil((page.wBp * DPI) / 72),
+        Math.ceil((page.hBp * DPI) / 72),
+        DPI / 72,
+      );
+      const same = compareRasters(texInChromium, exact, 0, 6, 192);
+      const sameStrict = compareRasters(texInChromium, exact);
+      rows.push(
+        `--labels tex against TeX's page through dvisvgm, both in Chromium at ${DPI} dpi: ${same.darkA} and ${same.darkB} dark px; ` +
+          `beyond 1 px of the other's ink: ${(100 * same.beyond1).toFixed(3)}%, max ${same.maxDist.toFixed(2)} px ` +
+          `(beyond 1 px of the other's dark pixels: ${(100 * sameStrict.beyond1).toFixed(3)}%, max ${sameStrict.maxDist.toFixed(2)} px)`,
+      );
       console.log(rows.join('\n'));
       expect(c.beyond1, JSON.stringify(c.worst)).toBe(0);
       expect(c.maxDist).toBeLessThanOrEqual(1);
+      // (no renderer's difference here: every dark pixel of each lies on a pixel the other inked)
+      expect(same.maxDist, JSON.stringify(same.worst)).toBe(0);
+      // the measure sees a pixel: ours moved down by one row fails it (by far)
+      expect(compareRasters(texInChromium, exact, 1, 6, 192).maxDist).toBeGreaterThanOrEqual(1);
     }, 180_000);
   },
 );
