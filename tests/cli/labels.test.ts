@@ -6,6 +6,7 @@ import { existsSync, mkdtempSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { compileCli, runCli } from './helpers.js';
+import { toolsAvailable } from '../tex/real/tex-run.js';
 
 let cli = '';
 let work = '';
@@ -19,9 +20,8 @@ const pspictures = (args: string[], input?: string) => runCli(cli, work, args, i
 
 describe('pspictures convert --labels', () => {
   const LABELS = String.raw`\PSunit=1cm \PSpicture{4\PSunit}{2\PSunit}\RTX{$x_1$}{1 1}\LTX{\bf Fig. 1}{3 1}\endPSpicture`;
-  const hasTeX = ['latex', 'dvisvgm'].every(
-    (p) => spawnSync('sh', ['-c', `command -v ${p}`], { encoding: 'utf8' }).status === 0,
-  );
+  // under CI=true a missing latex or dvisvgm fails the suite instead of skipping
+  const hasTeX = toolsAvailable(['latex', 'dvisvgm']);
 
   it('the help lists --labels', () => {
     expect(pspictures(['convert', '--help']).stdout).toMatch(/--labels HOW +how svg sets the labels: layout \(default/);
