@@ -57,6 +57,39 @@ describe.skipIf(!run)('labels in the editor (Chromium)', () => {
     expect(fonts.every((s) => s === 'loaded')).toBe(true);
   });
 
+  it('without the web font (its files refused), the labels are measured from the system faces and drawn', async () => {
+    const other = await browser.context.newPage();
+    const failed: string[] = [];
+    try {
+      await other.route(/\.woff2$/, (r) => {
+        failed.push(r.request().url());
+        return r.abort();
+      });
+      await other.goto(site.url);
+      await other.waitForSelector('html[data-labels=measured]', { timeout: 30_000 });
+      const r = await other.evaluate(() => {
+        const { editor: ed, view } = window.pspictures!;
+        const faces = [...document.fonts].filter((f) => f.family.startsWith('KaTeX')).map((f) => f.status);
+        ed.importTeX('\\PSunit=1cm \\PSpicture{6\\PSunit}{3\\PSunit}\\RTX{$f(x)=\\sin x$}{1 1.5}\\endPSpicture');
+        ed.fit();
+        view.frame();
+        const label = ed.scene.elements.find((e) => e.type === 'label')!;
+        const c = view.figureCanvas;
+        const d = c.getContext('2d')!.getImageData(0, 0, c.width, c.height).data;
+        let ink = 0;
+        for (let i = 3; i < d.length; i += 4) if (d[i] > 128) ink++;
+        return { faces, width: ed.labels!.layout(label as never).width, ink };
+      });
+      expect(failed.length).toBe(WEB_FACES.length);
+      expect(r.faces.every((s) => s === 'error')).toBe(true);
+      // measured from whatever the system stack resolves to: within 10% of the table's width
+      expect(Math.abs(r.width / layoutLabel('$f(x)=\\sin x$').width - 1)).toBeLessThan(0.1);
+      expect(r.ink).toBeGreaterThan(200);
+    } finally {
+      await other.close();
+    }
+  });
+
   it('measured metrics agree with the built-in table: box widths of the 50 comparison labels', async () => {
     await page.waitForSelector('html[data-labels=measured]', { timeout: 30_000 });
     const widths = await page.evaluate((cases) => {
