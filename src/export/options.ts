@@ -40,11 +40,6 @@ export function checkScene(scene: Scene, who: string): void {
   }
 }
 
-/** Labels are set in a 10pt font (TeX's default size), here in picture units. */
-export function labelFontSize(scene: Scene): number {
-  return (10 * 72) / 72.27 / scene.unitBp;
-}
-
 /**
  * Where a label's baseline starts, before rotation, relative to its point: text centred
  * vertically (the package's `\LTX`, `\RTX`, `\CTX`, `\TX`) has its baseline 0.3 em below the
@@ -57,14 +52,6 @@ export function labelBaselineShift(label: SceneLabel, fontSize: number): number 
 /** The fraction of the text's width that lies before the anchor point. */
 export function anchorFraction(anchor: SceneLabel['anchor']): number {
   return anchor === 'start' ? 0 : anchor === 'middle' ? 0.5 : 1;
-}
-
-/** The sweep of PostScript `arc` (ccw, >= 0) or `arcn` (cw, <= 0) from a1 to a2, in degrees. */
-export function arcSweep(a1: number, a2: number, clockwise: boolean): number {
-  let end = a2;
-  if (!clockwise && end < a1) end += 360 * Math.ceil((a1 - end) / 360);
-  else if (clockwise && end > a1) end -= 360 * Math.ceil((end - a1) / 360);
-  return end - a1;
 }
 
 /** @internal a first size for the output buffer: enough for the paths' numbers, so it rarely grows */

@@ -181,7 +181,7 @@ describe.skipIf(!run)('labels in the editor (Chromium)', () => {
       ed.fit();
       const c = view.figureCanvas;
       const shot = () => {
-        ed.invalidate({ figure: true });
+        ed.setLabels(ed.labels); // repaints the figure layer
         view.frame();
         return c.getContext('2d')!.getImageData(0, 0, c.width, c.height).data;
       };
