@@ -6,13 +6,14 @@
  */
 import { realpathSync, statSync } from 'node:fs';
 import { basename, extname, join, resolve as resolvePath } from 'node:path';
-import { parse, write } from './tex/index.js';
+import { encodeTex, parse, write } from './tex/index.js';
+import type { Encoding } from './tex/index.js';
 import type { Figure } from './figure/types.js';
 import { resolve } from './figure/resolve.js';
 import { EXPORT_FORMATS, FORMAT_EXTENSIONS, exportScene, type ExportFormat } from './export/index.js';
 import { exportLabels, LABEL_CHOICES, type LabelChoice } from './export/labels-option.js';
 import { TypesetError } from './export/typeset-labels.js';
-import { describeRange, formatOptions, parseArgs, parseDecimal, parseInteger } from './cli-args.js';
+import { describeRange, formatOptions, parseArgs, parseDecimal, parseEncoding, parseInteger } from './cli-args.js';
 import type { DecimalRange, OptionSpec } from './cli-args.js';
 import {
   Exit,
@@ -32,6 +33,16 @@ const MARGIN: DecimalRange = { min: 0, max: 1000 };
 const PRECISION = { min: 0, max: 20 };
 const FORMATS = EXPORT_FORMATS.join(', ');
 const EXTENSIONS = EXPORT_FORMATS.map((f) => FORMAT_EXTENSIONS[f]).join(' ');
+
+/** `--encoding`, which check takes too. */
+export const ENCODING_OPTION: OptionSpec = {
+  name: 'encoding',
+  value: 'E',
+  help:
+    'read the input as utf8 or latin1 (default: UTF-8 when it is valid UTF-8 or as the\n' +
+    'document declares with inputenc, else Latin-1); --to tex writes in the\n' +
+    'encoding the input was read in',
+};
 
 export const CONVERT_OPTIONS: OptionSpec[] = [
   {
@@ -65,6 +76,7 @@ export const CONVERT_OPTIONS: OptionSpec[] = [
     value: 'HOW',
     help: "how svg sets the labels: layout (default, self-contained) or tex\n(real TeX's glyph outlines: runs latex and dvisvgm)",
   },
+  ENCODING_OPTION,
   { name: 'help', short: 'h', help: 'show this help' },
 ];
 
@@ -99,6 +111,8 @@ interface Settings {
   margin: number;
   picture: number | null;
   labels: LabelChoice;
+  /** `--encoding`, if given. */
+  encoding: Encoding | undefined;
 }
 
 function usage(message: string): never {
@@ -107,6 +121,12 @@ function usage(message: string): never {
 }
 
 const checked = (r: number | string): number => (typeof r === 'string' ? usage(r) : r);
+
+/** The encoding `--encoding` names, or a usage error through `fail`. */
+export function checkedEncoding(text: string, fail: (message: string) => never): Encoding {
+  const e = parseEncoding(text);
+  return e === 'utf8' || e === 'latin1' ? e : fail(e);
+}
 
 function isFolder(path: string): boolean {
   try {
@@ -152,6 +172,7 @@ function readSettings(o: Map<string, string | true>, file: string | undefined): 
     margin: o.has('margin') ? checked(parseDecimal(text('margin'), 'margin', MARGIN)) : 0,
     picture: o.has('picture') ? checked(parseInteger(text('picture'), 'picture', 1, 1e9)) : null,
     labels: o.has('labels') ? chooseLabels(text('labels'), format) : 'layout',
+    encoding: o.has('encoding') ? checkedEncoding(text('encoding'), usage) : undefined,
   };
   for (const opt of ['scale', 'margin']) {
     if (o.has(opt) && (format === 'tex' || format === 'ps'))
@@ -160,9 +181,21 @@ function readSettings(o: Map<string, string | true>, file: string | undefined): 
   return settings;
 }
 
-/** One picture in the chosen format, or null after printing why it cannot be drawn. */
-async function render(name: string, k: number, figure: Figure, s: Settings): Promise<string | null> {
-  if (s.format === 'tex') return write(figure, { precision: s.precision });
+/**
+ * One picture in the chosen format, or null after printing why it cannot be drawn. TeX goes
+ * back into the author's file, so it is in the encoding the input was read in.
+ */
+async function render(
+  name: string,
+  k: number,
+  figure: Figure,
+  s: Settings,
+  encoding: Encoding,
+): Promise<string | Uint8Array | null> {
+  if (s.format === 'tex') {
+    const tex = write(figure, { precision: s.precision });
+    return encoding === 'utf8' ? tex : encodeTex(tex, encoding);
+  }
   try {
     const scene = resolve(figure);
     const options = { precision: s.precision, scale: s.scale, margin: s.margin };
@@ -176,14 +209,16 @@ async function render(name: string, k: number, figure: Figure, s: Settings): Pro
   }
 }
 
+/** One input's converted pictures, by their numbers (from 0). */
+interface Converted {
+  name: string;
+  pictures: [number, string | Uint8Array][];
+}
+
 /** The pictures of one input converted, with their numbers (from 0), or null after errors. */
-async function convertInput(
-  file: string,
-  s: Settings,
-  many: boolean,
-): Promise<{ name: string; pictures: [number, string][] } | null> {
-  const { name, text } = readInput(file);
-  const { figures, diagnostics } = parse(text);
+async function convertInput(file: string, s: Settings, many: boolean): Promise<Converted | null> {
+  const { name, bytes } = readInput(file);
+  const { figures, diagnostics, encoding } = parse(bytes, { encoding: s.encoding });
   if (printDiagnostics(name, diagnostics) > 0) return null;
   if (figures.length === 0) {
     err(`${name}: no \\PSpicture ... \\endPSpicture found\n`);
@@ -204,9 +239,9 @@ async function convertInput(
     );
     throw new Exit(USAGE_ERROR);
   }
-  const pictures: [number, string][] = [];
+  const pictures: Converted['pictures'] = [];
   for (const k of chosen) {
-    const result = await render(name, k, figures[k], s);
+    const result = await render(name, k, figures[k], s, encoding);
     if (result === null) return null;
     pictures.push([k, result]);
   }
@@ -255,10 +290,10 @@ export async function convert(argv: string[]): Promise<number> {
     usage('standard input (-) has no name to write into a folder; give -o FILE');
   const s = readSettings(o, folder === undefined ? output : undefined);
 
-  const converted: ({ name: string; pictures: [number, string][] } | null)[] = [];
+  const converted: (Converted | null)[] = [];
   for (const file of inputs) converted.push(await convertInput(file, s, output !== undefined));
   if (converted.some((c) => c === null)) return INPUT_ERROR;
-  const done = converted as { name: string; pictures: [number, string][] }[];
+  const done = converted as Converted[];
   if (output === undefined) return (outProduct(done[0].pictures[0][1]), 0);
 
   const ext = FORMAT_EXTENSIONS[s.format];
