@@ -6,7 +6,7 @@
 import { labelAlign } from '../figure/label-layout/geometry.js';
 import { cachedLayout } from '../figure/label-layout/layout.js';
 import { builtinMetrics, type LabelMetrics } from '../figure/label-layout/metrics.js';
-import type { LabelEngine } from './labels.js';
+import type { LabelEngine } from './label-types.js';
 import { WEB_FACES } from './view/label-faces.js';
 import { paintLayout } from './view/paint-layout.js';
 import mainRegular from 'katex/dist/fonts/KaTeX_Main-Regular.woff2?url';

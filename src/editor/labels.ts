@@ -5,21 +5,10 @@
  * the canvas really draws with (measured once). Until the first step the canvas shows each
  * label's plain text.
  */
-import type { LabelLayout } from '../figure/label-layout/layout.js';
-import type { Scene, SceneLabel } from '../figure/scene.js';
+import type { LabelEngine } from './label-types.js';
 import type { TextMeasurer } from './view/canvas-metrics.js';
 
-/** A label's layout (box, glyphs and rules, pt). */
-export type LabelLayoutOf = (l: SceneLabel) => LabelLayout;
-
-/** The labels' layout and their painter, once loaded. */
-export interface LabelEngine {
-  layout: LabelLayoutOf;
-  /** Paints a label; the context's transform has the label's point at the origin (device pixels), `px` device pixels per scene unit. */
-  paint(ctx: CanvasRenderingContext2D, scene: Scene, el: SceneLabel, px: number): void;
-  /** Whether the layout comes from the faces measured in the page (else the built-in table). */
-  measured: boolean;
-}
+export type { LabelEngine, LabelLayoutOf } from './label-types.js';
 
 /**
  * Loads the label layout and the web font, calling `use` with the engine of the built-in

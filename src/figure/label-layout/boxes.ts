@@ -196,3 +196,15 @@ export function stackLines(lines: BoxNode[], baselineskip: number, lineskip: num
   }
   return vpack(list, top);
 }
+
+/** A box's dimensions without its ink (`\phantom`), or with some of them zero (`\hphantom`, `\vphantom`, `\smash`). */
+export function phantom(b: BoxNode, kind: string): BoxNode {
+  if (kind === 'smash') return { ...b, height: 0, depth: 0 };
+  const empty = hpack([]);
+  return {
+    ...empty,
+    width: kind === 'vphantom' ? 0 : b.width,
+    height: kind === 'hphantom' ? 0 : b.height,
+    depth: kind === 'hphantom' ? 0 : b.depth,
+  };
+}

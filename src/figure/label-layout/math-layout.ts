@@ -3,7 +3,7 @@
  * Appendix G. Rule numbers are the TeXbook's; sigma_n are the math symbol font's parameters
  * at the size of the current style, xi_n the extension font's (sizes.ts).
  */
-import { hpack, kern, rule, vpack, type BoxNode, type CharNode, type Node } from './boxes.js';
+import { hpack, kern, phantom, rule, vpack, type BoxNode, type CharNode, type Node } from './boxes.js';
 import { bigOperator, delimiterBox, primeChar, radicalSign } from './delimiters.js';
 import {
   D,
@@ -21,7 +21,6 @@ import type { FaceId } from './metrics.js';
 import type { Setter, TextState } from './setter.js';
 import { scriptSizes, sigma, xi } from './sizes.js';
 import { Bin, Close, Inner, Op, Open, Ord, Punct, Rel, type MathClass } from './symbols.js';
-import { phantom, textList } from './text.js';
 import type { Token } from './tokens.js';
 
 /**
@@ -154,7 +153,7 @@ function fieldBox(c: Ctx, f: Field | null, style: number): BoxNode {
       return hpack(nodes);
     }
     case 'text':
-      return hpack(textList(c.s, f.tokens, f.scaled ? { ...f.st, size } : f.st));
+      return hpack(c.s.textList(f.tokens, f.scaled ? { ...f.st, size } : f.st));
     case 'phantom':
       return phantom(hpack(toHlist(c, f.list, style)), f.kind);
   }

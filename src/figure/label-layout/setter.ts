@@ -3,10 +3,10 @@
  * character boxes (with a stand-in for a character no face has), and dimensions and glue read
  * as TeX reads them.
  */
-import { glue, type CharNode, type GlueNode } from './boxes.js';
+import { glue, type CharNode, type GlueNode, type Node } from './boxes.js';
 import type { FaceId, LabelMetrics } from './metrics.js';
 import { exEm } from './sizes.js';
-import type { Tokens } from './tokens.js';
+import type { Token, Tokens } from './tokens.js';
 
 /** The text state that groups save and restore: face and size (pt). */
 export interface TextState {
@@ -29,6 +29,11 @@ const UNITS: Record<string, number> = {
 
 export class Setter {
   readonly warnings: string[] = [];
+  /**
+   * Text mode's list builder (text.ts), for `\text` and friends in math: given here by the
+   * layout, so that math (which text mode calls for `$...$`) does not import text mode back.
+   */
+  textList: (tokens: Token[], st: TextState) => Node[] = () => [];
   constructor(readonly metrics: LabelMetrics) {}
 
   warn(message: string): void {

@@ -4,7 +4,7 @@
  * glue with the space factor after a sentence, accents, glue and kerns, boxes (`\hbox to`,
  * `\vbox`, `\vtop`, `\raise`, `\llap`), rules and leaders, `\strut`, and math between `$`s.
  */
-import { hpack, kern, rule, stackLines, vpack, glue, type BoxNode, type Node } from './boxes.js';
+import { hpack, kern, phantom, rule, stackLines, vpack, glue, type BoxNode, type Node } from './boxes.js';
 import { mathToBox } from './math-layout.js';
 import type { FaceId } from './metrics.js';
 import type { Setter, TextState } from './setter.js';
@@ -422,18 +422,6 @@ function ruleSpec(s: Setter, ts: Tokens, st: TextState, dflt: [number, number, n
     else break;
   }
   return rule(w, h, d);
-}
-
-/** A box's dimensions without its ink (`\phantom`), or with some of them zero (`\hphantom`, `\vphantom`, `\smash`). */
-export function phantom(b: BoxNode, kind: string): BoxNode {
-  if (kind === 'smash') return { ...b, height: 0, depth: 0 };
-  const empty = hpack([]);
-  return {
-    ...empty,
-    width: kind === 'vphantom' ? 0 : b.width,
-    height: kind === 'hphantom' ? 0 : b.height,
-    depth: kind === 'hphantom' ? 0 : b.depth,
-  };
 }
 
 /** `\fbox`: the box in a 0.4pt frame with `sep` pt between. */

@@ -1,0 +1,18 @@
+/**
+ * What the editor needs of the labels once their layout has loaded: each label's layout and a
+ * painter (label-engine.ts builds it; labels.ts loads it after the first paint).
+ */
+import type { LabelLayout } from '../figure/label-layout/layout.js';
+import type { Scene, SceneLabel } from '../figure/scene.js';
+
+/** A label's layout (box, glyphs and rules, pt). */
+export type LabelLayoutOf = (l: SceneLabel) => LabelLayout;
+
+/** The labels' layout and their painter, once loaded. */
+export interface LabelEngine {
+  layout: LabelLayoutOf;
+  /** Paints a label; the context's transform has the label's point at the origin (device pixels), `px` device pixels per scene unit. */
+  paint(ctx: CanvasRenderingContext2D, scene: Scene, el: SceneLabel, px: number): void;
+  /** Whether the layout comes from the faces measured in the page (else the built-in table). */
+  measured: boolean;
+}
