@@ -112,7 +112,7 @@ function check(argv: string[]): number {
   return total.unreadable ? USAGE_ERROR : total.errors ? INPUT_ERROR : 0;
 }
 
-function main(argv: string[]): number {
+function main(argv: string[]): number | Promise<number> {
   const [command, ...rest] = argv;
   if (command === undefined) usage('missing command', HELP);
   if (command === '--help' || command === '-h' || command === 'help') return (out(HELP), 0);
@@ -127,7 +127,7 @@ function main(argv: string[]): number {
 watchStdout();
 let status: number;
 try {
-  status = main(process.argv.slice(2));
+  status = await main(process.argv.slice(2));
 } catch (e) {
   if (!(e instanceof Exit)) throw e;
   status = e.status;

@@ -81,3 +81,25 @@ export type { FigureWarning } from './figure/check.js';
 export { drawnBounds } from './figure/drawn-bounds.js';
 export type { Bounds } from './figure/drawn-bounds.js';
 export { FIGURE_LIMITS } from './figure/limits.js';
+
+// Labels as TeX sets them: the layout, its metrics, and real TeX's glyphs
+export {
+  layoutLabel,
+  layoutScene,
+  labelOffset,
+  labelFrame,
+  builtinMetrics,
+  builtinCharacters,
+} from './figure/label-layout/index.js';
+export type {
+  LabelLayout,
+  PlacedGlyph,
+  PlacedRule,
+  LayoutOptions,
+  FaceId,
+  Glyph,
+  LabelMetrics,
+} from './figure/label-layout/index.js';
+export type { LabelBox } from './figure/label-layout/geometry.js';
+export { typesetLabels, TypesetError } from './export/typeset-labels.js';
+export type { TypesetLabel, TypesetLabels, TypesetOptions } from './export/typeset-labels.js';

@@ -15,10 +15,10 @@ import { Toolbar } from './ui/toolbar.js';
 import { Inspector } from './ui/inspector.js';
 import { ExportPanel } from './ui/export-panel.js';
 import { loadBackends, loadReader } from './io.js';
+import { loadLabels } from './labels.js';
 import { StatusLine } from './ui/status.js';
 import { helpDialog, ImportDialog } from './ui/dialogs.js';
 import { askAboutRawCode } from './ui/trust-dialog.js';
-import { openHistoryDialog } from './ui/history-dialog.js';
 import { Banner } from './ui/banner.js';
 import { SharedLinks } from './ui/shared-links.js';
 import { examplesMenu } from './ui/examples.js';
@@ -94,7 +94,13 @@ function start(): void {
     },
     openImport: () => openImportDialog().open(),
     share: () => void links.share(),
-    openHistory: () => openHistoryDialog(editor, keeper),
+    // the Recent dialog draws its previews with the SVG back end: its own chunk, loaded on opening
+    openHistory: () => {
+      import('./ui/history-dialog.js').then(
+        (m) => m.openHistoryDialog(editor, keeper),
+        (e: unknown) => editor.setMessage(`The Recent dialog could not be loaded: ${(e as Error).message}`),
+      );
+    },
     replacing: (previous) => keeper.replacing(previous),
     showHelp: () => (help ??= helpDialog(editor)).showModal(),
     // After the press that placed the label: the browser focuses the canvas on mousedown.
@@ -273,7 +279,8 @@ function start(): void {
   view.frame();
   syncChrome();
   document.documentElement.dataset.ready = 'true';
-  // the PostScript, EPS and TikZ exporters come after the first paint (their own small chunk)
+  // the SVG, PostScript, EPS and TikZ exporters, the label layout and the web font come after
+  // the first paint (chunks and files of their own)
   setTimeout(() => {
     loadBackends().catch(() => {
       /* said when a tab needs them */
@@ -281,6 +288,16 @@ function start(): void {
     loadReader().catch(() => {
       /* said by an import that needs it */
     });
+    const measurer = document.createElement('canvas').getContext('2d');
+    if (measurer)
+      loadLabels(
+        (labels) => {
+          editor.setLabels(labels);
+          document.documentElement.dataset.labels = labels.measured ? 'measured' : 'table';
+        },
+        measurer,
+        document.fonts ?? null,
+      ).catch((e: unknown) => editor.setMessage(`The label layout could not be loaded: ${(e as Error).message}`));
   }, 0);
 }
 

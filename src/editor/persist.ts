@@ -14,7 +14,6 @@ import { decodedSizeProblem, FIGURE_LIMITS, figureSize, sizeProblem } from '../f
 import { figureFromJSON, figureToJSON } from '../figure/json.js';
 import { checkSetting, SETTING_NAMES, settingRule } from './settings.js';
 import type { Settings } from './settings.js';
-import { FigureLimitError, JsonReader } from './json-reader.js';
 
 /** The local storage key of the autosave. */
 export const STORAGE_KEY = 'pspictures.editor.v1';
@@ -169,6 +168,8 @@ export async function decodeShare(hash: string, options: DecodeOptions = {}): Pr
   if (plain && (hash.length - at - 2) * 0.75 > FIGURE_LIMITS.decodedBytes)
     throw new LinkError(decodedSizeProblem((hash.length - at - 2) * 0.75)!);
   const bytes = fromBase64Url(hash, at + 2);
+  // the incremental reader is a chunk of its own: only a share link needs it
+  const { FigureLimitError, JsonReader } = await import('./json-reader.js');
   const reader = new JsonReader();
   const text = new TextDecoder();
   let decoded = 0;

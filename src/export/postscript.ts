@@ -7,7 +7,8 @@ import { forEachSegment } from '../figure/scene.js';
 import type { Scene, SceneArc, SceneStroke, SegmentSink } from '../figure/scene.js';
 import { TextBuffer } from '../figure/text-buffer.js';
 import { capacityFor, checkScene, resolveOptions, stylePrecision, styleFormat, type ExportOptions } from './options.js';
-import { psComment, writeEpsLabels } from './postscript-labels.js';
+import { psComment } from './postscript-labels.js';
+import { writeEpsLabels } from './eps-label-layout.js';
 import { boxBounds, exportBounds } from '../figure/drawn-bounds.js';
 import type { Bounds } from '../figure/drawn-bounds.js';
 
@@ -55,7 +56,8 @@ export function toEPS(scene: Scene, options?: ExportOptions & { title?: string }
   const labels = scene.elements.some((e) => e.type === 'label');
   b.ascii(
     labels
-      ? '%%LanguageLevel: 2\n%%DocumentNeededResources: font Times-Roman\n%%+ font Symbol\n'
+      ? '%%LanguageLevel: 2\n%%DocumentNeededResources: font Times-Roman\n%%+ font Times-Italic\n%%+ font Times-Bold\n' +
+          '%%+ font Courier\n%%+ font Helvetica\n%%+ font Symbol\n'
       : '%%LanguageLevel: 1\n',
   );
   b.ascii('%%EndComments\n');

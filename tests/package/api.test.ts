@@ -88,6 +88,15 @@ const ROOT_VALUES = [
   'figureWarnings',
   'findRawCode',
   'withoutRawCode',
+  // labels
+  'builtinCharacters',
+  'builtinMetrics',
+  'labelFrame',
+  'labelOffset',
+  'layoutLabel',
+  'layoutScene',
+  'typesetLabels',
+  'TypesetError',
   // the back ends
   'EXPORT_FORMATS',
   'FORMATS',
@@ -144,6 +153,17 @@ const ROOT_TYPES = [
   'RawCode',
   'FigureWarning',
   'Bounds',
+  'FaceId',
+  'LabelBox',
+  'Glyph',
+  'LabelLayout',
+  'LabelMetrics',
+  'LayoutOptions',
+  'PlacedGlyph',
+  'PlacedRule',
+  'TypesetLabel',
+  'TypesetLabels',
+  'TypesetOptions',
 ];
 
 const ENTRIES = ['src/index.ts', 'src/spline/index.ts'].map((entry) => join(ROOT, entry));

@@ -95,7 +95,7 @@ export class CanvasView {
         this.backgroundFor = key;
         paintBackground(this.bctx, background);
       }
-      paintFigure(this.fctx, scene, cam, this.w, this.h, this.dpr, ed.labelEm);
+      paintFigure(this.fctx, scene, cam, this.w, this.h, this.dpr, ed.labelEm, ed.labels);
     }
     const t1 = performance.now();
     if (this.dirtyOverlay) {
@@ -112,6 +112,7 @@ export class CanvasView {
         OVERLAY_COLORS,
         ed.labelEm,
         ed.store.inTransaction,
+        ed.labels,
       );
     }
     const t2 = performance.now();

@@ -6,6 +6,8 @@ import { forEachSegment } from '../../figure/scene.js';
 import type { Scene, SceneArc, SceneLabel, SegmentSink } from '../../figure/scene.js';
 import type { Camera } from '../coords.js';
 import type { GridState } from '../state.js';
+import type { LabelEngine } from '../labels.js';
+import { paintLabelRun } from './paint-labels.js';
 import { traceScenePath } from './trace.js';
 import { isHeavyPath } from './heavy-paths.js';
 
@@ -31,8 +33,6 @@ export const DARK: Palette = {
   gridMajor: 'rgba(40,60,90,0.2)',
   box: '#8a93a3',
 };
-
-export const LABEL_FONT = '"Latin Modern Roman", "CMU Serif", "Computer Modern", "Times New Roman", Times, serif';
 
 /** Marks filled as one path at most (a run of marks of one gray is filled in such pieces). */
 const MARK_RUN = 256;
@@ -133,19 +133,6 @@ export function sceneTransform(ctx: CanvasRenderingContext2D, cam: Camera, dpr: 
   ctx.setTransform(z, 0, 0, -z, -cam.x * z, cam.y * z);
 }
 
-function paintLabel(ctx: CanvasRenderingContext2D, el: SceneLabel, cam: Camera, dpr: number, em: number): void {
-  const x = (el.x - cam.x) * cam.zoom * dpr,
-    y = (cam.y - el.y) * cam.zoom * dpr;
-  ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-  ctx.translate(x / dpr, y / dpr);
-  if (el.rotate) ctx.rotate((el.rotate * Math.PI) / 180);
-  ctx.font = `italic ${Math.max(1, em * cam.zoom)}px ${LABEL_FONT}`;
-  ctx.textAlign = el.anchor === 'start' ? 'left' : el.anchor === 'end' ? 'right' : 'center';
-  ctx.textBaseline = el.baseline === 'middle' ? 'middle' : 'alphabetic';
-  ctx.fillStyle = '#000';
-  ctx.fillText(el.text, 0, 0);
-}
-
 /** What the background shows: the Scene's box and bounds seen through the camera, the canvas size, grid and colours. */
 export interface BackgroundView {
   scene: Scene;
@@ -202,7 +189,7 @@ export function backgroundKey({ scene, cam, w, h, dpr, grid, pal }: BackgroundVi
 /**
  * Paints the figure layer (transparent, over the background): the Scene, black on white as it
  * will print. `w`, `h` are CSS pixels; the canvas is `w * dpr` by `h * dpr`; `em` is the label
- * font size in scene units.
+ * font size in scene units; `labels` the label engine (null until it has loaded).
  */
 export function paintFigure(
   ctx: CanvasRenderingContext2D,
@@ -212,6 +199,7 @@ export function paintFigure(
   h: number,
   dpr: number,
   em: number,
+  labels: LabelEngine | null = null,
 ): void {
   ctx.setTransform(1, 0, 0, 1, 0, 0);
   ctx.clearRect(0, 0, w * dpr, h * dpr);
@@ -268,7 +256,11 @@ export function paintFigure(
         ctx.stroke();
       }
     } else if (el.type === 'label') {
-      paintLabel(ctx, el, cam, dpr, em);
+      // the run of labels from here, painted (or taken from its layer) in one go
+      let j = i;
+      while (j < els.length && els[j].type === 'label') j++;
+      paintLabelRun(ctx, scene, els.slice(i, j) as SceneLabel[], i, cam, w, h, dpr, em, labels);
+      i = j - 1;
       sceneTransform(ctx, cam, dpr);
     }
   }
