@@ -111,9 +111,12 @@ describe('exported bounds', () => {
     const clipped = toSVG(s, { margin: 0.1, clip: true });
     expect(clipped).toContain('viewBox="-0.1 -3.1 4.2 3.2"');
     expect(clipped).toContain('<clipPath id="pspictures-box"><rect x="0" y="-3" width="4" height="3"/></clipPath>');
-    expect(clipped).toMatch(
-      /<g clip-path="url\(#pspictures-box\)">\n<g transform="scale\(1,-1\)"[^]*<\/text>\n<\/g>\n<\/g>\n<\/svg>/,
-    );
+    // the paths and then the labels (the layout's glyphs) inside the clip group, which closes last
+    const open = clipped.indexOf('<g clip-path="url(#pspictures-box)">\n<g transform="scale(1,-1)"');
+    expect(open).toBeGreaterThan(0);
+    expect(clipped.lastIndexOf('</text>')).toBeGreaterThan(open);
+    expect(clipped.split('<g ').length).toBe(clipped.split('</g>').length);
+    expect(clipped.endsWith('</g>\n</g>\n</svg>\n')).toBe(true);
   });
 
   it('EPS: %%BoundingBox and the translate follow the drawing; clip: true keeps the box and clips', () => {

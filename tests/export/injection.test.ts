@@ -70,8 +70,12 @@ describe('PostScript injection through a label', () => {
     const ps = toPostScript(scene);
     expect(ps).toContain(`% label at 10 25:   (${target}) (w) file (${target}) (w) file\n`);
     const eps = toEPS(scene);
-    // the readable text of the label drops the control characters; it is a string either way
-    expect(eps).toContain(`[psfR (\\(${target}\\) \\(w\\) file \\(${target}\\) \\(w\\) file)]`);
+    // the EPS sets the label glyph by glyph from the label layout: each glyph a string of its own
+    // with its parentheses escaped; outside comments the label's text never appears as code
+    expect(eps).toContain('/pl-R (\\() pg');
+    expect(eps).toContain('/pl-R (\\)) pg');
+    const code = eps.split('\n').filter((l) => !l.startsWith('%'));
+    expect(code.some((l) => l.includes(`(${target})`) || l.includes('(w) file'))).toBe(false);
     expect(toEPS(scene, { title: `t\f(${target}) (w) file` })).toContain(`%%Title: t (${target}) (w) file\n`);
   });
 

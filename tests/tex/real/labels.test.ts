@@ -192,10 +192,15 @@ describe.skipIf(!HAVE)(
       // Registered by geometry, not by a search for the frame: the SVG's margin is the page's, so
       // the picture's box lands where TeX put it on the page, to the fraction of a pixel.
       const margin = MARGIN_PT / PT_PER_CM;
-      const typeset = toSVG(scene, { margin, labels: await typesetLabels(scene) });
+      // the exported viewBox covers all that is drawn (tests/export/bounds.test.ts), which may
+      // reach past the box; TeX's page is the box and the margin, so ours is shown as that page
+      const pagePt = [(W + 2 * margin) * PT_PER_CM * (72 / 72.27), (H + 2 * margin) * PT_PER_CM * (72 / 72.27)];
+      const typeset = toSVG(scene, { margin, labels: await typesetLabels(scene) }).replace(
+        /width="[^"]*" height="[^"]*" viewBox="[^"]*"/,
+        `width="${pagePt[0]}pt" height="${pagePt[1]}pt" viewBox="${-margin} ${-(H + margin)} ${W + 2 * margin} ${H + 2 * margin}"`,
+      );
       expect(typeset).not.toContain('<text');
       expect((typeset.match(/<use /g) ?? []).length).toBeGreaterThan(300);
-      const pagePt = [(W + 2 * margin) * PT_PER_CM * (72 / 72.27), (H + 2 * margin) * PT_PER_CM * (72 / 72.27)];
       const exact = await renderSvg(
         browser!,
         typeset,
