@@ -5,13 +5,17 @@
  * a share link) or by a LinkError with its reason; a save loads with only settings the UI allows.
  */
 import { mutateText } from './hostile-links.js';
-import { describe, it, expect } from 'vitest';
+import { beforeAll, describe, it, expect } from 'vitest';
 import { deflateRawSync } from 'node:zlib';
 import { decodeShare, deserialize, LinkError, serialize } from '../../src/editor/persist.js';
 import { checkSetting, SETTING_NAMES } from '../../src/editor/settings.js';
 import { figureFromJSON } from '../../src/figure/json.js';
 import { sineExample } from '../../src/editor/example.js';
 import { Editor } from '../../src/editor/editor.js';
+import { loadBackends } from '../../src/editor/io.js';
+
+// the fuzzed saves export every format, and the editor's back ends load lazily
+beforeAll(() => loadBackends());
 import { mulberry32 } from '../seeded-random.js';
 
 const B64 = 'ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789-_';
