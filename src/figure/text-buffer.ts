@@ -1,7 +1,11 @@
 import { POW10, bytesToString, checkPrecision, slowFormat, writeNumber } from '../spline/decimal.js';
 
-/** Bytes written before they are turned into a string: small strings are cheap to make. */
-const CHUNK = 1 << 14;
+/**
+ * The most bytes written before they are turned into a string. A string this large is made in
+ * V8's large-object space, which the young-generation collector never copies; a rope of small
+ * strings is live young memory that every scavenge copies again (docs/performance.md).
+ */
+const CHUNK = 1 << 20;
 
 const encoder = new TextEncoder();
 
@@ -18,8 +22,8 @@ export class TextBuffer {
   /** Whether a byte above 127 was written (then the text is decoded as UTF-8). */
   private wide = false;
   /**
-   * Text already decoded from full buffers (a rope of small chunks: V8 allocates strings up to
-   * 64 kB quickly and joins them without copying), and its length in bytes.
+   * Text already decoded from full buffers (a rope of chunks of up to CHUNK bytes: V8 joins
+   * strings without copying them), and its length in bytes.
    */
   private head = '';
   private flushed = 0;
@@ -37,10 +41,11 @@ export class TextBuffer {
   }
 
   /**
-   * Makes room for n bytes. A full buffer is turned into a string and emptied rather than
-   * grown, so the bytes being written stay in the processor's cache however long the output,
-   * and no string is large (V8 makes strings over 64 kB several times more slowly)
-   * (writes are whole numbers or strings, so a UTF-8 character is never cut in two).
+   * Makes room for n bytes. A full buffer is turned into a string and emptied, so that the
+   * memory held for bytes stays at most CHUNK however long the output; a buffer smaller than
+   * CHUNK is replaced by one four times as large first, so that a long output made from a small
+   * starting capacity is still turned into text in few large strings (writes are whole numbers
+   * or strings, so a UTF-8 character is never cut in two).
    */
   private reserve(n: number): void {
     if (this.len + n <= this.buf.length) return;
@@ -50,11 +55,9 @@ export class TextBuffer {
       this.len = 0;
       this.wide = false;
     }
-    if (n > this.buf.length) {
-      let size = this.buf.length * 2;
-      while (size < n) size *= 2;
-      this.buf = new Uint8Array(size);
-    }
+    let size = Math.max(this.buf.length, Math.min(CHUNK, 4 * this.buf.length));
+    while (size < n) size *= 2;
+    if (size > this.buf.length) this.buf = new Uint8Array(size);
   }
 
   private decode(): string {

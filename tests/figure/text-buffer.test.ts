@@ -53,4 +53,37 @@ describe('TextBuffer', () => {
     expect(b.toString()).toBe('[' + want.slice(1, -1) + ']');
     expect(b.length).toBe(want.length);
   });
+
+  it('keeps every number, UTF-8 character and replaceAt whole across the large chunks of a long output', () => {
+    // More than 3 MB from the default capacity: the buffer grows to its largest size and is
+    // turned into text several times, numbers and multi-byte characters falling on the edges.
+    const rand = mulberry32(5);
+    const b = new TextBuffer(5);
+    const parts: string[] = [];
+    let total = 0;
+    for (let k = 0; total < 3.5e6; k++) {
+      const x = (rand() * 2 - 1) * 10 ** (Math.floor(rand() * 10) - 3);
+      let piece = formatNumber(x, 5);
+      if (k % 1000 === 7) {
+        b.num(x).text(' é→ ');
+        piece += ' é→ ';
+      } else if (k % 1000 === 500) {
+        b.room(16);
+        const at = b.length;
+        b.char(32).num(x);
+        b.replaceAt(at, '\n');
+        piece = '\n' + piece;
+      } else {
+        b.num(x, 32);
+        piece += ' ';
+      }
+      parts.push(piece);
+      total += piece.length;
+    }
+    const want = parts.join('');
+    const got = b.toString();
+    expect(got.length).toBe(want.length);
+    expect(got === want).toBe(true); // (not toBe: a diff of 3 MB strings is unreadable)
+    expect(b.length).toBe(new TextEncoder().encode(want).length);
+  });
 });

@@ -1,0 +1,130 @@
+/**
+ * The writers' output buffer at 10^6 points, against a single-buffer byte formatter: the same
+ * digits (`writeNumber`) into one reused byte buffer, with and without turning it into the one
+ * string a user gets. CPU time per call (process.cpuUsage), the cases alternated in a rotating
+ * order each round, the median of the per-round ratios. Run alone:
+ * npx tsx tests/bench/writer-buffer.ts [points] [rounds] [svg or ps]
+ */
+import { spline } from '../../src/spline/index.js';
+import { POW10, bytesToString, slowFormat, writeNumber } from '../../src/spline/decimal.js';
+import { Verb } from '../../src/figure/scene.js';
+import type { Scene } from '../../src/figure/scene.js';
+import { toPostScript } from '../../src/export/postscript.js';
+import { svgPathData } from '../../src/export/svg.js';
+
+const n = Number(process.argv[2] ?? 1e6);
+const rounds = Number(process.argv[3] ?? 9);
+/** `svg` or `ps`: one writer and its baselines a run, so that the other's garbage is not counted. */
+const group = process.argv[4] ?? 'svg';
+
+const coords = new Float64Array(2 * n);
+for (let i = 0; i < n; i++) {
+  const t = i / 37;
+  coords[2 * i] = t * 3.1 + Math.sin(t * 1.7) * 11.3;
+  coords[2 * i + 1] = Math.cos(t * 0.9) * 47.123 + Math.sin(t * 5.3) * 3.7;
+}
+const data = spline(coords).data;
+const verbs = new Uint8Array(1 + (data.length - 2) / 6).fill(Verb.Curve);
+verbs[0] = Verb.Move;
+const scene: Scene = {
+  box: { x: 0, y: -60, width: 1000, height: 120 },
+  unitBp: 1,
+  warnings: [],
+  elements: [
+    {
+      type: 'path',
+      verbs,
+      coords: data,
+      fill: null,
+      stroke: { width: 0.5, dash: null, gray: 0 },
+      item: 0,
+      role: 'curve',
+    },
+  ],
+};
+
+const CURVETO = [...' curveto\n'].map((c) => c.charCodeAt(0));
+
+/** The byte formatter's text, as one string (`ps`: as toPostScript's path prints it). */
+function formatString(ps = false): string {
+  const len = formatBytes(ps);
+  return bytesToString(single, len, true);
+}
+
+/**
+ * The byte formatter: the path as svgPathData prints it (`M x y C ...`), or as PostScript's
+ * `x y moveto` / `... curveto` lines, into one buffer kept across calls.
+ */
+let single = new Uint8Array(1 << 16);
+function formatBytes(ps = false): number {
+  const scale = POW10[5];
+  const inverse = 1 / scale;
+  if (single.length < data.length * 24 + 64) single = new Uint8Array(data.length * 24 + 64);
+  const buf = single;
+  let len = 0;
+  for (let k = 0; k < data.length;) {
+    if (!ps) buf[len++] = k === 0 ? 77 : 67;
+    for (const last = k === 0 ? 2 : k + 6; k < last; k++) {
+      const end = writeNumber(buf, len, data[k], scale, inverse, 5);
+      if (end >= 0) len = end;
+      else for (const c of slowFormat(data[k], 5)) buf[len++] = c.charCodeAt(0);
+      buf[len++] = 32;
+    }
+    len--;
+    if (ps) for (const c of CURVETO) buf[len++] = c; // (moveto's line is as long: the same work)
+  }
+  return len;
+}
+
+const cases: Record<string, () => number> = {
+  bytes: () => formatBytes(),
+  bytesString: () => formatString().length,
+  svgPathData: () => svgPathData(scene).length,
+  toPostScript: () => toPostScript(scene).length,
+  psBytes: () => formatBytes(true),
+  psString: () => formatString(true).length,
+  // charCodeAt makes V8 flatten a rope into one string, as writing it to a file or the DOM does
+  bytesStringFlat: () => formatString().charCodeAt(1),
+  svgPathDataFlat: () => svgPathData(scene).charCodeAt(1),
+  toPostScriptFlat: () => toPostScript(scene).charCodeAt(1),
+  psStringFlat: () => formatString(true).charCodeAt(1),
+};
+
+// the same text
+const want = formatString();
+if (svgPathData(scene) !== want) throw new Error('svgPathData differs from the byte formatter');
+
+function cpu(f: () => number): number {
+  const t = process.cpuUsage();
+  f();
+  const d = process.cpuUsage(t);
+  return (d.user + d.system) / 1000;
+}
+
+const groups: Record<string, string[]> = {
+  svg: ['bytes', 'bytesString', 'bytesStringFlat', 'svgPathData', 'svgPathDataFlat'],
+  ps: ['psBytes', 'psString', 'psStringFlat', 'toPostScript', 'toPostScriptFlat'],
+};
+const names = groups[group];
+for (const name of names) cases[name](); // warm up
+const times: Record<string, number[]> = Object.fromEntries(names.map((k) => [k, []]));
+for (let r = 0; r < rounds; r++) {
+  for (let j = 0; j < names.length; j++) {
+    const name = names[(j + r) % names.length];
+    times[name].push(cpu(cases[name]));
+  }
+}
+const median = (a: number[]) => {
+  const s = [...a].sort((x, y) => x - y);
+  return s.length % 2 ? s[(s.length - 1) / 2] : (s[s.length / 2 - 1] + s[s.length / 2]) / 2;
+};
+const ratio = (a: string, b: string) => median(times[a].map((t, i) => t / times[b][i]));
+console.log(`${n} points, ${rounds} rounds, CPU ms median:`);
+for (const name of names) console.log(`  ${name.padEnd(14)} ${median(times[name]).toFixed(1)}`);
+for (const [w, base] of group === 'svg' ? [['svgPathData', 'bytes']] : [['toPostScript', 'psBytes']]) {
+  const str = base === 'bytes' ? 'bytesString' : 'psString';
+  console.log(
+    `  ${w}: / ${base} ${ratio(w, base).toFixed(2)}   / ${str} ${ratio(w, str).toFixed(2)}` +
+      `   both flattened ${ratio(w + 'Flat', str + 'Flat').toFixed(2)}`,
+  );
+}
