@@ -3,7 +3,7 @@
  * digits (`writeNumber`) into one reused byte buffer, with and without turning it into the one
  * string a user gets. CPU time per call (process.cpuUsage), the cases alternated in a rotating
  * order each round, the median of the per-round ratios. Run alone:
- * npx tsx tests/bench/writer-buffer.ts [points] [rounds] [svg or ps]
+ * npx tsx tests/bench/writer-buffer.ts [points] [rounds] [svg, ps or pathData]
  */
 import { spline } from '../../src/spline/index.js';
 import { POW10, bytesToString, slowFormat, writeNumber } from '../../src/spline/decimal.js';
@@ -11,10 +11,11 @@ import { Verb } from '../../src/figure/scene.js';
 import type { Scene } from '../../src/figure/scene.js';
 import { toPostScript } from '../../src/export/postscript.js';
 import { svgPathData } from '../../src/export/svg.js';
+import { pathData } from '../../src/spline/path-data.js';
 
 const n = Number(process.argv[2] ?? 1e6);
 const rounds = Number(process.argv[3] ?? 9);
-/** `svg` or `ps`: one writer and its baselines a run, so that the other's garbage is not counted. */
+/** `svg`, `ps` or `pathData`: one writer and its baselines a run, so that the other's garbage is not counted. */
 const group = process.argv[4] ?? 'svg';
 
 const coords = new Float64Array(2 * n);
@@ -23,7 +24,8 @@ for (let i = 0; i < n; i++) {
   coords[2 * i] = t * 3.1 + Math.sin(t * 1.7) * 11.3;
   coords[2 * i + 1] = Math.cos(t * 0.9) * 47.123 + Math.sin(t * 5.3) * 3.7;
 }
-const data = spline(coords).data;
+const path = spline(coords);
+const data = path.data;
 const verbs = new Uint8Array(1 + (data.length - 2) / 6).fill(Verb.Curve);
 verbs[0] = Verb.Move;
 const scene: Scene = {
@@ -80,6 +82,8 @@ const cases: Record<string, () => number> = {
   bytes: () => formatBytes(),
   bytesString: () => formatString().length,
   svgPathData: () => svgPathData(scene).length,
+  pathData: () => pathData(path, { precision: 5 }).length,
+  pathDataFlat: () => pathData(path, { precision: 5 }).charCodeAt(1),
   toPostScript: () => toPostScript(scene).length,
   psBytes: () => formatBytes(true),
   psString: () => formatString(true).length,
@@ -92,7 +96,8 @@ const cases: Record<string, () => number> = {
 
 // the same text
 const want = formatString();
-if (svgPathData(scene) !== want) throw new Error('svgPathData differs from the byte formatter');
+if (svgPathData(scene) !== want || pathData(path, { precision: 5 }) !== want)
+  throw new Error('svgPathData or pathData differs from the byte formatter');
 
 function cpu(f: () => number): number {
   const t = process.cpuUsage();
@@ -103,6 +108,7 @@ function cpu(f: () => number): number {
 
 const groups: Record<string, string[]> = {
   svg: ['bytes', 'bytesString', 'bytesStringFlat', 'svgPathData', 'svgPathDataFlat'],
+  pathData: ['bytes', 'bytesString', 'bytesStringFlat', 'pathData', 'pathDataFlat'],
   ps: ['psBytes', 'psString', 'psStringFlat', 'toPostScript', 'toPostScriptFlat'],
 };
 const names = groups[group];
@@ -121,7 +127,9 @@ const median = (a: number[]) => {
 const ratio = (a: string, b: string) => median(times[a].map((t, i) => t / times[b][i]));
 console.log(`${n} points, ${rounds} rounds, CPU ms median:`);
 for (const name of names) console.log(`  ${name.padEnd(14)} ${median(times[name]).toFixed(1)}`);
-for (const [w, base] of group === 'svg' ? [['svgPathData', 'bytes']] : [['toPostScript', 'psBytes']]) {
+for (const [w, base] of [
+  { svg: ['svgPathData', 'bytes'], pathData: ['pathData', 'bytes'] }[group] ?? ['toPostScript', 'psBytes'],
+]) {
   const str = base === 'bytes' ? 'bytesString' : 'psString';
   console.log(
     `  ${w}: / ${base} ${ratio(w, base).toFixed(2)}   / ${str} ${ratio(w, str).toFixed(2)}` +
