@@ -23,6 +23,7 @@ import type { KeyInput, PointerInput, Tool, ToolEvent } from './tools/tool.js';
 import { exportText, importTeX } from './io.js';
 import type { ImportResult } from './io.js';
 import type { EditorHost } from './host.js';
+import type { LabelEngine } from './labels.js';
 import { headlessHost } from './host.js';
 import { changedItem, ScenePatch } from './scene-patch.js';
 import { handleCount } from './items.js';
@@ -167,6 +168,7 @@ export class Editor implements ActionContext {
 
   /** Replace the whole figure as one undo step (New, Import, a shared link) and fit the view. */
   replaceFigure(f: Figure): void {
+    this.host.replacing?.(this.store.figure);
     this.tool.cancel(this);
     this.set({ selection: EMPTY_SELECTION });
     this.store.set(f);
@@ -278,6 +280,18 @@ export class Editor implements ActionContext {
     return (e?.pointerType === 'touch' ? px * 2 : px) / this.ui.camera.zoom;
   }
 
+  /**
+   * The labels' layout (box, glyphs, rules), for the canvas, hit testing and the selection
+   * outline; null until the page has loaded the label layout (after its first paint).
+   */
+  labels: LabelEngine | null = null;
+
+  /** Sets the label engine (the page: the built-in table's, then the measured faces'). */
+  setLabels(labels: LabelEngine | null): void {
+    this.labels = labels;
+    this.emit({ figure: true, overlay: true });
+  }
+
   /** The label font size in document units. */
   get labelEm(): number {
     return labelFontSize(this.scene);
@@ -297,7 +311,7 @@ export class Editor implements ActionContext {
 
   hitItem(p: ScreenPoint, e?: PointerInput): number {
     const d = this.toDoc(p);
-    return hitItem(this.scene, d.x, d.y, this.tolerance(e, 5), this.labelEm);
+    return hitItem(this.scene, d.x, d.y, this.tolerance(e, 5), this.labelEm, this.labels);
   }
 
   /** Update the hover handle and the coordinate readout. */

@@ -1,46 +1,9 @@
 /**
- * EPS labels: the TeX of each label shown as plain text in Times-Roman (re-encoded to
- * ISO Latin-1) with Greek letters and common math symbols from the Symbol font, placed at its
- * anchor and turned by its rotation. An approximation of the TeX, which sets them in the document.
+ * PostScript text: strings and comments that no text can end early (the escaping every writer
+ * uses), the Symbol font's codes of Greek letters and math symbols (for the EPS labels of
+ * eps-label-layout.ts), and a label's TeX as runs of plain text in Times and Symbol.
  * @internal
  */
-import type { Scene } from '../figure/scene.js';
-import type { TextBuffer } from '../figure/text-buffer.js';
-import { labelFontSize } from '../figure/scene.js';
-import { anchorFraction, labelBaselineShift, styleFormat } from './options.js';
-
-/** Writes the fonts, the `pslabel` procedure and one call per label (nothing without labels). */
-export function writeEpsLabels(scene: Scene, b: TextBuffer): void {
-  const labels = scene.elements.filter((e) => e.type === 'label');
-  if (labels.length === 0) return;
-  const fs = labelFontSize(scene);
-  const f = styleFormat(b.precision);
-  b.ascii('% labels: plain-text renderings of the TeX in Times-Roman and Symbol\n');
-  b.ascii('10 dict begin\n');
-  b.ascii('/Times-Roman findfont dup length dict begin\n');
-  b.ascii('{ 1 index /FID ne { def } { pop pop } ifelse } forall\n');
-  b.ascii('/Encoding ISOLatin1Encoding def currentdict end\n');
-  b.ascii('/Times-Roman-Latin1 exch definefont pop\n');
-  b.ascii('/psfR /Times-Roman-Latin1 findfont ').ascii(f(fs)).ascii(' scalefont def\n');
-  b.ascii('/psfS /Symbol findfont ').ascii(f(fs)).ascii(' scalefont def\n');
-  // [font (text) font (text) ...] fraction-before-anchor baseline-shift pslabel
-  b.ascii('/pslabel { /pl-dy exch def /pl-frac exch def /pl-runs exch def\n');
-  b.ascii('  0 pl-runs { dup type /stringtype eq { stringwidth pop add } { setfont } ifelse } forall\n');
-  b.ascii('  pl-frac mul neg pl-dy moveto\n');
-  b.ascii('  pl-runs { dup type /stringtype eq { show } { setfont } ifelse } forall } def\n');
-  b.ascii('0 setgray\n');
-  for (const l of labels) {
-    b.ascii('gsave ').pair(l.x, l.y).ascii(' translate ');
-    if (l.rotate !== 0) b.num(-l.rotate).ascii(' rotate '); // PostScript turns counter-clockwise
-    b.ascii(psRuns(l.text))
-      .char(32)
-      .ascii(f(anchorFraction(l.anchor)))
-      .char(32)
-      .ascii(f(labelBaselineShift(l, fs)));
-    b.ascii(' pslabel grestore\n');
-  }
-  b.ascii('end\n');
-}
 
 /** Greek letters and symbols as codes of the Symbol font (Adobe's Symbol encoding). */
 const SYMBOL: Record<string, number> = {};
@@ -94,6 +57,8 @@ Object.assign(SYMBOL, {
   '÷': 0o270,
   '∓': 0o261,
 });
+/** @internal Adobe's Symbol encoding of the Greek letters and math symbols, for the label layout's EPS. */
+export const SYMBOL_CODES: Readonly<Record<string, number>> = SYMBOL;
 
 /**
  * A label's text as alternating font and string: `[psfR (x = ) psfS (a)]`. Latin-1 characters
@@ -173,4 +138,15 @@ export function psString(s: string): string {
     out += escapeByte((c >= 32 && c < 127) || (c >= 160 && c < 256) ? c : 63);
   }
   return out + ')';
+}
+
+/**
+ * Text for a PostScript comment, which ends at a line feed, a carriage return or a form feed:
+ * every control character (and DEL) becomes a space, so nothing after it can run as code.
+ *
+ * @example psComment('a\f(/tmp/x) (w) file') === 'a (/tmp/x) (w) file'
+ */
+export function psComment(s: string): string {
+  // eslint-disable-next-line no-control-regex
+  return s.replace(/[\u0000-\u001f\u007f]+/g, ' ');
 }

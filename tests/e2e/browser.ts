@@ -9,7 +9,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
-import type { BrowserContext } from 'playwright-core';
+import type { BrowserContext, Page } from 'playwright-core';
 import { serveStatic } from './server.js';
 
 export const CHROMIUM = process.env.CHROMIUM_PATH ?? '/usr/bin/chromium';
@@ -91,4 +91,43 @@ export async function launch(
       rmSync(dir, { recursive: true, force: true });
     },
   };
+}
+
+/**
+ * Records the page's Content-Security-Policy violations (from its first script on, every
+ * navigation): the returned function reads them. The listener is installed by the test harness,
+ * outside the page's policy.
+ */
+export async function recordCspViolations(page: Page): Promise<() => Promise<string[]>> {
+  await page.addInitScript(() => {
+    const w = window as unknown as { __cspViolations: string[] };
+    w.__cspViolations = [];
+    addEventListener('securitypolicyviolation', (e) =>
+      w.__cspViolations.push(`${e.violatedDirective} ${e.blockedURI} ${e.sourceFile}:${e.lineNumber}`),
+    );
+  });
+  return () => page.evaluate(() => (window as unknown as { __cspViolations: string[] }).__cspViolations.slice());
+}
+
+/** A browser on the editor at the shared site, with the page's errors and CSP violations recorded. */
+export interface EditorSession {
+  site: { url: string; close: () => Promise<void> };
+  browser: { context: BrowserContext; close: () => Promise<void> };
+  page: Page;
+  /** The page's uncaught errors, as they come. */
+  errors: string[];
+  violations: () => Promise<string[]>;
+}
+
+/** Opens the editor (the shared site) in a fresh browser and waits until it is ready. */
+export async function openEditor(): Promise<EditorSession> {
+  const site = await sharedSite();
+  const browser = await launch();
+  const page = browser.context.pages()[0] ?? (await browser.context.newPage());
+  const errors: string[] = [];
+  page.on('pageerror', (e) => errors.push(e.message));
+  const violations = await recordCspViolations(page);
+  await page.goto(site.url);
+  await page.waitForSelector('html[data-ready]');
+  return { site, browser, page, errors, violations };
 }

@@ -1,8 +1,9 @@
 /** The actions on whole figures and files: new, examples, import, share, copy, download, export settings. */
-import { FORMATS, isExportFormat } from '../../export/formats.js';
+import { FORMATS } from '../../export/formats.js';
 import { BackendLoading } from '../io.js';
 import { newFigure } from '../lib.js';
 import { sineExample } from '../example.js';
+import { checkSetting } from '../settings.js';
 import { mod } from './action.js';
 import type { ActionContext, AnyAction } from './action.js';
 
@@ -58,6 +59,7 @@ export const FILE_ACTIONS: readonly AnyAction[] = [
     keyTest: (k) => mod(k) && k.key.toLowerCase() === 'o',
   },
   { name: 'share', label: 'Share link', group: 'File', perform: (ed) => ed.host.share() },
+  { name: 'history', label: 'Recent figures', group: 'File', perform: (ed) => ed.host.openHistory() },
   {
     name: 'copy',
     label: 'Copy',
@@ -89,7 +91,8 @@ export const FILE_ACTIONS: readonly AnyAction[] = [
     label: 'Export format',
     group: 'File',
     perform: (ed, f) => {
-      if (isExportFormat(f)) ed.set({ exportFormat: f });
+      const exportFormat = checkSetting('exportFormat', f);
+      if (exportFormat !== null) ed.set({ exportFormat });
     },
   },
   {
@@ -97,7 +100,8 @@ export const FILE_ACTIONS: readonly AnyAction[] = [
     label: 'Precision',
     group: 'File',
     perform: (ed, n) => {
-      if (Number.isInteger(n) && n >= 0 && n <= 10) ed.set({ precision: n });
+      const precision = checkSetting('precision', n);
+      if (precision !== null) ed.set({ precision });
     },
   },
   {

@@ -1,0 +1,127 @@
+/**
+ * Glyph metrics for the label layout, taken in through one small interface: in Node the
+ * built-in model measured from Latin Modern (metrics-data.ts, written by
+ * scripts/label-metrics.py), in the browser the real faces measured once with the canvas.
+ */
+import { KERNS, MATH_FACES, SKEW, TEXT_FACES } from './metrics-data.js';
+
+/**
+ * A face of the layout: the text faces of LaTeX's default fonts (`rm` Computer Modern Roman,
+ * `it` italic, `bf` bold extended, `sl` slanted, `tt` typewriter, `sc` small caps, `sf` sans
+ * serif) and `math`,
+ * a math face holding the italic letters, Greek and the symbols.
+ */
+export type FaceId = 'rm' | 'it' | 'bf' | 'sl' | 'tt' | 'sc' | 'sf' | 'math';
+
+/** One glyph in em units of its face: advance, ink box (y up from the baseline), italic correction. */
+export interface Glyph {
+  width: number;
+  left: number;
+  bottom: number;
+  right: number;
+  top: number;
+  italic: number;
+}
+
+/**
+ * Where the layout gets its glyphs: null when the face has no such character. `size` (pt) lets
+ * a model use a face's design for that size (Computer Modern's 7 and 5 pt designs are wider).
+ */
+export interface LabelMetrics {
+  /** The glyph of `ch` in `face` at `size` pt (default 10), or null when the face has none. */
+  glyph(face: FaceId, ch: string, size?: number): Glyph | null;
+  /** The kern TeX puts between `left` and `right` of a text face, em (0 for none); absent: no kerning. */
+  kern?(face: FaceId, left: string, right: string): number;
+  /** How far right an accent over the math character `ch` moves (TeX's skew), em; absent: none. */
+  skew?(ch: string): number;
+}
+
+type Table = Map<string, Glyph>;
+const tables = new Map<string, Table>();
+
+function table(key: string): Table | undefined {
+  let t = tables.get(key);
+  if (t) return t;
+  const math = key.startsWith('math');
+  const data = math ? MATH_FACES[key] : TEXT_FACES[key];
+  if (!data) return undefined;
+  const face = key.replace(/\d+$/, '');
+  const n = math ? 6 : 5;
+  t = new Map();
+  let i = 0;
+  for (const ch of data.chars) {
+    const m = data.m;
+    const k = i * n;
+    t.set(ch, {
+      width: m[k] / 1000,
+      left: m[k + 1] / 1000,
+      bottom: m[k + 2] / 1000,
+      right: m[k + 3] / 1000,
+      top: m[k + 4] / 1000,
+      // Text faces: the ink beyond the advance, which is what TeX's italic correction measures.
+      italic: n === 6 ? m[k + 5] / 1000 : face === 'it' || face === 'sl' ? Math.max(0, m[k + 3] - m[k]) / 1000 : 0,
+    });
+    i++;
+  }
+  tables.set(key, t);
+  return t;
+}
+
+/** Per face, its tables at the 10, 7 and 5 pt designs (null where Latin Modern has no such design), once built. */
+const designs = new Map<FaceId, (Table | null)[]>();
+
+function designsOf(face: FaceId): (Table | null)[] {
+  let d = designs.get(face);
+  if (!d) designs.set(face, (d = [table(face)!, table(face + '7') ?? null, table(face + '5') ?? null]));
+  return d;
+}
+
+/** Per text face, its kerning pairs (the two characters joined) in em, once built. */
+const kernTables = new Map<FaceId, Map<string, number>>();
+
+function kernsOf(face: FaceId): Map<string, number> {
+  let t = kernTables.get(face);
+  if (t) return t;
+  t = new Map();
+  const data = KERNS[face];
+  if (data) {
+    const chars = [...data.pairs];
+    for (let i = 0; i < data.k.length; i++) t.set(chars[2 * i] + chars[2 * i + 1], data.k[i] / 1000);
+  }
+  kernTables.set(face, t);
+  return t;
+}
+
+/** Which of Computer Modern's designs sets a size: 0 the 10pt design, 1 the 7pt, 2 the 5pt (the nearest). */
+export function designOf(size: number): 0 | 1 | 2 {
+  return size <= 6 ? 2 : size <= 8.5 ? 1 : 0;
+}
+
+/** The built-in model: Latin Modern's glyphs, as measured by scripts/label-metrics.py, at the design (5, 7 or 10pt) nearest the size. */
+export const builtinMetrics: LabelMetrics = {
+  glyph(face, ch, size = 10) {
+    const d = designsOf(face);
+    return d[designOf(size)]?.get(ch) ?? d[0]!.get(ch) ?? null;
+  },
+  kern(face, left, right) {
+    return kernsOf(face).get(left + right) ?? 0;
+  },
+  skew(ch) {
+    return skews().get(ch) ?? 0;
+  },
+};
+
+let skewTable: Map<string, number> | null = null;
+
+function skews(): Map<string, number> {
+  if (!skewTable) {
+    skewTable = new Map();
+    [...SKEW.chars].forEach((ch, i) => skewTable!.set(ch, SKEW.k[i] / 1000));
+  }
+  return skewTable;
+}
+
+/** The characters of a face in the built-in model (what a browser measurement measures). */
+export function builtinCharacters(face: FaceId): string[] {
+  return [...table(face)!.keys()];
+}
