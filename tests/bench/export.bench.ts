@@ -4,44 +4,10 @@
  * and a plain `toFixed` string builder. Run alone: npx tsx tests/bench/export.bench.ts
  */
 import { path, pathRound } from 'd3-path';
-import { spline } from '../../src/spline/index.js';
-import { Verb } from '../../src/figure/scene.js';
-import type { Scene } from '../../src/figure/scene.js';
+import { curve, sceneOf } from './export-scene.js';
 import { toPostScript } from '../../src/export/postscript.js';
 import { svgPathData, toSVG } from '../../src/export/svg.js';
 import { compare, consume, fmt, printTable } from './measure.js';
-
-function curve(n: number): Float64Array {
-  const coords = new Float64Array(2 * n);
-  for (let i = 0; i < n; i++) {
-    const t = i / 37;
-    coords[2 * i] = t * 3.1 + Math.sin(t * 1.7) * 11.3;
-    coords[2 * i + 1] = Math.cos(t * 0.9) * 47.123 + Math.sin(t * 5.3) * 3.7;
-  }
-  return spline(coords).data;
-}
-
-function sceneOf(data: Float64Array): Scene {
-  const segments = (data.length - 2) / 6;
-  const verbs = new Uint8Array(1 + segments).fill(Verb.Curve);
-  verbs[0] = Verb.Move;
-  return {
-    box: { x: 0, y: -60, width: 1000, height: 120 },
-    unitBp: 1,
-    warnings: [],
-    elements: [
-      {
-        type: 'path',
-        verbs,
-        coords: data,
-        fill: null,
-        stroke: { width: 0.5, dash: null, gray: 0 },
-        item: 0,
-        role: 'curve',
-      },
-    ],
-  };
-}
 
 function d3String(data: Float64Array, digits: number | null): string {
   const p = digits === null ? path() : pathRound(digits);

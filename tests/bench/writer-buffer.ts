@@ -5,10 +5,8 @@
  * order each round, the median of the per-round ratios. Run alone:
  * npx tsx tests/bench/writer-buffer.ts [points] [rounds] [svg, ps or pathData]
  */
-import { spline } from '../../src/spline/index.js';
 import { POW10, bytesToString, slowFormat, writeNumber } from '../../src/spline/decimal.js';
-import { Verb } from '../../src/figure/scene.js';
-import type { Scene } from '../../src/figure/scene.js';
+import { curvePath, sceneOf } from './export-scene.js';
 import { toPostScript } from '../../src/export/postscript.js';
 import { svgPathData } from '../../src/export/svg.js';
 import { pathData } from '../../src/spline/path-data.js';
@@ -18,32 +16,9 @@ const rounds = Number(process.argv[3] ?? 9);
 /** `svg`, `ps` or `pathData`: one writer and its baselines a run, so that the other's garbage is not counted. */
 const group = process.argv[4] ?? 'svg';
 
-const coords = new Float64Array(2 * n);
-for (let i = 0; i < n; i++) {
-  const t = i / 37;
-  coords[2 * i] = t * 3.1 + Math.sin(t * 1.7) * 11.3;
-  coords[2 * i + 1] = Math.cos(t * 0.9) * 47.123 + Math.sin(t * 5.3) * 3.7;
-}
-const path = spline(coords);
+const path = curvePath(n);
 const data = path.data;
-const verbs = new Uint8Array(1 + (data.length - 2) / 6).fill(Verb.Curve);
-verbs[0] = Verb.Move;
-const scene: Scene = {
-  box: { x: 0, y: -60, width: 1000, height: 120 },
-  unitBp: 1,
-  warnings: [],
-  elements: [
-    {
-      type: 'path',
-      verbs,
-      coords: data,
-      fill: null,
-      stroke: { width: 0.5, dash: null, gray: 0 },
-      item: 0,
-      role: 'curve',
-    },
-  ],
-};
+const scene = sceneOf(data);
 
 const CURVETO = [...' curveto\n'].map((c) => c.charCodeAt(0));
 
