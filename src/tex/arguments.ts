@@ -4,7 +4,7 @@
  * source, outside any expansion, is read straight from the characters (the common case, and
  * the fast one); anything else goes through the tokens and the expander.
  */
-import type { Dimen, Figure, Item } from '../figure/types.js';
+import type { Dimen, Figure } from '../figure/types.js';
 import { dimenToSp, formatDimen } from '../figure/dimen.js';
 import { controlCharacter, MAX_COORDINATE } from '../figure/validate.js';
 import type { BareItem, CommandContext, DimenArg, NumberList, Picture, Pos, ReaderState } from './reader-state.js';
@@ -14,11 +14,12 @@ import type { Report } from './meanings.js';
 import { MID_LINE, EOF } from './input.js';
 import { expandMacro } from './macro-expansion.js';
 import { BRANCH_WORDS, CONDITIONALS, expandConditional } from './conditionals.js';
-import { decimal, integerConstant, lastDecimal, literalNumber } from './numbers.js';
-import { internal, isLayoutParameter, scanInt, theText, unknownValue } from './internals.js';
+import { isLayoutParameter, scanInt, theText } from './internals.js';
 import { literalDimen, literalEnd, scanDimen } from './quantities.js';
-import { CAT_BEGIN, CAT_END, END_OF_ARG, catOf, isCat, isCs, isOther, isSpaceToken, showTokens } from './tokens.js';
+import { CAT_BEGIN, CAT_END, END_OF_ARG, catOf, isCat, isCs, isSpaceToken, showTokens } from './tokens.js';
 import { readArgumentFrom, type Argument } from './unexpanded.js';
+import { pointItems } from './point-list.js';
+import { StyleCache, addItemTo } from './item-style.js';
 
 /** @internal the argument readers and the state of the reader; parser.ts adds the main loop */
 export class ArgumentReader extends Scanner implements CommandContext, Report {
@@ -138,135 +139,55 @@ export class ArgumentReader extends Scanner implements CommandContext, Report {
   numbers(cmd: string, what = 'point list'): NumberList {
     const inp = this.ex.input;
     if (inp.depth === 0) {
-      const r = this.fastNumbers(this.skipWs(inp.pos));
-      if (r) {
-        inp.pos = r.next;
+      const count = this.fastNumbers(this.skipWs(inp.pos));
+      if (count >= 0) {
+        inp.pos = this.fastEnd;
         inp.state = MID_LINE;
-        return { nums: r.nums, ok: true };
+        return { nums: this.points.slice(0, count), ok: true };
       }
     }
     const a = this.argument(cmd, what, false);
     if (!a) return { nums: [], ok: false };
-    return this.items(a, cmd, what);
+    return pointItems(this, a, cmd, what);
   }
 
   /**
-   * A point list of plain decimal numbers `{x y ...}` at `open`, read from the characters; null
-   * when it holds anything else (a macro, a decimal comma, a fault), which the tokens then read.
+   * Where the numbers of a point list are collected; a list is kept as an exact copy (a list
+   * grown by pushes keeps up to half again its length in spare room for the figure's life).
    */
-  private fastNumbers(open: number): { nums: number[]; next: number } | null {
+  readonly points: number[] = [];
+  /** Where reading goes on after the list `fastNumbers` read last. */
+  private fastEnd = 0;
+
+  /**
+   * A point list of plain decimal numbers `{x y ...}` at `open`, read from the characters into
+   * `points`: their count, or -1 when it holds anything else (a macro, a decimal comma, a
+   * fault), which the tokens then read.
+   */
+  private fastNumbers(open: number): number {
     const s = this.src;
-    if (s.charCodeAt(open) !== 123) return null;
-    const nums: number[] = [];
+    if (s.charCodeAt(open) !== 123) return -1;
+    const nums = this.points;
+    let count = 0;
     let j = open + 1;
     for (;;) {
       j = this.skipWs(j);
-      if (j >= this.n) return null;
-      if (s.charCodeAt(j) === 125) return { nums, next: j + 1 };
+      if (j >= this.n) return -1;
+      if (s.charCodeAt(j) === 125) {
+        this.fastEnd = j + 1;
+        return count;
+      }
       const k = this.numberEnd(j);
-      if (k === j) return null;
+      if (k === j) return -1;
       const v = this.lastValue;
-      if (!(Math.abs(v) <= MAX_COORDINATE)) return null;
-      nums.push(v === 0 ? 0 : v);
+      if (!(Math.abs(v) <= MAX_COORDINATE)) return -1;
+      nums[count++] = v === 0 ? 0 : v;
       j = k;
     }
   }
 
-  /** The items of a point list (split at spaces, as the package's `\PS@scan#1 ` does), each a number. */
-  private items(a: Argument, cmd: string, what: string): NumberList {
-    const nums: number[] = [];
-    let ok = true;
-    const t = a.t;
-    let k = a.from;
-    // the items after the one being read stay where they are while it expands
-    this.ex.input.holds++;
-    while (k < a.to) {
-      while (k < a.to && isSpaceToken(t[k])) k++;
-      if (k >= a.to) break;
-      let e = k;
-      let depth = 0;
-      while (e < a.to && !(depth === 0 && isSpaceToken(t[e]))) {
-        if (isCat(t[e], CAT_BEGIN)) depth++;
-        else if (isCat(t[e], CAT_END)) depth--;
-        e++;
-      }
-      // an item of characters only expands to itself: its number is read from the tokens as they are
-      const v = literalNumber(t, k, e) ?? this.item(a, k, e, cmd, what);
-      if (v === null) ok = false;
-      else nums.push(v);
-      k = e;
-    }
-    this.ex.input.holds--;
-    return { nums, ok };
-  }
-
-  /**
-   * One item of a point list, `a.t[from..to)`: optional signs, then a decimal constant or an
-   * integer, nothing after.
-   */
-  private item(a: Argument, from: number, to: number, cmd: string, what: string): number | null {
-    const ex = this.ex;
-    const inp = ex.input;
-    const list = a.t;
-    let f = from,
-      e = to;
-    // `{1.5}` as a whole item loses its braces, as a delimited argument does
-    if (e - f >= 2 && isCat(list[f], CAT_BEGIN) && isCat(list[e - 1], CAT_END)) {
-      f++;
-      e--;
-    }
-    inp.pushEnd(a.at[to - 1], inp.origin);
-    inp.push(list, a.at, inp.origin, f, e);
-    let negative = false;
-    let t = ex.nextExpanded();
-    const pos = ex.pos();
-    for (; ; t = ex.nextExpanded()) {
-      if (isOther(t, 45)) negative = !negative;
-      else if (!isOther(t, 43) && !isSpaceToken(t)) break;
-    }
-    let value: number | null = null;
-    let fault = '';
-    if (isCs(t)) {
-      const iv = internal(ex, t, pos);
-      if (iv?.type === 'count') value = iv.value;
-      else if (iv?.type === 'unknown') fault = unknownValue(iv);
-      else if (iv) fault = `\\${iv.name} is a dimension, not a number`;
-      else if (!this.known(t)) fault = `undefined control sequence \\${ex.name(t)}`;
-    } else if (isOther(t, 34) || isOther(t, 39) || isOther(t, 96)) {
-      // "hex, 'octal, `c: TeX's integer constants are factors too
-      value = integerConstant(ex, t);
-    } else if (decimal(ex, t)) value = lastDecimal.value;
-    // after the number only spaces (TeX reads the package's unit next)
-    let rest = ex.nextExpanded();
-    while (isSpaceToken(rest)) rest = ex.nextExpanded();
-    if (rest !== END_OF_ARG) {
-      if (value !== null) value = null;
-      while (rest !== END_OF_ARG && rest !== EOF) rest = inp.next();
-    }
-    if (value === null) {
-      const quote = showTokens(list, inp.names, from, to);
-      const note = fault ? '' : lookalike(quote);
-      this.error(
-        fault
-          ? `\\${cmd}: ${fault} in the ${what}`
-          : `\\${cmd}: expected a number in the ${what}, got "${quote}"${note ? ': ' + note : ''}`,
-        pos,
-      );
-      return null;
-    }
-    if (negative) value = -value;
-    if (!(Math.abs(value) <= MAX_COORDINATE)) {
-      this.error(
-        `\\${cmd}: ${showTokens(list, inp.names, from, to)} is beyond the largest coordinate 2^15 - 1 = ${MAX_COORDINATE}`,
-        pos,
-      );
-      return null;
-    }
-    return value === 0 ? 0 : value;
-  }
-
   /** Whether a control sequence means something to the reader or the document. */
-  protected known(t: number): boolean {
+  known(t: number): boolean {
     return this.ex.meaning(t) !== undefined || this.ex.isPrimitive(t);
   }
 
@@ -370,42 +291,14 @@ export class ArgumentReader extends Scanner implements CommandContext, Report {
     }
   }
 
+  /** The style the items read are given: one object while the state stays the same. */
+  private readonly styles = new StyleCache();
+
   addItem(bare: BareItem): void {
-    const item = bare as Item;
-    const pic = this.pic!;
-    const st = this.state;
-    // the arrowhead's default length is 10\PSlinewidth, the register, which a } may have set back
-    // while the drawn width stayed: then it is that length, given explicitly
-    const arrowhead =
-      st.arrowheadLength ??
-      (item.type === 'arrow' && !dimenEq(pic.penWidth, st.lineWidth)
-        ? { value: 10 * st.lineWidth.value, unit: st.lineWidth.unit }
-        : null);
-    item.style = {
-      lineWidth: { ...pic.penWidth },
-      dash: pic.dash && { ...pic.dash },
-      marks: st.marks,
-      markRadius: { ...st.markRadius },
-      arrowheadLength: arrowhead && { ...arrowhead },
-      fill: st.fill,
-      stroke: st.stroke,
-      newpath: st.newpath,
-      connect: st.connect,
-    };
-    const fo = pic.figure.origin;
-    if (pic.origin[0] !== fo[0] || pic.origin[1] !== fo[1]) item.origin = [pic.origin[0], pic.origin[1]];
-    if (pic.pendingGuides) {
-      if (item.type === 'spline' && !item.guides) item.guides = pic.pendingGuides;
-      pic.pendingGuides = null;
-    }
-    pic.figure.items.push(item);
+    addItemTo(this.pic!, this.state, this.styles, bare);
   }
 }
 
 function internalName(name: string): boolean {
   return name === 'count' || name === 'dimen' || name === 'skip' || isLayoutParameter(name);
-}
-
-function dimenEq(a: Dimen, b: Dimen): boolean {
-  return a.value === b.value && a.unit === b.unit;
 }

@@ -35,6 +35,7 @@ function pointList(kind: 'spline' | 'cspline' | 'dspline'): Handler {
         parameterization: 'uniform',
         points: nums.slice(2, m - 2),
         guides: [nums[0], nums[1], nums[m - 2], nums[m - 1]],
+        style: null,
       });
     } else {
       r.addItem({
@@ -42,6 +43,7 @@ function pointList(kind: 'spline' | 'cspline' | 'dspline'): Handler {
         kind: kind === 'spline' ? 'natural' : 'closed',
         parameterization: 'uniform',
         points: nums,
+        style: null,
       });
     }
   };
@@ -76,7 +78,7 @@ function polyline(closed: boolean): Handler {
     const { nums, ok } = r.numbers(cmd);
     if (ok && countOk(r, cmd, nums, 2, i)) {
       warnJoin(r, pic, cmd, i);
-      r.addItem({ type: 'polyline', closed, points: nums });
+      r.addItem({ type: 'polyline', closed, points: nums, style: null });
     }
   };
 }
@@ -85,7 +87,7 @@ function marks(mark: 'ps' | 'tex'): Handler {
   const cmd = mark === 'ps' ? 'PSmark' : 'TeXmark';
   return (r, _pic, i) => {
     const { nums, ok } = r.numbers(cmd);
-    if (ok && countOk(r, cmd, nums, 1, i)) r.addItem({ type: 'marks', mark, points: nums });
+    if (ok && countOk(r, cmd, nums, 1, i)) r.addItem({ type: 'marks', mark, points: nums, style: null });
   };
 }
 
@@ -99,7 +101,7 @@ function label(align: LabelItem['align'], cmd: string): Handler {
     const p = r.numbers(cmd, 'point');
     if (a && !exactly(r, cmd, a.nums, 1, i, 'an angle')) return;
     if (!p.ok || !exactly(r, cmd, p.nums, 2, i, 'x y')) return;
-    const item: BareItem = { type: 'label', align, text, x: p.nums[0], y: p.nums[1] };
+    const item: BareItem = { type: 'label', align, text, x: p.nums[0], y: p.nums[1], style: null };
     if (a) item.angle = a.nums[0];
     r.addItem(item);
   };
@@ -134,7 +136,7 @@ export const PICTURE_COMMANDS: Readonly<Record<string, Handler>> = {
     const { nums, ok } = r.numbers('PScircle');
     if (!ok || !exactly(r, 'PScircle', nums, 3, i, 'x y radius')) return;
     if (nums[2] < 0) r.error(`\\PScircle: the radius must not be negative, got ${nums[2]}`, i);
-    else r.addItem({ type: 'circle', x: nums[0], y: nums[1], r: nums[2] });
+    else r.addItem({ type: 'circle', x: nums[0], y: nums[1], r: nums[2], style: null });
   },
   PSarc(r, _pic, i) {
     const a = r.numbers('PSarc', 'angles');
@@ -143,7 +145,16 @@ export const PICTURE_COMMANDS: Readonly<Record<string, Handler>> = {
     if (!c.ok) return;
     if (!exactly(r, 'PSarc', a.nums, 2, i, 'angle1 angle2') || !exactly(r, 'PSarc', c.nums, 3, i, 'x y radius')) return;
     if (c.nums[2] < 0) r.error(`\\PSarc: the radius must not be negative, got ${c.nums[2]}`, i);
-    else r.addItem({ type: 'arc', x: c.nums[0], y: c.nums[1], r: c.nums[2], start: a.nums[0], end: a.nums[1] });
+    else
+      r.addItem({
+        type: 'arc',
+        x: c.nums[0],
+        y: c.nums[1],
+        r: c.nums[2],
+        start: a.nums[0],
+        end: a.nums[1],
+        style: null,
+      });
   },
   PSarrow(r, pic, i) {
     const { nums, ok } = r.numbers('PSarrow');
@@ -152,12 +163,13 @@ export const PICTURE_COMMANDS: Readonly<Record<string, Handler>> = {
       r.error('\\PSarrow: the two points must differ (the direction of the arrowhead is undefined)', i);
     } else {
       warnJoin(r, pic, 'PSarrow', i);
-      r.addItem({ type: 'arrow', points: [nums[0], nums[1], nums[2], nums[3]] });
+      // `nums` is the list's own array of exactly four numbers (checked above)
+      r.addItem({ type: 'arrow', points: nums as [number, number, number, number], style: null });
     }
   },
   PS(r) {
     const code = r.text('PS', 'PostScript');
-    if (code !== null) r.addItem({ type: 'ps', code });
+    if (code !== null) r.addItem({ type: 'ps', code, style: null });
   },
   llcoords(r, pic, i) {
     const { nums, ok } = r.numbers('llcoords', 'point');
@@ -173,7 +185,7 @@ export const PICTURE_COMMANDS: Readonly<Record<string, Handler>> = {
     const { nums, ok } = r.numbers('longpath', 'point');
     if (!ok || !exactly(r, 'longpath', nums, 2, i, 'x y')) return;
     pic.joinWarned = false;
-    r.addItem({ type: 'longpath', x: nums[0], y: nums[1] });
+    r.addItem({ type: 'longpath', x: nums[0], y: nums[1], style: null });
     r.setState({ connect: true });
   },
   putPSmarks: set({ marks: 'ps' }),

@@ -68,7 +68,13 @@ export function readBlock(r: BlockContext, i: number, end: number): number {
     r.error(`${BLOCK_START} block with ${fault}; the code inside is read instead`, i);
     return -1;
   }
-  const item: BareItem = { type: 'spline', kind: header.kind, parameterization: header.parameterization, points };
+  const item: BareItem = {
+    type: 'spline',
+    kind: header.kind,
+    parameterization: header.parameterization,
+    points,
+    style: null,
+  };
   if (guides) item.guides = [guides[0], guides[1], guides[2], guides[3]];
   r.addItem(item);
   const e = s.indexOf('\n', close);

@@ -3,7 +3,7 @@
  * read, and `CommandContext`, the narrow interface a command handler works through (it reads
  * its arguments, reports, and adds items; it never sees the reader itself).
  */
-import type { Dimen, Figure, Item, MarkStyle } from '../figure/types.js';
+import type { Dimen, Figure, Item, MarkStyle, Style } from '../figure/types.js';
 
 /** The state TeX groups save and restore. Replaced, never mutated, so a group saves a pointer. */
 export interface ReaderState {
@@ -19,10 +19,14 @@ export interface ReaderState {
   connect: boolean;
 }
 
-/** An item as read, before the reader gives it the style in force. */
+/**
+ * An item as read, before the reader gives it the style in force: `style: null`, written in
+ * the item's literal so that every item is made with its slot for the style (a property added
+ * later would take a separate block of memory in each item).
+ */
 export type BareItem = Item extends infer T
   ? T extends Item
-    ? Omit<T, 'style'> & { style?: T['style'] }
+    ? Omit<T, 'style'> & { style: Style | null }
     : never
   : never;
 

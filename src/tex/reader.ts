@@ -292,7 +292,7 @@ export class Reader extends PictureReader implements DefinitionContext {
     if (!this.pic) return;
     const st = this.state;
     const code = name === 'newpath' ? (st.newpath ? 'newpath' : '') : strokeCode(st.fill, st.stroke);
-    if (code) this.addItem({ type: 'ps', code });
+    if (code) this.addItem({ type: 'ps', code, style: null });
   }
 
   private unknownInPicture(name: string, at: Pos): void {

@@ -6,13 +6,17 @@
  * solved and printed, and the reader takes back the points from the comment block).
  * Then a 1 MB LaTeX document with macros (\newcommand axes, a \graf list through
  * \expandafter, a length register, a label macro) against the same document with the macros
- * written out, parsed in the same process (the ratio is the cost of expansion).
+ * written out, parsed in the same process (the ratio is the cost of expansion), by the wall
+ * clock and by the process's CPU time, with issue 12's target beside them.
+ * Every parse reads a fresh string, decoded from the file's bytes as a program reading the file
+ * gets it (the decoding is timed with it; its own time is printed below the table), and builds
+ * the whole result.
  * Run alone: `npx tsx tests/bench/tex-io.bench.ts [points]`.
  */
 import { parse, write } from '../../src/tex/index.js';
 import { defaultStyle } from '../../src/figure/style.js';
 import type { Figure, Item } from '../../src/figure/types.js';
-import { compare, consume, fmt, printTable } from './measure.js';
+import { compare, consume, fmt, measure, printTable, runLabel } from './measure.js';
 
 const n = Number(process.argv[2] ?? 100_000);
 
@@ -31,14 +35,16 @@ function figureOf(item: Omit<Item, 'style'>): Figure {
 }
 
 const opts = { samples: 9, rounds: 3, minSampleMs: 0, warmupMs: 300 };
-const rows: (string | number)[][] = [['figure', 'op', 'TeX ms', 'JSON ms', 'TeX / JSON', 'chars']];
+const rows: (string | number)[][] = [['figure', 'op', 'TeX ms', 'JSON ms', 'TeX / JSON', 'chars', 'target']];
 for (const [name, item] of [
   [`\\PSline, ${n} points`, { type: 'polyline', closed: false }],
   [`natural spline, ${n} points`, { type: 'spline', kind: 'natural', parameterization: 'uniform' }],
 ] as const) {
   const f = figureOf(item as unknown as Omit<Item, 'style'>);
   const tex = write(f);
+  const texBytes = Buffer.from(tex, 'latin1');
   const json = JSON.stringify(f);
+  const jsonBytes = Buffer.from(json, 'latin1');
   const check = parse(tex);
   if (check.diagnostics.length || JSON.stringify(check.figures[0]) !== JSON.stringify(parse(tex).figures[0])) {
     throw new Error('benchmark figure did not read back cleanly');
@@ -46,8 +52,8 @@ for (const [name, item] of [
   // interleaved rounds (compare): a noisy neighbour slows TeX and JSON alike
   const w = compare(() => consume(JSON.stringify(f).length), { tex: () => consume(write(f).length) }, opts);
   const p = compare(
-    () => consume((JSON.parse(json) as Figure).items.length),
-    { tex: () => consume(parse(tex).figures.length) },
+    () => consume((JSON.parse(jsonBytes.toString('latin1')) as Figure).items.length),
+    { tex: () => consume(parse(texBytes.toString('latin1')).figures.length) },
     opts,
   );
   for (const [op, m] of [
@@ -62,6 +68,7 @@ for (const [name, item] of [
       fmt(m.baseline.medianNs / 1e6),
       fmt(1 / t.speedup, 2),
       op.startsWith('write') ? tex.length : json.length,
+      '',
     ]);
   }
 }
@@ -89,24 +96,34 @@ ${pic}
   }
   return head + body + '\\end{document}\n';
 }
-const withMacros = document(1_000_000, true);
-const written = document(1_000_000, false);
-if (parse(withMacros).diagnostics.some((d) => d.severity === 'error')) throw new Error('the macro document has errors');
-const d = compare(
-  () => consume(parse(written).figures.length),
-  { macros: () => consume(parse(withMacros).figures.length) },
-  opts,
-);
-rows.push([
-  `1 MB LaTeX, ${parse(withMacros).figures.length} pictures`,
-  'parse (with macros / written out)',
-  fmt(d.results.macros.medianNs / 1e6),
-  fmt(d.baseline.medianNs / 1e6),
-  fmt(1 / d.results.macros.speedup, 2),
-  withMacros.length,
-]);
+const withMacros = Buffer.from(document(1_000_000, true), 'latin1');
+const written = Buffer.from(document(1_000_000, false), 'latin1');
+const pictures = parse(withMacros.toString('latin1'));
+if (pictures.diagnostics.some((d) => d.severity === 'error')) throw new Error('the macro document has errors');
+for (const clock of ['wall', 'cpu'] as const) {
+  const d = compare(
+    () => consume(parse(written.toString('latin1')).figures.length),
+    { macros: () => consume(parse(withMacros.toString('latin1')).figures.length) },
+    { ...opts, clock },
+  );
+  rows.push([
+    `1 MB LaTeX, ${pictures.figures.length} pictures (${clock === 'wall' ? 'wall clock' : 'CPU time'})`,
+    'parse (with macros / written out)',
+    fmt(d.results.macros.medianNs / 1e6),
+    fmt(d.baseline.medianNs / 1e6),
+    fmt(1 / d.results.macros.speedup, 2),
+    withMacros.length,
+    clock === 'wall' ? 'TeX ms < 100' : '',
+  ]);
+}
+const decode = measure(() => consume(withMacros.toString('latin1').length), { samples: 9 });
 
 printTable(
-  `PSpicture TeX I/O, medians of ${opts.samples} runs in ${opts.rounds} interleaved rounds (node ${process.version})`,
+  `PSpicture TeX I/O, medians of ${opts.samples} runs in ${opts.rounds} interleaved rounds (node ${process.version}; ${runLabel()})`,
   rows,
+);
+console.log(`Each parse includes decoding its 1 MB of bytes into a fresh string: ${fmt(decode.medianNs / 1e6, 2)} ms.`);
+console.log(
+  'Targets (issue 12, on a quiet machine): the 1 MB document with macros parses in under 100 ms (its "TeX ms",',
+  'wall clock); with no macros, each parse within 5% of the reader before expansion (docs/performance.md).',
 );
