@@ -18,7 +18,7 @@ import { isLayoutParameter, scanInt, theText } from './internals.js';
 import { literalDimen, literalEnd, scanDimen } from './quantities.js';
 import { CAT_BEGIN, CAT_END, END_OF_ARG, catOf, isCat, isCs, isSpaceToken, showTokens } from './tokens.js';
 import { readArgumentFrom, type Argument } from './unexpanded.js';
-import { pointItems } from './point-list.js';
+import { pointItems, takePoints } from './point-list.js';
 import { StyleCache, addItemTo } from './item-style.js';
 
 /** @internal the argument readers and the state of the reader; parser.ts adds the main loop */
@@ -143,7 +143,7 @@ export class ArgumentReader extends Scanner implements CommandContext, Report {
       if (count >= 0) {
         inp.pos = this.fastEnd;
         inp.state = MID_LINE;
-        return { nums: this.points.slice(0, count), ok: true };
+        return { nums: takePoints(this, count), ok: true };
       }
     }
     const a = this.argument(cmd, what, false);
@@ -151,11 +151,8 @@ export class ArgumentReader extends Scanner implements CommandContext, Report {
     return pointItems(this, a, cmd, what);
   }
 
-  /**
-   * Where the numbers of a point list are collected; a list is kept as an exact copy (a list
-   * grown by pushes keeps up to half again its length in spare room for the figure's life).
-   */
-  readonly points: number[] = [];
+  /** Where the numbers of a point list are collected (point-list.ts: `takePoints`). */
+  points: number[] = [];
   /** Where reading goes on after the list `fastNumbers` read last. */
   private fastEnd = 0;
 
@@ -181,7 +178,9 @@ export class ArgumentReader extends Scanner implements CommandContext, Report {
       if (k === j) return -1;
       const v = this.lastValue;
       if (!(Math.abs(v) <= MAX_COORDINATE)) return -1;
-      nums[count++] = v === 0 ? 0 : v;
+      if (count < nums.length) nums[count] = v === 0 ? 0 : v;
+      else nums.push(v === 0 ? 0 : v);
+      count++;
       j = k;
     }
   }

@@ -20,8 +20,25 @@ export interface PointListHost {
   error(message: string, at: Pos): void;
   /** Whether a control sequence means something to the reader or the document. */
   known(t: number): boolean;
-  /** Scratch room for the numbers read (a list is returned as an exact copy). */
-  readonly points: number[];
+  /** Scratch room for the numbers read (see `takePoints`). */
+  points: number[];
+}
+
+/** A list up to this long is copied out of the scratch; a longer one takes the scratch itself. */
+const SHORT_LIST = 1024;
+
+/**
+ * The first `count` numbers of `host.points` as a list of their own. A short list is an exact
+ * copy: a list grown by appending keeps spare room (17 slots for a 2-number mark, up to half
+ * its length again) for as long as the figure lives. A long list takes the scratch array
+ * itself, cut to its length, where a copy would cost more than the room it saves.
+ */
+export function takePoints(host: { points: number[] }, count: number): number[] {
+  const list = host.points;
+  if (count <= SHORT_LIST) return list.slice(0, count);
+  list.length = count;
+  host.points = [];
+  return list;
 }
 
 /** The items of the point list `a` of `cmd` (split at spaces), each a number; faults reported. */
@@ -51,7 +68,7 @@ export function pointItems(host: PointListHost, a: Argument, cmd: string, what: 
     k = e;
   }
   host.ex.input.holds--;
-  return { nums: nums.slice(0, count), ok };
+  return { nums: takePoints(host, count), ok };
 }
 
 /**
