@@ -43,3 +43,23 @@ describe('numbers in point lists', () => {
     expect(tex).toContain('\\PSline{0 0 12345.6789 1}');
   });
 });
+
+describe('point lists as the figure keeps them', () => {
+  it('long and short lists, from the characters and through a macro, each its own array with its own numbers', () => {
+    const list = (n: number, k: number) => Array.from({ length: n }, (_, i) => i * k - n);
+    const long1 = list(3000, 1);
+    const long2 = list(2400, 3);
+    const macro = list(1200, 5);
+    const source = String.raw`\def\p{${macro.join(' ')}}\PSpicture{1pt}{1pt}
+\PSline{${long1.join(' ')}}\PSmark{1 2}\PSline{${long2.join(' ')}}\expandafter\PSline\expandafter{\p}\PSmark{3 4}\PSline{0 0 1,5 1}
+\endPSpicture`;
+    const r = parse(source);
+    expect(r.diagnostics.filter((d) => d.severity === 'error')).toEqual([]);
+    const lists = r.figures[0].items.map((i) => (i.type === 'polyline' || i.type === 'marks' ? i.points : null));
+    expect(lists).toEqual([long1, [1, 2], long2, macro, [3, 4], [0, 0, 1.5, 1]]);
+    // the scratch the reader collects numbers in is never a list of the figure twice
+    expect(new Set(lists).size).toBe(lists.length);
+    lists[0]![0] = 7;
+    expect(lists.slice(1).some((l) => l![0] === 7)).toBe(false);
+  });
+});
