@@ -4,7 +4,6 @@
  * the reader is linear in the input and deep nesting cannot overflow the stack.
  */
 import { DiagnosticSink } from './diagnostics.js';
-import { MAX_COORDINATE } from '../figure/validate.js';
 
 export const BACKSLASH = 92;
 export const LBRACE = 123;
@@ -16,13 +15,6 @@ export const NEWLINE = 10;
 export interface Group {
   start: number;
   end: number;
-  next: number;
-}
-
-/** A point list read; `ok` is false when it held a fault (already reported). */
-export interface Numbers {
-  nums: number[];
-  ok: boolean;
   next: number;
 }
 
@@ -183,51 +175,6 @@ export class Scanner {
     return -(this.n + 1);
   }
 
-  /**
-   * Reads a point list `{x y x y ...}` at `i` for `cmd`: decimal numbers separated by spaces,
-   * line breaks and comments, each at most 2^15 - 1 in size.
-   */
-  readNumbers(i: number, cmd: string, what = 'point list'): Numbers {
-    const s = this.src;
-    const nums: number[] = [];
-    const open = this.skipWs(i);
-    if (open >= this.n || s.charCodeAt(open) !== LBRACE) {
-      this.error(`\\${cmd}: expected {${what}}`, open);
-      return { nums, ok: false, next: open };
-    }
-    let ok = true;
-    let j = open + 1;
-    for (;;) {
-      j = this.skipWs(j);
-      if (j >= this.n) {
-        this.error(`\\${cmd}: runaway ${what}: no } before the end of the input`, open);
-        return { nums, ok: false, next: j };
-      }
-      const c = s.charCodeAt(j);
-      if (c === RBRACE) return { nums, ok, next: j + 1 };
-      const k = this.numberEnd(j);
-      if (k > j) {
-        const v = this.lastValue;
-        if (!(Math.abs(v) <= MAX_COORDINATE)) {
-          this.error(`\\${cmd}: ${s.slice(j, k)} is beyond the largest coordinate 2^15 - 1 = ${MAX_COORDINATE}`, j);
-          ok = false;
-        }
-        nums.push(v === 0 ? 0 : v);
-        j = k;
-        continue;
-      }
-      if (c === BACKSLASH) {
-        this.error(`\\${cmd}: missing } at the end of the ${what}`, j);
-        return { nums, ok: false, next: j };
-      }
-      const got = snippet(s, j);
-      const note = lookalike(got);
-      this.error(`\\${cmd}: expected a number in the ${what}, got "${got}"${note ? ': ' + note : ''}`, j);
-      const close = this.matchBrace(j);
-      return { nums, ok: false, next: close < 0 ? -close - 1 : close + 1 };
-    }
-  }
-
   /** The value of the number `numberEnd` found last. */
   protected lastValue = 0;
 
@@ -273,17 +220,6 @@ export class Scanner {
 }
 
 const POW10: readonly number[] = Array.from({ length: 23 }, (_, i) => Number('1e' + i));
-
-/** A short quote of the source at `i` for a message: up to a space, a brace or a backslash. */
-export function snippet(s: string, i: number): string {
-  let e = i + 1;
-  while (e < s.length && e - i < 20) {
-    const c = s.charCodeAt(e);
-    if (isSpace(c) || c === RBRACE || c === LBRACE || c === BACKSLASH) break;
-    e++;
-  }
-  return s.slice(i, Math.min(e, s.length));
-}
 
 /**
  * Characters that text pasted from a PDF or a web page holds where TeX wants an ASCII one (the
