@@ -35,6 +35,12 @@ export interface EditorOptions {
   viewport?: { width: number; height: number };
 }
 
+/** What a whole-figure replacement changes outside the document, to take back with it. */
+interface ViewState {
+  grid: UiState['grid'];
+  camera: Camera;
+}
+
 /** Called with what changed, for the view to repaint only that. */
 export type EditorListener = (dirty: Dirty) => void;
 
@@ -94,8 +100,11 @@ export class Editor implements ActionContext {
       message: '',
       spaceDown: false,
     };
+    let shown = this.store.figure;
     this.store.subscribe((change) => {
       if (!change.figure) return this.emit({ chrome: true }); // what Undo and Redo can do
+      this.restoreView(shown, this.store.figure);
+      shown = this.store.figure;
       this.validateSelection();
       this.emit(DOCUMENT_REPAINT);
     });
@@ -165,13 +174,40 @@ export class Editor implements ActionContext {
     this.unpatchable = -1;
   }
 
+  /**
+   * The view each side of a whole-figure replacement had (grid and camera), by the figure on the
+   * other side: Undo across the replacement brings back the view before it, Redo the one after.
+   */
+  private views = new WeakMap<Figure, Map<Figure, ViewState>>();
+
   /** Replace the whole figure as one undo step (New, Import, a shared link) and fit the view. */
   replaceFigure(f: Figure): void {
     this.tool.cancel(this);
     this.set({ selection: EMPTY_SELECTION });
+    const before = this.store.figure,
+      view = this.viewState();
     this.store.set(f);
     this.set({ grid: { ...this.ui.grid, step: defaultGridStep(dimenToBp(f.unit)) } });
     this.fit();
+    if (before === f) return;
+    this.rememberView(f, before, view);
+    this.rememberView(before, f, this.viewState());
+  }
+
+  private viewState(): ViewState {
+    return { grid: this.ui.grid, camera: this.ui.camera };
+  }
+
+  private rememberView(from: Figure, to: Figure, view: ViewState): void {
+    let m = this.views.get(from);
+    if (!m) this.views.set(from, (m = new Map()));
+    m.set(to, view);
+  }
+
+  /** After Undo or Redo across a whole-figure replacement, the view the arriving figure had. */
+  private restoreView(from: Figure, to: Figure): void {
+    const v = this.views.get(from)?.get(to);
+    if (v) this.set({ grid: v.grid, camera: v.camera });
   }
 
   // ---- UI state -------------------------------------------------------------------------
@@ -362,7 +398,7 @@ export class Editor implements ActionContext {
 
   /** Returns true when the key did something (the page then prevents its default). */
   keyDown(k: KeyInput): boolean {
-    if (k.key === ' ' || k.code === 'Space') {
+    if ((k.key === ' ' || k.code === 'Space') && !this.tool.typing) {
       this.set({ spaceDown: true });
       return true;
     }
@@ -420,12 +456,11 @@ export class Editor implements ActionContext {
     if (r.figure) {
       this.replaceFigure(r.figure);
       this.setMessage(r.count > 1 ? `Imported picture ${picture + 1} of ${r.count}` : 'Imported');
-    } else
-      this.setMessage(
-        r.diagnostics[0]
-          ? `Import failed: line ${r.diagnostics[0].line}: ${r.diagnostics[0].message}`
-          : 'Import failed',
-      );
+    } else {
+      // the failure is the first error; a warning before it is not why the import failed
+      const d = r.diagnostics.find((x) => x.severity === 'error') ?? r.diagnostics[0];
+      this.setMessage(d ? `Import failed: line ${d.line}: ${d.message}` : 'Import failed');
+    }
     return r;
   }
 

@@ -19,6 +19,10 @@ export type ActionArgs = { [T in ToolName as `tool.${T}`]: void } & { [K in Spli
   selectAll: void;
   deselect: void;
   duplicate: void;
+  selectNext: void;
+  selectPrevious: void;
+  pointNext: void;
+  pointPrevious: void;
   /** Grid steps to move the selection by (an arrow key: one; with Shift: ten). */
   nudge: { dx: number; dy: number };
   /** A style change, for the selection or (nothing selected) the style of new items. */

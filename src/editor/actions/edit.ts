@@ -91,8 +91,9 @@ function applyStyle(ed: ActionContext, patch: Partial<Style>): void {
     notApplied(ed, problem.message);
     return;
   }
-  ed.set({ style });
+  // restyling the selection leaves the style of new items as it is
   if (next) ed.setFigure(next);
+  else ed.set({ style });
 }
 
 /** The arrow keys' directions, in grid steps. */
@@ -113,7 +114,7 @@ export const EDIT_ACTIONS: readonly AnyAction[] = [
     group: 'Edit',
     perform: (ed) => {
       // Undo during a drag or a draft drops just that; the marks tool's list is in the document.
-      if (!ed.tool.cancel(ed) || ed.ui.tool === 'marks') ed.store.undo();
+      if ((!ed.tool.cancel(ed) || ed.ui.tool === 'marks') && ed.store.undo()) ed.setMessage('Undone');
     },
     keyTest: (k) => mod(k) && !k.shiftKey && k.key.toLowerCase() === 'z',
     enabled: (ed) => ed.store.canUndo,
@@ -124,7 +125,7 @@ export const EDIT_ACTIONS: readonly AnyAction[] = [
     keys: 'Ctrl+Shift+Z',
     group: 'Edit',
     perform: (ed) => {
-      ed.store.redo();
+      if (ed.store.redo()) ed.setMessage('Redone');
     },
     keyTest: (k) => mod(k) && ((k.shiftKey && k.key.toLowerCase() === 'z') || k.key.toLowerCase() === 'y'),
     enabled: (ed) => ed.store.canRedo,
@@ -136,9 +137,13 @@ export const EDIT_ACTIONS: readonly AnyAction[] = [
     group: 'Edit',
     enabled: hasSelection,
     perform: (ed) => {
-      const r = deleteSelection(ed.figure, ed.ui.selection);
+      const sel = ed.ui.selection;
+      const r = deleteSelection(ed.figure, sel);
       ed.setFigure(r.figure);
       ed.select(r.selection);
+      const n = sel.handles.length || sel.items.length;
+      const what = sel.handles.length ? 'point' : 'item';
+      ed.setMessage(`Deleted ${n} ${what}${n === 1 ? '' : 's'}`);
     },
     keyTest: (k) => !mod(k) && (k.key === 'Delete' || k.key === 'Backspace'),
   },

@@ -2,6 +2,12 @@
 import type { AnyAction } from './action.js';
 import { EDIT_ACTIONS } from './edit.js';
 import { FILE_ACTIONS } from './file.js';
+import { STEP_SELECT_ACTIONS } from './step-select.js';
 import { VIEW_ACTIONS } from './view.js';
 
-export const ACTIONS: readonly AnyAction[] = [...VIEW_ACTIONS, ...EDIT_ACTIONS, ...FILE_ACTIONS];
+export const ACTIONS: readonly AnyAction[] = [
+  ...VIEW_ACTIONS,
+  ...EDIT_ACTIONS,
+  ...STEP_SELECT_ACTIONS,
+  ...FILE_ACTIONS,
+];

@@ -90,6 +90,8 @@ export interface Tool {
   readonly hint?: string;
   /** The state machine's state, for tests and the status line. */
   readonly state: string;
+  /** Whether the tool is taking typed text now (a typed point): Space is then a character, not a pan. */
+  readonly typing?: boolean;
   /** Called when the tool becomes active. */
   enter?(ed: ToolContext): void;
   /** Called when another tool is chosen: finish or drop drafts. */

@@ -47,7 +47,7 @@ export class Inspector {
       ? items
           .map(
             (i) =>
-              `${i}:${ed.figure.items[i]?.type}:${(ed.figure.items[i] as { kind?: string })?.kind ?? ''}:${(ed.figure.items[i] as { closed?: boolean })?.closed ?? ''}`,
+              `${i}:${ed.figure.items[i]?.type}:${(ed.figure.items[i] as { kind?: string })?.kind ?? ''}:${(ed.figure.items[i] as { closed?: boolean })?.closed ?? ''}:${(ed.figure.items[i] as { points?: number[] })?.points?.length ?? ''}`,
           )
           .join(',')
       : `picture:${ed.figure.items.length === 0}`;

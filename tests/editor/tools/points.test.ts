@@ -23,7 +23,8 @@ describe('spline tool', () => {
     expect(s.type).toBe('spline');
     expect(s.kind).toBe('natural');
     expect(s.points).toEqual([1, 1, 2, 3, 3, 2, 4, 4]);
-    expect(ed.ui.selection.items).toEqual([0]);
+    // the tool is ready for the next curve: nothing selected, a kind key sets the next kind
+    expect(ed.ui.selection.items).toEqual([]);
     expect(ed.store.undoDepth).toBe(1);
     key(ed, 'z', { ctrlKey: true });
     expect(ed.figure.items.length).toBe(0);
@@ -109,10 +110,12 @@ describe('spline tool', () => {
     expect(ed.ui.message).toMatch(/at least 3/);
   });
 
-  it('extends the selected spline from its end', () => {
+  it('extends a spline from its end point: the first click on it continues the curve', () => {
     const { ed } = makeEditor(sineExample());
-    ed.select({ items: [2], handles: [] });
     ed.setTool('spline');
+    const p = (ed.figure.items[2] as SplineItem).points;
+    click(ed, p[p.length - 2], p[p.length - 1]);
+    expect(ed.ui.message).toMatch(/Extending the spline/);
     click(ed, 6.8, 0.6);
     key(ed, 'Enter');
     const s = ed.figure.items[2] as SplineItem;
@@ -138,8 +141,8 @@ describe('spline tool', () => {
         },
       ],
     });
-    ed.select({ items: [0], handles: [] });
     ed.setTool('spline');
+    click(ed, 5, 2);
     click(ed, 7, 3);
     key(ed, 'Enter');
     const s = ed.figure.items[0] as SplineItem;
@@ -157,8 +160,7 @@ describe('spline tool', () => {
     ])
       click(ed, x, y);
     key(ed, 'Enter');
-    ed.setTool('select');
-    ed.setTool('spline'); // extend it by a point, and select that point
+    click(ed, 5, 2); // extend it by a point, and select that point
     click(ed, 7, 3);
     key(ed, 'Enter');
     ed.select({ items: [0], handles: [{ item: 0, h: 3 }] });
