@@ -34,7 +34,8 @@ import { basename, dirname, join, resolve } from 'node:path';
 /** One file to write. */
 export interface OutputFile {
   path: string;
-  text: string;
+  /** Text is written as UTF-8; bytes as they are (a document kept in its own encoding). */
+  text: string | Uint8Array;
 }
 
 /** A write that failed: which file, and the OS error (nothing was changed). */
@@ -85,7 +86,7 @@ function removeQuietly(path: string): void {
  * Writes `text` to a new temporary file beside `target`, with the target's mode and, where the
  * user may give it (root), its owner, so the replaced file keeps both.
  */
-function writeTemporary(target: string, text: string): string {
+function writeTemporary(target: string, text: string | Uint8Array): string {
   const tmp = sibling(target, 'tmp');
   let old: Stats | undefined;
   try {
@@ -103,7 +104,7 @@ function writeTemporary(target: string, text: string): string {
         // only root may give a file away: it is then the writer's, as a new file is
       }
     }
-    const bytes = Buffer.from(text, 'utf8');
+    const bytes = typeof text === 'string' ? Buffer.from(text, 'utf8') : text;
     for (let at = 0; at < bytes.length;) at += writeSync(fd, bytes, at);
     fsyncSync(fd);
     closeSync(fd);

@@ -11,6 +11,7 @@ import { parse } from './tex/index.js';
 import { EXPORT_FORMATS } from './export/index.js';
 import { formatOptions, parseArgs, type OptionSpec } from './cli-args.js';
 import { convert } from './cli-convert.js';
+import { format } from './cli-format.js';
 import { Exit, INPUT_ERROR, USAGE_ERROR, err, out, printDiagnostics, readInput, watchStdout } from './cli-io.js';
 
 const HELP = `pspictures: PSpicture TeX to PostScript, EPS, SVG, TikZ and back
@@ -19,11 +20,12 @@ Usage:
   pspictures convert FILE... [-t FORMAT] [-o OUT]   convert the pictures in FILE (- reads stdin)
   pspictures FILE... [-t FORMAT] [-o OUT]           the same: convert is the default command
   pspictures check FILE...                          print the diagnostics of each FILE
+  pspictures format FILE... [--picture K] [--check] rewrite the pictures in FILE in place
   pspictures -h | --help                            this help
   pspictures -v | --version                         the version
 
 Formats: ${EXPORT_FORMATS.join(', ')}
-Run "pspictures convert --help" or "pspictures check --help" for their options.
+Run "pspictures convert --help", "pspictures check --help" or "pspictures format --help" for their options.
 Exit status: 0 success, 1 errors in the input, 2 bad usage or a file that cannot be read or written.
 `;
 
@@ -104,6 +106,7 @@ function main(argv: string[]): number {
   if (command === '--version' || command === '-v' || command === '-V') return (out(`pspictures ${version()}\n`), 0);
   if (command === 'convert') return convert(rest);
   if (command === 'check') return check(rest);
+  if (command === 'format') return format(rest);
   // As in pandoc, convert is the command when none is named: pspictures -t svg -o a.svg in.tex
   if (command.startsWith('-') || extname(command) !== '' || existsSync(command)) return convert(argv);
   usage(`unknown command "${command}"`, HELP);

@@ -5,3 +5,5 @@ export type { Diagnostic } from './diagnostics.js';
 export { MAX_DIAGNOSTICS } from './diagnostics.js';
 export { write, DEFAULT_MAX_SPLINE_POINTS } from './writer.js';
 export type { WriteOptions } from './writer.js';
+export { readPictures, replacePictures, pictureSource } from './replace-pictures.js';
+export type { DocumentPicture, PictureEdit, ReplaceResult } from './replace-pictures.js';

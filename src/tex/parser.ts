@@ -108,6 +108,8 @@ export function parseFigure(source: string): Figure {
 /** @internal the reader: one pass over the source */
 export class Reader extends Scanner {
   readonly figures: Figure[] = [];
+  /** Each picture's source: from its `\PSpicture` to just after its end (`closed`: by its own end command). */
+  readonly spans: { start: number; end: number; closed: boolean }[] = [];
   state: ReaderState = INITIAL;
   readonly stack: ReaderState[] = [];
   pic: Picture | null = null;
@@ -257,7 +259,7 @@ export class Reader extends Scanner {
       this.error(`${this.stack.length - this.pic.base} group(s) opened in the picture are not closed at ${end}`, i);
       this.stack.length = this.pic.base;
     }
-    this.endPicture();
+    this.endPicture(end === '\\endPSpicture' ? i + end.length : j);
     return j;
   }
 
@@ -297,9 +299,11 @@ export class Reader extends Scanner {
     return height.next;
   }
 
-  endPicture(): void {
+  /** Ends the picture; `end` is where its source ends (for one left open: where it was cut off). */
+  endPicture(end?: number): void {
     const pic = this.pic!;
     this.figures.push(pic.figure);
+    this.spans.push({ start: pic.start, end: end ?? pic.start, closed: end !== undefined });
     this.state = pic.outer;
     this.pic = null;
     this.stopAtEnd = false;
