@@ -6,7 +6,7 @@
  * @internal
  */
 import { readFileSync } from 'node:fs';
-import { readPictures, replacePictures } from './tex/index.js';
+import { decodeDocument, encodeDocument, readPictures, replacePictures } from './tex/index.js';
 import type { DocumentPicture, PictureEdit } from './tex/index.js';
 import { formatOptions, parseArgs, parseInteger, type OptionSpec } from './cli-args.js';
 import { describeOSError, err, Exit, INPUT_ERROR, inputName, out, USAGE_ERROR } from './cli-io.js';
@@ -39,28 +39,6 @@ ${formatOptions(FORMAT_OPTIONS)}
 function usage(message: string): never {
   err(`pspictures: ${message}\n${FORMAT_HELP.split('\n')[0]}\nTry "pspictures format --help".\n`);
   throw new Exit(USAGE_ERROR);
-}
-
-/** A document's text and how to write it back byte for byte. */
-interface Decoded {
-  text: string;
-  encoding: 'utf8' | 'latin1';
-}
-
-/** UTF-8 when the bytes are valid UTF-8 (a BOM kept as text), else Latin-1, which maps every byte. */
-export function decodeDocument(bytes: Uint8Array): Decoded {
-  try {
-    return { text: new TextDecoder('utf-8', { fatal: true, ignoreBOM: true }).decode(bytes), encoding: 'utf8' };
-  } catch {
-    return { text: Buffer.from(bytes).toString('latin1'), encoding: 'latin1' };
-  }
-}
-
-/** The text in the document's encoding, or null when a character has no Latin-1 byte. */
-export function encodeDocument(text: string, encoding: Decoded['encoding']): Buffer | null {
-  // eslint-disable-next-line no-control-regex
-  if (encoding === 'latin1' && /[^\u0000-\u00ff]/.test(text)) return null;
-  return Buffer.from(text, encoding);
 }
 
 /** Why a picture is not rewritten, or null when it can be. */

@@ -9,6 +9,8 @@ export interface EditorHost {
   download(filename: string, text: string, mime: string): void;
   /** Open the import dialog. */
   openImport(): void;
+  /** Open a whole TeX document to edit its pictures in place (ui/paper-panel.ts). */
+  openDocument(): void;
   /** Put the share link in the address bar and on the clipboard. */
   share(): void;
   showHelp(): void;
@@ -41,6 +43,9 @@ export function headlessHost(
     },
     openImport: () => {
       calls.push('import');
+    },
+    openDocument: () => {
+      calls.push('openDocument');
     },
     share: () => {
       calls.push('share');

@@ -49,6 +49,12 @@ function restore(): {
   };
 }
 
+/** Whether dropped TeX is a whole document (opened in place) rather than a picture to import. */
+const isDocument = (text: string) => /\\begin\s*\{document\}/.test(text);
+
+/** A yes/no question before an action (the browser's dialog until the app's own replaces it). */
+const ask = (message: string) => Promise.resolve(window.confirm(message));
+
 function start(): void {
   const { figure, saved, note } = restore();
   let importDialog: ImportDialog | null = null;
@@ -73,6 +79,7 @@ function start(): void {
       setTimeout(() => URL.revokeObjectURL(url), 1000);
     },
     openImport: () => (importDialog ??= new ImportDialog(editor)).open(),
+    openDocument: () => void import('./ui/paper-panel.js').then((m) => m.openPaper(editor, side, ask)),
     share: async () => {
       const hash = await encodeShare((linked = editor.figure));
       history.replaceState(null, '', `${location.pathname}${location.search}${hash}`);
@@ -226,6 +233,11 @@ function start(): void {
     const file = e.dataTransfer?.files?.[0];
     const text = file ? await file.text() : e.dataTransfer?.getData('text/plain');
     if (!text) return;
+    // a whole document opens with its pictures listed, to be edited in place
+    if (file && isDocument(text)) {
+      const bytes = new Uint8Array(await file.arrayBuffer());
+      return void import('./ui/paper-panel.js').then((m) => m.openPaperBytes(editor, side, ask, file.name, bytes));
+    }
     importText(text);
   });
 

@@ -7,3 +7,5 @@ export { write, DEFAULT_MAX_SPLINE_POINTS } from './writer.js';
 export type { WriteOptions } from './writer.js';
 export { readPictures, replacePictures, pictureSource } from './replace-pictures.js';
 export type { DocumentPicture, PictureEdit, ReplaceResult } from './replace-pictures.js';
+export { decodeDocument, encodeDocument } from './document-bytes.js';
+export type { DocumentEncoding } from './document-bytes.js';

@@ -46,6 +46,7 @@ export type ActionArgs = { [T in ToolName as `tool.${T}`]: void } & { [K in Spli
   /** An example: its name and TeX (null: the built-in sine curve). */
   example: { name: string; tex: string | null };
   import: void;
+  openDocument: void;
   share: void;
   copy: void;
   download: void;

@@ -55,7 +55,15 @@ export const FILE_ACTIONS: readonly AnyAction[] = [
     keys: 'Ctrl+O',
     group: 'File',
     perform: (ed) => ed.host.openImport(),
-    keyTest: (k) => mod(k) && k.key.toLowerCase() === 'o',
+    keyTest: (k) => mod(k) && !k.shiftKey && k.key.toLowerCase() === 'o',
+  },
+  {
+    name: 'openDocument',
+    label: 'Open a document',
+    keys: 'Ctrl+Shift+O',
+    group: 'File',
+    perform: (ed) => ed.host.openDocument(),
+    keyTest: (k) => mod(k) && !!k.shiftKey && k.key.toLowerCase() === 'o',
   },
   { name: 'share', label: 'Share link', group: 'File', perform: (ed) => ed.host.share() },
   {

@@ -83,6 +83,7 @@ export class Toolbar {
         'File',
         btn('new', { text: 'New', cls: 'text' }),
         btn('import', { text: 'Import', cls: 'text' }),
+        btn('openDocument', { text: 'Document', cls: 'text', name: 'Open a document' }),
         extra.examples,
         btn('share', { iconName: 'share' }),
         btn('help', { iconName: 'help' }),
