@@ -3,8 +3,11 @@
  * page implements it with the DOM; tests use `headlessHost()`, which records the calls.
  */
 export interface EditorHost {
-  /** Ask a yes/no question (New asks before discarding the figure). */
-  confirm(message: string): boolean;
+  /**
+   * Ask a yes/no question in the app's dialog (ui/ask.ts): New asks before discarding the
+   * figure. Resolves true for `yes`.
+   */
+  confirm(message: string, yes: string): Promise<boolean>;
   copyText(text: string): void;
   download(filename: string, text: string, mime: string): void;
   /** Open the import dialog. */
@@ -18,7 +21,7 @@ export interface EditorHost {
   editLabel(item: number): void;
 }
 
-/** A host for tests: answers `confirm` with `answer` and records every call. */
+/** A host for tests: answers `confirm` with `answer` (a resolved promise) and records every call. */
 export function headlessHost(
   answer = true,
 ): EditorHost & { calls: string[]; copied: string[]; downloads: { filename: string; text: string; mime: string }[] } {
@@ -31,7 +34,7 @@ export function headlessHost(
     downloads,
     confirm: (m) => {
       calls.push(`confirm:${m}`);
-      return answer;
+      return Promise.resolve(answer);
     },
     copyText: (t) => {
       calls.push('copy');

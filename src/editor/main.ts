@@ -13,7 +13,7 @@ import { Inspector } from './ui/inspector.js';
 import { ExportPanel } from './ui/export-panel.js';
 import { loadBackends } from './io.js';
 import { StatusLine } from './ui/status.js';
-import { helpDialog, ImportDialog } from './ui/dialogs.js';
+import type { ImportDialog } from './ui/dialogs.js';
 import { examplesMenu } from './ui/examples.js';
 import { h, typingInto } from './ui/dom.js';
 import styUrl from '../../public/pspictures.sty?url';
@@ -52,18 +52,24 @@ function restore(): {
 /** Whether dropped TeX is a whole document (opened in place) rather than a picture to import. */
 const isDocument = (text: string) => /\\begin\s*\{document\}/.test(text);
 
-/** A yes/no question before an action (the browser's dialog until the app's own replaces it). */
-const ask = (message: string) => Promise.resolve(window.confirm(message));
+/** The question before saving a document that loses macros (the app's own dialog). */
+const ask = (message: string, yes: string) => askLater('Save the document?', message, yes);
+
+// The dialogs come in their own chunk when first opened: a first paint does not need them.
+const dialogs = () => import('./ui/dialogs.js');
+const askLater = (title: string, message: string, yes: string) =>
+  import('./ui/ask.js').then((m) => m.askYesNo(title, message, yes));
 
 function start(): void {
   const { figure, saved, note } = restore();
   let importDialog: ImportDialog | null = null;
   let help: HTMLDialogElement | null = null;
+  const importer = () => dialogs().then((m) => (importDialog ??= new m.ImportDialog(editor)));
   // Read by the host's callbacks, which exist before the inspector does (it needs the editor).
   // eslint-disable-next-line prefer-const
   let inspector: Inspector;
   const host: EditorHost = {
-    confirm: (m) => window.confirm(m),
+    confirm: (m, yes) => askLater('Are you sure?', m, yes),
     copyText: (t) => {
       navigator.clipboard?.writeText(t).catch(() => {
         exportPanel.text.select();
@@ -78,7 +84,7 @@ function start(): void {
       a.remove();
       setTimeout(() => URL.revokeObjectURL(url), 1000);
     },
-    openImport: () => (importDialog ??= new ImportDialog(editor)).open(),
+    openImport: () => void importer().then((d) => d.open()),
     openDocument: () => void import('./ui/paper-panel.js').then((m) => m.openPaper(editor, side, ask)),
     share: async () => {
       const hash = await encodeShare((linked = editor.figure));
@@ -90,7 +96,7 @@ function start(): void {
         editor.setMessage('Share link in the address bar');
       }
     },
-    showHelp: () => (help ??= helpDialog(editor)).showModal(),
+    showHelp: () => void dialogs().then((m) => (help ??= m.helpDialog(editor)).showModal()),
     // After the press that placed the label: the browser focuses the canvas on mousedown.
     editLabel: () => {
       setTimeout(() => inspector.focusLabel(), 0);
@@ -216,7 +222,7 @@ function start(): void {
   // Import dialog shows them (and the picker).
   const importText = (text: string) => {
     const r = editor.importTeX(text);
-    if (!r.figure || r.count > 1) (importDialog ??= new ImportDialog(editor)).open(text, r.diagnostics, r.count);
+    if (!r.figure || r.count > 1) void importer().then((d) => d.open(text, r.diagnostics, r.count));
   };
 
   // Drop a .tex file anywhere on the page.

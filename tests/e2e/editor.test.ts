@@ -197,8 +197,8 @@ describe.skipIf(!run)('editor in Chromium', () => {
 
   it('the Examples menu loads an example (its TeX fetched from the site)', async () => {
     const before = await exportText(page);
-    page.once('dialog', (d) => d.accept());
     await page.getByRole('combobox', { name: 'Examples' }).selectOption({ label: 'Cosine, natural and directed' });
+    await page.getByRole('alertdialog').getByRole('button', { name: 'Replace', exact: true }).click();
     await page.waitForFunction(() => /Example: /.test(window.pspictures!.editor.ui.message));
     expect(await exportText(page)).toMatch(/\\dspline\{/);
     await page.keyboard.press('Control+z');
@@ -270,8 +270,18 @@ describe.skipIf(!run)('editor in Chromium', () => {
   });
 
   it('New asks first, and shows the empty state', async () => {
-    page.once('dialog', (d) => d.accept());
     await page.getByRole('button', { name: 'New', exact: true }).click();
+    // the app's own dialog, focused on its answer: Escape would keep the figure
+    const ask = page.getByRole('alertdialog');
+    await expect(ask.textContent()).resolves.toMatch(/Discard the current figure/);
+    await expect(
+      ask.getByRole('button', { name: 'Discard', exact: true }).evaluate((b) => b === document.activeElement),
+    ).resolves.toBe(true);
+    await page.keyboard.press('Escape');
+    expect(await page.getByRole('alertdialog').count()).toBe(0);
+    expect((await exportText(page)).match(/\\cspline\{/g)).toHaveLength(2);
+    await page.getByRole('button', { name: 'New', exact: true }).click();
+    await page.getByRole('alertdialog').getByRole('button', { name: 'Discard', exact: true }).click();
     await page.waitForFunction(() => !(document.querySelector('.canvas-empty') as HTMLElement).hidden);
     await expect(page.getByText('An empty picture').isVisible()).resolves.toBe(true);
     await page.keyboard.press('Control+z');

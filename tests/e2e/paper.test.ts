@@ -134,14 +134,11 @@ describe.skipIf(!run)('a paper edited in place, in Chromium', () => {
     await page.keyboard.press('Escape');
     await page.keyboard.press('n');
     await page.keyboard.press('ArrowUp');
-    const asked: string[] = [];
-    page.once('dialog', (d) => {
-      asked.push(d.message());
-      void d.dismiss();
-    });
     await page.getByRole('button', { name: 'Save document' }).click();
+    const ask = page.getByRole('alertdialog');
+    await expect(ask.textContent()).resolves.toMatch(/Picture 3 .*myaxes/s);
+    await ask.getByRole('button', { name: 'Cancel', exact: true }).click();
     await expect(page.getByRole('status').first().textContent()).resolves.toMatch(/Not saved/);
-    expect(asked[0]).toMatch(/Picture 3 .*myaxes/s);
     // undo the nudge, edit picture 2 instead, and download
     await page.keyboard.press('Control+z');
     await list.getByRole('button', { name: `Picture 2, line ${spans[1].line}` }).click();

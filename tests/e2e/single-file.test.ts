@@ -101,8 +101,8 @@ describe.skipIf(!run)('the single-file editor from file://', () => {
   });
 
   it('opens an example and offers pspictures.sty, both carried in the file', async () => {
-    page.once('dialog', (d) => d.accept());
     await page.getByRole('combobox', { name: 'Examples' }).selectOption({ label: 'Cosine, natural and directed' });
+    await page.getByRole('alertdialog').getByRole('button', { name: 'Replace', exact: true }).click();
     await page.waitForFunction(() => /Example: /.test(window.pspictures!.editor.ui.message));
     expect(await exportText(page)).toMatch(/\\dspline\{/);
     const download = page.waitForEvent('download');

@@ -231,13 +231,15 @@ describe('actions', () => {
     expect(ed.store.undoDepth).toBe(0);
   });
 
-  it('new asks first; refusing keeps the figure; accepting is undoable', () => {
+  it('new asks first; refusing keeps the figure; accepting is undoable', async () => {
     const no = makeEditor(sineExample(), false);
     no.ed.dispatch('new');
+    await Promise.resolve();
     expect(no.ed.figure.items.length).toBe(6);
     expect(no.host.calls[0]).toMatch(/^confirm:/);
     const { ed } = makeEditor(sineExample(), true);
     ed.dispatch('new');
+    await Promise.resolve();
     expect(ed.figure.items.length).toBe(0);
     key(ed, 'z', { ctrlKey: true });
     expect(ed.figure.items.length).toBe(6);
@@ -268,15 +270,17 @@ describe('actions', () => {
     expect(host.downloads[1].filename).toBe('figure.tex');
   });
 
-  it('opening an example asks first and is undoable', () => {
+  it('opening an example asks first and is undoable', async () => {
     const { ed, host } = makeEditor(sineExample());
     ed.dispatch('example', {
       name: 'square',
       tex: '\\PSunit=5mm\n\\PSpicture{4.5\\PSunit}{4\\PSunit}\\PScline{0 0 4 0 4.5 4 0.5 4}\\endPSpicture',
     });
+    await Promise.resolve();
     expect(host.calls[0]).toMatch(/^confirm:/);
     expect(ed.figure.items.map((i) => i.type)).toEqual(['polyline']);
     ed.dispatch('example', { name: 'sine', tex: null });
+    await Promise.resolve();
     expect(ed.figure.items.length).toBe(6);
     ed.dispatch('undo');
     expect(ed.figure.items.map((i) => i.type)).toEqual(['polyline']);

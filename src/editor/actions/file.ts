@@ -17,37 +17,38 @@ function exportOrSay(ed: ActionContext): string | null {
   }
 }
 
+/** Whether to go on: yes at once for an empty figure, else the user's answer. */
+function askFirst(ed: ActionContext, question: string, yes: string): Promise<boolean> {
+  return ed.figure.items.length ? ed.host.confirm(question, yes) : Promise.resolve(true);
+}
+
 /** The file actions, and the shortcut list. */
 export const FILE_ACTIONS: readonly AnyAction[] = [
   {
     name: 'new',
     label: 'New',
     group: 'File',
-    perform: (ed) => {
-      if (
-        ed.figure.items.length &&
-        !ed.host.confirm('Discard the current figure and start a new one? (Undo brings it back.)')
-      )
-        return;
-      ed.replaceFigure(newFigure());
-      ed.setMessage('New figure');
-    },
+    perform: (ed) =>
+      void askFirst(ed, 'Discard the current figure and start a new one? (Undo brings it back.)', 'Discard').then(
+        (ok) => {
+          if (!ok) return;
+          ed.replaceFigure(newFigure());
+          ed.setMessage('New figure');
+        },
+      ),
   },
   {
     name: 'example',
     label: 'Open an example',
     group: 'File',
-    perform: (ed, { name, tex }) => {
-      if (
-        ed.figure.items.length &&
-        !ed.host.confirm('Replace the current figure with the example? (Undo brings it back.)')
-      )
-        return;
-      if (tex === null) {
-        ed.replaceFigure(sineExample());
-        ed.setMessage(`Example: ${name}`);
-      } else if (ed.importTeX(tex).figure) ed.setMessage(`Example: ${name}`);
-    },
+    perform: (ed, { name, tex }) =>
+      void askFirst(ed, 'Replace the current figure with the example? (Undo brings it back.)', 'Replace').then((ok) => {
+        if (!ok) return;
+        if (tex === null) {
+          ed.replaceFigure(sineExample());
+          ed.setMessage(`Example: ${name}`);
+        } else if (ed.importTeX(tex).figure) ed.setMessage(`Example: ${name}`);
+      }),
   },
   {
     name: 'import',

@@ -6,7 +6,8 @@ import type { Editor } from '../editor.js';
 import type { Diagnostic } from '../io.js';
 import { h } from './dom.js';
 
-function dialog(title: string, ...body: HTMLElement[]): HTMLDialogElement {
+/** A dialog with a title and a close button, added to the page (ask.ts builds questions on it). */
+export function dialog(title: string, ...body: HTMLElement[]): HTMLDialogElement {
   const d = h(
     'dialog',
     { class: 'dialog', 'aria-label': title },

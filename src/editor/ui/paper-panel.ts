@@ -22,7 +22,7 @@ type OpenPicker = (o: object) => Promise<FileHandle[]>;
 
 const TEX_TYPES = [{ description: 'TeX document', accept: { 'text/x-tex': ['.tex', '.ltx', '.sty'] } }];
 
-/** Ask the user a yes/no question before saving (the app's dialog, or the browser's). */
+/** Ask the user a yes/no question before saving (the app's dialog, ui/ask.ts). */
 export type Ask = (message: string, confirmLabel: string) => Promise<boolean>;
 
 export class PaperPanel {
