@@ -24,6 +24,11 @@ describe.skipIf(!run)('issue 13 defects, in Chromium', () => {
     const s = await pagePoint(page, x, y);
     await page.mouse.click(s.x, s.y);
   };
+  /** Clicks the points of a curve with the current tool, then Enter ends it. */
+  const curve = async (...pts: [number, number][]) => {
+    for (const [x, y] of pts) await click(x, y);
+    await page.keyboard.press('Enter');
+  };
   /** Set-up, not a step under test: an empty figure, the select tool, nothing selected. */
   const fresh = async () => {
     await page.evaluate(() => {
@@ -96,13 +101,7 @@ describe.skipIf(!run)('issue 13 defects, in Chromium', () => {
     await button('Directed').click();
     expect(await status()).toMatch(/New splines will be directed/);
     await button('Spline').click();
-    for (const [x, y] of [
-      [1, 1],
-      [2, 2],
-      [3, 1],
-    ])
-      await click(x, y);
-    await page.keyboard.press('Enter');
+    await curve([1, 1], [2, 2], [3, 1]);
     const [sp] = await items();
     expect(sp.kind).toBe('directed');
     expect(sp.guides).toHaveLength(4);
@@ -113,25 +112,13 @@ describe.skipIf(!run)('issue 13 defects, in Chromium', () => {
   it('3: finishing a spline leaves the tool ready for a new one; a kind button then sets the next kind', async () => {
     await fresh();
     await button('Spline').click();
-    for (const [x, y] of [
-      [1, 0.4],
-      [2, 1.6],
-      [3, 0.4],
-    ])
-      await click(x, y);
-    await page.keyboard.press('Enter');
+    await curve([1, 0.4], [2, 1.6], [3, 0.4]);
     expect(await page.evaluate(() => window.pspictures!.editor.ui.selection.items.length)).toBe(0);
     // Closed now sets the next curve's kind: the finished one stays natural.
     await button('Closed').click();
     expect((await items())[0].kind).toBe('natural');
     // The next clicks start a second curve, they do not extend the first.
-    for (const [x, y] of [
-      [4, 0.4],
-      [5, 1.6],
-      [6, 0.4],
-    ])
-      await click(x, y);
-    await page.keyboard.press('Enter');
+    await curve([4, 0.4], [5, 1.6], [6, 0.4]);
     const its = await items();
     expect(its).toHaveLength(2);
     expect(its[0].points).toHaveLength(6);
@@ -181,14 +168,7 @@ describe.skipIf(!run)('issue 13 defects, in Chromium', () => {
     await fresh();
     await button('Closed').click();
     await button('Spline').click();
-    for (const [x, y] of [
-      [1, 1],
-      [2, 2],
-      [3, 1],
-      [2, 0.5],
-    ])
-      await click(x, y);
-    await page.keyboard.press('Enter');
+    await curve([1, 1], [2, 2], [3, 1], [2, 0.5]);
     await button('Natural').click();
     await button('Select').click();
     await click(1, 1);
