@@ -6,11 +6,12 @@
  */
 import { realpathSync, statSync } from 'node:fs';
 import { basename, extname, join, resolve as resolvePath } from 'node:path';
-import { parse, write } from './tex/index.js';
+import { encodeTex, parse, write } from './tex/index.js';
+import type { Encoding } from './tex/index.js';
 import type { Figure } from './figure/types.js';
 import { resolve } from './figure/resolve.js';
 import { EXPORT_FORMATS, FORMAT_EXTENSIONS, exportScene, type ExportFormat } from './export/index.js';
-import { describeRange, formatOptions, parseArgs, parseDecimal, parseInteger } from './cli-args.js';
+import { describeRange, formatOptions, parseArgs, parseDecimal, parseEncoding, parseInteger } from './cli-args.js';
 import type { DecimalRange, OptionSpec } from './cli-args.js';
 import {
   Exit,
@@ -30,6 +31,16 @@ const MARGIN: DecimalRange = { min: 0, max: 1000 };
 const PRECISION = { min: 0, max: 20 };
 const FORMATS = EXPORT_FORMATS.join(', ');
 const EXTENSIONS = EXPORT_FORMATS.map((f) => FORMAT_EXTENSIONS[f]).join(' ');
+
+/** `--encoding`, which check takes too. */
+export const ENCODING_OPTION: OptionSpec = {
+  name: 'encoding',
+  value: 'E',
+  help:
+    'read the input as utf8 or latin1 (default: UTF-8 when it is valid UTF-8 or as the\n' +
+    'document declares with inputenc, else Latin-1); --to tex writes in the\n' +
+    'encoding the input was read in',
+};
 
 export const CONVERT_OPTIONS: OptionSpec[] = [
   {
@@ -58,6 +69,7 @@ export const CONVERT_OPTIONS: OptionSpec[] = [
     value: 'M',
     help: `space around the picture box for eps, svg and tikz, in picture units,\n${describeRange(MARGIN)} (default 0)`,
   },
+  ENCODING_OPTION,
   { name: 'help', short: 'h', help: 'show this help' },
 ];
 
@@ -91,6 +103,8 @@ interface Settings {
   scale: number;
   margin: number;
   picture: number | null;
+  /** `--encoding`, if given. */
+  encoding: Encoding | undefined;
 }
 
 function usage(message: string): never {
@@ -99,6 +113,12 @@ function usage(message: string): never {
 }
 
 const checked = (r: number | string): number => (typeof r === 'string' ? usage(r) : r);
+
+/** The encoding `--encoding` names, or a usage error through `fail`. */
+export function checkedEncoding(text: string, fail: (message: string) => never): Encoding {
+  const e = parseEncoding(text);
+  return e === 'utf8' || e === 'latin1' ? e : fail(e);
+}
 
 function isFolder(path: string): boolean {
   try {
@@ -135,6 +155,7 @@ function readSettings(o: Map<string, string | true>, file: string | undefined): 
     scale: o.has('scale') ? checked(parseDecimal(text('scale'), 'scale', SCALE)) : 1,
     margin: o.has('margin') ? checked(parseDecimal(text('margin'), 'margin', MARGIN)) : 0,
     picture: o.has('picture') ? checked(parseInteger(text('picture'), 'picture', 1, 1e9)) : null,
+    encoding: o.has('encoding') ? checkedEncoding(text('encoding'), usage) : undefined,
   };
   for (const opt of ['scale', 'margin']) {
     if (o.has(opt) && (format === 'tex' || format === 'ps'))
@@ -143,9 +164,15 @@ function readSettings(o: Map<string, string | true>, file: string | undefined): 
   return settings;
 }
 
-/** One picture in the chosen format, or null after printing why it cannot be drawn. */
-function render(name: string, k: number, figure: Figure, s: Settings): string | null {
-  if (s.format === 'tex') return write(figure, { precision: s.precision });
+/**
+ * One picture in the chosen format, or null after printing why it cannot be drawn. TeX goes
+ * back into the author's file, so it is in the encoding the input was read in.
+ */
+function render(name: string, k: number, figure: Figure, s: Settings, encoding: Encoding): string | Uint8Array | null {
+  if (s.format === 'tex') {
+    const tex = write(figure, { precision: s.precision });
+    return encoding === 'utf8' ? tex : encodeTex(tex, encoding);
+  }
   try {
     const scene = resolve(figure);
     for (const w of scene.warnings) err(`${name}: picture ${k + 1}, item ${w.item + 1}: warning: ${w.message}\n`);
@@ -157,10 +184,16 @@ function render(name: string, k: number, figure: Figure, s: Settings): string | 
   }
 }
 
+/** One input's converted pictures, by their numbers (from 0). */
+interface Converted {
+  name: string;
+  pictures: [number, string | Uint8Array][];
+}
+
 /** The pictures of one input converted, with their numbers (from 0), or null after errors. */
-function convertInput(file: string, s: Settings, many: boolean): { name: string; pictures: [number, string][] } | null {
-  const { name, text } = readInput(file);
-  const { figures, diagnostics } = parse(text);
+function convertInput(file: string, s: Settings, many: boolean): Converted | null {
+  const { name, bytes } = readInput(file);
+  const { figures, diagnostics, encoding } = parse(bytes, { encoding: s.encoding });
   if (printDiagnostics(name, diagnostics) > 0) return null;
   if (figures.length === 0) {
     err(`${name}: no \\PSpicture ... \\endPSpicture found\n`);
@@ -181,9 +214,9 @@ function convertInput(file: string, s: Settings, many: boolean): { name: string;
     );
     throw new Exit(USAGE_ERROR);
   }
-  const pictures: [number, string][] = [];
+  const pictures: Converted['pictures'] = [];
   for (const k of chosen) {
-    const result = render(name, k, figures[k], s);
+    const result = render(name, k, figures[k], s, encoding);
     if (result === null) return null;
     pictures.push([k, result]);
   }
@@ -234,7 +267,7 @@ export function convert(argv: string[]): number {
 
   const converted = inputs.map((file) => convertInput(file, s, output !== undefined));
   if (converted.some((c) => c === null)) return INPUT_ERROR;
-  const done = converted as { name: string; pictures: [number, string][] }[];
+  const done = converted as Converted[];
   if (output === undefined) return (outProduct(done[0].pictures[0][1]), 0);
 
   const ext = FORMAT_EXTENSIONS[s.format];

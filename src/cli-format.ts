@@ -6,7 +6,7 @@
  * @internal
  */
 import { readFileSync } from 'node:fs';
-import { decodeDocument, encodeDocument, readPictures, replacePictures } from './tex/index.js';
+import { decodeTex, encodeTex, readPictures, replacePictures } from './tex/index.js';
 import type { DocumentPicture, PictureEdit } from './tex/index.js';
 import { formatOptions, parseArgs, parseInteger, type OptionSpec } from './cli-args.js';
 import { describeOSError, err, Exit, INPUT_ERROR, inputName, out, USAGE_ERROR } from './cli-io.js';
@@ -17,7 +17,7 @@ const FORMAT_OPTIONS: OptionSpec[] = [
   { name: 'check', help: 'change nothing: list the pictures that would change, exit 1 if any would' },
   {
     name: 'force',
-    help: 'also rewrite pictures with commands the reader ignores (an unknown macro):\nthe rewrite leaves them out',
+    help: 'also rewrite pictures drawn through your macros (written expanded, without\nthem) and pictures with commands the reader ignores (left out)',
   },
   { name: 'help', short: 'h', help: 'show this help' },
 ];
@@ -26,9 +26,11 @@ export const FORMAT_HELP = `Usage: pspictures format FILE... [--picture K] [--ch
 
 Rewrites the PSpictures of each FILE in place, as the editor and "convert -t tex" write them;
 every byte outside the rewritten pictures stays as it was (comments, spacing, your macros,
-line endings, the encoding). The file is replaced atomically. A picture with errors, or with
-commands the reader ignores, is left alone (--force rewrites the second kind). - reads
-standard input and writes the result to standard output.
+line endings, the encoding). The file is replaced atomically. A picture with errors is left
+alone. So is a picture drawn through your own macros or registers, unless --force: rewritten,
+it is plain PSpicture TeX with their values (expanded), without the macros; and one with
+commands the reader ignores, which the rewrite would leave out. - reads standard input and
+writes the result to standard output.
 Exits with 1 when --check finds a picture to change or a picture cannot be formatted, 2 for
 bad usage or a FILE that cannot be read or written, 0 otherwise.
 
@@ -44,10 +46,14 @@ function usage(message: string): never {
 /** Why a picture is not rewritten, or null when it can be. */
 function refusal(p: DocumentPicture, force: boolean): string | null {
   if (!p.closed) return 'it is never closed';
+  if (p.shared) return 'it shares its source with another picture (one macro use draws both)';
   const e = p.diagnostics.find((d) => d.severity === 'error');
   if (e) return `it has errors (line ${e.line}:${e.column}: ${e.message})`;
+  if (force) return null;
+  if (p.through.length)
+    return `it is drawn through your macros and registers (${p.through.map((x) => '\\' + x).join(', ')}); --force rewrites it expanded, as plain PSpicture TeX with their values`;
   const w = p.diagnostics[0];
-  if (w && !force)
+  if (w)
     return `the rewrite would leave out what the reader ignores (line ${w.line}:${w.column}: ${w.message}); --force rewrites it`;
   return null;
 }
@@ -62,7 +68,7 @@ function formatFile(file: string, picture: number | null, check: boolean, force:
     err(`pspictures: cannot read ${name}: ${describeOSError(e)}\n`);
     return USAGE_ERROR;
   }
-  const doc = decodeDocument(bytes);
+  const doc = decodeTex(bytes);
   const pictures = readPictures(doc.text);
   if (picture !== null && picture > pictures.length) {
     err(`${name}: no picture ${picture}: it has ${pictures.length}\n`);
@@ -93,8 +99,11 @@ function formatFile(file: string, picture: number | null, check: boolean, force:
     out(`${name}: nothing to change\n`);
     return status;
   }
-  const encoded = encodeDocument(r.text, doc.encoding);
-  if (!encoded) {
+  let encoded: Uint8Array;
+  try {
+    encoded = encodeTex(r.text, doc.encoding);
+  } catch (e) {
+    if (!(e instanceof RangeError)) throw e;
     err(`${name}: not written: the new pictures hold characters that Latin-1, the file's encoding, cannot hold\n`);
     return INPUT_ERROR;
   }

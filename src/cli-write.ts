@@ -34,7 +34,7 @@ import { basename, dirname, join, resolve } from 'node:path';
 /** One file to write. */
 export interface OutputFile {
   path: string;
-  /** Text is written as UTF-8; bytes as they are (a document kept in its own encoding). */
+  /** Text is written as UTF-8; bytes (TeX in the encoding its input was read in) as they are. */
   text: string | Uint8Array;
 }
 

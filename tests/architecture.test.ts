@@ -131,11 +131,7 @@ describe('architecture', () => {
   });
 
   it('has no import cycle among the files of src/', () => {
-    // src/tex/{commands,parse-block,definitions,parser}.ts still form a cycle here; the TeX reader's
-    // branch (CommandContext, tex/reader-state.ts) removes it, and the lead drops this exclusion
-    // when the branches merge.
-    const outsideTex = new Map([...graph].filter(([f]) => !f.startsWith('tex/')));
-    expect(cycles(outsideTex)).toEqual([]);
+    expect(cycles(graph)).toEqual([]);
   });
 
   it('imports point down the layers: spline <- figure <- tex <- export <- editor, cli', () => {

@@ -5,8 +5,8 @@
  * and the tests drive it alike.
  */
 import type { Figure } from '../figure/types.js';
-import { decodeDocument, encodeDocument, readPictures, replacePictures } from '../tex/index.js';
-import type { DocumentEncoding, DocumentPicture } from '../tex/index.js';
+import { decodeTex, encodeTex, readPictures, replacePictures } from '../tex/index.js';
+import type { DocumentPicture, Encoding } from '../tex/index.js';
 
 /** The largest document opened (a paper is far smaller; a stranger's file may not be). */
 export const MAX_PAPER_BYTES = 16 * 1024 * 1024;
@@ -22,7 +22,7 @@ export class Paper {
   private constructor(
     readonly name: string,
     text: string,
-    readonly encoding: DocumentEncoding,
+    readonly encoding: Encoding,
   ) {
     this.text = text;
     this.pictures = readPictures(text);
@@ -33,7 +33,7 @@ export class Paper {
   static open(name: string, bytes: Uint8Array): Paper | string {
     if (bytes.length > MAX_PAPER_BYTES)
       return `${name} is ${(bytes.length / 1048576).toFixed(1)} MB: documents up to ${MAX_PAPER_BYTES / 1048576} MB open`;
-    const { text, encoding } = decodeDocument(bytes);
+    const { text, encoding } = decodeTex(bytes);
     const p = new Paper(name, text, encoding);
     if (!p.pictures.length) return `${name} has no \\PSpicture`;
     return p;
@@ -59,17 +59,22 @@ export class Paper {
   }
 
   /**
-   * What saving loses, one line per edited picture that was read with problems: a macro of the
-   * document that the reader does not run is left out of the rewritten picture.
+   * What saving changes besides the drawing, one line per edited picture: one drawn through the
+   * document's macros is written expanded (plain PSpicture TeX with their values, without them),
+   * and what the reader ignored in a picture (an unknown command) is left out.
    */
   warnings(): string[] {
     const out: string[] = [];
     for (const k of [...this.edits.keys()].sort((a, b) => a - b)) {
       const p = this.pictures[k];
-      if (!p.diagnostics.length) continue;
-      const d = p.diagnostics[0];
-      const more = p.diagnostics.length > 1 ? ` (and ${p.diagnostics.length - 1} more)` : '';
-      out.push(`Picture ${k + 1} (line ${p.line}): line ${d.line}: ${d.message}${more}`);
+      const where = `Picture ${k + 1} (line ${p.line})`;
+      if (p.through.length)
+        out.push(`${where}: drawn through ${p.through.map((x) => '\\' + x).join(', ')}; saved expanded, without them`);
+      else if (p.diagnostics.length) {
+        const d = p.diagnostics[0];
+        const more = p.diagnostics.length > 1 ? ` (and ${p.diagnostics.length - 1} more)` : '';
+        out.push(`${where}: line ${d.line}: ${d.message}${more}`);
+      }
     }
     return out;
   }
@@ -86,8 +91,12 @@ export class Paper {
     } catch (e) {
       return (e as Error).message;
     }
-    const bytes = encodeDocument(r.text, this.encoding);
-    if (!bytes) return `${this.name} is Latin-1, and a label holds a character Latin-1 cannot: not saved`;
+    let bytes: Uint8Array;
+    try {
+      bytes = encodeTex(r.text, this.encoding);
+    } catch {
+      return `${this.name} is Latin-1, and a label holds a character Latin-1 cannot: not saved`;
+    }
     const kept = new Map(this.edits);
     this.text = r.text;
     this.pictures = readPictures(r.text);

@@ -44,6 +44,7 @@ export type Coords = number[];
 
 export type { SplineKind, Parameterization } from '../spline/types.js';
 import type { SplineKind, Parameterization } from '../spline/types.js';
+/** How the points of an item are marked: `\putPSmarks` (PostScript dots), `\putTeXmarks` (TeX characters) or `\nomarks`. */
 export type MarkStyle = 'none' | 'ps' | 'tex';
 
 /**
@@ -170,9 +171,11 @@ export interface LongpathItem extends ItemBase {
   y: number;
 }
 
+/** One drawn thing of a Figure, told apart by its `type`. */
 export type Item =
   SplineItem | PolylineItem | CircleItem | ArcItem | ArrowItem | LabelItem | MarksItem | PostScriptItem | LongpathItem;
 
+/** The `type` of an Item: `spline`, `polyline`, `circle`, `arc`, `arrow`, `label`, `marks`, `postscript`, `longpath`. */
 export type ItemType = Item['type'];
 
 /** A PSpicture. */

@@ -5,7 +5,7 @@
  */
 import type { Figure } from '../figure/types.js';
 import type { Diagnostic } from './diagnostics.js';
-import { Reader } from './parser.js';
+import { Reader } from './reader.js';
 import { write } from './writer.js';
 import type { WriteOptions } from './writer.js';
 
@@ -13,24 +13,39 @@ import type { WriteOptions } from './writer.js';
 export interface DocumentPicture {
   /** 0-based, in source order. */
   index: number;
-  /** UTF-16 offsets of the source replaced by an edit: `[start, end)`. */
+  /** UTF-16 offset where the source replaced by an edit starts (its `\PSpicture`, or the macro use that began it). */
   start: number;
+  /** UTF-16 offset just after that source: `[start, end)`. */
   end: number;
-  /** 1-based line of its `\PSpicture` (or `\begin{PSpicture}`). */
+  /** 1-based line of its `\PSpicture` (or `\begin{PSpicture}`, or the macro use). */
   line: number;
+  /** What the picture reads as. */
   figure: Figure;
   /** Whether the picture has its own end command (one left open cannot be replaced). */
   closed: boolean;
   /**
-   * The diagnostics inside the picture: a rewrite leaves out what the reader ignored there
-   * (an unknown macro, stray text), so callers say so before they replace it.
+   * The document's macros and registers the picture was read through (empty for plain
+   * PSpicture TeX): a rewrite writes it expanded, with their values and without them, so
+   * callers say so before they replace it.
+   */
+  through: string[];
+  /**
+   * Whether the picture shares its source with another (one macro use draws both): it cannot
+   * be replaced alone.
+   */
+  shared: boolean;
+  /**
+   * The diagnostics of the picture, the note that it was read through macros included: a
+   * rewrite leaves out what the reader ignored there (an unknown command, stray text).
    */
   diagnostics: Diagnostic[];
 }
 
 /** New content for one picture: a figure, written as `write` writes it (without its header comment). */
 export interface PictureEdit {
+  /** The picture's `index`, 0-based. */
   picture: number;
+  /** Its new content. */
   figure: Figure;
 }
 
@@ -59,13 +74,16 @@ export function readPictures(source: string): DocumentPicture[] {
   r.run();
   const diagnostics = r.diags.finish();
   const lines = lineStarts(source);
-  return r.spans.map((span, index) => {
+  const spans = r.spans;
+  return spans.map((span, index) => {
     let { start, end } = span;
     const before = OWN_GROUP_BEFORE.exec(source.slice(Math.max(0, start - 80), start));
     if (span.closed && before && source[end] === '}') {
       start -= before[0].length;
       end += 1;
     }
+    const overlaps = (o: (typeof spans)[number] | undefined) =>
+      o !== undefined && o.start < Math.max(span.end, span.start + 1) && span.start < Math.max(o.end, o.start + 1);
     return {
       index,
       start,
@@ -73,9 +91,9 @@ export function readPictures(source: string): DocumentPicture[] {
       line: lineOf(lines, span.start),
       figure: r.figures[index],
       closed: span.closed,
-      diagnostics: diagnostics.filter(
-        (d) => d.offset >= span.start && d.offset < (span.closed ? span.end : source.length),
-      ),
+      through: span.through,
+      shared: overlaps(spans[index - 1]) || overlaps(spans[index + 1]),
+      diagnostics: diagnostics.slice(span.diagnostics[0], span.diagnostics[1]),
     };
   });
 }
@@ -85,8 +103,12 @@ export function readPictures(source: string): DocumentPicture[] {
  * figures; every character outside those pictures is kept. The new source takes the line
  * ending the picture had (CRLF or LF). A picture that comes out the same is left alone.
  *
- * @throws RangeError for an edit of a picture the document does not have, one left open, or
- *   two edits of the same picture; TypeError/RangeError from `write` for an invalid figure
+ * A picture read through the document's macros is written expanded (plain PSpicture TeX with
+ * their values, without them); `DocumentPicture.through` names them, for callers to say so.
+ *
+ * @throws RangeError for an edit of a picture the document does not have, one left open, one
+ *   that shares its source with another (one macro use draws both), or two edits of the same
+ *   picture; TypeError/RangeError from `write` for an invalid figure
  * @example replacePictures(tex, [{ picture: 1, figure }]).text
  */
 export function replacePictures(
@@ -103,6 +125,10 @@ export function replacePictures(
         `replacePictures: no picture ${e.picture} (the document has ${pictures.length}, numbered from 0)`,
       );
     if (!p.closed) throw new RangeError(`replacePictures: picture ${e.picture} (line ${p.line}) is never closed`);
+    if (p.shared)
+      throw new RangeError(
+        `replacePictures: picture ${e.picture} (line ${p.line}) shares its source with another picture (one macro use draws both)`,
+      );
     if (seen.has(e.picture)) throw new RangeError(`replacePictures: picture ${e.picture} is edited twice`);
     seen.add(e.picture);
   }
@@ -128,7 +154,7 @@ export function replacePictures(
 }
 
 /** The writer's source for a figure as it stands in a document: no header comment, no final line break. */
-export function pictureSource(figure: Figure, options: Omit<WriteOptions, 'header'> = {}, crlf = false): string {
+function pictureSource(figure: Figure, options: Omit<WriteOptions, 'header'> = {}, crlf = false): string {
   const t = write(figure, { ...options, header: false }).replace(/\n$/, '');
   return crlf ? t.replace(/\n/g, '\r\n') : t;
 }

@@ -33,7 +33,9 @@ describe('pspictures format', () => {
     expect(r.stdout).toMatch(/check\.tex: picture 1 \(line \d+\) would change/);
     expect(r.stdout).toMatch(/check\.tex: picture 2 \(line \d+\) would change/);
     // the third picture draws through the author's \myaxes: left alone, and said so
-    expect(r.stderr).toMatch(/check\.tex:\d+: picture 3 not formatted: .*myaxes.*--force/);
+    expect(r.stderr).toMatch(
+      /check\.tex:\d+: picture 3 not formatted: it is drawn through your macros and registers \(\\myaxes\); --force rewrites it expanded/,
+    );
     expect(readFileSync(p).equals(original)).toBe(true);
   });
 
@@ -61,9 +63,28 @@ describe('pspictures format', () => {
     expect(r.stdout).toMatch(/formatted picture 1 .*picture 2 .*picture 3/);
     const once = readFileSync(p);
     expect(once.toString('latin1')).not.toMatch(/[^\r]\n/); // CRLF kept, in the new pictures too
+    // the macro picture is written expanded: \myaxes's two lines, without \myaxes (its \def stays)
+    const third = readPictures(once.toString('latin1'))[2];
+    const written = once.toString('latin1').slice(third.start, third.end);
+    expect(written).toMatch(/\\PSline\{0 0 4 0\}\r\n\\PSline\{0 0 0 3\}/);
+    expect(written).not.toMatch(/myaxes/);
+    expect(once.toString('latin1')).toContain('\\def\\myaxes{');
     expect(runCli(cli, work, ['format', '--check', '--force', 'all.tex']).status).toBe(0);
     expect(runCli(cli, work, ['format', '--force', 'all.tex']).stdout).toMatch(/nothing to change/);
     expect(readFileSync(p).equals(once)).toBe(true);
+  });
+
+  it('leaves two pictures drawn by one macro use alone, even with --force, and says why', () => {
+    const p = join(work, 'two-in-one.tex');
+    const src = '\\def\\two{\\PSpicture{2pt}{2pt}\\endPSpicture\\PSpicture{3pt}{3pt}\\endPSpicture}\n\\two\n';
+    writeFileSync(p, src);
+    const r = runCli(cli, work, ['format', '--force', 'two-in-one.tex']);
+    expect(r.status).toBe(1);
+    expect(r.stderr).toMatch(
+      /two-in-one\.tex:2: picture 1 not formatted: it shares its source with another picture \(one macro use draws both\)/,
+    );
+    expect(r.stderr).toMatch(/picture 2 not formatted/);
+    expect(readFileSync(p, 'utf8')).toBe(src);
   });
 
   it('- reads standard input and writes the document to standard output', () => {

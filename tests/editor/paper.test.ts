@@ -43,10 +43,16 @@ describe('Paper', () => {
     expect(p.isEdited(1)).toBe(false);
   });
 
-  it('says what saving the macro picture leaves out', () => {
+  it('says that saving writes the macro picture expanded', () => {
     const p = open();
     p.keep(2, withLabel(p.figure(2), 'a'));
-    expect(p.warnings().join()).toMatch(/^Picture 3 \(line \d+\): line \d+: .*myaxes/);
+    expect(p.warnings()).toEqual([
+      `Picture 3 (line ${p.pictures[2].line}): drawn through \\myaxes; saved expanded, without them`,
+    ]);
+    const r = p.save();
+    if (typeof r === 'string') throw new Error(r);
+    const text = new TextDecoder('latin1').decode(r.bytes);
+    expect(text.slice(p.pictures[2].start, p.pictures[2].end)).toMatch(/^\{\\PSunit=[^]*\\PSline\{0 0 4 0\}[^]*\}$/);
   });
 
   it('refuses what it cannot do, with a message: no picture, too large, a character Latin-1 lacks', () => {

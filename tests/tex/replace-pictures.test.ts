@@ -41,9 +41,24 @@ describe('readPictures', () => {
     expect(paper.slice(ps[1].start, ps[1].end)).toMatch(/^\\PSpicture\{5\\PSunit\}[^]*\\endPSpicture$/);
     expect(paper.slice(ps[2].start, ps[2].end)).toMatch(/^\\begin\{PSpicture\}[^]*\\end\{PSpicture\}$/);
     expect(ps.map((p) => p.closed)).toEqual([true, true, true]);
-    // the third is drawn through the author's macro \myaxes, which the reader does not run
+    // the third is drawn through the author's macro \myaxes, which the reader expands (its two
+    // lines are items of the figure), and says so
     expect(ps[0].diagnostics).toEqual([]);
-    expect(ps[2].diagnostics.map((d) => d.message).join()).toMatch(/myaxes/);
+    expect(ps.map((p) => p.through)).toEqual([[], [], ['myaxes']]);
+    expect(ps[2].figure.items.map((it) => it.type)).toEqual(['polyline', 'polyline', 'spline']);
+    expect(ps[2].diagnostics.map((d) => d.message).join()).toMatch(/read through the document's macros.*\\myaxes/);
+    expect(ps.map((p) => p.shared)).toEqual([false, false, false]);
+  });
+
+  it('spans a picture made by a macro from the macro use, and one ended by a macro to its use', () => {
+    const doc = '\\def\\fig{\\PSpicture{2pt}{2pt}\\PSline{0 0 1 1}\\endPSpicture}\n' + 'a \\fig{} b\n';
+    const [p] = readPictures(doc);
+    expect(doc.slice(p.start, p.end)).toBe('\\fig');
+    expect(p).toMatchObject({ line: 2, closed: true, through: ['fig'], shared: false });
+    const ended = '\\def\\fin{\\endPSpicture}\\PSpicture{2pt}{2pt}\\PSline{0 0 1 1}\\fin   x';
+    const [q] = readPictures(ended);
+    expect(ended.slice(q.start, q.end)).toBe('\\PSpicture{2pt}{2pt}\\PSline{0 0 1 1}\\fin');
+    expect(q.through).toEqual(['fin']);
   });
 
   it('a picture left open is found but marked open', () => {
@@ -106,6 +121,42 @@ describe('replacePictures', () => {
     const again = readPictures(r.text);
     expect(paper.slice(ps[1].start, ps[1].end)).toBe(r.text.slice(again[1].start, again[1].end));
     expect(replacePictures(paper, [])).toEqual({ text: paper, changed: [] });
+  });
+
+  it("rewrites a picture read through the author's macros expanded: their values, without them", () => {
+    const ps = readPictures(paper);
+    const r = replacePictures(paper, [{ picture: 2, figure: moved(ps[2].figure) }]);
+    expect(r.changed).toEqual([2]);
+    const [first, oldEnd, newEnd] = diffRange(paper, r.text);
+    expect(first).toBeGreaterThanOrEqual(ps[2].start);
+    expect(oldEnd).toBeLessThanOrEqual(ps[2].end);
+    const again = readPictures(r.text)[2];
+    const written = r.text.slice(again.start, again.end);
+    expect(written).not.toMatch(/myaxes/);
+    expect(written).toMatch(/\\PSline\{0 0 4.5 0\}\n\\PSline\{0 0 0 3\}/);
+    expect(again.through).toEqual([]);
+    expect(again.figure.items).toHaveLength(3);
+    // the definition stays, as every byte outside the picture
+    expect(r.text.slice(0, first)).toContain('\\def\\myaxes{');
+    expect(newEnd - first).toBeGreaterThan(0);
+    // a whole picture made by one macro use is replaced where it is used; the other use stays
+    const doc = '\\def\\fig{\\PSpicture{2pt}{2pt}\\PSline{0 0 1 1}\\endPSpicture}\na \\fig{} b \\fig\n';
+    const [p0] = readPictures(doc);
+    const out = replacePictures(doc, [{ picture: 0, figure: moved(p0.figure) }]).text;
+    expect(out.startsWith('\\def\\fig{\\PSpicture{2pt}{2pt}\\PSline{0 0 1 1}\\endPSpicture}\na {\\PSunit=')).toBe(true);
+    expect(out.endsWith('\\endPSpicture}{} b \\fig\n')).toBe(true);
+  });
+
+  it('refuses a picture that shares its source with another (one macro use draws both)', () => {
+    const doc = '\\def\\two{\\PSpicture{2pt}{2pt}\\endPSpicture\\PSpicture{3pt}{3pt}\\endPSpicture}\n\\two\n';
+    const ps = readPictures(doc);
+    expect(ps.map((p) => [p.shared, doc.slice(p.start, p.end)])).toEqual([
+      [true, '\\two'],
+      [true, '\\two'],
+    ]);
+    expect(() => replacePictures(doc, [{ picture: 1, figure: moved(ps[1].figure) }])).toThrow(
+      /picture 1 \(line 2\) shares its source with another picture/,
+    );
   });
 
   it('refuses edits of pictures the document does not have, and duplicates, with clear messages', () => {

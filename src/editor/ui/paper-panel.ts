@@ -94,7 +94,12 @@ export class PaperPanel {
       ...this.paper.pictures.map((p, k) => {
         const img = h('img', { class: 'paper-thumb', alt: '' });
         const badge = h('span', { class: 'badge' }, 'edited');
-        const note = p.diagnostics.length ? h('span', { class: 'paper-note' }, 'read without some commands') : null;
+        const noteText = p.through.length
+          ? 'drawn through your macros'
+          : p.diagnostics.length
+            ? 'read without some commands'
+            : null;
+        const note = noteText ? h('span', { class: 'paper-note' }, noteText) : null;
         let drawn: unknown = null;
         this.thumbs.push(() => {
           badge.hidden = !this.paper.isEdited(k);
@@ -138,7 +143,7 @@ export class PaperPanel {
     if (
       lost.length &&
       !(await this.ask(
-        `These pictures were read without commands the editor does not run (your own macros); saving writes them expanded, without those commands:\n\n${lost.join('\n')}`,
+        `Saving writes these pictures as plain PSpicture TeX: one drawn through your own macros is written expanded, with their values and without them, and commands the editor does not read are left out:\n\n${lost.join('\n')}`,
         'Save anyway',
       ))
     )
