@@ -130,13 +130,15 @@ describe.skipIf(!run)('a paper edited in place, in Chromium', () => {
     await expect(page.getByRole('button', { name: 'Save document' }).textContent()).resolves.toMatch(/download/);
     // the third picture draws through \myaxes: the list says so, and saving it asks first
     await list.getByRole('button', { name: `Picture 3, line ${spans[2].line}` }).click();
-    await expect(list.locator('.paper-note').count()).resolves.toBe(1);
+    await expect(list.locator('.paper-note').allTextContents()).resolves.toEqual(['drawn through your macros']);
     await page.keyboard.press('Escape');
     await page.keyboard.press('n');
     await page.keyboard.press('ArrowUp');
     await page.getByRole('button', { name: 'Save document' }).click();
     const ask = page.getByRole('alertdialog');
-    await expect(ask.textContent()).resolves.toMatch(/Picture 3 .*myaxes/s);
+    await expect(ask.textContent()).resolves.toMatch(
+      /written expanded.*Picture 3 .*drawn through \\myaxes; saved expanded/s,
+    );
     await ask.getByRole('button', { name: 'Cancel', exact: true }).click();
     await expect(page.getByRole('status').first().textContent()).resolves.toMatch(/Not saved/);
     // undo the nudge, edit picture 2 instead, and download
