@@ -11,6 +11,8 @@ import type { Encoding } from './tex/index.js';
 import type { Figure } from './figure/types.js';
 import { resolve } from './figure/resolve.js';
 import { EXPORT_FORMATS, FORMAT_EXTENSIONS, exportScene, type ExportFormat } from './export/index.js';
+import { exportLabels, LABEL_CHOICES, type LabelChoice } from './export/labels-option.js';
+import { TypesetError } from './export/typeset-labels.js';
 import { describeRange, formatOptions, parseArgs, parseDecimal, parseEncoding, parseInteger } from './cli-args.js';
 import type { DecimalRange, OptionSpec } from './cli-args.js';
 import {
@@ -69,6 +71,15 @@ export const CONVERT_OPTIONS: OptionSpec[] = [
     value: 'M',
     help: `space around the picture box for eps, svg and tikz, in picture units,\n${describeRange(MARGIN)} (default 0)`,
   },
+  {
+    name: 'clip',
+    help: 'clip the drawing to the picture box (eps, svg, tikz); without it the eps\nand svg bounds cover everything drawn',
+  },
+  {
+    name: 'labels',
+    value: 'HOW',
+    help: "how svg sets the labels: layout (default, self-contained) or tex\n(real TeX's glyph outlines: runs latex and dvisvgm)",
+  },
   ENCODING_OPTION,
   { name: 'help', short: 'h', help: 'show this help' },
 ];
@@ -102,7 +113,9 @@ interface Settings {
   precision: number;
   scale: number;
   margin: number;
+  clip: boolean;
   picture: number | null;
+  labels: LabelChoice;
   /** `--encoding`, if given. */
   encoding: Encoding | undefined;
 }
@@ -144,6 +157,14 @@ function chooseFormat(to: string | undefined, file: string | undefined): ExportF
   return format!;
 }
 
+/** `--labels`: one of LABEL_CHOICES, and `tex` for SVG only. */
+function chooseLabels(value: string, format: ExportFormat): LabelChoice {
+  if (!(LABEL_CHOICES as readonly string[]).includes(value))
+    usage(`--labels must be ${LABEL_CHOICES.join(' or ')}, got "${value}"`);
+  if (value === 'tex' && format !== 'svg') usage(`--labels tex applies to svg only, not to --to ${format}`);
+  return value as LabelChoice;
+}
+
 function readSettings(o: Map<string, string | true>, file: string | undefined): Settings {
   const text = (name: string) => o.get(name) as string;
   const format = chooseFormat(o.get('to') as string | undefined, file);
@@ -154,10 +175,12 @@ function readSettings(o: Map<string, string | true>, file: string | undefined): 
       : 5,
     scale: o.has('scale') ? checked(parseDecimal(text('scale'), 'scale', SCALE)) : 1,
     margin: o.has('margin') ? checked(parseDecimal(text('margin'), 'margin', MARGIN)) : 0,
+    clip: o.has('clip'),
     picture: o.has('picture') ? checked(parseInteger(text('picture'), 'picture', 1, 1e9)) : null,
+    labels: o.has('labels') ? chooseLabels(text('labels'), format) : 'layout',
     encoding: o.has('encoding') ? checkedEncoding(text('encoding'), usage) : undefined,
   };
-  for (const opt of ['scale', 'margin']) {
+  for (const opt of ['scale', 'margin', 'clip']) {
     if (o.has(opt) && (format === 'tex' || format === 'ps'))
       err(`pspictures: warning: --${opt} applies to eps, svg and tikz, not to --to ${format}; ignored\n`);
   }
@@ -168,17 +191,25 @@ function readSettings(o: Map<string, string | true>, file: string | undefined): 
  * One picture in the chosen format, or null after printing why it cannot be drawn. TeX goes
  * back into the author's file, so it is in the encoding the input was read in.
  */
-function render(name: string, k: number, figure: Figure, s: Settings, encoding: Encoding): string | Uint8Array | null {
+async function render(
+  name: string,
+  k: number,
+  figure: Figure,
+  s: Settings,
+  encoding: Encoding,
+): Promise<string | Uint8Array | null> {
   if (s.format === 'tex') {
     const tex = write(figure, { precision: s.precision });
     return encoding === 'utf8' ? tex : encodeTex(tex, encoding);
   }
   try {
     const scene = resolve(figure);
+    const options = { precision: s.precision, scale: s.scale, margin: s.margin, clip: s.clip };
+    const labelled = await exportLabels(scene, s.format, s.labels, options);
     for (const w of scene.warnings) err(`${name}: picture ${k + 1}, item ${w.item + 1}: warning: ${w.message}\n`);
-    return exportScene(scene, s.format, { precision: s.precision, scale: s.scale, margin: s.margin });
+    return labelled ?? exportScene(scene, s.format, options);
   } catch (e) {
-    if (!(e instanceof RangeError || e instanceof TypeError)) throw e;
+    if (!(e instanceof RangeError || e instanceof TypeError || e instanceof TypesetError)) throw e;
     err(`${name}: picture ${k + 1}: ${e.message}\n`);
     return null;
   }
@@ -191,7 +222,7 @@ interface Converted {
 }
 
 /** The pictures of one input converted, with their numbers (from 0), or null after errors. */
-function convertInput(file: string, s: Settings, many: boolean): Converted | null {
+async function convertInput(file: string, s: Settings, many: boolean): Promise<Converted | null> {
   const { name, bytes } = readInput(file);
   const { figures, diagnostics, encoding } = parse(bytes, { encoding: s.encoding });
   if (printDiagnostics(name, diagnostics) > 0) return null;
@@ -216,7 +247,7 @@ function convertInput(file: string, s: Settings, many: boolean): Converted | nul
   }
   const pictures: Converted['pictures'] = [];
   for (const k of chosen) {
-    const result = render(name, k, figures[k], s, encoding);
+    const result = await render(name, k, figures[k], s, encoding);
     if (result === null) return null;
     pictures.push([k, result]);
   }
@@ -251,7 +282,7 @@ function checkNames(files: OutputFile[], sources: string[], inputs: string[]): v
   });
 }
 
-export function convert(argv: string[]): number {
+export async function convert(argv: string[]): Promise<number> {
   const a = parseArgs(argv, CONVERT_OPTIONS);
   if (!a.ok) usage(a.error);
   const o = a.options;
@@ -265,7 +296,8 @@ export function convert(argv: string[]): number {
     usage('standard input (-) has no name to write into a folder; give -o FILE');
   const s = readSettings(o, folder === undefined ? output : undefined);
 
-  const converted = inputs.map((file) => convertInput(file, s, output !== undefined));
+  const converted: (Converted | null)[] = [];
+  for (const file of inputs) converted.push(await convertInput(file, s, output !== undefined));
   if (converted.some((c) => c === null)) return INPUT_ERROR;
   const done = converted as Converted[];
   if (output === undefined) return (outProduct(done[0].pictures[0][1]), 0);

@@ -74,3 +74,34 @@ export { exportFigure, exportScene, svgPathData, toEPS, toPostScript, toSVG, toT
 export type { ExportOptions, SVGOptions } from './export/index.js';
 export { EXPORT_FORMATS, FORMATS, isExportFormat } from './export/formats.js';
 export type { ExportFormat, FormatInfo } from './export/formats.js';
+
+// Figures from someone else: raw code, the warnings `pspictures check` prints, what is drawn, the limits.
+export { findRawCode, withoutRawCode, SAFE_POSTSCRIPT, UNSAFE_TEX } from './figure/raw-code.js';
+export type { RawCode } from './figure/raw-code.js';
+export { figureWarnings } from './figure/check.js';
+export type { FigureWarning } from './figure/check.js';
+export { drawnBounds } from './figure/drawn-bounds.js';
+export type { Bounds } from './figure/drawn-bounds.js';
+export { FIGURE_LIMITS } from './figure/limits.js';
+
+// Labels as TeX sets them: the layout, its metrics, and real TeX's glyphs
+export {
+  layoutLabel,
+  layoutScene,
+  labelOffset,
+  labelFrame,
+  builtinMetrics,
+  builtinCharacters,
+} from './figure/label-layout/index.js';
+export type {
+  LabelLayout,
+  PlacedGlyph,
+  PlacedRule,
+  LayoutOptions,
+  FaceId,
+  Glyph,
+  LabelMetrics,
+} from './figure/label-layout/index.js';
+export type { LabelBox } from './figure/label-layout/geometry.js';
+export { typesetLabels, TypesetError } from './export/typeset-labels.js';
+export type { TypesetLabel, TypesetLabels, TypesetOptions } from './export/typeset-labels.js';

@@ -4,26 +4,31 @@
  */
 import type { Figure } from '../figure/types.js';
 import type { Scene } from '../figure/scene.js';
-import { parse, write } from '../tex/index.js';
-import type { Diagnostic } from '../tex/index.js';
-import { toSVG } from '../export/svg.js';
+import { write } from '../tex/writer.js';
+import type { Diagnostic, parse as Parse } from '../tex/index.js';
 import type { ExportOptions } from '../export/options.js';
 import type { ExportFormat } from './state.js';
 
 type Backend = (scene: Scene, options: ExportOptions) => string;
 
 /**
- * The PostScript, EPS and TikZ back ends are a chunk of their own (about 3 KB gzipped), not in
- * the page's first download: the page starts loading it once it has painted (main.ts), so it
- * is there long before anyone opens those tabs. TeX and SVG are always at hand.
+ * The SVG, PostScript, EPS and TikZ back ends are chunks of their own, not in the page's first
+ * download (SVG and EPS draw labels with the label layout and its metrics table, which come
+ * with them): the page starts loading them once it has painted (main.ts), so they are there
+ * long before anyone opens those tabs. TeX is always at hand.
  */
-const lazy: Partial<Record<'ps' | 'eps' | 'tikz', Backend>> = {};
+const lazy: Partial<Record<'svg' | 'ps' | 'eps' | 'tikz', Backend>> = {};
 let loading: Promise<void> | null = null;
 
-/** Loads the PostScript, EPS and TikZ back ends (once; later calls share the first load). */
+/** Loads the SVG, PostScript, EPS and TikZ back ends (once; later calls share the first load). */
 export function loadBackends(): Promise<void> {
-  loading ??= Promise.all([import('../export/postscript.js'), import('../export/tikz.js')]).then(
-    ([ps, tikz]) => {
+  loading ??= Promise.all([
+    import('../export/svg.js'),
+    import('../export/postscript.js'),
+    import('../export/tikz.js'),
+  ]).then(
+    ([svg, ps, tikz]) => {
+      lazy.svg = svg.toSVG;
       lazy.ps = ps.toPostScript;
       lazy.eps = ps.toEPS;
       lazy.tikz = tikz.toTikZ;
@@ -45,6 +50,28 @@ export class BackendLoading extends Error {
 
 export type { Diagnostic };
 
+/**
+ * The TeX reader (macros, registers, encodings: about 15 KB gzipped) is a chunk of its own too:
+ * a first paint draws the autosave or the built-in example, never TeX. It loads with the back
+ * ends after the first paint; whatever imports TeX awaits `loadReader()` first.
+ */
+let reader: typeof Parse | null = null;
+let readerLoading: Promise<void> | null = null;
+
+/** Loads the TeX reader (once; later calls share the first load). */
+export function loadReader(): Promise<void> {
+  readerLoading ??= import('../tex/index.js').then(
+    (tex) => {
+      reader = tex.parse;
+    },
+    (e: unknown) => {
+      readerLoading = null;
+      throw e;
+    },
+  );
+  return readerLoading;
+}
+
 /** What an import gives: the figure (or null), the reader's diagnostics, the number of pictures. */
 export interface ImportResult {
   /** The imported figure, or null when the source had errors or no picture. */
@@ -59,9 +86,25 @@ export interface ImportResult {
  * Warnings do not stop an import; errors do, and are listed with their line numbers.
  */
 export function importTeX(source: string, picture = 0): ImportResult {
-  let r: ReturnType<typeof parse>;
+  if (!reader) {
+    void loadReader();
+    return {
+      figure: null,
+      diagnostics: [
+        {
+          severity: 'error',
+          message: 'the TeX reader is still loading; try again in a moment',
+          line: 1,
+          column: 1,
+          offset: 0,
+        },
+      ],
+      count: 0,
+    };
+  }
+  let r: ReturnType<typeof Parse>;
   try {
-    r = parse(source);
+    r = reader(source);
   } catch (e) {
     return {
       figure: null,
@@ -92,7 +135,6 @@ export function exportText(figure: Figure, scene: Scene, format: ExportFormat, p
   if (cache && cache.figure === figure && cache.format === format && cache.precision === precision) return cache.text;
   let text: string;
   if (format === 'tex') text = write(figure, { precision });
-  else if (format === 'svg') text = toSVG(scene, { precision });
   else {
     const backend = lazy[format];
     if (!backend) throw new BackendLoading(loadBackends());

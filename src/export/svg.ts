@@ -1,25 +1,25 @@
 /**
- * SVG: a standalone document whose `viewBox` is the picture box, y pointing up as in the
+ * SVG: a standalone document whose `viewBox` covers the picture box and everything drawn
+ * (or, with `clip`, the picture box, the drawing clipped to it), y pointing up as in the
  * picture (the drawing sits in a `scale(1,-1)` group, so path numbers are the Scene's), with
- * stroke widths, dashes, fills, arrowheads and marks as paths, and labels as `<text>`.
+ * stroke widths, dashes, fills, arrowheads and marks as paths, and labels as the label layout
+ * sets them (svg-labels.ts).
  */
-import { forEachSegment, labelFontSize } from '../figure/scene.js';
+import { forEachSegment } from '../figure/scene.js';
 import type { Scene, ScenePath } from '../figure/scene.js';
 import { TextBuffer } from '../figure/text-buffer.js';
-import {
-  capacityFor,
-  checkScene,
-  labelBaselineShift,
-  resolveOptions,
-  styleFormat,
-  type ExportOptions,
-} from './options.js';
+import { capacityFor, checkScene, resolveOptions, styleFormat, type ExportOptions } from './options.js';
 import { SvgPathSink } from './svg-path.js';
+import { exportBounds } from '../figure/drawn-bounds.js';
+import { writeSvgLabels } from './svg-labels.js';
+import type { TypesetLabels } from './typeset-labels.js';
 
 /** Options of `toSVG`. */
 export interface SVGOptions extends ExportOptions {
   /** Only the `<path>` elements (in picture coordinates, y up), no document around them. */
   bare?: boolean;
+  /** Labels typeset by TeX (`await typesetLabels(scene)`): their glyph outlines instead of text. */
+  labels?: TypesetLabels;
 }
 
 /**
@@ -30,7 +30,7 @@ export interface SVGOptions extends ExportOptions {
  */
 export function toSVG(scene: Scene, options?: SVGOptions): string {
   checkScene(scene, 'toSVG');
-  const { precision, scale, margin } = resolveOptions(options, 'toSVG');
+  const { precision, scale, margin, clip } = resolveOptions(options, 'toSVG');
   const b = new TextBuffer(precision, capacityFor(scene, precision));
   const path = new SvgPathSink(b);
   if (options?.bare) {
@@ -38,22 +38,32 @@ export function toSVG(scene: Scene, options?: SVGOptions): string {
     return b.toString();
   }
   const { box } = scene;
-  const w = box.width + 2 * margin;
-  const h = box.height + 2 * margin;
+  const v = exportBounds(scene, clip);
+  const w = v.x1 - v.x0 + 2 * margin;
+  const h = v.y1 - v.y0 + 2 * margin;
   const s = scene.unitBp * scale;
   const f = styleFormat(precision);
   b.ascii('<?xml version="1.0" encoding="UTF-8"?>\n');
   b.ascii(`<svg xmlns="http://www.w3.org/2000/svg" version="1.1" width="${f(w * s)}pt" height="${f(h * s)}`);
-  // The viewBox is the picture box (plus margin) seen through the y flip of the drawing group.
-  b.ascii(`pt" viewBox="${f(box.x - margin)} ${f(-(box.y + box.height + margin))} ${f(w)} ${f(h)}">\n`);
+  // The viewBox is what is drawn and the picture box (plus margin), through the y flip of the drawing group.
+  b.ascii(`pt" viewBox="${f(v.x0 - margin)} ${f(-(v.y1 + margin))} ${f(w)} ${f(h)}">\n`);
   b.ascii('<!-- pspictures: y points up inside the group, as in the picture; units are \\PSunit -->\n');
+  if (clip) {
+    b.ascii('<clipPath id="pspictures-box"><rect x="')
+      .ascii(f(box.x))
+      .ascii('" y="')
+      .ascii(f(-(box.y + box.height)));
+    b.ascii('" width="').ascii(f(box.width)).ascii('" height="').ascii(f(box.height)).ascii('"/></clipPath>\n');
+    b.ascii('<g clip-path="url(#pspictures-box)">\n');
+  }
   b.ascii('<g transform="scale(1,-1)" stroke-linecap="butt" stroke-linejoin="miter" stroke-miterlimit="10">\n');
   for (const e of scene.elements) {
     if (e.type === 'path') writePath(e, b, path);
     else if (e.type === 'raw') b.ascii('<!-- raw PostScript (item ').num(e.item).ascii(') is not drawn in SVG -->\n');
   }
   b.ascii('</g>\n');
-  writeLabels(scene, b);
+  writeSvgLabels(scene, b, escapeXml, options?.labels);
+  if (clip) b.ascii('</g>\n');
   b.ascii('</svg>\n');
   return b.toString();
 }
@@ -94,25 +104,6 @@ function writePath(p: ScenePath, b: TextBuffer, path: SvgPathSink): void {
     }
   }
   b.ascii('"/>\n');
-}
-
-function writeLabels(scene: Scene, b: TextBuffer): void {
-  const labels = scene.elements.filter((e) => e.type === 'label');
-  if (labels.length === 0) return;
-  const fs = labelFontSize(scene);
-  const f = styleFormat(b.precision);
-  b.ascii('<g font-family="Times, \'Times New Roman\', serif" font-size="').ascii(f(fs)).ascii('" fill="#000000">\n');
-  for (const l of labels) {
-    // Outside the flipped group: y is negated; SVG's rotate() turns clockwise on screen.
-    const x = l.x;
-    const y = -l.y;
-    b.ascii('<text x="').num(x).ascii('" y="').num(y).ascii('" text-anchor="').ascii(l.anchor);
-    const shift = -labelBaselineShift(l, fs);
-    if (shift !== 0) b.ascii('" dy="').ascii(f(shift));
-    if (l.rotate !== 0) b.ascii('" transform="rotate(').num(l.rotate).char(32).pair(x, y).ascii(')');
-    b.ascii('">').text(escapeXml(l.text)).ascii('</text>\n');
-  }
-  b.ascii('</g>\n');
 }
 
 /**

@@ -40,11 +40,13 @@ describe('npx pspictures from the packed tarball', () => {
     const eps = npx(['convert', 'fig.tex', '--to', 'eps', '-o', 'fig.eps']);
     expect(eps.status, eps.stderr).toBe(0);
     expect(readFileSync(join(project, 'fig.eps'), 'utf8')).toMatch(
-      /^%!PS-Adobe-3\.0 EPSF-3\.0\n%%BoundingBox: 0 0 114 86\n/,
+      // the spline rises to y = 5 over a 3-unit box: the bounds cover it (issue 10)
+      /^%!PS-Adobe-3\.0 EPSF-3\.0\n%%BoundingBox: 0 0 114 144\n/,
     );
     const check = npx(['check', 'fig.tex']);
     expect(check.status).toBe(0);
-    expect(check.stdout).toBe('fig.tex: 1 picture, 0 errors, 0 warnings\n');
+    expect(check.stdout).toBe('fig.tex: 1 picture, 0 errors, 1 warning\n');
+    expect(check.stderr).toMatch(/^fig\.tex: picture 1: warning: the drawing reaches past the picture box/);
     const bad = npx(['convert', 'fig.tex']);
     expect(bad.status).toBe(2);
     // the issue's own words: the format from -o, convert as the default command

@@ -92,7 +92,7 @@ describe('back ends agree on geometry to the last digit', () => {
 });
 
 describe('SVG', () => {
-  it('is well-formed XML for every example and random figure, with a viewBox equal to the picture box', () => {
+  it('is well-formed XML for every example and random figure; clipped, its viewBox is the picture box', () => {
     const rnd = mulberry32(99);
     const figures = [...Object.values(EXAMPLES), ...Array.from({ length: 100 }, () => randomFigure(rnd))];
     for (const f of figures) {
@@ -102,7 +102,7 @@ describe('SVG', () => {
       expect(elements[0]).toBe('svg');
     }
     const scene = resolve(EXAMPLES.closedSplines);
-    const s = toSVG(scene);
+    const s = toSVG(scene, { clip: true });
     expect(s).toMatch(/viewBox="-1 -1 6 2"/); // box (-1,-1) 6x2, flipped: y from -(-1+2) = -1
     expect(s).toContain(`width="${formatNumber(6 * scene.unitBp)}pt" height="${formatNumber(2 * scene.unitBp)}pt"`);
     expect(s).toContain('transform="scale(1,-1)"');
@@ -110,9 +110,11 @@ describe('SVG', () => {
 
   it('escapes all text, and sets labels with their anchor and rotation', () => {
     const svg = toSVG(resolve(EXAMPLES.labels));
-    expect(svg).toContain('<text x="2" y="-3" text-anchor="end" dy="0.10544">left &amp; &lt;b&gt;</text>');
-    expect(svg).toContain('>centre &quot;q&quot;</text>');
-    expect(svg).toMatch(/text-anchor="start" transform="rotate\(30 4 -3\)">turned<\/text>/);
+    // each glyph of the layout is a <text>, escaped: `left \& <b>` ends at (2, 3)
+    expect(svg).toMatch(/<g transform="translate\(2 -3\) scale\(0\.03514\d*\) translate\(-\d+\.\d+ /);
+    for (const ch of ['&amp;', '&lt;', '&gt;', '&quot;']) expect(svg).toContain(`>${ch}</text>`);
+    expect(svg).toContain('<g transform="translate(4 -3) rotate(30) scale(');
+    for (const raw of ['>&</text>', '><</text>', '>"</text>']) expect(svg).not.toContain(raw);
     expect(escapeXml('a<b>&"\'\u0001')).toBe('a&lt;b&gt;&amp;&quot;&apos;');
   });
 
@@ -132,7 +134,7 @@ describe('SVG', () => {
     expect(bare.startsWith('<path d="M3 2C3.47609')).toBe(true);
     expect(bare).not.toContain('<svg');
     expect(bare.split('\n').filter(Boolean)).toHaveLength(3);
-    const m = toSVG(scene, { margin: 1, scale: 2 });
+    const m = toSVG(scene, { margin: 1, scale: 2, clip: true });
     expect(m).toContain('viewBox="-1 -6 12 7"');
     expect(m).toContain(`width="${formatNumber(12 * scene.unitBp * 2)}pt"`);
   });
@@ -154,9 +156,9 @@ describe('PostScript and EPS', () => {
     expect(sine).toContain('% label at 0 1: $x$\\hss');
   });
 
-  it('EPS has a complete DSC header and the bounding box of the picture (and margin)', () => {
+  it('EPS has a complete DSC header; clipped, the bounding box of the picture (and margin)', () => {
     const scene = resolve(EXAMPLES.closedSplines);
-    const eps = toEPS(scene, { margin: 0.5 });
+    const eps = toEPS(scene, { margin: 0.5, clip: true });
     const lines = eps.split('\n');
     expect(lines[0]).toBe('%!PS-Adobe-3.0 EPSF-3.0');
     const w = 7 * scene.unitBp,
@@ -166,10 +168,13 @@ describe('PostScript and EPS', () => {
     for (const c of ['%%Creator: pspictures', '%%EndComments', '%%EOF', 'showpage']) expect(eps).toContain(c);
     expect(eps).toContain('1.5 1.5 translate'); // margin - box corner
     const labels = toEPS(resolve(EXAMPLES.labels));
-    expect(labels).toContain('approximation of the TeX');
-    expect(labels).toContain('gsave 2 3 translate [psfR (left & <b>)] 1 -0.10544 pslabel grestore');
-    expect(labels).toContain('-30 rotate [psfR (turned)] 0 0 pslabel');
-    expect(labels).toContain('[psfS (a) psfR (\\262)]'); // α from Symbol, ² in Latin-1
+    expect(labels).toContain('the label layout drawn in the standard fonts');
+    expect(labels).toMatch(/gsave 2 3 translate 0\.03514\d* dup scale -\d+\.\d+ -\d+\.\d+ translate\n/);
+    expect(labels).toMatch(/ \/pl-R \(&\) pg\n/);
+    expect(labels).toContain('gsave 4 3 translate -30 rotate ');
+    // math italic α: Symbol, slanted, its ink fitted to the layout's ink box (pf)
+    expect(labels).toMatch(/ 0\.2 10( -?[\d.]+){4} \/pl-S \(a\) pf\n/);
+    expect(labels).toMatch(/ 7 \/pl-R \(2\) pg\n/); // the superscript at 7pt
     expect(psRuns('∞ ≤ ✓ (x)')).toBe('[psfS (\\245) psfR ( ) psfS (\\243) psfR ( ? \\(x\\))]');
     expect(psString('a(b)\\é✓')).toBe('(a\\(b\\)\\\\\\351?)');
 
@@ -239,12 +244,12 @@ describe("a low precision rounds the coordinates, not the picture's scale, size,
       expect(text).toContain('gsave 0.8 setgray fill grestore stroke');
       expect(text).toContain('newpath 0 0 moveto\n7 0 lineto\n7 2 lineto\nclosepath\n'); // coordinates rounded
     }
-    expect(toEPS(scene, { precision: 0 })).toContain(
+    expect(toEPS(scene, { precision: 0, clip: true })).toContain(
       `%%HiResBoundingBox: 0 0 ${formatNumber(7.4 * scene.unitBp, 5)} ${formatNumber(2.4 * scene.unitBp, 5)}\n`,
     );
   });
-  it("SVG: the size and viewBox are the picture's, the stroke is not of width 0", () => {
-    const svg = toSVG(scene, { precision: 0 });
+  it("SVG: the size and viewBox are the picture's (clipped), the stroke is not of width 0", () => {
+    const svg = toSVG(scene, { precision: 0, clip: true });
     expect(svg).toContain(`viewBox="0 -2.4 7.4 2.4"`);
     expect(svg).toContain(`width="${formatNumber(7.4 * scene.unitBp, 5)}pt"`);
     expect(svg).toMatch(/stroke-width="0\.0\d+"/);

@@ -48,6 +48,7 @@ export type ActionArgs = { [T in ToolName as `tool.${T}`]: void } & { [K in Spli
   import: void;
   openDocument: void;
   share: void;
+  history: void;
   copy: void;
   download: void;
   format: ExportFormat;

@@ -1,6 +1,7 @@
 /** The actions that change how the figure is seen and drawn on: the tools, zoom, grid, overlays. */
 import { TOOL_NAMES } from '../state.js';
 import type { ToolName } from '../state.js';
+import { checkSetting } from '../settings.js';
 import { mod, plain } from './action.js';
 import type { Action, AnyAction } from './action.js';
 
@@ -92,8 +93,9 @@ export const VIEW_ACTIONS: readonly AnyAction[] = [
     name: 'gridStep',
     label: 'Grid step',
     group: 'View',
-    perform: (ed, step) => {
-      if (step > 0 && Number.isFinite(step)) ed.set({ grid: { ...ed.ui.grid, step } });
+    perform: (ed, s) => {
+      const step = checkSetting('gridStep', s);
+      if (step !== null) ed.set({ grid: { ...ed.ui.grid, step } });
     },
   },
   overlayToggle('controlPolygon', 'Control polygon', 'h', 'showControlPolygon'),

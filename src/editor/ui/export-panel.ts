@@ -6,13 +6,18 @@
 import type { Editor } from '../editor.js';
 import { FORMATS } from '../../export/formats.js';
 import { EXPORT_TABS } from '../state.js';
+import { MAX_PANEL_PRECISION } from '../settings.js';
 import type { ExportFormat } from '../state.js';
 import { h } from './dom.js';
 import { typedNumber } from './fields.js';
 import { BackendLoading } from '../io.js';
+import { formatBytes } from '../../figure/limits.js';
 
 /** Milliseconds the edits must pause before the export text is recomputed. */
 export const EXPORT_DELAY = 120;
+
+/** The most of the export text the panel shows (laying out a megabyte takes seconds). */
+export const PREVIEW_CHARS = 128 * 1024;
 
 export class ExportPanel {
   readonly el: HTMLElement;
@@ -66,7 +71,14 @@ export class ExportPanel {
       wrap: 'off',
     });
     this.text.setAttribute('aria-readonly', 'true');
-    this.precision = h('input', { type: 'number', min: 0, max: 10, step: 1, class: 'num small', id: 'precision' });
+    this.precision = h('input', {
+      type: 'number',
+      min: 0,
+      max: MAX_PANEL_PRECISION,
+      step: 1,
+      class: 'num small',
+      id: 'precision',
+    });
     this.precision.value = String(ed.ui.precision);
     this.precision.addEventListener('change', () => {
       ed.dispatch('precision', typedNumber(this.precision.value));
@@ -164,7 +176,12 @@ export class ExportPanel {
     this.lastCostMs = performance.now() - t0;
     this.shownFor = ed.figure;
     this.text.dataset.key = key;
-    if (this.text.value !== text) this.text.value = text;
+    // A text area lays out all its text: a long export (a figure of many points) is shown in
+    // part, and Copy and Download, which take the text from the editor, give all of it.
+    const shown = text.length > PREVIEW_CHARS ? text.slice(0, text.lastIndexOf('\n', PREVIEW_CHARS) + 1) : text;
+    if (shown.length < text.length)
+      this.info.textContent = `Showing the first ${formatBytes(shown.length)} of ${formatBytes(text.length)}: Copy and Download give all of it. ${this.info.textContent}`;
+    if (this.text.value !== shown) this.text.value = shown;
   }
 
   /** Whether the text shown is the current figure's (tests wait for this). */

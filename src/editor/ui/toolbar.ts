@@ -84,6 +84,7 @@ export class Toolbar {
         btn('new', { text: 'New', cls: 'text' }),
         btn('import', { text: 'Import', cls: 'text' }),
         btn('openDocument', { text: 'Document', cls: 'text', name: 'Open a document' }),
+        btn('history', { text: 'Recent', cls: 'text' }),
         extra.examples,
         btn('share', { iconName: 'share' }),
         btn('help', { iconName: 'help' }),
