@@ -59,8 +59,9 @@ describe.skipIf(!run)('the page under its Content-Security-Policy', () => {
     await page.keyboard.press('?');
     await page.getByRole('dialog', { name: 'Keyboard shortcuts' }).waitFor();
     await page.getByRole('dialog', { name: 'Keyboard shortcuts' }).getByRole('button', { name: 'Close' }).click();
-    page.once('dialog', (d) => d.accept());
     await page.getByRole('combobox', { name: 'Examples' }).selectOption({ label: 'Closed splines on circles' });
+    // the app's own question (not the browser's confirm()) before the figure is replaced
+    await page.getByRole('alertdialog').getByRole('button', { name: 'Replace', exact: true }).click();
     await page.waitForFunction(() => /Example: /.test(window.pspictures!.editor.ui.message));
     await page.getByRole('button', { name: 'Recent figures' }).click();
     await page.getByRole('dialog', { name: 'Recent figures' }).locator('img.history-preview').first().waitFor();

@@ -94,8 +94,9 @@ describe.skipIf(!run)('share links in the single-file editor from file://', () =
   });
 
   it('Recent figures shows its previews; no page error and no policy violation', async () => {
-    page.once('dialog', (d) => d.accept());
     await page.getByRole('combobox', { name: 'Examples' }).selectOption({ label: 'Closed splines on circles' });
+    // the app's own question (not the browser's confirm()) before the figure is replaced
+    await page.getByRole('alertdialog').getByRole('button', { name: 'Replace', exact: true }).click();
     await page.waitForFunction(() => /Example: /.test(window.pspictures!.editor.ui.message));
     await page.getByRole('button', { name: 'Recent figures' }).click();
     const preview = page.getByRole('dialog', { name: 'Recent figures' }).locator('img.history-preview').first();

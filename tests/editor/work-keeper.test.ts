@@ -175,10 +175,11 @@ describe('WorkKeeper: the autosave, the history and shared figures', () => {
     expect(savedText()).toBe(edited);
   });
 
-  it('New, Import and the history keep the replaced figure; opening an entry keeps the current one', () => {
+  it('New, Import and the history keep the replaced figure; opening an entry keeps the current one', async () => {
     const { ed, keeper, historyFigures } = setup();
     const first = JSON.stringify(ed.figure);
     ed.dispatch('new');
+    await Promise.resolve(); // New asks first (the host's answer is a promise)
     expect(historyFigures().map((f) => JSON.stringify(f))).toEqual([first]);
     ed.importTeX('\\PSpicture{4cm}{2cm}\\PScircle{1 1 1}\\endPSpicture');
     expect(historyFigures()).toHaveLength(1); // the empty New figure is not worth keeping
