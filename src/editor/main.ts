@@ -18,7 +18,7 @@ import { loadBackends, loadReader } from './io.js';
 import { loadLabels } from './labels.js';
 import { StatusLine } from './ui/status.js';
 import type { ImportDialog } from './ui/dialogs.js';
-import { askAboutRawCode } from './ui/trust-dialog.js';
+import { askAboutRawCode, askLater, dialogs } from './ui/lazy-dialogs.js';
 import { Banner } from './ui/banner.js';
 import { SharedLinks } from './ui/shared-links.js';
 import { examplesMenu } from './ui/examples.js';
@@ -67,11 +67,6 @@ const isDocument = (text: string) => /\\begin\s*\{document\}/.test(text);
 
 /** The question before saving a document that loses macros (the app's own dialog). */
 const ask = (message: string, yes: string) => askLater('Save the document?', message, yes);
-
-// The dialogs come in their own chunk when first opened: a first paint does not need them.
-const dialogs = () => import('./ui/dialogs.js');
-const askLater = (title: string, message: string, yes: string) =>
-  import('./ui/ask.js').then((m) => m.askYesNo(title, message, yes));
 
 function start(): void {
   const { figure, saved, note } = restore();

@@ -5,8 +5,12 @@
  * and the tests drive it alike.
  */
 import type { Figure } from '../figure/types.js';
-import { decodeTex, encodeTex, readPictures, replacePictures } from '../tex/index.js';
-import type { DocumentPicture, Encoding } from '../tex/index.js';
+// from the modules, not tex/index.js: that is the page's lazy reader chunk, and a static import
+// of it from this chunk makes the bundler split the first download's shared modules apart
+import { decodeTex, encodeTex } from '../tex/encoding.js';
+import type { Encoding } from '../tex/encoding.js';
+import { readPictures, replacePictures } from '../tex/replace-pictures.js';
+import type { DocumentPicture } from '../tex/replace-pictures.js';
 
 /** The largest document opened (a paper is far smaller; a stranger's file may not be). */
 export const MAX_PAPER_BYTES = 16 * 1024 * 1024;

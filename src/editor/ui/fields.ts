@@ -164,3 +164,19 @@ export function textField(
   refresh();
   return { el: h('div', { class: 'field text' }, h('label', { for: id }, label), input), refresh, input };
 }
+
+/**
+ * The inspector's mark on an item holding raw code: what it uses, kept current as the item's
+ * text changes (a Field, refreshed with the others).
+ */
+export function rawCodeMark(found: () => string[]): { el: HTMLElement; refresh: () => void } {
+  const el = h('p', { class: 'insp-raw', role: 'note' });
+  const refresh = () => {
+    const f = found();
+    el.hidden = f.length === 0;
+    const text = f.length ? `Raw code: uses ${f.join(', ')}. It is copied into your TeX as it is and runs there.` : '';
+    if (el.textContent !== text) el.textContent = text;
+  };
+  refresh();
+  return { el, refresh };
+}

@@ -10,11 +10,19 @@ import type { ActionArgs } from '../actions/action.js';
 import { selectedItems } from '../ops.js';
 import { hasPointList } from '../items.js';
 import { h } from './dom.js';
-import { checkField, dimenField, numberField, pairField, selectField, textField, UNITS } from './fields.js';
+import {
+  checkField,
+  dimenField,
+  rawCodeMark,
+  numberField,
+  pairField,
+  selectField,
+  textField,
+  UNITS,
+} from './fields.js';
 import type { Field } from './fields.js';
 import { PointsTable } from './points-table.js';
 import { itemRawCode } from '../../figure/raw-code.js';
-import { rawCodeMark } from './trust-dialog.js';
 
 const NAMES: Record<Item['type'], string> = {
   spline: 'Spline',

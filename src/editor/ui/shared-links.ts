@@ -11,7 +11,7 @@ import type { Editor } from '../editor.js';
 import type { WorkKeeper } from '../work-keeper.js';
 import { decodeShare, encodeShare } from '../persist.js';
 import { admit, droppedNote } from '../foreign.js';
-import { askAboutRawCode } from './trust-dialog.js';
+import { askAboutRawCode } from './lazy-dialogs.js';
 import type { Banner } from './banner.js';
 import { formatBytes } from '../../figure/limits.js';
 
