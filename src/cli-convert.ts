@@ -188,8 +188,9 @@ function readSettings(o: Map<string, string | true>, file: string | undefined): 
 }
 
 /**
- * One picture in the chosen format, or null after printing why it cannot be drawn. TeX goes
- * back into the author's file, so it is in the encoding the input was read in.
+ * One picture in the chosen format, or null after printing why it cannot be drawn. The drawing
+ * formats are written as bytes (no string is made of a file's text); TeX goes back into the
+ * author's file, so it is in the encoding the input was read in.
  */
 async function render(
   name: string,
@@ -204,7 +205,13 @@ async function render(
   }
   try {
     const scene = resolve(figure);
-    const options = { precision: s.precision, scale: s.scale, margin: s.margin, clip: s.clip };
+    const options = {
+      precision: s.precision,
+      scale: s.scale,
+      margin: s.margin,
+      clip: s.clip,
+      output: 'bytes' as const,
+    };
     const labelled = await exportLabels(scene, s.format, s.labels, options);
     for (const w of scene.warnings) err(`${name}: picture ${k + 1}, item ${w.item + 1}: warning: ${w.message}\n`);
     return labelled ?? exportScene(scene, s.format, options);

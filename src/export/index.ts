@@ -9,6 +9,7 @@ import { write } from '../tex/index.js';
 import { toEPS, toPostScript } from './postscript.js';
 import { toSVG, svgPathData, grayColor, escapeXml } from './svg.js';
 import { toTikZ } from './tikz.js';
+import { readOutput } from './options.js';
 import type { ExportOptions } from './options.js';
 import type { SVGOptions } from './svg.js';
 import { EXPORT_FORMATS, isExportFormat } from './formats.js';
@@ -29,7 +30,33 @@ export type { ExportFormat, FormatInfo } from './formats.js';
  * @throws RangeError for an unknown format (or `tex`, which needs the Figure)
  * @example exportScene(resolve(figure), 'svg', { precision: 3 })
  */
-export function exportScene(scene: Scene, format: Exclude<ExportFormat, 'tex'>, options?: ExportOptions): string {
+export function exportScene(
+  scene: Scene,
+  format: Exclude<ExportFormat, 'tex'>,
+  options?: ExportOptions & { output?: 'string' },
+): string;
+/**
+ * A Scene in one of the drawing formats as UTF-8 bytes, never made into a string (as each
+ * writer's `output: 'bytes'` gives them).
+ *
+ * @example writeFileSync('fig.svg', exportScene(resolve(figure), 'svg', { output: 'bytes' }))
+ */
+export function exportScene(
+  scene: Scene,
+  format: Exclude<ExportFormat, 'tex'>,
+  options: ExportOptions & { output: 'bytes' },
+): Uint8Array;
+/** A Scene in one of the drawing formats, as a string or as bytes as `options.output` says. */
+export function exportScene(
+  scene: Scene,
+  format: Exclude<ExportFormat, 'tex'>,
+  options?: ExportOptions & { output?: 'string' | 'bytes' },
+): string | Uint8Array;
+export function exportScene(
+  scene: Scene,
+  format: Exclude<ExportFormat, 'tex'>,
+  options?: ExportOptions & { output?: 'string' | 'bytes' },
+): string | Uint8Array {
   switch (format) {
     case 'ps':
       return toPostScript(scene, options);
@@ -50,8 +77,37 @@ export function exportScene(scene: Scene, format: Exclude<ExportFormat, 'tex'>, 
  *
  * @example exportFigure(figure, 'tikz')
  */
-export function exportFigure(figure: Figure, format: ExportFormat, options?: ExportOptions): string {
-  if (format === 'tex') return write(figure, { precision: options?.precision ?? 5 });
+export function exportFigure(
+  figure: Figure,
+  format: ExportFormat,
+  options?: ExportOptions & { output?: 'string' },
+): string;
+/**
+ * A Figure in any format as UTF-8 bytes: the drawing formats written straight into bytes, `tex`
+ * the TeX writer's text encoded.
+ *
+ * @example writeFileSync('fig.eps', exportFigure(figure, 'eps', { output: 'bytes' }))
+ */
+export function exportFigure(
+  figure: Figure,
+  format: ExportFormat,
+  options: ExportOptions & { output: 'bytes' },
+): Uint8Array;
+/** A Figure in any format, as a string or as bytes as `options.output` says. */
+export function exportFigure(
+  figure: Figure,
+  format: ExportFormat,
+  options?: ExportOptions & { output?: 'string' | 'bytes' },
+): string | Uint8Array;
+export function exportFigure(
+  figure: Figure,
+  format: ExportFormat,
+  options?: ExportOptions & { output?: 'string' | 'bytes' },
+): string | Uint8Array {
+  if (format === 'tex') {
+    const tex = write(figure, { precision: options?.precision ?? 5 });
+    return readOutput(options, 'exportFigure') === 'bytes' ? new TextEncoder().encode(tex) : tex;
+  }
   if (!isExportFormat(format)) {
     throw new RangeError(
       `exportFigure: format must be one of ${EXPORT_FORMATS.join(', ')}, got ${JSON.stringify(format)}`,

@@ -23,8 +23,8 @@ export async function exportLabels(
   scene: Scene,
   format: ExportFormat,
   labels: LabelChoice,
-  options: ExportOptions,
-): Promise<string | null> {
+  options: ExportOptions & { output?: 'string' | 'bytes' },
+): Promise<string | Uint8Array | null> {
   if (labels === 'tex' && format !== 'svg') throw new RangeError(`labels set by TeX are for svg only, not ${format}`);
   layoutScene(scene);
   if (labels !== 'tex') return null;

@@ -6,7 +6,8 @@
 import { forEachSegment } from '../figure/scene.js';
 import type { Scene, SceneArc, SceneStroke, SegmentSink } from '../figure/scene.js';
 import { TextBuffer } from '../figure/text-buffer.js';
-import { capacityFor, checkScene, resolveOptions, stylePrecision, styleFormat, type ExportOptions } from './options.js';
+import { checkScene, finish, outputBuffer, resolveOptions, stylePrecision, styleFormat } from './options.js';
+import type { ExportOptions } from './options.js';
 import { psComment } from './postscript-labels.js';
 import { writeEpsLabels } from './eps-label-layout.js';
 import { boxBounds, exportBounds } from '../figure/drawn-bounds.js';
@@ -19,15 +20,31 @@ import type { Bounds } from '../figure/drawn-bounds.js';
  *
  * @example toPostScript(resolve(figure), { precision: 5 })
  */
-export function toPostScript(scene: Scene, options?: ExportOptions): string {
+export function toPostScript(scene: Scene, options?: ExportOptions & { output?: 'string' }): string;
+/**
+ * The PostScript program of `toPostScript` as UTF-8 bytes, never made into a string.
+ *
+ * @example writeFileSync('fig.ps', toPostScript(resolve(figure), { output: 'bytes' }))
+ */
+export function toPostScript(scene: Scene, options: ExportOptions & { output: 'bytes' }): Uint8Array;
+/** The PostScript program of `toPostScript`, as a string or as bytes as `options.output` says. */
+export function toPostScript(
+  scene: Scene,
+  options?: ExportOptions & { output?: 'string' | 'bytes' },
+): string | Uint8Array;
+export function toPostScript(
+  scene: Scene,
+  options?: ExportOptions & { output?: 'string' | 'bytes' },
+): string | Uint8Array {
   checkScene(scene, 'toPostScript');
-  const { precision, scale } = resolveOptions(options, 'toPostScript');
-  const b = new TextBuffer(precision, capacityFor(scene, precision));
+  const o = resolveOptions(options, 'toPostScript');
+  const { scale } = o;
+  const b = outputBuffer(scene, o);
   b.ascii('% pspictures: the PostScript of a PSpicture, as the package ships it in its \\special\n');
   b.ascii("% (origin at the picture box's lower-left corner, in units of \\PSunit)\n");
   writeSetup(scene, b, scale, 0, boxBounds(scene));
   writeBody(scene, b, true);
-  return b.toString();
+  return finish(b, o);
 }
 
 /**
@@ -38,14 +55,30 @@ export function toPostScript(scene: Scene, options?: ExportOptions): string {
  *
  * @example toEPS(resolve(figure), { margin: 0.2 })
  */
-export function toEPS(scene: Scene, options?: ExportOptions & { title?: string }): string {
+export function toEPS(scene: Scene, options?: ExportOptions & { title?: string; output?: 'string' }): string;
+/**
+ * The EPS file of `toEPS` as UTF-8 bytes, never made into a string.
+ *
+ * @example writeFileSync('fig.eps', toEPS(resolve(figure), { output: 'bytes' }))
+ */
+export function toEPS(scene: Scene, options: ExportOptions & { title?: string; output: 'bytes' }): Uint8Array;
+/** The EPS file of `toEPS`, as a string or as bytes as `options.output` says. */
+export function toEPS(
+  scene: Scene,
+  options?: ExportOptions & { title?: string; output?: 'string' | 'bytes' },
+): string | Uint8Array;
+export function toEPS(
+  scene: Scene,
+  options?: ExportOptions & { title?: string; output?: 'string' | 'bytes' },
+): string | Uint8Array {
   checkScene(scene, 'toEPS');
-  const { precision, scale, margin, clip } = resolveOptions(options, 'toEPS');
+  const o = resolveOptions(options, 'toEPS');
+  const { precision, scale, margin, clip } = o;
   const v = exportBounds(scene, clip);
   const s = scene.unitBp * scale;
   const w = (v.x1 - v.x0 + 2 * margin) * s;
   const h = (v.y1 - v.y0 + 2 * margin) * s;
-  const b = new TextBuffer(precision, capacityFor(scene, precision));
+  const b = outputBuffer(scene, o);
   const title = psComment(options?.title ?? 'PSpicture');
   b.ascii('%!PS-Adobe-3.0 EPSF-3.0\n');
   b.ascii(`%%BoundingBox: 0 0 ${Math.ceil(w - 1e-9)} ${Math.ceil(h - 1e-9)}\n`);
@@ -72,7 +105,7 @@ export function toEPS(scene: Scene, options?: ExportOptions & { title?: string }
   writeBody(scene, b, false);
   writeEpsLabels(scene, b);
   b.ascii('grestore\nshowpage\n%%Trailer\n%%EOF\n');
-  return b.toString();
+  return finish(b, o);
 }
 
 /** `U U scale` and the translate that puts the lower-left corner of `bounds` (less the margin) at 0 0. */

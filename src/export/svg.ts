@@ -7,14 +7,14 @@
  */
 import { forEachSegment } from '../figure/scene.js';
 import type { Scene, ScenePath } from '../figure/scene.js';
-import { TextBuffer } from '../figure/text-buffer.js';
-import { capacityFor, checkScene, resolveOptions, styleFormat, type ExportOptions } from './options.js';
+import type { TextBuffer } from '../figure/text-buffer.js';
+import { checkScene, finish, outputBuffer, resolveOptions, styleFormat, type ExportOptions } from './options.js';
 import { SvgPathSink } from './svg-path.js';
 import { exportBounds } from '../figure/drawn-bounds.js';
 import { writeSvgLabels } from './svg-labels.js';
 import type { TypesetLabels } from './typeset-labels.js';
 
-/** Options of `toSVG`. */
+/** Options of `toSVG` (with `output`, see `ExportOptions`). */
 export interface SVGOptions extends ExportOptions {
   /** Only the `<path>` elements (in picture coordinates, y up), no document around them. */
   bare?: boolean;
@@ -28,14 +28,24 @@ export interface SVGOptions extends ExportOptions {
  *
  * @example toSVG(resolve(figure), { margin: 0.5 })
  */
-export function toSVG(scene: Scene, options?: SVGOptions): string {
+export function toSVG(scene: Scene, options?: SVGOptions & { output?: 'string' }): string;
+/**
+ * The SVG of `toSVG` as UTF-8 bytes, never made into a string.
+ *
+ * @example writeFileSync('fig.svg', toSVG(resolve(figure), { output: 'bytes' }))
+ */
+export function toSVG(scene: Scene, options: SVGOptions & { output: 'bytes' }): Uint8Array;
+/** The SVG of `toSVG`, as a string or as bytes as `options.output` says. */
+export function toSVG(scene: Scene, options?: SVGOptions & { output?: 'string' | 'bytes' }): string | Uint8Array;
+export function toSVG(scene: Scene, options?: SVGOptions & { output?: 'string' | 'bytes' }): string | Uint8Array {
   checkScene(scene, 'toSVG');
-  const { precision, scale, margin, clip } = resolveOptions(options, 'toSVG');
-  const b = new TextBuffer(precision, capacityFor(scene, precision));
+  const o = resolveOptions(options, 'toSVG');
+  const { precision, scale, margin, clip } = o;
+  const b = outputBuffer(scene, o);
   const path = new SvgPathSink(b);
   if (options?.bare) {
     for (const e of scene.elements) if (e.type === 'path') writePath(e, b, path);
-    return b.toString();
+    return finish(b, o);
   }
   const { box } = scene;
   const v = exportBounds(scene, clip);
@@ -65,17 +75,28 @@ export function toSVG(scene: Scene, options?: SVGOptions): string {
   writeSvgLabels(scene, b, escapeXml, options?.labels);
   if (clip) b.ascii('</g>\n');
   b.ascii('</svg>\n');
-  return b.toString();
+  return finish(b, o);
 }
 
 /** The `d` of every path in the Scene, one after the other (for embedding or testing). */
-export function svgPathData(scene: Scene, options?: Pick<ExportOptions, 'precision'>): string {
+export function svgPathData(scene: Scene, options?: { precision?: number; output?: 'string' }): string;
+/** The path data of `svgPathData` as bytes (ASCII), never made into a string. */
+export function svgPathData(scene: Scene, options: { precision?: number; output: 'bytes' }): Uint8Array;
+/** The path data of `svgPathData`, as a string or as bytes as `options.output` says. */
+export function svgPathData(
+  scene: Scene,
+  options?: { precision?: number; output?: 'string' | 'bytes' },
+): string | Uint8Array;
+export function svgPathData(
+  scene: Scene,
+  options?: { precision?: number; output?: 'string' | 'bytes' },
+): string | Uint8Array {
   checkScene(scene, 'svgPathData');
-  const { precision } = resolveOptions(options, 'svgPathData');
-  const b = new TextBuffer(precision, capacityFor(scene, precision));
+  const o = resolveOptions(options, 'svgPathData');
+  const b = outputBuffer(scene, o);
   const path = new SvgPathSink(b);
   for (const e of scene.elements) if (e.type === 'path') forEachSegment(e, path);
-  return b.toString();
+  return finish(b, o);
 }
 
 /** `#rrggbb` of a PostScript gray level. */

@@ -7,8 +7,8 @@ import { forEachSegment } from '../figure/scene.js';
 import type { Scene, SceneArc, ScenePath, SceneLabel, SegmentSink } from '../figure/scene.js';
 import { labelBody } from '../figure/resolve-labels.js';
 import { withoutControlCharacters } from '../figure/validate.js';
-import { TextBuffer } from '../figure/text-buffer.js';
-import { capacityFor, checkScene, resolveOptions, styleFormat, type ExportOptions } from './options.js';
+import type { TextBuffer } from '../figure/text-buffer.js';
+import { checkScene, finish, outputBuffer, resolveOptions, styleFormat, type ExportOptions } from './options.js';
 
 /**
  * The TikZ code of a Scene (needs `\usepackage{tikz}`). Line widths and dashes are in `bp`
@@ -18,10 +18,20 @@ import { capacityFor, checkScene, resolveOptions, styleFormat, type ExportOption
  *
  * @example toTikZ(resolve(figure))
  */
-export function toTikZ(scene: Scene, options?: ExportOptions): string {
+export function toTikZ(scene: Scene, options?: ExportOptions & { output?: 'string' }): string;
+/**
+ * The TikZ code of `toTikZ` as UTF-8 bytes, never made into a string.
+ *
+ * @example writeFileSync('fig.tikz', toTikZ(resolve(figure), { output: 'bytes' }))
+ */
+export function toTikZ(scene: Scene, options: ExportOptions & { output: 'bytes' }): Uint8Array;
+/** The TikZ code of `toTikZ`, as a string or as bytes as `options.output` says. */
+export function toTikZ(scene: Scene, options?: ExportOptions & { output?: 'string' | 'bytes' }): string | Uint8Array;
+export function toTikZ(scene: Scene, options?: ExportOptions & { output?: 'string' | 'bytes' }): string | Uint8Array {
   checkScene(scene, 'toTikZ');
-  const { precision, scale, margin, clip } = resolveOptions(options, 'toTikZ');
-  const b = new TextBuffer(precision, capacityFor(scene, precision));
+  const o = resolveOptions(options, 'toTikZ');
+  const { precision, scale, margin, clip } = o;
+  const b = outputBuffer(scene, o);
   const s = scene.unitBp * scale;
   const { box } = scene;
   b.ascii('% pspictures: TikZ of a PSpicture (needs \\usepackage{tikz}); 1 unit = \\PSunit\n');
@@ -50,7 +60,7 @@ export function toTikZ(scene: Scene, options?: ExportOptions): string {
     else b.ascii('% raw PostScript (item ').num(e.item).ascii(') is not drawn in TikZ\n');
   }
   b.ascii('\\end{tikzpicture}\n');
-  return b.toString();
+  return finish(b, o);
 }
 
 function writePath(p: ScenePath, b: TextBuffer, path: TikZPathSink, s: number, color: (g: number) => string): void {

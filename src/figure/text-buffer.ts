@@ -1,23 +1,35 @@
-import { POW10, bytesToString, checkPrecision, slowFormat, writeNumber } from '../spline/decimal.js';
+import {
+  POW10,
+  TEXT_CHUNK as CHUNK,
+  bytesToString,
+  checkPrecision,
+  slowFormat,
+  writeNumber,
+} from '../spline/decimal.js';
 
-/**
- * The most bytes written before they are turned into a string. A string this large is made in
- * V8's large-object space, which the young-generation collector never copies; a rope of small
- * strings is live young memory that every scavenge copies again (docs/performance.md).
- */
-const CHUNK = 1 << 20;
+/** The largest buffer a `bytes` TextBuffer starts with; it grows past it as needed. */
+const MAX_START = 1 << 30;
 
 const encoder = new TextEncoder();
 
 /**
+ * What a TextBuffer is made for: `text` (a string in the end: full buffers are turned into
+ * strings on the way, so the bytes held stay small), or `bytes` (UTF-8 bytes in the end: one
+ * buffer, grown as needed, and no string at all). Either can give the other form too.
+ */
+export type TextBufferMode = 'text' | 'bytes';
+
+/**
  * A growing byte buffer for writing long outputs (path data) fast: numbers are printed
  * digit by digit into bytes, exactly as `formatNumber` prints them, and the text is decoded
- * once at the end. Strings pass through unchanged (UTF-8).
+ * once at the end (or handed over as bytes). Strings pass through unchanged (UTF-8).
  *
  * @example new TextBuffer(3).num(1.23456).ascii(' ').num(-0.0001).toString() === '1.235 0'
  */
 export class TextBuffer {
   private buf: Uint8Array;
+  /** Whether everything stays in `buf` (mode `bytes`): it is never turned into text on the way. */
+  private readonly whole: boolean;
   private len = 0;
   /** Whether a byte above 127 was written (then the text is decoded as UTF-8). */
   private wide = false;
@@ -32,23 +44,33 @@ export class TextBuffer {
   /** The decimals `num` prints. */
   readonly precision: number;
 
-  constructor(precision = 5, capacity = 1 << 14) {
+  /**
+   * @param capacity the bytes the output is expected to take: the first buffer's size (in mode
+   *   `text` at most 1 MB, the largest piece turned into text at once)
+   */
+  constructor(precision = 5, capacity = 1 << 14, mode: TextBufferMode = 'text') {
     checkPrecision(precision);
     this.precision = precision;
     this.scale = POW10[precision];
     this.inverse = 1 / this.scale;
-    this.buf = new Uint8Array(Math.max(64, Math.min(capacity, CHUNK)));
+    this.whole = mode === 'bytes';
+    this.buf = new Uint8Array(Math.max(64, Math.min(capacity, this.whole ? MAX_START : CHUNK)));
   }
 
   /**
-   * Makes room for n bytes. A full buffer is turned into a string and emptied, so that the
-   * memory held for bytes stays at most CHUNK however long the output; a buffer smaller than
-   * CHUNK is replaced by one four times as large first, so that a long output made from a small
-   * starting capacity is still turned into text in few large strings (writes are whole numbers
-   * or strings, so a UTF-8 character is never cut in two).
+   * Makes room for n bytes. In mode `bytes` the buffer is replaced by one twice as large (or as
+   * large as needed), what it holds copied. In mode `text` a full buffer is turned into a string
+   * and emptied, so that the memory held for bytes stays at most CHUNK however long the output;
+   * a buffer smaller than CHUNK is replaced by one four times as large first, so that a long
+   * output made from a small starting capacity is still turned into text in few large strings
+   * (writes are whole numbers or strings, so a UTF-8 character is never cut in two).
    */
   private reserve(n: number): void {
     if (this.len + n <= this.buf.length) return;
+    if (this.whole) {
+      this.grow(Math.max(2 * this.buf.length, this.len + n));
+      return;
+    }
     if (this.len > 0) {
       this.head += this.decode();
       this.flushed += this.len;
@@ -58,6 +80,13 @@ export class TextBuffer {
     let size = Math.max(this.buf.length, Math.min(CHUNK, 4 * this.buf.length));
     while (size < n) size *= 2;
     if (size > this.buf.length) this.buf = new Uint8Array(size);
+  }
+
+  /** Replaces the buffer by one of `size` bytes holding what it holds. */
+  private grow(size: number): void {
+    const next = new Uint8Array(size);
+    next.set(this.buf.subarray(0, this.len));
+    this.buf = next;
   }
 
   private decode(): string {
@@ -141,11 +170,7 @@ export class TextBuffer {
       return this;
     }
     const grow = s.length - 1;
-    if (this.len + grow > this.buf.length) {
-      const next = new Uint8Array(Math.max(2 * this.buf.length, this.len + grow));
-      next.set(this.buf.subarray(0, this.len));
-      this.buf = next;
-    }
+    if (this.len + grow > this.buf.length) this.grow(Math.max(2 * this.buf.length, this.len + grow));
     this.buf.copyWithin(i + s.length, i + 1, this.len);
     for (let k = 0; k < s.length; k++) this.buf[i + k] = s.charCodeAt(k);
     this.len += grow;
@@ -160,5 +185,17 @@ export class TextBuffer {
   /** Everything written, as a string. */
   toString(): string {
     return this.head + this.decode();
+  }
+
+  /**
+   * Everything written, as UTF-8 bytes. In mode `bytes`, a view of the buffer's first `length`
+   * bytes when they fill at least half of it (no copy: the buffer then belongs to the result, so
+   * write nothing more), else an exact copy, so that a result never holds much memory it does
+   * not use. In mode `text`, the string encoded.
+   */
+  toBytes(): Uint8Array {
+    if (!this.whole) return encoder.encode(this.toString());
+    const { buf, len } = this;
+    return 2 * len >= buf.length ? buf.subarray(0, len) : buf.slice(0, len);
   }
 }

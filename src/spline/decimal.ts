@@ -33,6 +33,14 @@ export function slowFormat(x: number, precision: number): string {
   return s === '-0' ? '0' : s;
 }
 
+/**
+ * @internal The most bytes a writer turns into one string: a string this large is made in V8's
+ * large-object space, which the young-generation collector never copies, where a rope of small
+ * strings is live young memory that every scavenge copies again (docs/performance.md). A
+ * writer's buffer starts small and grows four times at a time up to this size.
+ */
+export const TEXT_CHUNK = 1 << 20;
+
 /** Node's Buffer when there is one (it is not needed: TextDecoder does the same, slower). */
 const NodeBuffer = (
   globalThis as unknown as {

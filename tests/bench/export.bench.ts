@@ -1,7 +1,9 @@
 /**
- * Export speed: a spline of 10^5 and 10^6 points to SVG and to PostScript, in ns per point,
- * beside d3-path building the same curve's SVG path string in the same run (the baseline),
- * and a plain `toFixed` string builder. Run alone: npx tsx tests/bench/export.bench.ts
+ * Export speed: a spline of 10^5 and 10^6 points to SVG and to PostScript, as strings and as
+ * bytes (`output: 'bytes'`), in ns per point, beside d3-path building the same curve's SVG path
+ * string in the same run (the baseline), and a plain `toFixed` string builder. The writers
+ * against a single-buffer byte formatter (issue 14's target, 1.2): tests/bench/writer-buffer.ts.
+ * Run alone: npx tsx tests/bench/export.bench.ts
  */
 import { path, pathRound } from 'd3-path';
 import { curve, sceneOf } from './export-scene.js';
@@ -51,6 +53,8 @@ const rows: (string | number)[][] = [
     'ours: svgPathData',
     'ours: toSVG',
     'ours: toPostScript',
+    'ours: toSVG bytes',
+    'ours: toPostScript bytes',
     'speed-up SVG / PS',
   ],
 ];
@@ -74,6 +78,8 @@ for (const n of [1e5, 1e6]) {
       path: () => consume(svgPathData(scene).length),
       svg: () => consume(toSVG(scene).length),
       ps: () => consume(toPostScript(scene).length),
+      svgBytes: () => consume(toSVG(scene, { output: 'bytes' }).length),
+      psBytes: () => consume(toPostScript(scene, { output: 'bytes' }).length),
     },
     options,
   );
@@ -87,6 +93,8 @@ for (const n of [1e5, 1e6]) {
     per(x.path.medianNs),
     per(x.svg.medianNs),
     per(x.ps.medianNs),
+    per(x.svgBytes.medianNs),
+    per(x.psBytes.medianNs),
     `${fmt(x.svg.speedup)}x / ${fmt(x.ps.speedup)}x`,
   ]);
   console.log(

@@ -1,9 +1,12 @@
 /**
- * The writers' output buffer at 10^6 points, against a single-buffer byte formatter: the same
- * digits (`writeNumber`) into one reused byte buffer, with and without turning it into the one
- * string a user gets. CPU time per call (process.cpuUsage), the cases alternated in a rotating
- * order each round, the median of the per-round ratios. Run alone:
- * npx tsx tests/bench/writer-buffer.ts [points] [rounds] [svg, ps or pathData]
+ * The writers' output at 10^6 points, against a single-buffer byte formatter: the same digits
+ * (`writeNumber`) into one byte buffer kept from call to call, with nothing else (`bytes`), with
+ * the bytes copied into an array of their own as any writer hands over its result (`owned`),
+ * and with the one string a user gets (`string`; `flat`: read with charCodeAt, which makes V8
+ * flatten a rope, as writing it to a file does). Issue 14's target: 1.2. CPU time per call
+ * (process.cpuUsage), the cases alternated in a rotating order each round, the median of the
+ * per-round ratios, and the page faults of each call (the fresh memory a result takes).
+ * Run alone: npx tsx tests/bench/writer-buffer.ts [points] [rounds] [svg, ps or pathData]
  */
 import { POW10, bytesToString, slowFormat, writeNumber } from '../../src/spline/decimal.js';
 import { curvePath, sceneOf } from './export-scene.js';
@@ -55,6 +58,10 @@ function formatBytes(ps = false): number {
 
 const cases: Record<string, () => number> = {
   bytes: () => formatBytes(),
+  bytesOwned: () => single.slice(0, formatBytes()).length,
+  psBytesOwned: () => single.slice(0, formatBytes(true)).length,
+  svgPathDataBytes: () => svgPathData(scene, { output: 'bytes' }).length,
+  toPostScriptBytes: () => toPostScript(scene, { output: 'bytes' }).length,
   bytesString: () => formatString().length,
   svgPathData: () => svgPathData(scene).length,
   pathData: () => pathData(path, { precision: 5 }).length,
@@ -73,26 +80,47 @@ const cases: Record<string, () => number> = {
 const want = formatString();
 if (svgPathData(scene) !== want || pathData(path, { precision: 5 }) !== want)
   throw new Error('svgPathData or pathData differs from the byte formatter');
+if (!Buffer.from(want, 'latin1').equals(svgPathData(scene, { output: 'bytes' })))
+  throw new Error("svgPathData's bytes differ from the byte formatter's");
 
-function cpu(f: () => number): number {
+const faults: Record<string, number[]> = {};
+function cpu(name: string): number {
+  const f = cases[name];
+  const pf = process.resourceUsage().minorPageFault;
   const t = process.cpuUsage();
   f();
   const d = process.cpuUsage(t);
+  (faults[name] ??= []).push(process.resourceUsage().minorPageFault - pf);
   return (d.user + d.system) / 1000;
 }
 
-const groups: Record<string, string[]> = {
-  svg: ['bytes', 'bytesString', 'bytesStringFlat', 'svgPathData', 'svgPathDataFlat'],
-  pathData: ['bytes', 'bytesString', 'bytesStringFlat', 'pathData', 'pathDataFlat'],
-  ps: ['psBytes', 'psString', 'psStringFlat', 'toPostScript', 'toPostScriptFlat'],
+/** Each group's writer and its baselines: [the writer's case, the formatter's case, what is compared]. */
+const groups: Record<string, [string, string, string][]> = {
+  svg: [
+    ['svgPathDataBytes', 'bytes', 'bytes / bytes, the buffer kept'],
+    ['svgPathDataBytes', 'bytesOwned', 'bytes / bytes handed over'],
+    ['svgPathData', 'bytesString', 'string / string'],
+    ['svgPathDataFlat', 'bytesStringFlat', 'string / string, both flattened'],
+  ],
+  pathData: [
+    ['pathData', 'bytesString', 'string / string'],
+    ['pathDataFlat', 'bytesStringFlat', 'string / string, both flattened'],
+  ],
+  ps: [
+    ['toPostScriptBytes', 'psBytes', 'bytes / bytes, the buffer kept'],
+    ['toPostScriptBytes', 'psBytesOwned', 'bytes / bytes handed over'],
+    ['toPostScript', 'psString', 'string / string'],
+    ['toPostScriptFlat', 'psStringFlat', 'string / string, both flattened'],
+  ],
 };
-const names = groups[group];
+if (!groups[group]) throw new Error(`the group must be svg, ps or pathData, got ${group}`);
+const names = [...new Set(groups[group].flat().filter((_, i) => i % 3 !== 2))];
 for (const name of names) cases[name](); // warm up
 const times: Record<string, number[]> = Object.fromEntries(names.map((k) => [k, []]));
 for (let r = 0; r < rounds; r++) {
   for (let j = 0; j < names.length; j++) {
     const name = names[(j + r) % names.length];
-    times[name].push(cpu(cases[name]));
+    times[name].push(cpu(name));
   }
 }
 const median = (a: number[]) => {
@@ -100,14 +128,14 @@ const median = (a: number[]) => {
   return s.length % 2 ? s[(s.length - 1) / 2] : (s[s.length / 2 - 1] + s[s.length / 2]) / 2;
 };
 const ratio = (a: string, b: string) => median(times[a].map((t, i) => t / times[b][i]));
-console.log(`${n} points, ${rounds} rounds, CPU ms median:`);
-for (const name of names) console.log(`  ${name.padEnd(14)} ${median(times[name]).toFixed(1)}`);
-for (const [w, base] of [
-  { svg: ['svgPathData', 'bytes'], pathData: ['pathData', 'bytes'] }[group] ?? ['toPostScript', 'psBytes'],
-]) {
-  const str = base === 'bytes' ? 'bytesString' : 'psString';
+console.log(`${n} points, ${rounds} rounds, CPU ms and page faults a call, median:`);
+for (const name of names)
   console.log(
-    `  ${w}: / ${base} ${ratio(w, base).toFixed(2)}   / ${str} ${ratio(w, str).toFixed(2)}` +
-      `   both flattened ${ratio(w + 'Flat', str + 'Flat').toFixed(2)}`,
+    `  ${name.padEnd(18)} ${median(times[name]).toFixed(1).padStart(7)} ms ${String(median(faults[name])).padStart(6)} faults`,
+  );
+for (const [w, base, what] of groups[group]) {
+  const r = ratio(w, base);
+  console.log(
+    `  ${`${w} / ${base}`.padEnd(38)} ${r.toFixed(2)}  (${what}; target 1.2: ${r <= 1.2 ? 'met' : 'not met'})`,
   );
 }

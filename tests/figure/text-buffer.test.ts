@@ -54,11 +54,9 @@ describe('TextBuffer', () => {
     expect(b.length).toBe(want.length);
   });
 
-  it('keeps every number, UTF-8 character and replaceAt whole across the large chunks of a long output', () => {
-    // More than 3 MB from the default capacity: the buffer grows to its largest size and is
-    // turned into text several times, numbers and multi-byte characters falling on the edges.
+  /** More than 3 MB of numbers, UTF-8 and replaceAt into `b`; returns the text written. */
+  function writeLong(b: TextBuffer): string {
     const rand = mulberry32(5);
-    const b = new TextBuffer(5);
     const parts: string[] = [];
     let total = 0;
     for (let k = 0; total < 3.5e6; k++) {
@@ -80,10 +78,44 @@ describe('TextBuffer', () => {
       parts.push(piece);
       total += piece.length;
     }
-    const want = parts.join('');
+    return parts.join('');
+  }
+
+  it('keeps every number, UTF-8 character and replaceAt whole across the large chunks of a long output', () => {
+    // More than 3 MB from the default capacity: the buffer grows to its largest size and is
+    // turned into text several times, numbers and multi-byte characters falling on the edges.
+    const b = new TextBuffer(5);
+    const want = writeLong(b);
     const got = b.toString();
     expect(got.length).toBe(want.length);
     expect(got === want).toBe(true); // (not toBe: a diff of 3 MB strings is unreadable)
     expect(b.length).toBe(new TextEncoder().encode(want).length);
+    expect(Buffer.from(want, 'utf8').equals(b.toBytes())).toBe(true); // mode text: the string encoded
+  });
+
+  it('mode bytes: one buffer grown from 64 bytes to megabytes, the same UTF-8, and the same text back', () => {
+    const b = new TextBuffer(5, 64, 'bytes');
+    const want = writeLong(b);
+    const bytes = b.toBytes();
+    expect(bytes.length).toBe(b.length);
+    expect(Buffer.from(want, 'utf8').equals(bytes)).toBe(true);
+    expect(bytes.buffer.byteLength).toBeLessThanOrEqual(2 * bytes.length); // grown by doubling: a view
+    expect(b.toString() === want).toBe(true);
+    // replaceAt reaches the first byte however long the text (nothing was turned into text)
+    const c = new TextBuffer(2, 64, 'bytes').ascii('x').ascii(' '.repeat(5000)).replaceAt(0, '[[');
+    expect(c.toString()).toBe('[[' + ' '.repeat(5000));
+    expect(() => c.replaceAt(5002, 'y')).toThrow(/outside the text/);
+  });
+
+  it('mode bytes: a result filling less than half its buffer is an exact copy; an empty one is empty', () => {
+    const big = new TextBuffer(3, 1 << 16, 'bytes').ascii('M0 0').num(1.5);
+    const bytes = big.toBytes();
+    expect(new TextDecoder().decode(bytes)).toBe('M0 01.5');
+    expect(bytes.buffer.byteLength).toBe(bytes.length);
+    const full = new TextBuffer(0, 64, 'bytes').ascii('a'.repeat(40)).toBytes();
+    expect(full.length).toBe(40);
+    expect(full.buffer.byteLength).toBe(64); // a view: no copy
+    expect(new TextBuffer(5, 100, 'bytes').toBytes().length).toBe(0);
+    expect(new TextBuffer(5).toBytes().length).toBe(0);
   });
 });

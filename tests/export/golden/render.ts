@@ -1,9 +1,15 @@
 /** What the golden files hold: each manual example in each drawing format (default options). */
 import { resolve } from '../../../src/figure/resolve.js';
 import { toEPS, toPostScript, toSVG, toTikZ } from '../../../src/export/index.js';
+import type { Scene } from '../../../src/figure/scene.js';
 import { EXAMPLES } from '../examples.js';
 
-export const GOLDEN_FORMATS = { ps: toPostScript, eps: toEPS, svg: toSVG, tikz: toTikZ } as const;
+export const GOLDEN_FORMATS: Record<'ps' | 'eps' | 'svg' | 'tikz', (scene: Scene) => string> = {
+  ps: toPostScript,
+  eps: toEPS,
+  svg: toSVG,
+  tikz: toTikZ,
+};
 
 /** [file name, content] of every golden file. */
 export function renderGolden(): [string, string][] {
