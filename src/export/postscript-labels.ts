@@ -1,7 +1,7 @@
 /**
  * PostScript text: strings and comments that no text can end early (the escaping every writer
- * uses), the Symbol font's codes of Greek letters and math symbols (for the EPS labels of
- * eps-label-layout.ts), and a label's TeX as runs of plain text in Times and Symbol.
+ * uses), and the Symbol font's codes of Greek letters and math symbols (for the EPS labels of
+ * eps-label-layout.ts).
  * @internal
  */
 
@@ -59,64 +59,6 @@ Object.assign(SYMBOL, {
 });
 /** @internal Adobe's Symbol encoding of the Greek letters and math symbols, for the label layout's EPS. */
 export const SYMBOL_CODES: Readonly<Record<string, number>> = SYMBOL;
-
-/**
- * A label's text as alternating font and string: `[psfR (x = ) psfS (a)]`. Latin-1 characters
- * go to Times-Roman, Greek and math symbols to Symbol, other characters as near as Latin-1 has them
- * (`x₁` as x1, `–` as -), and what has no such form shows as `?`.
- *
- * @example psRuns('x²') === '[psfR (x\\262)]'
- */
-export function psRuns(s: string): string {
-  const runs: [string, string][] = [];
-  for (const ch of s) {
-    const c = ch.codePointAt(0)!;
-    let font = 'psfR';
-    let code = c;
-    if (SYMBOL[ch] !== undefined) {
-      font = 'psfS';
-      code = SYMBOL[ch];
-    }
-    let piece: string;
-    if (font === 'psfS' || (c >= 32 && c < 127) || (c >= 160 && c < 256)) piece = escapeByte(code);
-    else piece = nearLatin1(ch);
-    const last = runs[runs.length - 1];
-    if (last && last[0] === font) last[1] += piece;
-    else runs.push([font, piece]);
-  }
-  return '[' + runs.map(([f, t]) => `${f} (${t})`).join(' ') + ']';
-}
-
-/** Typographic characters the label text rendering makes of `--`, `---`, ``` `` ``` and `''`. */
-const NEAR: Record<string, string> = {
-  '–': '-',
-  '—': '-',
-  '‒': '-',
-  '−': '-',
-  '“': '"',
-  '”': '"',
-  '„': '"',
-  '‘': '`',
-  '’': "'",
-};
-
-/**
- * A character outside Latin-1 as near as Latin-1 shows it: `–` as `-`, `“` as `"`, the sub- and
- * superscripts of `$x_1$` and `$a^n$` as their plain letters and digits (compatibility
- * decomposition), letters with accents Latin-1 lacks without them; else `?`.
- */
-function nearLatin1(ch: string): string {
-  const near = NEAR[ch];
-  if (near !== undefined) return escapeByte(near.charCodeAt(0));
-  const plain = ch.normalize('NFKD').replace(/[\u0300-\u036f]/g, '');
-  let out = '';
-  for (const d of plain) {
-    const c = d.codePointAt(0)!;
-    if (!((c >= 32 && c < 127) || (c >= 160 && c < 256))) return '?';
-    out += escapeByte(c);
-  }
-  return out === '' ? '?' : out;
-}
 
 /** One byte of a PostScript string literal. */
 function escapeByte(c: number): string {

@@ -17,8 +17,7 @@ import {
 } from '../../src/export/index.js';
 import { parse } from '../../src/tex/index.js';
 import { EXAMPLES } from './examples.js';
-import { psRuns, psString } from '../../src/export/postscript-labels.js';
-import { texToText } from '../../src/figure/label-text.js';
+import { psString } from '../../src/export/postscript-labels.js';
 import { randomFigure } from './random-figures.js';
 import { mulberry32 } from './exact-number.js';
 import { checkXml } from './xml.js';
@@ -175,12 +174,7 @@ describe('PostScript and EPS', () => {
     // math italic α: Symbol, slanted, its ink fitted to the layout's ink box (pf)
     expect(labels).toMatch(/ 0\.2 10( -?[\d.]+){4} \/pl-S \(a\) pf\n/);
     expect(labels).toMatch(/ 7 \/pl-R \(2\) pg\n/); // the superscript at 7pt
-    expect(psRuns('∞ ≤ ✓ (x)')).toBe('[psfS (\\245) psfR ( ) psfS (\\243) psfR ( ? \\(x\\))]');
     expect(psString('a(b)\\é✓')).toBe('(a\\(b\\)\\\\\\351?)');
-
-    // what the label text rendering makes of $x_1$, $a^n$, 1--2, ``q'' and \'e in TeX shows as near as Latin-1 can
-    expect(psRuns('x₁ aⁿ 1–2—3 “q” ‘s’ é')).toBe('[psfR (x1 an 1-2-3 "q" `s\' \\351)]');
-    expect(psRuns(texToText("$x_1$, pages 1--2, ``q''"))).toBe('[psfR (x1, pages 1-2, "q")]');
   });
 });
 
