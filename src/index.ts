@@ -58,7 +58,7 @@ export type {
   SceneWarning,
 } from './figure/scene.js';
 
-// PSpicture TeX: the reader and the writer
+// PSpicture TeX: the reader and the writer, and a document's pictures replaced in place
 export { parse, parseFirst, parseFigure } from './tex/parser.js';
 export type { ParseResult, ParseOptions } from './tex/parser.js';
 export { decodeTex, encodeTex } from './tex/encoding.js';
@@ -66,6 +66,8 @@ export type { Encoding, Decoded } from './tex/encoding.js';
 export type { Diagnostic } from './tex/diagnostics.js';
 export { write } from './tex/writer.js';
 export type { WriteOptions } from './tex/writer.js';
+export { readPictures, replacePictures } from './tex/replace-pictures.js';
+export type { DocumentPicture, PictureEdit, ReplaceResult } from './tex/replace-pictures.js';
 
 // the back ends
 export { exportFigure, exportScene, svgPathData, toEPS, toPostScript, toSVG, toTikZ } from './export/index.js';

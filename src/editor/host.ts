@@ -5,12 +5,17 @@ import type { Figure } from '../figure/types.js';
  * page implements it with the DOM; tests use `headlessHost()`, which records the calls.
  */
 export interface EditorHost {
-  /** Ask a yes/no question (New asks before discarding the figure). */
-  confirm(message: string): boolean;
+  /**
+   * Ask a yes/no question in the app's dialog (ui/ask.ts): New asks before discarding the
+   * figure. Resolves true for `yes`.
+   */
+  confirm(message: string, yes: string): Promise<boolean>;
   copyText(text: string): void;
   download(filename: string, text: string, mime: string): void;
   /** Open the import dialog. */
   openImport(): void;
+  /** Open a whole TeX document to edit its pictures in place (ui/paper-panel.ts). */
+  openDocument(): void;
   /** Put the share link in the address bar and on the clipboard. */
   share(): void;
   showHelp(): void;
@@ -22,7 +27,7 @@ export interface EditorHost {
   replacing?(previous: Figure): void;
 }
 
-/** A host for tests: answers `confirm` with `answer` and records every call. */
+/** A host for tests: answers `confirm` with `answer` (a resolved promise) and records every call. */
 export function headlessHost(
   answer = true,
 ): EditorHost & { calls: string[]; copied: string[]; downloads: { filename: string; text: string; mime: string }[] } {
@@ -35,7 +40,7 @@ export function headlessHost(
     downloads,
     confirm: (m) => {
       calls.push(`confirm:${m}`);
-      return answer;
+      return Promise.resolve(answer);
     },
     copyText: (t) => {
       calls.push('copy');
@@ -47,6 +52,9 @@ export function headlessHost(
     },
     openImport: () => {
       calls.push('import');
+    },
+    openDocument: () => {
+      calls.push('openDocument');
     },
     share: () => {
       calls.push('share');

@@ -9,7 +9,7 @@ import { FIGURE_VERSION } from '../figure/types.js';
 import type { Dimen, Figure } from '../figure/types.js';
 import { formatDimen } from '../figure/dimen.js';
 import { ArgumentReader } from './arguments.js';
-import { isLetter, lookalike } from './scanner.js';
+import { isLetter, isSpace, lookalike } from './scanner.js';
 import { MID_LINE } from './input.js';
 import type { Pos } from './reader-state.js';
 import { scanDimen } from './quantities.js';
@@ -19,6 +19,20 @@ import { readArgument } from './unexpanded.js';
 /** The name of the token that closes an environment's group after its `\endname` (no document can write it). */
 export const END_GROUP = '\u0000end:';
 
+/**
+ * Where a picture's source lies: `[start, end)` from its `\PSpicture` (or the use of the macro
+ * that began it) to just after its end command (or the macro use that held it); `closed` when
+ * it has its own end. `through`: the document's macros and registers it was read through;
+ * `diagnostics`: the indices `[from, to)` of its diagnostics in the reader's list.
+ */
+export interface PictureSpan {
+  start: number;
+  end: number;
+  closed: boolean;
+  through: string[];
+  diagnostics: [number, number];
+}
+
 /** What a group on the stack was opened by: a brace, `\begingroup`, or an environment's name. */
 export type GroupKind = 0 | 1 | string;
 
@@ -27,6 +41,9 @@ export class PictureReader extends ArgumentReader {
   protected readonly kinds: GroupKind[] = [];
   /** The macros and registers named in a note that a picture was read through them. */
   private readonly noted = new Set<string>();
+  /** Each picture's source span, in source order (for `replacePictures`). */
+  readonly spans: PictureSpan[] = [];
+  private firstDiagnostic = 0;
 
   get inPicture(): boolean {
     return this.pic !== null;
@@ -119,7 +136,10 @@ export class PictureReader extends ArgumentReader {
     if (this.stack.length > this.pic.base) {
       this.error(`${this.stack.length - this.pic.base} group(s) opened in the picture are not closed at ${end}`, at);
     }
-    this.endPicture();
+    // the source read so far ends with the end command, or with the macro use it came from
+    let stop = this.ex.input.pos;
+    while (stop > this.pic.start && isSpace(this.src.charCodeAt(stop - 1))) stop--;
+    this.endPicture(stop);
   }
 
   beginPicture(at: Pos): void {
@@ -130,6 +150,7 @@ export class PictureReader extends ArgumentReader {
       readArgument(ex.input, this.stop);
       return;
     }
+    this.firstDiagnostic = this.diags.list.length;
     ex.through = typeof at === 'number' ? [] : [at.origin.name];
     ex.inPicture = true;
     const width = this.dimen('PSpicture', 'xdimen');
@@ -160,13 +181,22 @@ export class PictureReader extends ArgumentReader {
     this.state = { ...this.state, connect: false };
   }
 
-  endPicture(): void {
+  /** Ends the picture; `end` is where its source ends (none for one left open). */
+  endPicture(end?: number): void {
     const pic = this.pic!;
+    const through = [...this.ex.through];
     this.stack.length = pic.base;
     this.kinds.length = pic.base;
     this.ex.scope.leaveTo(pic.base + 1);
     this.ex.scope.leave();
     this.noteThrough(pic.start);
+    this.spans.push({
+      start: pic.start,
+      end: end ?? pic.start,
+      closed: end !== undefined,
+      through,
+      diagnostics: [this.firstDiagnostic, this.diags.list.length],
+    });
     this.ex.inPicture = false;
     this.figures.push(pic.figure);
     this.state = pic.outer;

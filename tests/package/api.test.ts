@@ -80,6 +80,8 @@ const ROOT_VALUES = [
   'write',
   'decodeTex',
   'encodeTex',
+  'readPictures',
+  'replacePictures',
   // figures from someone else
   'FIGURE_LIMITS',
   'SAFE_POSTSCRIPT',
@@ -146,6 +148,9 @@ const ROOT_TYPES = [
   'Decoded',
   'Diagnostic',
   'WriteOptions',
+  'DocumentPicture',
+  'PictureEdit',
+  'ReplaceResult',
   'ExportOptions',
   'SVGOptions',
   'ExportFormat',

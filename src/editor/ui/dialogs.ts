@@ -6,7 +6,7 @@ import type { Editor } from '../editor.js';
 import { loadReader, type Diagnostic, type ImportResult } from '../io.js';
 import { h } from './dom.js';
 
-/** A dialog with a title and a close button, added to the page (shown by the caller). */
+/** A dialog with a title and a close button, added to the page (shown by the caller; ask.ts builds questions on it). */
 export function dialog(title: string, ...body: HTMLElement[]): HTMLDialogElement {
   const d = h(
     'dialog',
