@@ -6,7 +6,7 @@
  * measure, or draws away from TeX's place (FITTED), takes the table's numbers; the italic correction, which a canvas cannot measure, is
  * the table's for math and the ink beyond the advance for the sloped text faces.
  */
-import { builtinMetrics, type Glyph, type LabelMetrics } from '../../figure/label-layout/metrics.js';
+import { builtinMetrics, type FaceId, type Glyph, type LabelMetrics } from '../../figure/label-layout/metrics.js';
 import { canvasGlyph, FITTED } from './label-faces.js';
 
 /** What the metrics need of a canvas context. */
@@ -28,8 +28,9 @@ const PX = 100;
 
 /** Metrics measured with `ctx` (a 2D canvas context), cached, with `fallback` (the built-in table) where measuring cannot help. */
 export function canvasMetrics(ctx: TextMeasurer, fallback: LabelMetrics = builtinMetrics): LabelMetrics {
-  const cache = new Map<string, Glyph | null>();
-  const measure = (face: Parameters<LabelMetrics['glyph']>[0], ch: string): Glyph | null => {
+  // per face, its glyphs by character (no key to build per lookup)
+  const cache: Partial<Record<FaceId, Map<string, Glyph | null>>> = {};
+  const measure = (face: FaceId, ch: string): Glyph | null => {
     const table = fallback.glyph(face, ch, 10);
     if (!table || (face === 'math' && FITTED.has(ch))) return table;
     const c = canvasGlyph(face, ch);
@@ -49,9 +50,9 @@ export function canvasMetrics(ctx: TextMeasurer, fallback: LabelMetrics = builti
     kern: fallback.kern?.bind(fallback),
     skew: fallback.skew?.bind(fallback),
     glyph(face, ch) {
-      const key = face + ch;
-      let g = cache.get(key);
-      if (g === undefined) cache.set(key, (g = measure(face, ch)));
+      const glyphs = (cache[face] ??= new Map());
+      let g = glyphs.get(ch);
+      if (g === undefined) glyphs.set(ch, (g = measure(face, ch)));
       return g;
     },
   };

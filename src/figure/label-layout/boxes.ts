@@ -63,6 +63,38 @@ export interface BoxNode {
 
 export type Node = CharNode | RuleNode | GlueNode | KernNode | BoxNode;
 
+/**
+ * `c` drawn scaled by `sx`, `sy` with its baseline `raise` above the node's, in a box of the
+ * given size (grown delimiters, big operators, the prime, wide accents).
+ */
+export function scaledChar(
+  c: CharNode,
+  width: number,
+  height: number,
+  depth: number,
+  italic: number,
+  sx: number,
+  sy: number,
+  raise: number,
+): CharNode {
+  return { t: 'char', face: c.face, ch: c.ch, size: c.size, width, height, depth, italic, sx, sy, raise };
+}
+
+/** A copy of box `b` moved down by `shift` (up when negative; right in a vlist). */
+export function shifted(b: BoxNode, shift: number): BoxNode {
+  return {
+    t: b.t,
+    width: b.width,
+    height: b.height,
+    depth: b.depth,
+    shift,
+    list: b.list,
+    glueRatio: b.glueRatio,
+    glueSign: b.glueSign,
+    glueOrder: b.glueOrder,
+  };
+}
+
 /** Glue of a fixed width. */
 export function kern(width: number): KernNode {
   return { t: 'kern', width };

@@ -5,7 +5,7 @@
  * big operators in their text and display sizes. A grown glyph is drawn as the base glyph
  * scaled into the size's box.
  */
-import { hpack, kern, type BoxNode, type CharNode } from './boxes.js';
+import { hpack, kern, scaledChar, type BoxNode, type CharNode } from './boxes.js';
 import { BIG_OPS, DELIMITERS } from './metrics-data.js';
 import type { Setter } from './setter.js';
 import { designOf } from './metrics.js';
@@ -21,7 +21,7 @@ function grown(s: Setter, ch: string, size: number, w: number, h: number, d: num
   const sx = uniform ? sy : Math.max(1, w / Math.max(1e-6, base.width));
   // the scaled ink runs from -d to h: its baseline sits `raise` above the box's
   const raise = h - sy * inkTop;
-  return { ...base, width: Math.max(w, base.width * sx), height: h, depth: d, sx, sy, raise, italic: 0 };
+  return scaledChar(base, Math.max(w, base.width * sx), h, d, 0, sx, sy, raise);
 }
 
 /**
@@ -72,7 +72,7 @@ export function bigOperator(s: Setter, ch: string, display: boolean, extSize: nu
   const g = grown(s, ch, extSize, w, h, d, true);
   // the drawn glyph spans the operator's width and its italic correction
   const base = s.char('math', ch, extSize).width;
-  return { ...g, width: w, italic: ic, sx: (w + ic) / Math.max(1e-6, base) };
+  return scaledChar(g, w, g.height, g.depth, ic, (w + ic) / Math.max(1e-6, base), g.sy!, g.raise!);
 }
 
 /** TeX's \prime (cmsy, from its AFM files): the advance at the 10, 7 and 5pt designs, and its ink's bottom and top (em). */
@@ -89,14 +89,14 @@ export function primeChar(s: Setter, size: number): CharNode {
   const g = s.metrics.glyph('math', '\u2032', size);
   if (!g || !(g.top > g.bottom)) return base;
   const k = (PRIME.top - PRIME.bottom) / (g.top - g.bottom);
-  return {
-    ...base,
-    width: PRIME.width[designOf(size)] * size,
-    height: 0.556 * size,
-    depth: 0,
-    italic: 0,
-    sx: k,
-    sy: k,
-    raise: (PRIME.bottom - k * g.bottom) * size,
-  };
+  return scaledChar(
+    base,
+    PRIME.width[designOf(size)] * size,
+    0.556 * size,
+    0,
+    0,
+    k,
+    k,
+    (PRIME.bottom - k * g.bottom) * size,
+  );
 }

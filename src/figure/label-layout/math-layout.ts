@@ -3,7 +3,18 @@
  * Appendix G. Rule numbers are the TeXbook's; sigma_n are the math symbol font's parameters
  * at the size of the current style, xi_n the extension font's (sizes.ts).
  */
-import { hpack, kern, phantom, rule, vpack, type BoxNode, type CharNode, type Node } from './boxes.js';
+import {
+  hpack,
+  kern,
+  phantom,
+  rule,
+  scaledChar,
+  shifted,
+  vpack,
+  type BoxNode,
+  type CharNode,
+  type Node,
+} from './boxes.js';
 import { bigOperator, delimiterBox, primeChar, radicalSign } from './delimiters.js';
 import {
   D,
@@ -29,6 +40,9 @@ import type { Token } from './tokens.js';
  * styles only, 2 thin, 3 medium in non-script styles, 4 thick in non-script styles.
  */
 const SPACING = ['02340001', '22*40001', '33**3**3', '44*04004', '00*00000', '02340001', '11*11111', '12341011'];
+
+/** The classes after which a Bin is an Ord (rule 5), as a bit set. */
+const NOT_BEFORE_BIN = (1 << Bin) | (1 << Op) | (1 << Rel) | (1 << Open) | (1 << Punct);
 
 const SCRIPT_SPACE = 0.5; // \scriptspace
 const DELIMITER_FACTOR = 901; // \delimiterfactor
@@ -95,7 +109,7 @@ function toHlist(c: Ctx, list: MathItem[], style0: number): Node[] {
     }
     let cls: MathClass = item.k === 'atom' ? item.cls : item.k === 'leftright' && item.fixed ? item.fixed.cls : Inner;
     // Rules 5 and 6: a Bin with nothing binary about it is an Ord.
-    if (cls === Bin && (!prev || [Bin, Op, Rel, Open, Punct].includes(prev.cls))) cls = Ord;
+    if (cls === Bin && (!prev || ((1 << prev.cls) & NOT_BEFORE_BIN) !== 0)) cls = Ord;
     if (prev && prev.cls === Bin && (cls === Rel || cls === Close || cls === Punct)) prev.cls = Ord;
     const box =
       item.k === 'atom'
@@ -206,7 +220,7 @@ function scripts(c: Ctx, x: BoxNode, a: Atom, style: number, delta: number, char
     // 18b: subscript alone
     const sub = fieldBox(c, a.sub, subStyle(style));
     v = Math.max(v, sigma(16, size), sub.height - (4 / 5) * s5);
-    parts.push({ ...hpack([sub, kern(SCRIPT_SPACE)]), shift: v });
+    parts.push(shifted(hpack([sub, kern(SCRIPT_SPACE)]), v));
     return hpack(parts);
   }
   // 18c: superscript
@@ -215,7 +229,7 @@ function scripts(c: Ctx, x: BoxNode, a: Atom, style: number, delta: number, char
   u = Math.max(u, p, sup.depth + s5 / 4);
   const supBox = hpack([sup, kern(SCRIPT_SPACE)]);
   if (!a.sub) {
-    parts.push({ ...supBox, shift: -u });
+    parts.push(shifted(supBox, -u));
     return hpack(parts);
   }
   // 18e: both, one above the other, at least 4 theta apart
@@ -232,7 +246,7 @@ function scripts(c: Ctx, x: BoxNode, a: Atom, style: number, delta: number, char
     }
   }
   // the superscript sits delta to the right of the subscript (the nucleus's italic correction)
-  const stack = vpack([{ ...supBox, shift: delta }, kern(u - sup.depth - (sub.height - v)), subBox]);
+  const stack = vpack([shifted(supBox, delta), kern(u - sup.depth - (sub.height - v)), subBox]);
   stack.height = u + sup.height;
   stack.depth = v + sub.depth;
   stack.width = Math.max(supBox.width + delta, subBox.width);
@@ -261,7 +275,7 @@ function operator(c: Ctx, a: Atom, style: number): { box: BoxNode; delta: number
   const sup = a.sup ? fieldBox(c, a.sup, supStyle(style)) : null;
   const sub = a.sub ? fieldBox(c, a.sub, subStyle(style)) : null;
   const w = Math.max(x.width, sup?.width ?? 0, sub?.width ?? 0);
-  const centred = (b: BoxNode, dx: number): BoxNode => ({ ...b, shift: (w - b.width) / 2 + dx });
+  const centred = (b: BoxNode, dx: number): BoxNode => shifted(b, (w - b.width) / 2 + dx);
   const ext = c.z[0];
   const list: Node[] = [];
   if (sup) list.push(kern(xi(13, ext)), centred(sup, delta / 2), kern(Math.max(xi(9, ext), xi(11, ext) - sup.depth)));
@@ -293,7 +307,7 @@ function radical(c: Ctx, a: Atom, style: number): BoxNode {
   const t = y.height; // the rule is as thick as the sign's height above its baseline
   const extra = y.depth - (x.height + x.depth + clr);
   if (extra > 0) clr += extra / 2;
-  const sign = { ...hpack([y]), shift: -(x.height + clr) };
+  const sign = shifted(hpack([y]), -(x.height + clr));
   const body = vpack([kern(t), rule(x.width, t, 0), kern(clr), x]);
   const root = hpack([sign, body]);
   const degree = a.radical!.degree;
@@ -301,7 +315,7 @@ function radical(c: Ctx, a: Atom, style: number): BoxNode {
   // \root: the degree in scriptscript style, raised by 0.6 of the radical's height less depth
   const mu = sigma(6, size) / 18;
   const r = hpack(toHlist(c, degree, SS));
-  return hpack([kern(5 * mu), { ...r, shift: -0.6 * (root.height - root.depth) }, kern(-10 * mu), root]);
+  return hpack([kern(5 * mu), shifted(r, -0.6 * (root.height - root.depth)), kern(-10 * mu), root]);
 }
 
 /** The character of a field that is one symbol (`x`, `{x}`), else null. */
@@ -322,11 +336,11 @@ function accentBox(c: Ctx, a: Atom, style: number): BoxNode {
   // the accent's ink centred on the nucleus's (TeX centres the accent's box; the same for symmetric accents)
   const inkMid = g ? ((g.left + g.right) / 2) * size : acc.width / 2;
   const wide = a.wide ? Math.max(1, Math.min(3, (0.9 * x.width) / Math.max(1e-6, acc.width))) : 1;
-  const accNode: CharNode = wide > 1 ? { ...acc, sx: wide, width: acc.width * wide } : acc;
+  const accNode = wide > 1 ? scaledChar(acc, acc.width * wide, acc.height, acc.depth, acc.italic, wide, 1, 0) : acc;
   // over one character, TeX moves the accent right by the character's skew (its kern with the skewchar)
   const one = singleSymbol(a.nucleus);
   const skew = one ? (c.s.metrics.skew?.(one) ?? 0) * size : 0;
-  const accBox = { ...hpack([accNode]), shift: x.width / 2 - inkMid * wide + skew };
+  const accBox = shifted(hpack([accNode]), x.width / 2 - inkMid * wide + skew);
   const box = vpack([accBox, kern(-delta), x]);
   box.width = x.width;
   return box;
@@ -360,11 +374,11 @@ function fraction(c: Ctx, f: Fraction, style0: number): BoxNode {
     if (down < phi) v += phi - down;
   }
   const w = Math.max(x.width, z.width);
-  const list: Node[] = [{ ...x, shift: (w - x.width) / 2 }];
+  const list: Node[] = [shifted(x, (w - x.width) / 2)];
   if (theta !== 0) {
     list.push(kern(u - x.depth - (axis + theta / 2)), rule(w, theta, 0), kern(axis - theta / 2 - (z.height - v)));
   } else list.push(kern(u - x.depth - (z.height - v)));
-  list.push({ ...z, shift: (w - z.width) / 2 });
+  list.push(shifted(z, (w - z.width) / 2));
   const stack = vpack(list);
   stack.height = u + x.height;
   stack.depth = v + z.depth;

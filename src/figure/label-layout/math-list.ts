@@ -275,11 +275,12 @@ function ord(nucleus: Field, cls: MathClass = Ord): Atom {
 /** A character typed in math mode. */
 function charAtom(c: Ctx, ch: string): Atom {
   const a = c.alphabet;
-  if (/[A-Za-z]/.test(ch)) {
+  const code = ch.length === 1 ? ch.charCodeAt(0) : 0;
+  if ((code >= 65 && code <= 90) || (code >= 97 && code <= 122)) {
     if (a === 'it' || a === 'cal' || a === 'bb') return ord({ k: 'sym', face: 'math', ch: mathLetter(ch, a) });
     return ord({ k: 'sym', face: a, ch });
   }
-  if (/[0-9]/.test(ch))
+  if (code >= 48 && code <= 57)
     return ord({ k: 'sym', face: a === 'bf' || a === 'tt' || a === 'sl' || a === 'sf' ? a : 'rm', ch });
   const m = MATH_CHARS[ch];
   if (m) return ord({ k: 'sym', face: 'math', ch: m[1] }, m[0]);
@@ -411,7 +412,12 @@ function command(c: Ctx, name: string, ts: Tokens): MathItem[] {
     return [];
   }
   const accent = MATH_ACCENTS[name];
-  if (accent) return [{ ...ord({ k: 'list', list: argList(c, ts) }), accent, wide: name.startsWith('wide') }];
+  if (accent) {
+    const a = ord({ k: 'list', list: argList(c, ts) });
+    a.accent = accent;
+    a.wide = name.startsWith('wide');
+    return [a];
+  }
   const style = STYLE_COMMANDS[name];
   if (style !== undefined) return [{ k: 'style', style }];
   const cls = CLASS_COMMANDS[name];
@@ -485,11 +491,16 @@ function command(c: Ctx, name: string, ts: Tokens): MathItem[] {
     case 'sqrt': {
       const opt = ts.optional();
       const degree = opt ? buildList({ ...c }, new Tokens(opt)) : null;
-      return [{ ...ord({ k: 'list', list: argList(c, ts) }), radical: { degree } }];
+      const a = ord({ k: 'list', list: argList(c, ts) });
+      a.radical = { degree };
+      return [a];
     }
     case 'overline':
-    case 'underline':
-      return [{ ...ord({ k: 'list', list: argList(c, ts) }), over: name }];
+    case 'underline': {
+      const a = ord({ k: 'list', list: argList(c, ts) });
+      a.over = name;
+      return [a];
+    }
     case 'left': {
       const left = delimiter(c, ts, '\\left');
       const inner: Token[] = [];

@@ -68,28 +68,30 @@ function table(key: string): Table | undefined {
 }
 
 /** Per face, its tables at the 10, 7 and 5 pt designs (null where Latin Modern has no such design), once built. */
-const designs = new Map<FaceId, (Table | null)[]>();
+const designs: Partial<Record<FaceId, (Table | null)[]>> = {};
 
 function designsOf(face: FaceId): (Table | null)[] {
-  let d = designs.get(face);
-  if (!d) designs.set(face, (d = [table(face)!, table(face + '7') ?? null, table(face + '5') ?? null]));
-  return d;
+  return (designs[face] ??= [table(face)!, table(face + '7') ?? null, table(face + '5') ?? null]);
 }
 
-/** Per text face, its kerning pairs (the two characters joined) in em, once built. */
-const kernTables = new Map<FaceId, Map<string, number>>();
+/** Per text face, its kerning pairs in em by left character, then right, once built. */
+const kernTables: Partial<Record<FaceId, Map<string, Map<string, number>>>> = {};
 
-function kernsOf(face: FaceId): Map<string, number> {
-  let t = kernTables.get(face);
+function kernsOf(face: FaceId): Map<string, Map<string, number>> {
+  let t = kernTables[face];
   if (t) return t;
   t = new Map();
   const data = KERNS[face];
   if (data) {
     const chars = [...data.pairs];
-    for (let i = 0; i < data.k.length; i++) t.set(chars[2 * i] + chars[2 * i + 1], data.k[i] / 1000);
+    for (let i = 0; i < data.k.length; i++) {
+      const left = chars[2 * i];
+      let row = t.get(left);
+      if (!row) t.set(left, (row = new Map()));
+      row.set(chars[2 * i + 1], data.k[i] / 1000);
+    }
   }
-  kernTables.set(face, t);
-  return t;
+  return (kernTables[face] = t);
 }
 
 /** Which of Computer Modern's designs sets a size: 0 the 10pt design, 1 the 7pt, 2 the 5pt (the nearest). */
@@ -104,7 +106,7 @@ export const builtinMetrics: LabelMetrics = {
     return d[designOf(size)]?.get(ch) ?? d[0]!.get(ch) ?? null;
   },
   kern(face, left, right) {
-    return kernsOf(face).get(left + right) ?? 0;
+    return kernsOf(face).get(left)?.get(right) ?? 0;
   },
   skew(ch) {
     return skews().get(ch) ?? 0;

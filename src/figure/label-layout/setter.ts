@@ -68,7 +68,11 @@ export class Setter {
   /** An unknown command shown as its name, in the typewriter face (flagged for a distinct colour). */
   unknown(name: string, size: number): CharNode[] {
     this.warn(`unknown command \\${name}: shown as its name`);
-    return [...`\\${name}`].map((ch) => ({ ...this.char('tt', ch, size), unknown: true }));
+    return [...`\\${name}`].map((ch) => {
+      const n = this.char('tt', ch, size);
+      n.unknown = true;
+      return n;
+    });
   }
 
   /**

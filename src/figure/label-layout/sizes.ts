@@ -55,6 +55,11 @@ export function spaceOf(face: FaceId, size: number): { space: number; stretch: n
   };
 }
 
+/** The quad (em) of a text face at a size, pt. */
+export function emOf(face: FaceId, size: number): number {
+  return (TEXT_PARAMS[face === 'math' ? 'rm' : face][4] / 1000) * size;
+}
+
 /** x-height and quad (em) of a text face at a size, pt. */
 export function exEm(face: FaceId, size: number): { ex: number; em: number } {
   const p = TEXT_PARAMS[face === 'math' ? 'rm' : face];

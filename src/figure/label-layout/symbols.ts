@@ -231,8 +231,13 @@ export const LIGATURES: readonly (readonly [string, string])[] = [
   ["'", '’'],
 ];
 
-/** The letter `ch` in a math alphabet: italic (default), calligraphic or blackboard bold. */
-export function mathLetter(ch: string, alphabet: 'it' | 'cal' | 'bb'): string {
+const HOLES = {
+  cal: { B: 'ℬ', E: 'ℰ', F: 'ℱ', H: 'ℋ', I: 'ℐ', L: 'ℒ', M: 'ℳ', R: 'ℛ' } as Record<string, string>,
+  bb: { C: 'ℂ', H: 'ℍ', N: 'ℕ', P: 'ℙ', Q: 'ℚ', R: 'ℝ', Z: 'ℤ' } as Record<string, string>,
+};
+
+/** The letter `ch` (A-Z, a-z) in a math alphabet, computed. */
+function letterIn(ch: string, alphabet: 'it' | 'cal' | 'bb'): string {
   const c = ch.charCodeAt(0);
   const upper = c < 97;
   const k = upper ? c - 65 : c - 97;
@@ -241,9 +246,16 @@ export function mathLetter(ch: string, alphabet: 'it' | 'cal' | 'bb'): string {
     return cp((upper ? 0x1d434 : 0x1d44e) + k);
   }
   if (!upper) return alphabet === 'cal' ? cp(0x1d44e + k) : ch;
-  const holes: Record<string, string> =
-    alphabet === 'cal'
-      ? { B: 'ℬ', E: 'ℰ', F: 'ℱ', H: 'ℋ', I: 'ℐ', L: 'ℒ', M: 'ℳ', R: 'ℛ' }
-      : { C: 'ℂ', H: 'ℍ', N: 'ℕ', P: 'ℙ', Q: 'ℚ', R: 'ℝ', Z: 'ℤ' };
-  return holes[ch] ?? cp((alphabet === 'cal' ? 0x1d49c : 0x1d538) + k);
+  return HOLES[alphabet][ch] ?? cp((alphabet === 'cal' ? 0x1d49c : 0x1d538) + k);
+}
+
+/** The letters A-Z, a-z of each math alphabet, by character code. */
+const LETTERS = { it: [] as string[], cal: [] as string[], bb: [] as string[] };
+for (const alphabet of ['it', 'cal', 'bb'] as const)
+  for (let c = 65; c <= 122; c++)
+    if (c <= 90 || c >= 97) LETTERS[alphabet][c] = letterIn(String.fromCharCode(c), alphabet);
+
+/** The letter `ch` (A-Z, a-z) in a math alphabet: italic (default), calligraphic or blackboard bold. */
+export function mathLetter(ch: string, alphabet: 'it' | 'cal' | 'bb'): string {
+  return LETTERS[alphabet][ch.charCodeAt(0)];
 }

@@ -4,11 +4,11 @@
  * glue with the space factor after a sentence, accents, glue and kerns, boxes (`\hbox to`,
  * `\vbox`, `\vtop`, `\raise`, `\llap`), rules and leaders, `\strut`, and math between `$`s.
  */
-import { hpack, kern, phantom, rule, stackLines, vpack, glue, type BoxNode, type Node } from './boxes.js';
+import { hpack, kern, phantom, rule, shifted, stackLines, vpack, glue, type BoxNode, type Node } from './boxes.js';
 import { mathToBox } from './math-layout.js';
 import type { FaceId } from './metrics.js';
 import type { Setter, TextState } from './setter.js';
-import { baselineSkip, exEm, SIZE_COMMANDS, spaceOf } from './sizes.js';
+import { baselineSkip, emOf, exEm, SIZE_COMMANDS, spaceOf } from './sizes.js';
 import { LIGATURES, TEXT_ACCENTS, TEXT_SYMBOLS } from './symbols.js';
 import { Tokens, tokensOf, type Token } from './tokens.js';
 
@@ -94,6 +94,16 @@ function withFace(st: TextState, face: FaceId | 'em'): TextState {
 /** The horizontal list of `tokens` in state `st` (a copy: the caller's state is not changed). */
 export function textList(s: Setter, tokens: Token[], st0: TextState): Node[] {
   const out: Node[] = [];
+  textInto(s, tokens, st0, out);
+  return out;
+}
+
+/**
+ * The nodes of `tokens` added to `out`: a group of its own (its state is a copy of `st0`; the
+ * nodes already in `out` are outside it, so no kern or space factor reaches across).
+ */
+function textInto(s: Setter, tokens: Token[], st0: TextState, out: Node[]): void {
+  const start = out.length;
   const st = { ...st0 };
   const ts = new Tokens(tokens);
   let sf = 1000; // TeX's space factor of the last character
@@ -108,7 +118,7 @@ export function textList(s: Setter, tokens: Token[], st0: TextState): Node[] {
         break;
       }
       case 'begin':
-        out.push(...textList(s, ts.group(), st));
+        textInto(s, ts.group(), st, out);
         break;
       case 'end':
         break;
@@ -135,14 +145,13 @@ export function textList(s: Setter, tokens: Token[], st0: TextState): Node[] {
         s.warn('& outside a table: ignored');
         break;
       case 'char':
-        sf = textChar(s, t.c, ts, st, out);
+        sf = textChar(s, t.c, ts, st, out, start);
         break;
       case 'cs':
-        if (textCommand(s, t.name, ts, st, out)) sf = 1000;
+        if (textCommand(s, t.name, ts, st, out, start)) sf = 1000;
         break;
     }
   }
-  return out;
 }
 
 /** The ligatures by their first character. */
@@ -159,8 +168,8 @@ function isCapital(ch: string): boolean {
   return ch.length === 1 && c >= 65 && c <= 90;
 }
 
-/** One text character (with the ligatures that start with it); returns the new space factor. */
-function textChar(s: Setter, c: string, ts: Tokens, st: TextState, out: Node[]): number {
+/** One text character (with the ligatures that start with it); returns the new space factor. `out[start]` on is its group's list. */
+function textChar(s: Setter, c: string, ts: Tokens, st: TextState, out: Node[], start: number): number {
   let ch = c;
   const ligatures = st.face !== 'tt' ? LIGATURES_BY_FIRST.get(c) : undefined;
   if (ligatures) {
@@ -178,7 +187,7 @@ function textChar(s: Setter, c: string, ts: Tokens, st: TextState, out: Node[]):
     }
   }
   // TeX's kern between two characters of one font (AV, To, 1.)
-  const prev = out[out.length - 1];
+  const prev = out.length > start ? out[out.length - 1] : undefined;
   if (prev?.t === 'char' && prev.face === st.face && prev.size === st.size && !prev.unknown) {
     const k = s.metrics.kern?.(st.face, prev.ch, ch) ?? 0;
     if (k !== 0) out.push(kern(k * st.size));
@@ -251,9 +260,8 @@ function verticalBox(s: Setter, body: Token[], st0: TextState, top: boolean): Bo
   return stackLines(lines, baselineSkip(st.size), 1, top);
 }
 
-/** One command in text mode; returns whether it set something (resets the space factor). */
-function textCommand(s: Setter, name: string, ts: Tokens, st: TextState, out: Node[]): boolean {
-  const { em } = exEm(st.face, st.size);
+/** One command in text mode; returns whether it set something (resets the space factor). `out[start]` on is its group's list. */
+function textCommand(s: Setter, name: string, ts: Tokens, st: TextState, out: Node[], start: number): boolean {
   if (name in FACES) {
     st.face = FACES[name];
     return false;
@@ -267,11 +275,11 @@ function textCommand(s: Setter, name: string, ts: Tokens, st: TextState, out: No
     return false;
   }
   if (name in TEXT_FACE_COMMANDS) {
-    out.push(...textList(s, ts.arg(), withFace(st, TEXT_FACE_COMMANDS[name])));
+    textInto(s, ts.arg(), withFace(st, TEXT_FACE_COMMANDS[name]), out);
     return true;
   }
   if (name in MACROS) {
-    out.push(...textList(s, tokensOf(MACROS[name]), st));
+    textInto(s, tokensOf(MACROS[name]), st, out);
     return true;
   }
   if (name in TEXT_SYMBOLS) {
@@ -300,13 +308,13 @@ function textCommand(s: Setter, name: string, ts: Tokens, st: TextState, out: No
       const d = s.dimen(ts, st, `\\${name}`);
       const b = boxArgument(s, ts, st);
       if (!b) s.warn(`\\${name} needs a box (\\hbox{...})`);
-      else out.push({ ...b, shift: name === 'raise' ? -d : d });
+      else out.push(shifted(b, name === 'raise' ? -d : d));
       return true;
     }
     case 'llap':
     case 'rlap': {
       const b = hpack(textList(s, ts.arg(), st));
-      out.push(name === 'llap' ? kern(-b.width) : kern(0), { ...b }, name === 'rlap' ? kern(-b.width) : kern(0));
+      out.push(name === 'llap' ? kern(-b.width) : kern(0), b, name === 'rlap' ? kern(-b.width) : kern(0));
       return true;
     }
     case 'phantom':
@@ -339,29 +347,29 @@ function textCommand(s: Setter, name: string, ts: Tokens, st: TextState, out: No
       out.push(glue(0, -1, 1));
       return true;
     case 'quad':
-      out.push(glue(em));
+      out.push(glue(emOf(st.face, st.size)));
       return true;
     case 'qquad':
-      out.push(glue(2 * em));
+      out.push(glue(2 * emOf(st.face, st.size)));
       return true;
     case 'enspace':
     case 'enskip':
-      out.push(kern(em / 2));
+      out.push(kern(emOf(st.face, st.size) / 2));
       return true;
     case 'thinspace':
     case ',':
-      out.push(kern(em / 6));
+      out.push(kern(emOf(st.face, st.size) / 6));
       return true;
     case 'negthinspace':
     case '!':
-      out.push(kern(-em / 6));
+      out.push(kern(-emOf(st.face, st.size) / 6));
       return true;
     case ':':
     case '>':
-      out.push(kern((4 * em) / 18));
+      out.push(kern((4 * emOf(st.face, st.size)) / 18));
       return true;
     case ';':
-      out.push(kern((5 * em) / 18));
+      out.push(kern((5 * emOf(st.face, st.size)) / 18));
       return true;
     case ' ': {
       const sp = spaceOf(st.face, st.size);
@@ -369,7 +377,7 @@ function textCommand(s: Setter, name: string, ts: Tokens, st: TextState, out: No
       return true;
     }
     case '/': {
-      const last = out[out.length - 1];
+      const last = out.length > start ? out[out.length - 1] : undefined;
       if (last?.t === 'char') out.push(kern(last.italic));
       return true;
     }
@@ -432,7 +440,7 @@ function framed(b: BoxNode, sep: number): BoxNode {
   const lift = inner.depth + sep + r;
   return hpack([
     rule(r, stack.height - lift, lift),
-    { ...stack, shift: lift - stack.depth },
+    shifted(stack, lift - stack.depth),
     rule(r, stack.height - lift, lift),
   ]);
 }
@@ -466,7 +474,7 @@ function accent(s: Setter, mark: string, ts: Tokens, st: TextState, out: Node[])
     const { ex } = exEm(st.face, st.size);
     const lift = Math.max(0, b.height - ex);
     const acc = hpack([kern((b.width - a.width) / 2), a]);
-    out.push(b, kern(-b.width), { ...hpack([acc]), shift: -lift }, kern(b.width - acc.width));
+    out.push(b, kern(-b.width), shifted(hpack([acc]), -lift), kern(b.width - acc.width));
   }
   if (arg.length > 1) out.push(...textList(s, arg.slice(1), st));
 }

@@ -26,14 +26,33 @@ function isSpace(c: number): boolean {
   return c === 32 || (c >= 9 && c <= 13);
 }
 
+// The tokens without a payload, and those of the ASCII characters, are made once and shared:
+// tokens are never changed after tokenizing.
+const SPACE: Token = { k: 'space' };
+const STRUCTURAL: Record<string, Token> = {
+  '{': { k: 'begin' },
+  '}': { k: 'end' },
+  $: { k: 'math' },
+  '^': { k: 'sup' },
+  _: { k: 'sub' },
+  '~': { k: 'active' },
+  '&': { k: 'tab' },
+};
+const ASCII: Token[] = [];
+for (let c = 0; c < 128; c++) {
+  const ch = String.fromCharCode(c);
+  ASCII.push(STRUCTURAL[ch] ?? { k: 'char', c: ch, cat: isLetter(c) && c !== 64 ? 'letter' : 'other' });
+}
+
 /** Tokens of a label's TeX. */
 export function tokenize(s: string): Token[] {
   const out: Token[] = [];
   let i = 0;
   const n = s.length;
   while (i < n) {
-    const c = s[i];
-    if (c === '\\') {
+    const code = s.charCodeAt(i);
+    if (code === 92) {
+      // a backslash
       let j = i + 1;
       while (j < n && isLetter(s.charCodeAt(j))) j++;
       if (j === i + 1) {
@@ -41,35 +60,34 @@ export function tokenize(s: string): Token[] {
         const sym = j < n ? String.fromCodePoint(s.codePointAt(j)!) : '\\';
         out.push({ k: 'cs', name: sym });
         i = j + sym.length;
-        if (sym === ' ') while (i < n && isSpace(s.charCodeAt(i)) && s[i] !== '\n') i++;
+        if (sym === ' ') while (i < n && isSpace(s.charCodeAt(i)) && s.charCodeAt(i) !== 10) i++;
       } else {
         out.push({ k: 'cs', name: s.slice(i + 1, j) });
         i = j;
-        while (i < n && (s[i] === ' ' || s[i] === '\t' || s[i] === '\n' || s[i] === '\r')) i++;
+        for (let d = s.charCodeAt(i); d === 32 || d === 9 || d === 10 || d === 13; d = s.charCodeAt(i)) i++;
       }
       continue;
     }
-    if (c === '%') {
-      while (i < n && s[i] !== '\n') i++;
+    if (code === 37) {
+      // % to the end of the line, and the next line's leading spaces
+      while (i < n && s.charCodeAt(i) !== 10) i++;
       i++;
-      while (i < n && (s[i] === ' ' || s[i] === '\t')) i++;
+      for (let d = s.charCodeAt(i); d === 32 || d === 9; d = s.charCodeAt(i)) i++;
       continue;
     }
-    if (isSpace(s.charCodeAt(i))) {
+    if (isSpace(code)) {
       while (i < n && isSpace(s.charCodeAt(i))) i++;
-      if (out.length === 0 || out[out.length - 1].k !== 'space') out.push({ k: 'space' });
+      if (out.length === 0 || out[out.length - 1].k !== 'space') out.push(SPACE);
+      continue;
+    }
+    if (code < 128) {
+      out.push(ASCII[code]);
+      i++;
       continue;
     }
     const ch = String.fromCodePoint(s.codePointAt(i)!);
     i += ch.length;
-    if (c === '{') out.push({ k: 'begin' });
-    else if (c === '}') out.push({ k: 'end' });
-    else if (c === '$') out.push({ k: 'math' });
-    else if (c === '^') out.push({ k: 'sup' });
-    else if (c === '_') out.push({ k: 'sub' });
-    else if (c === '~') out.push({ k: 'active' });
-    else if (c === '&') out.push({ k: 'tab' });
-    else out.push({ k: 'char', c: ch, cat: isLetter(c.charCodeAt(0)) && c !== '@' ? 'letter' : 'other' });
+    out.push({ k: 'char', c: ch, cat: 'other' });
   }
   return out;
 }
@@ -167,8 +185,9 @@ export class Tokens {
     let digits = '';
     for (;;) {
       const t = this.list[this.i];
-      if (t?.k === 'char' && /[0-9.,]/.test(t.c)) {
-        digits += t.c === ',' ? '.' : t.c;
+      const d = t?.k === 'char' && t.c.length === 1 ? t.c.charCodeAt(0) : 0;
+      if ((d >= 48 && d <= 57) || d === 46 || d === 44) {
+        digits += d === 44 ? '.' : (t as { c: string }).c;
         this.i++;
       } else break;
     }
