@@ -264,6 +264,19 @@ def main():
     lines.append('')
     lines.append('/** The skew of an accent over a math italic letter (its kern with the skew character), 1/1000 em. */')
     lines.append(f'export const SKEW: {{ chars: string; k: readonly number[] }} = {{ chars: {js_string(pairs)}, k: [{",".join(map(str, ks))}] }};')
+    # The math italic font's kerning pairs (The TeXbook, Appendix G, rule 14), at its 10, 7 and 5pt
+    # designs: between its letters, Greek and the punctuation plain TeX takes from it (OML's
+    # . , < / > and the partial sign), as the layout writes those characters.
+    oml.update({0o72: '.', 0o73: ',', 0o74: '<', 0o75: '/', 0o76: '>', 0o100: '\u2202', 0o140: '\u2113'})
+    designs = [tfm(f'lmmi{size}')[2] for size in (10, 7, 5)]
+    keys = sorted(k for k in designs[0] if k[1] != 0o177 and k[0] in oml and k[1] in oml)
+    assert all(sorted(k for k in d if k[1] != 0o177 and k[0] in oml and k[1] in oml) == keys for d in designs)
+    lines.append('')
+    lines.append('/** Kerning pairs of the math italic font: each pair of characters, and its kern (1/1000 em) at the 10, 7 and 5pt designs. */')
+    lines.append('export const MATH_KERNS: { pairs: string; k: readonly (readonly number[])[] } = {')
+    lines.append(f'  pairs: {js_string("".join(oml[a] + oml[b] for a, b in keys))},')
+    lines.append('  k: [' + ', '.join('[' + ','.join(str(e(d[k])) for k in keys) + ']' for d in designs) + '],')
+    lines.append('};')
     out = 'src/figure/label-layout/metrics-data.ts'
     with open(out, 'w', encoding='utf-8') as fh:
         fh.write('\n'.join(lines) + '\n')

@@ -146,8 +146,9 @@ export function hpack(list: Node[], size?: number): BoxNode {
   let w = 0,
     h = 0,
     d = 0;
-  for (const n of list) {
-    w += along(n, false);
+  for (let i = 0; i < list.length; i++) {
+    const n = list[i];
+    w += n.width;
     if (n.t === 'char' || n.t === 'rule') {
       h = Math.max(h, n.height);
       d = Math.max(d, n.depth);

@@ -66,8 +66,7 @@ export function layoutLabel(tex: string, options: LayoutOptions = {}): LabelLayo
   const { metrics = builtinMetrics, zeroWidth = false, size = NORMAL_SIZE } = options;
   if (!(size > 0 && size < 1000))
     throw new RangeError(`layoutLabel: options.size must be a size in pt above 0, got ${size}`);
-  const s = new Setter(metrics);
-  s.textList = (t, st) => textList(s, t, st);
+  const s = new Setter(metrics, textList);
   const box = hpack(textList(s, tokenize(tex), { face: 'rm', size }), zeroWidth ? 0 : undefined);
   const out: LabelLayout = {
     width: box.width,

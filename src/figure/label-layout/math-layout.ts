@@ -83,7 +83,8 @@ function toHlist(c: Ctx, list: MathItem[], style0: number): Node[] {
   let style = style0;
   const items: (Done | Node | { style: number })[] = [];
   let prev: Done | null = null;
-  for (const item of list) {
+  for (let i = 0; i < list.length; i++) {
+    const item = list[i];
     if (item.k === 'style') {
       style = item.style;
       items.push({ style });
@@ -111,15 +112,18 @@ function toHlist(c: Ctx, list: MathItem[], style0: number): Node[] {
     // Rules 5 and 6: a Bin with nothing binary about it is an Ord.
     if (cls === Bin && (!prev || ((1 << prev.cls) & NOT_BEFORE_BIN) !== 0)) cls = Ord;
     if (prev && prev.cls === Bin && (cls === Rel || cls === Close || cls === Punct)) prev.cls = Ord;
-    const box =
-      item.k === 'atom'
-        ? atom(c, item, style)
-        : item.k === 'frac'
-          ? fraction(c, item, style)
-          : leftRight(c, item, style);
+    let box: BoxNode;
+    let fontKern = 0;
+    if (item.k === 'atom') {
+      // Rule 14: a character followed by one of its font is kerned with it
+      const next = sameFontNext(item, list[i + 1]);
+      box = atom(c, item, style, next !== null);
+      if (next) fontKern = kernBetween(c, item.nucleus as Sym, next, style);
+    } else box = item.k === 'frac' ? fraction(c, item, style) : leftRight(c, item, style);
     const d: Done = { cls, box, style };
     items.push(d);
     prev = d;
+    if (fontKern !== 0) items.push(kern(fontKern));
   }
   if (prev && prev.cls === Bin) prev.cls = Ord;
   // Rule 20: the spacing between atoms, in the style where the right one stands.
@@ -128,8 +132,8 @@ function toHlist(c: Ctx, list: MathItem[], style0: number): Node[] {
   style = style0;
   for (const it of items) {
     if ('cls' in it) {
-      if (left !== null) {
-        const code = SPACING[left][it.cls];
+      const code = left === null ? '0' : SPACING[left][it.cls];
+      if (code !== '0' && code !== '*') {
         const mu = sigma(6, sizeOf(style, c.z)) / 18;
         const script = style >= S;
         if (code === '2' || (code === '1' && !script)) out.push(kern(3 * mu));
@@ -144,6 +148,31 @@ function toHlist(c: Ctx, list: MathItem[], style0: number): Node[] {
     else style = it.style;
   }
   return out;
+}
+
+/** A math character: the nucleus of an atom that is one symbol. */
+type Sym = Extract<Field, { k: 'sym' }>;
+
+/** Whether atom `a` is a plain character, with nothing attached (an Ord of TeX's, not an accent, radical or over/underline noad). */
+function plainChar(a: Atom): boolean {
+  return a.nucleus?.k === 'sym' && !a.sup && !a.sub && !a.accent && !a.radical && !a.over && !a.big;
+}
+
+/**
+ * Rule 14 (TeX's make_ord): when `a` is a plain Ord character and the next item an atom of
+ * class Ord to Punct whose nucleus is a character of the same face, that character; else null.
+ */
+function sameFontNext(a: Atom, next: MathItem | undefined): Sym | null {
+  if (a.cls !== Ord || !plainChar(a) || next?.k !== 'atom' || next.cls === Inner) return null;
+  const n = next.nucleus;
+  if (n?.k !== 'sym' || next.accent || next.radical || next.over || next.big) return null;
+  return n.face === (a.nucleus as Sym).face ? n : null;
+}
+
+/** The font's kern between two characters of one face in `style`, pt. */
+function kernBetween(c: Ctx, left: Sym, right: Sym, style: number): number {
+  const size = sizeOf(style, c.z);
+  return (c.s.metrics.kern?.(left.face, left.ch, right.ch, size) ?? 0) * size;
 }
 
 /** The box of a math symbol: the prime is TeX's (see primeChar), the others the face's. */
@@ -173,8 +202,12 @@ function fieldBox(c: Ctx, f: Field | null, style: number): BoxNode {
   }
 }
 
-/** Rules 9-18 for one atom: its nucleus (overline, underline, radical, accent, operator) with its scripts. */
-function atom(c: Ctx, a: Atom, style: number): BoxNode {
+/**
+ * Rules 9-18 for one atom: its nucleus (overline, underline, radical, accent, operator) with its
+ * scripts. `textChar`: a character followed by one of its font (rule 14), which in a text face
+ * takes no italic correction (TeX's math_text_char in a font with interword space).
+ */
+function atom(c: Ctx, a: Atom, style: number, textChar = false): BoxNode {
   const size = sizeOf(style, c.z);
   const theta = xi(8, c.z[0]);
   let delta = 0;
@@ -198,6 +231,7 @@ function atom(c: Ctx, a: Atom, style: number): BoxNode {
   } else if (a.nucleus?.k === 'sym') {
     // Rule 17: a character; its italic correction goes after it when there is no subscript
     const ch = symChar(c, a.nucleus.face, a.nucleus.ch, size);
+    if (textChar && a.nucleus.face !== 'math') ch.italic = 0;
     x = hpack(ch.italic && !a.sub ? [ch, kern(ch.italic)] : [ch]);
     if (a.sub) delta = ch.italic;
     charBox = true;

@@ -3,7 +3,7 @@
  * built-in model measured from Latin Modern (metrics-data.ts, written by
  * scripts/label-metrics.py), in the browser the real faces measured once with the canvas.
  */
-import { KERNS, MATH_FACES, SKEW, TEXT_FACES } from './metrics-data.js';
+import { KERNS, MATH_FACES, MATH_KERNS, SKEW, TEXT_FACES } from './metrics-data.js';
 
 /**
  * A face of the layout: the text faces of LaTeX's default fonts (`rm` Computer Modern Roman,
@@ -30,8 +30,11 @@ export interface Glyph {
 export interface LabelMetrics {
   /** The glyph of `ch` in `face` at `size` pt (default 10), or null when the face has none. */
   glyph(face: FaceId, ch: string, size?: number): Glyph | null;
-  /** The kern TeX puts between `left` and `right` of a text face, em (0 for none); absent: no kerning. */
-  kern?(face: FaceId, left: string, right: string): number;
+  /**
+   * The kern TeX puts between `left` and `right` of a face (of the math face: between its math
+   * italic characters) at `size` pt (default 10), em (0 for none); absent: no kerning.
+   */
+  kern?(face: FaceId, left: string, right: string, size?: number): number;
   /** How far right an accent over the math character `ch` moves (TeX's skew), em; absent: none. */
   skew?(ch: string): number;
 }
@@ -74,24 +77,35 @@ function designsOf(face: FaceId): (Table | null)[] {
   return (designs[face] ??= [table(face)!, table(face + '7') ?? null, table(face + '5') ?? null]);
 }
 
-/** Per text face, its kerning pairs in em by left character, then right, once built. */
-const kernTables: Partial<Record<FaceId, Map<string, Map<string, number>>>> = {};
+/** Kerning pairs in em by left character, then right. */
+type KernTable = Map<string, Map<string, number>>;
 
-function kernsOf(face: FaceId): Map<string, Map<string, number>> {
-  let t = kernTables[face];
-  if (t) return t;
-  t = new Map();
-  const data = KERNS[face];
-  if (data) {
-    const chars = [...data.pairs];
-    for (let i = 0; i < data.k.length; i++) {
-      const left = chars[2 * i];
-      let row = t.get(left);
-      if (!row) t.set(left, (row = new Map()));
-      row.set(chars[2 * i + 1], data.k[i] / 1000);
-    }
+/** The table of `pairs` (the two characters of each pair, one after the other) with kerns `k` (1/1000 em). */
+function kernTable(pairs: string, k: readonly number[]): KernTable {
+  const t: KernTable = new Map();
+  const chars = [...pairs];
+  for (let i = 0; i < k.length; i++) {
+    const left = chars[2 * i];
+    let row = t.get(left);
+    if (!row) t.set(left, (row = new Map()));
+    row.set(chars[2 * i + 1], k[i] / 1000);
   }
-  return (kernTables[face] = t);
+  return t;
+}
+
+/** Per text face, its kerning pairs, once built. */
+const kernTables: Partial<Record<FaceId, KernTable>> = {};
+
+function kernsOf(face: FaceId): KernTable {
+  const data = KERNS[face];
+  return (kernTables[face] ??= data ? kernTable(data.pairs, data.k) : new Map());
+}
+
+/** The math italic font's kerning pairs at its 10, 7 and 5pt designs, once built. */
+const mathKernTables: KernTable[] = [];
+
+function mathKernsOf(design: 0 | 1 | 2): KernTable {
+  return (mathKernTables[design] ??= kernTable(MATH_KERNS.pairs, MATH_KERNS.k[design]));
 }
 
 /** Which of Computer Modern's designs sets a size: 0 the 10pt design, 1 the 7pt, 2 the 5pt (the nearest). */
@@ -105,8 +119,9 @@ export const builtinMetrics: LabelMetrics = {
     const d = designsOf(face);
     return d[designOf(size)]?.get(ch) ?? d[0]!.get(ch) ?? null;
   },
-  kern(face, left, right) {
-    return kernsOf(face).get(left)?.get(right) ?? 0;
+  kern(face, left, right, size = 10) {
+    const t = face === 'math' ? mathKernsOf(designOf(size)) : kernsOf(face);
+    return t.get(left)?.get(right) ?? 0;
   },
   skew(ch) {
     return skews().get(ch) ?? 0;

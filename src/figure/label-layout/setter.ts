@@ -30,11 +30,19 @@ const UNITS: Record<string, number> = {
 export class Setter {
   readonly warnings: string[] = [];
   /**
-   * Text mode's list builder (text.ts), for `\text` and friends in math: given here by the
-   * layout, so that math (which text mode calls for `$...$`) does not import text mode back.
+   * `metrics`: where the glyphs come from. `textMode`: text mode's list builder (text.ts), for
+   * `\text` and friends in math: given here by the layout, so that math (which text mode calls
+   * for `$...$`) does not import text mode back.
    */
-  textList: (tokens: Token[], st: TextState) => Node[] = () => [];
-  constructor(readonly metrics: LabelMetrics) {}
+  constructor(
+    readonly metrics: LabelMetrics,
+    private readonly textMode: (s: Setter, tokens: Token[], st: TextState) => Node[],
+  ) {}
+
+  /** The horizontal list of `tokens` set in text mode in state `st`. */
+  textList(tokens: Token[], st: TextState): Node[] {
+    return this.textMode(this, tokens, st);
+  }
 
   warn(message: string): void {
     if (!this.warnings.includes(message)) this.warnings.push(message);
