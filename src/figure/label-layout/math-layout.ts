@@ -16,18 +16,8 @@ import {
   type Node,
 } from './boxes.js';
 import { bigOperator, delimiterBox, primeChar, radicalSign } from './delimiters.js';
-import {
-  D,
-  mathList,
-  S,
-  SS,
-  T,
-  type Atom,
-  type Field,
-  type Fraction,
-  type LeftRight,
-  type MathItem,
-} from './math-list.js';
+import { D, S, SS, T, type Atom, type Field, type Fraction, type LeftRight, type MathItem } from './math-items.js';
+import { mathList } from './math-list.js';
 import type { FaceId } from './metrics.js';
 import type { Setter, TextState } from './setter.js';
 import { scriptSizes, sigma, xi } from './sizes.js';
