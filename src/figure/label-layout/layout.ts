@@ -136,18 +136,32 @@ function place(n: Node, x: number, y: number, parent: BoxNode, out: LabelLayout,
   }
 }
 
-const caches = new WeakMap<LabelMetrics, Map<string, LabelLayout>>();
+/**
+ * The layouts remembered per metrics, in two generations: a layout is looked up in both and
+ * kept in the newer; when the newer fills, it becomes the older and the older is dropped. So
+ * between 2,500 and 5,000 labels stay, the least recently used go first, and no lookup or
+ * eviction costs more than a few map operations (a Map's oldest key is slow to find after
+ * many deletions: its iteration steps over the holes they leave).
+ */
+interface Generations {
+  newer: Map<string, LabelLayout>;
+  older: Map<string, LabelLayout>;
+}
+const GENERATION = 2500;
+const caches = new WeakMap<LabelMetrics, Generations>();
 
-/** `layoutLabel` remembered per metrics, text and box (up to 5,000 labels; the oldest go first). */
+/** `layoutLabel` remembered per metrics, text and box (up to 5,000 labels; the least recently used go first). */
 export function cachedLayout(tex: string, zeroWidth: boolean, metrics: LabelMetrics = builtinMetrics): LabelLayout {
-  let m = caches.get(metrics);
-  if (!m) caches.set(metrics, (m = new Map()));
+  let c = caches.get(metrics);
+  if (!c) caches.set(metrics, (c = { newer: new Map(), older: new Map() }));
   const key = (zeroWidth ? '0' : '1') + tex;
-  let l = m.get(key);
-  if (!l) {
-    l = layoutLabel(tex, { metrics, zeroWidth });
-    if (m.size >= 5000) m.delete(m.keys().next().value!);
-    m.set(key, l);
+  let l = c.newer.get(key);
+  if (l) return l;
+  l = c.older.get(key) ?? layoutLabel(tex, { metrics, zeroWidth });
+  if (c.newer.size >= GENERATION) {
+    c.older = c.newer;
+    c.newer = new Map();
   }
+  c.newer.set(key, l);
   return l;
 }
