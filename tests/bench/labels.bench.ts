@@ -3,8 +3,10 @@
  * endings) laid out from scratch, in ms per 1,000 labels, beside a plain measureText of the
  * same strings: in Node the sum of the characters' advances from a map (what measureText does
  * for a string, without shaping), and in Chromium the canvas's own measureText, in the same page
- * as the editor's layout with the metrics measured from the web font. Also the cached layout
- * (what a repaint of an unchanged figure costs). Run alone: npx tsx tests/bench/labels.bench.ts
+ * as the editor's layout with the metrics measured from the web font (30 rounds of fresh
+ * strings in a fresh page: the first 9, while V8 is still optimising the layout, and the 21
+ * after them, each with the main thread's CPU time). Also the cached layout (what a repaint of
+ * an unchanged figure costs). Run alone: npx tsx tests/bench/labels.bench.ts
  */
 import { existsSync } from 'node:fs';
 import { layoutLabel, cachedLayout } from '../../src/figure/label-layout/index.js';
@@ -86,47 +88,90 @@ const page = b.context.pages()[0] ?? (await b.context.newPage());
 await page.goto(site.url);
 await page.waitForSelector('html[data-labels=measured]', { timeout: 60_000 });
 await page.evaluate('window.__name = (f) => f');
-const browserRuns = await page.evaluate((labels) => {
-  const ed = window.pspictures!.editor;
+// The main thread's CPU time (Chrome's ThreadTime metric), beside the wall clock: less at the
+// mercy of other processes on a shared machine.
+const cdp = await page.context().newCDPSession(page);
+await cdp.send('Performance.enable');
+const threadMs = async () => {
+  const { metrics } = await cdp.send('Performance.getMetrics');
+  return (metrics.find((m) => m.name === 'ThreadTime')?.value ?? NaN) * 1000;
+};
+await page.evaluate(() => {
   const ctx = document.createElement('canvas').getContext('2d')!;
   ctx.font = '10px KaTeX_Main';
-  const med = (v: number[]) => [...v].sort((a, b) => a - b)[v.length >> 1];
-  const plain: number[] = [],
-    layout: number[] = [];
-  let sink = 0;
-  // a fresh set of strings each round, so that neither the layout cache nor the canvas's word cache helps
-  for (let round = 0; round < 9; round++) {
-    const set = labels.map((s: string) => `${s} r${round}`);
-    let t0 = performance.now();
-    for (const s of set) sink += ctx.measureText(s).width;
-    plain.push(performance.now() - t0);
-    t0 = performance.now();
-    for (const tex of set)
-      sink += ed.labels!.layout({
-        tex,
-        align: 'right',
-        x: 0,
-        y: 0,
-        rotate: 0,
-        anchor: 'start',
-        baseline: 'middle',
-      } as never).width;
-    layout.push(performance.now() - t0);
+  (window as unknown as { benchCtx: CanvasRenderingContext2D }).benchCtx = ctx;
+});
+const ROUNDS = 30,
+  COLD = 9;
+const runs = { plain: [] as number[], layout: [] as number[], plainCpu: [] as number[], layoutCpu: [] as number[] };
+// a fresh set of strings each round, so that neither the layout cache nor the canvas's word cache helps
+for (let round = 0; round < ROUNDS; round++) {
+  for (const which of ['plain', 'layout'] as const) {
+    const cpu0 = await threadMs();
+    const wall = await page.evaluate(
+      ({ labels, round, which }) => {
+        const set = labels.map((s: string) => `${s} r${round}`);
+        const ctx = (window as unknown as { benchCtx: CanvasRenderingContext2D }).benchCtx;
+        const ed = window.pspictures!.editor;
+        let sink = 0;
+        const t0 = performance.now();
+        if (which === 'plain') for (const s of set) sink += ctx.measureText(s).width;
+        else
+          for (const tex of set)
+            sink += ed.labels!.layout({
+              tex,
+              align: 'right',
+              x: 0,
+              y: 0,
+              rotate: 0,
+              anchor: 'start',
+              baseline: 'middle',
+            } as never).width;
+        return performance.now() - t0 + (sink > 0 ? 0 : 1e-9);
+      },
+      { labels, round, which },
+    );
+    runs[which].push(wall);
+    runs[`${which}Cpu`].push((await threadMs()) - cpu0);
   }
-  return { plain: med(plain), layout: med(layout), sink };
-}, labels);
+}
 await b.close();
 await site.close();
+const med = (v: number[]) => [...v].sort((a, b) => a - b)[v.length >> 1];
+const row = (name: string, v: number[], cpu: number[], base: number[], target: string) => [
+  name,
+  fmt(med(v), 2),
+  fmt(med(v) / med(base), 1),
+  fmt(med(cpu), 2),
+  target,
+];
+const cold = (v: number[]) => v.slice(0, COLD),
+  warm = (v: number[]) => v.slice(COLD);
 printTable(
-  `Laying out ${N} labels in Chromium, the metrics measured from the web font: ms per ${N}, medians of 9 rounds`,
+  `Laying out ${N} labels in Chromium, the metrics measured from the web font: ms per ${N}, medians of the first ${COLD} rounds in a fresh page and of the ${ROUNDS - COLD} after them (wall clock; the main thread's CPU time beside)`,
   [
-    ['', 'ms', 'x measureText', 'target'],
-    ['canvas measureText of the same strings', fmt(browserRuns.plain, 2), '1', ''],
+    ['', 'ms', 'x measureText', 'CPU ms', 'target'],
     [
-      'the editor\u2019s label layout',
-      fmt(browserRuns.layout, 2),
-      fmt(browserRuns.layout / browserRuns.plain, 1),
-      '< 10',
+      'canvas measureText of the same strings, first rounds',
+      fmt(med(cold(runs.plain)), 2),
+      '1',
+      fmt(med(cold(runs.plainCpu)), 2),
+      '',
     ],
+    row(
+      'the editor\u2019s label layout, first rounds',
+      cold(runs.layout),
+      cold(runs.layoutCpu),
+      cold(runs.plain),
+      '< 10',
+    ),
+    ['canvas measureText, later rounds', fmt(med(warm(runs.plain)), 2), '1', fmt(med(warm(runs.plainCpu)), 2), ''],
+    row(
+      'the editor\u2019s label layout, later rounds',
+      warm(runs.layout),
+      warm(runs.layoutCpu),
+      warm(runs.plain),
+      '< 10',
+    ),
   ],
 );

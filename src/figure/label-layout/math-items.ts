@@ -4,10 +4,10 @@
  * changes; the context they are built in, and the atoms and glue that many commands make.
  */
 import type { GlueNode, KernNode } from './boxes.js';
-import { glue, kern } from './boxes.js';
+import { kern } from './boxes.js';
 import type { FaceId } from './metrics.js';
 import type { Setter, TextState } from './setter.js';
-import { spaceOf } from './sizes.js';
+import { interwordGlue } from './sizes.js';
 import { MATH_CHARS, Ord, mathLetter, type MathClass } from './symbols.js';
 import { Tokens, type Token } from './tokens.js';
 
@@ -118,6 +118,5 @@ export function argList(c: Ctx, ts: Tokens): MathItem[] {
 
 /** An interword space of the text face, in math (`~`, `\ `). */
 export function spaceGlue(c: Ctx): GlueNode {
-  const sp = spaceOf(c.st.face, c.st.size);
-  return glue(sp.space, sp.stretch, 0, sp.shrink, 0);
+  return interwordGlue(c.st.face, c.st.size);
 }

@@ -5,6 +5,7 @@
  * symbol font at its nearest design size, xi of the extension font) in pt at a given size.
  */
 import { SIGMA, TEXT_PARAMS, XI } from './metrics-data.js';
+import { glue, type GlueNode } from './boxes.js';
 import { designOf, type FaceId } from './metrics.js';
 
 /** The size of normal text, pt: a 10pt document, as the labels of a paper are set. */
@@ -44,15 +45,18 @@ export function baselineSkip(size: number): number {
   return 1.2 * size;
 }
 
-/** Interword glue of a text face at a size, pt: space, stretch, shrink; and the extra space after a sentence. */
-export function spaceOf(face: FaceId, size: number): { space: number; stretch: number; shrink: number; extra: number } {
+/**
+ * The interword glue of a text face at a size, pt; after a character of space factor `sf`
+ * (TeX's rules: the stretch grows and the shrink shrinks by sf / 1000, and from 2000 on the
+ * extra space is added), or the plain glue (`\ `, `~` in math) when `sf` is absent.
+ */
+export function interwordGlue(face: FaceId, size: number, sf?: number): GlueNode {
   const p = TEXT_PARAMS[face === 'math' ? 'rm' : face];
-  return {
-    space: (p[0] / 1000) * size,
-    stretch: (p[1] / 1000) * size,
-    shrink: (p[2] / 1000) * size,
-    extra: (p[5] / 1000) * size,
-  };
+  const space = (p[0] / 1000) * size,
+    stretch = (p[1] / 1000) * size,
+    shrink = (p[2] / 1000) * size;
+  if (sf === undefined) return glue(space, stretch, 0, shrink, 0);
+  return glue(space + (sf >= 2000 ? (p[5] / 1000) * size : 0), (stretch * sf) / 1000, 0, (shrink * 1000) / sf, 0);
 }
 
 /** The quad (em) of a text face at a size, pt. */

@@ -9,7 +9,7 @@ import { glue, hpack, kern, phantom, rule, shifted, type Node } from './boxes.js
 import { mathToBox } from './math-layout.js';
 import type { FaceId } from './metrics.js';
 import type { Setter, TextState } from './setter.js';
-import { baselineSkip, emOf, SIZE_COMMANDS, spaceOf } from './sizes.js';
+import { baselineSkip, emOf, interwordGlue, SIZE_COMMANDS } from './sizes.js';
 import { LIGATURES, TEXT_ACCENTS, TEXT_SYMBOLS } from './symbols.js';
 import { accent, box, boxArgument, FACES, framed, ruleSpec } from './text-boxes.js';
 import { Tokens, tokensOf, type Token } from './tokens.js';
@@ -93,9 +93,7 @@ function textInto(s: Setter, tokens: Token[], st0: TextState, out: Node[]): void
     switch (t.k) {
       case 'space':
       case 'active': {
-        const sp = spaceOf(st.face, st.size);
-        const f = t.k === 'active' ? 1000 : sf;
-        out.push(glue(sp.space + (f >= 2000 ? sp.extra : 0), (sp.stretch * f) / 1000, 0, (sp.shrink * 1000) / f, 0));
+        out.push(interwordGlue(st.face, st.size, t.k === 'active' ? 1000 : sf));
         break;
       }
       case 'begin':
@@ -295,8 +293,7 @@ function textCommand(s: Setter, name: string, ts: Tokens, st: TextState, out: No
       out.push(kern((5 * emOf(st.face, st.size)) / 18));
       return true;
     case ' ': {
-      const sp = spaceOf(st.face, st.size);
-      out.push(glue(sp.space, sp.stretch, 0, sp.shrink, 0));
+      out.push(interwordGlue(st.face, st.size));
       return true;
     }
     case '/': {
