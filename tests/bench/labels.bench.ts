@@ -115,18 +115,10 @@ for (let round = 0; round < ROUNDS; round++) {
         const ed = window.pspictures!.editor;
         let sink = 0;
         const t0 = performance.now();
+        // a label as the Scene holds it (\RTX at the origin)
+        const label = { align: 'right', x: 0, y: 0, rotate: 0, anchor: 'start', baseline: 'middle' };
         if (which === 'plain') for (const s of set) sink += ctx.measureText(s).width;
-        else
-          for (const tex of set)
-            sink += ed.labels!.layout({
-              tex,
-              align: 'right',
-              x: 0,
-              y: 0,
-              rotate: 0,
-              anchor: 'start',
-              baseline: 'middle',
-            } as never).width;
+        else for (const tex of set) sink += ed.labels!.layout({ ...label, tex } as never).width;
         return performance.now() - t0 + (sink > 0 ? 0 : 1e-9);
       },
       { labels, round, which },
