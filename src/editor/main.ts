@@ -17,8 +17,8 @@ import { ExportPanel } from './ui/export-panel.js';
 import { loadBackends, loadReader } from './io.js';
 import { loadLabels } from './labels.js';
 import { StatusLine } from './ui/status.js';
-import { helpDialog, ImportDialog } from './ui/dialogs.js';
-import { askAboutRawCode } from './ui/trust-dialog.js';
+import type { ImportDialog } from './ui/dialogs.js';
+import { askAboutRawCode, askLater, dialogs } from './ui/lazy-dialogs.js';
 import { Banner } from './ui/banner.js';
 import { SharedLinks } from './ui/shared-links.js';
 import { examplesMenu } from './ui/examples.js';
@@ -62,10 +62,17 @@ function restore(): {
   };
 }
 
+/** Whether dropped TeX is a whole document (opened in place) rather than a picture to import. */
+const isDocument = (text: string) => /\\begin\s*\{document\}/.test(text);
+
+/** The question before saving a document that loses macros (the app's own dialog). */
+const ask = (message: string, yes: string) => askLater('Save the document?', message, yes);
+
 function start(): void {
   const { figure, saved, note } = restore();
   let importDialog: ImportDialog | null = null;
   let help: HTMLDialogElement | null = null;
+  const importer = () => dialogs().then((m) => (importDialog ??= new m.ImportDialog(editor, importFrom('import'))));
   // Read by the host's callbacks, which exist before they do (they need the editor).
   /* eslint-disable prefer-const */
   let inspector: Inspector;
@@ -75,9 +82,8 @@ function start(): void {
   // TeX from someone else (pasted, dropped, in the Import dialog) is checked for size and raw code first
   const importFrom = (origin: Origin) => (text: string, picture: number) =>
     importForeign(editor, text, picture, (found) => askAboutRawCode(found, origin));
-  const openImportDialog = () => (importDialog ??= new ImportDialog(editor, importFrom('import')));
   const host: EditorHost = {
-    confirm: (m) => window.confirm(m),
+    confirm: (m, yes) => askLater('Are you sure?', m, yes),
     copyText: (t) => {
       navigator.clipboard?.writeText(t).catch(() => {
         exportPanel.text.select();
@@ -92,7 +98,8 @@ function start(): void {
       a.remove();
       setTimeout(() => URL.revokeObjectURL(url), 1000);
     },
-    openImport: () => openImportDialog().open(),
+    openImport: () => void importer().then((d) => d.open()),
+    openDocument: () => void import('./ui/paper-panel.js').then((m) => m.openPaper(editor, side, ask)),
     share: () => void links.share(),
     // the Recent dialog draws its previews with the SVG back end: its own chunk, loaded on opening
     openHistory: () => {
@@ -102,7 +109,7 @@ function start(): void {
       );
     },
     replacing: (previous) => keeper.replacing(previous),
-    showHelp: () => (help ??= helpDialog(editor)).showModal(),
+    showHelp: () => void dialogs().then((m) => (help ??= m.helpDialog(editor)).showModal()),
     // After the press that placed the label: the browser focuses the canvas on mousedown.
     editLabel: () => {
       setTimeout(() => inspector.focusLabel(), 0);
@@ -210,7 +217,7 @@ function start(): void {
     await loadReader();
     const r = await importFrom(origin)(text, 0);
     if (r.cancelled) return;
-    if (!r.figure || r.count > 1) openImportDialog().open(text, r.diagnostics, r.count);
+    if (!r.figure || r.count > 1) void importer().then((d) => d.open(text, r.diagnostics, r.count));
   };
 
   // Drop a .tex file anywhere on the page.
@@ -233,6 +240,11 @@ function start(): void {
     }
     const text = file ? await file.text() : e.dataTransfer?.getData('text/plain');
     if (!text) return;
+    // a whole document opens with its pictures listed, to be edited in place
+    if (file && isDocument(text)) {
+      const bytes = new Uint8Array(await file.arrayBuffer());
+      return void import('./ui/paper-panel.js').then((m) => m.openPaperBytes(editor, side, ask, file.name, bytes));
+    }
     await importText(text, 'drop');
   });
 

@@ -77,7 +77,9 @@ function firstInvalidUtf8(b: Uint8Array): number {
 export function decodeTex(bytes: Uint8Array, forced?: Encoding): Decoded {
   const bom = bytes[0] === 0xef && bytes[1] === 0xbb && bytes[2] === 0xbf;
   const bad = firstInvalidUtf8(bytes);
-  const utf8 = () => new TextDecoder('utf-8').decode(bytes);
+  // a byte-order mark stays a character of the text (diagnostics.ts counts no column for it),
+  // so a document written back from the text keeps it
+  const utf8 = () => new TextDecoder('utf-8', { ignoreBOM: true }).decode(bytes);
   if (forced === 'latin1') return { text: latin1ToString(bytes), encoding: 'latin1', note: null };
   if (forced === 'utf8') {
     if (bad < 0) return { text: utf8(), encoding: 'utf8', note: null };

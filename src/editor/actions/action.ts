@@ -19,6 +19,10 @@ export type ActionArgs = { [T in ToolName as `tool.${T}`]: void } & { [K in Spli
   selectAll: void;
   deselect: void;
   duplicate: void;
+  selectNext: void;
+  selectPrevious: void;
+  pointNext: void;
+  pointPrevious: void;
   /** Grid steps to move the selection by (an arrow key: one; with Shift: ten). */
   nudge: { dx: number; dy: number };
   /** A style change, for the selection or (nothing selected) the style of new items. */
@@ -42,6 +46,7 @@ export type ActionArgs = { [T in ToolName as `tool.${T}`]: void } & { [K in Spli
   /** An example: its name and TeX (null: the built-in sine curve). */
   example: { name: string; tex: string | null };
   import: void;
+  openDocument: void;
   share: void;
   history: void;
   copy: void;
