@@ -18,6 +18,9 @@ export type TrustChoice = 'without' | 'anyway' | 'cancel';
 /** Asks the user about the raw code found (the page shows a dialog; tests answer directly). */
 export type AskTrust = (found: RawCode[]) => Promise<TrustChoice>;
 
+/** Whether TeX is a whole document (opened in the Document panel) rather than a picture or items. */
+export const isDocument = (text: string): boolean => /\\begin\s*\{document\}/.test(text);
+
 /** Where a figure comes from, for the messages. */
 export type Origin = 'link' | 'paste' | 'drop' | 'import';
 
@@ -39,10 +42,53 @@ export function droppedNote(dropped: number): string {
   return dropped ? `, without the ${dropped === 1 ? 'item' : `${dropped} items`} of raw code` : '';
 }
 
+/** Foreign TeX read and let in (`figure`), or why not (`message`, or a cancel). */
+export type Admitted =
+  | { figure: Figure; dropped: number; result: ImportResult }
+  | { figure: null; cancelled: boolean; message: string; result: ImportResult };
+
+/**
+ * Reads TeX from someone else with `read` and checks it before anything changes: the text
+ * within `FIGURE_LIMITS.sourceChars`, no error (the message names the first one's line), the
+ * figure within the limits, and the user asked about its raw code. Changes nothing itself.
+ */
+export async function readForeign(
+  source: string,
+  read: (source: string) => ImportResult,
+  ask: AskTrust,
+): Promise<Admitted> {
+  const fail = (message: string, r?: ImportResult): Admitted => ({
+    figure: null,
+    cancelled: false,
+    message,
+    result: {
+      figure: null,
+      count: r?.count ?? 0,
+      diagnostics: [...(r?.diagnostics ?? []), { severity: 'error', message, line: 1, column: 1, offset: 0 }],
+    },
+  });
+  if (source.length > FIGURE_LIMITS.sourceChars)
+    return fail(
+      `the text is ${formatBytes(source.length)}, more than the ${formatBytes(FIGURE_LIMITS.sourceChars)} the editor reads`,
+    );
+  const r = read(source);
+  if (!r.figure) {
+    // the failure is the first error; a warning before it is not why the import failed
+    const d = r.diagnostics.find((x) => x.severity === 'error') ?? r.diagnostics[0];
+    return { figure: null, cancelled: false, message: d ? `line ${d.line}: ${d.message}` : '', result: r };
+  }
+  const tooBig = sizeProblem(figureSize(r.figure));
+  if (tooBig) return fail(tooBig, r);
+  const ok = await admit(r.figure, ask);
+  if (!ok) return { figure: null, cancelled: true, message: '', result: { ...r, figure: null } };
+  return { figure: ok.figure, dropped: ok.dropped, result: { ...r, figure: ok.figure } };
+}
+
 /**
  * Imports TeX from someone else: picture `picture` of `source`, checked for size and raw code
- * before it replaces the current figure (one undo step). On any error, a figure past the limits
- * or a cancel, the current figure stays and the result says why (`cancelled` for a cancel).
+ * (`readForeign`) before it replaces the current figure (one undo step). On any error, a figure
+ * past the limits or a cancel, the current figure stays and the result says why (`cancelled`
+ * for a cancel).
  */
 export async function importForeign(
   ed: Editor,
@@ -50,34 +96,19 @@ export async function importForeign(
   picture: number,
   ask: AskTrust,
 ): Promise<ImportResult & { cancelled?: boolean }> {
-  const fail = (message: string, r?: ImportResult): ImportResult => {
-    ed.setMessage(`Import failed: ${message}`);
-    return {
-      figure: null,
-      count: r?.count ?? 0,
-      diagnostics: [...(r?.diagnostics ?? []), { severity: 'error', message, line: 1, column: 1, offset: 0 }],
-    };
-  };
-  if (source.length > FIGURE_LIMITS.sourceChars)
-    return fail(
-      `the text is ${formatBytes(source.length)}, more than the ${formatBytes(FIGURE_LIMITS.sourceChars)} the editor reads`,
-    );
-  const r = importTeX(source, picture);
-  if (!r.figure) {
-    const d = r.diagnostics.find((x) => x.severity === 'error') ?? r.diagnostics[0];
-    ed.setMessage(d ? `Import failed: line ${d.line}: ${d.message}` : 'Import failed');
-    return r;
+  const a = await readForeign(source, (s) => importTeX(s, picture), ask);
+  if (!a.figure) {
+    if (a.cancelled) {
+      ed.setMessage('Import cancelled; the figure is as it was');
+      return { ...a.result, cancelled: true };
+    }
+    ed.setMessage(a.message ? `Import failed: ${a.message}` : 'Import failed');
+    return a.result;
   }
-  const tooBig = sizeProblem(figureSize(r.figure));
-  if (tooBig) return fail(tooBig, r);
-  const ok = await admit(r.figure, ask);
-  if (!ok) {
-    ed.setMessage('Import cancelled; the figure is as it was');
-    return { ...r, figure: null, cancelled: true };
-  }
-  ed.replaceFigure(ok.figure);
+  const r = a.result;
+  ed.replaceFigure(a.figure);
   ed.setMessage(
-    `${r.count > 1 ? `Imported picture ${picture + 1} of ${r.count}` : 'Imported'}${droppedNote(ok.dropped)}`,
+    `${r.count > 1 ? `Imported picture ${picture + 1} of ${r.count}` : 'Imported'}${droppedNote(a.dropped)}`,
   );
-  return { ...r, figure: ok.figure };
+  return r;
 }

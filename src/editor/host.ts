@@ -10,7 +10,13 @@ export interface EditorHost {
    * figure. Resolves true for `yes`.
    */
   confirm(message: string, yes: string): Promise<boolean>;
-  copyText(text: string): void;
+  /**
+   * Put text on the clipboard; with `svg`, the same as SVG too where the clipboard takes it
+   * (Chromium's async clipboard), else the text alone, silently.
+   */
+  copyText(text: string, svg?: string | null): void;
+  /** Paste from the clipboard as Ctrl+V does (the page reads it; see paste.ts). */
+  paste?(): void;
   download(filename: string, text: string, mime: string): void;
   /** Open the import dialog. */
   openImport(): void;
@@ -28,23 +34,32 @@ export interface EditorHost {
 }
 
 /** A host for tests: answers `confirm` with `answer` (a resolved promise) and records every call. */
-export function headlessHost(
-  answer = true,
-): EditorHost & { calls: string[]; copied: string[]; downloads: { filename: string; text: string; mime: string }[] } {
+export function headlessHost(answer = true): EditorHost & {
+  calls: string[];
+  copied: string[];
+  copiedSvg: (string | null)[];
+  downloads: { filename: string; text: string; mime: string }[];
+} {
   const calls: string[] = [];
   const copied: string[] = [];
+  const copiedSvg: (string | null)[] = [];
   const downloads: { filename: string; text: string; mime: string }[] = [];
   return {
     calls,
     copied,
+    copiedSvg,
     downloads,
     confirm: (m) => {
       calls.push(`confirm:${m}`);
       return Promise.resolve(answer);
     },
-    copyText: (t) => {
+    copyText: (t, svg) => {
       calls.push('copy');
       copied.push(t);
+      copiedSvg.push(svg ?? null);
+    },
+    paste: () => {
+      calls.push('paste');
     },
     download: (filename, text, mime) => {
       calls.push(`download:${filename}`);

@@ -7,7 +7,7 @@ import { Editor } from './editor.js';
 import { sineExample } from './example.js';
 import type { EditorHost } from './host.js';
 import { readAutosave, WorkKeeper } from './work-keeper.js';
-import { importForeign } from './foreign.js';
+import { importForeign, isDocument } from './foreign.js';
 import type { Origin } from './foreign.js';
 import { FIGURE_LIMITS, formatBytes } from '../figure/limits.js';
 import { CanvasView } from './view/canvas-view.js';
@@ -62,8 +62,44 @@ function restore(): {
   };
 }
 
-/** Whether dropped TeX is a whole document (opened in place) rather than a picture to import. */
-const isDocument = (text: string) => /\\begin\s*\{document\}/.test(text);
+/** The question a pasted whole picture asks (the app's own dialog, ui/ask.ts). */
+const pictureQuestion = (n: number) => ({
+  title: 'Paste a whole picture',
+  body: `The pasted TeX is a whole picture (${n === 1 ? '1 item' : `${n} items`}). Insert its items into this figure, or replace the figure with it? (Undo takes either back.)`,
+  choices: [
+    { value: 'insert' as const, label: 'Insert into this figure', primary: true },
+    { value: 'replace' as const, label: 'Replace the figure' },
+    { value: 'cancel' as const, label: 'Cancel' },
+  ],
+  cancel: 'cancel' as const,
+});
+
+/**
+ * Text (and, where the async clipboard takes it, the same as SVG) onto the clipboard; without
+ * the async clipboard or its permission, through a hidden text field and `execCommand`.
+ */
+async function copyToClipboard(text: string, svg?: string | null): Promise<void> {
+  const clip = navigator.clipboard;
+  try {
+    if (svg && typeof ClipboardItem !== 'undefined' && ClipboardItem.supports?.('image/svg+xml')) {
+      const blob = (data: string, type: string) => new Blob([data], { type });
+      await clip.write([
+        new ClipboardItem({ 'text/plain': blob(text, 'text/plain'), 'image/svg+xml': blob(svg, 'image/svg+xml') }),
+      ]);
+      return;
+    }
+    await clip.writeText(text);
+  } catch {
+    const was = document.activeElement as HTMLElement | null;
+    const area = h('textarea', { 'aria-hidden': 'true' });
+    area.value = text;
+    document.body.append(area);
+    area.select();
+    document.execCommand('copy');
+    area.remove();
+    was?.focus({ preventScroll: true });
+  }
+}
 
 /** The question before saving a document that loses macros (the app's own dialog). */
 const ask = (message: string, yes: string) => askLater('Save the document?', message, yes);
@@ -89,11 +125,13 @@ function start(): void {
     importForeign(editor, text, picture, (found) => askAboutRawCode(found, origin));
   const host: EditorHost = {
     confirm: (m, yes) => askLater('Are you sure?', m, yes),
-    copyText: (t) => {
-      navigator.clipboard?.writeText(t).catch(() => {
-        exportPanel.text.select();
-        document.execCommand('copy');
-      });
+    copyText: (t, svg) => void copyToClipboard(t, svg),
+    paste: () => {
+      if (!navigator.clipboard) return editor.setMessage('Paste with Ctrl+V');
+      navigator.clipboard.readText().then(
+        (text) => pasteText(text),
+        () => editor.setMessage('The browser did not let the page read the clipboard: press Ctrl+V to paste'),
+      );
     },
     download: (name, text, mime) => {
       const url = URL.createObjectURL(new Blob([text], { type: mime }));
@@ -196,6 +234,8 @@ function start(): void {
       return;
     }
     if ((e.target as HTMLElement).closest?.('dialog')) return;
+    // Ctrl+C over text selected in the page copies that text, as a page does
+    if ((e.ctrlKey || e.metaKey) && e.key.toLowerCase() === 'c' && !e.shiftKey && getSelection()?.toString()) return;
     // Space presses a button or checkbox reached from the keyboard; it pans only otherwise
     // (over the figure, or with a button focused by a mouse click).
     if (e.key === ' ' && e.target !== canvas && (e.target as HTMLElement).matches?.(':focus-visible')) return;
@@ -253,14 +293,26 @@ function start(): void {
     await importText(text, 'drop');
   });
 
-  // Paste TeX into the export panel, or anywhere outside a text field: its picture is imported.
+  // Pasted TeX (paste.ts): items are inserted, a picture asks insert or replace, a document
+  // opens in the Document panel. The code comes in its own chunk, with the reader.
+  const pasteText = async (text: string) => {
+    const [m] = await Promise.all([import('./paste.js'), loadReader()]);
+    await m.pasteTeX(editor, text, {
+      trust: (found) => askAboutRawCode(found, 'paste'),
+      picture: (n) => import('./ui/ask.js').then((a) => a.ask(pictureQuestion(n))),
+      document: (doc) =>
+        void import('./ui/paper-panel.js').then((p) =>
+          p.openPaperBytes(editor, side, ask, 'pasted document.tex', new TextEncoder().encode(doc)),
+        ),
+      failed: (tex, r) => void importer().then((d) => d.open(tex, r.diagnostics, r.count)),
+    });
+  };
+  // Paste into the export panel, or anywhere outside a text field and the dialogs.
   addEventListener('paste', (e) => {
     if (e.target !== exportPanel.text && (typingInto(e.target) || (e.target as HTMLElement).closest?.('dialog')))
       return;
-    const text = e.clipboardData?.getData('text/plain') ?? '';
-    if (!/\\PSpicture/.test(text)) return;
     e.preventDefault();
-    void importText(text, 'paste');
+    void pasteText(e.clipboardData?.getData('text/plain') ?? '');
   });
 
   // The empty state, on the canvas itself.

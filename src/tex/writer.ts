@@ -36,7 +36,10 @@ export interface WriteOptions {
 export const DEFAULT_MAX_SPLINE_POINTS = 48;
 
 interface WriterState extends Style {
+  /** The `\\llcoords` in force. */
   origin: [number, number];
+  /** The figure's own origin: that of an item without one. */
+  readonly figureOrigin: readonly [number, number];
   /** Whether `\setPSarrowheadlength` was given: the length no longer follows the line width. */
   arrowheadSet: boolean;
 }
@@ -48,6 +51,50 @@ interface WriterState extends Style {
  * @example write(figure, { precision: 3 })
  */
 export function write(figure: Figure, options: WriteOptions = {}): string {
+  const o = writeOptions(options, 'write');
+  assertFigure(figure);
+  const { precision } = o;
+  const out: string[] = [];
+  const num = (x: number) => formatNumber(x, precision);
+  const dim = (d: Dimen) => formatDimen(d, stylePrecision(precision));
+  if (o.header) {
+    out.push(`% PSpicture written by pspictures; needs the macros of ${o.package}`);
+    out.push(`% (plain TeX: \\input ${o.package}; LaTeX: \\usepackage{${o.package.replace(/\.sty$/, '')}})`);
+    out.push('% and any engine: pdflatex, lualatex, xelatex, or tex/latex then dvips.');
+  }
+  out.push(`{\\PSunit=${dim(figure.unit)}`);
+  out.push(`\\PSpicture{${dim(figure.width)}}{${dim(figure.height)}}`);
+  const st = initialState(figure);
+  const fo = figure.origin;
+  const first = figure.items[0]?.origin;
+  // the first \llcoords gives the figure its coordinates (see the reader)
+  if (fo[0] !== 0 || fo[1] !== 0 || (first && (first[0] !== 0 || first[1] !== 0))) {
+    out.push(`\\llcoords{${num(fo[0])} ${num(fo[1])}}`);
+  }
+  pushItems(out, figure.items, st, o);
+  out.push('\\endPSpicture}');
+  return out.join('\n') + '\n';
+}
+
+/**
+ * The TeX of a figure's items alone, with no picture around them: the lines `write` gives them,
+ * with the state commands they need from the package's state at the start of a picture (a
+ * `\llcoords` before an item whose origin is not the figure's). The editor copies a selection
+ * with it; read inside a picture whose state is the initial one, they give the same items.
+ *
+ * @throws TypeError/RangeError (from `assertFigure`) for an invalid figure, RangeError for bad options
+ * @example writeItems({ ...figure, items: [circle] }) // '\\PScircle{1 1 0.5}'
+ */
+export function writeItems(figure: Figure, options: WriteOptions = {}): string {
+  const o = writeOptions(options, 'writeItems');
+  assertFigure(figure);
+  const out: string[] = [];
+  pushItems(out, figure.items, initialState(figure), o);
+  return out.join('\n');
+}
+
+/** The options with their defaults, checked. */
+function writeOptions(options: WriteOptions, fn: string): Required<WriteOptions> {
   const {
     precision = 5,
     maxSplinePoints = DEFAULT_MAX_SPLINE_POINTS,
@@ -56,47 +103,37 @@ export function write(figure: Figure, options: WriteOptions = {}): string {
     header = true,
   } = options;
   if (!Number.isInteger(precision) || precision < 0 || precision > 20) {
-    throw new RangeError(`write: options.precision must be an integer from 0 to 20, got ${precision}`);
+    throw new RangeError(`${fn}: options.precision must be an integer from 0 to 20, got ${precision}`);
   }
   if (!Number.isInteger(maxSplinePoints) || maxSplinePoints < 3) {
-    throw new RangeError(`write: options.maxSplinePoints must be an integer of at least 3, got ${maxSplinePoints}`);
+    throw new RangeError(`${fn}: options.maxSplinePoints must be an integer of at least 3, got ${maxSplinePoints}`);
   }
   if (!Number.isInteger(wrap) || wrap < 40)
-    throw new RangeError(`write: options.wrap must be an integer of at least 40, got ${wrap}`);
+    throw new RangeError(`${fn}: options.wrap must be an integer of at least 40, got ${wrap}`);
   if (typeof pkg !== 'string' || /[\n\r]/.test(pkg))
-    throw new TypeError('write: options.package must be a one-line string');
-  assertFigure(figure);
+    throw new TypeError(`${fn}: options.package must be a one-line string`);
+  return { precision, maxSplinePoints, wrap, package: pkg, header };
+}
 
-  const out: string[] = [];
-  const num = (x: number) => formatNumber(x, precision);
-  const dim = (d: Dimen) => formatDimen(d, stylePrecision(precision));
-  if (header) {
-    out.push(`% PSpicture written by pspictures; needs the macros of ${pkg}`);
-    out.push(`% (plain TeX: \\input ${pkg}; LaTeX: \\usepackage{${pkg.replace(/\.sty$/, '')}})`);
-    out.push('% and any engine: pdflatex, lualatex, xelatex, or tex/latex then dvips.');
-  }
-  out.push(`{\\PSunit=${dim(figure.unit)}`);
-  out.push(`\\PSpicture{${dim(figure.width)}}{${dim(figure.height)}}`);
-  const st: WriterState = { ...defaultStyle(), origin: [0, 0], arrowheadSet: false };
+/** The state at the start of a picture, in the figure's coordinates. */
+function initialState(figure: Figure): WriterState {
   const fo = figure.origin;
-  const first = figure.items[0]?.origin;
-  // the first \llcoords gives the figure its coordinates (see the reader)
-  if (fo[0] !== 0 || fo[1] !== 0 || (first && (first[0] !== 0 || first[1] !== 0))) {
-    out.push(`\\llcoords{${num(fo[0])} ${num(fo[1])}}`);
-    st.origin = [fo[0], fo[1]];
-  }
-  for (const item of figure.items) {
-    const o = item.origin ?? fo;
-    if (o[0] !== st.origin[0] || o[1] !== st.origin[1]) {
-      out.push(`\\llcoords{${num(o[0])} ${num(o[1])}}`);
-      st.origin = [o[0], o[1]];
+  return { ...defaultStyle(), origin: [fo[0], fo[1]], figureOrigin: fo, arrowheadSet: false };
+}
+
+/** Writes the items, each after the commands that take the state `st` to its own. */
+function pushItems(out: string[], items: readonly Item[], st: WriterState, o: Required<WriteOptions>): void {
+  const num = (x: number) => formatNumber(x, o.precision);
+  for (const item of items) {
+    const io = item.origin ?? st.figureOrigin;
+    if (io[0] !== st.origin[0] || io[1] !== st.origin[1]) {
+      out.push(`\\llcoords{${num(io[0])} ${num(io[1])}}`);
+      st.origin = [io[0], io[1]];
     }
-    changeState(out, st, item.style, precision);
-    pushItem(out, item, precision, wrap, maxSplinePoints);
+    changeState(out, st, item.style, o.precision);
+    pushItem(out, item, o.precision, o.wrap, o.maxSplinePoints);
     if (item.type === 'longpath') st.connect = true;
   }
-  out.push('\\endPSpicture}');
-  return out.join('\n') + '\n';
 }
 
 /** Writes the commands that take the state `st` to `target`, and updates `st`. */

@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { parse, write } from '../../src/tex/index.js';
+import { writeItems } from '../../src/tex/writer.js';
 import { createFigure, defaultStyle } from '../../src/figure/style.js';
 import { formatNumber } from '../../src/figure/number.js';
 import { spline } from '../../src/spline/index.js';
@@ -189,5 +190,23 @@ describe('write', () => {
       '\\setPSlinewidth{0.4pt}\n\\setdash{2.5pt}\n\\def\\stroke{\\PS{gsave 0.8 setgray fill grestore stroke}}\n',
     );
     expect(tex).toContain('\\PScline{0 0 7 0 7 2}'); // the coordinates are rounded
+  });
+});
+
+describe('writeItems', () => {
+  it('writes the items alone: the lines write() gives them, from the initial state, an own \\llcoords included', () => {
+    const items: Item[] = [
+      line([0, 0, 1, 1], style({ dash: { value: 2, unit: 'pt' } })),
+      { ...line([2, 2, 3, 3]), origin: [1, 1] },
+    ];
+    const f = fig(items, { origin: [0, 0] });
+    const body = writeItems(f);
+    expect(body).toBe('\\setdash{2pt}\n\\PSline{0 0 1 1}\n\\llcoords{1 1}\n\\nodashes\n\\PSline{2 2 3 3}');
+    expect(write(f, { header: false })).toContain(`\n${body}\n\\endPSpicture}`);
+  });
+
+  it('checks its options and figure as write() does, naming itself', () => {
+    expect(() => writeItems(fig([]), { precision: -1 })).toThrow(/^writeItems: options.precision/);
+    expect(() => writeItems({ ...fig([]), items: [line([0, 0, Number.NaN, 1])] })).toThrow();
   });
 });

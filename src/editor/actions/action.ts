@@ -50,6 +50,9 @@ export type ActionArgs = { [T in ToolName as `tool.${T}`]: void } & { [K in Spli
   share: void;
   history: void;
   copy: void;
+  copySelection: void;
+  cut: void;
+  paste: void;
   download: void;
   format: ExportFormat;
   precision: number;

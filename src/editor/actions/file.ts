@@ -8,7 +8,7 @@ import { mod } from './action.js';
 import type { ActionContext, AnyAction } from './action.js';
 
 /** The export text, or null (said in the status line) while its back end is still loading. */
-function exportOrSay(ed: ActionContext): string | null {
+export function exportOrSay(ed: ActionContext): string | null {
   try {
     return ed.exportText();
   } catch (e) {
