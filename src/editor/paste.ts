@@ -47,10 +47,10 @@ function prologue(fig: Figure): string {
 /**
  * Reads a snippet inside a picture like the current figure's. The prologue is on the snippet's
  * first line, so the reader's line numbers are the snippet's; a fault in the epilogue (an
- * unclosed brace of the snippet) is said at the snippet's last line.
+ * unclosed brace of the snippet) is said at the snippet's last line that is not blank.
  */
 function readSnippet(fig: Figure, text: string): ImportResult {
-  const lines = text.split(/\r\n?|\n/).length;
+  const lines = text.trimEnd().split(/\r\n?|\n/).length;
   const r = importTeX(`${prologue(fig)}${text}\n\\endPSpicture}`);
   const diagnostics = r.diagnostics.map((d) => {
     const message = /^missing \\endPSpicture before this \}/.test(d.message)

@@ -205,7 +205,7 @@ describe.skipIf(!run)('editor in Chromium', () => {
     expect(await exportText(page)).toBe(before);
   });
 
-  it('TeX pasted into the export panel is imported', async () => {
+  it('TeX pasted into the export panel asks, and replaces the figure', async () => {
     const square = readFileSync(new URL('../../public/examples/square.tex', import.meta.url), 'utf8');
     await page.getByRole('textbox', { name: 'Export', exact: true }).focus();
     await page.evaluate((text) => {
@@ -215,6 +215,8 @@ describe.skipIf(!run)('editor in Chromium', () => {
         new ClipboardEvent('paste', { clipboardData: dt, bubbles: true, cancelable: true }),
       );
     }, square);
+    // a whole picture asks whether to insert its items or replace the figure
+    await page.getByRole('alertdialog', { name: 'Paste a whole picture' }).getByRole('button', { name: 'Replace the figure' }).click();
     expect(await exportText(page)).toMatch(/\\PScline\{0 0 4 0 4\.5 4 0\.5 4\}/);
     await page.getByRole('button', { name: 'Undo', exact: true }).click();
     expect((await exportText(page)).match(/\\cspline\{/g)).toHaveLength(2);

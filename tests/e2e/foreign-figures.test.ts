@@ -101,7 +101,7 @@ describe.skipIf(!run)('raw code from someone else in Chromium', () => {
     await dialog.waitFor();
     await expect(dialog.textContent()).resolves.toMatch(/The pasted TeX has \\PS PostScript or label TeX/);
     await dialog.getByRole('button', { name: 'Cancel' }).click();
-    await page.waitForFunction(() => /Import cancelled/.test(window.pspictures!.editor.ui.message));
+    await page.waitForFunction(() => /Paste cancelled/.test(window.pspictures!.editor.ui.message));
     expect(await tex(page)).toBe(before);
     expect(await page.locator('dialog[open]').count()).toBe(0);
   });

@@ -346,6 +346,8 @@ describe('Paste: bad input and raw code', () => {
       /^Paste failed: line 3: \\PScircle: missing \} at the end of the point list/,
     );
     expect(await refused('\\spline{0 0 1 x 2 2}')).toMatch(/^Paste failed: line 1: /);
+    // an argument left open is said at its snippet's last line, not at a blank line after it
+    expect(await refused('\\PScircle{1 1 0.5}\n\\PSline{0 0 1 1\n\n')).toMatch(/^Paste failed: line 2: /);
   });
 
   it('an unbalanced } is said as such, not as a missing \\endPSpicture', async () => {
