@@ -1,7 +1,8 @@
 /**
- * What Copy and Cut put on the clipboard: the selected items as PSpicture TeX that reads back
- * to the same items with the same styles when pasted into any figure (paste.ts), and as SVG
- * for other programs. Items keep their coordinates in picture units (see `adoptItem`).
+ * Copy and Cut: the selected items onto the clipboard as PSpicture TeX that reads back to the
+ * same items with the same styles when pasted into any figure (paste.ts), and as SVG for other
+ * programs. Items keep their coordinates in picture units (see `adoptItem`). A chunk of its own,
+ * loaded on the first Copy (actions/clipboard.ts), with paste.ts.
  */
 import type { Figure, Item } from '../figure/types.js';
 import { deepEqual } from '../figure/equal.js';
@@ -12,6 +13,10 @@ import { writeItems } from '../tex/writer.js';
 import { exportText } from './io.js';
 import { tidy } from './rounding.js';
 import { translateItem } from './items.js';
+import { deleteSelection, selectedItems } from './ops.js';
+import { FORMATS } from '../export/formats.js';
+import type { ActionContext } from './actions/action.js';
+import { exportOrSay } from './actions/file.js';
 
 /** The first line of copied TeX: the `\PSunit` of the picture it came from, for the paste's message. */
 const UNIT_LINE = '% pspictures: copied from a picture with \\PSunit=';
@@ -94,4 +99,36 @@ export function copiedUnit(text: string): string | null {
   if (start < 0 || (start > 0 && text[start - 1] !== '\n')) return null;
   const rest = text.slice(start + UNIT_LINE.length);
   return /^\S+/.exec(rest)?.[0] ?? null;
+}
+
+const counted = (n: number) => `${n} item${n === 1 ? '' : 's'}`;
+
+/** Copies the items touched by the selection (a selected point copies its whole item); returns how many. */
+function copySelected(ed: ActionContext): number {
+  const sel = selectedItems(ed.ui.selection);
+  if (sel.length)
+    ed.host.copyText(copiedTeX(ed.figure, sel, ed.ui.precision), copiedSVG(ed.figure, sel, ed.ui.precision));
+  return sel.length;
+}
+
+/**
+ * Copy (Ctrl+C): the selected items, said in the status line; with nothing selected, what the
+ * export panel's Copy gives (the export text), said as such.
+ */
+export function copySelection(ed: ActionContext): void {
+  const n = copySelected(ed);
+  if (n) return ed.setMessage(`Copied ${counted(n)} as PSpicture TeX: Ctrl+V pastes them into any figure`);
+  const text = exportOrSay(ed);
+  if (text === null) return;
+  ed.host.copyText(text);
+  ed.setMessage(`Nothing selected: copied the whole figure as ${FORMATS[ed.ui.exportFormat].label}`);
+}
+
+/** Cut (Ctrl+X): the items touched by the selection copied, then removed (one undo step). */
+export function cutSelection(ed: ActionContext): void {
+  const sel = selectedItems(ed.ui.selection);
+  if (!copySelected(ed)) return;
+  ed.setFigure(deleteSelection(ed.figure, { items: sel, handles: [] }).figure);
+  ed.select({ items: [], handles: [] });
+  ed.setMessage(`Cut ${counted(sel.length)}: Ctrl+V pastes them, Undo puts them back`);
 }

@@ -15,6 +15,7 @@ import { Toolbar } from './ui/toolbar.js';
 import { Inspector } from './ui/inspector.js';
 import { ExportPanel } from './ui/export-panel.js';
 import { loadBackends, loadReader } from './io.js';
+import type { ImportResult } from './io.js';
 import { loadLabels } from './labels.js';
 import { StatusLine } from './ui/status.js';
 import type { ImportDialog } from './ui/dialogs.js';
@@ -62,44 +63,8 @@ function restore(): {
   };
 }
 
-/** The question a pasted whole picture asks (the app's own dialog, ui/ask.ts). */
-const pictureQuestion = (n: number) => ({
-  title: 'Paste a whole picture',
-  body: `The pasted TeX is a whole picture (${n === 1 ? '1 item' : `${n} items`}). Insert its items into this figure, or replace the figure with it? (Undo takes either back.)`,
-  choices: [
-    { value: 'insert' as const, label: 'Insert into this figure', primary: true },
-    { value: 'replace' as const, label: 'Replace the figure' },
-    { value: 'cancel' as const, label: 'Cancel' },
-  ],
-  cancel: 'cancel' as const,
-});
-
-/**
- * Text (and, where the async clipboard takes it, the same as SVG) onto the clipboard; without
- * the async clipboard or its permission, through a hidden text field and `execCommand`.
- */
-async function copyToClipboard(text: string, svg?: string | null): Promise<void> {
-  const clip = navigator.clipboard;
-  try {
-    if (svg && typeof ClipboardItem !== 'undefined' && ClipboardItem.supports?.('image/svg+xml')) {
-      const blob = (data: string, type: string) => new Blob([data], { type });
-      await clip.write([
-        new ClipboardItem({ 'text/plain': blob(text, 'text/plain'), 'image/svg+xml': blob(svg, 'image/svg+xml') }),
-      ]);
-      return;
-    }
-    await clip.writeText(text);
-  } catch {
-    const was = document.activeElement as HTMLElement | null;
-    const area = h('textarea', { 'aria-hidden': 'true' });
-    area.value = text;
-    document.body.append(area);
-    area.select();
-    document.execCommand('copy');
-    area.remove();
-    was?.focus({ preventScroll: true });
-  }
-}
+// The page's clipboard (copy with SVG, the paste's questions) comes in a chunk of its own.
+const clipboardPage = () => import('./ui/clipboard-page.js');
 
 /** The question before saving a document that loses macros (the app's own dialog). */
 const ask = (message: string, yes: string) => askLater('Save the document?', message, yes);
@@ -120,14 +85,8 @@ function start(): void {
     importForeign(editor, text, picture, (found) => askAboutRawCode(found, origin));
   const host: EditorHost = {
     confirm: (m, yes) => askLater('Are you sure?', m, yes),
-    copyText: (t, svg) => void copyToClipboard(t, svg),
-    paste: () => {
-      if (!navigator.clipboard) return editor.setMessage('Paste with Ctrl+V');
-      navigator.clipboard.readText().then(
-        (text) => pasteText(text),
-        () => editor.setMessage('The browser did not let the page read the clipboard: press Ctrl+V to paste'),
-      );
-    },
+    copyText: (t, svg) => void clipboardPage().then((m) => m.copyToClipboard(t, svg)),
+    paste: () => void clipboardPage().then((m) => m.pasteFromClipboard(pastePage)),
     download: (name, text, mime) => {
       const url = URL.createObjectURL(new Blob([text], { type: mime }));
       const a = h('a', { href: url, download: name });
@@ -230,7 +189,7 @@ function start(): void {
     }
     if ((e.target as HTMLElement).closest?.('dialog')) return;
     // Ctrl+C over text selected in the page copies that text, as a page does
-    if ((e.ctrlKey || e.metaKey) && e.key.toLowerCase() === 'c' && !e.shiftKey && getSelection()?.toString()) return;
+    if (e.key === 'c' && (e.ctrlKey || e.metaKey) && getSelection()?.toString()) return;
     // Space presses a button or checkbox reached from the keyboard; it pans only otherwise
     // (over the figure, or with a button focused by a mouse click).
     if (e.key === ' ' && e.target !== canvas && (e.target as HTMLElement).matches?.(':focus-visible')) return;
@@ -289,25 +248,20 @@ function start(): void {
   });
 
   // Pasted TeX (paste.ts): items are inserted, a picture asks insert or replace, a document
-  // opens in the Document panel. The code comes in its own chunk, with the reader.
-  const pasteText = async (text: string) => {
-    const [m] = await Promise.all([import('./paste.js'), loadReader()]);
-    await m.pasteTeX(editor, text, {
-      trust: (found) => askAboutRawCode(found, 'paste'),
-      picture: (n) => import('./ui/ask.js').then((a) => a.ask(pictureQuestion(n))),
-      document: (doc) =>
-        void import('./ui/paper-panel.js').then((p) =>
-          p.openPaperBytes(editor, side, ask, 'pasted document.tex', new TextEncoder().encode(doc)),
-        ),
-      failed: (tex, r) => void importer().then((d) => d.open(tex, r.diagnostics, r.count)),
-    });
+  // opens in the Document panel (ui/clipboard-page.ts, a chunk of its own).
+  const pastePage = {
+    editor,
+    side,
+    askSave: ask,
+    showProblems: (tex: string, r: ImportResult) => void importer().then((d) => d.open(tex, r.diagnostics, r.count)),
   };
   // Paste into the export panel, or anywhere outside a text field and the dialogs.
   addEventListener('paste', (e) => {
     if (e.target !== exportPanel.text && (typingInto(e.target) || (e.target as HTMLElement).closest?.('dialog')))
       return;
     e.preventDefault();
-    void pasteText(e.clipboardData?.getData('text/plain') ?? '');
+    const text = e.clipboardData?.getData('text/plain') ?? '';
+    void clipboardPage().then((m) => m.pasteText(pastePage, text));
   });
 
   // The empty state, on the canvas itself.

@@ -51,7 +51,7 @@ interface WriterState extends Style {
  * @example write(figure, { precision: 3 })
  */
 export function write(figure: Figure, options: WriteOptions = {}): string {
-  const o = writeOptions(options, 'write');
+  const o = writeOptions(options);
   assertFigure(figure);
   const { precision } = o;
   const out: string[] = [];
@@ -82,11 +82,12 @@ export function write(figure: Figure, options: WriteOptions = {}): string {
  * `\llcoords` before an item whose origin is not the figure's). The editor copies a selection
  * with it; read inside a picture whose state is the initial one, they give the same items.
  *
- * @throws TypeError/RangeError (from `assertFigure`) for an invalid figure, RangeError for bad options
+ * @throws TypeError/RangeError (from `assertFigure`) for an invalid figure, RangeError for bad
+ * options (the messages of `write`: the same checks)
  * @example writeItems({ ...figure, items: [circle] }) // '\\PScircle{1 1 0.5}'
  */
 export function writeItems(figure: Figure, options: WriteOptions = {}): string {
-  const o = writeOptions(options, 'writeItems');
+  const o = writeOptions(options);
   assertFigure(figure);
   const out: string[] = [];
   pushItems(out, figure.items, initialState(figure), o);
@@ -94,7 +95,7 @@ export function writeItems(figure: Figure, options: WriteOptions = {}): string {
 }
 
 /** The options with their defaults, checked. */
-function writeOptions(options: WriteOptions, fn: string): Required<WriteOptions> {
+function writeOptions(options: WriteOptions): Required<WriteOptions> {
   const {
     precision = 5,
     maxSplinePoints = DEFAULT_MAX_SPLINE_POINTS,
@@ -103,15 +104,15 @@ function writeOptions(options: WriteOptions, fn: string): Required<WriteOptions>
     header = true,
   } = options;
   if (!Number.isInteger(precision) || precision < 0 || precision > 20) {
-    throw new RangeError(`${fn}: options.precision must be an integer from 0 to 20, got ${precision}`);
+    throw new RangeError(`write: options.precision must be an integer from 0 to 20, got ${precision}`);
   }
   if (!Number.isInteger(maxSplinePoints) || maxSplinePoints < 3) {
-    throw new RangeError(`${fn}: options.maxSplinePoints must be an integer of at least 3, got ${maxSplinePoints}`);
+    throw new RangeError(`write: options.maxSplinePoints must be an integer of at least 3, got ${maxSplinePoints}`);
   }
   if (!Number.isInteger(wrap) || wrap < 40)
-    throw new RangeError(`${fn}: options.wrap must be an integer of at least 40, got ${wrap}`);
+    throw new RangeError(`write: options.wrap must be an integer of at least 40, got ${wrap}`);
   if (typeof pkg !== 'string' || /[\n\r]/.test(pkg))
-    throw new TypeError(`${fn}: options.package must be a one-line string`);
+    throw new TypeError(`write: options.package must be a one-line string`);
   return { precision, maxSplinePoints, wrap, package: pkg, header };
 }
 

@@ -76,7 +76,9 @@ describe.skipIf(!run)('the clipboard that speaks TeX, in Chromium', () => {
   it('copy a curve in tab A (click it, Ctrl+C), paste it in tab B (Ctrl+V): B\u2019s TeX holds the same curve\u2019s TeX', async () => {
     await a.bringToFront();
     // click the sine curve between two of its points
-    const p = await a.evaluate(() => (window.pspictures!.editor.figure.items[2] as { points: number[] }).points.slice());
+    const p = await a.evaluate(() =>
+      (window.pspictures!.editor.figure.items[2] as { points: number[] }).points.slice(),
+    );
     const at = await pagePoint(a, p[8], p[9]);
     await a.mouse.click(at.x, at.y);
     await a.waitForFunction(() => window.pspictures!.editor.ui.selection.items.join() === '2');
@@ -128,7 +130,9 @@ describe.skipIf(!run)('the clipboard that speaks TeX, in Chromium', () => {
     await pasteInto(b, PICTURE);
     await ask.getByRole('button', { name: 'Replace the figure', exact: true }).click();
     await b.waitForFunction(() => /replaces the figure/.test(window.pspictures!.editor.ui.message));
-    expect(await exportText(b)).toMatch(/\\PSunit=1bp\n\\PSpicture\{20bp\}\{20bp\}\n\\PScircle\{5 5 2\}\n\\PSline\{0 0 3 3\}/);
+    expect(await exportText(b)).toMatch(
+      /\\PSunit=1bp\n\\PSpicture\{20bp\}\{20bp\}\n\\PScircle\{5 5 2\}\n\\PSline\{0 0 3 3\}/,
+    );
     await b.keyboard.press('Control+z');
     expect(await exportText(b)).toBe(before);
 
@@ -160,7 +164,9 @@ describe.skipIf(!run)('the clipboard that speaks TeX, in Chromium', () => {
     await dialog.waitFor();
     expect(await dialog.textContent()).toMatch(/The pasted TeX has \\PS PostScript/);
     await dialog.getByRole('button', { name: 'Open without it' }).click();
-    await b.waitForFunction(() => /^Pasted 1 item, without the item of raw code/.test(window.pspictures!.editor.ui.message));
+    await b.waitForFunction(() =>
+      /^Pasted 1 item, without the item of raw code/.test(window.pspictures!.editor.ui.message),
+    );
     expect(await itemCount(b)).toBe(n + 1);
     expect(await exportText(b)).not.toContain('file');
     await b.keyboard.press('Control+z');
@@ -189,7 +195,7 @@ describe.skipIf(!run)('the clipboard that speaks TeX, in Chromium', () => {
     const help = b.getByRole('dialog', { name: 'Keyboard shortcuts' });
     await help.waitFor();
     const text = await help.textContent();
-    for (const label of ['Copy the selection as TeX', 'Cut the selection', 'Paste TeX']) expect(text).toContain(label);
+    for (const label of ['Copy as TeX', 'Cut', 'Paste TeX']) expect(text).toContain(label);
     await help.getByRole('button', { name: 'Close' }).click();
   });
 

@@ -216,7 +216,10 @@ describe.skipIf(!run)('editor in Chromium', () => {
       );
     }, square);
     // a whole picture asks whether to insert its items or replace the figure
-    await page.getByRole('alertdialog', { name: 'Paste a whole picture' }).getByRole('button', { name: 'Replace the figure' }).click();
+    await page
+      .getByRole('alertdialog', { name: 'Paste a whole picture' })
+      .getByRole('button', { name: 'Replace the figure' })
+      .click();
     expect(await exportText(page)).toMatch(/\\PScline\{0 0 4 0 4\.5 4 0\.5 4\}/);
     await page.getByRole('button', { name: 'Undo', exact: true }).click();
     expect((await exportText(page)).match(/\\cspline\{/g)).toHaveLength(2);

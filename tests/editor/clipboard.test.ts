@@ -4,7 +4,7 @@
  * items (one undo step, selected), asks insert or replace for a whole picture, opens a whole
  * document, and refuses bad TeX with its line, the figure unchanged.
  */
-import { describe, it, expect } from 'vitest';
+import { describe, it, expect, vi } from 'vitest';
 import { makeEditor, key, mulberry32 } from './helpers.js';
 import type { Editor } from '../../src/editor/editor.js';
 import { pasteTeX } from '../../src/editor/paste.js';
@@ -68,16 +68,24 @@ function answers(
 /** The last text the editor put on the clipboard. */
 const clip = (host: { copied: string[] }) => host.copied[host.copied.length - 1];
 
+/** Presses a key with Ctrl and waits for what it does (Copy and Cut load their code on first use). */
+async function ctrl(ed: Editor, k: string): Promise<boolean> {
+  const before = ed.ui.message;
+  const done = key(ed, k, { ctrlKey: true });
+  if (done) await vi.waitFor(() => expect(ed.ui.message).not.toBe(before));
+  return done;
+}
+
 /** Copy items `sel` of `ed` with Ctrl+C, as the keyboard does. */
-function copy(ed: Editor, sel: number[]): void {
+async function copy(ed: Editor, sel: number[]): Promise<void> {
   ed.select({ items: sel, handles: [] });
-  expect(key(ed, 'c', { ctrlKey: true })).toBe(true);
+  expect(await ctrl(ed, 'c')).toBe(true);
 }
 
 describe('Copy', () => {
   it('Ctrl+C copies a curve as the TeX the writer gives it, which pastes back to the same curve in another figure', async () => {
     const a = makeEditor(figure([dashedFilledCircle, curve]));
-    copy(a.ed, [1]);
+    await copy(a.ed, [1]);
     const text = clip(a.host);
     // the writer's own line for the curve, and nothing of the circle
     const line = write(figure([curve]))
@@ -94,7 +102,7 @@ describe('Copy', () => {
 
   it('a styled item is copied with the state commands it needs, in a group, and pastes with the same style', async () => {
     const a = makeEditor(figure([curve, dashedFilledCircle]));
-    copy(a.ed, [1]);
+    await copy(a.ed, [1]);
     const text = clip(a.host);
     expect(text).toMatch(/^% pspictures: copied from a picture with \\PSunit=1truecm\n\{\\setPSlinewidth\{1pt\}/);
     // the group sets the dash and width back (PostScript state that a } does not undo)
@@ -113,10 +121,10 @@ describe('Copy', () => {
     expect(text.split('\n')[1]).toBe('\\spline{1 1 3 4 5 2 8 3}');
   });
 
-  it('a selected point copies its whole item; the SVG of the selection goes along', () => {
+  it('a selected point copies its whole item; the SVG of the selection goes along', async () => {
     const { ed, host } = makeEditor(figure([curve, dashedFilledCircle]));
     ed.select({ items: [], handles: [{ item: 1, h: 0 }] });
-    key(ed, 'c', { ctrlKey: true });
+    await ctrl(ed, 'c');
     expect(clip(host)).toContain('\\PScircle{2 3 1.5}');
     const svg = host.copiedSvg[host.copiedSvg.length - 1]!;
     expect(svg).toMatch(/^<\?xml|^<svg/);
@@ -125,10 +133,10 @@ describe('Copy', () => {
     expect(svg).toContain('fill="#cccccc"');
   });
 
-  it('with nothing selected, Ctrl+C copies the export text (as the panel\u2019s Copy) and says so', () => {
+  it('with nothing selected, Ctrl+C copies the export text (as the panel\u2019s Copy) and says so', async () => {
     const { ed, host } = makeEditor(figure([curve]));
     ed.select({ items: [], handles: [] });
-    key(ed, 'c', { ctrlKey: true });
+    await ctrl(ed, 'c');
     expect(clip(host)).toBe(ed.exportText());
     expect(clip(host)).toContain('\\PSpicture');
     expect(ed.ui.message).toBe('Nothing selected: copied the whole figure as PSpicture TeX');
@@ -190,7 +198,7 @@ describe('Cut', () => {
   it('Ctrl+X copies the items and removes them, one undo step puts them back', async () => {
     const { ed, host } = makeEditor(figure([curve, dashedFilledCircle]));
     ed.select({ items: [0], handles: [] });
-    expect(key(ed, 'x', { ctrlKey: true })).toBe(true);
+    expect(await ctrl(ed, 'x')).toBe(true);
     expect(ed.figure.items).toEqual([dashedFilledCircle]);
     expect(ed.ui.message).toMatch(/^Cut 1 item/);
     expect(clip(host)).toContain('\\spline{');
@@ -247,7 +255,7 @@ describe('Paste a snippet', () => {
 
   it('copy then paste into the same figure: the copy lands beside the original', async () => {
     const { ed, host } = makeEditor(figure([curve]));
-    copy(ed, [0]);
+    await copy(ed, [0]);
     await pasteTeX(ed, clip(host), answers());
     const p = (ed.figure.items[1] as { points: number[] }).points;
     expect(p[0]).toBeCloseTo(1 + 2 * ed.ui.grid.step, 10);
@@ -255,7 +263,7 @@ describe('Paste a snippet', () => {
 
   it('keeps coordinates in picture units across a different \\PSunit, and says so', async () => {
     const a = makeEditor(figure([curve], CM));
-    copy(a.ed, [0]);
+    await copy(a.ed, [0]);
     const b = makeEditor(figure([], { value: 1, unit: 'bp' }));
     await pasteTeX(b.ed, clip(a.host), answers());
     expect((b.ed.figure.items[0] as { points: number[] }).points).toEqual(curve.points);
@@ -267,7 +275,7 @@ describe('Paste a snippet', () => {
   it('keeps coordinates across a different \\llcoords origin, and moves an item\u2019s own \\llcoords into the figure\u2019s', async () => {
     const own: Item = { ...curve, origin: [-2, -1] }; // in figure coordinates: points - (-2 - 0, -1 - 0)
     const a = makeEditor(figure([curve, own], CM, [0, 0]));
-    copy(a.ed, [0, 1]);
+    await copy(a.ed, [0, 1]);
     const b = makeEditor(figure([], CM, [-5, -3]));
     await pasteTeX(b.ed, clip(a.host), answers());
     expect(b.ed.figure.items[0]).toEqual(curve);

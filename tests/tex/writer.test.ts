@@ -205,8 +205,8 @@ describe('writeItems', () => {
     expect(write(f, { header: false })).toContain(`\n${body}\n\\endPSpicture}`);
   });
 
-  it('checks its options and figure as write() does, naming itself', () => {
-    expect(() => writeItems(fig([]), { precision: -1 })).toThrow(/^writeItems: options.precision/);
+  it('checks its options and figure as write() does', () => {
+    expect(() => writeItems(fig([]), { precision: -1 })).toThrow(/^write: options.precision/);
     expect(() => writeItems({ ...fig([]), items: [line([0, 0, Number.NaN, 1])] })).toThrow();
   });
 });
