@@ -84,7 +84,9 @@ describe.skipIf(!run)('the clipboard that speaks TeX, in Chromium', () => {
     await a.waitForFunction(() => window.pspictures!.editor.ui.selection.items.join() === '2');
     await a.keyboard.press('Control+c');
     await a.waitForFunction(() => /^Copied 1 item as PSpicture TeX/.test(window.pspictures!.editor.ui.message));
-    // the clipboard holds the TeX, and the same as SVG for other programs
+    // the clipboard holds the TeX, and the same as SVG for other programs (written as soon as
+    // the page's clipboard code is there: a chunk loaded on the first copy)
+    await a.waitForFunction(async () => /\\spline\{/.test(await navigator.clipboard.readText()));
     const kinds = await a.evaluate(async () => (await navigator.clipboard.read()).flatMap((i) => [...i.types]));
     expect(kinds).toEqual(expect.arrayContaining(['text/plain', 'image/svg+xml']));
     const copied = await a.evaluate(() => navigator.clipboard.readText());
@@ -188,6 +190,7 @@ describe.skipIf(!run)('the clipboard that speaks TeX, in Chromium', () => {
     await b.keyboard.press('n'); // select the first item from the keyboard
     await b.keyboard.press('Control+x');
     await b.waitForFunction((k) => window.pspictures!.editor.figure.items.length === k - 1, n);
+    await b.waitForFunction(async () => /\\spline\{/.test(await navigator.clipboard.readText()));
     await b.keyboard.press('Control+v');
     await b.waitForFunction((k) => window.pspictures!.editor.figure.items.length === k, n);
     expect(splines(await exportText(b))).toEqual(splines(before));
