@@ -7,7 +7,7 @@ import { Editor } from './editor.js';
 import { sineExample } from './example.js';
 import type { EditorHost } from './host.js';
 import { readAutosave, WorkKeeper } from './work-keeper.js';
-import { importForeign } from './foreign.js';
+import { importForeign, isDocument } from './foreign.js';
 import type { Origin } from './foreign.js';
 import { FIGURE_LIMITS, formatBytes } from '../figure/limits.js';
 import { CanvasView } from './view/canvas-view.js';
@@ -15,6 +15,7 @@ import { Toolbar } from './ui/toolbar.js';
 import { Inspector } from './ui/inspector.js';
 import { ExportPanel } from './ui/export-panel.js';
 import { loadBackends, loadReader } from './io.js';
+import type { ImportResult } from './io.js';
 import { loadLabels } from './labels.js';
 import { StatusLine } from './ui/status.js';
 import type { ImportDialog } from './ui/dialogs.js';
@@ -62,8 +63,8 @@ function restore(): {
   };
 }
 
-/** Whether dropped TeX is a whole document (opened in place) rather than a picture to import. */
-const isDocument = (text: string) => /\\begin\s*\{document\}/.test(text);
+// The page's clipboard (copy with SVG, the paste's questions) comes in a chunk of its own.
+const clipboardPage = () => import('./ui/clipboard-page.js');
 
 /** The question before saving a document that loses macros (the app's own dialog). */
 const ask = (message: string, yes: string) => askLater('Save the document?', message, yes);
@@ -84,12 +85,8 @@ function start(): void {
     importForeign(editor, text, picture, (found) => askAboutRawCode(found, origin));
   const host: EditorHost = {
     confirm: (m, yes) => askLater('Are you sure?', m, yes),
-    copyText: (t) => {
-      navigator.clipboard?.writeText(t).catch(() => {
-        exportPanel.text.select();
-        document.execCommand('copy');
-      });
-    },
+    copyText: (t, svg) => void clipboardPage().then((m) => m.copyToClipboard(t, svg)),
+    paste: () => void clipboardPage().then((m) => m.pasteFromClipboard(pastePage)),
     download: (name, text, mime) => {
       const url = URL.createObjectURL(new Blob([text], { type: mime }));
       const a = h('a', { href: url, download: name });
@@ -191,6 +188,8 @@ function start(): void {
       return;
     }
     if ((e.target as HTMLElement).closest?.('dialog')) return;
+    // Ctrl+C over text selected in the page copies that text, as a page does
+    if (e.key === 'c' && (e.ctrlKey || e.metaKey) && getSelection()?.toString()) return;
     // Space presses a button or checkbox reached from the keyboard; it pans only otherwise
     // (over the figure, or with a button focused by a mouse click).
     if (e.key === ' ' && e.target !== canvas && (e.target as HTMLElement).matches?.(':focus-visible')) return;
@@ -248,14 +247,21 @@ function start(): void {
     await importText(text, 'drop');
   });
 
-  // Paste TeX into the export panel, or anywhere outside a text field: its picture is imported.
+  // Pasted TeX (paste.ts): items are inserted, a picture asks insert or replace, a document
+  // opens in the Document panel (ui/clipboard-page.ts, a chunk of its own).
+  const pastePage = {
+    editor,
+    side,
+    askSave: ask,
+    showProblems: (tex: string, r: ImportResult) => void importer().then((d) => d.open(tex, r.diagnostics, r.count)),
+  };
+  // Paste into the export panel, or anywhere outside a text field and the dialogs.
   addEventListener('paste', (e) => {
     if (e.target !== exportPanel.text && (typingInto(e.target) || (e.target as HTMLElement).closest?.('dialog')))
       return;
-    const text = e.clipboardData?.getData('text/plain') ?? '';
-    if (!/\\PSpicture/.test(text)) return;
     e.preventDefault();
-    void importText(text, 'paste');
+    const text = e.clipboardData?.getData('text/plain') ?? '';
+    void clipboardPage().then((m) => m.pasteText(pastePage, text));
   });
 
   // The empty state, on the canvas itself.
