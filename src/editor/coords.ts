@@ -76,3 +76,11 @@ export function snapTo(v: number, step: number): number {
   // Keep printed coordinates short: 0.30000000000000004 becomes 0.3.
   return tidy(r);
 }
+
+/** A grid step near `bp` big points, on the 1-2-5 scale, in picture units. */
+export function defaultGridStep(unitBp: number, bp = 5): number {
+  const raw = bp / unitBp;
+  const p = Math.pow(10, Math.floor(Math.log10(raw)));
+  const m = raw / p;
+  return snapTo((m < 1.5 ? 1 : m < 3.5 ? 2 : m < 7.5 ? 5 : 10) * p, p / 100);
+}

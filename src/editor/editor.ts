@@ -28,6 +28,12 @@ import { headlessHost } from './host.js';
 import { changedItem, ScenePatch } from './scene-patch.js';
 import { handleCount } from './items.js';
 import { placed } from './rounding.js';
+import { defaultGridStep } from './coords.js';
+import { ViewMemory } from './view-memory.js';
+import type { ViewState } from './view-memory.js';
+import { ObjectSnap, SNAP_PX } from './snapping.js';
+import { selectedItems } from './ops.js';
+import { openMenuAt } from './context-menu.js';
 
 /** Options of `new Editor()`: the figure to open, the page's host, the viewport size. */
 export interface EditorOptions {
@@ -36,22 +42,8 @@ export interface EditorOptions {
   viewport?: { width: number; height: number };
 }
 
-/** What a whole-figure replacement changes outside the document, to take back with it. */
-interface ViewState {
-  grid: UiState['grid'];
-  camera: Camera;
-}
-
 /** Called with what changed, for the view to repaint only that. */
 export type EditorListener = (dirty: Dirty) => void;
-
-/** A grid step near `bp` big points, on the 1-2-5 scale, in picture units. */
-export function defaultGridStep(unitBp: number, bp = 5): number {
-  const raw = bp / unitBp;
-  const p = Math.pow(10, Math.floor(Math.log10(raw)));
-  const m = raw / p;
-  return snapTo((m < 1.5 ? 1 : m < 3.5 ? 2 : m < 7.5 ? 5 : 10) * p, p / 100);
-}
 
 /**
  * The editor: `store` holds the document and its history; `ui` the state outside undo (changed
@@ -88,7 +80,7 @@ export class Editor implements ActionContext {
       selection: EMPTY_SELECTION,
       camera: { x: 0, y: 0, zoom: 1 },
       viewport,
-      grid: { show: true, snap: true, step: defaultGridStep(dimenToBp(figure.unit)) },
+      grid: { show: true, snap: true, objects: true, step: defaultGridStep(dimenToBp(figure.unit)) },
       showControlPolygon: true,
       showComb: false,
       exportFormat: 'tex',
@@ -100,11 +92,14 @@ export class Editor implements ActionContext {
       pointer: null,
       message: '',
       spaceDown: false,
+      snapTarget: null,
     };
     let shown = this.store.figure;
     this.store.subscribe((change) => {
       if (!change.figure) return this.emit({ chrome: true }); // what Undo and Redo can do
-      this.restoreView(shown, this.store.figure);
+      // after Undo or Redo across a whole-figure replacement, the view the arriving figure had
+      const v = this.views.recall(shown, this.store.figure);
+      if (v) this.set({ grid: v.grid, camera: v.camera });
       shown = this.store.figure;
       this.validateSelection();
       this.emit(DOCUMENT_REPAINT);
@@ -170,16 +165,16 @@ export class Editor implements ActionContext {
     this.store.cancel();
     this.endPatch();
   }
+  /** A drag's transaction starts or ends: its Scene patch and its snapping index go. */
   private endPatch(): void {
     this.patch = null;
     this.unpatchable = -1;
+    this.snapper.reset();
+    this.set({ snapTarget: null });
   }
 
-  /**
-   * The view each side of a whole-figure replacement had (grid and camera), by the figure on the
-   * other side: Undo across the replacement brings back the view before it, Redo the one after.
-   */
-  private views = new WeakMap<Figure, Map<Figure, ViewState>>();
+  /** The view each side of a whole-figure replacement had (see view-memory.ts). */
+  private views = new ViewMemory();
 
   /** Replace the whole figure as one undo step (New, Import, a shared link) and fit the view. */
   replaceFigure(f: Figure): void {
@@ -192,24 +187,12 @@ export class Editor implements ActionContext {
     this.set({ grid: { ...this.ui.grid, step: defaultGridStep(dimenToBp(f.unit)) } });
     this.fit();
     if (before === f) return;
-    this.rememberView(f, before, view);
-    this.rememberView(before, f, this.viewState());
+    this.views.remember(f, before, view);
+    this.views.remember(before, f, this.viewState());
   }
 
   private viewState(): ViewState {
     return { grid: this.ui.grid, camera: this.ui.camera };
-  }
-
-  private rememberView(from: Figure, to: Figure, view: ViewState): void {
-    let m = this.views.get(from);
-    if (!m) this.views.set(from, (m = new Map()));
-    m.set(to, view);
-  }
-
-  /** After Undo or Redo across a whole-figure replacement, the view the arriving figure had. */
-  private restoreView(from: Figure, to: Figure): void {
-    const v = this.views.get(from)?.get(to);
-    if (v) this.set({ grid: v.grid, camera: v.camera });
   }
 
   // ---- UI state -------------------------------------------------------------------------
@@ -333,9 +316,20 @@ export class Editor implements ActionContext {
     return labelFontSize(this.scene);
   }
 
-  /** A point snapped to the grid, unless snapping is off or Alt is held. */
+  private snapper = new ObjectSnap();
+
+  /**
+   * A point snapped to another item's point, end or centre within a few pixels (the select tool
+   * leaves out the items it moves), else to the grid; neither with Alt held or snapping off.
+   */
   snapXY(x: number, y: number, e?: PointerInput): [number, number] {
     const g = this.ui.grid;
+    const skip = new Set(this.ui.tool === 'select' ? selectedItems(this.ui.selection) : []);
+    const hold = this.store.inTransaction;
+    const t =
+      g.objects && !e?.altKey ? this.snapper.find(this.figure, skip, x, y, this.tolerance(e, SNAP_PX), hold) : null;
+    this.set({ snapTarget: t });
+    if (t) return [t.x, t.y];
     if (!g.snap || e?.altKey) return [placed(x), placed(y)];
     return [snapTo(x, g.step), snapTo(y, g.step)];
   }
@@ -375,7 +369,7 @@ export class Editor implements ActionContext {
     }
     if (g) return;
     if (this.toolPointer !== null && this.toolPointer !== id) return;
-    if (e.button === 2) return;
+    if (e.button === 2) return openMenuAt(this, this.event(e).screen);
     this.toolPointer = id;
     this.tool.down(this, this.event(e));
   }
@@ -397,7 +391,7 @@ export class Editor implements ActionContext {
 
   /** The pointer left the canvas: drop the readout and hover. */
   pointerLeave(): void {
-    this.set({ pointer: null, hover: null });
+    this.set({ pointer: null, hover: null, snapTarget: null });
   }
 
   doubleClick(e: PointerInput): void {

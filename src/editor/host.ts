@@ -1,4 +1,6 @@
 import type { Figure } from '../figure/types.js';
+import type { ScreenPoint } from './coords.js';
+import type { Menu } from './context-menu.js';
 
 /**
  * What the editor asks of the page it runs in: dialogs, the clipboard, downloads. The browser
@@ -25,19 +27,30 @@ export interface EditorHost {
   openHistory(): void;
   /** The whole figure is about to be replaced (New, Import, an example): the page keeps `previous`. */
   replacing?(previous: Figure): void;
+  /** Open the context menu at a point of the canvas (ui/context-menu.ts draws it). */
+  openMenu?(menu: Menu, at: ScreenPoint): void;
 }
 
 /** A host for tests: answers `confirm` with `answer` (a resolved promise) and records every call. */
-export function headlessHost(
-  answer = true,
-): EditorHost & { calls: string[]; copied: string[]; downloads: { filename: string; text: string; mime: string }[] } {
+export function headlessHost(answer = true): EditorHost & {
+  calls: string[];
+  copied: string[];
+  downloads: { filename: string; text: string; mime: string }[];
+  menus: { menu: Menu; at: ScreenPoint }[];
+} {
   const calls: string[] = [];
   const copied: string[] = [];
   const downloads: { filename: string; text: string; mime: string }[] = [];
+  const menus: { menu: Menu; at: ScreenPoint }[] = [];
   return {
     calls,
     copied,
     downloads,
+    menus,
+    openMenu: (menu, at) => {
+      calls.push(`menu:${menu.title}`);
+      menus.push({ menu, at });
+    },
     confirm: (m) => {
       calls.push(`confirm:${m}`);
       return Promise.resolve(answer);

@@ -42,10 +42,12 @@ export const EMPTY_SELECTION: Selection = { items: [], handles: [] };
 /** The export panel's tabs, in order (the formats' labels, extensions and MIME types: export/formats.ts). */
 export const EXPORT_TABS: readonly ExportFormat[] = ['tex', 'ps', 'eps', 'svg', 'tikz'];
 
-/** The grid: shown, snapped to, and its step. */
+/** The grid: shown, snapped to, and its step; and whether other items are snapped to. */
 export interface GridState {
   show: boolean;
   snap: boolean;
+  /** Whether points snap to other items' points, ends and centres (before the grid). */
+  objects: boolean;
   /** Grid step in picture units. */
   step: number;
 }
@@ -73,6 +75,16 @@ export interface UiState {
   message: string;
   /** Whether the space bar is held (space-drag pans). */
   spaceDown: boolean;
+  /** The point of another item the pointer snapped to, and what it is, for the overlay's marker. */
+  snapTarget: SnapTarget | null;
+}
+
+/** A point of another item that a dragged or placed point snapped to. */
+export interface SnapTarget {
+  readonly x: number;
+  readonly y: number;
+  /** What it is: `end of spline 2`, `centre of circle 1`. */
+  readonly what: string;
 }
 
 /** Which parts of the page a change affects; the view repaints only those. */
@@ -108,6 +120,7 @@ export const REPAINTS: { readonly [K in keyof UiState]: Readonly<Dirty> } = {
   pointer: { chrome: true },
   message: { chrome: true },
   spaceDown: { chrome: true },
+  snapTarget: { overlay: true },
 };
 
 /** What a change of the document repaints: everything, and the export text and autosave follow. */

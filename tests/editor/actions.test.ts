@@ -11,7 +11,7 @@ describe('actions', () => {
     expect(new Set(names).size).toBe(names.length);
     for (const a of ed.actions) {
       expect(a.label.length).toBeGreaterThan(0);
-      expect(['Tools', 'Curve', 'Edit', 'View', 'File']).toContain(a.group);
+      expect(['Tools', 'Curve', 'Edit', 'Arrange', 'View', 'File']).toContain(a.group);
     }
     expect(() => ed.dispatch('no.such' as never)).toThrow(RangeError);
   });

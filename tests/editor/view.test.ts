@@ -17,7 +17,7 @@ import {
   docPoint,
   snapTo,
 } from '../../src/editor/coords.js';
-import { defaultGridStep } from '../../src/editor/editor.js';
+import { defaultGridStep } from '../../src/editor/coords.js';
 import { mulberry32 } from './helpers.js';
 
 /** A sink that records the polyline it is given (curves sampled finely). */

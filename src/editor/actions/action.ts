@@ -8,11 +8,14 @@ import type { Scene } from '../../figure/scene.js';
 import type { EditorHost } from '../host.js';
 import type { ImportResult } from '../io.js';
 import type { ExportFormat, ToolName, UiState } from '../state.js';
+import type { AlignEdge, Axis, OrderMove } from '../arrange.js';
 import type { DocStore } from '../store.js';
 import type { KeyInput, Tool, ToolContext } from '../tools/tool.js';
 
 /** The argument of each action; `void`: it takes none. */
 export type ActionArgs = { [T in ToolName as `tool.${T}`]: void } & { [K in SplineKind as `kind.${K}`]: void } & {
+  [M in OrderMove as `order.${M}`]: void;
+} & { [E in AlignEdge as `align.${E}`]: void } & { [A in Axis as `distribute.${A}`]: void } & {
   undo: void;
   redo: void;
   delete: void;
@@ -39,6 +42,9 @@ export type ActionArgs = { [T in ToolName as `tool.${T}`]: void } & { [K in Spli
   zoomActual: void;
   grid: void;
   snap: void;
+  snapObjects: void;
+  /** Open the context menu from the keyboard (at the selection, or the canvas's centre). */
+  contextMenu: void;
   gridStep: number;
   controlPolygon: void;
   comb: void;
@@ -76,6 +82,8 @@ export interface ActionContext extends ToolContext {
   readonly tool: Tool;
   readonly scene: Scene;
   readonly host: EditorHost;
+  /** Every action (the context menu lists some of them by name). */
+  readonly actions: readonly AnyAction[];
   lastLabelText: string;
   /** Change the UI state (repainting what the change shows on). */
   set(patch: Partial<UiState>): void;
@@ -97,7 +105,7 @@ export interface Action<K extends ActionName = ActionName> {
   /** The shortcut as shown to the user, if any. */
   readonly keys?: string;
   /** Group for the shortcut list. */
-  readonly group: 'Tools' | 'Curve' | 'Edit' | 'View' | 'File';
+  readonly group: 'Tools' | 'Curve' | 'Edit' | 'Arrange' | 'View' | 'File';
   perform(ed: ActionContext, arg: ActionArgs[K]): void;
   /** Whether a key is this action's shortcut. */
   keyTest?(k: KeyInput, ed: ActionContext): boolean;

@@ -1,5 +1,6 @@
 /** Every action of the editor, in the order the shortcut list shows them. */
 import type { AnyAction } from './action.js';
+import { ARRANGE_ACTIONS } from './arrange.js';
 import { EDIT_ACTIONS } from './edit.js';
 import { FILE_ACTIONS } from './file.js';
 import { STEP_SELECT_ACTIONS } from './step-select.js';
@@ -9,5 +10,6 @@ export const ACTIONS: readonly AnyAction[] = [
   ...VIEW_ACTIONS,
   ...EDIT_ACTIONS,
   ...STEP_SELECT_ACTIONS,
+  ...ARRANGE_ACTIONS,
   ...FILE_ACTIONS,
 ];

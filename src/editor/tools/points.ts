@@ -31,7 +31,7 @@ function matches(tool: CurveTool, item: Item | undefined): boolean {
 export class PointsTool implements Tool {
   readonly cursor = 'crosshair';
   readonly hint =
-    'Click to place points (or type x y, Enter); Enter or a double-click ends; click the end point of a curve to extend it; Escape cancels';
+    'Click to place points (or type x y, Enter; points snap to other items\u2019, Alt: no snapping); Enter or a double-click ends; click the end point of a curve to extend it; Escape cancels';
   state: 'idle' | 'drawing' = 'idle';
   private points: number[] = [];
   private target = -1;
@@ -115,8 +115,10 @@ export class PointsTool implements Tool {
 
   move(ed: ToolContext, e: ToolEvent): void {
     ed.hover(e);
+    // snapped before the first click too, so the marker shows where the point would go
+    const at = ed.snapXY(e.doc.x, e.doc.y, e);
     if (this.state !== 'drawing') return;
-    this.cursorAt = ed.snapXY(e.doc.x, e.doc.y, e);
+    this.cursorAt = at;
     ed.overlayChanged();
   }
 

@@ -6,7 +6,7 @@
  */
 import type { Figure } from '../../figure/types.js';
 import type { DocPoint, ScreenPoint } from '../coords.js';
-import { handlePos, itemOffset, handlesOf } from '../items.js';
+import { handleCoords, handlePos, itemOffset } from '../items.js';
 import { moveHandles, moveSelection, insertPointNear } from '../ops.js';
 import { handlesInRect } from '../hit.js';
 import { EMPTY_SELECTION } from '../state.js';
@@ -43,7 +43,7 @@ export class SelectTool implements Tool {
   readonly name = 'select' as const;
   readonly cursor = 'default';
   readonly hint =
-    'Click a point or a curve; drag to move; double-click a curve to add a point; Shift adds to the selection';
+    'Click a point or a curve; drag to move (snaps to other items\u2019 points, Alt: no snapping); double-click a curve to add a point; Shift adds to the selection';
   private s: State = IDLE;
 
   get state(): State['name'] {
@@ -67,8 +67,7 @@ export class SelectTool implements Tool {
     }
     const hit = ed.hitItem(e.screen, e);
     if (hit >= 0) {
-      const hs = handlesOf(ed.figure.items[hit]);
-      const anchor: [number, number] = hs.length ? figurePos(ed.figure, hit, hs[0]) : [e.doc.x, e.doc.y];
+      const anchor = nearestHandle(ed.figure, hit, e.doc) ?? [e.doc.x, e.doc.y];
       if (press.shift) {
         const has = sel.items.includes(hit);
         ed.select({
@@ -175,6 +174,24 @@ export class SelectTool implements Tool {
     this.s = IDLE;
     if (hadMarquee) ed.overlayChanged();
   }
+}
+
+/**
+ * The handle of item `i` nearest to a point, in figure coordinates: an item drag carries it, so
+ * the point by the pointer is the one that lands on the grid or on another item's point.
+ */
+function nearestHandle(figure: Figure, i: number, p: DocPoint): [number, number] | null {
+  const { xy } = handleCoords(figure, figure.items[i]);
+  let best: [number, number] | null = null,
+    bestD = Infinity;
+  for (let k = 0; k < xy.length; k += 2) {
+    const d = (xy[k] - p.x) ** 2 + (xy[k + 1] - p.y) ** 2;
+    if (d < bestD) {
+      bestD = d;
+      best = [xy[k], xy[k + 1]];
+    }
+  }
+  return best;
 }
 
 /** Where handle `h` of item `i` is, in figure coordinates. */

@@ -4,7 +4,7 @@
  * origin), the grid, and the style new items get. Rebuilt when the selection's shape changes,
  * refreshed in place otherwise (so typing is never interrupted).
  */
-import type { Dimen, Item, LabelItem, Style } from '../../figure/types.js';
+import type { Dimen, Item, LabelItem } from '../../figure/types.js';
 import type { Editor } from '../editor.js';
 import type { ActionArgs } from '../actions/action.js';
 import { selectedItems } from '../ops.js';
@@ -15,6 +15,8 @@ import type { Field } from './fields.js';
 import { PointsTable } from './points-table.js';
 import { itemRawCode } from '../../figure/raw-code.js';
 import { rawCodeMark } from './trust-dialog.js';
+import { arrangeFields } from './arrange-section.js';
+import { styleFields } from './style-fields.js';
 
 const NAMES: Record<Item['type'], string> = {
   spline: 'Spline',
@@ -157,9 +159,16 @@ export class Inspector {
               () => ed.dispatch('snap'),
             ),
           ),
+          add(
+            checkField(
+              'Snap to other items (Alt bypasses)',
+              () => ed.ui.grid.objects,
+              () => ed.dispatch('snapObjects'),
+            ),
+          ),
         ),
       );
-      sections.push(section('Style of new items', ...this.styleFields(() => ed.ui.style, add, 'all')));
+      sections.push(section('Style of new items', ...styleFields(ed, () => ed.ui.style, add, 'all')));
     } else {
       const first = ed.figure.items[items[0]];
       const many = items.length > 1;
@@ -186,6 +195,7 @@ export class Inspector {
         );
       }
       sections.push(section(title, ...body));
+      sections.push(section('Arrange', ...arrangeFields(ed).map(add)));
       if (!many && hasPointList(first)) {
         this.table = new PointsTable(ed, items[0]);
         sections.push(section('Points', this.table.el));
@@ -193,7 +203,7 @@ export class Inspector {
       sections.push(
         section(
           'Style',
-          ...this.styleFields(() => ed.figure.items[items[0]]?.style ?? ed.ui.style, add, many ? 'all' : first.type),
+          ...styleFields(ed, () => ed.figure.items[items[0]]?.style ?? ed.ui.style, add, many ? 'all' : first.type),
         ),
       );
     }
@@ -312,123 +322,6 @@ export class Inspector {
       default:
         return [];
     }
-  }
-
-  private styleFields(get: () => Style, add: (f: Field) => HTMLElement, type: Item['type'] | 'all'): HTMLElement[] {
-    const ed = this.ed;
-    const set = (patch: Partial<Style>) => ed.dispatch('style', patch);
-    const out: HTMLElement[] = [
-      add(
-        dimenField(
-          'Line width',
-          () => get().lineWidth,
-          (d) => {
-            if (d.value >= 0) set({ lineWidth: d });
-          },
-        ),
-      ),
-      add(
-        checkField(
-          'Dashed',
-          () => get().dash !== null,
-          (v) => set({ dash: v ? { value: 2.5, unit: 'pt' } : null }),
-        ),
-      ),
-    ];
-    if (get().dash)
-      out.push(
-        add(
-          dimenField(
-            'Dash length',
-            () => get().dash ?? { value: 2.5, unit: 'pt' },
-            (d) => {
-              if (d.value > 0) set({ dash: d });
-            },
-          ),
-        ),
-      );
-    if (type === 'all' || type === 'spline' || type === 'polyline' || type === 'marks') {
-      out.push(
-        add(
-          selectField(
-            'Marks at points',
-            [
-              ['none', 'None (\\nomarks)'],
-              ['ps', 'PS marks (\\putPSmarks)'],
-              ['tex', 'TeX marks (\\putTeXmarks)'],
-            ],
-            () => get().marks,
-            (v) => set({ marks: v }),
-          ),
-        ),
-      );
-      out.push(
-        add(
-          dimenField(
-            'Mark radius',
-            () => get().markRadius,
-            (d) => {
-              if (d.value > 0) set({ markRadius: d });
-            },
-          ),
-        ),
-      );
-    }
-    if (type === 'all' || type === 'arrow') {
-      out.push(
-        add(
-          checkField(
-            'Default arrowhead (10 \u00d7 line width)',
-            () => get().arrowheadLength === null,
-            (v) => set({ arrowheadLength: v ? null : { value: 5, unit: 'pt' } }),
-          ),
-        ),
-      );
-      if (get().arrowheadLength)
-        out.push(
-          add(
-            dimenField(
-              'Arrowhead length',
-              () => get().arrowheadLength ?? { value: 5, unit: 'pt' },
-              (d) => {
-                if (d.value > 0) set({ arrowheadLength: d });
-              },
-            ),
-          ),
-        );
-    }
-    if (type !== 'label' && type !== 'arrow') {
-      out.push(
-        add(
-          checkField(
-            'Fill',
-            () => get().fill !== null,
-            (v) => set({ fill: v ? 0.8 : null }),
-          ),
-        ),
-      );
-      if (get().fill !== null)
-        out.push(
-          add(
-            numberField(
-              'Fill gray (0 black, 1 white)',
-              () => get().fill ?? 0.8,
-              (v) => set({ fill: Math.min(1, Math.max(0, v)) }),
-              { step: 0.05, min: 0, max: 1 },
-            ),
-          ),
-        );
-      out.push(
-        add(
-          checkField(
-            'Stroke',
-            () => get().stroke,
-            (v) => set({ stroke: v }),
-          ),
-        ),
-      );
-    }
-    return out;
   }
 
   /** Rebuild on the next update (a style toggle adds or removes fields). */

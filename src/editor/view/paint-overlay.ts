@@ -17,6 +17,7 @@ import { labelQuad } from '../hit.js';
 import type { LabelEngine } from '../labels.js';
 import { sceneTransform } from './paint-figure.js';
 import { traceScenePath } from './trace.js';
+import { paintSnapMarker } from './paint-snap.js';
 
 export interface OverlayColors {
   accent: string;
@@ -327,6 +328,7 @@ export function paintOverlay(
     ctx.lineWidth = px;
     ctx.strokeRect(Math.min(a, c), Math.min(b, d), Math.abs(c - a), Math.abs(d - b));
   }
+  paintSnapMarker(ctx, ui.snapTarget, cam, dpr);
 }
 
 function paintDraft(
