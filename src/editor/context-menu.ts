@@ -2,15 +2,16 @@
  * The context menu's contents, headless: the selection's actions (or, with nothing under the
  * pointer, the figure's), built from the action list by name, so an action added elsewhere is
  * listed by adding its name here. A name with no action (yet) is left out, and so is an action
- * that cannot run now. The page draws the entries (ui/context-menu.ts); the tests read them.
+ * that cannot run now. The page draws the entries (ui/context-menu.ts, a chunk loaded on the
+ * first menu, with this file); the tests read them.
  */
 import type { ScreenPoint } from './coords.js';
 import { screenPoint } from './coords.js';
 import type { ActionContext, AnyAction } from './actions/action.js';
-import { itemBounds } from './arrange.js';
+import { handleCoords } from './items.js';
 import { selectedItems } from './ops.js';
 import { EMPTY_SELECTION } from './state.js';
-import type { KeyInput, ToolContext } from './tools/tool.js';
+import type { ToolContext } from './tools/tool.js';
 
 /** One line of the menu: an action to run, or a separator. */
 export type MenuEntry =
@@ -92,33 +93,46 @@ export function currentMenu(ed: MenuContext): Menu {
 }
 
 /**
- * A right-click at a screen point: an item under it that is not selected becomes the selection
- * (as in Figma and Inkscape; one already selected keeps the whole selection, so several items
- * can be aligned from the menu), nothing under it selects nothing; then the menu opens there.
+ * The menu to open and where. At a right-clicked point: an item under it that is not selected
+ * becomes the selection (as in Figma and Inkscape; one already selected keeps the whole
+ * selection, so several items can be aligned from the menu), nothing under it selects nothing.
+ * From the keys (`at` null: the ContextMenu key, Shift+F10): by the selection (the centre of
+ * its items' points, kept inside the viewport), or in the middle of the canvas.
  */
-export function openMenuAt(ed: MenuContext & Pick<ToolContext, 'hitHandle' | 'hitItem'>, p: ScreenPoint): void {
-  const handle = ed.hitHandle(p);
-  const hit = handle ? handle.item : ed.hitItem(p);
-  if (hit < 0) ed.select(EMPTY_SELECTION);
-  else if (!selectedItems(ed.ui.selection).includes(hit)) ed.select({ items: [hit], handles: [] });
-  ed.host.openMenu?.(currentMenu(ed), p);
+export function contextMenuFor(
+  ed: MenuContext & Pick<ToolContext, 'hitHandle' | 'hitItem' | 'docToScreen'>,
+  at: ScreenPoint | null,
+): { menu: Menu; at: ScreenPoint } {
+  if (at) {
+    const handle = ed.hitHandle(at);
+    const hit = handle ? handle.item : ed.hitItem(at);
+    if (hit < 0) ed.select(EMPTY_SELECTION);
+    else if (!selectedItems(ed.ui.selection).includes(hit)) ed.select({ items: [hit], handles: [] });
+    return { menu: currentMenu(ed), at };
+  }
+  return { menu: currentMenu(ed), at: selectionCentre(ed) };
 }
 
-/**
- * The menu from the keyboard (the ContextMenu key, Shift+F10): it opens by the selection (the
- * centre of what its items draw, kept inside the viewport), or in the middle of the canvas.
- */
-export function openMenuFromKeys(ed: MenuContext & Pick<ToolContext, 'docToScreen'>): void {
+/** The middle of the selected items' points on screen (inside the viewport), or of the viewport. */
+function selectionCentre(ed: MenuContext & Pick<ToolContext, 'docToScreen'>): ScreenPoint {
   const { width, height } = ed.ui.viewport;
-  let at = screenPoint(width / 2, height / 2);
-  const boxes = itemBounds(ed.scene, selectedItems(ed.ui.selection)).filter((b) => b !== null);
-  if (boxes.length) {
-    const x = (Math.min(...boxes.map((b) => b.x0)) + Math.max(...boxes.map((b) => b.x1))) / 2;
-    const y = (Math.min(...boxes.map((b) => b.y0)) + Math.max(...boxes.map((b) => b.y1))) / 2;
-    const s = ed.docToScreen(x, y);
-    at = screenPoint(Math.min(Math.max(s.x, 0), width), Math.min(Math.max(s.y, 0), height));
+  let x0 = Infinity,
+    y0 = Infinity,
+    x1 = -Infinity,
+    y1 = -Infinity;
+  for (const i of selectedItems(ed.ui.selection)) {
+    const it = ed.figure.items[i];
+    const xy = it ? handleCoords(ed.figure, it).xy : [];
+    for (let k = 0; k < xy.length; k += 2) {
+      x0 = Math.min(x0, xy[k]);
+      x1 = Math.max(x1, xy[k]);
+      y0 = Math.min(y0, xy[k + 1]);
+      y1 = Math.max(y1, xy[k + 1]);
+    }
   }
-  ed.host.openMenu?.(currentMenu(ed), at);
+  if (!(x0 <= x1)) return screenPoint(width / 2, height / 2);
+  const s = ed.docToScreen((x0 + x1) / 2, (y0 + y1) / 2);
+  return screenPoint(Math.min(Math.max(s.x, 0), width), Math.min(Math.max(s.y, 0), height));
 }
 
 /** Run a menu entry's action by name (if it still exists and can run); returns whether it ran. */
@@ -129,7 +143,3 @@ export function runEntry(ed: MenuContext, name: string): boolean {
   (a.perform as (ed: ActionContext, arg: undefined) => void)(ed, undefined);
   return true;
 }
-
-/** The keys that open the menu: the ContextMenu key, Shift+F10. */
-export const menuKey = (k: KeyInput): boolean =>
-  k.key === 'ContextMenu' || (k.key === 'F10' && !!k.shiftKey && !k.ctrlKey && !k.metaKey && !k.altKey);

@@ -33,7 +33,6 @@ import { ViewMemory } from './view-memory.js';
 import type { ViewState } from './view-memory.js';
 import { ObjectSnap, SNAP_PX } from './snapping.js';
 import { selectedItems } from './ops.js';
-import { openMenuAt } from './context-menu.js';
 
 /** Options of `new Editor()`: the figure to open, the page's host, the viewport size. */
 export interface EditorOptions {
@@ -369,7 +368,7 @@ export class Editor implements ActionContext {
     }
     if (g) return;
     if (this.toolPointer !== null && this.toolPointer !== id) return;
-    if (e.button === 2) return openMenuAt(this, this.event(e).screen);
+    if (e.button === 2) return this.host.contextMenu?.(this.event(e).screen);
     this.toolPointer = id;
     this.tool.down(this, this.event(e));
   }

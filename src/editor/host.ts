@@ -1,6 +1,5 @@
 import type { Figure } from '../figure/types.js';
 import type { ScreenPoint } from './coords.js';
-import type { Menu } from './context-menu.js';
 
 /**
  * What the editor asks of the page it runs in: dialogs, the clipboard, downloads. The browser
@@ -27,8 +26,11 @@ export interface EditorHost {
   openHistory(): void;
   /** The whole figure is about to be replaced (New, Import, an example): the page keeps `previous`. */
   replacing?(previous: Figure): void;
-  /** Open the context menu at a point of the canvas (ui/context-menu.ts draws it). */
-  openMenu?(menu: Menu, at: ScreenPoint): void;
+  /**
+   * The context menu: at a point of the canvas that was right-clicked, or (null) from the keys
+   * (context-menu.ts says what it holds and what a right-click selects; ui/context-menu.ts draws it).
+   */
+  contextMenu?(at: ScreenPoint | null): void;
 }
 
 /** A host for tests: answers `confirm` with `answer` (a resolved promise) and records every call. */
@@ -36,20 +38,20 @@ export function headlessHost(answer = true): EditorHost & {
   calls: string[];
   copied: string[];
   downloads: { filename: string; text: string; mime: string }[];
-  menus: { menu: Menu; at: ScreenPoint }[];
+  menus: (ScreenPoint | null)[];
 } {
   const calls: string[] = [];
   const copied: string[] = [];
   const downloads: { filename: string; text: string; mime: string }[] = [];
-  const menus: { menu: Menu; at: ScreenPoint }[] = [];
+  const menus: (ScreenPoint | null)[] = [];
   return {
     calls,
     copied,
     downloads,
     menus,
-    openMenu: (menu, at) => {
-      calls.push(`menu:${menu.title}`);
-      menus.push({ menu, at });
+    contextMenu: (at) => {
+      calls.push('contextMenu');
+      menus.push(at);
     },
     confirm: (m) => {
       calls.push(`confirm:${m}`);

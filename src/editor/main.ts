@@ -16,6 +16,7 @@ import { Inspector } from './ui/inspector.js';
 import { ExportPanel } from './ui/export-panel.js';
 import { loadBackends, loadReader } from './io.js';
 import { loadLabels } from './labels.js';
+import { loadAlign } from './arrange.js';
 import { StatusLine } from './ui/status.js';
 import type { ImportDialog } from './ui/dialogs.js';
 import { askAboutRawCode } from './ui/trust-dialog.js';
@@ -114,6 +115,8 @@ function start(): void {
       );
     },
     replacing: (previous) => keeper.replacing(previous),
+    // the context menu is a chunk of its own, loaded on the first right-click or Shift+F10
+    contextMenu: (at) => void import('./ui/context-menu.js').then((m) => m.openContextMenu(editor, canvas, at)),
     showHelp: () => void dialogs().then((m) => (help ??= m.helpDialog(editor)).showModal()),
     // After the press that placed the label: the browser focuses the canvas on mousedown.
     editLabel: () => {
@@ -304,6 +307,9 @@ function start(): void {
     });
     loadReader().catch(() => {
       /* said by an import that needs it */
+    });
+    loadAlign().catch(() => {
+      /* said by an align that needs it */
     });
     const measurer = document.createElement('canvas').getContext('2d');
     if (measurer)

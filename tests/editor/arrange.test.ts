@@ -7,9 +7,10 @@ import { makeEditor, key, click, at } from './helpers.js';
 import { newFigure } from '../../src/editor/lib.js';
 import { defaultStyle } from '../../src/figure/style.js';
 import type { Figure, Item } from '../../src/figure/types.js';
-import { alignItems, distributeItems, itemBounds, reorder } from '../../src/editor/arrange.js';
+import { reorder } from '../../src/editor/arrange.js';
+import { alignItems, distributeItems, itemBounds } from '../../src/editor/align.js';
 import { resolve } from '../../src/figure/resolve.js';
-import { currentMenu, runEntry } from '../../src/editor/context-menu.js';
+import { contextMenuFor, currentMenu, runEntry } from '../../src/editor/context-menu.js';
 import type { MenuEntry } from '../../src/editor/context-menu.js';
 
 const style = () => defaultStyle();
@@ -189,8 +190,10 @@ describe('context menu', () => {
     const { ed, host } = makeEditor(four());
     const p = at(ed, 6.5, 3); // on circle B's rim
     ed.pointerDown({ ...p, button: 2, pointerId: 1 });
+    // the editor hands the right-clicked point to the page, which opens the menu for it
+    expect(host.menus.at(-1)).toEqual(p);
+    const m = contextMenuFor(ed, host.menus.at(-1)!);
     expect(ed.ui.selection.items).toEqual([1]);
-    const m = host.menus.at(-1)!;
     expect(m.menu.title).toBe('Selection');
     expect(m.at).toEqual(p);
     const n = names(m.menu.entries);
@@ -204,9 +207,11 @@ describe('context menu', () => {
     expect(n.join(' ')).not.toMatch(/- -/);
     // on nothing: the selection goes and the figure's menu opens
     ed.pointerDown({ ...at(ed, 9.5, 5.5), button: 2, pointerId: 1 });
+    const fm = contextMenuFor(ed, host.menus.at(-1)!);
     expect(ed.ui.selection.items).toEqual([]);
-    expect(host.menus.at(-1)!.menu.title).toBe('Figure');
-    expect(names(host.menus.at(-1)!.menu.entries)).toContain('selectAll');
+    expect(fm.menu.title).toBe('Figure');
+    expect(names(fm.menu.entries)).toContain('selectAll');
+    expect(ed.store.undoDepth).toBe(0);
   });
 
   it('right-click on a selected item keeps the selection: align and distribute are offered, and run from the menu', () => {
@@ -216,8 +221,8 @@ describe('context menu', () => {
     click(ed, 1, 5, { shiftKey: true });
     expect(ed.ui.selection.items).toEqual([0, 1, 2]);
     ed.pointerDown({ ...at(ed, 6.5, 3), button: 2, pointerId: 1 });
+    const n = names(contextMenuFor(ed, host.menus.at(-1)!).menu.entries);
     expect(ed.ui.selection.items).toEqual([0, 1, 2]);
-    const n = names(host.menus.at(-1)!.menu.entries);
     expect(n).toEqual(expect.arrayContaining(['align.left', 'align.bottom', 'distribute.horizontal']));
     expect(runEntry(ed, 'align.left')).toBe(true);
     expect(ed.ui.message).toMatch(/^Align left edges/);
@@ -236,7 +241,8 @@ describe('context menu', () => {
     const { ed, host } = makeEditor(f);
     ed.select({ items: [4], handles: [] });
     expect(key(ed, 'F10', { shiftKey: true })).toBe(true);
-    const m = host.menus.at(-1)!;
+    expect(host.menus.at(-1)).toBeNull();
+    const m = contextMenuFor(ed, null);
     const kinds = m.menu.entries.filter((e) => !('separator' in e) && e.name.startsWith('kind.'));
     expect(kinds.map((e) => !('separator' in e) && [e.name, e.checked])).toEqual([
       ['kind.natural', false],
@@ -253,8 +259,9 @@ describe('context menu', () => {
     expect(m.at.y).toBeLessThan(hi.y);
     ed.select({ items: [], handles: [] });
     expect(key(ed, 'ContextMenu')).toBe(true);
-    expect(host.menus.at(-1)!.menu.title).toBe('Figure');
-    expect(host.menus.at(-1)!.at).toEqual({ x: 500, y: 350 });
+    expect(host.menus.length).toBe(2);
+    expect(contextMenuFor(ed, null).menu.title).toBe('Figure');
+    expect(contextMenuFor(ed, null).at).toEqual({ x: 500, y: 350 });
     expect(currentMenu(ed).entries.length).toBeGreaterThan(0);
   });
 });

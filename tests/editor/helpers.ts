@@ -4,10 +4,13 @@ import { headlessHost } from '../../src/editor/host.js';
 import type { Figure } from '../../src/figure/types.js';
 import type { PointerInput } from '../../src/editor/tools/tool.js';
 import { loadBackends } from '../../src/editor/io.js';
+import { loadAlign } from '../../src/editor/arrange.js';
 
 // The page fetches the PostScript, EPS and TikZ exporters after its first paint; the headless
 // editor of the tests has them from the start (tests/editor/io.test.ts covers the wait).
 await loadBackends();
+// align and distribute too (their bounds come with the back ends' chunk)
+await loadAlign();
 
 export type TestHost = ReturnType<typeof headlessHost>;
 

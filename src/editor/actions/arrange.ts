@@ -3,10 +3,9 @@
  * front or back, as in Figma), aligning edges and centres (Alt+A, H, D, W, V, S as in Figma),
  * distributing (Alt+Shift+H, Alt+Shift+V), and the toggle of snapping to other items.
  */
-import { alignItems, canReorder, distributeItems, reorder } from '../arrange.js';
+import { aligner, canReorder, reorder } from '../arrange.js';
 import type { AlignEdge, Arranged, Axis, OrderMove } from '../arrange.js';
 import { selectedItems } from '../ops.js';
-import { menuKey, openMenuFromKeys } from '../context-menu.js';
 import { mod, plain } from './action.js';
 import type { Action, ActionContext, AnyAction } from './action.js';
 import type { KeyInput } from '../tools/tool.js';
@@ -43,8 +42,11 @@ const orderAction = ([move, label, shift, code]: (typeof ORDER)[number]): Action
   keyTest: (k) => bracket(k, code, shift),
 });
 
-/** Apply an arrangement as one undo step, or say why it was not done. */
-function arrange(ed: ActionContext, what: string, r: Arranged): void {
+/** Apply an arrangement as one undo step, or say why it was not done (or that it is still loading). */
+function arrange(ed: ActionContext, what: string, run: (m: NonNullable<ReturnType<typeof aligner>>) => Arranged): void {
+  const m = aligner();
+  if (!m) return ed.setMessage(`${what}: still loading; try again in a moment`);
+  const r = run(m);
   if ('problem' in r) return ed.setMessage(`${what}: ${r.problem}`);
   ed.setFigure(r.figure);
   ed.setMessage(r.moved ? `${what}: moved ${count(r.moved)}` : `${what}: already so`);
@@ -74,7 +76,7 @@ const alignAction = ([edge, label, letter]: (typeof ALIGN)[number]): Action<`ali
   keys: `Alt+${letter}`,
   group: 'Arrange',
   enabled: several(2),
-  perform: (ed) => arrange(ed, label, alignItems(ed.figure, ed.scene, ed.ui.selection, edge)),
+  perform: (ed) => arrange(ed, label, (m) => m.alignItems(ed.figure, ed.scene, ed.ui.selection, edge)),
   keyTest: (k) => altLetter(k, letter, false),
 });
 
@@ -89,7 +91,7 @@ const distributeAction = ([axis, label, letter]: (typeof DISTRIBUTE)[number]): A
   keys: `Alt+Shift+${letter}`,
   group: 'Arrange',
   enabled: several(3),
-  perform: (ed) => arrange(ed, label, distributeItems(ed.figure, ed.scene, ed.ui.selection, axis)),
+  perform: (ed) => arrange(ed, label, (m) => m.distributeItems(ed.figure, ed.scene, ed.ui.selection, axis)),
   keyTest: (k) => altLetter(k, letter, true),
 });
 
@@ -116,7 +118,8 @@ export const ARRANGE_ACTIONS: readonly AnyAction[] = [
     label: 'Menu of the selection\u2019s actions (or right-click)',
     keys: 'Shift+F10',
     group: 'Edit',
-    perform: (ed) => openMenuFromKeys(ed),
-    keyTest: menuKey,
+    perform: (ed) => ed.host.contextMenu?.(null),
+    keyTest: (k) =>
+      k.key === 'ContextMenu' || (k.key === 'F10' && !!k.shiftKey && !k.ctrlKey && !k.metaKey && !k.altKey),
   },
 ];
