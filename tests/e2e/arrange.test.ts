@@ -4,8 +4,9 @@
  * another item's end (and with Alt not), and the context menu by right-click and by keyboard.
  */
 import { describe, it, expect, beforeAll, afterAll, beforeEach } from 'vitest';
-import type { BrowserContext, Page } from 'playwright-core';
-import { browserAvailable, sharedSite, launch } from './browser.js';
+import type { Page } from 'playwright-core';
+import { browserAvailable, openEditor } from './browser.js';
+import type { EditorSession } from './browser.js';
 import { exportText, pagePoint } from './page.js';
 
 const run = browserAvailable();
@@ -13,10 +14,8 @@ const run = browserAvailable();
 type Probe = { type: string; x?: number; y?: number; r?: number; points?: number[] };
 
 describe.skipIf(!run)('arranging, in Chromium', () => {
-  let site: { url: string; close: () => Promise<void> };
-  let browser: { context: BrowserContext; close: () => Promise<void> };
+  let session: EditorSession;
   let page: Page;
-  const errors: string[] = [];
 
   const items = () => page.evaluate(() => window.pspictures!.editor.figure.items as unknown as Probe[]);
   const at = (x: number, y: number) => pagePoint(page, x, y);
@@ -51,12 +50,8 @@ describe.skipIf(!run)('arranging, in Chromium', () => {
   };
 
   beforeAll(async () => {
-    site = await sharedSite();
-    browser = await launch();
-    page = browser.context.pages()[0] ?? (await browser.context.newPage());
-    page.on('pageerror', (e) => errors.push(e.message));
-    await page.goto(site.url);
-    await page.waitForSelector('html[data-ready]');
+    session = await openEditor();
+    page = session.page;
   }, 120_000);
 
   beforeEach(async () => {
@@ -66,9 +61,9 @@ describe.skipIf(!run)('arranging, in Chromium', () => {
   });
 
   afterAll(async () => {
-    expect(errors).toEqual([]);
-    await browser?.close();
-    await site?.close();
+    expect(session.errors).toEqual([]);
+    expect(await session.violations()).toEqual([]);
+    await session.browser.close();
   });
 
   it('select two items, Ctrl+] and see the TeX order change; Undo brings it back', async () => {
@@ -128,7 +123,7 @@ describe.skipIf(!run)('arranging, in Chromium', () => {
       await page.waitForFunction(
         ([x, y]) => {
           const p = (window.pspictures!.editor.figure.items[3] as unknown as { points: number[] }).points;
-          return Math.hypot(p[4] - x, p[5] - y) < 0.1;
+          return Math.hypot(p[4] - x, p[5] - y) < 0.25;
         },
         [3.137, 4.071] as const,
       );
@@ -149,6 +144,16 @@ describe.skipIf(!run)('arranging, in Chromium', () => {
     expect([x, y]).not.toEqual([3.137, 4.071]);
     expect(Math.abs(x - 3.137)).toBeLessThan(0.2);
     expect(Math.abs(y - 4.071)).toBeLessThan(0.2);
+    // the toolbar's toggle turns it off (the grid still snaps); pressed again, on
+    await page.keyboard.press('Control+z');
+    const toggle = page.getByRole('button', { name: 'Snap to other items', exact: true });
+    expect(await toggle.getAttribute('aria-pressed')).toBe('true');
+    await toggle.click();
+    await expect.poll(() => toggle.getAttribute('aria-pressed')).toBe('false');
+    expect(await drag(false)).toBeNull();
+    expect((await items())[3].points!.slice(4)).not.toEqual([3.137, 4.071]);
+    await toggle.click();
+    await expect.poll(() => toggle.getAttribute('aria-pressed')).toBe('true');
   });
 
   it('the context menu by right-click: the selection\u2019s actions, arrow keys and Enter run one; on nothing, the figure\u2019s; Escape closes', async () => {

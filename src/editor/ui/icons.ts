@@ -15,6 +15,7 @@ export const ICONS: Record<string, string> = {
   fit: 'M3 7 L3 3 L7 3 M13 3 L17 3 L17 7 M17 13 L17 17 L13 17 M7 17 L3 17 L3 13',
   grid: 'M3 7 L17 7 M3 13 L17 13 M7 3 L7 17 M13 3 L13 17',
   snap: 'M6 4 L6 10 C6 13 14 13 14 10 L14 4 M6 7 L9 7 M11 7 L14 7',
+  snapObjects: 'M10 6 A4 4 0 1 1 9.99 6 Z M10 2 L10 7 M10 13 L10 18 M2 10 L7 10 M13 10 L18 10',
   control: 'M3 15 L6 4 L14 4 L17 15',
   comb: 'M3 14 C7 8 13 8 17 14 M5 11.5 L4 8 M8 9.7 L7.5 5 M12 9.7 L12.5 5 M15 11.5 L16 8',
   help: 'M7.5 7.5 C7.5 4 12.5 4 12.5 7.5 C12.5 10 10 10 10 12.5 M10 15 L10 16',

@@ -75,6 +75,7 @@ export class Toolbar {
         btn('zoomFit', { iconName: 'fit' }),
         btn('grid', { iconName: 'grid', toggle: true }),
         btn('snap', { iconName: 'snap', toggle: true }),
+        btn('snapObjects', { iconName: 'snapObjects', toggle: true, name: 'Snap to other items' }),
         btn('controlPolygon', { iconName: 'control', toggle: true }),
         btn('comb', { iconName: 'comb', toggle: true }),
       ),
