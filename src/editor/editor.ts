@@ -31,7 +31,8 @@ import { placed } from './rounding.js';
 import { defaultGridStep } from './coords.js';
 import { ViewMemory } from './view-memory.js';
 import type { ViewState } from './view-memory.js';
-import { ObjectSnap, SNAP_PX } from './snapping.js';
+import { snapping } from './arrange.js';
+import type { ObjectSnap } from './snapping.js';
 import { selectedItems } from './ops.js';
 
 /** Options of `new Editor()`: the figure to open, the page's host, the viewport size. */
@@ -168,7 +169,7 @@ export class Editor implements ActionContext {
   private endPatch(): void {
     this.patch = null;
     this.unpatchable = -1;
-    this.snapper.reset();
+    this.snapper?.reset();
     this.set({ snapTarget: null });
   }
 
@@ -315,7 +316,7 @@ export class Editor implements ActionContext {
     return labelFontSize(this.scene);
   }
 
-  private snapper = new ObjectSnap();
+  private snapper: ObjectSnap | null = null;
 
   /**
    * A point snapped to another item's point, end or centre within a few pixels (the select tool
@@ -324,9 +325,9 @@ export class Editor implements ActionContext {
   snapXY(x: number, y: number, e?: PointerInput): [number, number] {
     const g = this.ui.grid;
     const skip = new Set(this.ui.tool === 'select' ? selectedItems(this.ui.selection) : []);
-    const hold = this.store.inTransaction;
-    const t =
-      g.objects && !e?.altKey ? this.snapper.find(this.figure, skip, x, y, this.tolerance(e, SNAP_PX), hold) : null;
+    const m = g.objects && !e?.altKey ? snapping.get() : null;
+    const snap = m ? (this.snapper ??= new m.ObjectSnap()) : null;
+    const t = snap?.find(this.figure, skip, x, y, this.tolerance(e, m!.SNAP_PX), this.store.inTransaction) ?? null;
     this.set({ snapTarget: t });
     if (t) return [t.x, t.y];
     if (!g.snap || e?.altKey) return [placed(x), placed(y)];

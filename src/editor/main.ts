@@ -16,7 +16,7 @@ import { Inspector } from './ui/inspector.js';
 import { ExportPanel } from './ui/export-panel.js';
 import { loadBackends, loadReader } from './io.js';
 import { loadLabels } from './labels.js';
-import { loadAlign } from './arrange.js';
+import { loadArrange } from './arrange.js';
 import { StatusLine } from './ui/status.js';
 import type { ImportDialog } from './ui/dialogs.js';
 import { askAboutRawCode, askLater, dialogs } from './ui/lazy-dialogs.js';
@@ -303,8 +303,8 @@ function start(): void {
     loadReader().catch(() => {
       /* said by an import that needs it */
     });
-    loadAlign().catch(() => {
-      /* said by an align that needs it */
+    loadArrange().catch(() => {
+      /* said by a command that needs it; a drag snaps to the grid only */
     });
     const measurer = document.createElement('canvas').getContext('2d');
     if (measurer)

@@ -4,13 +4,13 @@ import { headlessHost } from '../../src/editor/host.js';
 import type { Figure } from '../../src/figure/types.js';
 import type { PointerInput } from '../../src/editor/tools/tool.js';
 import { loadBackends } from '../../src/editor/io.js';
-import { loadAlign } from '../../src/editor/arrange.js';
+import { loadArrange } from '../../src/editor/arrange.js';
 
 // The page fetches the PostScript, EPS and TikZ exporters after its first paint; the headless
 // editor of the tests has them from the start (tests/editor/io.test.ts covers the wait).
 await loadBackends();
-// align and distribute too (their bounds come with the back ends' chunk)
-await loadAlign();
+// and the arranging chunks (the stacking order, align, distribute, snapping to items)
+await loadArrange();
 
 export type TestHost = ReturnType<typeof headlessHost>;
 
