@@ -1,4 +1,5 @@
 import type { Figure } from '../figure/types.js';
+import type { ScreenPoint } from './coords.js';
 
 /**
  * What the editor asks of the page it runs in: dialogs, the clipboard, downloads. The browser
@@ -31,6 +32,11 @@ export interface EditorHost {
   openHistory(): void;
   /** The whole figure is about to be replaced (New, Import, an example): the page keeps `previous`. */
   replacing?(previous: Figure): void;
+  /**
+   * The context menu: at a point of the canvas that was right-clicked, or (null) from the keys
+   * (context-menu.ts says what it holds and what a right-click selects; ui/context-menu.ts draws it).
+   */
+  contextMenu?(at: ScreenPoint | null): void;
 }
 
 /** A host for tests: answers `confirm` with `answer` (a resolved promise) and records every call. */
@@ -39,16 +45,23 @@ export function headlessHost(answer = true): EditorHost & {
   copied: string[];
   copiedSvg: (string | null)[];
   downloads: { filename: string; text: string; mime: string }[];
+  menus: (ScreenPoint | null)[];
 } {
   const calls: string[] = [];
   const copied: string[] = [];
   const copiedSvg: (string | null)[] = [];
   const downloads: { filename: string; text: string; mime: string }[] = [];
+  const menus: (ScreenPoint | null)[] = [];
   return {
     calls,
     copied,
     copiedSvg,
     downloads,
+    menus,
+    contextMenu: (at) => {
+      calls.push('contextMenu');
+      menus.push(at);
+    },
     confirm: (m) => {
       calls.push(`confirm:${m}`);
       return Promise.resolve(answer);

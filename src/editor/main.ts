@@ -17,6 +17,7 @@ import { ExportPanel } from './ui/export-panel.js';
 import { loadBackends, loadReader } from './io.js';
 import type { ImportResult } from './io.js';
 import { loadLabels } from './labels.js';
+import { loadArrange } from './arrange.js';
 import { StatusLine } from './ui/status.js';
 import type { ImportDialog } from './ui/dialogs.js';
 import { askAboutRawCode, askLater, dialogs } from './ui/lazy-dialogs.js';
@@ -106,6 +107,8 @@ function start(): void {
       );
     },
     replacing: (previous) => keeper.replacing(previous),
+    // the context menu is a chunk of its own, loaded on the first right-click or Shift+F10
+    contextMenu: (at) => void import('./ui/context-menu.js').then((m) => m.openContextMenu(editor, canvas, at)),
     showHelp: () => void dialogs().then((m) => (help ??= m.helpDialog(editor)).showModal()),
     // After the press that placed the label: the browser focuses the canvas on mousedown.
     editLabel: () => {
@@ -305,6 +308,9 @@ function start(): void {
     });
     loadReader().catch(() => {
       /* said by an import that needs it */
+    });
+    loadArrange().catch(() => {
+      /* said by a command that needs it; a drag snaps to the grid only */
     });
     const measurer = document.createElement('canvas').getContext('2d');
     if (measurer)
