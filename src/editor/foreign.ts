@@ -5,7 +5,6 @@
  * with them, or not at all. Until the figure is opened, the current one is untouched.
  */
 import type { Figure } from '../figure/types.js';
-import { findRawCode, withoutRawCode } from '../figure/raw-code.js';
 import type { RawCode } from '../figure/raw-code.js';
 import { FIGURE_LIMITS, figureSize, formatBytes, sizeProblem } from '../figure/limits.js';
 import type { Editor } from './editor.js';
@@ -29,6 +28,8 @@ export type Origin = 'link' | 'paste' | 'drop' | 'import';
  * null when the user cancelled; `dropped` is how many items were left out.
  */
 export async function admit(figure: Figure, ask: AskTrust): Promise<{ figure: Figure; dropped: number } | null> {
+  // the raw-code tables are needed only when something arrives: not in the first download
+  const { findRawCode, withoutRawCode } = await import('../figure/raw-code.js');
   const found = findRawCode(figure);
   if (!found.length) return { figure, dropped: 0 };
   const choice = await ask(found);

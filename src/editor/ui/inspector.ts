@@ -22,7 +22,7 @@ import {
 } from './fields.js';
 import type { Field } from './fields.js';
 import { PointsTable } from './points-table.js';
-import { itemRawCode } from '../../figure/raw-code.js';
+import type { itemRawCode as ItemRawCode } from '../../figure/raw-code.js';
 import { arrangeFields } from './arrange-section.js';
 import { styleFields } from './style-fields.js';
 
@@ -38,6 +38,12 @@ const NAMES: Record<Item['type'], string> = {
   longpath: 'Long path',
 };
 
+/**
+ * The raw-code tables are not in the first download: the mark on a selected label or `\PS` item
+ * appears once they have loaded (a moment after the first paint; the fields refresh then).
+ */
+let itemRawCode: typeof ItemRawCode | null = null;
+
 export class Inspector {
   readonly el: HTMLElement;
   private key = '';
@@ -49,6 +55,11 @@ export class Inspector {
   constructor(private ed: Editor) {
     this.el = h('section', { class: 'inspector', 'aria-label': 'Properties' });
     this.update();
+    if (!itemRawCode)
+      void import('../../figure/raw-code.js').then((m) => {
+        itemRawCode = m.itemRawCode;
+        this.update();
+      });
   }
 
   /** Rebuild if the selection's shape changed, else refresh the values. */
@@ -183,7 +194,11 @@ export class Inspector {
       const title = many ? `${items.length} items` : NAMES[first.type];
       const body: (HTMLElement | null)[] = [];
       if (!many && (first.type === 'ps' || first.type === 'label'))
-        body.push(add(rawCodeMark(() => (ed.figure.items[items[0]] ? itemRawCode(ed.figure.items[items[0]]) : []))));
+        body.push(
+          add(
+            rawCodeMark(() => (ed.figure.items[items[0]] && itemRawCode ? itemRawCode(ed.figure.items[items[0]]) : [])),
+          ),
+        );
       if (!many) body.push(...this.itemFields(items[0], add));
       const splines = items.filter((i) => ed.figure.items[i]?.type === 'spline');
       if (splines.length) {
