@@ -22,6 +22,8 @@ import { askAboutRawCode } from './ui/trust-dialog.js';
 import { Banner } from './ui/banner.js';
 import { SharedLinks } from './ui/shared-links.js';
 import { examplesMenu } from './ui/examples.js';
+import { CanvasChrome } from './ui/canvas-chrome.js';
+import { sheetHandle } from './ui/sheet.js';
 import { h, typingInto } from './ui/dom.js';
 import styUrl from '../../public/pspictures.sty?url';
 
@@ -34,6 +36,7 @@ declare global {
       syncChrome: () => void;
       keeper: WorkKeeper;
       links: SharedLinks;
+      canvasChrome: CanvasChrome;
     };
   }
 }
@@ -147,10 +150,12 @@ function start(): void {
   const stage = h('main', { class: 'stage' }, surface, banner.el);
   links = new SharedLinks(editor, keeper, banner);
   const side = h('aside', { class: 'side' }, inspector.el, exportPanel.el);
+  sheetHandle(side);
   const app = document.getElementById('app')!;
   app.replaceChildren(toolbar.el, h('div', { class: 'body' }, stage, side), status.el);
 
   const view = new CanvasView(surface, editor);
+  const canvasChrome = new CanvasChrome(editor, stage);
   const canvas = view.overlayCanvas;
   canvas.tabIndex = 0;
   canvas.setAttribute('role', 'img');
@@ -292,7 +297,7 @@ function start(): void {
   // user's own figure one click away (work-keeper.ts).
   if (location.hash) void links.open(location.hash);
 
-  window.pspictures = { editor, view, exportPanel, syncChrome, keeper, links };
+  window.pspictures = { editor, view, exportPanel, syncChrome, keeper, links, canvasChrome };
   view.frame();
   syncChrome();
   document.documentElement.dataset.ready = 'true';

@@ -73,7 +73,15 @@ export function sharedSite(): Promise<{ url: string; close: () => Promise<void> 
 
 /** A persistent context (a fresh user data dir: local storage survives reloads within it). */
 export async function launch(
-  opts: { colorScheme?: 'light' | 'dark'; width?: number; height?: number; hasTouch?: boolean } = {},
+  opts: {
+    colorScheme?: 'light' | 'dark';
+    width?: number;
+    height?: number;
+    hasTouch?: boolean;
+    /** A phone: the meta viewport honoured, touch events, `deviceScaleFactor` pixels per CSS pixel. */
+    isMobile?: boolean;
+    deviceScaleFactor?: number;
+  } = {},
 ): Promise<{ context: BrowserContext; close: () => Promise<void> }> {
   const dir = mkdtempSync(join(tmpdir(), 'pspictures-chromium-'));
   const context = await chromium.launchPersistentContext(dir, {
@@ -83,6 +91,8 @@ export async function launch(
     viewport: { width: opts.width ?? 1280, height: opts.height ?? 800 },
     colorScheme: opts.colorScheme ?? 'light',
     hasTouch: opts.hasTouch ?? false,
+    isMobile: opts.isMobile ?? false,
+    deviceScaleFactor: opts.deviceScaleFactor ?? 1,
   });
   return {
     context,

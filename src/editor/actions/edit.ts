@@ -19,7 +19,8 @@ import { EMPTY_SELECTION } from '../state.js';
 import { mod } from './action.js';
 import type { Action, ActionContext, AnyAction } from './action.js';
 
-const KINDS: [SplineKind, string][] = [
+/** The spline kinds with their labels, in the order of their keys (1-4) and of the toolbar. */
+export const KINDS: readonly [SplineKind, string][] = [
   ['natural', 'Natural'],
   ['closed', 'Closed'],
   ['directed', 'Directed'],

@@ -3,6 +3,7 @@ import { TOOL_NAMES } from '../state.js';
 import type { ToolName } from '../state.js';
 import { checkSetting } from '../settings.js';
 import { mod, plain } from './action.js';
+import { actualZoom } from '../zoom-level.js';
 import type { Action, AnyAction } from './action.js';
 
 const TOOLS: Record<ToolName, { key: string; label: string }> = {
@@ -46,14 +47,23 @@ const overlayToggle = (
 /** The tools, then the view actions. */
 export const VIEW_ACTIONS: readonly AnyAction[] = [
   ...TOOL_NAMES.map(toolAction),
-  { name: 'zoomFit', label: 'Fit', keys: 'F', group: 'View', perform: (ed) => ed.fit(), keyTest: (k) => plain(k, 'f') },
+  {
+    name: 'zoomFit',
+    label: 'Fit',
+    keys: 'F',
+    group: 'View',
+    perform: (ed) => ed.fit(),
+    // F, or Shift+1 as in the well-known drawing tools (the key reads '!' on most layouts)
+    keyTest: (k) => plain(k, 'f') || (!mod(k) && !k.altKey && !!k.shiftKey && k.code === 'Digit1'),
+  },
   {
     name: 'zoomIn',
     label: 'Zoom in',
     keys: '+',
     group: 'View',
     perform: (ed) => ed.zoomBy(1.25),
-    keyTest: (k) => !mod(k) && (k.key === '+' || k.key === '='),
+    // with or without Ctrl: over the figure Ctrl+= zooms the figure, not the page
+    keyTest: (k) => !k.altKey && (k.key === '+' || k.key === '='),
   },
   {
     name: 'zoomOut',
@@ -61,15 +71,15 @@ export const VIEW_ACTIONS: readonly AnyAction[] = [
     keys: '-',
     group: 'View',
     perform: (ed) => ed.zoomBy(0.8),
-    keyTest: (k) => !mod(k) && k.key === '-',
+    keyTest: (k) => !k.altKey && k.key === '-',
   },
   {
     name: 'zoomActual',
-    label: 'Actual size',
+    label: 'Actual size (100%)',
     keys: '0',
     group: 'View',
-    perform: (ed) => ed.zoomBy((ed.scene.unitBp * 96) / 72 / ed.ui.camera.zoom),
-    keyTest: (k) => !mod(k) && k.key === '0',
+    perform: (ed) => ed.zoomBy(actualZoom(ed.scene) / ed.ui.camera.zoom),
+    keyTest: (k) => !k.altKey && k.key === '0',
   },
   {
     name: 'grid',
