@@ -131,7 +131,8 @@ describe.skipIf(!run)('the editor at phone width (390 x 844, touch)', () => {
         await expect.poll(() => page.locator('dialog[open]').count()).toBe(0);
       }
       // a tool's button shows it chosen
-      if (TOOLBAR.indexOf(name) < 9) await expect.poll(() => b.getAttribute('aria-pressed'), name).toBe('true');
+      if (TOOLBAR.indexOf(name) < 9)
+        await expect.poll(() => b.getAttribute('aria-pressed'), { message: name }).toBe('true');
     }
     // the last buttons were reached by scrolling the row
     expect(scrolled).toBe(true);

@@ -96,6 +96,8 @@ export interface Action<K extends ActionName = ActionName> {
   readonly label: string;
   /** The shortcut as shown to the user, if any. */
   readonly keys?: string;
+  /** Other keys that do the same, listed beside `keys` in the shortcut list. */
+  readonly altKeys?: readonly string[];
   /** Group for the shortcut list. */
   readonly group: 'Tools' | 'Curve' | 'Edit' | 'View' | 'File';
   perform(ed: ActionContext, arg: ActionArgs[K]): void;

@@ -124,6 +124,7 @@ export const EDIT_ACTIONS: readonly AnyAction[] = [
     name: 'redo',
     label: 'Redo',
     keys: 'Ctrl+Shift+Z',
+    altKeys: ['Ctrl+Y'],
     group: 'Edit',
     perform: (ed) => {
       if (ed.store.redo()) ed.setMessage('Redone');
@@ -135,6 +136,7 @@ export const EDIT_ACTIONS: readonly AnyAction[] = [
     name: 'delete',
     label: 'Delete',
     keys: 'Delete',
+    altKeys: ['Backspace'],
     group: 'Edit',
     enabled: hasSelection,
     perform: (ed) => {

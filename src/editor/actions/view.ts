@@ -51,6 +51,7 @@ export const VIEW_ACTIONS: readonly AnyAction[] = [
     name: 'zoomFit',
     label: 'Fit',
     keys: 'F',
+    altKeys: ['Shift+1'],
     group: 'View',
     perform: (ed) => ed.fit(),
     // F, or Shift+1 as in the well-known drawing tools (the key reads '!' on most layouts)
@@ -60,6 +61,7 @@ export const VIEW_ACTIONS: readonly AnyAction[] = [
     name: 'zoomIn',
     label: 'Zoom in',
     keys: '+',
+    altKeys: ['Ctrl+='],
     group: 'View',
     perform: (ed) => ed.zoomBy(1.25),
     // with or without Ctrl: over the figure Ctrl+= zooms the figure, not the page
@@ -69,6 +71,7 @@ export const VIEW_ACTIONS: readonly AnyAction[] = [
     name: 'zoomOut',
     label: 'Zoom out',
     keys: '-',
+    altKeys: ['Ctrl+-'],
     group: 'View',
     perform: (ed) => ed.zoomBy(0.8),
     keyTest: (k) => !k.altKey && k.key === '-',
@@ -77,6 +80,7 @@ export const VIEW_ACTIONS: readonly AnyAction[] = [
     name: 'zoomActual',
     label: 'Actual size (100%)',
     keys: '0',
+    altKeys: ['Ctrl+0'],
     group: 'View',
     perform: (ed) => ed.zoomBy(actualZoom(ed.scene) / ed.ui.camera.zoom),
     keyTest: (k) => !k.altKey && k.key === '0',

@@ -26,6 +26,9 @@ export function dialog(title: string, ...body: HTMLElement[]): HTMLDialogElement
   return d;
 }
 
+/** A shortcut as keys: 'Ctrl+Shift+Z' is three, '+' and 'Ctrl+-' keep their sign. */
+const kbds = (keys: string) => keys.split(/\+(?=.)/).map((k) => h('kbd', {}, k));
+
 /** The shortcut list, built from the actions' keys. */
 export function helpDialog(ed: Editor): HTMLDialogElement {
   const groups = new Map<string, HTMLElement>();
@@ -33,10 +36,9 @@ export function helpDialog(ed: Editor): HTMLDialogElement {
     if (!a.keys) continue;
     let g = groups.get(a.group);
     if (!g) groups.set(a.group, (g = h('dl', { class: 'keys' })));
-    g.append(
-      h('dt', {}, ...(a.keys === '+' ? ['+'] : a.keys.split('+')).map((k) => h('kbd', {}, k))),
-      h('dd', {}, a.label),
-    );
+    const dt = h('dt', {}, ...kbds(a.keys));
+    for (const alt of a.altKeys ?? []) dt.append(' or ', ...kbds(alt));
+    g.append(dt, h('dd', {}, a.label));
   }
   const more = h(
     'dl',
