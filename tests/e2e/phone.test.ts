@@ -164,7 +164,8 @@ describe.skipIf(!run)('the editor at phone width (390 x 844, touch)', () => {
     expect(await inViewport(handle)).toBe(true);
     expect(await exportText(page)).toBe(tex);
     // with a curve selected the inspector is long: it scrolls inside the sheet, Copy stays put
-    await page.evaluate(() => window.pspictures!.editor.dispatch('selectNext'));
+    await page.evaluate(() => window.pspictures!.editor.set({ selection: { items: [2], handles: [] } }));
+    await expect.poll(() => page.locator('.kind-badge').textContent()).toBe('Natural');
     await expect.poll(() => page.getByRole('heading', { name: /points/i }).count()).toBeGreaterThan(0);
     expect(await inViewport(copy)).toBe(true);
     const stage = await page.locator('main.stage').boundingBox();
