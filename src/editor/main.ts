@@ -22,7 +22,6 @@ import { askAboutRawCode, askLater, dialogs } from './ui/lazy-dialogs.js';
 import { Banner } from './ui/banner.js';
 import { SharedLinks } from './ui/shared-links.js';
 import { examplesMenu } from './ui/examples.js';
-import { CanvasChrome } from './ui/canvas-chrome.js';
 import { sheetHandle } from './ui/sheet.js';
 import { h, typingInto } from './ui/dom.js';
 import styUrl from '../../public/pspictures.sty?url';
@@ -36,7 +35,6 @@ declare global {
       syncChrome: () => void;
       keeper: WorkKeeper;
       links: SharedLinks;
-      canvasChrome: CanvasChrome;
     };
   }
 }
@@ -150,7 +148,6 @@ function start(): void {
   app.replaceChildren(toolbar.el, h('div', { class: 'body' }, stage, side), status.el);
 
   const view = new CanvasView(surface, editor);
-  const canvasChrome = new CanvasChrome(editor, stage);
   const canvas = view.overlayCanvas;
   canvas.tabIndex = 0;
   canvas.setAttribute('role', 'img');
@@ -292,7 +289,7 @@ function start(): void {
   // user's own figure one click away (work-keeper.ts).
   if (location.hash) void links.open(location.hash);
 
-  window.pspictures = { editor, view, exportPanel, syncChrome, keeper, links, canvasChrome };
+  window.pspictures = { editor, view, exportPanel, syncChrome, keeper, links };
   view.frame();
   syncChrome();
   document.documentElement.dataset.ready = 'true';
@@ -305,6 +302,11 @@ function start(): void {
     loadReader().catch(() => {
       /* said by an import that needs it */
     });
+    // the zoom control and the kind badge on the canvas
+    import('./ui/canvas-chrome.js').then(
+      (m) => new m.CanvasChrome(editor, stage),
+      (e: unknown) => editor.setMessage(`The zoom control could not be loaded: ${(e as Error).message}`),
+    );
     const measurer = document.createElement('canvas').getContext('2d');
     if (measurer)
       loadLabels(

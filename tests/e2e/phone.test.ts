@@ -165,6 +165,8 @@ describe.skipIf(!run)('the editor at phone width (390 x 844, touch)', () => {
     expect(await exportText(page)).toBe(tex);
     // with a curve selected the inspector is long: it scrolls inside the sheet, Copy stays put
     await page.evaluate(() => window.pspictures!.editor.set({ selection: { items: [2], handles: [] } }));
+    // the canvas is shorter now: Fit brings the figure back into it, the curve's badge over it
+    await page.getByRole('button', { name: 'Fit the figure', exact: true }).tap();
     await expect.poll(() => page.locator('.kind-badge').textContent()).toBe('Natural');
     await expect.poll(() => page.getByRole('heading', { name: /points/i }).count()).toBeGreaterThan(0);
     expect(await inViewport(copy)).toBe(true);
