@@ -8,7 +8,7 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
 import { browserAvailable, openEditor } from './browser.js';
 import type { EditorSession } from './browser.js';
-import { exportText, pagePoint } from './page.js';
+import { exportText, pagePoint, pinchApart } from './page.js';
 import { formatPercent, zoomPercent } from '../../src/editor/zoom-level.js';
 
 const run = browserAvailable();
@@ -58,26 +58,7 @@ describe.skipIf(!run)('the zoom control and the kind badge (Chromium)', () => {
     await expect.poll(percentShown).toBe(await expectedPercent(page));
     // a pinch: two touch pointers moving apart double the zoom
     const before = await page.evaluate(() => window.pspictures!.editor.ui.camera.zoom);
-    await page.evaluate(() => {
-      const el = window.pspictures!.view.overlayCanvas;
-      const r = el.getBoundingClientRect();
-      const ev = (type: string, id: number, x: number) =>
-        el.dispatchEvent(
-          new PointerEvent(type, {
-            pointerId: id,
-            pointerType: 'touch',
-            clientX: r.left + x,
-            clientY: r.top + 300,
-            bubbles: true,
-          }),
-        );
-      ev('pointerdown', 11, 400);
-      ev('pointerdown', 12, 500);
-      ev('pointermove', 12, 550);
-      ev('pointermove', 11, 350);
-      ev('pointerup', 12, 550);
-      ev('pointerup', 11, 350);
-    });
+    await pinchApart(page);
     expect(await page.evaluate(() => window.pspictures!.editor.ui.camera.zoom)).toBeCloseTo(before * 2, 6);
     await expect.poll(percentShown).toBe(await expectedPercent(page));
     // the keys, over the figure: Ctrl+0 is 100%, Ctrl+= zooms the figure, not the page

@@ -7,7 +7,7 @@ import { readFileSync } from 'node:fs';
 import type { BrowserContext, Page } from 'playwright-core';
 import { browserAvailable, sharedSite, launch } from './browser.js';
 import { darkestNear, decodePng, lumaAt } from './png.js';
-import { exportText, pagePoint } from './page.js';
+import { exportText, pagePoint, pinchApart } from './page.js';
 
 const run = browserAvailable();
 const circles = readFileSync(new URL('../../public/examples/circles.tex', import.meta.url), 'utf8');
@@ -429,27 +429,7 @@ describe.skipIf(!run)('editor in Chromium, touch and pen', () => {
       expect(await page.evaluate(() => window.pspictures!.editor.store.undoDepth)).toBe(1);
       // Two touch pointers moving apart zoom in about their midpoint.
       const z0 = await page.evaluate(() => window.pspictures!.editor.ui.camera.zoom);
-      await page.evaluate(() => {
-        const el = window.pspictures!.view.overlayCanvas;
-        const r = el.getBoundingClientRect();
-        const ev = (type: string, id: number, x: number) =>
-          el.dispatchEvent(
-            new PointerEvent(type, {
-              pointerId: id,
-              pointerType: 'touch',
-              clientX: r.left + x,
-              clientY: r.top + 300,
-              button: 0,
-              bubbles: true,
-            }),
-          );
-        ev('pointerdown', 11, 400);
-        ev('pointerdown', 12, 500);
-        ev('pointermove', 12, 550);
-        ev('pointermove', 11, 350);
-        ev('pointerup', 12, 550);
-        ev('pointerup', 11, 350);
-      });
+      await pinchApart(page);
       const z1 = await page.evaluate(() => window.pspictures!.editor.ui.camera.zoom);
       expect(z1 / z0).toBeCloseTo(2, 1);
       expect(await page.evaluate(() => window.pspictures!.editor.store.undoDepth)).toBe(1);

@@ -21,3 +21,31 @@ export async function exportText(page: Page): Promise<string> {
   );
   return page.getByRole('textbox', { name: 'Export', exact: true }).inputValue();
 }
+
+/**
+ * A pinch as Pointer Events: two touch pointers 100 px apart on the canvas (at y = 300) move
+ * apart to 200 px, which doubles the zoom about their midpoint.
+ */
+export async function pinchApart(page: Page): Promise<void> {
+  await page.evaluate(() => {
+    const el = window.pspictures!.view.overlayCanvas;
+    const r = el.getBoundingClientRect();
+    const ev = (type: string, id: number, x: number) =>
+      el.dispatchEvent(
+        new PointerEvent(type, {
+          pointerId: id,
+          pointerType: 'touch',
+          clientX: r.left + x,
+          clientY: r.top + 300,
+          button: 0,
+          bubbles: true,
+        }),
+      );
+    ev('pointerdown', 11, 400);
+    ev('pointerdown', 12, 500);
+    ev('pointermove', 12, 550);
+    ev('pointermove', 11, 350);
+    ev('pointerup', 12, 550);
+    ev('pointerup', 11, 350);
+  });
+}
