@@ -24,6 +24,7 @@ import { askAboutRawCode, askLater, dialogs } from './ui/lazy-dialogs.js';
 import { Banner } from './ui/banner.js';
 import { SharedLinks } from './ui/shared-links.js';
 import { examplesMenu } from './ui/examples.js';
+import { sheetHandle } from './ui/sheet.js';
 import { h, typingInto } from './ui/dom.js';
 import styUrl from '../../public/pspictures.sty?url';
 
@@ -142,6 +143,7 @@ function start(): void {
   const stage = h('main', { class: 'stage' }, surface, banner.el);
   links = new SharedLinks(editor, keeper, banner);
   const side = h('aside', { class: 'side' }, inspector.el, exportPanel.el);
+  sheetHandle(side);
   const app = document.getElementById('app')!;
   app.replaceChildren(toolbar.el, h('div', { class: 'body' }, stage, side), status.el);
 
@@ -312,6 +314,11 @@ function start(): void {
     loadArrange().catch(() => {
       /* said by a command that needs it; a drag snaps to the grid only */
     });
+    // the zoom control and the kind badge on the canvas
+    import('./ui/canvas-chrome.js').then(
+      (m) => new m.CanvasChrome(editor, stage),
+      (e: unknown) => editor.setMessage(`The zoom control could not be loaded: ${(e as Error).message}`),
+    );
     const measurer = document.createElement('canvas').getContext('2d');
     if (measurer)
       loadLabels(

@@ -19,7 +19,8 @@ import { EMPTY_SELECTION } from '../state.js';
 import { mod } from './action.js';
 import type { Action, ActionContext, AnyAction } from './action.js';
 
-const KINDS: [SplineKind, string][] = [
+/** The spline kinds with their labels, in the order of their keys (1-4) and of the toolbar. */
+export const KINDS: readonly [SplineKind, string][] = [
   ['natural', 'Natural'],
   ['closed', 'Closed'],
   ['directed', 'Directed'],
@@ -123,6 +124,7 @@ export const EDIT_ACTIONS: readonly AnyAction[] = [
     name: 'redo',
     label: 'Redo',
     keys: 'Ctrl+Shift+Z',
+    altKeys: ['Ctrl+Y'],
     group: 'Edit',
     perform: (ed) => {
       if (ed.store.redo()) ed.setMessage('Redone');
@@ -134,6 +136,7 @@ export const EDIT_ACTIONS: readonly AnyAction[] = [
     name: 'delete',
     label: 'Delete',
     keys: 'Delete',
+    altKeys: ['Backspace'],
     group: 'Edit',
     enabled: hasSelection,
     perform: (ed) => {
