@@ -12,7 +12,7 @@ import type { Origin } from './foreign.js';
 import { FIGURE_LIMITS, formatBytes } from '../figure/limits.js';
 import { CanvasView } from './view/canvas-view.js';
 import { Toolbar } from './ui/toolbar.js';
-import { Inspector } from './ui/inspector.js';
+import type { Inspector } from './ui/inspector.js';
 import { ExportPanel } from './ui/export-panel.js';
 import { loadBackends, loadReader } from './io.js';
 import type { ImportResult } from './io.js';
@@ -78,7 +78,7 @@ function start(): void {
   const importer = () => dialogs().then((m) => (importDialog ??= new m.ImportDialog(editor, importFrom('import'))));
   // Read by the host's callbacks, which exist before they do (they need the editor).
   /* eslint-disable prefer-const */
-  let inspector: Inspector;
+  let inspector: Inspector | null = null;
   let keeper: WorkKeeper;
   let links: SharedLinks;
   /* eslint-enable prefer-const */
@@ -113,7 +113,7 @@ function start(): void {
     showHelp: () => void dialogs().then((m) => (help ??= m.helpDialog(editor)).showModal()),
     // After the press that placed the label: the browser focuses the canvas on mousedown.
     editLabel: () => {
-      setTimeout(() => inspector.focusLabel(), 0);
+      setTimeout(() => inspector?.focusLabel(), 0);
       editor.setMessage('Type the label\u2019s TeX, then Enter');
     },
   };
@@ -135,14 +135,16 @@ function start(): void {
   });
 
   const toolbar = new Toolbar(editor, { examples: examplesMenu(editor) });
-  inspector = new Inspector(editor);
   const exportPanel = new ExportPanel(editor, styUrl);
   const status = new StatusLine(editor);
   const surface = h('div', { class: 'surface' });
   const banner = new Banner();
   const stage = h('main', { class: 'stage' }, surface, banner.el);
   links = new SharedLinks(editor, keeper, banner);
-  const side = h('aside', { class: 'side' }, inspector.el, exportPanel.el);
+  // The Properties panel (its fields, the points table, the arrange section) is a chunk of its
+  // own that follows the first paint; this empty panel holds its place until it comes.
+  const inspectorSlot = h('section', { class: 'inspector', 'aria-label': 'Properties' });
+  const side = h('aside', { class: 'side' }, inspectorSlot, exportPanel.el);
   sheetHandle(side);
   const app = document.getElementById('app')!;
   app.replaceChildren(toolbar.el, h('div', { class: 'body' }, stage, side), status.el);
@@ -161,7 +163,7 @@ function start(): void {
   const syncChrome = () => {
     chromeRaf = 0;
     toolbar.sync();
-    inspector.update();
+    inspector?.update();
     status.update();
     exportPanel.syncTabs();
     if (editor.ui.exportFormat !== lastFormat || editor.ui.precision !== lastPrecision) {
@@ -301,7 +303,18 @@ function start(): void {
   window.pspictures = { editor, view, exportPanel, syncChrome, keeper, links };
   view.frame();
   syncChrome();
-  document.documentElement.dataset.ready = 'true';
+  // ready (for people and the tests) once the Properties panel is there too
+  import('./ui/inspector.js')
+    .then(
+      (m) => {
+        inspector = new m.Inspector(editor);
+        inspectorSlot.replaceWith(inspector.el);
+      },
+      (e: unknown) => editor.setMessage(`The Properties panel could not be loaded: ${(e as Error).message}`),
+    )
+    .finally(() => {
+      document.documentElement.dataset.ready = 'true';
+    });
   // the SVG, PostScript, EPS and TikZ exporters, the label layout and the web font come after
   // the first paint (chunks and files of their own)
   setTimeout(() => {
