@@ -9,7 +9,7 @@ import type { Figure, Item } from '../figure/types.js';
 import type { Scene } from '../figure/scene.js';
 import { drawnBounds } from '../figure/drawn-bounds.js';
 import type { Bounds } from '../figure/drawn-bounds.js';
-import type { AlignEdge, ArrangeName, Arranged, Axis, OrderMove } from './arrange.js';
+import type { AlignEdge, ArrangeName, Arranged, Axis, OrderMove } from './arrange-types.js';
 import type { ActionContext } from './actions/action.js';
 import { translateItem } from './items.js';
 import { selectedItems } from './ops.js';

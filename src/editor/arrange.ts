@@ -1,27 +1,11 @@
 /**
- * Arranging: the types of its commands, and its two chunks, loaded after the page's first paint
+ * Arranging: its two chunks, loaded after the page's first paint
  * (as the back ends are) so the first download stays small: arrange-ops.ts (the stacking order,
  * align and distribute by drawn bounds) and snapping.ts (the index of other items' points a
  * drag snaps to). Until they are there, the commands say so and a drag snaps to the grid only.
  */
-import type { Figure } from '../figure/types.js';
 import type * as ArrangeOps from './arrange-ops.js';
 import type * as Snapping from './snapping.js';
-
-/** A move in the stacking order: one place up or down, or all the way. */
-export type OrderMove = 'forward' | 'backward' | 'front' | 'back';
-
-/** Which edges or centres to line up. */
-export type AlignEdge = 'left' | 'center' | 'right' | 'top' | 'middle' | 'bottom';
-
-/** The axis to spread items along. */
-export type Axis = 'horizontal' | 'vertical';
-
-/** What an arrangement did: the new figure, or why nothing was done. */
-export type Arranged = { figure: Figure; moved: number } | { problem: string };
-
-/** The names of the arranging commands (their actions: actions/arrange.ts). */
-export type ArrangeName = `order.${OrderMove}` | `align.${AlignEdge}` | `distribute.${Axis}`;
 
 /** A module fetched once, on demand; `get` starts the fetch and answers null until it is there. */
 class Lazy<M> {

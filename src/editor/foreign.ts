@@ -6,6 +6,7 @@
  */
 import type { Figure } from '../figure/types.js';
 import type { RawCode } from '../figure/raw-code.js';
+import type * as RawCodeTables from '../figure/raw-code.js';
 import { FIGURE_LIMITS, figureSize, formatBytes, sizeProblem } from '../figure/limits.js';
 import type { Editor } from './editor.js';
 import { importTeX } from './io.js';
@@ -16,6 +17,16 @@ export type TrustChoice = 'without' | 'anyway' | 'cancel';
 
 /** Asks the user about the raw code found (the page shows a dialog; tests answer directly). */
 export type AskTrust = (found: RawCode[]) => Promise<TrustChoice>;
+
+let rawCode: typeof RawCodeTables | null = null;
+
+/**
+ * Loads the raw-code tables (once): they are not in the first download; the page loads them
+ * after the first paint, before it says it is ready, so a figure that arrives finds them here.
+ */
+export async function loadRawCode(): Promise<typeof RawCodeTables> {
+  return (rawCode ??= await import('../figure/raw-code.js'));
+}
 
 /** Whether TeX is a whole document (opened in the Document panel) rather than a picture or items. */
 export const isDocument = (text: string): boolean => /\\begin\s*\{document\}/.test(text);
@@ -28,8 +39,7 @@ export type Origin = 'link' | 'paste' | 'drop' | 'import';
  * null when the user cancelled; `dropped` is how many items were left out.
  */
 export async function admit(figure: Figure, ask: AskTrust): Promise<{ figure: Figure; dropped: number } | null> {
-  // the raw-code tables are needed only when something arrives: not in the first download
-  const { findRawCode, withoutRawCode } = await import('../figure/raw-code.js');
+  const { findRawCode, withoutRawCode } = rawCode ?? (await loadRawCode());
   const found = findRawCode(figure);
   if (!found.length) return { figure, dropped: 0 };
   const choice = await ask(found);

@@ -7,7 +7,7 @@ import { Editor } from './editor.js';
 import { sineExample } from './example.js';
 import type { EditorHost } from './host.js';
 import { readAutosave, WorkKeeper } from './work-keeper.js';
-import { importForeign, isDocument } from './foreign.js';
+import { importForeign, isDocument, loadRawCode } from './foreign.js';
 import type { Origin } from './foreign.js';
 import { FIGURE_LIMITS, formatBytes } from '../figure/limits.js';
 import { CanvasView } from './view/canvas-view.js';
@@ -303,10 +303,10 @@ function start(): void {
   window.pspictures = { editor, view, exportPanel, syncChrome, keeper, links };
   view.frame();
   syncChrome();
-  // ready (for people and the tests) once the Properties panel is there too
-  import('./ui/inspector.js')
+  // ready (for people and the tests) once the Properties panel and the raw-code tables are there
+  Promise.all([import('./ui/inspector.js'), loadRawCode()])
     .then(
-      (m) => {
+      ([m]) => {
         inspector = new m.Inspector(editor);
         inspectorSlot.replaceWith(inspector.el);
       },

@@ -167,9 +167,10 @@ describe.skipIf(!run)('arranging, in Chromium', () => {
     // the bottom item cannot go further back: not listed
     expect(labels.join('|')).not.toMatch(/Send to back/);
     const focused = () => page.evaluate(() => document.activeElement?.querySelector('.cm-label')?.textContent);
-    expect(await focused()).toBe('Duplicate');
-    await page.keyboard.press('ArrowDown');
-    await page.keyboard.press('ArrowDown');
+    // the first entry has the focus; arrow keys walk down to Bring to front
+    const names = await menu.locator('.cm-label').allTextContents();
+    expect(await focused()).toBe(names[0]);
+    for (let k = names.indexOf('Bring to front'); k > 0; k--) await page.keyboard.press('ArrowDown');
     expect(await focused()).toBe('Bring to front');
     await page.keyboard.press('Enter');
     await menu.waitFor({ state: 'detached' });

@@ -6,6 +6,7 @@
  * Document panel; TeX with raw code asks about it first; bad TeX is said with its line.
  */
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
+import { clipboardDuring } from './clipboard-lock.js';
 import type { BrowserContext, Page } from 'playwright-core';
 import { browserAvailable, sharedSite, launch, recordCspViolations } from './browser.js';
 import { exportText, pagePoint } from './page.js';
@@ -32,6 +33,7 @@ const itemCount = (page: Page) => page.evaluate(() => window.pspictures!.editor.
 const message = (page: Page) => page.evaluate(() => window.pspictures!.editor.ui.message);
 
 describe.skipIf(!run)('the clipboard that speaks TeX, in Chromium', () => {
+  clipboardDuring(/./); // every test of this file uses the clipboard
   let site: { url: string; close: () => Promise<void> };
   let browser: { context: BrowserContext; close: () => Promise<void> };
   let a: Page;

@@ -157,7 +157,10 @@ describe('the shortcut list', () => {
     const { ed } = makeEditor(sineExample());
     ed.set({ selection: { items: [SPLINE], handles: [] } });
     let checked = 0;
+    // Ctrl+V reaches the page as the browser's paste event (main.ts reads it), not as a key test
+    const pageEvents = new Set(['paste']);
     for (const a of ed.actions) {
+      if (pageEvents.has(a.name)) continue;
       for (const keys of [a.keys, ...(a.altKeys ?? [])]) {
         if (!keys) continue;
         const k = press(keys);

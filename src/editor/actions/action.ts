@@ -8,7 +8,7 @@ import type { Scene } from '../../figure/scene.js';
 import type { EditorHost } from '../host.js';
 import type { ImportResult } from '../io.js';
 import type { ExportFormat, ToolName, UiState } from '../state.js';
-import type { AlignEdge, Axis, OrderMove } from '../arrange.js';
+import type { AlignEdge, Axis, OrderMove } from '../arrange-types.js';
 import type { DocStore } from '../store.js';
 import type { KeyInput, Tool, ToolContext } from '../tools/tool.js';
 

@@ -6,7 +6,7 @@
  * after the page's first paint (arrange.ts): here are their names, labels and keys.
  */
 import { arrangeOps } from '../arrange.js';
-import type { ArrangeName } from '../arrange.js';
+import type { ArrangeName } from '../arrange-types.js';
 import { plain } from './action.js';
 import type { Action, AnyAction } from './action.js';
 import type { KeyInput } from '../tools/tool.js';

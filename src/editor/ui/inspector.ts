@@ -23,6 +23,7 @@ import {
 import type { Field } from './fields.js';
 import { PointsTable } from './points-table.js';
 import type { itemRawCode as ItemRawCode } from '../../figure/raw-code.js';
+import { loadRawCode } from '../foreign.js';
 import { arrangeFields } from './arrange-section.js';
 import { styleFields } from './style-fields.js';
 
@@ -56,7 +57,7 @@ export class Inspector {
     this.el = h('section', { class: 'inspector', 'aria-label': 'Properties' });
     this.update();
     if (!itemRawCode)
-      void import('../../figure/raw-code.js').then((m) => {
+      void loadRawCode().then((m) => {
         itemRawCode = m.itemRawCode;
         this.update();
       });
