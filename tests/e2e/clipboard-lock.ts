@@ -1,8 +1,10 @@
 /**
  * Every Chromium on the machine shares one system clipboard (headless too), and vitest runs test
- * files side by side: a test that writes or reads the clipboard holds this lock (a folder, made
- * atomically), so two files never use the clipboard at the same time. A lock older than two
- * minutes is left from a run that was killed, and is taken over.
+ * files side by side: a test that checks what it copied holds this lock (a folder, made
+ * atomically), so two such tests never use the clipboard at the same time. Any other test that
+ * presses Copy writes the clipboard too, so the two-tab test (clipboard.test.ts) runs on its own
+ * after the rest (`npm test` runs it last). A lock older than two minutes is left from a run that
+ * was killed, and is taken over.
  */
 import { mkdirSync, rmSync, statSync } from 'node:fs';
 import { tmpdir } from 'node:os';

@@ -185,15 +185,15 @@ describe.skipIf(!run)('issue 13 defects, in Chromium', () => {
     });
     const m = await pagePoint(page, mid[0], mid[1]);
     await page.mouse.dblclick(m.x, m.y);
-    expect(await status()).toMatch(/Point inserted/);
-    await expect(note.textContent()).resolves.toMatch(/Closed, 5 points/);
+    await expect.poll(status).toMatch(/Point inserted/);
+    await expect.poll(() => note.textContent()).toMatch(/Closed, 5 points/);
     await expect(page.locator('.points-table .pt-body [role=row]').count()).resolves.toBe(5);
     await page.keyboard.press('Delete');
-    expect(await status()).not.toMatch(/Point inserted/);
+    await expect.poll(status).not.toMatch(/Point inserted/);
     await button('Undo').click();
-    expect(await status()).toMatch(/Undo/);
+    await expect.poll(status).toMatch(/Undo/);
     await button('Redo').click();
-    expect(await status()).toMatch(/Redo/);
+    await expect.poll(status).toMatch(/Redo/);
     // An import with a warning and an error reports the error.
     const before = await exportText(page);
     await button('Import').click();
@@ -203,7 +203,7 @@ describe.skipIf(!run)('issue 13 defects, in Chromium', () => {
     await page.getByRole('button', { name: 'Import picture' }).click();
     expect(await exportText(page)).toBe(before);
     await page.getByRole('button', { name: 'Close', exact: true }).click();
-    expect(await status()).toMatch(/Import failed: line 3/);
+    await expect.poll(status).toMatch(/Import failed: line 3/);
   });
 
   it('6: the canvas shows a focus ring; the keyboard alone selects an item, a point, and places points', async () => {
