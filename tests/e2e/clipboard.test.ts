@@ -11,7 +11,7 @@ import type { BrowserContext, Page } from 'playwright-core';
 import { browserAvailable, sharedSite, launch, recordCspViolations } from './browser.js';
 import { exportText, pagePoint } from './page.js';
 
-const run = browserAvailable();
+const _run = browserAvailable();
 
 const PICTURE = String.raw`{\PSunit=1bp\PSpicture{20bp}{20bp}
 \PScircle{5 5 2}
