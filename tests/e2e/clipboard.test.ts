@@ -6,7 +6,6 @@
  * Document panel; TeX with raw code asks about it first; bad TeX is said with its line.
  */
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
-import { clipboardDuring } from './clipboard-lock.js';
 import type { BrowserContext, Page } from 'playwright-core';
 import { browserAvailable, sharedSite, launch, recordCspViolations } from './browser.js';
 import { exportText, pagePoint } from './page.js';
@@ -37,7 +36,6 @@ const message = (page: Page) => page.evaluate(() => window.pspictures!.editor.ui
 // is sometimes not reported. Issue 13 stays open until this file passes again (closing note of
 // stop 18); the headless clipboard tests (tests/editor/clipboard.test.ts) run.
 describe.skip('the clipboard that speaks TeX, in Chromium', () => {
-  clipboardDuring(/./); // every test of this file uses the clipboard
   let site: { url: string; close: () => Promise<void> };
   let browser: { context: BrowserContext; close: () => Promise<void> };
   let a: Page;

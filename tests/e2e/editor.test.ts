@@ -3,7 +3,6 @@
  * keyboard through the controls' accessible names.
  */
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
-import { clipboardDuring } from './clipboard-lock.js';
 import { readFileSync } from 'node:fs';
 import type { BrowserContext, Page } from 'playwright-core';
 import { browserAvailable, sharedSite, launch } from './browser.js';
@@ -18,7 +17,6 @@ async function splinePoints(page: Page, item = 2): Promise<number[]> {
 }
 
 describe.skipIf(!run)('editor in Chromium', () => {
-  clipboardDuring(/clipboard|share link|after Share/);
   let site: { url: string; close: () => Promise<void> };
   let browser: { context: BrowserContext; close: () => Promise<void> };
   let page: Page;

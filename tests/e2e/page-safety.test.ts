@@ -4,7 +4,6 @@
  * policy forbids.
  */
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
-import { clipboardDuring } from './clipboard-lock.js';
 import type { BrowserContext, Page } from 'playwright-core';
 import { browserAvailable, launch, openEditor, sharedSite } from './browser.js';
 import { exportText as tex } from './page.js';
@@ -12,7 +11,6 @@ import { exportText as tex } from './page.js';
 const run = browserAvailable();
 
 describe.skipIf(!run)('the page under its Content-Security-Policy', () => {
-  clipboardDuring(/share link/);
   let site: { url: string; close: () => Promise<void> };
   let browser: { context: BrowserContext; close: () => Promise<void> };
   let page: Page;

@@ -8,7 +8,6 @@
 import { mkdirSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { clipboardDuring } from './clipboard-lock.js';
 import type { BrowserContext, Locator, Page } from 'playwright-core';
 import { browserAvailable, launch, recordCspViolations, sharedSite } from './browser.js';
 import { exportText } from './page.js';
@@ -54,7 +53,6 @@ async function inViewport(l: Locator): Promise<boolean> {
 }
 
 describe.skipIf(!run)('the editor at phone width (390 x 844, touch)', () => {
-  clipboardDuring(/keeps Copy/);
   let browser: { context: BrowserContext; close: () => Promise<void> };
   let page: Page;
   let url: string;
