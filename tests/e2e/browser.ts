@@ -34,21 +34,22 @@ export function browserAvailable(): boolean {
 
 const root = fileURLToPath(new URL('../..', import.meta.url));
 
-/** Builds the site into a temporary folder and serves it at `<url>sub/` (`isolate`: see serveStatic). */
+/** Builds the site into a temporary folder and serves it at `<url>sub/` (`isolate`: see serveStatic; `sourcemap`: with source maps, for a profile). */
 export async function buildAndServe(
-  opts: { isolate?: boolean } = {},
-): Promise<{ url: string; close: () => Promise<void> }> {
+  opts: { isolate?: boolean; sourcemap?: boolean } = {},
+): Promise<{ url: string; close: () => Promise<void>; dir: string }> {
   const out = mkdtempSync(join(tmpdir(), 'pspictures-site-'));
   const { build } = await import('vite');
   await build({
     configFile: join(root, 'vite.config.ts'),
     logLevel: 'warn',
-    build: { outDir: join(out, 'sub'), emptyOutDir: true },
+    build: { outDir: join(out, 'sub'), emptyOutDir: true, sourcemap: opts.sourcemap ?? false },
   });
   const srv = await serveStatic(out, opts);
   srv.server.unref();
   return {
     url: `${srv.url}sub/`,
+    dir: join(out, 'sub'),
     close: async () => {
       rmSync(out, { recursive: true, force: true });
       await srv.close();
@@ -81,12 +82,14 @@ export async function launch(
     /** A phone: the meta viewport honoured, touch events, `deviceScaleFactor` pixels per CSS pixel. */
     isMobile?: boolean;
     deviceScaleFactor?: number;
+    /** More command-line switches for Chromium (a benchmark's `--js-flags=...`). */
+    args?: string[];
   } = {},
 ): Promise<{ context: BrowserContext; close: () => Promise<void> }> {
   const dir = mkdtempSync(join(tmpdir(), 'pspictures-chromium-'));
   const context = await chromium.launchPersistentContext(dir, {
     executablePath: CHROMIUM,
-    args: ARGS,
+    args: [...ARGS, ...(opts.args ?? [])],
     headless: true,
     viewport: { width: opts.width ?? 1280, height: opts.height ?? 800 },
     colorScheme: opts.colorScheme ?? 'light',
