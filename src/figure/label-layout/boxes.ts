@@ -119,7 +119,8 @@ function setGlue(list: Node[], natural: number, size: number | undefined, box: B
   if (size === undefined || size === natural) return;
   const excess = size - natural;
   const totals = [0, 0, 0, 0];
-  for (const n of list) {
+  for (let i = 0; i < list.length; i++) {
+    const n = list[i];
     if (n.t !== 'glue') continue;
     if (excess > 0) totals[n.stretchOrder] += n.stretch;
     else totals[n.shrinkOrder] += n.shrink;
@@ -183,7 +184,8 @@ export function vpack(list: Node[], top = false): BoxNode {
   let total = 0,
     w = 0,
     lastDepth = 0;
-  for (const n of list) {
+  for (let i = 0; i < list.length; i++) {
+    const n = list[i];
     total += along(n, true);
     if (n.t === 'hbox' || n.t === 'vbox' || n.t === 'rule') {
       w = Math.max(w, n.width + (n.t === 'rule' ? 0 : n.shift));

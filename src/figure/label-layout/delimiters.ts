@@ -68,7 +68,10 @@ export function bigOperator(s: Setter, ch: string, display: boolean, extSize: nu
   const m = BIG_OPS[ch];
   if (!m) return null;
   const o = display ? 4 : 0;
-  const [w, h, d, ic] = [m[o], m[o + 1], m[o + 2], m[o + 3]].map((v) => (v / 1000) * extSize);
+  const w = (m[o] / 1000) * extSize,
+    h = (m[o + 1] / 1000) * extSize,
+    d = (m[o + 2] / 1000) * extSize,
+    ic = (m[o + 3] / 1000) * extSize;
   const g = grown(s, ch, extSize, w, h, d, true);
   // the drawn glyph spans the operator's width and its italic correction
   const base = s.char('math', ch, extSize).width;

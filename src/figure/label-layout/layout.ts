@@ -84,14 +84,18 @@ export function layoutLabel(tex: string, options: LayoutOptions = {}): LabelLayo
 function flatten(b: BoxNode, x: number, y: number, out: LabelLayout): void {
   if (b.t === 'hbox') {
     let cx = x;
-    for (const n of b.list) {
+    const list = b.list;
+    for (let i = 0; i < list.length; i++) {
+      const n = list[i];
       place(n, cx, y, b, out, false);
       cx += n.t === 'glue' ? setWidth(n, b) : n.width;
     }
     return;
   }
   let cy = y + b.height;
-  for (const n of b.list) {
+  const list = b.list;
+  for (let i = 0; i < list.length; i++) {
+    const n = list[i];
     if (n.t === 'glue' || n.t === 'kern') {
       cy -= n.t === 'glue' ? setWidth(n, b) : n.width;
       continue;

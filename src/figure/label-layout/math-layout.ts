@@ -29,8 +29,8 @@ const SCRIPT_SPACE = 0.5; // \scriptspace
 
 /** The box of a formula: `$...$` (text style) or `$$...$$` (display style). */
 export function mathToBox(s: Setter, tokens: Token[], st: TextState, display: boolean): BoxNode {
-  const [sc, ss] = scriptSizes(st.size);
-  const c: Ctx = { s, st, z: [st.size, sc, ss], hlist: toHlist };
+  const z = scriptSizes(st.size);
+  const c: Ctx = { s, st, z: [st.size, z[0], z[1]], hlist: toHlist };
   return hpack(toHlist(c, mathList(s, tokens, st), display ? D : T));
 }
 
@@ -93,7 +93,8 @@ function toHlist(c: Ctx, list: MathItem[], style0: number): Node[] {
   const out: Node[] = [];
   let left: MathClass | null = null;
   style = style0;
-  for (const it of items) {
+  for (let i = 0; i < items.length; i++) {
+    const it = items[i];
     if ('cls' in it) {
       const code = left === null ? '0' : SPACING[left][it.cls];
       if (code !== '0' && code !== '*') {

@@ -26,6 +26,7 @@ const UNITS: Record<string, number> = {
   cc: (12 * 1238) / 1157,
   sp: 1 / 65536,
 };
+const UNIT_LIST = Object.entries(UNITS);
 
 export class Setter {
   readonly warnings: string[] = [];
@@ -94,16 +95,16 @@ export class Setter {
       return 0;
     }
     ts.keyword('true');
-    const { ex, em } = exEm(st.face, st.size);
-    // TeX takes one optional space after the unit
-    const unitEnd = (v: number) => {
+    let f: number | null = null;
+    for (let k = 0; k < UNIT_LIST.length && f === null; k++) if (ts.keyword(UNIT_LIST[k][0])) f = UNIT_LIST[k][1];
+    if (f === null && ts.keyword('em')) f = exEm(st.face, st.size).em;
+    if (f === null && ts.keyword('ex')) f = exEm(st.face, st.size).ex;
+    if (f === null && mu !== undefined && ts.keyword('mu')) f = mu;
+    if (f !== null) {
+      // TeX takes one optional space after the unit
       if (ts.peek()?.k === 'space') ts.next();
-      return v;
-    };
-    for (const [unit, f] of [...Object.entries(UNITS), ['em', em] as const, ['ex', ex] as const]) {
-      if (ts.keyword(unit)) return unitEnd(n * f);
+      return n * f;
     }
-    if (mu !== undefined && ts.keyword('mu')) return unitEnd(n * mu);
     this.warn(`${what}: a unit is missing after ${n} (read as pt)`);
     return n;
   }

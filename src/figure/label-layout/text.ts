@@ -152,14 +152,15 @@ function textChar(s: Setter, c: string, ts: Tokens, st: TextState, out: Node[], 
   let ch = c;
   const ligatures = st.face !== 'tt' ? LIGATURES_BY_FIRST.get(c) : undefined;
   if (ligatures) {
-    for (const [seq, lig] of ligatures) {
+    for (let j = 0; j < ligatures.length; j++) {
+      const seq = ligatures[j][0];
       let ok = true;
       for (let k = 1; k < seq.length; k++) {
         const u = ts.list[ts.i + k - 1];
         if (!(u?.k === 'char' && u.c === seq[k])) ok = false;
       }
       if (ok) {
-        ch = lig;
+        ch = ligatures[j][1];
         ts.i += seq.length - 1;
         break;
       }

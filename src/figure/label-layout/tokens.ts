@@ -159,9 +159,9 @@ export class Tokens {
   keyword(word: string): boolean {
     const save = this.i;
     this.skipSpaces();
-    for (const ch of word) {
+    for (let k = 0; k < word.length; k++) {
       const t = this.list[this.i];
-      if (!(t?.k === 'char' && t.c.toLowerCase() === ch)) {
+      if (!(t?.k === 'char' && t.c.toLowerCase() === word[k])) {
         this.i = save;
         return false;
       }
