@@ -2,142 +2,59 @@
  * Readable plain text from the TeX of a label, for the SVG export and the editor's display:
  * math shifts dropped, Greek letters and common symbols as Unicode, `x^2` as x², spacing and
  * font commands dropped, escapes as their characters. A rendering for eyes, not a TeX engine.
+ * The names of the symbols are the label layout's (label-layout/symbols.ts).
  */
+import { BIG_OPERATORS, MATH_SYMBOLS, OPERATOR_NAMES, TEXT_SYMBOLS } from './label-layout/symbols.js';
 
-const SYMBOLS: Record<string, string> = {
-  alpha: 'α',
-  beta: 'β',
-  gamma: 'γ',
-  delta: 'δ',
-  epsilon: 'ε',
-  varepsilon: 'ε',
-  zeta: 'ζ',
-  eta: 'η',
-  theta: 'θ',
-  vartheta: 'ϑ',
-  iota: 'ι',
-  kappa: 'κ',
-  lambda: 'λ',
-  mu: 'μ',
-  nu: 'ν',
-  xi: 'ξ',
-  pi: 'π',
-  varpi: 'ϖ',
-  rho: 'ρ',
-  varrho: 'ϱ',
-  sigma: 'σ',
-  varsigma: 'ς',
-  tau: 'τ',
-  upsilon: 'υ',
-  phi: 'φ',
-  varphi: 'φ',
-  chi: 'χ',
-  psi: 'ψ',
-  omega: 'ω',
-  Gamma: 'Γ',
-  Delta: 'Δ',
-  Theta: 'Θ',
-  Lambda: 'Λ',
-  Xi: 'Ξ',
-  Pi: 'Π',
-  Sigma: 'Σ',
-  Upsilon: 'Υ',
-  Phi: 'Φ',
-  Psi: 'Ψ',
-  Omega: 'Ω',
-  infty: '∞',
-  pm: '±',
-  mp: '∓',
-  times: '×',
-  cdot: '·',
-  div: '÷',
-  le: '≤',
-  leq: '≤',
-  ge: '≥',
-  geq: '≥',
-  ne: '≠',
-  neq: '≠',
-  approx: '≈',
-  equiv: '≡',
-  sim: '∼',
-  to: '→',
-  rightarrow: '→',
-  leftarrow: '←',
-  Rightarrow: '⇒',
-  Leftarrow: '⇐',
-  leftrightarrow: '↔',
-  mapsto: '↦',
-  ldots: '…',
-  dots: '…',
-  cdots: '⋯',
-  partial: '∂',
-  nabla: '∇',
-  sum: '∑',
-  prod: '∏',
-  int: '∫',
-  sqrt: '√',
-  in: '∈',
-  notin: '∉',
-  subset: '⊂',
-  supset: '⊃',
-  subseteq: '⊆',
-  cup: '∪',
-  cap: '∩',
-  emptyset: '∅',
-  forall: '∀',
-  exists: '∃',
-  neg: '¬',
-  wedge: '∧',
-  vee: '∨',
-  circ: '∘',
-  bullet: '•',
-  star: '⋆',
-  ell: 'ℓ',
-  hbar: 'ℏ',
-  prime: '′',
-  deg: '°',
-  langle: '⟨',
-  rangle: '⟩',
-  lbrace: '{',
-  rbrace: '}',
-  backslash: '\\',
-  S: '§',
-  P: '¶',
-  copyright: '©',
-  dag: '†',
-  ddag: '‡',
-  ss: 'ß',
-  ae: 'æ',
-  oe: 'œ',
-  aa: 'å',
-  o: 'ø',
-  l: 'ł',
-  AE: 'Æ',
-  OE: 'Œ',
-  AA: 'Å',
-  O: 'Ø',
-  L: 'Ł',
-  i: 'ı',
-  j: 'ȷ',
-  TeX: 'TeX',
-  LaTeX: 'LaTeX',
+/** What plain text shows for the commands that are not symbols: spaces, the logos, the radical. */
+const PLAIN_WORDS: Readonly<Record<string, string>> = {
   quad: ' ',
   qquad: '  ',
   enspace: ' ',
   thinspace: ' ',
   space: ' ',
-  sin: 'sin',
-  cos: 'cos',
-  tan: 'tan',
-  log: 'log',
-  ln: 'ln',
-  exp: 'exp',
-  lim: 'lim',
-  max: 'max',
-  min: 'min',
+  TeX: 'TeX',
+  LaTeX: 'LaTeX',
+  sqrt: '√',
 };
 
-const OPERATORS: ReadonlySet<string> = new Set(['sin', 'cos', 'tan', 'log', 'ln', 'exp', 'lim', 'max', 'min']);
+/**
+ * The plain form of a math face's character: its italic Greek as the ordinary Greek letters
+ * (U+1D6FC-U+1D714 are α-ω in the order of U+03B1-U+03C9, then the variant forms), and the
+ * lunate epsilon, the phi symbol, the dotless i and j and the two dots as the forms running text
+ * uses.
+ */
+function plainChar(ch: string): string {
+  const c = ch.codePointAt(0)!;
+  if (c >= 0x1d6fc && c <= 0x1d714) return String.fromCharCode(0x3b1 + c - 0x1d6fc);
+  return PLAIN_FORMS[ch] ?? ch;
+}
+const PLAIN_FORMS: Readonly<Record<string, string>> = {
+  [String.fromCodePoint(0x1d716)]: 'ε',
+  [String.fromCodePoint(0x1d717)]: 'ϑ',
+  [String.fromCodePoint(0x1d719)]: 'φ',
+  [String.fromCodePoint(0x1d71a)]: 'ϱ',
+  [String.fromCodePoint(0x1d71b)]: 'ϖ',
+  [String.fromCodePoint(0x1d6a4)]: 'ı',
+  [String.fromCodePoint(0x1d6a5)]: 'ȷ',
+  '⋅': '·',
+  '∙': '•',
+};
+
+const own = (table: object, name: string) => Object.prototype.hasOwnProperty.call(table, name);
+
+/**
+ * The text of control word `name` (the label layout's tables: symbols.ts), or undefined for a
+ * command that leaves nothing (font, size, spacing and box commands, unknown ones).
+ */
+function symbolText(name: string): string | undefined {
+  if (own(PLAIN_WORDS, name)) return PLAIN_WORDS[name];
+  if (own(TEXT_SYMBOLS, name)) return TEXT_SYMBOLS[name];
+  if (own(MATH_SYMBOLS, name)) return plainChar(MATH_SYMBOLS[name][1]);
+  if (own(BIG_OPERATORS, name)) return BIG_OPERATORS[name][0];
+  if (own(OPERATOR_NAMES, name)) return name;
+  return undefined;
+}
 
 /**
  * Commands dropped with nothing in their place (their argument, if any, is kept); unknown
@@ -299,11 +216,11 @@ function convert(s: string, i: number, inGroup: boolean): [string, number] {
           const [b, k] = readArg(s, j);
           out += `${a}/${b}`;
           i = k;
-        } else if (Object.prototype.hasOwnProperty.call(SYMBOLS, name)) out += SYMBOLS[name];
+        } else out += symbolText(name) ?? '';
         // DROPPED_COMMANDS and unknown commands leave nothing (a following group's text stays)
         while (i < s.length && s[i] === ' ') i++;
         // TeX sets a thin space after an operator name such as \sin before its argument.
-        if (OPERATORS.has(name) && i < s.length && /[A-Za-z0-9\\]/.test(s[i])) out += ' ';
+        if (own(OPERATOR_NAMES, name) && i < s.length && /[A-Za-z0-9\\]/.test(s[i])) out += ' ';
       } else if (Object.prototype.hasOwnProperty.call(ACCENT_SYMBOLS, s[i + 1] ?? '')) {
         const [arg, j] = readArg(s, i + 2);
         out += accent(arg, ACCENT_SYMBOLS[s[i + 1]]);

@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { texToText } from '../../src/figure/label-text.js';
+import { BIG_OPERATORS, MATH_SYMBOLS, OPERATOR_NAMES, TEXT_SYMBOLS } from '../../src/figure/label-layout/symbols.js';
 
 describe('texToText', () => {
   const cases: [string, string][] = [
@@ -32,6 +33,24 @@ describe('texToText', () => {
   for (const [tex, text] of cases) {
     it(`${JSON.stringify(tex)} -> ${JSON.stringify(text)}`, () => expect(texToText(tex)).toBe(text));
   }
+
+  // the names are the label layout's (symbols.ts): what the figure typesets, the text shows
+  it('shows every symbol, big operator, operator name and text symbol the layout knows', () => {
+    const words = (t: object) => Object.keys(t).filter((n) => /^[A-Za-z]+$/.test(n));
+    for (const n of words(MATH_SYMBOLS)) expect(texToText(`$\\${n}$`), n).not.toBe('');
+    for (const n of words(BIG_OPERATORS)) expect(texToText(`$\\${n}$`)).toBe(BIG_OPERATORS[n][0]);
+    for (const n of words(OPERATOR_NAMES)) expect(texToText(`$\\${n} x$`)).toBe(`${n} x`);
+    for (const n of words(TEXT_SYMBOLS)) expect(texToText(`\\${n}`)).toBe(TEXT_SYMBOLS[n]);
+  });
+
+  it('writes math italic Greek as the ordinary letters, and TeX\u2019s \\deg as the operator', () => {
+    expect(texToText('$\\alpha\\omega\\varsigma\\epsilon\\varepsilon\\phi\\varphi\\vartheta\\imath$')).toBe(
+      'αωςεεφφϑı',
+    );
+    expect(texToText('$a\\cdot b\\oplus c$')).toBe('a·b⊕c');
+    expect(texToText('$\\deg p$')).toBe('deg p');
+    expect(texToText('$\\det A$')).toBe('det A');
+  });
 
   it('survives deep nesting and unbalanced braces', () => {
     expect(texToText('{'.repeat(100000) + 'x' + '}'.repeat(100000))).toBe('x');
