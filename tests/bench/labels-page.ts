@@ -55,9 +55,14 @@ export async function openLabelsPage(siteUrl: string, args: string[] = []): Prom
 /**
  * One round in the page: the labels with ` r<round>` appended (fresh strings each round, so
  * that neither the layout cache nor the canvas's word cache helps) laid out (`layout`) or
- * measured (`plain`); returns the wall time in the page, ms.
+ * measured (`plain`); returns the wall time in the page, ms. `labels`: a part of the 1,000.
  */
-export function round(page: Page, round: number, which: 'plain' | 'layout'): Promise<number> {
+export function round(
+  page: Page,
+  round: number,
+  which: 'plain' | 'layout',
+  labels: readonly string[] = LABELS,
+): Promise<number> {
   return page.evaluate(
     ({ labels, round, which }) => {
       const set = labels.map((s: string) => `${s} r${round}`);
@@ -71,7 +76,7 @@ export function round(page: Page, round: number, which: 'plain' | 'layout'): Pro
       else for (const tex of set) sink += ed.labels!.layout({ ...label, tex } as never).width;
       return performance.now() - t0 + (sink > 0 ? 0 : 1e-9);
     },
-    { labels: LABELS, round, which },
+    { labels, round, which },
   );
 }
 

@@ -10,12 +10,15 @@
  *   jobs;
  * - a CPU profile (sampled every 100 us), its samples named through the site's source maps:
  *   the JS's self time by file and function, the canvas glyph measurement (canvas-metrics.ts,
- *   with the measureText and font setting it calls), GC, and V8's own work.
+ *   with the measureText and font setting it calls), GC, and V8's own work;
+ * - the fixed cost of a fresh page: the 50 different labels alone first (each case once: every
+ *   function compiled and run once, nearly every glyph measured), then the other 950 of round
+ *   1, wall and CPU; no layout can be faster in a fresh page than its first 50.
  * Run alone (not one of `npm run bench`'s): npx tsx tests/bench/labels-profile.ts [pages] [rounds]
  */
 import { readFileSync, readdirSync } from 'node:fs';
 import { join } from 'node:path';
-import { buildAndServe, openLabelsPage, round, type LabelsPage } from './labels-page.js';
+import { buildAndServe, LABELS, openLabelsPage, round, type LabelsPage } from './labels-page.js';
 import { fmt, median, printTable } from './measure.js';
 import { SourceMap } from './source-map.js';
 
@@ -222,6 +225,23 @@ for (let k = 0; k < PAGES; k++) {
   samples.push(all);
   await p.close();
 }
+const fixed: { first: number[]; firstCpu: number[]; rest: number[]; restCpu: number[] } = {
+  first: [],
+  firstCpu: [],
+  rest: [],
+  restCpu: [],
+};
+for (let k = 0; k < PAGES; k++) {
+  const p = await openLabelsPage(site.url);
+  await round(p.page, 0, 'plain');
+  let c0 = await p.threadMs();
+  fixed.first.push(await round(p.page, 0, 'layout', LABELS.slice(0, 50)));
+  fixed.firstCpu.push((await p.threadMs()) - c0);
+  c0 = await p.threadMs();
+  fixed.rest.push(await round(p.page, 0, 'layout', LABELS.slice(50)));
+  fixed.restCpu.push((await p.threadMs()) - c0);
+  await p.close();
+}
 await site.close();
 
 type Round = Map<string, { wall: number; cpu: number }>;
@@ -252,3 +272,8 @@ printTable(
   `CPU profile of the layout rounds 1-${ROUNDS}: self time per round (ms, sampled every 100 us; median over ${PAGES} pages of the mean round)`,
   [['', 'ms per round'], ...mean.map(([n, v]) => [n, fmt(v, 2)])],
 );
+printTable(`Round 1 in two parts, fresh pages (ms; medians over ${PAGES} pages)`, [
+  ['', 'wall', 'CPU'],
+  ['the 50 different labels (each case once)', fmt(median(fixed.first), 2), fmt(median(fixed.firstCpu), 2)],
+  ['the other 950 of round 1, just after', fmt(median(fixed.rest), 2), fmt(median(fixed.restCpu), 2)],
+]);
