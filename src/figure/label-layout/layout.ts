@@ -145,11 +145,14 @@ function place(n: Node, x: number, y: number, parent: BoxNode, out: LabelLayout,
  * kept in the newer; when the newer fills, it becomes the older and the older is dropped. So
  * between 2,500 and 5,000 labels stay, the least recently used go first, and no lookup or
  * eviction costs more than a few map operations (a Map's oldest key is slow to find after
- * many deletions: its iteration steps over the holes they leave).
+ * many deletions: its iteration steps over the holes they leave). Each generation keeps the
+ * `\TX` boxes (width zero) and the others in two maps keyed by the text itself, so that a
+ * lookup builds no key string.
  */
 interface Generations {
-  newer: Map<string, LabelLayout>;
-  older: Map<string, LabelLayout>;
+  /** The newer generation's maps: [zero width, natural width]. */
+  newer: [Map<string, LabelLayout>, Map<string, LabelLayout>];
+  older: [Map<string, LabelLayout>, Map<string, LabelLayout>];
 }
 const GENERATION = 2500;
 const caches = new WeakMap<LabelMetrics, Generations>();
@@ -157,15 +160,15 @@ const caches = new WeakMap<LabelMetrics, Generations>();
 /** `layoutLabel` remembered per metrics, text and box (up to 5,000 labels; the least recently used go first). */
 export function cachedLayout(tex: string, zeroWidth: boolean, metrics: LabelMetrics = builtinMetrics): LabelLayout {
   let c = caches.get(metrics);
-  if (!c) caches.set(metrics, (c = { newer: new Map(), older: new Map() }));
-  const key = (zeroWidth ? '0' : '1') + tex;
-  let l = c.newer.get(key);
+  if (!c) caches.set(metrics, (c = { newer: [new Map(), new Map()], older: [new Map(), new Map()] }));
+  const box = zeroWidth ? 0 : 1;
+  let l = c.newer[box].get(tex);
   if (l) return l;
-  l = c.older.get(key) ?? layoutLabel(tex, { metrics, zeroWidth });
-  if (c.newer.size >= GENERATION) {
+  l = c.older[box].get(tex) ?? layoutLabel(tex, { metrics, zeroWidth });
+  if (c.newer[0].size + c.newer[1].size >= GENERATION) {
     c.older = c.newer;
-    c.newer = new Map();
+    c.newer = [new Map(), new Map()];
   }
-  c.newer.set(key, l);
+  c.newer[box].set(tex, l);
   return l;
 }
