@@ -3,6 +3,11 @@
  * vertical boxes, packed as TeX packs them (The TeXbook, chapter 12: the glue is set by the
  * ratio of the needed stretch or shrink to the total of the highest order present).
  * All dimensions are in pt; y points up; a box's `shift` moves it down (TeX's \lower).
+ *
+ * Every node of a kind has every field of its kind (a character's scale, raise and flag, a
+ * glue's leader), and a kern has a rule's fields: the lists then hold four object shapes,
+ * which V8's inline caches keep polymorphic (up to four) rather than megamorphic where the
+ * packing and flattening read them.
  */
 import type { FaceId } from './metrics.js';
 
@@ -16,12 +21,12 @@ export interface CharNode {
   height: number;
   depth: number;
   italic: number;
-  sx?: number;
-  sy?: number;
+  sx: number;
+  sy: number;
   /** Baseline of the drawn glyph above the node's own baseline (grown delimiters). */
-  raise?: number;
+  raise: number;
   /** An unknown command shown as its name. */
-  unknown?: boolean;
+  unknown: boolean;
 }
 
 export interface RuleNode {
@@ -39,13 +44,16 @@ export interface GlueNode {
   stretchOrder: number;
   shrink: number;
   shrinkOrder: number;
-  /** `\leaders\hrule`: the glue is filled by a rule of this height and depth. */
-  leader?: { height: number; depth: number };
+  /** `\leaders\hrule`: the glue is filled by a rule of this height and depth; null for none. */
+  leader: { height: number; depth: number } | null;
 }
 
+/** A kern: a fixed width (with a rule's fields, always 0). */
 export interface KernNode {
   t: 'kern';
   width: number;
+  height: 0;
+  depth: 0;
 }
 
 export interface BoxNode {
@@ -77,7 +85,20 @@ export function scaledChar(
   sy: number,
   raise: number,
 ): CharNode {
-  return { t: 'char', face: c.face, ch: c.ch, size: c.size, width, height, depth, italic, sx, sy, raise };
+  return {
+    t: 'char',
+    face: c.face,
+    ch: c.ch,
+    size: c.size,
+    width,
+    height,
+    depth,
+    italic,
+    sx,
+    sy,
+    raise,
+    unknown: false,
+  };
 }
 
 /** A copy of box `b` moved down by `shift` (up when negative; right in a vlist). */
@@ -97,11 +118,11 @@ export function shifted(b: BoxNode, shift: number): BoxNode {
 
 /** Glue of a fixed width. */
 export function kern(width: number): KernNode {
-  return { t: 'kern', width };
+  return { t: 'kern', width, height: 0, depth: 0 };
 }
 
 export function glue(width: number, stretch = 0, stretchOrder = 0, shrink = 0, shrinkOrder = 0): GlueNode {
-  return { t: 'glue', width, stretch, stretchOrder, shrink, shrinkOrder };
+  return { t: 'glue', width, stretch, stretchOrder, shrink, shrinkOrder, leader: null };
 }
 
 export function rule(width: number, height: number, depth: number): RuleNode {

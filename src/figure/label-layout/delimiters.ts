@@ -75,7 +75,7 @@ export function bigOperator(s: Setter, ch: string, display: boolean, extSize: nu
   const g = grown(s, ch, extSize, w, h, d, true);
   // the drawn glyph spans the operator's width and its italic correction
   const base = s.char('math', ch, extSize).width;
-  return scaledChar(g, w, g.height, g.depth, ic, (w + ic) / Math.max(1e-6, base), g.sy!, g.raise!);
+  return scaledChar(g, w, g.height, g.depth, ic, (w + ic) / Math.max(1e-6, base), g.sy, g.raise);
 }
 
 /** TeX's \prime (cmsy, from its AFM files): the advance at the 10, 7 and 5pt designs, and its ink's bottom and top (em). */

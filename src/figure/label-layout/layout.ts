@@ -110,13 +110,10 @@ function place(n: Node, x: number, y: number, parent: BoxNode, out: LabelLayout,
   switch (n.t) {
     case 'char': {
       if (n.ch === ' ') return;
-      const plain = (n.sx === undefined || n.sx === 1) && (n.sy === undefined || n.sy === 1) && !n.unknown;
-      const g: PlacedGlyph = { x, y: y + (n.raise ?? 0), face: n.face, ch: n.ch, size: n.size, width: n.width };
-      if (!plain) {
-        if (n.sx !== undefined && n.sx !== 1) g.sx = n.sx;
-        if (n.sy !== undefined && n.sy !== 1) g.sy = n.sy;
-        if (n.unknown) g.unknown = true;
-      }
+      const g: PlacedGlyph = { x, y: y + n.raise, face: n.face, ch: n.ch, size: n.size, width: n.width };
+      if (n.sx !== 1) g.sx = n.sx;
+      if (n.sy !== 1) g.sy = n.sy;
+      if (n.unknown) g.unknown = true;
       out.glyphs.push(g);
       return;
     }

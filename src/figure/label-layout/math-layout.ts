@@ -5,7 +5,7 @@
  * in math-constructs.ts. sigma_n are the math symbol font's parameters at the size of the
  * current style, xi_n the extension font's (sizes.ts).
  */
-import { hpack, kern, rule, shifted, vpack, type BoxNode, type Node } from './boxes.js';
+import { glue, hpack, kern, rule, shifted, vpack, type BoxNode, type Node } from './boxes.js';
 import { accentBox, fraction, leftRight, operator, radical } from './math-constructs.js';
 import { D, S, T, type Atom, type Field, type MathItem } from './math-items.js';
 import { mathList } from './math-list.js';
@@ -101,10 +101,8 @@ function toHlist(c: Ctx, list: MathItem[], style0: number): Node[] {
         const mu = sigma(6, sizeOf(style, c.z)) / 18;
         const script = style >= S;
         if (code === '2' || (code === '1' && !script)) out.push(kern(3 * mu));
-        else if (code === '3' && !script)
-          out.push({ t: 'glue', width: 4 * mu, stretch: 2 * mu, stretchOrder: 0, shrink: 4 * mu, shrinkOrder: 0 });
-        else if (code === '4' && !script)
-          out.push({ t: 'glue', width: 5 * mu, stretch: 5 * mu, stretchOrder: 0, shrink: 0, shrinkOrder: 0 });
+        else if (code === '3' && !script) out.push(glue(4 * mu, 2 * mu, 0, 4 * mu, 0));
+        else if (code === '4' && !script) out.push(glue(5 * mu, 5 * mu, 0, 0, 0));
       }
       out.push(it.box);
       left = it.cls;

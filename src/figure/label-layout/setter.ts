@@ -71,6 +71,10 @@ export class Setter {
       height: Math.max(0, g.top) * size,
       depth: Math.max(0, -g.bottom) * size,
       italic: g.italic * size,
+      sx: 1,
+      sy: 1,
+      raise: 0,
+      unknown: false,
     };
   }
 
