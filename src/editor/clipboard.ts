@@ -16,7 +16,7 @@ import { translateItem } from './items.js';
 import { deleteSelection, selectedItems } from './ops.js';
 import { FORMATS } from '../export/formats.js';
 import type { ActionContext } from './actions/action.js';
-import { exportOrSay } from './actions/file.js';
+import { COPY_REFUSED, exportOrSay } from './actions/file.js';
 
 /** The first line of copied TeX: the `\PSunit` of the picture it came from, for the paste's message. */
 const UNIT_LINE = '% pspictures: copied from a picture with \\PSunit=';
@@ -103,32 +103,44 @@ export function copiedUnit(text: string): string | null {
 
 const counted = (n: number) => `${n} item${n === 1 ? '' : 's'}`;
 
-/** Copies the items touched by the selection (a selected point copies its whole item); returns how many. */
-function copySelected(ed: ActionContext): number {
-  const sel = selectedItems(ed.ui.selection);
-  if (sel.length)
-    ed.host.copyText(copiedTeX(ed.figure, sel, ed.ui.precision), copiedSVG(ed.figure, sel, ed.ui.precision));
-  return sel.length;
+/** Items `sel` onto the clipboard as TeX and SVG; resolves whether the clipboard took them. */
+function copyItems(ed: ActionContext, sel: number[]): Promise<boolean> {
+  return ed.host.copyText(copiedTeX(ed.figure, sel, ed.ui.precision), copiedSVG(ed.figure, sel, ed.ui.precision));
 }
 
 /**
- * Copy (Ctrl+C): the selected items, said in the status line; with nothing selected, what the
- * export panel's Copy gives (the export text), said as such.
+ * Copy (Ctrl+C): the items touched by the selection (a selected point copies its whole item),
+ * said in the status line once the clipboard holds them; with nothing selected, what the export
+ * panel's Copy gives (the export text), said as such.
  */
-export function copySelection(ed: ActionContext): void {
-  const n = copySelected(ed);
-  if (n) return ed.setMessage(`Copied ${counted(n)} as PSpicture TeX: Ctrl+V pastes them into any figure`);
+export async function copySelection(ed: ActionContext): Promise<void> {
+  const sel = selectedItems(ed.ui.selection);
+  if (sel.length) {
+    const ok = await copyItems(ed, sel);
+    return ed.setMessage(
+      ok ? `Copied ${counted(sel.length)} as PSpicture TeX: Ctrl+V pastes them into any figure` : COPY_REFUSED,
+    );
+  }
   const text = exportOrSay(ed);
   if (text === null) return;
-  ed.host.copyText(text);
-  ed.setMessage(`Nothing selected: copied the whole figure as ${FORMATS[ed.ui.exportFormat].label}`);
+  const ok = await ed.host.copyText(text);
+  ed.setMessage(
+    ok ? `Nothing selected: copied the whole figure as ${FORMATS[ed.ui.exportFormat].label}` : COPY_REFUSED,
+  );
 }
 
-/** Cut (Ctrl+X): the items touched by the selection copied, then removed (one undo step). */
-export function cutSelection(ed: ActionContext): void {
+/**
+ * Cut (Ctrl+X): the items touched by the selection copied, then removed (one undo step). They
+ * are removed only once the clipboard holds them, and only from the figure they were copied
+ * from: a refused copy, or an edit while the clipboard was being written, leaves them in place.
+ */
+export async function cutSelection(ed: ActionContext): Promise<void> {
   const sel = selectedItems(ed.ui.selection);
-  if (!copySelected(ed)) return;
-  ed.setFigure(deleteSelection(ed.figure, { items: sel, handles: [] }).figure);
+  if (!sel.length) return;
+  const figure = ed.figure;
+  if (!(await copyItems(ed, sel))) return ed.setMessage(`Nothing was cut. ${COPY_REFUSED}`);
+  if (ed.figure !== figure) return ed.setMessage('Copied, not cut: the figure changed while it was copied');
+  ed.setFigure(deleteSelection(figure, { items: sel, handles: [] }).figure);
   ed.select({ items: [], handles: [] });
   ed.setMessage(`Cut ${counted(sel.length)}: Ctrl+V pastes them, Undo puts them back`);
 }

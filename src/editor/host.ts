@@ -13,9 +13,10 @@ export interface EditorHost {
   confirm(message: string, yes: string): Promise<boolean>;
   /**
    * Put text on the clipboard; with `svg`, the same as SVG too where the clipboard takes it
-   * (Chromium's async clipboard), else the text alone, silently.
+   * (Chromium's async clipboard), else the text alone, silently. Resolves once the clipboard
+   * holds it: true, or false when the browser refused every way of writing it.
    */
-  copyText(text: string, svg?: string | null): void;
+  copyText(text: string, svg?: string | null): Promise<boolean>;
   /** Paste from the clipboard as Ctrl+V does (the page reads it; see paste.ts). */
   paste?(): void;
   download(filename: string, text: string, mime: string): void;
@@ -39,8 +40,12 @@ export interface EditorHost {
   contextMenu?(at: ScreenPoint | null): void;
 }
 
-/** A host for tests: answers `confirm` with `answer` (a resolved promise) and records every call. */
+/**
+ * A host for tests: answers `confirm` with `answer` (a resolved promise) and records every call;
+ * its clipboard takes every copy until `refuseCopy` is set (a browser without the permission).
+ */
 export function headlessHost(answer = true): EditorHost & {
+  refuseCopy: boolean;
   calls: string[];
   copied: string[];
   copiedSvg: (string | null)[];
@@ -53,6 +58,7 @@ export function headlessHost(answer = true): EditorHost & {
   const downloads: { filename: string; text: string; mime: string }[] = [];
   const menus: (ScreenPoint | null)[] = [];
   return {
+    refuseCopy: false,
     calls,
     copied,
     copiedSvg,
@@ -66,10 +72,12 @@ export function headlessHost(answer = true): EditorHost & {
       calls.push(`confirm:${m}`);
       return Promise.resolve(answer);
     },
-    copyText: (t, svg) => {
+    copyText(t, svg) {
       calls.push('copy');
+      if (this.refuseCopy) return Promise.resolve(false);
       copied.push(t);
       copiedSvg.push(svg ?? null);
+      return Promise.resolve(true);
     },
     paste: () => {
       calls.push('paste');

@@ -87,7 +87,11 @@ function start(): void {
     importForeign(editor, text, picture, (found) => askAboutRawCode(found, origin));
   const host: EditorHost = {
     confirm: (m, yes) => askLater('Are you sure?', m, yes),
-    copyText: (t, svg) => void clipboardPage().then((m) => m.copyToClipboard(t, svg)),
+    copyText: (t, svg) =>
+      clipboardPage().then(
+        (m) => m.copyToClipboard(t, svg),
+        () => false,
+      ),
     paste: () => void clipboardPage().then((m) => m.pasteFromClipboard(pastePage)),
     download: (name, text, mime) => {
       const url = URL.createObjectURL(new Blob([text], { type: mime }));

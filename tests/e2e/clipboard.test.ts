@@ -10,7 +10,7 @@ import type { BrowserContext, Page } from 'playwright-core';
 import { browserAvailable, sharedSite, launch, recordCspViolations } from './browser.js';
 import { exportText, pagePoint } from './page.js';
 
-const _run = browserAvailable();
+const run = browserAvailable();
 
 const PICTURE = String.raw`{\PSunit=1bp\PSpicture{20bp}{20bp}
 \PScircle{5 5 2}
@@ -30,12 +30,16 @@ const splines = (tex: string) => tex.match(/\\spline\{[^}]*\}/g) ?? [];
 
 const itemCount = (page: Page) => page.evaluate(() => window.pspictures!.editor.figure.items.length);
 const message = (page: Page) => page.evaluate(() => window.pspictures!.editor.ui.message);
+/** The clipboard's text, as the page reads it. */
+const clipboardText = (page: Page) => page.evaluate(() => navigator.clipboard.readText());
+/**
+ * Empties the clipboard, so that what a test reads from it afterwards was written by the step it
+ * tests. (Playwright's waitForFunction does not await a promise, so a wait on the clipboard's
+ * content would pass at once: the tests wait for the editor's message instead.)
+ */
+const clearClipboard = (page: Page) => page.evaluate(() => navigator.clipboard.writeText(''));
 
-// Skipped at stop 18, not passing reliably: on a quiet machine (it passed under load) the two-tab
-// copy sees no types in read() after Ctrl+C, Ctrl+X in tab B does not cut, and a paste of bad TeX
-// is sometimes not reported. Issue 13 stays open until this file passes again (closing note of
-// stop 18); the headless clipboard tests (tests/editor/clipboard.test.ts) run.
-describe.skip('the clipboard that speaks TeX, in Chromium', () => {
+describe.skipIf(!run)('the clipboard that speaks TeX, in Chromium', () => {
   let site: { url: string; close: () => Promise<void> };
   let browser: { context: BrowserContext; close: () => Promise<void> };
   let a: Page;
@@ -86,14 +90,15 @@ describe.skip('the clipboard that speaks TeX, in Chromium', () => {
     const at = await pagePoint(a, p[8], p[9]);
     await a.mouse.click(at.x, at.y);
     await a.waitForFunction(() => window.pspictures!.editor.ui.selection.items.join() === '2');
+    await clearClipboard(a);
     await a.keyboard.press('Control+c');
+    // said once the clipboard holds the TeX, and the same as SVG for other programs (the page's
+    // clipboard code is a chunk loaded on the first copy)
     await a.waitForFunction(() => /^Copied 1 item as PSpicture TeX/.test(window.pspictures!.editor.ui.message));
-    // the clipboard holds the TeX, and the same as SVG for other programs (written as soon as
-    // the page's clipboard code is there: a chunk loaded on the first copy)
-    await a.waitForFunction(async () => /\\spline\{/.test(await navigator.clipboard.readText()));
+    expect(await clipboardText(a)).toMatch(/\\spline\{/);
     const kinds = await a.evaluate(async () => (await navigator.clipboard.read()).flatMap((i) => [...i.types]));
     expect(kinds).toEqual(expect.arrayContaining(['text/plain', 'image/svg+xml']));
-    const copied = await a.evaluate(() => navigator.clipboard.readText());
+    const copied = await clipboardText(a);
     const curve = splines(await exportText(a));
     expect(curve).toHaveLength(1);
     expect(splines(copied)).toEqual(curve);
@@ -182,7 +187,8 @@ describe.skip('the clipboard that speaks TeX, in Chromium', () => {
     const before = await exportText(b);
     await pasteInto(b, '\\PScircle{1 1 0.5}\n\\PSline{0 0 1 1\n');
     await b.waitForFunction(() => /^Paste failed: line 2: /.test(window.pspictures!.editor.ui.message));
-    expect(await b.getByRole('status').first().textContent()).toMatch(/Paste failed: line 2/);
+    // the status line shows it on its next frame
+    await expect.poll(() => b.getByRole('status').first().textContent()).toMatch(/Paste failed: line 2/);
     expect(await exportText(b)).toBe(before);
   });
 
@@ -192,9 +198,11 @@ describe.skip('the clipboard that speaks TeX, in Chromium', () => {
     const n = await itemCount(b);
     await b.getByRole('img', { name: 'Figure' }).focus();
     await b.keyboard.press('n'); // select the first item from the keyboard
+    await clearClipboard(b);
     await b.keyboard.press('Control+x');
     await b.waitForFunction((k) => window.pspictures!.editor.figure.items.length === k - 1, n);
-    await b.waitForFunction(async () => /\\spline\{/.test(await navigator.clipboard.readText()));
+    expect(await message(b)).toMatch(/^Cut 1 item/);
+    expect(await clipboardText(b)).toMatch(/\\spline\{/);
     await b.keyboard.press('Control+v');
     await b.waitForFunction((k) => window.pspictures!.editor.figure.items.length === k, n);
     expect(splines(await exportText(b))).toEqual(splines(before));

@@ -71,7 +71,7 @@ describe.skipIf(!run)('issue 13 defects, in Chromium', () => {
     await page.getByRole('button', { name: 'Import picture' }).click();
     const imported = await page.evaluate(() => window.pspictures!.editor.ui.grid.step);
     expect(imported).not.toBe(before.step);
-    expect(await status()).toMatch(/Imported/);
+    await expect.poll(status).toMatch(/Imported/);
     await button('Undo').click();
     expect(await exportText(page)).toBe(before.tex);
     const after = await page.evaluate(() => {
@@ -80,7 +80,7 @@ describe.skipIf(!run)('issue 13 defects, in Chromium', () => {
     });
     expect(after.step).toBe(before.step);
     expect(after.camera).toEqual(before.camera);
-    expect(await status()).not.toMatch(/Imported/);
+    await expect.poll(status).not.toMatch(/Imported/);
     // Redo brings the import back with its own grid.
     await button('Redo').click();
     expect(await page.evaluate(() => window.pspictures!.editor.ui.grid.step)).toBe(imported);
@@ -99,7 +99,7 @@ describe.skipIf(!run)('issue 13 defects, in Chromium', () => {
   it('2: Directed with nothing selected makes the next spline directed (guides on its end tangents)', async () => {
     await fresh();
     await button('Directed').click();
-    expect(await status()).toMatch(/New splines will be directed/);
+    await expect.poll(status).toMatch(/New splines will be directed/);
     await button('Spline').click();
     await curve([1, 1], [2, 2], [3, 1]);
     const [sp] = await items();

@@ -90,7 +90,7 @@ describe.skipIf(!run)('a paper edited in place, in Chromium', () => {
     ).toBe(true);
     // Save with nothing edited writes nothing
     await page.getByRole('button', { name: 'Save document' }).click();
-    await expect(page.getByRole('status').first().textContent()).resolves.toMatch(/nothing to save/);
+    await expect.poll(() => page.getByRole('status').first().textContent()).toMatch(/nothing to save/);
     await list.getByRole('button', { name: `Picture 2, line ${spans[1].line}` }).click();
     expect(await exportText(page)).toMatch(/\\cspline\{1 1 2 2\.5 4 2 3\.5 0\.5\}/);
     await editSecondPicture(page);
@@ -107,7 +107,7 @@ describe.skipIf(!run)('a paper edited in place, in Chromium', () => {
     expect(sameOutside(written, spans[1].start, spans[1].end)).toBe(true);
     const after = readPictures(written.toString('latin1'));
     expect(written.toString('latin1').slice(after[1].start, after[1].end)).toContain(`\\cspline{${moved}}`);
-    await expect(page.getByRole('status').first().textContent()).resolves.toMatch(/Saved paper\.tex \(picture 2\)/);
+    await expect.poll(() => page.getByRole('status').first().textContent()).toMatch(/Saved paper\.tex \(picture 2\)/);
     expect(errors).toEqual([]);
     await page.close();
   });
@@ -140,7 +140,7 @@ describe.skipIf(!run)('a paper edited in place, in Chromium', () => {
       /written expanded.*Picture 3 .*drawn through \\myaxes; saved expanded/s,
     );
     await ask.getByRole('button', { name: 'Cancel', exact: true }).click();
-    await expect(page.getByRole('status').first().textContent()).resolves.toMatch(/Not saved/);
+    await expect.poll(() => page.getByRole('status').first().textContent()).toMatch(/Not saved/);
     // undo the nudge, edit picture 2 instead, and download
     await page.keyboard.press('Control+z');
     await list.getByRole('button', { name: `Picture 2, line ${spans[1].line}` }).click();

@@ -10,6 +10,7 @@ import type { Editor } from '../../src/editor/editor.js';
 import { pasteTeX } from '../../src/editor/paste.js';
 import type { PasteAnswers, PictureChoice } from '../../src/editor/paste.js';
 import { adoptItem, copiedTeX } from '../../src/editor/clipboard.js';
+import { COPY_REFUSED } from '../../src/editor/actions/file.js';
 import type { TrustChoice } from '../../src/editor/foreign.js';
 import { write } from '../../src/tex/writer.js';
 import { parseFigure } from '../../src/tex/index.js';
@@ -214,6 +215,35 @@ describe('Cut', () => {
     expect(key(ed, 'x', { ctrlKey: true })).toBe(false);
     expect(ed.figure.items).toEqual([curve]);
     expect(host.copied).toEqual([]);
+  });
+
+  it('a clipboard that refuses: Copy says so (not "Copied"), Cut keeps the items', async () => {
+    const { ed, host } = makeEditor(figure([curve, dashedFilledCircle]));
+    host.refuseCopy = true;
+    ed.select({ items: [0], handles: [] });
+    expect(await ctrl(ed, 'c')).toBe(true);
+    expect(ed.ui.message).toBe(COPY_REFUSED);
+    expect(await ctrl(ed, 'x')).toBe(true);
+    expect(ed.ui.message).toBe(`Nothing was cut. ${COPY_REFUSED}`);
+    expect(ed.figure.items).toEqual([curve, dashedFilledCircle]);
+    expect(ed.store.canUndo).toBe(false);
+    // the export panel's Copy too
+    ed.dispatch('copy');
+    await vi.waitFor(() => expect(ed.ui.message).toBe(COPY_REFUSED));
+  });
+
+  it('an edit while the clipboard is written: Cut copies but removes nothing from the edited figure', async () => {
+    const { ed, host } = makeEditor(figure([curve, dashedFilledCircle]));
+    let release!: (ok: boolean) => void;
+    host.copyText = () => new Promise<boolean>((r) => (release = r));
+    ed.select({ items: [1], handles: [] });
+    expect(key(ed, 'x', { ctrlKey: true })).toBe(true);
+    await vi.waitFor(() => expect(release).toBeTypeOf('function'));
+    ed.setFigure({ ...ed.figure, items: [curve] }); // the user deleted the circle meanwhile
+    const edited = ed.figure;
+    release(true);
+    await vi.waitFor(() => expect(ed.ui.message).toBe('Copied, not cut: the figure changed while it was copied'));
+    expect(ed.figure).toBe(edited);
   });
 });
 

@@ -7,6 +7,10 @@ import { checkSetting } from '../settings.js';
 import { mod } from './action.js';
 import type { ActionContext, AnyAction } from './action.js';
 
+/** What the status line says when the browser would not let the page write the clipboard. */
+export const COPY_REFUSED =
+  'The browser did not let the page write the clipboard: select the text in the export panel and copy it from there';
+
 /** The export text, or null (said in the status line) while its back end is still loading. */
 export function exportOrSay(ed: ActionContext): string | null {
   try {
@@ -76,10 +80,8 @@ export const FILE_ACTIONS: readonly AnyAction[] = [
     group: 'File',
     perform: (ed) => {
       const text = exportOrSay(ed);
-      if (text !== null) {
-        ed.host.copyText(text);
-        ed.setMessage('Copied to the clipboard');
-      }
+      if (text !== null)
+        void ed.host.copyText(text).then((ok) => ed.setMessage(ok ? 'Copied to the clipboard' : COPY_REFUSED));
     },
     keyTest: (k) => mod(k) && !!k.shiftKey && k.key.toLowerCase() === 'c',
   },

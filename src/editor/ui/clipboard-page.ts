@@ -79,26 +79,34 @@ export async function pasteFromClipboard(page: PastePage): Promise<void> {
 /**
  * Text (and, where the async clipboard takes it, the same as SVG) onto the clipboard; without
  * the async clipboard or its permission, through a hidden text field and `execCommand`.
+ * Resolves once the clipboard holds it: true, or false when the browser refused both ways.
  */
-export async function copyToClipboard(text: string, svg?: string | null): Promise<void> {
-  const clip = navigator.clipboard;
+export async function copyToClipboard(text: string, svg?: string | null): Promise<boolean> {
+  const clip = navigator.clipboard as Clipboard | undefined;
   try {
+    if (!clip) throw new Error('no async clipboard');
     if (svg && typeof ClipboardItem !== 'undefined' && ClipboardItem.supports?.('image/svg+xml')) {
       const blob = (data: string, type: string) => new Blob([data], { type });
       await clip.write([
         new ClipboardItem({ 'text/plain': blob(text, 'text/plain'), 'image/svg+xml': blob(svg, 'image/svg+xml') }),
       ]);
-      return;
+      return true;
     }
     await clip.writeText(text);
+    return true;
   } catch {
     const was = document.activeElement as HTMLElement | null;
     const area = h('textarea', { 'aria-hidden': 'true' });
     area.value = text;
     document.body.append(area);
     area.select();
-    document.execCommand('copy');
-    area.remove();
-    was?.focus({ preventScroll: true });
+    try {
+      return document.execCommand('copy');
+    } catch {
+      return false;
+    } finally {
+      area.remove();
+      was?.focus({ preventScroll: true });
+    }
   }
 }
