@@ -15,8 +15,11 @@ import type { ImportResult } from './io.js';
 /** The user's answer about raw code: open without those items, open anyway, or not at all. */
 export type TrustChoice = 'without' | 'anyway' | 'cancel';
 
+/** Raw code found in a figure, or (with `picture`, counted from 0) in a picture of a document. */
+export type FoundRawCode = RawCode & { picture?: number };
+
 /** Asks the user about the raw code found (the page shows a dialog; tests answer directly). */
-export type AskTrust = (found: RawCode[]) => Promise<TrustChoice>;
+export type AskTrust = (found: FoundRawCode[]) => Promise<TrustChoice>;
 
 let rawCode: typeof RawCodeTables | null = null;
 
@@ -32,7 +35,7 @@ export async function loadRawCode(): Promise<typeof RawCodeTables> {
 export const isDocument = (text: string): boolean => /\\begin\s*\{document\}/.test(text);
 
 /** Where a figure comes from, for the messages. */
-export type Origin = 'link' | 'paste' | 'drop' | 'import';
+export type Origin = 'link' | 'paste' | 'drop' | 'import' | 'open';
 
 /**
  * The figure to open after the user has been asked about its raw code (if it holds any), or
@@ -46,6 +49,24 @@ export async function admit(figure: Figure, ask: AskTrust): Promise<{ figure: Fi
   if (choice === 'cancel') return null;
   if (choice === 'anyway') return { figure, dropped: 0 };
   return { figure: withoutRawCode(figure), dropped: found.length };
+}
+
+/**
+ * The pictures of a document to open, after the user has been asked once about the raw code of
+ * all of them (each finding names its picture): the same figures for `anyway` or when there is
+ * none, each picture that held some without those items for `without`, null for a cancel.
+ */
+export async function admitDocument(
+  figures: readonly Figure[],
+  ask: AskTrust,
+): Promise<{ figures: readonly Figure[]; dropped: number } | null> {
+  const { findRawCode, withoutRawCode } = rawCode ?? (await loadRawCode());
+  const found = figures.flatMap((f, picture) => findRawCode(f).map((r) => ({ ...r, picture })));
+  if (!found.length) return { figures, dropped: 0 };
+  const choice = await ask(found);
+  if (choice === 'cancel') return null;
+  if (choice === 'anyway') return { figures, dropped: 0 };
+  return { figures: figures.map(withoutRawCode), dropped: found.length };
 }
 
 /** `, without the 2 items of raw code` for the messages. */

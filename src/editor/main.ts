@@ -253,7 +253,9 @@ function start(): void {
     // a whole document opens with its pictures listed, to be edited in place
     if (file && isDocument(text)) {
       const bytes = new Uint8Array(await file.arrayBuffer());
-      return void import('./ui/paper-panel.js').then((m) => m.openPaperBytes(editor, side, ask, file.name, bytes));
+      return void import('./ui/paper-panel.js').then((m) =>
+        m.openPaperBytes(editor, side, ask, 'drop', file.name, bytes),
+      );
     }
     await importText(text, 'drop');
   });

@@ -2,7 +2,8 @@
  * Pasting TeX into the editor. A bare snippet (`\PScircle{1 1 0.5}`, a `\spline{...}` line, or
  * what Copy wrote) inserts its items into the current figure as one undoable step and selects
  * them; a whole picture asks whether to insert its items or replace the figure; a whole
- * document (`\begin{document}`) opens in the Document panel. Everything is read as TeX from
+ * document (`\begin{document}`), or several pictures, opens in the Document panel, which lists
+ * them all. Everything is read as TeX from
  * someone else (`readForeign`: the size bound, errors with their line, the raw-code question),
  * and until the user's last answer the figure is untouched.
  */
@@ -36,8 +37,8 @@ export interface PasteAnswers {
 /** What a paste did. */
 export type PasteOutcome = 'inserted' | 'replaced' | 'document' | 'cancelled' | 'failed' | 'nothing';
 
-/** Whether pasted TeX holds a whole picture rather than a snippet of one. */
-const isPicture = (text: string): boolean => /\\PSpicture(?![A-Za-z@])/.test(text);
+/** How many `\PSpicture`s pasted TeX holds: 0 for a snippet of one. */
+const pictureCount = (text: string): number => text.match(/\\PSpicture(?![A-Za-z@])/g)?.length ?? 0;
 
 /** What the editor reads before a pasted snippet: a picture with the current figure's unit and size. */
 function prologue(fig: Figure): string {
@@ -122,7 +123,8 @@ export async function pasteTeX(ed: ActionContext, text: string, answers: PasteAn
     ed.setMessage('Nothing to paste: the clipboard holds no text');
     return 'nothing';
   }
-  if (isDocument(text)) {
+  const pictures = pictureCount(text);
+  if (isDocument(text) || pictures > 1) {
     if (text.length > FIGURE_LIMITS.sourceChars) {
       ed.setMessage(
         `Paste failed: the text is ${formatBytes(text.length)}, more than the ${formatBytes(FIGURE_LIMITS.sourceChars)} the editor reads`,
@@ -132,7 +134,7 @@ export async function pasteTeX(ed: ActionContext, text: string, answers: PasteAn
     answers.document(text);
     return 'document';
   }
-  const picture = isPicture(text);
+  const picture = pictures === 1;
   const before = ed.figure;
   const a = await readForeign(text, picture ? (s) => importTeX(s) : (s) => readSnippet(before, s), answers.trust);
   if (!a.figure) {

@@ -168,6 +168,32 @@ describe.skipIf(!run)('the clipboard that speaks TeX, in Chromium', () => {
     expect(await exportText(b)).toBe(before);
   });
 
+  it('a pasted document with raw code asks first, naming the picture; Cancel opens nothing, "Open anyway" marks the picture', async () => {
+    const before = await exportText(b);
+    const raw = DOCUMENT.replace('\\PSline{0 0 2 1}', '\\PSline{0 0 2 1}\\PS{(/tmp/pspictures-e2e) (w) file}');
+    await pasteInto(b, raw);
+    const dialog = b.getByRole('dialog', { name: 'This document holds raw code' });
+    await dialog.waitFor();
+    expect(await dialog.getByRole('listitem').allTextContents()).toEqual([
+      'Picture 2, item 2 (\\PS code) uses a string and file',
+    ]);
+    await dialog.getByRole('button', { name: 'Cancel' }).click();
+    await b.waitForFunction(() => /not opened: the figure is as it was/.test(window.pspictures!.editor.ui.message));
+    expect(await b.getByRole('list', { name: 'Pictures of the document' }).count()).toBe(0);
+    expect(await exportText(b)).toBe(before);
+
+    await pasteInto(b, raw);
+    await dialog.waitFor();
+    await dialog.getByRole('button', { name: 'Open anyway' }).click();
+    const list = b.getByRole('list', { name: 'Pictures of the document' });
+    await list.waitFor();
+    expect(await list.locator('.raw-note:not([hidden])').count()).toBe(1);
+    expect(await list.getByRole('listitem').nth(1).textContent()).toContain('holds raw code');
+    await b.getByRole('button', { name: 'Close document' }).click();
+    await b.keyboard.press('Control+z');
+    expect(await exportText(b)).toBe(before);
+  });
+
   it('pasted TeX with raw code asks about it first; "Open without it" pastes the rest', async () => {
     const n = await itemCount(b);
     await pasteInto(b, '\\PScircle{2 2 1}\n\\PS{(/tmp/pspictures-e2e) (w) file}');

@@ -130,7 +130,9 @@ describe.skipIf(!run)('a paper edited in place, in Chromium', () => {
     await expect(page.getByRole('button', { name: 'Save document' }).textContent()).resolves.toMatch(/download/);
     // the third picture draws through \myaxes: the list says so, and saving it asks first
     await list.getByRole('button', { name: `Picture 3, line ${spans[2].line}` }).click();
-    await expect(list.locator('.paper-note').allTextContents()).resolves.toEqual(['drawn through your macros']);
+    await expect(list.locator('.paper-note:not([hidden])').allTextContents()).resolves.toEqual([
+      'drawn through your macros',
+    ]);
     await page.keyboard.press('Escape');
     await page.keyboard.press('n');
     await page.keyboard.press('ArrowUp');

@@ -365,6 +365,15 @@ describe('Paste a whole picture or a document', () => {
     expect(a.asked).toEqual([]);
     expect(ed.figure.items).toEqual([curve]);
   });
+
+  it('several pictures (no document around them) open in the Document panel too, not only the first', async () => {
+    const { ed } = makeEditor(figure([curve]));
+    const two = `${picture}\n\n${picture.replace('PSpicture{', 'PSpicture{2')}`;
+    const a = answers();
+    expect(await pasteTeX(ed, two, a)).toBe('document');
+    expect(a.documents).toEqual([two]);
+    expect(ed.figure.items).toEqual([curve]);
+  });
 });
 
 describe('Paste: bad input and raw code', () => {

@@ -4,6 +4,8 @@ import { readFileSync } from 'node:fs';
 import { Paper, MAX_PAPER_BYTES } from '../../src/editor/paper.js';
 import type { Figure, LabelItem } from '../../src/figure/types.js';
 import { defaultStyle } from '../../src/figure/style.js';
+import { admitDocument } from '../../src/editor/foreign.js';
+import type { FoundRawCode, TrustChoice } from '../../src/editor/foreign.js';
 
 const bytes = new Uint8Array(readFileSync(new URL('../tex/fixtures/paper.tex', import.meta.url)));
 const open = () => {
@@ -77,5 +79,60 @@ describe('Paper', () => {
     const out = new TextDecoder('utf-8', { ignoreBOM: true }).decode(r.bytes);
     expect(out.startsWith('\ufeff\\documentclass{article}\n% caf\u00e9\n{\\PSunit=1bp\n')).toBe(true);
     expect(out).toContain('\u2192');
+  });
+});
+
+describe('a document holding raw code (admitDocument)', () => {
+  const DOC = String.raw`\documentclass{article}
+\usepackage{pspictures}
+\begin{document}
+{\PSunit=1cm\PSpicture{3\PSunit}{2\PSunit}\PScircle{1 1 0.5}\endPSpicture}
+{\PSunit=1cm\PSpicture{3\PSunit}{2\PSunit}\PSline{0 0 2 1}\PS{(/tmp/x) (w) file}\endPSpicture}
+{\PSunit=1cm\PSpicture{3\PSunit}{2\PSunit}\CTX{\input{secret}}{1 1}\PScircle{2 1 0.5}\endPSpicture}
+\end{document}
+`;
+  const paper = () => {
+    const p = Paper.open('doc.tex', new TextEncoder().encode(DOC));
+    if (typeof p === 'string') throw new Error(p);
+    return p;
+  };
+  const figures = () => {
+    const p = paper();
+    return p.pictures.map((_, k) => p.figure(k));
+  };
+  const asking = (choice: TrustChoice) => {
+    const asked: FoundRawCode[][] = [];
+    return { asked, ask: (found: FoundRawCode[]) => (asked.push(found), Promise.resolve(choice)) };
+  };
+
+  it('asks once about every picture, each finding naming its picture', async () => {
+    const { asked, ask } = asking('anyway');
+    const figs = figures();
+    const r = await admitDocument(figs, ask);
+    expect(asked).toHaveLength(1);
+    expect(asked[0].map((f) => [f.picture, f.type, f.item])).toEqual([
+      [1, 'ps', 1],
+      [2, 'label', 0],
+    ]);
+    expect(asked[0][0].found).toContain('file');
+    expect(r).toEqual({ figures: figs, dropped: 0 });
+  });
+
+  it('"without": those items left out of their pictures, the others the same figures', async () => {
+    const figs = figures();
+    const r = await admitDocument(figs, asking('without').ask);
+    expect(r!.dropped).toBe(2);
+    expect(r!.figures[0]).toBe(figs[0]);
+    expect(r!.figures[1].items.map((i) => i.type)).toEqual(['polyline']);
+    expect(r!.figures[2].items.map((i) => i.type)).toEqual(['circle']);
+  });
+
+  it('a cancel opens nothing; a document without raw code is not asked about', async () => {
+    expect(await admitDocument(figures(), asking('cancel').ask)).toBeNull();
+    const { asked, ask } = asking('cancel');
+    const p = open();
+    const figs = p.pictures.map((_, k) => p.figure(k));
+    expect(await admitDocument(figs, ask)).toEqual({ figures: figs, dropped: 0 });
+    expect(asked).toEqual([]);
   });
 });

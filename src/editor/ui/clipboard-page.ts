@@ -49,7 +49,7 @@ function answers(page: PastePage): PasteAnswers {
     picture: (n) => ask(pictureQuestion(n)),
     document: (doc) =>
       void import('./paper-panel.js').then((p) =>
-        p.openPaperBytes(page.editor, page.side, page.askSave, PASTED_NAME, new TextEncoder().encode(doc)),
+        p.openPaperBytes(page.editor, page.side, page.askSave, 'paste', PASTED_NAME, new TextEncoder().encode(doc)),
       ),
     failed: (text, r) => page.showProblems(text, r),
   };

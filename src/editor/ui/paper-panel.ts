@@ -4,10 +4,15 @@
  * replaced. In Chromium the file is chosen with the File System Access API and Save writes
  * that same file; elsewhere (and from file://, where the API may be refused) the file comes
  * from a file input and Save downloads the document under its name. Loaded only when a
- * document is opened: a first paint does not need it.
+ * document is opened: a first paint does not need it. A document holding raw code asks first
+ * (foreign.ts `admitDocument`), and its list says which pictures hold some.
  */
 import type { Editor } from '../editor.js';
+import type { Figure } from '../../figure/types.js';
 import { Paper } from '../paper.js';
+import { admitDocument, droppedNote, loadRawCode } from '../foreign.js';
+import type { Origin } from '../foreign.js';
+import { askAboutRawCode } from './lazy-dialogs.js';
 import { resolve } from '../../figure/resolve.js';
 import { toSVG } from '../../export/svg.js';
 import { h } from './dom.js';
@@ -42,6 +47,8 @@ export class PaperPanel {
     private handle: FileHandle | null,
     private ask: Ask,
     private onClose: () => void,
+    /** Whether a figure holds raw code (the raw-code tables' `findRawCode`, loaded by then). */
+    private holdsRawCode: (f: Figure) => boolean,
   ) {
     this.saveButton = h(
       'button',
@@ -100,11 +107,13 @@ export class PaperPanel {
             ? 'read without some commands'
             : null;
         const note = noteText ? h('span', { class: 'paper-note' }, noteText) : null;
+        const raw = h('span', { class: 'paper-note raw-note' }, 'holds raw code');
         let drawn: unknown = null;
         this.thumbs.push(() => {
           badge.hidden = !this.paper.isEdited(k);
           if (drawn === this.paper.figure(k)) return;
           drawn = this.paper.figure(k);
+          raw.hidden = !this.holdsRawCode(this.paper.figure(k));
           img.src = `data:image/svg+xml;charset=utf-8,${encodeURIComponent(toSVG(resolve(this.paper.figure(k))))}`;
         });
         this.thumbs[k]();
@@ -124,6 +133,7 @@ export class PaperPanel {
             h('span', { class: 'paper-line' }, `${k + 1} \u00b7 line ${p.line}`),
             badge,
             note,
+            raw,
           ),
         );
       }),
@@ -220,26 +230,47 @@ async function chooseFile(): Promise<{ file: File; handle: FileHandle | null } |
 
 let open: PaperPanel | null = null;
 
-/** Opens a document's bytes into a panel placed first in `side`; says why when it cannot. */
-export function openPaperBytes(
+/**
+ * Opens a document's bytes (from `origin`) into a panel placed first in `side`, once the user
+ * has answered about its raw code if it holds any; says why when it cannot, and leaves the
+ * editor's figure untouched then.
+ */
+export async function openPaperBytes(
   ed: Editor,
   side: HTMLElement,
   ask: Ask,
+  origin: Origin,
   name: string,
   bytes: Uint8Array,
   handle: FileHandle | null = null,
-): boolean {
+): Promise<boolean> {
   const paper = Paper.open(name, bytes);
   if (typeof paper === 'string') {
     ed.setMessage(paper);
     return false;
   }
+  const { findRawCode } = await loadRawCode();
+  const figures = paper.pictures.map((_, k) => paper.figure(k));
+  const admitted = await admitDocument(figures, (found) => askAboutRawCode(found, origin));
+  if (!admitted) {
+    ed.setMessage(`${name} not opened: the figure is as it was`);
+    return false;
+  }
+  admitted.figures.forEach((f, k) => paper.keep(k, f));
   open?.close();
-  const panel = new PaperPanel(ed, paper, handle, ask, () => {
-    if (open === panel) open = null;
-  });
+  const panel = new PaperPanel(
+    ed,
+    paper,
+    handle,
+    ask,
+    () => {
+      if (open === panel) open = null;
+    },
+    (f) => findRawCode(f).length > 0,
+  );
   open = panel;
   side.prepend(panel.el);
+  if (admitted.dropped) ed.setMessage(`${ed.ui.message}${droppedNote(admitted.dropped)}`);
   return true;
 }
 
@@ -248,5 +279,5 @@ export async function openPaper(ed: Editor, side: HTMLElement, ask: Ask): Promis
   const chosen = await chooseFile();
   if (!chosen) return;
   const bytes = new Uint8Array(await chosen.file.arrayBuffer());
-  openPaperBytes(ed, side, ask, chosen.file.name, bytes, chosen.handle);
+  await openPaperBytes(ed, side, ask, 'open', chosen.file.name, bytes, chosen.handle);
 }
