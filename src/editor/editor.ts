@@ -5,16 +5,14 @@
 import type { Figure } from '../figure/types.js';
 import { labelFontSize } from '../figure/scene.js';
 import type { Scene } from '../figure/scene.js';
-import { defaultStyle } from '../figure/style.js';
 import { dimenToBp } from '../figure/dimen.js';
-import { resolve } from '../figure/resolve.js';
 import { fitCamera, screenPoint, snapTo, toDoc, toScreen, zoomAbout, docPoint } from './coords.js';
 import type { Camera, DocPoint, ScreenPoint } from './coords.js';
 import { DocStore } from './store.js';
-import { ViewGestures } from './gestures.js';
+import { PointerRouting } from './gestures.js';
 import { hitHandle, hitItem } from './hit.js';
 import { newFigure } from './lib.js';
-import { DOCUMENT_REPAINT, EMPTY_SELECTION, REPAINTS } from './state.js';
+import { DOCUMENT_REPAINT, EMPTY_SELECTION, REPAINTS, initialUiState } from './state.js';
 import type { Dirty, ExportFormat, HandleRef, Selection, ToolName, UiState } from './state.js';
 import { ACTIONS } from './actions/index.js';
 import type { Action, ActionArgList, ActionArgs, ActionContext, ActionName, AnyAction } from './actions/action.js';
@@ -25,7 +23,7 @@ import type { ImportResult } from './io.js';
 import type { EditorHost } from './host.js';
 import type { LabelEngine } from './labels.js';
 import { headlessHost } from './host.js';
-import { changedItem, ScenePatch } from './scene-patch.js';
+import { SceneCache } from './scene-cache.js';
 import { handleCount } from './items.js';
 import { placed } from './rounding.js';
 import { defaultGridStep } from './coords.js';
@@ -61,39 +59,19 @@ export class Editor implements ActionContext {
   private state: UiState;
   lastLabelText = '$x$';
   private listeners = new Set<EditorListener>();
-  private sceneFor: Figure | null = null;
-  private sceneCache: Scene | null = null;
-  private gestures = new ViewGestures(
+  private scenes = new SceneCache();
+  private pointers = new PointerRouting(
     () => this.ui.camera,
     (c) => this.setCamera(c),
+    () => this.ui.spaceDown,
   );
-  private toolPointer: number | null = null;
 
   constructor(opts: EditorOptions = {}) {
     const figure = opts.figure ?? newFigure();
     this.store = new DocStore(figure);
     this.host = opts.host ?? headlessHost();
     this.tools = createTools();
-    const viewport = opts.viewport ?? { width: 800, height: 600 };
-    this.state = {
-      tool: 'select',
-      selection: EMPTY_SELECTION,
-      camera: { x: 0, y: 0, zoom: 1 },
-      viewport,
-      grid: { show: true, snap: true, objects: true, step: defaultGridStep(dimenToBp(figure.unit)) },
-      showControlPolygon: true,
-      showComb: false,
-      exportFormat: 'tex',
-      precision: 5,
-      style: defaultStyle(),
-      kind: 'natural',
-      parameterization: 'uniform',
-      hover: null,
-      pointer: null,
-      message: '',
-      spaceDown: false,
-      snapTarget: null,
-    };
+    this.state = initialUiState(figure, opts.viewport ?? { width: 800, height: 600 });
     let shown = this.store.figure;
     this.store.subscribe((change) => {
       if (!change.figure) return this.emit({ chrome: true }); // what Undo and Redo can do
@@ -113,39 +91,9 @@ export class Editor implements ActionContext {
     return this.store.figure;
   }
 
-  /**
-   * The Scene of the current figure (resolved once per figure). During a drag, a figure that
-   * differs from the last only in one spline's points is patched instead: only that curve is
-   * re-solved (see scene-patch.ts), the rest of the Scene is kept.
-   */
+  /** The Scene of the current figure (scene-cache.ts: resolved once per figure, patched during a drag). */
   get scene(): Scene {
-    const f = this.store.figure;
-    if (this.sceneFor !== f || !this.sceneCache) {
-      this.sceneCache = (this.store.inTransaction ? this.patchScene(f) : null) ?? resolve(f);
-      this.sceneFor = f;
-    }
-    return this.sceneCache;
-  }
-
-  /** The patch of the drag in progress, and the item that could not be patched (-1: none). */
-  private patch: ScenePatch | null = null;
-  private unpatchable = -1;
-
-  private patchScene(f: Figure): Scene | null {
-    const s = this.patch?.apply(f);
-    if (s) return s;
-    this.patch = null;
-    const from = this.sceneFor,
-      scene = this.sceneCache;
-    if (!from || !scene) return null;
-    const i = changedItem(from, f);
-    if (i < 0 || i === this.unpatchable) return null;
-    this.patch = ScenePatch.prepare(from, scene, i);
-    if (!this.patch) {
-      this.unpatchable = i;
-      return null;
-    }
-    return this.patch.apply(f);
+    return this.scenes.sceneOf(this.store.figure, this.store.inTransaction);
   }
 
   setFigure(f: Figure): void {
@@ -167,8 +115,7 @@ export class Editor implements ActionContext {
   }
   /** A drag's transaction starts or ends: its Scene patch and its snapping index go. */
   private endPatch(): void {
-    this.patch = null;
-    this.unpatchable = -1;
+    this.scenes.endDrag();
     this.snapper?.reset();
     this.set({ snapTarget: null });
   }
@@ -360,33 +307,19 @@ export class Editor implements ActionContext {
   }
 
   pointerDown(e: PointerInput): void {
-    const id = e.pointerId ?? 1;
-    const g = this.gestures.down(e, this.ui.spaceDown);
-    if (g === 'pinch') {
-      // A second finger: abandon what the first one started and pinch instead.
-      this.tool.cancel(this);
-      this.toolPointer = null;
-    }
-    if (g) return;
-    if (this.toolPointer !== null && this.toolPointer !== id) return;
-    if (e.button === 2) return this.host.contextMenu?.(this.event(e).screen);
-    this.toolPointer = id;
-    this.tool.down(this, this.event(e));
+    const to = this.pointers.down(e);
+    if (to === 'pinch')
+      this.tool.cancel(this); // a second finger: pinch instead
+    else if (to === 'menu') this.host.contextMenu?.(this.event(e).screen);
+    else if (to === 'tool') this.tool.down(this, this.event(e));
   }
 
   pointerMove(e: PointerInput): void {
-    const id = e.pointerId ?? 1;
-    if (this.gestures.move(e)) return;
-    if (this.toolPointer !== null && this.toolPointer !== id) return;
-    this.tool.move(this, this.event(e));
+    if (this.pointers.move(e)) this.tool.move(this, this.event(e));
   }
 
   pointerUp(e: PointerInput): void {
-    const id = e.pointerId ?? 1;
-    if (this.gestures.up(e)) return;
-    if (this.toolPointer !== id) return;
-    this.toolPointer = null;
-    this.tool.up(this, this.event(e));
+    if (this.pointers.up(e)) this.tool.up(this, this.event(e));
   }
 
   /** The pointer left the canvas: drop the readout and hover. */

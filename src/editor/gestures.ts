@@ -81,3 +81,48 @@ export class ViewGestures {
     return { dist: Math.max(1, Math.hypot(a.x - b.x, a.y - b.y)), mid: screenPoint((a.x + b.x) / 2, (a.y + b.y) / 2) };
   }
 }
+
+/** Where a press goes: the tool, the context menu (a right button), a pinch that takes over, or nowhere. */
+export type PressTarget = 'tool' | 'menu' | 'pinch' | null;
+
+/**
+ * Routes the pointers between the view's gestures and the tool: the gestures take what they
+ * recognise, and one pointer at a time drives the tool (the first pressed, until released).
+ */
+export class PointerRouting {
+  private gestures: ViewGestures;
+  private toolPointer: number | null = null;
+
+  constructor(
+    camera: () => Camera,
+    setCamera: (c: Camera) => void,
+    private spaceDown: () => boolean,
+  ) {
+    this.gestures = new ViewGestures(camera, setCamera);
+  }
+
+  /** A press; for 'pinch' the tool's work in progress is to be cancelled. */
+  down(e: PointerInput): PressTarget {
+    const id = e.pointerId ?? 1;
+    const g = this.gestures.down(e, this.spaceDown());
+    if (g === 'pinch') this.toolPointer = null;
+    if (g) return g === 'pinch' ? 'pinch' : null;
+    if (this.toolPointer !== null && this.toolPointer !== id) return null;
+    if (e.button === 2) return 'menu';
+    this.toolPointer = id;
+    return 'tool';
+  }
+
+  /** A move; true when it is the tool's. */
+  move(e: PointerInput): boolean {
+    if (this.gestures.move(e)) return false;
+    return this.toolPointer === null || this.toolPointer === (e.pointerId ?? 1);
+  }
+
+  /** A release; true when it is the tool's (its pointer is then free). */
+  up(e: PointerInput): boolean {
+    if (this.gestures.up(e) || this.toolPointer !== (e.pointerId ?? 1)) return false;
+    this.toolPointer = null;
+    return true;
+  }
+}

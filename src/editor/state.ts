@@ -3,7 +3,10 @@
  * (tool, selection, camera, view options, export settings, the style for new items).
  */
 import type { Camera, DocPoint } from './coords.js';
-import type { Parameterization, SplineKind, Style } from '../figure/types.js';
+import { defaultGridStep } from './coords.js';
+import type { Figure, Parameterization, SplineKind, Style } from '../figure/types.js';
+import { defaultStyle } from '../figure/style.js';
+import { dimenToBp } from '../figure/dimen.js';
 import type { ExportFormat } from '../export/formats.js';
 
 export type { ExportFormat };
@@ -125,3 +128,26 @@ export const REPAINTS: { readonly [K in keyof UiState]: Readonly<Dirty> } = {
 
 /** What a change of the document repaints: everything, and the export text and autosave follow. */
 export const DOCUMENT_REPAINT: Readonly<Dirty> = { figure: true, overlay: true, chrome: true, doc: true };
+
+/** The UI state a new editor starts with, for `figure` in a viewport of `viewport` CSS pixels. */
+export function initialUiState(figure: Figure, viewport: { width: number; height: number }): UiState {
+  return {
+    tool: 'select',
+    selection: EMPTY_SELECTION,
+    camera: { x: 0, y: 0, zoom: 1 },
+    viewport,
+    grid: { show: true, snap: true, objects: true, step: defaultGridStep(dimenToBp(figure.unit)) },
+    showControlPolygon: true,
+    showComb: false,
+    exportFormat: 'tex',
+    precision: 5,
+    style: defaultStyle(),
+    kind: 'natural',
+    parameterization: 'uniform',
+    hover: null,
+    pointer: null,
+    message: '',
+    spaceDown: false,
+    snapTarget: null,
+  };
+}
