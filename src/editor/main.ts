@@ -87,7 +87,11 @@ function start(): void {
     importForeign(editor, text, picture, (found) => askAboutRawCode(found, origin));
   const host: EditorHost = {
     confirm: (m, yes) => askLater('Are you sure?', m, yes),
-    copyText: (t, svg) => void clipboardPage().then((m) => m.copyToClipboard(t, svg)),
+    copyText: (t, svg) =>
+      clipboardPage().then(
+        (m) => m.copyToClipboard(t, svg),
+        () => false,
+      ),
     paste: () => void clipboardPage().then((m) => m.pasteFromClipboard(pastePage)),
     download: (name, text, mime) => {
       const url = URL.createObjectURL(new Blob([text], { type: mime }));
@@ -249,7 +253,9 @@ function start(): void {
     // a whole document opens with its pictures listed, to be edited in place
     if (file && isDocument(text)) {
       const bytes = new Uint8Array(await file.arrayBuffer());
-      return void import('./ui/paper-panel.js').then((m) => m.openPaperBytes(editor, side, ask, file.name, bytes));
+      return void import('./ui/paper-panel.js').then((m) =>
+        m.openPaperBytes(editor, side, ask, 'drop', file.name, bytes),
+      );
     }
     await importText(text, 'drop');
   });
