@@ -2,9 +2,9 @@
  * Readable plain text from the TeX of a label, for the SVG export and the editor's display:
  * math shifts dropped, Greek letters and common symbols as Unicode, `x^2` as x², spacing and
  * font commands dropped, escapes as their characters. A rendering for eyes, not a TeX engine.
- * The names of the symbols are the label layout's (label-layout/symbols.ts).
+ * The names of the symbols are the label layout's (label-layout/symbol-names.ts).
  */
-import { BIG_OPERATORS, MATH_SYMBOLS, OPERATOR_NAMES, TEXT_SYMBOLS } from './label-layout/symbols.js';
+import { BIG_OPERATORS, MATH_SYMBOLS, OPERATOR_NAMES, TEXT_SYMBOLS } from './label-layout/symbol-names.js';
 
 /** What plain text shows for the commands that are not symbols: spaces, the logos, the radical. */
 const PLAIN_WORDS: Readonly<Record<string, string>> = {
@@ -44,7 +44,7 @@ const PLAIN_FORMS: Readonly<Record<string, string>> = {
 const own = (table: object, name: string) => Object.prototype.hasOwnProperty.call(table, name);
 
 /**
- * The text of control word `name` (the label layout's tables: symbols.ts), or undefined for a
+ * The text of control word `name` (the label layout's table: symbol-names.ts), or undefined for a
  * command that leaves nothing (font, size, spacing and box commands, unknown ones).
  */
 function symbolText(name: string): string | undefined {

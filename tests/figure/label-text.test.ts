@@ -1,6 +1,11 @@
 import { describe, expect, it } from 'vitest';
 import { texToText } from '../../src/figure/label-text.js';
-import { BIG_OPERATORS, MATH_SYMBOLS, OPERATOR_NAMES, TEXT_SYMBOLS } from '../../src/figure/label-layout/symbols.js';
+import {
+  BIG_OPERATORS,
+  MATH_SYMBOLS,
+  OPERATOR_NAMES,
+  TEXT_SYMBOLS,
+} from '../../src/figure/label-layout/symbol-names.js';
 
 describe('texToText', () => {
   const cases: [string, string][] = [
@@ -34,7 +39,7 @@ describe('texToText', () => {
     it(`${JSON.stringify(tex)} -> ${JSON.stringify(text)}`, () => expect(texToText(tex)).toBe(text));
   }
 
-  // the names are the label layout's (symbols.ts): what the figure typesets, the text shows
+  // the names are the label layout's (symbol-names.ts): what the figure typesets, the text shows
   it('shows every symbol, big operator, operator name and text symbol the layout knows', () => {
     const words = (t: object) => Object.keys(t).filter((n) => /^[A-Za-z]+$/.test(n));
     for (const n of words(MATH_SYMBOLS)) expect(texToText(`$\\${n}$`), n).not.toBe('');
