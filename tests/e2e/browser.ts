@@ -129,10 +129,15 @@ export interface EditorSession {
   violations: () => Promise<string[]>;
 }
 
-/** Opens the editor (the shared site) in a fresh browser and waits until it is ready. */
-export async function openEditor(): Promise<EditorSession> {
+/**
+ * Opens the editor (the shared site) in a fresh browser and waits until it is ready; with
+ * `clipboard`, the page may read and write the clipboard.
+ */
+export async function openEditor(opts: { clipboard?: boolean } = {}): Promise<EditorSession> {
   const site = await sharedSite();
   const browser = await launch();
+  if (opts.clipboard)
+    await browser.context.grantPermissions(['clipboard-read', 'clipboard-write'], { origin: new URL(site.url).origin });
   const page = browser.context.pages()[0] ?? (await browser.context.newPage());
   const errors: string[] = [];
   page.on('pageerror', (e) => errors.push(e.message));

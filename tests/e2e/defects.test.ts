@@ -4,7 +4,7 @@
  */
 import { describe, it, expect, beforeAll, afterAll, beforeEach } from 'vitest';
 import type { BrowserContext, Page } from 'playwright-core';
-import { browserAvailable, sharedSite, launch } from './browser.js';
+import { browserAvailable, openEditor } from './browser.js';
 import { exportText, pagePoint } from './page.js';
 
 const run = browserAvailable();
@@ -15,7 +15,7 @@ describe.skipIf(!run)('issue 13 defects, in Chromium', () => {
   let site: { url: string; close: () => Promise<void> };
   let browser: { context: BrowserContext; close: () => Promise<void> };
   let page: Page;
-  const errors: string[] = [];
+  let errors: string[] = [];
 
   const button = (name: string) => page.getByRole('button', { name, exact: true });
   const status = () => page.getByRole('status').first().textContent();
@@ -39,12 +39,7 @@ describe.skipIf(!run)('issue 13 defects, in Chromium', () => {
   };
 
   beforeAll(async () => {
-    site = await sharedSite();
-    browser = await launch();
-    page = browser.context.pages()[0] ?? (await browser.context.newPage());
-    page.on('pageerror', (e) => errors.push(e.message));
-    await page.goto(site.url);
-    await page.waitForSelector('html[data-ready]');
+    ({ site, browser, page, errors } = await openEditor());
   }, 120_000);
 
   beforeEach(async () => {

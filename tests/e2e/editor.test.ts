@@ -5,7 +5,7 @@
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
 import { readFileSync } from 'node:fs';
 import type { BrowserContext, Page } from 'playwright-core';
-import { browserAvailable, sharedSite, launch } from './browser.js';
+import { browserAvailable, launch, openEditor, sharedSite } from './browser.js';
 import { darkestNear, decodePng, lumaAt } from './png.js';
 import { exportText, pagePoint, pinchApart } from './page.js';
 
@@ -20,16 +20,10 @@ describe.skipIf(!run)('editor in Chromium', () => {
   let site: { url: string; close: () => Promise<void> };
   let browser: { context: BrowserContext; close: () => Promise<void> };
   let page: Page;
-  const errors: string[] = [];
+  let errors: string[] = [];
 
   beforeAll(async () => {
-    site = await sharedSite();
-    browser = await launch();
-    await browser.context.grantPermissions(['clipboard-read', 'clipboard-write'], { origin: new URL(site.url).origin });
-    page = browser.context.pages()[0] ?? (await browser.context.newPage());
-    page.on('pageerror', (e) => errors.push(e.message));
-    await page.goto(site.url);
-    await page.waitForSelector('html[data-ready]');
+    ({ site, browser, page, errors } = await openEditor({ clipboard: true }));
   }, 120_000);
 
   afterAll(async () => {

@@ -7,7 +7,7 @@
 import { gzipSync } from 'node:zlib';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { BrowserContext, Page } from 'playwright-core';
-import { browserAvailable, launch, sharedSite } from './browser.js';
+import { browserAvailable, openEditor } from './browser.js';
 import { LABEL_CASES } from '../tex/real/label-cases.js';
 import { layoutLabel } from '../../src/figure/label-layout/index.js';
 import { parse } from '../../src/tex/index.js';
@@ -21,15 +21,10 @@ describe.skipIf(!run)('labels in the editor (Chromium)', () => {
   let site: { url: string; close: () => Promise<void> };
   let browser: { context: BrowserContext; close: () => Promise<void> };
   let page: Page;
-  const errors: string[] = [];
+  let errors: string[] = [];
 
   beforeAll(async () => {
-    site = await sharedSite();
-    browser = await launch();
-    page = browser.context.pages()[0] ?? (await browser.context.newPage());
-    page.on('pageerror', (e) => errors.push(e.message));
-    await page.goto(site.url);
-    await page.waitForSelector('html[data-ready]');
+    ({ site, browser, page, errors } = await openEditor());
   }, 120_000);
 
   afterAll(async () => {

@@ -1,6 +1,6 @@
 /** The six defects of issue 13 in the headless editor (the e2e tests in tests/e2e/defects.test.ts drive Chromium). */
 import { describe, it, expect } from 'vitest';
-import { makeEditor, click, key, drag } from './helpers.js';
+import { makeEditor, click, clicks, key, drag } from './helpers.js';
 import { sineExample } from '../../src/editor/example.js';
 import { newFigure } from '../../src/editor/lib.js';
 import { tangentGuides } from '../../src/editor/ops.js';
@@ -41,12 +41,7 @@ describe('issue 13 defects, headless', () => {
     const { ed } = makeEditor(newFigure());
     ed.dispatch('kind.directed');
     ed.setTool('spline');
-    for (const [x, y] of [
-      [1, 1],
-      [2, 2],
-      [3, 1],
-    ])
-      click(ed, x, y);
+    clicks(ed, [1, 1], [2, 2], [3, 1]);
     key(ed, 'Enter');
     const s = ed.figure.items[0] as SplineItem;
     expect(s.kind).toBe('directed');

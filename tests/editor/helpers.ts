@@ -53,6 +53,11 @@ export function dblclick(ed: Editor, x: number, y: number, m: Mods = {}): void {
   ed.doubleClick({ ...at(ed, x, y), button: 0, ...m });
 }
 
+/** Clicks at each of the document points `pts` in turn (the current tool places them). */
+export function clicks(ed: Editor, ...pts: [number, number][]): void {
+  for (const [x, y] of pts) click(ed, x, y);
+}
+
 /** A drag in `steps` moves from one document point to another. */
 export function drag(ed: Editor, x0: number, y0: number, x1: number, y1: number, m: Mods = {}, steps = 5): void {
   down(ed, x0, y0, m);

@@ -1,5 +1,5 @@
 import { describe, it, expect } from 'vitest';
-import { makeEditor, click, dblclick, move, key } from '../helpers.js';
+import { makeEditor, click, clicks, dblclick, move, key } from '../helpers.js';
 import { sineExample } from '../../../src/editor/example.js';
 import type { PolylineItem, SplineItem } from '../../../src/figure/types.js';
 import { newFigure } from '../../../src/editor/lib.js';
@@ -60,19 +60,9 @@ describe('spline tool', () => {
   it('Ctrl+Z while drawing takes back the last click, not the curve drawn before', () => {
     const { ed } = makeEditor(newFigure());
     ed.setTool('spline');
-    for (const [x, y] of [
-      [1, 1],
-      [2, 2],
-      [3, 1],
-    ])
-      click(ed, x, y);
+    clicks(ed, [1, 1], [2, 2], [3, 1]);
     key(ed, 'Enter');
-    for (const [x, y] of [
-      [1, 4],
-      [2, 5],
-      [3, 4],
-    ])
-      click(ed, x, y);
+    clicks(ed, [1, 4], [2, 5], [3, 4]);
     key(ed, 'z', { ctrlKey: true });
     expect(ed.figure.items.length).toBe(1);
     expect(ed.tool.overlay?.()?.draft?.points).toEqual([1, 4, 2, 5]);
@@ -153,12 +143,7 @@ describe('spline tool', () => {
   it('Undo drops selected points that no longer exist (a nudge then wrote NaN into the figure)', () => {
     const { ed } = makeEditor(newFigure());
     ed.setTool('spline');
-    for (const [x, y] of [
-      [1, 1],
-      [3, 4],
-      [5, 2],
-    ])
-      click(ed, x, y);
+    clicks(ed, [1, 1], [3, 4], [5, 2]);
     key(ed, 'Enter');
     click(ed, 5, 2); // extend it by a point, and select that point
     click(ed, 7, 3);
@@ -182,12 +167,7 @@ describe('spline tool', () => {
     const { ed } = makeEditor(newFigure());
     key(ed, '2'); // Closed, with nothing selected: the kind of new splines
     ed.setTool('spline');
-    for (const [x, y] of [
-      [1, 1],
-      [3, 1],
-      [2, 3],
-    ])
-      click(ed, x, y);
+    clicks(ed, [1, 1], [3, 1], [2, 3]);
     key(ed, 'Enter');
     expect((ed.figure.items[0] as SplineItem).kind).toBe('closed');
   });
@@ -195,12 +175,7 @@ describe('spline tool', () => {
   it('switching tools ends the curve being drawn', () => {
     const { ed } = makeEditor(newFigure());
     ed.setTool('spline');
-    for (const [x, y] of [
-      [1, 1],
-      [3, 1],
-      [2, 3],
-    ])
-      click(ed, x, y);
+    clicks(ed, [1, 1], [3, 1], [2, 3]);
     key(ed, 'v');
     expect(ed.figure.items.length).toBe(1);
   });
@@ -222,13 +197,7 @@ describe('polyline and polygon tools', () => {
   it('polygon: closed \\PScline, Backspace drops the last point while drawing', () => {
     const { ed } = makeEditor(newFigure());
     key(ed, 'p');
-    for (const [x, y] of [
-      [1, 1],
-      [4, 1],
-      [9, 9],
-      [4, 4],
-    ])
-      click(ed, x, y);
+    clicks(ed, [1, 1], [4, 1], [9, 9], [4, 4]);
     key(ed, 'Backspace');
     key(ed, 'Enter');
     expect(ed.figure.items[0]).toMatchObject({ type: 'polyline', closed: true, points: [1, 1, 4, 1, 9, 9] });
