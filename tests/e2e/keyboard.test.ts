@@ -138,6 +138,7 @@ describe.skipIf(!run)('keyboard completeness (Chromium)', () => {
       ['button', 'Zoom out'],
       ['button', 'Fit the figure'],
       ['button', 'Natural spline: switch to Closed'],
+      ['button', 'Select point 1'], // the points table's row buttons say what they do
     ] as const) {
       expect(await page.getByRole(role, { name, exact: true }).getAttribute('data-tabbed'), name).toBe('yes');
     }

@@ -84,6 +84,7 @@ export class PointsTable {
             type: 'button',
             class: 'pt-index',
             title: 'Select this point',
+            'aria-label': `Select point ${this.label(hn)}`,
             onclick: () => this.ed.select({ items: [this.item], handles: [{ item: this.item, h: this.hs[k] }] }),
           },
           this.label(hn),
