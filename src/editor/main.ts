@@ -250,12 +250,11 @@ function start(): void {
     }
     const text = file ? await file.text() : e.dataTransfer?.getData('text/plain');
     if (!text) return;
-    // a whole document opens with its pictures listed, to be edited in place
-    if (file && isDocument(text)) {
-      const bytes = new Uint8Array(await file.arrayBuffer());
-      return void import('./ui/paper-panel.js').then((m) =>
-        m.openPaperBytes(editor, side, ask, 'drop', file.name, bytes),
-      );
+    // a whole document (a file, or dropped text) opens with its pictures listed, to be edited in place
+    if (isDocument(text)) {
+      const bytes = file ? new Uint8Array(await file.arrayBuffer()) : new TextEncoder().encode(text);
+      const name = file?.name ?? 'dropped document.tex';
+      return void import('./ui/paper-panel.js').then((m) => m.openPaperBytes(editor, side, ask, 'drop', name, bytes));
     }
     await importText(text, 'drop');
   });

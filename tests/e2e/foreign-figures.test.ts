@@ -121,6 +121,27 @@ describe.skipIf(!run)('raw code from someone else in Chromium', () => {
     expect(await tex(page)).toBe(before);
   });
 
+  it('dropped text holding a document with raw code: the document question, naming the picture; "Open without it" opens the panel with that picture edited', async () => {
+    const doc = `\\documentclass{article}\n\\begin{document}\n${RAW}\n\\end{document}\n`;
+    await page.evaluate((t) => {
+      const dt = new DataTransfer();
+      dt.setData('text/plain', t);
+      dispatchEvent(new DragEvent('drop', { dataTransfer: dt, bubbles: true, cancelable: true }));
+    }, doc);
+    const dialog = page.getByRole('dialog', { name: 'This document holds raw code' });
+    await dialog.waitFor();
+    await expect(dialog.textContent()).resolves.toMatch(/The dropped file has .*Picture 1, item/s);
+    await dialog.getByRole('button', { name: /^Open without/ }).click();
+    const list = page.getByRole('list', { name: 'Pictures of the document' });
+    await list.waitFor();
+    await page.waitForFunction(() => /, without the 2 items of raw code$/.test(window.pspictures!.editor.ui.message));
+    expect(await list.locator('.badge:not([hidden])').count()).toBe(1); // marked edited
+    expect(await list.locator('.raw-note:not([hidden])').count()).toBe(0);
+    expect(await tex(page)).not.toMatch(/\\input \/etc/);
+    await page.getByRole('button', { name: 'Close document' }).click();
+    await page.keyboard.press('Control+z');
+  });
+
   it('the Import dialog asks too', async () => {
     await page.getByRole('button', { name: 'Import', exact: true }).click();
     const source = page.getByRole('textbox', { name: 'TeX source' });
