@@ -1,7 +1,8 @@
 /**
  * `pspictures convert`: PSpicture TeX in, one format out, to standard output, a file, numbered
- * files for several pictures, or a folder for several inputs. Every output is computed before
- * anything is written, and then written all or none (cli-write.ts).
+ * files for several pictures, or a folder for several inputs. Every picture is resolved (and
+ * its labels set) before anything is written; then the writers stream each output into its
+ * file (one 64 KiB buffer, no file's whole text in memory), all or none (cli-write.ts).
  * @internal
  */
 import { realpathSync, statSync } from 'node:fs';
@@ -10,12 +11,13 @@ import { encodeTex, parse, write } from './tex/index.js';
 import type { Encoding } from './tex/index.js';
 import type { Figure } from './figure/types.js';
 import { resolve } from './figure/resolve.js';
-import { EXPORT_FORMATS, FORMAT_EXTENSIONS, exportScene, type ExportFormat } from './export/index.js';
-import { exportLabels, LABEL_CHOICES, type LabelChoice } from './export/labels-option.js';
+import { EXPORT_FORMATS, FORMAT_EXTENSIONS, type ExportFormat } from './export/index.js';
+import { exportLabelled, setLabels, LABEL_CHOICES, type LabelChoice } from './export/labels-option.js';
 import { TypesetError } from './export/typeset-labels.js';
 import { describeRange, formatOptions, parseArgs, parseDecimal, parseEncoding, parseInteger } from './cli-args.js';
 import type { DecimalRange, OptionSpec } from './cli-args.js';
 import {
+  ContentError,
   Exit,
   INPUT_ERROR,
   USAGE_ERROR,
@@ -25,6 +27,7 @@ import {
   outProduct,
   printDiagnostics,
   readInput,
+  type Content,
 } from './cli-io.js';
 import { WriteError, makeFolder, writeAllOrNone, writeTarget, type OutputFile } from './cli-write.js';
 
@@ -188,9 +191,11 @@ function readSettings(o: Map<string, string | true>, file: string | undefined): 
 }
 
 /**
- * One picture in the chosen format, or null after printing why it cannot be drawn. The drawing
- * formats are written as bytes (no string is made of a file's text); TeX goes back into the
- * author's file, so it is in the encoding the input was read in.
+ * One picture in the chosen format, or null after printing why it cannot be drawn. A drawing
+ * format is resolved and its labels set here, and then drawn as it is written: a function that
+ * streams the writer's bytes into the sink it is given (no string, no whole text in memory; an
+ * error of the writer's own, which resolve() leaves none of, is a ContentError). TeX goes back
+ * into the author's file, so it is in the encoding the input was read in.
  */
 async function render(
   name: string,
@@ -198,26 +203,30 @@ async function render(
   figure: Figure,
   s: Settings,
   encoding: Encoding,
-): Promise<string | Uint8Array | null> {
-  if (s.format === 'tex') {
+): Promise<Content | null> {
+  const format = s.format;
+  if (format === 'tex') {
     const tex = write(figure, { precision: s.precision });
     return encoding === 'utf8' ? tex : encodeTex(tex, encoding);
   }
+  const failed = (e: unknown) => {
+    if (!(e instanceof RangeError || e instanceof TypeError || e instanceof TypesetError)) throw e;
+    return `${name}: picture ${k + 1}: ${e.message}`;
+  };
   try {
     const scene = resolve(figure);
-    const options = {
-      precision: s.precision,
-      scale: s.scale,
-      margin: s.margin,
-      clip: s.clip,
-      output: 'bytes' as const,
-    };
-    const labelled = await exportLabels(scene, s.format, s.labels, options);
+    const typeset = await setLabels(scene, format, s.labels);
     for (const w of scene.warnings) err(`${name}: picture ${k + 1}, item ${w.item + 1}: warning: ${w.message}\n`);
-    return labelled ?? exportScene(scene, s.format, options);
+    const { precision, scale, margin, clip } = s;
+    return (output) => {
+      try {
+        exportLabelled(scene, format, typeset, { precision, scale, margin, clip, output });
+      } catch (e) {
+        throw new ContentError(failed(e));
+      }
+    };
   } catch (e) {
-    if (!(e instanceof RangeError || e instanceof TypeError || e instanceof TypesetError)) throw e;
-    err(`${name}: picture ${k + 1}: ${e.message}\n`);
+    err(failed(e) + '\n');
     return null;
   }
 }
@@ -225,7 +234,7 @@ async function render(
 /** One input's converted pictures, by their numbers (from 0). */
 interface Converted {
   name: string;
-  pictures: [number, string | Uint8Array][];
+  pictures: [number, Content][];
 }
 
 /** The pictures of one input converted, with their numbers (from 0), or null after errors. */
@@ -314,8 +323,8 @@ export async function convert(argv: string[]): Promise<number> {
   const sources: string[] = [];
   for (const { name, pictures } of done) {
     const stem = folder === undefined ? output : join(folder, basename(name, extname(name)) + ext);
-    for (const [k, text] of pictures) {
-      files.push({ path: pictures.length === 1 ? stem : numbered(stem, k + 1, ext), text });
+    for (const [k, content] of pictures) {
+      files.push({ path: pictures.length === 1 ? stem : numbered(stem, k + 1, ext), content });
       sources.push(pictures.length === 1 ? name : `${name} (picture ${k + 1})`);
     }
   }
@@ -326,6 +335,7 @@ export async function convert(argv: string[]): Promise<number> {
     writeAllOrNone(files);
   } catch (e) {
     undo();
+    if (e instanceof ContentError) return (err(e.message + '\n'), INPUT_ERROR);
     const [path, cause] = e instanceof WriteError ? [e.path, e.cause] : [folder!, e];
     err(`pspictures: cannot write ${path}: ${describeOSError(cause)}\n`);
     return USAGE_ERROR;

@@ -108,7 +108,7 @@ function formatFile(file: string, picture: number | null, check: boolean, force:
     return INPUT_ERROR;
   }
   try {
-    writeAllOrNone([{ path: file, text: encoded }]);
+    writeAllOrNone([{ path: file, content: encoded }]);
   } catch (e) {
     if (!(e instanceof WriteError)) throw e;
     err(`pspictures: cannot write ${e.path}: ${describeOSError(e.cause)}\n`);

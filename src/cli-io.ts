@@ -4,7 +4,7 @@
  * which must not silently swallow what the command writes.
  * @internal
  */
-import { fstatSync, readFileSync, statSync } from 'node:fs';
+import { fstatSync, readFileSync, statSync, writeSync } from 'node:fs';
 import type { Diagnostic } from './tex/index.js';
 
 /** Thrown to end the command with an exit status (the message has been printed). */
@@ -96,19 +96,86 @@ export function stdoutClosed(): boolean {
   }
 }
 
+/**
+ * What an output holds: text (written as UTF-8), bytes as they are, or a function that writes
+ * it chunk by chunk into the sink it is given (a writer's streamed output, `output: sink`).
+ */
+export type Content = string | Uint8Array | ((sink: (chunk: Uint8Array) => void) => void);
+
+/**
+ * Thrown by a Content function that cannot make its text for a reason of its own (not the
+ * file system's): the write stops, what was begun is removed, and the message is printed as it is.
+ */
+export class ContentError extends Error {}
+
+/** Waits `ms` milliseconds without returning to the event loop. */
+const sleep = (ms: number) => Atomics.wait(new Int32Array(new SharedArrayBuffer(4)), 0, 0, ms);
+
+/**
+ * Writes all of `bytes` to `fd`, however few bytes each write takes. A descriptor that would
+ * block (standard output into a pipe, which Node makes non-blocking, and a slow reader) is
+ * waited for: a short sleep, doubled while it stays full, up to 16 ms.
+ */
+export function writeAll(fd: number, bytes: Uint8Array): void {
+  let wait = 0.05;
+  for (let at = 0; at < bytes.length;) {
+    try {
+      at += writeSync(fd, bytes, at);
+      wait = 0.05;
+    } catch (e) {
+      if ((e as NodeJS.ErrnoException).code !== 'EAGAIN') throw e;
+      sleep(wait);
+      wait = Math.min(16, 2 * wait);
+    }
+  }
+}
+
+/**
+ * Writes `content` to `fd`: text and bytes at once, a function's chunks as it hands them over
+ * (one buffer reused, nothing held). Returns the bytes written; `progress` learns them as they
+ * go, for a message after a failure.
+ */
+export function writeContent(fd: number, content: Content, progress?: (written: number) => void): number {
+  let written = 0;
+  const write = (chunk: Uint8Array) => {
+    writeAll(fd, chunk);
+    written += chunk.length;
+    progress?.(written);
+  };
+  if (typeof content === 'function') content(write);
+  else write(typeof content === 'string' ? Buffer.from(content, 'utf8') : content);
+  return written;
+}
+
 /** Writes text to standard output (help, summaries: a reader may discard them). */
 export const out = (s: string) => void process.stdout.write(s);
 
 /**
  * Writes a command's product to standard output, refusing (exit status 2) when standard output
- * is closed: the product would be lost with a status saying it was written.
+ * is closed: the product would be lost with a status saying it was written. A streamed product
+ * goes out chunk by chunk as it is made, so a write that fails part way (a full disk) leaves
+ * what went out: the message says how much, and the status is 2 (1 for a ContentError). A
+ * reader that stops early (EPIPE) ends it quietly, as `watchStdout` does.
  */
-export function outProduct(s: string | Uint8Array): void {
+export function outProduct(content: Content): void {
   if (stdoutClosed()) {
     err('pspictures: cannot write to standard output: it is closed (give -o FILE, or >/dev/null to discard)\n');
     throw new Exit(USAGE_ERROR);
   }
-  process.stdout.write(s);
+  let written = 0;
+  try {
+    writeContent(1, content, (n) => (written = n));
+  } catch (e) {
+    if ((e as NodeJS.ErrnoException).code === 'EPIPE') return;
+    const part = written > 0 ? ` (the first ${written} bytes were written)` : '';
+    if (e instanceof ContentError) {
+      err(`${e.message}${part}\n`);
+      throw new Exit(INPUT_ERROR);
+    }
+    if (!(e as NodeJS.ErrnoException).code) throw e;
+    err(`pspictures: cannot write to standard output: ${describeOSError(e)}${part}\n`);
+    throw new Exit(USAGE_ERROR);
+  }
 }
 
 /**

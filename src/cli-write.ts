@@ -6,7 +6,9 @@
  * rename failing half way puts back each file already replaced and removes each new one.
  * A target that is a symbolic link is written through: the file it points to is replaced and
  * the link stays, as editors do. A device or FIFO (`-o /dev/null`, `/dev/stdout` into a pipe)
- * cannot be replaced: it is written in place, after the files.
+ * cannot be replaced: it is written in place, after the files. A file's content may be a
+ * writer's streamed output: it goes into the temporary file chunk by chunk as it is made, so no
+ * file's whole text is ever held in memory, and a failure part way still changes nothing.
  * @internal
  */
 import {
@@ -24,21 +26,26 @@ import {
   rmdirSync,
   statSync,
   unlinkSync,
-  writeFileSync,
-  writeSync,
 } from 'node:fs';
 import type { Stats } from 'node:fs';
 import { randomBytes } from 'node:crypto';
 import { basename, dirname, join, resolve } from 'node:path';
+import { ContentError, writeContent, type Content } from './cli-io.js';
 
 /** One file to write. */
 export interface OutputFile {
   path: string;
-  /** Text is written as UTF-8; bytes (TeX in the encoding its input was read in) as they are. */
-  text: string | Uint8Array;
+  /**
+   * Text is written as UTF-8; bytes (TeX in the encoding its input was read in) as they are; a
+   * function's chunks as it makes them.
+   */
+  content: Content;
 }
 
-/** A write that failed: which file, and the OS error (nothing was changed). */
+/**
+ * A write that failed: which file, and the OS error (nothing was changed). A ContentError of a
+ * file's content is thrown as it is instead.
+ */
 export class WriteError extends Error {
   constructor(
     readonly path: string,
@@ -86,7 +93,7 @@ function removeQuietly(path: string): void {
  * Writes `text` to a new temporary file beside `target`, with the target's mode and, where the
  * user may give it (root), its owner, so the replaced file keeps both.
  */
-function writeTemporary(target: string, text: string | Uint8Array): string {
+function writeTemporary(target: string, content: Content): string {
   const tmp = sibling(target, 'tmp');
   let old: Stats | undefined;
   try {
@@ -104,8 +111,7 @@ function writeTemporary(target: string, text: string | Uint8Array): string {
         // only root may give a file away: it is then the writer's, as a new file is
       }
     }
-    const bytes = typeof text === 'string' ? Buffer.from(text, 'utf8') : text;
-    for (let at = 0; at < bytes.length;) at += writeSync(fd, bytes, at);
+    writeContent(fd, content);
     fsyncSync(fd);
     closeSync(fd);
   } catch (e) {
@@ -155,9 +161,14 @@ export function writeAllOrNone(files: readonly OutputFile[]): void {
   replaceAll(files.filter((f) => !isSpecial(f.path)));
   for (const f of files.filter((f) => isSpecial(f.path))) {
     try {
-      writeFileSync(f.path, f.text);
+      const fd = openSync(f.path, 'w');
+      try {
+        writeContent(fd, f.content);
+      } finally {
+        closeSync(fd);
+      }
     } catch (e) {
-      throw new WriteError(f.path, e);
+      throw e instanceof ContentError ? e : new WriteError(f.path, e);
     }
   }
 }
@@ -170,7 +181,7 @@ function replaceAll(files: readonly OutputFile[]): void {
   let renamed = 0;
   let at = 0;
   try {
-    for (; at < files.length; at++) temps.push(writeTemporary(targets[at], files[at].text));
+    for (; at < files.length; at++) temps.push(writeTemporary(targets[at], files[at].content));
     for (at = 0; at < files.length; at++) olds.push(keepOld(targets[at]));
     for (at = 0; at < files.length; at++, renamed++) renameSync(temps[at], targets[at]);
   } catch (e) {
@@ -184,7 +195,7 @@ function replaceAll(files: readonly OutputFile[]): void {
     }
     for (const t of temps.slice(renamed)) removeQuietly(t);
     for (const o of olds.slice(renamed)) if (o) removeQuietly(o);
-    throw new WriteError(files[Math.min(at, files.length - 1)].path, e);
+    throw e instanceof ContentError ? e : new WriteError(files[Math.min(at, files.length - 1)].path, e);
   }
   for (const o of olds) if (o) removeQuietly(o);
 }

@@ -9,8 +9,8 @@ import { write } from '../tex/index.js';
 import { toEPS, toPostScript } from './postscript.js';
 import { toSVG, svgPathData, grayColor, escapeXml } from './svg.js';
 import { toTikZ } from './tikz.js';
-import { readOutput } from './options.js';
-import type { ExportOptions } from './options.js';
+import { outputText, readOutput } from './options.js';
+import type { ExportOptions, OutputTarget } from './options.js';
 import type { SVGOptions } from './svg.js';
 import { EXPORT_FORMATS, isExportFormat } from './formats.js';
 import type { ExportFormat } from './formats.js';
@@ -46,17 +46,29 @@ export function exportScene(
   format: Exclude<ExportFormat, 'tex'>,
   options: ExportOptions & { output: 'bytes' },
 ): Uint8Array;
-/** A Scene in one of the drawing formats, as a string or as bytes as `options.output` says. */
+/**
+ * A Scene in one of the drawing formats streamed to `output` in chunks of UTF-8 of at most
+ * 64 KiB, each a view of one reused buffer valid only until `output` returns (as each writer
+ * streams it, see `toSVG`); returns nothing.
+ *
+ * @example exportScene(resolve(figure), 'eps', { output: (chunk) => writeSync(fd, chunk) })
+ */
 export function exportScene(
   scene: Scene,
   format: Exclude<ExportFormat, 'tex'>,
-  options?: ExportOptions & { output?: 'string' | 'bytes' },
-): string | Uint8Array;
+  options: ExportOptions & { output: (chunk: Uint8Array) => void },
+): void;
+/** A Scene in one of the drawing formats, as a string, as bytes or streamed, as `options.output` says. */
 export function exportScene(
   scene: Scene,
   format: Exclude<ExportFormat, 'tex'>,
-  options?: ExportOptions & { output?: 'string' | 'bytes' },
-): string | Uint8Array {
+  options?: ExportOptions & { output?: 'string' | 'bytes' | ((chunk: Uint8Array) => void) },
+): string | Uint8Array | void;
+export function exportScene(
+  scene: Scene,
+  format: Exclude<ExportFormat, 'tex'>,
+  options?: ExportOptions & { output?: OutputTarget },
+): string | Uint8Array | void {
   switch (format) {
     case 'ps':
       return toPostScript(scene, options);
@@ -93,20 +105,32 @@ export function exportFigure(
   format: ExportFormat,
   options: ExportOptions & { output: 'bytes' },
 ): Uint8Array;
-/** A Figure in any format, as a string or as bytes as `options.output` says. */
+/**
+ * A Figure in any format streamed to `output` in chunks of UTF-8 of at most 64 KiB, each a view
+ * of one reused buffer valid only until `output` returns (see `toSVG`; `tex`: the TeX writer's
+ * text cut into chunks); returns nothing.
+ *
+ * @example exportFigure(figure, 'svg', { output: (chunk) => writeSync(fd, chunk) })
+ */
 export function exportFigure(
   figure: Figure,
   format: ExportFormat,
-  options?: ExportOptions & { output?: 'string' | 'bytes' },
-): string | Uint8Array;
+  options: ExportOptions & { output: (chunk: Uint8Array) => void },
+): void;
+/** A Figure in any format, as a string, as bytes or streamed, as `options.output` says. */
 export function exportFigure(
   figure: Figure,
   format: ExportFormat,
-  options?: ExportOptions & { output?: 'string' | 'bytes' },
-): string | Uint8Array {
+  options?: ExportOptions & { output?: 'string' | 'bytes' | ((chunk: Uint8Array) => void) },
+): string | Uint8Array | void;
+export function exportFigure(
+  figure: Figure,
+  format: ExportFormat,
+  options?: ExportOptions & { output?: OutputTarget },
+): string | Uint8Array | void {
   if (format === 'tex') {
-    const tex = write(figure, { precision: options?.precision ?? 5 });
-    return readOutput(options, 'exportFigure') === 'bytes' ? new TextEncoder().encode(tex) : tex;
+    const output = readOutput(options, 'exportFigure');
+    return outputText(write(figure, { precision: options?.precision ?? 5 }), output);
   }
   if (!isExportFormat(format)) {
     throw new RangeError(

@@ -2,7 +2,7 @@
  * Options shared by the back ends, and the few numbers they must agree on.
  */
 import type { Scene } from '../figure/scene.js';
-import { TextBuffer } from '../figure/text-buffer.js';
+import { TextBuffer, type ChunkSink } from '../figure/text-buffer.js';
 import { checkPrecision, formatNumber, stylePrecision } from '../figure/number.js';
 
 export { stylePrecision };
@@ -10,10 +10,13 @@ export { anchorFraction, labelBaselineShift } from '../figure/label-extent.js';
 export { arcSweep } from '../figure/drawn-bounds.js';
 
 /**
- * Options of every back end; each field has a default. Every writer also takes `output:
- * 'bytes'` (see its signatures): its text as UTF-8 bytes, a `Uint8Array`, for a file or a
- * stream, written straight into one buffer and never made into a JavaScript string (its
- * `buffer` may be up to twice as long as the text).
+ * Options of every back end; each field has a default. Every writer also takes `output` (see
+ * its signatures): `'string'` (the default); `'bytes'`, its text as UTF-8 bytes, a
+ * `Uint8Array` written straight into one buffer and never made into a JavaScript string (its
+ * `buffer` may be up to twice as long as the text); or a function, the sink of a streamed
+ * output: the writer fills one buffer of 64 KiB and calls the function with each full chunk
+ * (and the rest at the end), the chunk a view of that buffer, valid only until the function
+ * returns, and returns nothing.
  */
 export interface ExportOptions {
   /** Decimals of every printed number (0 to 20); default 5. */
@@ -32,10 +35,24 @@ export interface ExportOptions {
 
 /**
  * @internal What a writer returns, the option every writer takes beside its own: `'string'`
- * (the default) or `'bytes'`, the text's UTF-8 bytes, written straight into one buffer and never
- * made into a string. (Written out in each writer's signatures, where TypeDoc shows it.)
+ * (the default), `'bytes'`, the text's UTF-8 bytes, written straight into one buffer and never
+ * made into a string, or a sink that the text is streamed to. (Written out in each writer's
+ * signatures, where TypeDoc shows it.)
+ *
+ * Why an option and not a second set of functions (`streamSVG`, ...): one option says where
+ * the text goes, the same in all seven writers, and `exportScene`, `exportFigure` and the
+ * label option pass it on unchanged; each writer's overloads give the return type from it
+ * (string, Uint8Array, or void for a sink). Why the chunk is lent, not given: a chunk of its
+ * own each time would be fresh memory, which is what streaming avoids (a fresh page costs
+ * more than printing the numbers on it, docs/performance.md); a sink that keeps chunks copies
+ * them (`chunk.slice()`), as it would with `fs.read` into a buffer of its own. Why a function
+ * and not a stream object: the writers are synchronous, and a Node stream's `write` keeps the
+ * chunk it is given for later, which a lent chunk cannot be.
  */
-export type OutputOption = { output?: 'string' | 'bytes' };
+export type OutputOption = { output?: OutputTarget };
+
+/** @internal `output`'s values: a string, bytes, or each chunk handed to a sink. */
+export type OutputTarget = 'string' | 'bytes' | ChunkSink;
 
 /** `formatNumber` at the `stylePrecision` of `precision`, for the numbers that are not coordinates. @internal */
 export function styleFormat(precision: number): (x: number) => string {
@@ -58,29 +75,57 @@ export function resolveOptions(
   return { precision, scale, margin, clip, output: readOutput(options, who) };
 }
 
-/** @internal `options.output`, checked: `'string'` (the default) or `'bytes'` */
-export function readOutput(options: OutputOption | undefined, who: string): 'string' | 'bytes' {
+/** @internal `options.output`, checked: `'string'` (the default), `'bytes'` or a function */
+export function readOutput(options: OutputOption | undefined, who: string): OutputTarget {
   const output: unknown = options?.output === undefined ? 'string' : options.output;
-  if (output !== 'string' && output !== 'bytes')
-    throw new TypeError(`${who}: options.output must be 'string' or 'bytes', got ${describe(output)}`);
-  return output;
+  if (output !== 'string' && output !== 'bytes' && typeof output !== 'function')
+    throw new TypeError(
+      `${who}: options.output must be 'string', 'bytes' or a function (chunk: Uint8Array) => void, got ${describe(output)}`,
+    );
+  return output as OutputTarget;
 }
 
-/** A value as a message shows it: strings quoted, others as String() prints them. */
-const describe = (v: unknown): string => (typeof v === 'string' ? JSON.stringify(v) : String(v));
+/**
+ * A value as a message shows it: strings quoted, others as String() prints them; a stream
+ * object (something with a `write` method) with the function to give instead.
+ */
+function describe(v: unknown): string {
+  if (typeof v === 'string') return JSON.stringify(v);
+  if (typeof (v as { write?: unknown } | null)?.write === 'function')
+    return 'an object with a write method (a stream? give (chunk) => stream.write(chunk.slice()))';
+  return String(v);
+}
 
 /**
  * @internal the writer's buffer for a Scene and the `output` asked for: sized for the paths'
- * numbers, and in mode `bytes` when bytes are to be returned
+ * numbers, in mode `bytes` when bytes are to be returned, streaming to a sink when one is given
  */
 export function outputBuffer(scene: Scene, o: Required<ExportOptions & OutputOption>): TextBuffer {
-  return new TextBuffer(o.precision, capacityFor(scene, o.precision), o.output === 'bytes' ? 'bytes' : 'text');
+  const { output } = o;
+  return new TextBuffer(o.precision, capacityFor(scene, o.precision), output === 'string' ? 'text' : output);
 }
 
-/** @internal what the writer returns: the buffer's text, or its bytes for `output: 'bytes'` */
-export function finish(b: TextBuffer, o: Required<OutputOption>): string | Uint8Array {
+/**
+ * @internal what the writer returns: the buffer's text, its bytes for `output: 'bytes'`, or
+ * nothing once the rest of a streamed text is handed to the sink
+ */
+export function finish(b: TextBuffer, o: Required<OutputOption>): string | Uint8Array | undefined {
+  if (typeof o.output === 'function') return void b.end();
   return o.output === 'bytes' ? b.toBytes() : b.toString();
 }
+
+/**
+ * @internal a text made as a string (the TeX writer's) in the form `output` asks for: itself,
+ * its UTF-8, or its UTF-8 streamed to the sink in chunks as the writers stream theirs
+ */
+export function outputText(text: string, output: OutputTarget): string | Uint8Array | undefined {
+  if (output === 'string') return text;
+  if (output === 'bytes') return encoder.encode(text);
+  new TextBuffer(0, 0, output).text(text).end();
+  return undefined;
+}
+
+const encoder = new TextEncoder();
 
 /** @internal throws a TypeError unless `scene` looks like a Scene */
 export function checkScene(scene: Scene, who: string): void {

@@ -7,7 +7,7 @@ import { forEachSegment } from '../figure/scene.js';
 import type { Scene, SceneArc, SceneStroke, SegmentSink } from '../figure/scene.js';
 import { TextBuffer } from '../figure/text-buffer.js';
 import { checkScene, finish, outputBuffer, resolveOptions, stylePrecision, styleFormat } from './options.js';
-import type { ExportOptions } from './options.js';
+import type { ExportOptions, OutputTarget } from './options.js';
 import { psComment } from './postscript-labels.js';
 import { writeEpsLabels } from './eps-label-layout.js';
 import { boxBounds, exportBounds } from '../figure/drawn-bounds.js';
@@ -27,15 +27,23 @@ export function toPostScript(scene: Scene, options?: ExportOptions & { output?: 
  * @example writeFileSync('fig.ps', toPostScript(resolve(figure), { output: 'bytes' }))
  */
 export function toPostScript(scene: Scene, options: ExportOptions & { output: 'bytes' }): Uint8Array;
-/** The PostScript program of `toPostScript`, as a string or as bytes as `options.output` says. */
+/**
+ * The PostScript program of `toPostScript` streamed to `output` in chunks of UTF-8 of at most
+ * 64 KiB, each a view of one reused buffer valid only until `output` returns (see `toSVG`);
+ * returns nothing.
+ *
+ * @example toPostScript(scene, { output: (chunk) => writeSync(fd, chunk) })
+ */
+export function toPostScript(scene: Scene, options: ExportOptions & { output: (chunk: Uint8Array) => void }): void;
+/** The PostScript program of `toPostScript`, as a string, as bytes or streamed, as `options.output` says. */
 export function toPostScript(
   scene: Scene,
-  options?: ExportOptions & { output?: 'string' | 'bytes' },
-): string | Uint8Array;
+  options?: ExportOptions & { output?: 'string' | 'bytes' | ((chunk: Uint8Array) => void) },
+): string | Uint8Array | void;
 export function toPostScript(
   scene: Scene,
-  options?: ExportOptions & { output?: 'string' | 'bytes' },
-): string | Uint8Array {
+  options?: ExportOptions & { output?: OutputTarget },
+): string | Uint8Array | void {
   checkScene(scene, 'toPostScript');
   const o = resolveOptions(options, 'toPostScript');
   const { scale } = o;
@@ -62,15 +70,25 @@ export function toEPS(scene: Scene, options?: ExportOptions & { title?: string; 
  * @example writeFileSync('fig.eps', toEPS(resolve(figure), { output: 'bytes' }))
  */
 export function toEPS(scene: Scene, options: ExportOptions & { title?: string; output: 'bytes' }): Uint8Array;
-/** The EPS file of `toEPS`, as a string or as bytes as `options.output` says. */
+/**
+ * The EPS file of `toEPS` streamed to `output` in chunks of UTF-8 of at most 64 KiB, each a view
+ * of one reused buffer valid only until `output` returns (see `toSVG`); returns nothing.
+ *
+ * @example toEPS(scene, { output: (chunk) => writeSync(fd, chunk) })
+ */
 export function toEPS(
   scene: Scene,
-  options?: ExportOptions & { title?: string; output?: 'string' | 'bytes' },
-): string | Uint8Array;
+  options: ExportOptions & { title?: string; output: (chunk: Uint8Array) => void },
+): void;
+/** The EPS file of `toEPS`, as a string, as bytes or streamed, as `options.output` says. */
 export function toEPS(
   scene: Scene,
-  options?: ExportOptions & { title?: string; output?: 'string' | 'bytes' },
-): string | Uint8Array {
+  options?: ExportOptions & { title?: string; output?: 'string' | 'bytes' | ((chunk: Uint8Array) => void) },
+): string | Uint8Array | void;
+export function toEPS(
+  scene: Scene,
+  options?: ExportOptions & { title?: string; output?: OutputTarget },
+): string | Uint8Array | void {
   checkScene(scene, 'toEPS');
   const o = resolveOptions(options, 'toEPS');
   const { precision, scale, margin, clip } = o;

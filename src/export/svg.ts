@@ -8,7 +8,8 @@
 import { forEachSegment } from '../figure/scene.js';
 import type { Scene, ScenePath } from '../figure/scene.js';
 import type { TextBuffer } from '../figure/text-buffer.js';
-import { checkScene, finish, outputBuffer, resolveOptions, styleFormat, type ExportOptions } from './options.js';
+import { checkScene, finish, outputBuffer, resolveOptions, styleFormat } from './options.js';
+import type { ExportOptions, OutputTarget } from './options.js';
 import { SvgPathSink } from './svg-path.js';
 import { exportBounds } from '../figure/drawn-bounds.js';
 import { writeSvgLabels } from './svg-labels.js';
@@ -35,9 +36,24 @@ export function toSVG(scene: Scene, options?: SVGOptions & { output?: 'string' }
  * @example writeFileSync('fig.svg', toSVG(resolve(figure), { output: 'bytes' }))
  */
 export function toSVG(scene: Scene, options: SVGOptions & { output: 'bytes' }): Uint8Array;
-/** The SVG of `toSVG`, as a string or as bytes as `options.output` says. */
-export function toSVG(scene: Scene, options?: SVGOptions & { output?: 'string' | 'bytes' }): string | Uint8Array;
-export function toSVG(scene: Scene, options?: SVGOptions & { output?: 'string' | 'bytes' }): string | Uint8Array {
+/**
+ * The SVG of `toSVG` streamed to `output` as UTF-8 bytes, in chunks of at most 64 KiB, each ending between
+ * two characters (so each is valid UTF-8 by itself): the writer fills one reused buffer and calls
+ * `output` each time it is full, then once with the rest, and returns nothing. The chunk is a
+ * view of that buffer, valid only until `output` returns: write it at once (`fs.writeSync`,
+ * `hash.update`) or keep a copy (`chunk.slice()`; a Node stream's `write` keeps the chunk it is
+ * given, so give it a copy). An error `output` throws stops the writer and reaches the caller as
+ * it was thrown.
+ *
+ * @example const fd = openSync('fig.svg', 'w'); toSVG(scene, { output: (chunk) => writeSync(fd, chunk) }); closeSync(fd)
+ */
+export function toSVG(scene: Scene, options: SVGOptions & { output: (chunk: Uint8Array) => void }): void;
+/** The SVG of `toSVG`, as a string, as bytes or streamed, as `options.output` says. */
+export function toSVG(
+  scene: Scene,
+  options?: SVGOptions & { output?: 'string' | 'bytes' | ((chunk: Uint8Array) => void) },
+): string | Uint8Array | void;
+export function toSVG(scene: Scene, options?: SVGOptions & { output?: OutputTarget }): string | Uint8Array | void {
   checkScene(scene, 'toSVG');
   const o = resolveOptions(options, 'toSVG');
   const { precision, scale, margin, clip } = o;
@@ -82,15 +98,22 @@ export function toSVG(scene: Scene, options?: SVGOptions & { output?: 'string' |
 export function svgPathData(scene: Scene, options?: { precision?: number; output?: 'string' }): string;
 /** The path data of `svgPathData` as bytes (ASCII), never made into a string. */
 export function svgPathData(scene: Scene, options: { precision?: number; output: 'bytes' }): Uint8Array;
-/** The path data of `svgPathData`, as a string or as bytes as `options.output` says. */
+/**
+ * The path data of `svgPathData` streamed to `output` in chunks of at most 64 KiB, each a view
+ * of one reused buffer valid only until `output` returns (see `toSVG`); returns nothing.
+ *
+ * @example svgPathData(scene, { output: (chunk) => hash.update(chunk) })
+ */
+export function svgPathData(scene: Scene, options: { precision?: number; output: (chunk: Uint8Array) => void }): void;
+/** The path data of `svgPathData`, as a string, as bytes or streamed, as `options.output` says. */
 export function svgPathData(
   scene: Scene,
-  options?: { precision?: number; output?: 'string' | 'bytes' },
-): string | Uint8Array;
+  options?: { precision?: number; output?: 'string' | 'bytes' | ((chunk: Uint8Array) => void) },
+): string | Uint8Array | void;
 export function svgPathData(
   scene: Scene,
-  options?: { precision?: number; output?: 'string' | 'bytes' },
-): string | Uint8Array {
+  options?: { precision?: number; output?: OutputTarget },
+): string | Uint8Array | void {
   checkScene(scene, 'svgPathData');
   const o = resolveOptions(options, 'svgPathData');
   const b = outputBuffer(scene, o);

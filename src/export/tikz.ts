@@ -8,7 +8,8 @@ import type { Scene, SceneArc, ScenePath, SceneLabel, SegmentSink } from '../fig
 import { labelBody } from '../figure/resolve-labels.js';
 import { withoutControlCharacters } from '../figure/validate.js';
 import type { TextBuffer } from '../figure/text-buffer.js';
-import { checkScene, finish, outputBuffer, resolveOptions, styleFormat, type ExportOptions } from './options.js';
+import { checkScene, finish, outputBuffer, resolveOptions, styleFormat } from './options.js';
+import type { ExportOptions, OutputTarget } from './options.js';
 
 /**
  * The TikZ code of a Scene (needs `\usepackage{tikz}`). Line widths and dashes are in `bp`
@@ -25,9 +26,19 @@ export function toTikZ(scene: Scene, options?: ExportOptions & { output?: 'strin
  * @example writeFileSync('fig.tikz', toTikZ(resolve(figure), { output: 'bytes' }))
  */
 export function toTikZ(scene: Scene, options: ExportOptions & { output: 'bytes' }): Uint8Array;
-/** The TikZ code of `toTikZ`, as a string or as bytes as `options.output` says. */
-export function toTikZ(scene: Scene, options?: ExportOptions & { output?: 'string' | 'bytes' }): string | Uint8Array;
-export function toTikZ(scene: Scene, options?: ExportOptions & { output?: 'string' | 'bytes' }): string | Uint8Array {
+/**
+ * The TikZ code of `toTikZ` streamed to `output` in chunks of UTF-8 of at most 64 KiB, each a
+ * view of one reused buffer valid only until `output` returns (see `toSVG`); returns nothing.
+ *
+ * @example toTikZ(scene, { output: (chunk) => writeSync(fd, chunk) })
+ */
+export function toTikZ(scene: Scene, options: ExportOptions & { output: (chunk: Uint8Array) => void }): void;
+/** The TikZ code of `toTikZ`, as a string, as bytes or streamed, as `options.output` says. */
+export function toTikZ(
+  scene: Scene,
+  options?: ExportOptions & { output?: 'string' | 'bytes' | ((chunk: Uint8Array) => void) },
+): string | Uint8Array | void;
+export function toTikZ(scene: Scene, options?: ExportOptions & { output?: OutputTarget }): string | Uint8Array | void {
   checkScene(scene, 'toTikZ');
   const o = resolveOptions(options, 'toTikZ');
   const { precision, scale, margin, clip } = o;

@@ -10,14 +10,33 @@ import {
 /** The largest buffer a `bytes` TextBuffer starts with; it grows past it as needed. */
 const MAX_START = 1 << 30;
 
+/**
+ * The size of a streaming TextBuffer's one buffer, and so the longest chunk it hands to its
+ * sink: 64 KiB, what a Linux pipe holds, few calls of the sink a megabyte, and small enough to
+ * stay in the processor's cache between being filled and being written.
+ */
+export const STREAM_CHUNK = 1 << 16;
+
+/**
+ * The buffer of the last streaming TextBuffer that ended, for the next one: a writer called
+ * again and again fills memory already mapped, never fresh pages. A buffer in use is never
+ * here, so a sink that calls a writer itself gets a buffer of its own.
+ */
+let spare: Uint8Array | null = null;
+
 const encoder = new TextEncoder();
+
+/** What a streaming TextBuffer hands each chunk to: the chunk is its buffer, valid only during the call. */
+export type ChunkSink = (chunk: Uint8Array) => void;
 
 /**
  * What a TextBuffer is made for: `text` (a string in the end: full buffers are turned into
- * strings on the way, so the bytes held stay small), or `bytes` (UTF-8 bytes in the end: one
- * buffer, grown as needed, and no string at all). Either can give the other form too.
+ * strings on the way, so the bytes held stay small), `bytes` (UTF-8 bytes in the end: one
+ * buffer, grown as needed, and no string at all), or a sink (streaming: one buffer of
+ * STREAM_CHUNK bytes, handed to the sink each time it is full, then filled again). `text` and
+ * `bytes` can give the other form too.
  */
-export type TextBufferMode = 'text' | 'bytes';
+export type TextBufferMode = 'text' | 'bytes' | ChunkSink;
 
 /**
  * A growing byte buffer for writing long outputs (path data) fast: numbers are printed
@@ -30,6 +49,8 @@ export class TextBuffer {
   private buf: Uint8Array;
   /** Whether everything stays in `buf` (mode `bytes`): it is never turned into text on the way. */
   private readonly whole: boolean;
+  /** The sink of a streaming TextBuffer (null otherwise). */
+  private readonly sink: ChunkSink | null;
   private len = 0;
   /** Whether a byte above 127 was written (then the text is decoded as UTF-8). */
   private wide = false;
@@ -46,7 +67,8 @@ export class TextBuffer {
 
   /**
    * @param capacity the bytes the output is expected to take: the first buffer's size (in mode
-   *   `text` at most 1 MB, the largest piece turned into text at once)
+   *   `text` at most 1 MB, the largest piece turned into text at once; a streaming buffer is
+   *   always STREAM_CHUNK bytes)
    */
   constructor(precision = 5, capacity = 1 << 14, mode: TextBufferMode = 'text') {
     checkPrecision(precision);
@@ -54,7 +76,11 @@ export class TextBuffer {
     this.scale = POW10[precision];
     this.inverse = 1 / this.scale;
     this.whole = mode === 'bytes';
-    this.buf = new Uint8Array(Math.max(64, Math.min(capacity, this.whole ? MAX_START : CHUNK)));
+    this.sink = typeof mode === 'function' ? mode : null;
+    if (this.sink) {
+      this.buf = spare ?? new Uint8Array(STREAM_CHUNK);
+      spare = null;
+    } else this.buf = new Uint8Array(Math.max(64, Math.min(capacity, this.whole ? MAX_START : CHUNK)));
   }
 
   /**
@@ -63,10 +89,18 @@ export class TextBuffer {
    * and emptied, so that the memory held for bytes stays at most CHUNK however long the output;
    * a buffer smaller than CHUNK is replaced by one four times as large first, so that a long
    * output made from a small starting capacity is still turned into text in few large strings
-   * (writes are whole numbers or strings, so a UTF-8 character is never cut in two).
+   * (writes are whole numbers or strings, so a UTF-8 character is never cut in two). A
+   * streaming buffer hands what it holds to the sink and is filled again from its start; only
+   * `room` asks it for more than it holds (then it grows).
    */
   private reserve(n: number): void {
     if (this.len + n <= this.buf.length) return;
+    if (this.sink) {
+      if (this.buf.length === 0) throw new Error('TextBuffer: written after end()');
+      this.emit();
+      if (n > this.buf.length) this.grow(n);
+      return;
+    }
     if (this.whole) {
       this.grow(Math.max(2 * this.buf.length, this.len + n));
       return;
@@ -89,6 +123,32 @@ export class TextBuffer {
     this.buf = next;
   }
 
+  /** Hands what the buffer holds to the sink (a view of it, valid during the call) and empties it. */
+  private emit(): void {
+    const n = this.len;
+    if (n === 0) return;
+    this.len = 0;
+    this.flushed += n;
+    this.sink!(this.buf.subarray(0, n));
+  }
+
+  /**
+   * Writes a string too long for a streaming buffer in pieces that each fit an empty one (a
+   * UTF-16 code unit takes at most 3 bytes of UTF-8), never cutting a surrogate pair in two.
+   */
+  private pieces(s: string, write: (piece: string) => void): this {
+    if (this.buf.length === 0) throw new Error('TextBuffer: written after end()');
+    const step = Math.floor(this.buf.length / 3);
+    for (let i = 0; i < s.length;) {
+      let j = Math.min(s.length, i + step);
+      const last = s.charCodeAt(j - 1);
+      if (j < s.length && last >= 0xd800 && last < 0xdc00) j--;
+      write(s.slice(i, j));
+      i = j;
+    }
+    return this;
+  }
+
   private decode(): string {
     return bytesToString(this.buf, this.len, !this.wide);
   }
@@ -96,6 +156,7 @@ export class TextBuffer {
   /** Appends a string made of ASCII characters only (no check: use `text` for anything else). */
   ascii(s: string): this {
     const n = s.length;
+    if (this.sink && n > this.buf.length) return this.pieces(s, (p) => this.ascii(p));
     this.reserve(n);
     const buf = this.buf;
     let len = this.len;
@@ -106,6 +167,7 @@ export class TextBuffer {
 
   /** Appends any string (encoded as UTF-8). */
   text(s: string): this {
+    if (this.sink && s.length * 3 > this.buf.length) return this.pieces(s, (p) => this.text(p));
     this.reserve(s.length * 3);
     const start = this.len;
     this.len += encoder.encodeInto(s, this.buf.subarray(this.len)).written;
@@ -158,12 +220,14 @@ export class TextBuffer {
    * moving what follows: how a writer turns the space before an item into a line break once it
    * knows the item's width. Fast when `at` lies in what was written since a `room` that made
    * space for it; otherwise (the text in between was very long) the text already made is cut
-   * and joined, which needs it to be ASCII, as the writers' output is.
+   * and joined, which needs it to be ASCII, as the writers' output is. A streaming buffer
+   * cannot reach what it has handed to its sink.
    */
   replaceAt(at: number, s: string): this {
     if (!(at >= 0 && at < this.length))
       throw new RangeError(`replaceAt: position ${at} is outside the text (length ${this.length})`);
     const i = at - this.flushed;
+    if (i < 0 && this.sink) throw new RangeError(`replaceAt: position ${at} was handed to the sink already`);
     if (i < 0) {
       this.head = this.head.slice(0, at) + s + this.head.slice(at + 1);
       this.flushed += s.length - 1;
@@ -182,8 +246,19 @@ export class TextBuffer {
     return this.flushed + this.len;
   }
 
-  /** Everything written, as a string. */
+  /**
+   * Streaming: hands what is left to the sink and gives the buffer back for the next streaming
+   * TextBuffer; nothing may be written after it.
+   */
+  end(): void {
+    this.emit();
+    if (this.buf.length === STREAM_CHUNK) spare = this.buf;
+    this.buf = new Uint8Array(0);
+  }
+
+  /** Everything written, as a string (not for a streaming buffer: its text went to the sink). */
   toString(): string {
+    if (this.sink) throw new TypeError('TextBuffer: a streaming buffer has handed its text to its sink');
     return this.head + this.decode();
   }
 
@@ -194,6 +269,7 @@ export class TextBuffer {
    * not use. In mode `text`, the string encoded.
    */
   toBytes(): Uint8Array {
+    if (this.sink) throw new TypeError('TextBuffer: a streaming buffer has handed its text to its sink');
     if (!this.whole) return encoder.encode(this.toString());
     const { buf, len } = this;
     return 2 * len >= buf.length ? buf.subarray(0, len) : buf.slice(0, len);

@@ -106,7 +106,9 @@ describe("output: 'bytes'", () => {
   it('another output (null, a misspelling, an encoding name) is a TypeError naming the writer and the value', () => {
     const scene = resolve(EXAMPLES.square);
     const bad = (output: unknown) => ({ output }) as { output: 'bytes' };
-    expect(() => toSVG(scene, bad('utf8'))).toThrow(/^toSVG: options\.output must be 'string' or 'bytes', got "utf8"$/);
+    expect(() => toSVG(scene, bad('utf8'))).toThrow(
+      /^toSVG: options\.output must be 'string', 'bytes' or a function \(chunk: Uint8Array\) => void, got "utf8"$/,
+    );
     expect(() => toPostScript(scene, bad('Bytes'))).toThrow(/^toPostScript: options\.output must be .*got "Bytes"$/);
     expect(() => toEPS(scene, bad(true))).toThrow(/^toEPS: options\.output must be .*got true$/);
     expect(() => toTikZ(scene, bad(null))).toThrow(/^toTikZ: options\.output must be .*got null$/);

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { TextBuffer } from '../../src/figure/text-buffer.js';
+import { STREAM_CHUNK, TextBuffer } from '../../src/figure/text-buffer.js';
 import { formatNumber } from '../../src/figure/number.js';
 import { mulberry32 } from '../seeded-random.js';
 
@@ -117,5 +117,84 @@ describe('TextBuffer', () => {
     expect(full.buffer.byteLength).toBe(64); // a view: no copy
     expect(new TextBuffer(5, 100, 'bytes').toBytes().length).toBe(0);
     expect(new TextBuffer(5).toBytes().length).toBe(0);
+  });
+
+  /** A sink keeping copies of its chunks (a chunk is lent, valid only during the call). */
+  function recorder() {
+    const chunks: Buffer[] = [];
+    return { chunks, sink: (c: Uint8Array) => void chunks.push(Buffer.from(c)) };
+  }
+
+  it('streaming: full chunks of STREAM_CHUNK bytes to the sink, each whole UTF-8, together the text', () => {
+    const rand = mulberry32(9);
+    const r = recorder();
+    const b = new TextBuffer(3, 0, r.sink);
+    const CHARS = ['a', 'é', '€', '𝛼', ' ']; // 1, 2, 3 and 4 bytes of UTF-8
+    const parts: string[] = [];
+    for (let k = 0; k < 60000; k++) {
+      const kind = Math.floor(rand() * 4);
+      if (kind === 0) {
+        const x = (rand() - 0.5) * 1000;
+        b.num(x, 32);
+        parts.push(formatNumber(x, 3) + ' ');
+      } else if (kind === 1) {
+        b.char(59);
+        parts.push(';');
+      } else {
+        // text of random length and width, so chunk ends fall at every place of every character
+        const s = Array.from({ length: 1 + Math.floor(rand() * 9) }, () => CHARS[Math.floor(rand() * 5)]).join('');
+        if (/^[a ]*$/.test(s) && kind === 2) b.ascii(s);
+        else b.text(s);
+        parts.push(s);
+      }
+    }
+    const want = parts.join('');
+    expect(b.length).toBe(Buffer.byteLength(want));
+    b.end();
+    const strict = new TextDecoder('utf-8', { fatal: true });
+    expect(r.chunks.length).toBeGreaterThan(5);
+    for (const c of r.chunks.slice(0, -1)) {
+      expect(c.length).toBeLessThanOrEqual(STREAM_CHUNK);
+      expect(c.length).toBeGreaterThan(STREAM_CHUNK - 48); // full but for less than one write
+    }
+    for (const c of r.chunks) expect(() => strict.decode(c)).not.toThrow();
+    expect(Buffer.concat(r.chunks).toString('utf8')).toBe(want);
+  });
+
+  it('streaming: a string longer than the buffer goes out in pieces, never cutting a surrogate pair', () => {
+    for (const [s, how] of [
+      ['𝛼'.repeat(50000) + 'z', 'text'],
+      ['x' + '𝛼'.repeat(50000), 'text'],
+      ['€'.repeat(70000), 'text'],
+      ['q'.repeat(200000), 'ascii'],
+    ] as const) {
+      const r = recorder();
+      const b = new TextBuffer(5, 0, r.sink).char(40);
+      if (how === 'text') b.text(s);
+      else b.ascii(s);
+      b.char(41).end();
+      expect(r.chunks.length).toBeGreaterThan(1);
+      for (const c of r.chunks) expect(c.length).toBeLessThanOrEqual(STREAM_CHUNK);
+      for (const c of r.chunks) expect(c.toString('utf8')).not.toContain('\uFFFD'); // no lone surrogate encoded
+      expect(Buffer.concat(r.chunks).toString('utf8')).toBe(`(${s})`);
+    }
+  });
+
+  it('streaming: what went to the sink cannot be replaced, read back, or written after end()', () => {
+    const r = recorder();
+    const b = new TextBuffer(2, 0, r.sink).ascii('a b');
+    b.replaceAt(1, '_'); // still in the buffer
+    b.ascii('c'.repeat(STREAM_CHUNK)); // hands 'a_b' over
+    expect(() => b.replaceAt(1, 'x')).toThrow(/position 1 was handed to the sink already/);
+    expect(() => b.toString()).toThrow(TypeError);
+    expect(() => b.toBytes()).toThrow(/streaming buffer/);
+    b.end();
+    expect(() => b.num(1)).toThrow(/written after end/);
+    expect(() => b.ascii('x'.repeat(STREAM_CHUNK + 1))).toThrow(/written after end/);
+    expect(Buffer.concat(r.chunks).toString()).toBe('a_b' + 'c'.repeat(STREAM_CHUNK));
+    // nothing written: the sink is never called
+    const quiet = recorder();
+    new TextBuffer(2, 0, quiet.sink).end();
+    expect(quiet.chunks).toEqual([]);
   });
 });

@@ -1,0 +1,131 @@
+/**
+ * The writers streaming (`output: sink`) at 10^6 points, against a single-buffer byte
+ * formatter that streams too: the same digits (`writeNumber`) into one 64 KiB buffer kept from
+ * call to call, each full chunk handed to the same sink (issue 14's target: within 1.2). Both
+ * sinks are the same function: `touch` reads one byte of the chunk; `/dev/null` writes it with
+ * fs.writeSync (a second column: what a file costs besides). CPU time a call
+ * (process.cpuUsage), the cases alternated in a rotating order each round, the median of the
+ * per-round ratios, and the page faults a call (streaming takes no fresh memory: about 0).
+ * The string and bytes outputs against their baselines: tests/bench/writer-buffer.ts.
+ * Run alone: npx tsx tests/bench/writer-stream.bench.ts [points] [rounds]
+ */
+import { closeSync, openSync, writeSync } from 'node:fs';
+import { POW10, slowFormat, writeNumber } from '../../src/spline/decimal.js';
+import { curvePath, sceneOf } from './export-scene.js';
+import { toPostScript } from '../../src/export/postscript.js';
+import { svgPathData } from '../../src/export/svg.js';
+
+const n = Number(process.argv[2] ?? 1e6);
+const rounds = Number(process.argv[3] ?? 9);
+const TARGET = 1.2;
+
+const data = curvePath(n).data;
+const scene = sceneOf(data);
+
+/** The streaming buffer's size, as the writers' (STREAM_CHUNK). */
+const CHUNK = 1 << 16;
+/** The most a segment takes: 6 numbers of at most 48 bytes and ` curveto\n`. */
+const SEGMENT_ROOM = 6 * 48 + 16;
+const CURVETO = [...' curveto\n'].map((c) => c.charCodeAt(0));
+const kept = new Uint8Array(CHUNK);
+
+/**
+ * The byte formatter: the path as svgPathData prints it (`M x y C ...`), or as PostScript's
+ * `x y moveto` / `... curveto` lines, into one buffer kept across calls, each full chunk handed
+ * to `sink`.
+ */
+function formatStream(sink: (chunk: Uint8Array) => void, ps: boolean): void {
+  const scale = POW10[5];
+  const inverse = 1 / scale;
+  const buf = kept;
+  let len = 0;
+  for (let k = 0; k < data.length;) {
+    if (len + SEGMENT_ROOM > CHUNK) {
+      sink(buf.subarray(0, len));
+      len = 0;
+    }
+    if (!ps) buf[len++] = k === 0 ? 77 : 67;
+    for (const last = k === 0 ? 2 : k + 6; k < last; k++) {
+      const end = writeNumber(buf, len, data[k], scale, inverse, 5);
+      if (end >= 0) len = end;
+      else for (const c of slowFormat(data[k], 5)) buf[len++] = c.charCodeAt(0);
+      buf[len++] = 32;
+    }
+    len--;
+    if (ps) for (const c of CURVETO) buf[len++] = c; // (moveto's line is as long: the same work)
+  }
+  if (len > 0) sink(buf.subarray(0, len));
+}
+
+let sum = 0;
+const touch = (chunk: Uint8Array) => void (sum += chunk[0]);
+const devNull = openSync('/dev/null', 'w');
+const toDevNull = (chunk: Uint8Array) => void writeSync(devNull, chunk);
+
+const cases: Record<string, () => void> = {
+  svgPathData: () => svgPathData(scene, { output: touch }),
+  svgFormatter: () => formatStream(touch, false),
+  svgPathDataDevNull: () => svgPathData(scene, { output: toDevNull }),
+  svgFormatterDevNull: () => formatStream(toDevNull, false),
+  toPostScript: () => toPostScript(scene, { output: touch }),
+  psFormatter: () => formatStream(touch, true),
+  toPostScriptDevNull: () => toPostScript(scene, { output: toDevNull }),
+  psFormatterDevNull: () => formatStream(toDevNull, true),
+};
+
+// the same text: the streamed path data is the formatter's, chunk for chunk joined
+const joined = (f: (sink: (chunk: Uint8Array) => void) => void) => {
+  const parts: Buffer[] = [];
+  f((c) => parts.push(Buffer.from(c)));
+  return Buffer.concat(parts);
+};
+if (!joined((output) => svgPathData(scene, { output })).equals(joined((s) => formatStream(s, false))))
+  throw new Error("svgPathData's stream differs from the byte formatter's");
+if (!joined((output) => svgPathData(scene, { output })).equals(Buffer.from(svgPathData(scene), 'latin1')))
+  throw new Error("svgPathData's stream differs from its string");
+
+const faults: Record<string, number[]> = {};
+function cpu(name: string): number {
+  const f = cases[name];
+  const pf = process.resourceUsage().minorPageFault;
+  const t = process.cpuUsage();
+  f();
+  const d = process.cpuUsage(t);
+  (faults[name] ??= []).push(process.resourceUsage().minorPageFault - pf);
+  return (d.user + d.system) / 1000;
+}
+
+const names = Object.keys(cases);
+for (const name of names) cases[name](); // warm up
+const times: Record<string, number[]> = Object.fromEntries(names.map((k) => [k, []]));
+for (let r = 0; r < rounds; r++) {
+  for (let j = 0; j < names.length; j++) {
+    const name = names[(j + r) % names.length];
+    times[name].push(cpu(name));
+  }
+}
+closeSync(devNull);
+if (sum < 0) console.log(sum); // keeps the reads
+
+const median = (a: number[]) => {
+  const s = [...a].sort((x, y) => x - y);
+  return s.length % 2 ? s[(s.length - 1) / 2] : (s[s.length / 2 - 1] + s[s.length / 2]) / 2;
+};
+const ratio = (a: string, b: string) => median(times[a].map((t, i) => t / times[b][i]));
+console.log(`${n} points streamed in 64 KiB chunks, ${rounds} rounds, CPU ms and page faults a call, median:`);
+for (const name of names)
+  console.log(
+    `  ${name.padEnd(20)} ${median(times[name]).toFixed(1).padStart(7)} ms ${String(median(faults[name])).padStart(6)} faults`,
+  );
+console.log(`writer / byte formatter, the same sink (median of per-round CPU ratios; target ${TARGET}):`);
+console.log(`  ${'writer'.padEnd(14)} ${'touch'.padStart(16)} ${'/dev/null'.padStart(16)}`);
+for (const [label, w, f] of [
+  ['svgPathData', 'svgPathData', 'svgFormatter'],
+  ['toPostScript', 'toPostScript', 'psFormatter'],
+]) {
+  const cell = (a: string, b: string) => {
+    const r = ratio(a, b);
+    return `${r.toFixed(2)} (${r <= TARGET ? 'met' : 'NOT met'})`.padStart(16);
+  };
+  console.log(`  ${label.padEnd(14)} ${cell(w, f)} ${cell(w + 'DevNull', f + 'DevNull')}`);
+}
