@@ -112,15 +112,18 @@ export class ContentError extends Error {}
 const sleep = (ms: number) => Atomics.wait(new Int32Array(new SharedArrayBuffer(4)), 0, 0, ms);
 
 /**
- * Writes all of `bytes` to `fd`, however few bytes each write takes. A descriptor that would
- * block (standard output into a pipe, which Node makes non-blocking, and a slow reader) is
- * waited for: a short sleep, doubled while it stays full, up to 16 ms.
+ * Writes all of `bytes` to `fd`, however few bytes each write takes, telling `wrote` each
+ * write's count. A descriptor that would block (standard output into a pipe, which Node makes
+ * non-blocking, and a slow reader) is waited for: a short sleep, doubled while it stays full,
+ * up to 16 ms.
  */
-export function writeAll(fd: number, bytes: Uint8Array): void {
+export function writeAll(fd: number, bytes: Uint8Array, wrote?: (n: number) => void): void {
   let wait = 0.05;
   for (let at = 0; at < bytes.length;) {
     try {
-      at += writeSync(fd, bytes, at);
+      const n = writeSync(fd, bytes, at);
+      at += n;
+      wrote?.(n);
       wait = 0.05;
     } catch (e) {
       if ((e as NodeJS.ErrnoException).code !== 'EAGAIN') throw e;
@@ -132,19 +135,13 @@ export function writeAll(fd: number, bytes: Uint8Array): void {
 
 /**
  * Writes `content` to `fd`: text and bytes at once, a function's chunks as it hands them over
- * (one buffer reused, nothing held). Returns the bytes written; `progress` learns them as they
- * go, for a message after a failure.
+ * (one buffer reused, nothing held). `wrote` learns each write's count, for a message after a
+ * failure part way.
  */
-export function writeContent(fd: number, content: Content, progress?: (written: number) => void): number {
-  let written = 0;
-  const write = (chunk: Uint8Array) => {
-    writeAll(fd, chunk);
-    written += chunk.length;
-    progress?.(written);
-  };
+export function writeContent(fd: number, content: Content, wrote?: (n: number) => void): void {
+  const write = (chunk: Uint8Array) => writeAll(fd, chunk, wrote);
   if (typeof content === 'function') content(write);
   else write(typeof content === 'string' ? Buffer.from(content, 'utf8') : content);
-  return written;
 }
 
 /** Writes text to standard output (help, summaries: a reader may discard them). */
@@ -164,7 +161,7 @@ export function outProduct(content: Content): void {
   }
   let written = 0;
   try {
-    writeContent(1, content, (n) => (written = n));
+    writeContent(1, content, (n) => (written += n));
   } catch (e) {
     if ((e as NodeJS.ErrnoException).code === 'EPIPE') return;
     const part = written > 0 ? ` (the first ${written} bytes were written)` : '';
