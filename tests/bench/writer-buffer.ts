@@ -8,7 +8,8 @@
  * per-round ratios, and the page faults of each call (the fresh memory a result takes).
  * Run alone: npx tsx tests/bench/writer-buffer.ts [points] [rounds] [svg, ps or pathData]
  */
-import { POW10, bytesToString, slowFormat, writeNumber } from '../../src/spline/decimal.js';
+import { bytesToString } from '../../src/spline/decimal.js';
+import { formatPath, wholeBuffer } from './byte-formatter.js';
 import { curvePath, sceneOf } from './export-scene.js';
 import { toPostScript } from '../../src/export/postscript.js';
 import { svgPathData } from '../../src/export/svg.js';
@@ -23,38 +24,15 @@ const path = curvePath(n);
 const data = path.data;
 const scene = sceneOf(data);
 
-const CURVETO = [...' curveto\n'].map((c) => c.charCodeAt(0));
-
 /** The byte formatter's text, as one string (`ps`: as toPostScript's path prints it). */
 function formatString(ps = false): string {
   const len = formatBytes(ps);
   return bytesToString(single, len, true);
 }
 
-/**
- * The byte formatter: the path as svgPathData prints it (`M x y C ...`), or as PostScript's
- * `x y moveto` / `... curveto` lines, into one buffer kept across calls.
- */
-let single = new Uint8Array(1 << 16);
-function formatBytes(ps = false): number {
-  const scale = POW10[5];
-  const inverse = 1 / scale;
-  if (single.length < data.length * 24 + 64) single = new Uint8Array(data.length * 24 + 64);
-  const buf = single;
-  let len = 0;
-  for (let k = 0; k < data.length;) {
-    if (!ps) buf[len++] = k === 0 ? 77 : 67;
-    for (const last = k === 0 ? 2 : k + 6; k < last; k++) {
-      const end = writeNumber(buf, len, data[k], scale, inverse, 5);
-      if (end >= 0) len = end;
-      else for (const c of slowFormat(data[k], 5)) buf[len++] = c.charCodeAt(0);
-      buf[len++] = 32;
-    }
-    len--;
-    if (ps) for (const c of CURVETO) buf[len++] = c; // (moveto's line is as long: the same work)
-  }
-  return len;
-}
+/** The byte formatter (byte-formatter.ts) into one buffer kept across calls. */
+const single = wholeBuffer(data);
+const formatBytes = (ps = false) => formatPath(data, single, ps);
 
 const cases: Record<string, () => number> = {
   bytes: () => formatBytes(),

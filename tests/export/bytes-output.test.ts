@@ -2,7 +2,6 @@
 import { describe, expect, it } from 'vitest';
 import { resolve } from '../../src/figure/resolve.js';
 import type { Scene } from '../../src/figure/scene.js';
-import type { Figure, Item } from '../../src/figure/types.js';
 import {
   EXPORT_FORMATS,
   exportFigure,
@@ -13,7 +12,8 @@ import {
   toSVG,
   toTikZ,
 } from '../../src/export/index.js';
-import { EXAMPLES, style } from './examples.js';
+import { EXAMPLES } from './examples.js';
+import { wideFigure } from './wide-figure.js';
 import { randomFigure } from './random-figures.js';
 import { mulberry32 } from './exact-number.js';
 import { curvePath, sceneOf } from '../bench/export-scene.js';
@@ -31,17 +31,6 @@ const WRITERS: [string, (scene: Scene, o: object) => string, (scene: Scene, o: o
   ['toTikZ', (s, o) => toTikZ(s, o), (s, o) => toTikZ(s, { ...o, output: 'bytes' })],
 ];
 
-/** A figure whose label and raw code hold characters outside ASCII, and more text than the buffer's first size. */
-function wideFigure(): Figure {
-  const text = 'Größe $\\alpha$ — π ≈ 3.14 ' + 'é'.repeat(20000);
-  const items: Item[] = [
-    ...EXAMPLES.labels.items,
-    { type: 'label', align: 'left', text, x: 1, y: 2, style: style() },
-    { type: 'ps', code: '% ' + 'ü'.repeat(30000), style: style() },
-  ];
-  return { ...EXAMPLES.labels, items };
-}
-
 describe("output: 'bytes'", () => {
   it("every writer's bytes are its string's UTF-8, for every example and 60 random figures at precisions 0 to 8", () => {
     const rnd = mulberry32(3);
@@ -58,7 +47,7 @@ describe("output: 'bytes'", () => {
   });
 
   it('characters outside ASCII are UTF-8, also past the first buffer (labels and raw code longer than it)', () => {
-    const scene = resolve(wideFigure());
+    const scene = resolve(wideFigure(0));
     expect(scene.elements.some((e) => e.type === 'label' && /π/.test(e.tex))).toBe(true);
     for (const [name, asString, asBytes] of WRITERS) {
       const text = asString(scene, {});

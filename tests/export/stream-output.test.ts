@@ -2,7 +2,6 @@
 import { describe, expect, it } from 'vitest';
 import { resolve } from '../../src/figure/resolve.js';
 import type { Scene } from '../../src/figure/scene.js';
-import type { Figure, Item } from '../../src/figure/types.js';
 import {
   EXPORT_FORMATS,
   exportFigure,
@@ -13,7 +12,8 @@ import {
   toSVG,
   toTikZ,
 } from '../../src/export/index.js';
-import { EXAMPLES, style } from './examples.js';
+import { EXAMPLES } from './examples.js';
+import { wideFigure } from './wide-figure.js';
 import { randomFigure } from './random-figures.js';
 import { mulberry32 } from './exact-number.js';
 import { curvePath, sceneOf } from '../bench/export-scene.js';
@@ -54,21 +54,6 @@ function expectChunksOf(chunks: Buffer[], text: string, name: string): void {
     expect(() => strict.decode(c), name).not.toThrow();
   }
   expect(Buffer.concat(chunks).equals(Buffer.from(text, 'utf8')), name).toBe(true);
-}
-
-/**
- * A figure whose label and raw code hold characters of 2, 3 and 4 bytes in UTF-8 (a surrogate
- * pair in JavaScript), far more than a chunk, shifted by `shift` ASCII characters so that the
- * chunk boundaries fall at every byte of a character in one figure or another.
- */
-function wideFigure(shift: number): Figure {
-  const wide = 'x'.repeat(shift) + 'é€𝛼'.repeat(12000); // 9 bytes a repeat: 108 000 bytes
-  const items: Item[] = [
-    ...EXAMPLES.labels.items,
-    { type: 'label', align: 'left', text: `Größe $\\alpha$ ${wide}`, x: 1, y: 2, style: style() },
-    { type: 'ps', code: '% ' + 'ü'.repeat(40000) + wide + '\n', style: style() },
-  ];
-  return { ...EXAMPLES.labels, items };
 }
 
 describe('output: a sink (streaming)', () => {

@@ -3,14 +3,17 @@
  * formatter that streams too: the same digits (`writeNumber`) into one 64 KiB buffer kept from
  * call to call, each full chunk handed to the same sink (issue 14's target: within 1.2). Both
  * sinks are the same function: `touch` reads one byte of the chunk; `/dev/null` writes it with
- * fs.writeSync (a second column: what a file costs besides). CPU time a call
+ * fs.writeSync (a second column: what a file costs besides). A third column sets the writer
+ * against the formatter into one whole buffer kept from call to call, with no chunks and no
+ * sink at all (the baseline of writer-buffer.ts's `bytes`). CPU time a call
  * (process.cpuUsage), the cases alternated in a rotating order each round, the median of the
  * per-round ratios, and the page faults a call (streaming takes no fresh memory: about 0).
  * The string and bytes outputs against their baselines: tests/bench/writer-buffer.ts.
- * Run alone: npx tsx tests/bench/writer-stream.bench.ts [points] [rounds]
+ * `npm run bench -- export` runs it (plain process) with export.bench.ts.
+ * Run alone: npx tsx tests/bench/export-stream.bench.ts [points] [rounds]
  */
 import { closeSync, openSync, writeSync } from 'node:fs';
-import { POW10, slowFormat, writeNumber } from '../../src/spline/decimal.js';
+import { formatPath, wholeBuffer } from './byte-formatter.js';
 import { curvePath, sceneOf } from './export-scene.js';
 import { toPostScript } from '../../src/export/postscript.js';
 import { svgPathData } from '../../src/export/svg.js';
@@ -23,39 +26,12 @@ const data = curvePath(n).data;
 const scene = sceneOf(data);
 
 /** The streaming buffer's size, as the writers' (STREAM_CHUNK). */
-const CHUNK = 1 << 16;
-/** The most a segment takes: 6 numbers of at most 48 bytes and ` curveto\n`. */
-const SEGMENT_ROOM = 6 * 48 + 16;
-const CURVETO = [...' curveto\n'].map((c) => c.charCodeAt(0));
-const kept = new Uint8Array(CHUNK);
-
-/**
- * The byte formatter: the path as svgPathData prints it (`M x y C ...`), or as PostScript's
- * `x y moveto` / `... curveto` lines, into one buffer kept across calls, each full chunk handed
- * to `sink`.
- */
-function formatStream(sink: (chunk: Uint8Array) => void, ps: boolean): void {
-  const scale = POW10[5];
-  const inverse = 1 / scale;
-  const buf = kept;
-  let len = 0;
-  for (let k = 0; k < data.length;) {
-    if (len + SEGMENT_ROOM > CHUNK) {
-      sink(buf.subarray(0, len));
-      len = 0;
-    }
-    if (!ps) buf[len++] = k === 0 ? 77 : 67;
-    for (const last = k === 0 ? 2 : k + 6; k < last; k++) {
-      const end = writeNumber(buf, len, data[k], scale, inverse, 5);
-      if (end >= 0) len = end;
-      else for (const c of slowFormat(data[k], 5)) buf[len++] = c.charCodeAt(0);
-      buf[len++] = 32;
-    }
-    len--;
-    if (ps) for (const c of CURVETO) buf[len++] = c; // (moveto's line is as long: the same work)
-  }
-  if (len > 0) sink(buf.subarray(0, len));
-}
+const kept = new Uint8Array(1 << 16);
+/** The byte formatter (byte-formatter.ts) streaming its kept 64 KiB buffer to `sink`. */
+const formatStream = (sink: (chunk: Uint8Array) => void, ps: boolean) => void formatPath(data, kept, ps, sink);
+/** The byte formatter into one buffer as large as the whole text, kept across calls (no sink). */
+const whole = wholeBuffer(data);
+const formatWhole = (ps: boolean) => formatPath(data, whole, ps);
 
 let sum = 0;
 const touch = (chunk: Uint8Array) => void (sum += chunk[0]);
@@ -71,6 +47,8 @@ const cases: Record<string, () => void> = {
   psFormatter: () => formatStream(touch, true),
   toPostScriptDevNull: () => toPostScript(scene, { output: toDevNull }),
   psFormatterDevNull: () => formatStream(toDevNull, true),
+  svgWhole: () => void formatWhole(false),
+  psWhole: () => void formatWhole(true),
 };
 
 // the same text: the streamed path data is the formatter's, chunk for chunk joined
@@ -117,15 +95,20 @@ for (const name of names)
   console.log(
     `  ${name.padEnd(20)} ${median(times[name]).toFixed(1).padStart(7)} ms ${String(median(faults[name])).padStart(6)} faults`,
   );
-console.log(`writer / byte formatter, the same sink (median of per-round CPU ratios; target ${TARGET}):`);
-console.log(`  ${'writer'.padEnd(14)} ${'touch'.padStart(16)} ${'/dev/null'.padStart(16)}`);
-for (const [label, w, f] of [
-  ['svgPathData', 'svgPathData', 'svgFormatter'],
-  ['toPostScript', 'toPostScript', 'psFormatter'],
+console.log(
+  `writer / byte formatter (median of per-round CPU ratios; target ${TARGET}): streaming to the same sink,` +
+    ' and (last column) against the formatter into one whole buffer kept:',
+);
+console.log(
+  `  ${'writer'.padEnd(14)} ${'touch'.padStart(16)} ${'/dev/null'.padStart(16)} ${'touch / whole'.padStart(16)}`,
+);
+for (const [label, w, f, all] of [
+  ['svgPathData', 'svgPathData', 'svgFormatter', 'svgWhole'],
+  ['toPostScript', 'toPostScript', 'psFormatter', 'psWhole'],
 ]) {
   const cell = (a: string, b: string) => {
     const r = ratio(a, b);
     return `${r.toFixed(2)} (${r <= TARGET ? 'met' : 'NOT met'})`.padStart(16);
   };
-  console.log(`  ${label.padEnd(14)} ${cell(w, f)} ${cell(w + 'DevNull', f + 'DevNull')}`);
+  console.log(`  ${label.padEnd(14)} ${cell(w, f)} ${cell(w + 'DevNull', f + 'DevNull')} ${cell(w, all)}`);
 }
