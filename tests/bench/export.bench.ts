@@ -2,7 +2,9 @@
  * Export speed: a spline of 10^5 and 10^6 points to SVG and to PostScript, as strings and as
  * bytes (`output: 'bytes'`), in ns per point, beside d3-path building the same curve's SVG path
  * string in the same run (the baseline), and a plain `toFixed` string builder. The writers
- * against a single-buffer byte formatter (issue 14's target, 1.2): tests/bench/writer-buffer.ts.
+ * against a single-buffer byte formatter (issue 14's target, 1.2): streaming,
+ * export-stream.bench.ts (also run by `npm run bench -- export`); strings and bytes,
+ * tests/bench/writer-buffer.ts.
  * Run alone: npx tsx tests/bench/export.bench.ts
  */
 import { path, pathRound } from 'd3-path';
