@@ -87,7 +87,11 @@ function start(): void {
     importForeign(editor, text, picture, (found) => askAboutRawCode(found, origin));
   const host: EditorHost = {
     confirm: (m, yes) => askLater('Are you sure?', m, yes),
-    copyText: (t, svg) => void clipboardPage().then((m) => m.copyToClipboard(t, svg)),
+    copyText: (t, svg) =>
+      clipboardPage().then(
+        (m) => m.copyToClipboard(t, svg),
+        () => false,
+      ),
     paste: () => void clipboardPage().then((m) => m.pasteFromClipboard(pastePage)),
     download: (name, text, mime) => {
       const url = URL.createObjectURL(new Blob([text], { type: mime }));
@@ -246,10 +250,11 @@ function start(): void {
     }
     const text = file ? await file.text() : e.dataTransfer?.getData('text/plain');
     if (!text) return;
-    // a whole document opens with its pictures listed, to be edited in place
-    if (file && isDocument(text)) {
-      const bytes = new Uint8Array(await file.arrayBuffer());
-      return void import('./ui/paper-panel.js').then((m) => m.openPaperBytes(editor, side, ask, file.name, bytes));
+    // a whole document (a file, or dropped text) opens with its pictures listed, to be edited in place
+    if (isDocument(text)) {
+      const bytes = file ? new Uint8Array(await file.arrayBuffer()) : new TextEncoder().encode(text);
+      const name = file?.name ?? 'dropped document.tex';
+      return void import('./ui/paper-panel.js').then((m) => m.openPaperBytes(editor, side, ask, 'drop', name, bytes));
     }
     await importText(text, 'drop');
   });

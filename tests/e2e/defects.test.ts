@@ -4,7 +4,7 @@
  */
 import { describe, it, expect, beforeAll, afterAll, beforeEach } from 'vitest';
 import type { BrowserContext, Page } from 'playwright-core';
-import { browserAvailable, sharedSite, launch } from './browser.js';
+import { browserAvailable, openEditor } from './browser.js';
 import { exportText, pagePoint } from './page.js';
 
 const run = browserAvailable();
@@ -15,7 +15,7 @@ describe.skipIf(!run)('issue 13 defects, in Chromium', () => {
   let site: { url: string; close: () => Promise<void> };
   let browser: { context: BrowserContext; close: () => Promise<void> };
   let page: Page;
-  const errors: string[] = [];
+  let errors: string[] = [];
 
   const button = (name: string) => page.getByRole('button', { name, exact: true });
   const status = () => page.getByRole('status').first().textContent();
@@ -39,12 +39,7 @@ describe.skipIf(!run)('issue 13 defects, in Chromium', () => {
   };
 
   beforeAll(async () => {
-    site = await sharedSite();
-    browser = await launch();
-    page = browser.context.pages()[0] ?? (await browser.context.newPage());
-    page.on('pageerror', (e) => errors.push(e.message));
-    await page.goto(site.url);
-    await page.waitForSelector('html[data-ready]');
+    ({ site, browser, page, errors } = await openEditor());
   }, 120_000);
 
   beforeEach(async () => {
@@ -71,7 +66,7 @@ describe.skipIf(!run)('issue 13 defects, in Chromium', () => {
     await page.getByRole('button', { name: 'Import picture' }).click();
     const imported = await page.evaluate(() => window.pspictures!.editor.ui.grid.step);
     expect(imported).not.toBe(before.step);
-    expect(await status()).toMatch(/Imported/);
+    await expect.poll(status).toMatch(/Imported/);
     await button('Undo').click();
     expect(await exportText(page)).toBe(before.tex);
     const after = await page.evaluate(() => {
@@ -80,7 +75,7 @@ describe.skipIf(!run)('issue 13 defects, in Chromium', () => {
     });
     expect(after.step).toBe(before.step);
     expect(after.camera).toEqual(before.camera);
-    expect(await status()).not.toMatch(/Imported/);
+    await expect.poll(status).not.toMatch(/Imported/);
     // Redo brings the import back with its own grid.
     await button('Redo').click();
     expect(await page.evaluate(() => window.pspictures!.editor.ui.grid.step)).toBe(imported);
@@ -99,7 +94,7 @@ describe.skipIf(!run)('issue 13 defects, in Chromium', () => {
   it('2: Directed with nothing selected makes the next spline directed (guides on its end tangents)', async () => {
     await fresh();
     await button('Directed').click();
-    expect(await status()).toMatch(/New splines will be directed/);
+    await expect.poll(status).toMatch(/New splines will be directed/);
     await button('Spline').click();
     await curve([1, 1], [2, 2], [3, 1]);
     const [sp] = await items();
