@@ -15,6 +15,7 @@
 import { closeSync, openSync, writeSync } from 'node:fs';
 import { formatPath, wholeBuffer } from './byte-formatter.js';
 import { curvePath, sceneOf } from './export-scene.js';
+import { cpuRounds, median } from './measure.js';
 import { toPostScript } from '../../src/export/postscript.js';
 import { svgPathData } from '../../src/export/svg.js';
 
@@ -62,34 +63,11 @@ if (!joined((output) => svgPathData(scene, { output })).equals(joined((s) => for
 if (!joined((output) => svgPathData(scene, { output })).equals(Buffer.from(svgPathData(scene), 'latin1')))
   throw new Error("svgPathData's stream differs from its string");
 
-const faults: Record<string, number[]> = {};
-function cpu(name: string): number {
-  const f = cases[name];
-  const pf = process.resourceUsage().minorPageFault;
-  const t = process.cpuUsage();
-  f();
-  const d = process.cpuUsage(t);
-  (faults[name] ??= []).push(process.resourceUsage().minorPageFault - pf);
-  return (d.user + d.system) / 1000;
-}
-
 const names = Object.keys(cases);
-for (const name of names) cases[name](); // warm up
-const times: Record<string, number[]> = Object.fromEntries(names.map((k) => [k, []]));
-for (let r = 0; r < rounds; r++) {
-  for (let j = 0; j < names.length; j++) {
-    const name = names[(j + r) % names.length];
-    times[name].push(cpu(name));
-  }
-}
+const { times, faults, ratio } = cpuRounds(cases, names, rounds);
 closeSync(devNull);
 if (sum < 0) console.log(sum); // keeps the reads
 
-const median = (a: number[]) => {
-  const s = [...a].sort((x, y) => x - y);
-  return s.length % 2 ? s[(s.length - 1) / 2] : (s[s.length / 2 - 1] + s[s.length / 2]) / 2;
-};
-const ratio = (a: string, b: string) => median(times[a].map((t, i) => t / times[b][i]));
 console.log(`${n} points streamed in 64 KiB chunks, ${rounds} rounds, CPU ms and page faults a call, median:`);
 for (const name of names)
   console.log(

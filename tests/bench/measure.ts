@@ -66,6 +66,30 @@ export function median(values: number[]): number {
 }
 
 /**
+ * CPU time (ms, process.cpuUsage) and minor page faults of each call of the named cases: one
+ * warm-up call each, then `rounds` rounds, the cases in a rotating order each round (so that
+ * none always follows the same one); `ratio` is the median of the per-round ratios of two cases.
+ */
+export function cpuRounds(cases: Record<string, () => unknown>, names: string[], rounds: number) {
+  const times: Record<string, number[]> = Object.fromEntries(names.map((k) => [k, []]));
+  const faults: Record<string, number[]> = Object.fromEntries(names.map((k) => [k, []]));
+  for (const name of names) cases[name]();
+  for (let r = 0; r < rounds; r++) {
+    for (let j = 0; j < names.length; j++) {
+      const name = names[(j + r) % names.length];
+      const pf = process.resourceUsage().minorPageFault;
+      const t = process.cpuUsage();
+      cases[name]();
+      const d = process.cpuUsage(t);
+      faults[name].push(process.resourceUsage().minorPageFault - pf);
+      times[name].push((d.user + d.system) / 1000);
+    }
+  }
+  const ratio = (a: string, b: string) => median(times[a].map((t, i) => t / times[b][i]));
+  return { times, faults, ratio };
+}
+
+/**
  * Times `fn`: warm-up, then `samples` samples of enough calls to fill `minSampleMs` each;
  * returns the median time per call.
  *

@@ -11,6 +11,7 @@
 import { bytesToString } from '../../src/spline/decimal.js';
 import { formatPath, wholeBuffer } from './byte-formatter.js';
 import { curvePath, sceneOf } from './export-scene.js';
+import { cpuRounds, median } from './measure.js';
 import { toPostScript } from '../../src/export/postscript.js';
 import { svgPathData } from '../../src/export/svg.js';
 import { pathData } from '../../src/spline/path-data.js';
@@ -61,17 +62,6 @@ if (svgPathData(scene) !== want || pathData(path, { precision: 5 }) !== want)
 if (!Buffer.from(want, 'latin1').equals(svgPathData(scene, { output: 'bytes' })))
   throw new Error("svgPathData's bytes differ from the byte formatter's");
 
-const faults: Record<string, number[]> = {};
-function cpu(name: string): number {
-  const f = cases[name];
-  const pf = process.resourceUsage().minorPageFault;
-  const t = process.cpuUsage();
-  f();
-  const d = process.cpuUsage(t);
-  (faults[name] ??= []).push(process.resourceUsage().minorPageFault - pf);
-  return (d.user + d.system) / 1000;
-}
-
 /** Each group's writer and its baselines: [the writer's case, the formatter's case, what is compared]. */
 const groups: Record<string, [string, string, string][]> = {
   svg: [
@@ -93,19 +83,7 @@ const groups: Record<string, [string, string, string][]> = {
 };
 if (!groups[group]) throw new Error(`the group must be svg, ps or pathData, got ${group}`);
 const names = [...new Set(groups[group].flat().filter((_, i) => i % 3 !== 2))];
-for (const name of names) cases[name](); // warm up
-const times: Record<string, number[]> = Object.fromEntries(names.map((k) => [k, []]));
-for (let r = 0; r < rounds; r++) {
-  for (let j = 0; j < names.length; j++) {
-    const name = names[(j + r) % names.length];
-    times[name].push(cpu(name));
-  }
-}
-const median = (a: number[]) => {
-  const s = [...a].sort((x, y) => x - y);
-  return s.length % 2 ? s[(s.length - 1) / 2] : (s[s.length / 2 - 1] + s[s.length / 2]) / 2;
-};
-const ratio = (a: string, b: string) => median(times[a].map((t, i) => t / times[b][i]));
+const { times, faults, ratio } = cpuRounds(cases, names, rounds);
 console.log(`${n} points, ${rounds} rounds, CPU ms and page faults a call, median:`);
 for (const name of names)
   console.log(
