@@ -8,8 +8,10 @@
  * per-round ratios, and the page faults of each call (the fresh memory a result takes).
  * Run alone: npx tsx tests/bench/writer-buffer.ts [points] [rounds] [svg, ps or pathData]
  */
-import { POW10, bytesToString, slowFormat, writeNumber } from '../../src/spline/decimal.js';
+import { bytesToString } from '../../src/spline/decimal.js';
+import { formatPath, wholeBuffer } from './byte-formatter.js';
 import { curvePath, sceneOf } from './export-scene.js';
+import { cpuRounds, median } from './measure.js';
 import { toPostScript } from '../../src/export/postscript.js';
 import { svgPathData } from '../../src/export/svg.js';
 import { pathData } from '../../src/spline/path-data.js';
@@ -23,38 +25,15 @@ const path = curvePath(n);
 const data = path.data;
 const scene = sceneOf(data);
 
-const CURVETO = [...' curveto\n'].map((c) => c.charCodeAt(0));
-
 /** The byte formatter's text, as one string (`ps`: as toPostScript's path prints it). */
 function formatString(ps = false): string {
   const len = formatBytes(ps);
   return bytesToString(single, len, true);
 }
 
-/**
- * The byte formatter: the path as svgPathData prints it (`M x y C ...`), or as PostScript's
- * `x y moveto` / `... curveto` lines, into one buffer kept across calls.
- */
-let single = new Uint8Array(1 << 16);
-function formatBytes(ps = false): number {
-  const scale = POW10[5];
-  const inverse = 1 / scale;
-  if (single.length < data.length * 24 + 64) single = new Uint8Array(data.length * 24 + 64);
-  const buf = single;
-  let len = 0;
-  for (let k = 0; k < data.length;) {
-    if (!ps) buf[len++] = k === 0 ? 77 : 67;
-    for (const last = k === 0 ? 2 : k + 6; k < last; k++) {
-      const end = writeNumber(buf, len, data[k], scale, inverse, 5);
-      if (end >= 0) len = end;
-      else for (const c of slowFormat(data[k], 5)) buf[len++] = c.charCodeAt(0);
-      buf[len++] = 32;
-    }
-    len--;
-    if (ps) for (const c of CURVETO) buf[len++] = c; // (moveto's line is as long: the same work)
-  }
-  return len;
-}
+/** The byte formatter (byte-formatter.ts) into one buffer kept across calls. */
+const single = wholeBuffer(data);
+const formatBytes = (ps = false) => formatPath(data, single, ps);
 
 const cases: Record<string, () => number> = {
   bytes: () => formatBytes(),
@@ -83,17 +62,6 @@ if (svgPathData(scene) !== want || pathData(path, { precision: 5 }) !== want)
 if (!Buffer.from(want, 'latin1').equals(svgPathData(scene, { output: 'bytes' })))
   throw new Error("svgPathData's bytes differ from the byte formatter's");
 
-const faults: Record<string, number[]> = {};
-function cpu(name: string): number {
-  const f = cases[name];
-  const pf = process.resourceUsage().minorPageFault;
-  const t = process.cpuUsage();
-  f();
-  const d = process.cpuUsage(t);
-  (faults[name] ??= []).push(process.resourceUsage().minorPageFault - pf);
-  return (d.user + d.system) / 1000;
-}
-
 /** Each group's writer and its baselines: [the writer's case, the formatter's case, what is compared]. */
 const groups: Record<string, [string, string, string][]> = {
   svg: [
@@ -115,19 +83,7 @@ const groups: Record<string, [string, string, string][]> = {
 };
 if (!groups[group]) throw new Error(`the group must be svg, ps or pathData, got ${group}`);
 const names = [...new Set(groups[group].flat().filter((_, i) => i % 3 !== 2))];
-for (const name of names) cases[name](); // warm up
-const times: Record<string, number[]> = Object.fromEntries(names.map((k) => [k, []]));
-for (let r = 0; r < rounds; r++) {
-  for (let j = 0; j < names.length; j++) {
-    const name = names[(j + r) % names.length];
-    times[name].push(cpu(name));
-  }
-}
-const median = (a: number[]) => {
-  const s = [...a].sort((x, y) => x - y);
-  return s.length % 2 ? s[(s.length - 1) / 2] : (s[s.length / 2 - 1] + s[s.length / 2]) / 2;
-};
-const ratio = (a: string, b: string) => median(times[a].map((t, i) => t / times[b][i]));
+const { times, faults, ratio } = cpuRounds(cases, names, rounds);
 console.log(`${n} points, ${rounds} rounds, CPU ms and page faults a call, median:`);
 for (const name of names)
   console.log(
