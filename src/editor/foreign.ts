@@ -51,24 +51,6 @@ export async function admit(figure: Figure, ask: AskTrust): Promise<{ figure: Fi
   return { figure: withoutRawCode(figure), dropped: found.length };
 }
 
-/**
- * The pictures of a document to open, after the user has been asked once about the raw code of
- * all of them (each finding names its picture): the same figures for `anyway` or when there is
- * none, each picture that held some without those items for `without`, null for a cancel.
- */
-export async function admitDocument(
-  figures: readonly Figure[],
-  ask: AskTrust,
-): Promise<{ figures: readonly Figure[]; dropped: number } | null> {
-  const { findRawCode, withoutRawCode } = rawCode ?? (await loadRawCode());
-  const found = figures.flatMap((f, picture) => findRawCode(f).map((r) => ({ ...r, picture })));
-  if (!found.length) return { figures, dropped: 0 };
-  const choice = await ask(found);
-  if (choice === 'cancel') return null;
-  if (choice === 'anyway') return { figures, dropped: 0 };
-  return { figures: figures.map(withoutRawCode), dropped: found.length };
-}
-
 /** `, without the 2 items of raw code` for the messages. */
 export function droppedNote(dropped: number): string {
   return dropped ? `, without the ${dropped === 1 ? 'item' : `${dropped} items`} of raw code` : '';

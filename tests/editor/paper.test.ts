@@ -4,7 +4,7 @@ import { readFileSync } from 'node:fs';
 import { Paper, MAX_PAPER_BYTES } from '../../src/editor/paper.js';
 import type { Figure, LabelItem } from '../../src/figure/types.js';
 import { defaultStyle } from '../../src/figure/style.js';
-import { admitDocument } from '../../src/editor/foreign.js';
+import { admitDocument } from '../../src/editor/document-trust.js';
 import type { FoundRawCode, TrustChoice } from '../../src/editor/foreign.js';
 
 const bytes = new Uint8Array(readFileSync(new URL('../tex/fixtures/paper.tex', import.meta.url)));

@@ -10,7 +10,8 @@
 import type { Editor } from '../editor.js';
 import type { Figure } from '../../figure/types.js';
 import { Paper } from '../paper.js';
-import { admitDocument, droppedNote, loadRawCode } from '../foreign.js';
+import { droppedNote, loadRawCode } from '../foreign.js';
+import { admitDocument } from '../document-trust.js';
 import type { Origin } from '../foreign.js';
 import { askAboutRawCode } from './lazy-dialogs.js';
 import { resolve } from '../../figure/resolve.js';
