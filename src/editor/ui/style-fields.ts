@@ -2,10 +2,14 @@
  * The style controls of the inspector: line width, dash, marks, arrowhead, fill and stroke, for
  * the selection or (nothing selected) the style new items get; only those the item type uses.
  */
-import type { Item, Style } from '../../figure/types.js';
+import type { Dimen, Item, Style } from '../../figure/types.js';
 import type { Editor } from '../editor.js';
 import { checkField, dimenField, numberField, selectField } from './fields.js';
 import type { Field } from './fields.js';
+
+/** The dash a Dashed checkbox turns on, and the arrowhead length an unchecked Default gives. */
+const DEFAULT_DASH: Dimen = { value: 2.5, unit: 'pt' };
+const DEFAULT_ARROWHEAD: Dimen = { value: 5, unit: 'pt' };
 
 /** The style fields for items of `type` ('all': several items, or the style of new items). */
 export function styleFields(
@@ -15,6 +19,13 @@ export function styleFields(
   type: Item['type'] | 'all',
 ): HTMLElement[] {
   const set = (patch: Partial<Style>) => ed.dispatch('style', patch);
+  /** A length field that takes only a positive length (a typed 0 or less is refused: the field reverts). */
+  const positiveLength = (label: string, value: () => Dimen, patch: (d: Dimen) => Partial<Style>) =>
+    add(
+      dimenField(label, value, (d) => {
+        if (d.value > 0) set(patch(d));
+      }),
+    );
   const out: HTMLElement[] = [
     add(
       dimenField(
@@ -29,20 +40,16 @@ export function styleFields(
       checkField(
         'Dashed',
         () => get().dash !== null,
-        (v) => set({ dash: v ? { value: 2.5, unit: 'pt' } : null }),
+        (v) => set({ dash: v ? { ...DEFAULT_DASH } : null }),
       ),
     ),
   ];
   if (get().dash)
     out.push(
-      add(
-        dimenField(
-          'Dash length',
-          () => get().dash ?? { value: 2.5, unit: 'pt' },
-          (d) => {
-            if (d.value > 0) set({ dash: d });
-          },
-        ),
+      positiveLength(
+        'Dash length',
+        () => get().dash ?? DEFAULT_DASH,
+        (d) => ({ dash: d }),
       ),
     );
   if (type === 'all' || type === 'spline' || type === 'polyline' || type === 'marks') {
@@ -61,14 +68,10 @@ export function styleFields(
       ),
     );
     out.push(
-      add(
-        dimenField(
-          'Mark radius',
-          () => get().markRadius,
-          (d) => {
-            if (d.value > 0) set({ markRadius: d });
-          },
-        ),
+      positiveLength(
+        'Mark radius',
+        () => get().markRadius,
+        (d) => ({ markRadius: d }),
       ),
     );
   }
@@ -78,20 +81,18 @@ export function styleFields(
         checkField(
           'Default arrowhead (10 \u00d7 line width)',
           () => get().arrowheadLength === null,
-          (v) => set({ arrowheadLength: v ? null : { value: 5, unit: 'pt' } }),
+          (v) => set({ arrowheadLength: v ? null : { ...DEFAULT_ARROWHEAD } }),
         ),
       ),
     );
     if (get().arrowheadLength)
       out.push(
-        add(
-          dimenField(
-            'Arrowhead length',
-            () => get().arrowheadLength ?? { value: 5, unit: 'pt' },
-            (d) => {
-              if (d.value > 0) set({ arrowheadLength: d });
-            },
-          ),
+        positiveLength(
+          'Arrowhead length',
+          () => get().arrowheadLength ?? DEFAULT_ARROWHEAD,
+          (d) => ({
+            arrowheadLength: d,
+          }),
         ),
       );
   }
