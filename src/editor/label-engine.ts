@@ -1,6 +1,6 @@
 /**
  * The part of the label machinery the page fetches after its first paint: the label layout
- * with its metrics table, the canvas metrics, and the web font (KaTeX's Computer Modern faces,
+ * with its metrics table, the canvas metrics and the web font's metrics table, and the web font (KaTeX's Computer Modern faces,
  * SIL Open Font License, from the katex package; Vite copies the files beside the page).
  */
 import { labelAlign } from '../figure/label-layout/geometry.js';
@@ -21,6 +21,10 @@ import sansSerif from 'katex/dist/fonts/KaTeX_SansSerif-Regular.woff2?url';
 
 export { builtinMetrics };
 export { canvasMetrics } from './view/canvas-metrics.js';
+export { webFontMetrics } from './view/web-metrics.js';
+
+/** How many faces the web font has: the page uses its table only when all of them loaded. */
+export const WEB_FACE_COUNT = WEB_FACES.length;
 
 const URLS: Record<string, string> = {
   'Main-Regular': mainRegular,

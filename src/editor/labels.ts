@@ -2,7 +2,8 @@
  * The labels' layout in the editor, loaded after the first paint (label-engine.ts and the
  * metrics table are a chunk of their own, the web font its own files): first the layout from
  * the built-in table, then, once the web font has loaded or failed, the layout from the faces
- * the canvas really draws with (measured once). Until the first step the canvas shows each
+ * the canvas really draws with: the web font's metrics from its table when every face loaded,
+ * else measured once with the canvas. Until the first step the canvas shows each
  * label's plain text.
  */
 import type { LabelEngine } from './label-types.js';
@@ -22,6 +23,8 @@ export async function loadLabels(
 ): Promise<void> {
   const m = await import('./label-engine.js');
   use(m.labelEngine(m.builtinMetrics, false));
-  if (fonts) await m.loadWebFonts(fonts);
-  use(m.labelEngine(m.canvasMetrics(measurer), true));
+  const loaded = fonts ? await m.loadWebFonts(fonts) : 0;
+  // the web font's table where the canvas draws with the web font; measured from the faces the stack falls to otherwise
+  const metrics = loaded === m.WEB_FACE_COUNT ? m.webFontMetrics(measurer) : m.canvasMetrics(measurer);
+  use(m.labelEngine(metrics, true));
 }

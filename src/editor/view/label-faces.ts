@@ -18,17 +18,23 @@ export interface CanvasGlyph {
   after: string;
   /** Horizontal shear per unit of height (the slanted face is the roman one, sheared). */
   slant: number;
+  /**
+   * The web font's files (`WEB_FACES[].file`) the stack tries first, in its order: the browser
+   * draws `text` from the first whose cmap has it, else from the system faces after them. Empty
+   * when the browser synthesises the face (small caps).
+   */
+  web: readonly string[];
 }
 
-const KATEX: Record<FaceId, string> = {
-  rm: 'KaTeX_Main',
-  it: 'KaTeX_Main',
-  bf: 'KaTeX_Main',
-  sl: 'KaTeX_Main',
-  tt: 'KaTeX_Typewriter',
-  sc: 'KaTeX_Main',
-  sf: 'KaTeX_SansSerif',
-  math: 'KaTeX_Main, KaTeX_AMS',
+const KATEX: Record<FaceId, readonly string[]> = {
+  rm: ['KaTeX_Main'],
+  it: ['KaTeX_Main'],
+  bf: ['KaTeX_Main'],
+  sl: ['KaTeX_Main'],
+  tt: ['KaTeX_Typewriter'],
+  sc: ['KaTeX_Main'],
+  sf: ['KaTeX_SansSerif'],
+  math: ['KaTeX_Main', 'KaTeX_AMS'],
 };
 
 const BIG = new Set([...'∑∏∐∫∮⋃⋂⋁⋀⨁⨂⨀⨄']);
@@ -40,45 +46,59 @@ const BIG = new Set([...'∑∏∐∫∮⋃⋂⋁⋀⨁⨂⨀⨄']);
  */
 export const FITTED: ReadonlySet<string> = new Set(['√']);
 
-function font(family: string, style: string, weight: string, variant = 'normal'): [string, string] {
-  return [`${style} ${variant} ${weight} `, `px ${family}`];
+/**
+ * The font of a glyph: the KaTeX families `katex`, then the system stack `system`. Its web
+ * files are those of the families with a face of exactly this style and weight, up to the
+ * first without one (the browser would synthesise that face from another of its faces).
+ */
+function font(
+  katex: readonly string[],
+  system: string,
+  style: string,
+  weight: string,
+  variant = 'normal',
+): Omit<CanvasGlyph, 'text' | 'slant'> {
+  const web: string[] = [];
+  for (const family of variant === 'normal' ? katex : []) {
+    const f = WEB_FACES.find((w) => w.family === family && w.style === style && w.weight === weight);
+    if (!f) break;
+    web.push(f.file);
+  }
+  return { before: `${style} ${variant} ${weight} `, after: `px ${[...katex, system].join(', ')}`, web };
 }
 
 function canvasGlyphOf(face: FaceId, ch: string): CanvasGlyph {
   const css = FACE_CSS[face];
   if (face === 'math') {
     const plain = plainLetter(ch);
-    if (plain !== null) {
-      const [before, after] = font(
-        `KaTeX_Math, ${(/[A-Za-z]/.test(plain) ? FACE_CSS.it : css).family}`,
-        'italic',
-        'normal',
-      );
-      return { text: plain, before, after, slant: 0 };
-    }
+    if (plain !== null)
+      return {
+        text: plain,
+        ...font(['KaTeX_Math'], (/[A-Za-z]/.test(plain) ? FACE_CSS.it : css).family, 'italic', 'normal'),
+        slant: 0,
+      };
     const c = ch.codePointAt(0)!;
     const upper = (base: number) => String.fromCharCode(65 + c - base);
-    if (c >= 0x1d49c && c <= 0x1d4b5) {
-      const [before, after] = font(`KaTeX_Caligraphic, ${css.family}`, 'normal', 'normal');
-      return { text: upper(0x1d49c), before, after, slant: 0 };
-    }
-    if (c >= 0x1d538 && c <= 0x1d551) {
-      const [before, after] = font(`KaTeX_AMS, ${css.family}`, 'normal', 'normal');
-      return { text: upper(0x1d538), before, after, slant: 0 };
-    }
-    const first = BIG.has(ch) ? 'KaTeX_Size1' : KATEX.math;
-    const [before, after] = font(`${first}, ${css.family}`, 'normal', 'normal');
-    return { text: ch, before, after, slant: 0 };
+    if (c >= 0x1d49c && c <= 0x1d4b5)
+      return { text: upper(0x1d49c), ...font(['KaTeX_Caligraphic'], css.family, 'normal', 'normal'), slant: 0 };
+    if (c >= 0x1d538 && c <= 0x1d551)
+      return { text: upper(0x1d538), ...font(['KaTeX_AMS'], css.family, 'normal', 'normal'), slant: 0 };
+    const first = BIG.has(ch) ? ['KaTeX_Size1'] : KATEX.math;
+    return { text: ch, ...font(first, css.family, 'normal', 'normal'), slant: 0 };
   }
   // \sl: the roman face sheared (KaTeX has no slanted face, and a synthetic oblique would pick the italic one)
   const base = face === 'sl' ? FACE_CSS.rm : css;
-  const [before, after] = font(
-    `${KATEX[face]}, ${base.family}`,
-    face === 'sl' ? 'normal' : base.style,
-    base.weight,
-    face === 'sc' ? 'small-caps' : 'normal',
-  );
-  return { text: ch, before, after, slant: face === 'sl' ? 1 / 6 : 0 };
+  return {
+    text: ch,
+    ...font(
+      KATEX[face],
+      base.family,
+      face === 'sl' ? 'normal' : base.style,
+      base.weight,
+      face === 'sc' ? 'small-caps' : 'normal',
+    ),
+    slant: face === 'sl' ? 1 / 6 : 0,
+  };
 }
 
 const cache = new Map<string, CanvasGlyph>();
