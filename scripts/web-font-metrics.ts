@@ -36,12 +36,12 @@ export function deriveMetrics(fonts: ReadonlyMap<string, TrueTypeFont>): Map<str
     for (const ch of layoutChars(face)) {
       const c = canvasGlyph(face, ch);
       const cp = c.text.codePointAt(0)!;
-      if (String.fromCodePoint(cp) !== c.text)
-        throw new Error(`${face} ${ch}: the canvas draws more than one character`);
       for (const file of c.web) {
         const font = fonts.get(file)!;
         const gid = font.glyphIndex(cp);
         if (gid === 0) continue;
+        // one UTF-16 unit: a glyph's place among its file's characters is its index in the string
+        if (c.text.length !== 1) throw new Error(`${face} ${ch}: ${file} draws ${c.text}, not a character of the BMP`);
         const em = (v: number) => Math.round((v * 1000) / font.unitsPerEm);
         const b = font.box(gid) ?? { xMin: 0, yMin: 0, xMax: 0, yMax: 0 };
         out.get(file)!.set(c.text, [font.advance(gid), b.xMin, b.yMin, b.xMax, b.yMax].map(em));
@@ -85,14 +85,15 @@ export async function dataFile(): Promise<string> {
     '// `npx tsx scripts/web-font-metrics.ts` after a katex upgrade. Units: 1/1000 em.',
     '',
     '/**',
-    ' * Per web font file (WEB_FACES[].file): the characters the label layout can draw from it and',
-    ' * for each 5 numbers (advance, ink xMin, yMin, xMax, yMax), separated by spaces.',
+    ' * Per web font file (WEB_FACES[].file): the characters the label layout can draw from it (each',
+    ' * one UTF-16 unit) and for the i-th of them the 5 numbers from 5i on: advance, ink xMin, yMin,',
+    ' * xMax, yMax.',
     ' */',
-    'export const WEB_FONT_METRICS: Record<string, { chars: string; m: string }> = {',
+    'export const WEB_FONT_METRICS: Record<string, { chars: string; m: readonly number[] }> = {',
   ];
   for (const [file, glyphs] of metrics)
     lines.push(
-      `${literal(file)}: { chars: ${literal([...glyphs.keys()].join(''))}, m: '${[...glyphs.values()].flat().join(' ')}' },`,
+      `${literal(file)}: { chars: ${literal([...glyphs.keys()].join(''))}, m: [${[...glyphs.values()].flat().join(', ')}] },`,
     );
   lines.push('};', '');
   const options = (await prettier.resolveConfig(OUT)) ?? {};

@@ -7,7 +7,9 @@ import { labelAlign } from '../figure/label-layout/geometry.js';
 import { cachedLayout } from '../figure/label-layout/layout.js';
 import { builtinMetrics, type LabelMetrics } from '../figure/label-layout/metrics.js';
 import type { LabelEngine } from './label-types.js';
+import { canvasMetrics, type TextMeasurer } from './view/canvas-metrics.js';
 import { WEB_FACES } from './view/label-faces.js';
+import { webFontMetrics } from './view/web-metrics.js';
 import { paintLayout } from './view/paint-layout.js';
 import mainRegular from 'katex/dist/fonts/KaTeX_Main-Regular.woff2?url';
 import mainItalic from 'katex/dist/fonts/KaTeX_Main-Italic.woff2?url';
@@ -20,11 +22,16 @@ import caligraphic from 'katex/dist/fonts/KaTeX_Caligraphic-Regular.woff2?url';
 import sansSerif from 'katex/dist/fonts/KaTeX_SansSerif-Regular.woff2?url';
 
 export { builtinMetrics };
-export { canvasMetrics } from './view/canvas-metrics.js';
-export { webFontMetrics } from './view/web-metrics.js';
+export { canvasMetrics, webFontMetrics };
 
-/** How many faces the web font has: the page uses its table only when all of them loaded. */
-export const WEB_FACE_COUNT = WEB_FACES.length;
+/**
+ * The metrics of the faces the canvas draws with, once `loaded` faces of the web font loaded:
+ * from the web font's table when all of them did, else measured with `measurer` (a face that
+ * failed falls to the system stack, which only the canvas can measure).
+ */
+export function pageMetrics(measurer: TextMeasurer, loaded: number): LabelMetrics {
+  return loaded === WEB_FACES.length ? webFontMetrics(measurer) : canvasMetrics(measurer);
+}
 
 const URLS: Record<string, string> = {
   'Main-Regular': mainRegular,

@@ -24,7 +24,5 @@ export async function loadLabels(
   const m = await import('./label-engine.js');
   use(m.labelEngine(m.builtinMetrics, false));
   const loaded = fonts ? await m.loadWebFonts(fonts) : 0;
-  // the web font's table where the canvas draws with the web font; measured from the faces the stack falls to otherwise
-  const metrics = loaded === m.WEB_FACE_COUNT ? m.webFontMetrics(measurer) : m.canvasMetrics(measurer);
-  use(m.labelEngine(metrics, true));
+  use(m.labelEngine(m.pageMetrics(measurer, loaded), true));
 }

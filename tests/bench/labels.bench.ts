@@ -8,13 +8,16 @@
  * opening a figure of 1,000 labels waits for), the median of rounds 1-9 (V8 still optimising the
  * layout) and of the 21 after them, each with the main thread's CPU time; medians over the
  * pages. Also the cached layout (what a repaint of an unchanged figure costs).
- * Run alone: npx tsx tests/bench/labels.bench.ts [pages]; where the cold time goes:
- * labels-profile.ts.
+ * Run alone: npx tsx tests/bench/labels.bench.ts [pages] [site]; with `site`, the `vite build`
+ * output of another revision, its pages alternate with this tree's (the same load for both).
+ * Where the cold time goes: labels-profile.ts.
  */
 import { existsSync } from 'node:fs';
+import { resolve as resolvePath } from 'node:path';
 import { layoutLabel, cachedLayout } from '../../src/figure/label-layout/index.js';
 import { builtinMetrics } from '../../src/figure/label-layout/metrics.js';
 import { CHROMIUM } from '../e2e/browser.js';
+import { serveStatic } from '../e2e/server.js';
 import { buildAndServe, LABELS as labels, N, openLabelsPage, runRounds, type PageRuns } from './labels-page.js';
 import { compare, consume, fmt, median, printTable } from './measure.js';
 
@@ -85,34 +88,43 @@ if (!existsSync(CHROMIUM)) {
 const PAGES = Number(process.argv[2] ?? 5),
   ROUNDS = 30,
   COLD = 9;
+// a second site (another revision's `vite build` output) to compare with: its pages alternate with this one's
+const baseline = process.argv[3] ? await serveStatic(resolvePath(process.argv[3])) : null;
 const site = await buildAndServe();
-const pages: PageRuns[] = [];
-for (let k = 0; k < PAGES; k++) {
-  const p = await openLabelsPage(site.url);
-  pages.push(await runRounds(p, ROUNDS));
-  await p.close();
-}
+const sites = [{ name: 'this tree', url: site.url, pages: [] as PageRuns[] }];
+if (baseline) sites.push({ name: `baseline (${process.argv[3]})`, url: baseline.url, pages: [] });
+for (let k = 0; k < PAGES; k++)
+  for (const s of k % 2 ? [...sites].reverse() : sites) {
+    const p = await openLabelsPage(s.url);
+    s.pages.push(await runRounds(p, ROUNDS));
+    await p.close();
+  }
 await site.close();
+await baseline?.close();
 // per page: round 1, the median of rounds 1-9, the median of the rounds after; then the median over the pages
 const parts = {
   'round 1': (v: number[]) => v[0],
   [`rounds 1-${COLD}`]: (v: number[]) => median(v.slice(0, COLD)),
   [`rounds ${COLD + 1}-${ROUNDS}`]: (v: number[]) => median(v.slice(COLD)),
 };
-const of = (key: keyof PageRuns, part: (v: number[]) => number) => median(pages.map((r) => part(r[key])));
-printTable(
-  `Laying out ${N} labels in Chromium, the metrics measured from the web font: ms per ${N} (fresh strings each round, measureText of the same strings just before; medians over ${PAGES} fresh pages; wall clock, the main thread's CPU time beside)`,
-  [
-    ['', 'layout ms', 'measureText ms', 'x measureText', 'layout CPU ms', 'measureText CPU ms', 'target'],
-    ...Object.entries(parts).map(([name, part]) => [
-      name,
-      fmt(of('layout', part), 2),
-      fmt(of('plain', part), 2),
-      fmt(of('layout', part) / of('plain', part), 1),
-      fmt(of('layoutCpu', part), 2),
-      fmt(of('plainCpu', part), 2),
-      '< 10',
-    ]),
-  ],
-);
-console.log(`round 1 per page (layout wall ms): ${pages.map((r) => fmt(r.layout[0], 1)).join(', ')}`);
+for (const { name, pages } of sites) {
+  const of = (key: keyof PageRuns, part: (v: number[]) => number) => median(pages.map((r) => part(r[key])));
+  printTable(
+    `${name}: laying out ${N} labels in Chromium, the metrics of the web font: ms per ${N} (fresh strings each round, measureText of the same strings just before; medians over ${PAGES} fresh pages; wall clock, the main thread's CPU time beside)`,
+    [
+      ['', 'layout ms', 'measureText ms', 'x measureText', 'layout CPU ms', 'measureText CPU ms', 'target'],
+      ...Object.entries(parts).map(([name, part]) => [
+        name,
+        fmt(of('layout', part), 2),
+        fmt(of('plain', part), 2),
+        fmt(of('layout', part) / of('plain', part), 1),
+        fmt(of('layoutCpu', part), 2),
+        fmt(of('plainCpu', part), 2),
+        '< 10',
+      ]),
+    ],
+  );
+  console.log(
+    `round 1 per page (layout wall ms; CPU ms): ${pages.map((r) => `${fmt(r.layout[0], 1)}; ${fmt(r.layoutCpu[0], 1)}`).join(', ')}`,
+  );
+}

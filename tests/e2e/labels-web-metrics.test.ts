@@ -8,6 +8,7 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { BrowserContext, Page } from 'playwright-core';
 import { browserAvailable, openEditor } from './browser.js';
+import { importLabelEngine } from './page.js';
 import { LABEL_CASES } from '../tex/real/label-cases.js';
 import { MATH_FACES, TEXT_FACES } from '../../src/figure/label-layout/metrics-data.js';
 import type { FaceId, Glyph, LabelMetrics } from '../../src/figure/label-layout/metrics.js';
@@ -46,19 +47,6 @@ function covered(): [FaceId, string][] {
   return out;
 }
 
-/** Puts the page's label-engine chunk, as the editor loaded it, at `window.labelEngine`. */
-async function loadEngineModule(page: Page): Promise<void> {
-  const url = await page.evaluate(() =>
-    performance
-      .getEntriesByType('resource')
-      .map((e) => e.name)
-      .find((n) => /\/label-engine-[^/]*\.js$/.test(n)),
-  );
-  expect(url).toBeTruthy();
-  // a string, so that the test runner leaves the import alone
-  await page.evaluate(`import(${JSON.stringify(url)}).then((m) => { window.labelEngine = m; })`);
-}
-
 /** Per label of LABEL_CASES: [width, height, depth] laid out by the editor and from the canvas's and the table's metrics. */
 function boxesIn(page: Page) {
   return page.evaluate((cases) => {
@@ -88,7 +76,7 @@ describe.skipIf(!run)('the web font metrics table in Chromium', () => {
   beforeAll(async () => {
     ({ site, browser, page, errors } = await openEditor());
     await page.waitForSelector('html[data-labels=measured]', { timeout: 30_000 });
-    await loadEngineModule(page);
+    await importLabelEngine(page);
   }, 120_000);
 
   afterAll(async () => {
@@ -219,7 +207,7 @@ describe.skipIf(!run)('the web font metrics table in Chromium', () => {
         [...document.fonts].filter((f) => f.family.startsWith('KaTeX')).map((f) => f.status),
       );
       expect(faces.filter((s) => s === 'error')).toHaveLength(1);
-      await loadEngineModule(other);
+      await importLabelEngine(other);
       const one = await boxesIn(other);
       expect(one.editor).toEqual(one.canvas);
       expect(one.editor).not.toEqual(one.web);

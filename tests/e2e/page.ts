@@ -49,3 +49,19 @@ export async function pinchApart(page: Page): Promise<void> {
     ev('pointerup', 11, 350);
   });
 }
+
+/**
+ * Puts the page's label-engine chunk, the module the editor loaded, at `window.labelEngine`
+ * (for a test or benchmark to call its metrics); the import is evaluated as a string, so that
+ * the test runner's transform leaves it alone.
+ */
+export async function importLabelEngine(page: Page): Promise<void> {
+  const url = await page.evaluate(() =>
+    performance
+      .getEntriesByType('resource')
+      .map((e) => e.name)
+      .find((n) => /\/label-engine-[^/]*\.js$/.test(n)),
+  );
+  if (!url) throw new Error('the page has not loaded its label-engine chunk');
+  await page.evaluate(`import(${JSON.stringify(url)}).then((m) => { window.labelEngine = m; })`);
+}

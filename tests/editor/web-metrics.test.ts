@@ -78,19 +78,21 @@ describe('the web font metrics table', () => {
     expect(web.glyph('math', '𝑥')!.italic).toBe(builtinMetrics.glyph('math', '𝑥')!.italic);
     expect(web.glyph('math', '≰')!.width).toBe(webInk(canvasGlyph('math', '≰'))!.width);
     expect(asked).toEqual([]);
-    // é (no KaTeX face), a small-caps a (synthesised), the math ≠ (neither KaTeX_Main nor KaTeX_AMS has it)
+    // é (no KaTeX face), a small-caps a (synthesised), the math ≠ (neither KaTeX_Main nor KaTeX_AMS has it),
+    // the italic capital alpha (drawn as itself, past the BMP: no KaTeX face has it)
     for (const [face, ch] of [
       ['rm', 'é'],
       ['sc', 'a'],
       ['math', '≠'],
+      ['math', '𝛢'],
     ] as [FaceId, string][])
       expect(web.glyph(face, ch)).toEqual({ width: 0.6, left: 0.02, bottom: -0.01, right: 0.55, top: 0.43, italic: 0 });
-    expect(asked.map((a) => a.split('|')[1])).toEqual(['é', 'a', '≠']);
+    expect(asked.map((a) => a.split('|')[1])).toEqual(['é', 'a', '≠', '𝛢']);
     expect(asked[1]).toMatch(/^normal small-caps normal 100px KaTeX_Main, /);
     // a character the built-in table lacks stays missing; the radical keeps the table's box; nothing more measured
     expect(web.glyph('rm', '\u4e00')).toBeNull();
     expect(web.glyph('math', '√')).toEqual(builtinMetrics.glyph('math', '√'));
-    expect(asked).toHaveLength(3);
+    expect(asked).toHaveLength(4);
   });
 
   it('the \\sl shear and the italic correction as the canvas metrics compute them', () => {

@@ -11,37 +11,25 @@ import { canvasInk, inkMetrics, type Ink, type TextMeasurer } from './canvas-met
 import type { CanvasGlyph } from './label-faces.js';
 import { WEB_FONT_METRICS } from './web-font-metrics-data.js';
 
-/** Per web file, its glyphs by character, read from the table on first use. */
-const files = new Map<string, Map<string, Ink>>();
-
-function fileInk(file: string): Map<string, Ink> {
-  let glyphs = files.get(file);
-  if (glyphs) return glyphs;
-  glyphs = new Map();
-  const data = WEB_FONT_METRICS[file];
-  if (data) {
-    const m = data.m.split(' ');
-    let k = 0;
-    for (const ch of data.chars) {
-      glyphs.set(ch, {
-        width: +m[k] / 1000,
-        left: +m[k + 1] / 1000,
-        bottom: +m[k + 2] / 1000,
-        right: +m[k + 3] / 1000,
-        top: +m[k + 4] / 1000,
-      });
-      k += 5;
-    }
-  }
-  files.set(file, glyphs);
-  return glyphs;
-}
-
-/** The ink of `c` from the first web file of its stack that has its character, null when none has. */
+/**
+ * The ink of `c` from the first web file of its stack that has its character, null when none
+ * has (each character of a file is one UTF-16 unit: its index in `chars` is its glyph's).
+ */
 export function webInk(c: CanvasGlyph): Ink | null {
+  if (c.text.length !== 1) return null;
   for (const file of c.web) {
-    const ink = fileInk(file).get(c.text);
-    if (ink) return ink;
+    const data = WEB_FONT_METRICS[file];
+    const i = data ? data.chars.indexOf(c.text) : -1;
+    if (i < 0) continue;
+    const m = data.m,
+      k = 5 * i;
+    return {
+      width: m[k] / 1000,
+      left: m[k + 1] / 1000,
+      bottom: m[k + 2] / 1000,
+      right: m[k + 3] / 1000,
+      top: m[k + 4] / 1000,
+    };
   }
   return null;
 }
