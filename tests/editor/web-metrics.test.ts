@@ -61,6 +61,11 @@ describe('the web font metrics table', () => {
     expect(table.get('AMS-Regular')!.has('≤')).toBe(false);
     expect(fonts.get('Main-Regular')!.glyphIndex(0x2270)).toBe(0);
     expect(table.get('AMS-Regular')!.has('≰')).toBe(true);
+    // the script and double-struck capitals of Letterlike Symbols: KaTeX's calligraphic and AMS capitals
+    expect(canvasGlyph('math', 'ℝ')).toMatchObject({ text: 'R', web: ['AMS-Regular'] });
+    expect(canvasGlyph('math', 'ℒ')).toMatchObject({ text: 'L', web: ['Caligraphic-Regular'] });
+    expect(table.get('AMS-Regular')!.get('R')).toBeDefined();
+    expect(table.get('Caligraphic-Regular')!.get('L')).toBeDefined();
     // no KaTeX face has é: the system stack draws it, so the table has none
     for (const glyphs of table.values()) expect(glyphs.has('é')).toBe(false);
     // every character the table holds, each file's own: the cmap has it

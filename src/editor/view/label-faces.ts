@@ -40,6 +40,16 @@ const KATEX: Record<FaceId, readonly string[]> = {
 const BIG = new Set([...'∑∏∐∫∮⋃⋂⋁⋀⨁⨂⨀⨄']);
 
 /**
+ * The script and double-struck capitals Unicode keeps in Letterlike Symbols (the holes of the
+ * mathematical alphanumeric blocks, `\mathcal{L}` is ℒ, `\mathbb{R}` is ℝ): KaTeX draws them,
+ * like the rest of their alphabets, as the plain capital of its calligraphic or AMS face.
+ */
+const LETTERLIKE = new Map<string, [string, string]>([
+  ...[...'ℬℰℱℋℐℒℳℛ'].map((ch, i): [string, [string, string]] => [ch, ['BEFHILMR'[i], 'KaTeX_Caligraphic']]),
+  ...[...'ℂℍℕℙℚℝℤ'].map((ch, i): [string, [string, string]] => [ch, ['CHNPQRZ'[i], 'KaTeX_AMS']]),
+]);
+
+/**
  * Math characters whose place relative to the baseline is TeX's own (the radical sign hangs
  * below it, its height the thickness of the bar; KaTeX_Main's stands on it): the layout keeps
  * the built-in table's box for them and the canvas fits the drawn ink into it.
@@ -79,6 +89,8 @@ function canvasGlyphOf(face: FaceId, ch: string): CanvasGlyph {
       };
     const c = ch.codePointAt(0)!;
     const upper = (base: number) => String.fromCharCode(65 + c - base);
+    const hole = LETTERLIKE.get(ch);
+    if (hole) return { text: hole[0], ...font([hole[1]], css.family, 'normal', 'normal'), slant: 0 };
     if (c >= 0x1d49c && c <= 0x1d4b5)
       return { text: upper(0x1d49c), ...font(['KaTeX_Caligraphic'], css.family, 'normal', 'normal'), slant: 0 };
     if (c >= 0x1d538 && c <= 0x1d551)
