@@ -4,9 +4,11 @@
  * SIL Open Font License, from the katex package; Vite copies the files beside the page).
  */
 import { labelAlign } from '../figure/label-layout/geometry.js';
-import { cachedLayout } from '../figure/label-layout/layout.js';
+import { cachedLayout, REMEMBERED } from '../figure/label-layout/layout.js';
 import { builtinMetrics, type LabelMetrics } from '../figure/label-layout/metrics.js';
+import type { SceneLabel } from '../figure/scene.js';
 import type { LabelEngine } from './label-types.js';
+import { SLICE_MS, yieldToPage } from './yield-to-page.js';
 import { WEB_FACES } from './view/label-faces.js';
 import { paintLayout } from './view/paint-layout.js';
 import mainRegular from 'katex/dist/fonts/KaTeX_Main-Regular.woff2?url';
@@ -42,6 +44,31 @@ export function labelEngine(metrics: LabelMetrics, measured: boolean): LabelEngi
     measured,
     paint: (ctx, scene, el, px) => paintLayout(ctx, scene, el, layout(el), px),
   };
+}
+
+/**
+ * Lays out `labels` with `engine` in slices of a few milliseconds, yielding to the page between
+ * them, so that the frame that installs the engine paints from its cache instead of laying out
+ * a figure's hundreds of labels in one long task (cold code, in a page that has just loaded).
+ * At most the labels the cache keeps for sure; stops between two slices once `stop()` says so.
+ * Resolves true when every label was laid out.
+ */
+export async function prepareLayouts(
+  engine: LabelEngine,
+  labels: readonly SceneLabel[],
+  stop: () => boolean,
+): Promise<boolean> {
+  const n = Math.min(labels.length, REMEMBERED);
+  let since = performance.now();
+  for (let i = 0; i < n; i++) {
+    if (performance.now() - since >= SLICE_MS) {
+      await yieldToPage();
+      if (stop()) return false;
+      since = performance.now();
+    }
+    engine.layout(labels[i]);
+  }
+  return !stop();
 }
 
 /**

@@ -346,6 +346,7 @@ function start(): void {
         },
         measurer,
         document.fonts ?? null,
+        () => editor.scene.elements.filter((el) => el.type === 'label'),
       ).catch((e: unknown) => editor.setMessage(`The label layout could not be loaded: ${(e as Error).message}`));
   }, 0);
 }

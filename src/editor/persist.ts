@@ -14,6 +14,7 @@ import { decodedSizeProblem, FIGURE_LIMITS, figureSize, sizeProblem } from '../f
 import { figureFromJSON, figureToJSON } from '../figure/json.js';
 import { checkSetting, SETTING_NAMES, settingRule } from './settings.js';
 import type { Settings } from './settings.js';
+import { SLICE_MS, yieldToPage } from './yield-to-page.js';
 
 /** The local storage key of the autosave. */
 export const STORAGE_KEY = 'pspictures.editor.v1';
@@ -134,25 +135,6 @@ export interface DecodeOptions {
 /** Compressed bytes handed to the inflater at a time, and text handed to the reader. */
 const INPUT_PIECE = 16 * 1024;
 const TEXT_PIECE = 128 * 1024;
-/** Milliseconds of work between two yields to the page. */
-const SLICE_MS = 12;
-
-/**
- * Lets the page paint and take input: a message to itself, a task of its own (a chain of
- * `setTimeout(0)` is held to 4 ms a step); a timer where there is no window (Node).
- */
-function yieldToPage(): Promise<void> {
-  if (typeof window === 'undefined' || typeof MessageChannel !== 'function')
-    return new Promise((r) => setTimeout(r, 0));
-  return new Promise((r) => {
-    const c = new MessageChannel();
-    c.port1.onmessage = () => {
-      c.port1.close();
-      r();
-    };
-    c.port2.postMessage(0);
-  });
-}
 
 /**
  * The figure of a share link's hash, or null if the hash holds no share link. Throws a

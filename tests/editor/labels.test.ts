@@ -1,9 +1,12 @@
 // Labels in the editor: once the label engine has loaded (the page does it after its first
 // paint), the canvas draws each label's layout, and the hit box and selection outline are the
 // label's box placed as \LTX \RTX \CTX \TX and \rotateRTX place it.
-import { describe, expect, it } from 'vitest';
+import { afterEach, describe, expect, it, vi } from 'vitest';
 import { labelQuad, insideQuad } from '../../src/editor/hit.js';
-import { labelEngine } from '../../src/editor/label-engine.js';
+import { labelEngine, prepareLayouts } from '../../src/editor/label-engine.js';
+import { loadLabels, type LabelEngine } from '../../src/editor/labels.js';
+import { SLICE_MS } from '../../src/editor/yield-to-page.js';
+import { REMEMBERED } from '../../src/figure/label-layout/layout.js';
 import { canvasMetrics } from '../../src/editor/view/canvas-metrics.js';
 import { paintLabel } from '../../src/editor/view/paint-labels.js';
 import { builtinMetrics, layoutLabel } from '../../src/figure/label-layout/index.js';
@@ -135,5 +138,125 @@ describe('labels in the editor', () => {
     expect(measured.glyph('rm', '\u4e00')).toBeNull();
     // the radical keeps TeX's place (hanging below the baseline)
     expect(measured.glyph('math', '√')).toEqual(builtinMetrics.glyph('math', '√'));
+  });
+});
+
+describe('the label engines installed after the first paint', () => {
+  const labelsOf = (texts: string[]): SceneLabel[] =>
+    texts.map((tex, i) => ({
+      type: 'label',
+      x: i,
+      y: 0,
+      tex,
+      text: tex,
+      anchor: 'start',
+      baseline: 'middle',
+      rotate: 0,
+      item: i,
+      align: 'right',
+    }));
+  const busy = (ms: number) => {
+    const t = performance.now();
+    while (performance.now() - t < ms);
+  };
+  const measurer = {
+    font: '',
+    measureText: () => ({
+      width: 50,
+      actualBoundingBoxLeft: 0,
+      actualBoundingBoxRight: 50,
+      actualBoundingBoxAscent: 70,
+      actualBoundingBoxDescent: 0,
+    }),
+  };
+  afterEach(() => {
+    vi.unstubAllGlobals();
+  });
+
+  it('a figure\u2019s labels are laid out in slices, the page running between them, before the engine is installed', async () => {
+    const els = labelsOf(Array.from({ length: 40 }, (_, i) => `$x_{${i}}$ slice`));
+    const laidOut: string[] = [];
+    const slow: LabelEngine = {
+      ...engine,
+      layout: (l) => {
+        busy(2);
+        laidOut.push(l.tex);
+        return engine.layout(l);
+      },
+    };
+    // the page's turns: a timer chain that runs whenever the preparation yields
+    let turns = 0,
+      running = true;
+    const tick = () => {
+      turns++;
+      if (running) setTimeout(tick, 0);
+    };
+    setTimeout(tick, 0);
+    const t0 = performance.now();
+    expect(await prepareLayouts(slow, els, () => false)).toBe(true);
+    running = false;
+    expect(laidOut).toEqual(els.map((l) => l.tex));
+    // 80 ms of work in slices of SLICE_MS: the page had a turn between each two
+    expect(turns).toBeGreaterThanOrEqual(Math.floor((performance.now() - t0) / (SLICE_MS + 2)) - 1);
+    expect(turns).toBeGreaterThanOrEqual(4);
+    // what was prepared is what a paint gets: the same layout objects
+    for (const l of els) expect(engine.layout(l)).toBe(engine.layout(l));
+  });
+
+  it('the preparation stops between slices when asked, and lays out no more than the cache keeps', async () => {
+    const els = labelsOf(Array.from({ length: 200 }, (_, i) => `stop ${i}`));
+    let n = 0;
+    const counting: LabelEngine = { ...engine, layout: (l) => (n++, busy(1), engine.layout(l)) };
+    let stop = false;
+    setTimeout(() => (stop = true), 30);
+    expect(await prepareLayouts(counting, els, () => stop)).toBe(false);
+    expect(n).toBeGreaterThan(0);
+    expect(n).toBeLessThan(200);
+    const many = labelsOf(Array.from({ length: REMEMBERED + 50 }, (_, i) => `many ${i}`));
+    n = 0;
+    const quick: LabelEngine = { ...engine, layout: () => (n++, engine.layout(many[0])) };
+    expect(await prepareLayouts(quick, many, () => false)).toBe(true);
+    expect(n).toBe(REMEMBERED);
+  });
+
+  /** A FontFace whose load waits for `gate`, or fails when it is rejected. */
+  function stubFonts(gate: Promise<void>) {
+    vi.stubGlobal(
+      'FontFace',
+      class {
+        load = () => gate.then(() => this);
+      },
+    );
+    return { add: () => undefined } as unknown as FontFaceSet;
+  }
+
+  it('the built-in table\u2019s engine shows the labels while the web font loads, then the measured one', async () => {
+    let open!: () => void;
+    const fonts = stubFonts(new Promise<void>((r) => (open = r)));
+    const used: boolean[] = [];
+    const done = loadLabels(
+      (e) => used.push(e.measured),
+      measurer,
+      fonts,
+      () => labelsOf(['$a+b$', 'table first']),
+    );
+    await vi.waitFor(() => expect(used).toEqual([false]));
+    open();
+    await done;
+    expect(used).toEqual([false, true]);
+  });
+
+  it('when the web font settles while the table\u2019s layouts are prepared, only the measured engine is installed', async () => {
+    const fonts = stubFonts(Promise.resolve());
+    const used: boolean[] = [];
+    // enough labels that the table's preparation takes more than one slice
+    const els = labelsOf(Array.from({ length: 3000 }, (_, i) => `$\\frac{${i}}{2}+\\sqrt{y_${i}}$ settle`));
+    await loadLabels(
+      (e) => used.push(e.measured),
+      measurer,
+      fonts,
+      () => els,
+    );
+    expect(used).toEqual([true]);
   });
 });

@@ -152,6 +152,8 @@ interface Generations {
   older: [Map<string, LabelLayout>, Map<string, LabelLayout>];
 }
 const GENERATION = 2500;
+/** How many of the labels laid out last `cachedLayout` keeps for sure (a generation's worth). */
+export const REMEMBERED = GENERATION;
 const caches = new WeakMap<LabelMetrics, Generations>();
 
 /** `layoutLabel` remembered per metrics, text and box (up to 5,000 labels; the least recently used go first). */
