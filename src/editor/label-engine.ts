@@ -6,7 +6,7 @@
 import { labelAlign } from '../figure/label-layout/geometry.js';
 import { cachedLayout, REMEMBERED } from '../figure/label-layout/layout.js';
 import { builtinMetrics, type LabelMetrics } from '../figure/label-layout/metrics.js';
-import type { SceneLabel } from '../figure/scene.js';
+import type { Scene } from '../figure/scene.js';
 import type { LabelEngine } from './label-types.js';
 import { SLICE_MS, yieldToPage } from './yield-to-page.js';
 import { WEB_FACES } from './view/label-faces.js';
@@ -47,28 +47,42 @@ export function labelEngine(metrics: LabelMetrics, measured: boolean): LabelEngi
 }
 
 /**
- * Lays out `labels` with `engine` in slices of a few milliseconds, yielding to the page between
- * them, so that the frame that installs the engine paints from its cache instead of laying out
- * a figure's hundreds of labels in one long task (cold code, in a page that has just loaded).
- * At most the labels the cache keeps for sure; stops between two slices once `stop()` says so.
- * Resolves true when every label was laid out.
+ * Lays out the labels of the figure's Scene (`scene()`, read again between slices) with
+ * `engine` in slices of a few milliseconds, yielding to the page between them, so that the
+ * frame that installs the engine paints from its cache instead of laying out a figure's
+ * hundreds of labels in one long task (cold code, in a page that has just loaded). When the
+ * figure changes meanwhile (a share link or autosave that arrives while the label layout loads),
+ * the new Scene's labels are laid out from its first (those laid out already are remembered). At
+ * most the labels the cache keeps for sure; stops between two slices once `stop()` says so.
+ * Resolves true when every label of the Scene at the end was laid out.
  */
-export async function prepareLayouts(
-  engine: LabelEngine,
-  labels: readonly SceneLabel[],
-  stop: () => boolean,
-): Promise<boolean> {
-  const n = Math.min(labels.length, REMEMBERED);
+export async function prepareLayouts(engine: LabelEngine, scene: () => Scene, stop: () => boolean): Promise<boolean> {
+  let s = scene(),
+    i = 0,
+    done = 0;
   let since = performance.now();
-  for (let i = 0; i < n; i++) {
-    if (performance.now() - since >= SLICE_MS) {
+  for (;;) {
+    const els = s.elements;
+    for (; i < els.length && done < REMEMBERED; i++) {
+      const el = els[i];
+      if (el.type !== 'label') continue;
+      if (performance.now() - since >= SLICE_MS) break;
+      engine.layout(el);
+      done++;
+    }
+    const finished = i >= els.length || done >= REMEMBERED;
+    if (!finished || stop() || scene() !== s) {
       await yieldToPage();
-      if (stop()) return false;
       since = performance.now();
     }
-    engine.layout(labels[i]);
+    if (stop()) return false;
+    const now = scene();
+    if (now !== s) {
+      s = now;
+      i = 0;
+      done = 0;
+    } else if (finished) return true;
   }
-  return !stop();
 }
 
 /**

@@ -7,7 +7,7 @@
  * (the page stays responsive meanwhile); the built-in table's is left out when the web font
  * settles first.
  */
-import type { SceneLabel } from '../figure/scene.js';
+import type { Scene } from '../figure/scene.js';
 import type { LabelEngine } from './label-types.js';
 import type { TextMeasurer } from './view/canvas-metrics.js';
 
@@ -16,14 +16,14 @@ export type { LabelEngine, LabelLayoutOf } from './label-types.js';
 /**
  * Loads the label layout and the web font, calling `use` with the engine of the built-in
  * table, then with the measured one. `measurer` is a canvas context to measure with; `fonts` where the web
- * font's faces go (the page's `document.fonts`), or null for none; `labels` the figure's labels
- * now (laid out before each engine is installed).
+ * font's faces go (the page's `document.fonts`), or null for none; `scene` the figure's Scene
+ * now, whose labels are laid out before each engine is installed.
  */
 export async function loadLabels(
   use: (engine: LabelEngine) => void,
   measurer: TextMeasurer,
   fonts: FontFaceSet | null,
-  labels: () => readonly SceneLabel[],
+  scene: () => Scene,
 ): Promise<void> {
   const m = await import('./label-engine.js');
   let settled = false;
@@ -31,9 +31,9 @@ export async function loadLabels(
     settled = true;
   });
   const table = m.labelEngine(m.builtinMetrics, false);
-  if (await m.prepareLayouts(table, labels(), () => settled)) use(table);
+  if (await m.prepareLayouts(table, scene, () => settled)) use(table);
   await loading;
   const measured = m.labelEngine(m.canvasMetrics(measurer), true);
-  await m.prepareLayouts(measured, labels(), () => false);
+  await m.prepareLayouts(measured, scene, () => false);
   use(measured);
 }

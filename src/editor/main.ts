@@ -346,7 +346,7 @@ function start(): void {
         },
         measurer,
         document.fonts ?? null,
-        () => editor.scene.elements.filter((el) => el.type === 'label'),
+        () => editor.scene,
       ).catch((e: unknown) => editor.setMessage(`The label layout could not be loaded: ${(e as Error).message}`));
   }, 0);
 }

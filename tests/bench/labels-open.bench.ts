@@ -1,17 +1,19 @@
 /**
- * Opening a figure of 1,000 labels in a fresh page: what a user who opens a share link (or
- * reloads an autosave) of a label-heavy figure waits for. The figure is the 1,000 labels of
- * labels.bench.ts (the 50 of the comparison with TeX, 20 endings each) on a 10 x 100 grid,
- * opened through a `#j=` share link in a fresh Chromium each time. Printed, medians over the
+ * Opening the editor on a figure of 1,000 labels in a fresh page: what a user who comes back
+ * to a label-heavy figure (the page restores its autosave) waits for. The figure is the 1,000 labels of
+ * labels.bench.ts (the 50 of the comparison with TeX, 20 endings each) on a 20 x 50 grid,
+ * put in the page's storage as its autosave, the editor opened in a fresh Chromium each time. Printed, medians over the
  * pages (ms from navigation start): the first paint (the labels as plain text), the first frame
  * painted with each label engine the page installs (the built-in table's, then the web font's
  * measured or tabled metrics), the main thread's CPU time until that last frame, and the long
  * tasks (over 50 ms) before it: the longest, and their sum past 50 ms each (Total Blocking
- * Time). Beside it, the same page opening a figure of 1,000 points and no labels.
- * Run: npm run bench -- labels-open [pages]
+ * Time). Beside it, the same page opening a figure of 1,000 points and no labels; with
+ * `--against DIR`, the same cases on another checkout's site, alternating page by page.
+ * Run: npx tsx tests/bench/labels-open.bench.ts [pages] [--against DIR]
  */
 import { existsSync } from 'node:fs';
-import { createFigure, defaultStyle, figureToJSON, type Figure, type Item } from '../../src/index.js';
+import { serialize, STORAGE_KEY } from '../../src/editor/persist.js';
+import { createFigure, defaultStyle, type Figure, type Item } from '../../src/index.js';
 import { CHROMIUM, launch } from '../e2e/browser.js';
 import { buildAndServe, LABELS } from './labels-page.js';
 import { fmt, median, printTable } from './measure.js';
@@ -21,24 +23,26 @@ function figureOf(labels: readonly string[], points: number): Figure {
   const items: Item[] = [];
   if (points > 0) {
     const pts: number[] = [];
-    for (let k = 0; k < points; k++) pts.push((7 * k) / points, Math.sin(k / 10));
+    for (let k = 0; k < points; k++) pts.push((40 * k) / points, 12 + 10 * Math.sin(k / 10));
     items.push({ type: 'spline', kind: 'natural', parameterization: 'uniform', points: pts, style });
   }
+  // 20 columns of 2 cm, 50 rows of 0.5 cm: every label readable, none on another
   labels.forEach((text, k) =>
-    items.push({ type: 'label', align: 'right', text, x: (k % 10) * 0.7, y: -1.2 + Math.floor(k / 10) * 0.024, style }),
+    items.push({ type: 'label', align: 'right', text, x: (k % 20) * 2, y: Math.floor(k / 20) * 0.5, style }),
   );
   return {
     ...createFigure({
-      width: { value: 7.2, unit: 'PSunit' },
-      height: { value: 2.4, unit: 'PSunit' },
+      width: { value: 40, unit: 'PSunit' },
+      height: { value: 25, unit: 'PSunit' },
       unit: { value: 1, unit: 'truecm' },
-      origin: [0, -1.2],
+      origin: [0, 0],
     }),
     items,
   };
 }
 
-const hashOf = (f: Figure) => `#j=${Buffer.from(figureToJSON(f)).toString('base64url')}`;
+/** The autosave that the page restores on load: the figure, as the editor saves it. */
+const savedOf = (f: Figure) => serialize({ figure: f });
 
 /** What the page records (an init script): each label engine's first painted frame, the long tasks. */
 const RECORDER = () => {
@@ -63,10 +67,11 @@ interface Open {
   blocking: number;
 }
 
-async function openOnce(url: string): Promise<Open> {
+async function openOnce(url: string, saved: string): Promise<Open> {
   const b = await launch();
   const page = b.context.pages()[0] ?? (await b.context.newPage());
   await page.addInitScript(RECORDER);
+  await page.addInitScript(({ key, saved }) => localStorage.setItem(key, saved), { key: STORAGE_KEY, saved });
   const cdp = await page.context().newCDPSession(page);
   await cdp.send('Performance.enable');
   await page.goto(url);
@@ -101,23 +106,31 @@ if (!existsSync(CHROMIUM)) {
   console.log(`labels-open skipped: Chromium not found at ${CHROMIUM}`);
   process.exit(process.env.CI === 'true' ? 1 : 0);
 }
-const PAGES = Number(process.argv[2] ?? 5);
-const site = await buildAndServe();
+const args = process.argv.slice(2);
+const against = args.includes('--against') ? args[args.indexOf('--against') + 1] : null;
+const PAGES = Number(args.find((a) => /^\d+$/.test(a)) ?? 5);
+// this checkout's site, and another checkout's to compare with (`--against DIR`)
+const sites = {
+  this: await buildAndServe(),
+  ...(against ? { [against]: await buildAndServe({ root: against }) } : {}),
+};
 const cases = {
-  '1,000 labels': hashOf(figureOf(LABELS, 0)),
-  '1,000 points, no labels': hashOf(figureOf([], 1000)),
+  '1,000 labels': savedOf(figureOf(LABELS, 0)),
+  '1,000 points, no labels': savedOf(figureOf([], 1000)),
 };
 const runs: Record<string, Open[]> = {};
-// the cases alternate page by page, so that the machine's load falls on both alike
+// the sites and cases alternate page by page, so that the machine's load falls on all alike
 for (let k = 0; k < PAGES; k++)
-  for (const [name, hash] of Object.entries(cases)) (runs[name] ??= []).push(await openOnce(site.url + hash));
-await site.close();
+  for (const [site, s] of Object.entries(sites))
+    for (const [name, saved] of Object.entries(cases))
+      (runs[`${name} (${site})`] ??= []).push(await openOnce(s.url, saved));
+for (const s of Object.values(sites)) await s.close();
 const med = (name: string, f: (o: Open) => number) => fmt(median(runs[name].map(f)), 1);
 printTable(
-  `Opening a figure in a fresh Chromium page through a share link: ms from navigation start, medians over ${PAGES} pages`,
+  `Opening the editor in a fresh Chromium page on its autosave of a figure: ms from navigation start, medians over ${PAGES} pages`,
   [
     [
-      'figure',
+      'figure (site)',
       'first paint',
       'table layout painted',
       'measured layout painted',
@@ -125,7 +138,7 @@ printTable(
       'longest task',
       'blocking time',
     ],
-    ...Object.keys(cases).map((name) => [
+    ...Object.keys(runs).map((name) => [
       name,
       med(name, (o) => o.firstPaint),
       med(name, (o) => o.engines.table ?? NaN),

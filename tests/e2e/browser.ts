@@ -34,14 +34,18 @@ export function browserAvailable(): boolean {
 
 const root = fileURLToPath(new URL('../..', import.meta.url));
 
-/** Builds the site into a temporary folder and serves it at `<url>sub/` (`isolate`: see serveStatic; `sourcemap`: with source maps, for a profile). */
+/**
+ * Builds the site into a temporary folder and serves it at `<url>sub/` (`isolate`: see
+ * serveStatic; `sourcemap`: with source maps, for a profile; `root`: another checkout's site,
+ * for a benchmark's comparison).
+ */
 export async function buildAndServe(
-  opts: { isolate?: boolean; sourcemap?: boolean } = {},
+  opts: { isolate?: boolean; sourcemap?: boolean; root?: string } = {},
 ): Promise<{ url: string; close: () => Promise<void>; dir: string }> {
   const out = mkdtempSync(join(tmpdir(), 'pspictures-site-'));
   const { build } = await import('vite');
   await build({
-    configFile: join(root, 'vite.config.ts'),
+    configFile: join(opts.root ?? root, 'vite.config.ts'),
     logLevel: 'warn',
     build: { outDir: join(out, 'sub'), emptyOutDir: true, sourcemap: opts.sourcemap ?? false },
   });

@@ -11,7 +11,7 @@ import { canvasMetrics } from '../../src/editor/view/canvas-metrics.js';
 import { paintLabel } from '../../src/editor/view/paint-labels.js';
 import { builtinMetrics, layoutLabel } from '../../src/figure/label-layout/index.js';
 import { parse } from '../../src/tex/index.js';
-import type { SceneLabel } from '../../src/figure/scene.js';
+import type { Scene, SceneLabel } from '../../src/figure/scene.js';
 import { click, makeEditor } from './helpers.js';
 
 const CM = 72.27 / 2.54; // pt per cm
@@ -142,8 +142,12 @@ describe('labels in the editor', () => {
 });
 
 describe('the label engines installed after the first paint', () => {
-  const labelsOf = (texts: string[]): SceneLabel[] =>
-    texts.map((tex, i) => ({
+  /** A Scene of labels only. */
+  const sceneOf = (texts: string[]): Scene => ({
+    box: { x: 0, y: 0, width: 10, height: 10 },
+    unitBp: 28.35,
+    warnings: [],
+    elements: texts.map((tex, i) => ({
       type: 'label',
       x: i,
       y: 0,
@@ -154,7 +158,9 @@ describe('the label engines installed after the first paint', () => {
       rotate: 0,
       item: i,
       align: 'right',
-    }));
+    })),
+  });
+  const texts = (s: Scene) => s.elements.map((e) => (e as SceneLabel).tex);
   const busy = (ms: number) => {
     const t = performance.now();
     while (performance.now() - t < ms);
@@ -169,57 +175,98 @@ describe('the label engines installed after the first paint', () => {
       actualBoundingBoxDescent: 0,
     }),
   };
+  /** `engine`, recording what it lays out, taking `ms` a label. */
+  const recording = (ms: number) => {
+    const laidOut: string[] = [];
+    const e: LabelEngine = {
+      ...engine,
+      layout: (l) => {
+        busy(ms);
+        laidOut.push(l.tex);
+        return engine.layout(l);
+      },
+    };
+    return { e, laidOut };
+  };
   afterEach(() => {
     vi.unstubAllGlobals();
   });
 
   it('a figure\u2019s labels are laid out in slices, the page running between them, before the engine is installed', async () => {
-    const els = labelsOf(Array.from({ length: 40 }, (_, i) => `$x_{${i}}$ slice`));
-    const laidOut: string[] = [];
-    const slow: LabelEngine = {
-      ...engine,
-      layout: (l) => {
-        busy(2);
-        laidOut.push(l.tex);
-        return engine.layout(l);
-      },
-    };
-    // the page's turns: a timer chain that runs whenever the preparation yields
-    let turns = 0,
-      running = true;
+    const scene = sceneOf(Array.from({ length: 40 }, (_, i) => `$x_{${i}}$ slice`));
+    const { e, laidOut } = recording(2);
+    // the page's turns: a timer chain that runs whenever the preparation yields, noting how
+    // many labels were laid out by then
+    const turns: number[] = [];
+    let running = true;
     const tick = () => {
-      turns++;
+      turns.push(laidOut.length);
       if (running) setTimeout(tick, 0);
     };
     setTimeout(tick, 0);
-    const t0 = performance.now();
-    expect(await prepareLayouts(slow, els, () => false)).toBe(true);
+    expect(
+      await prepareLayouts(
+        e,
+        () => scene,
+        () => false,
+      ),
+    ).toBe(true);
     running = false;
-    expect(laidOut).toEqual(els.map((l) => l.tex));
-    // 80 ms of work in slices of SLICE_MS: the page had a turn between each two
-    expect(turns).toBeGreaterThanOrEqual(Math.floor((performance.now() - t0) / (SLICE_MS + 2)) - 1);
-    expect(turns).toBeGreaterThanOrEqual(4);
+    expect(laidOut).toEqual(texts(scene));
+    // 80 ms of work: the page had turns between, and no slice ran past SLICE_MS and one label
+    expect(turns.length).toBeGreaterThanOrEqual(4);
+    const perSlice = turns.map((n, k) => n - (turns[k - 1] ?? 0));
+    expect(Math.max(...perSlice)).toBeLessThanOrEqual(Math.floor(SLICE_MS / 2) + 1);
     // what was prepared is what a paint gets: the same layout objects
-    for (const l of els) expect(engine.layout(l)).toBe(engine.layout(l));
+    for (const l of scene.elements as SceneLabel[]) expect(engine.layout(l)).toBe(engine.layout(l));
+  });
+
+  it('a figure that arrives during the preparation has its labels laid out before the engine is installed', async () => {
+    const first = sceneOf(Array.from({ length: 40 }, (_, i) => `first ${i}`));
+    const shared = sceneOf(['$y_1$ shared', 'two shared', '$\\frac a b$ shared']);
+    let now = first;
+    setTimeout(() => (now = shared), 15);
+    const { e, laidOut } = recording(1);
+    expect(
+      await prepareLayouts(
+        e,
+        () => now,
+        () => false,
+      ),
+    ).toBe(true);
+    // some of the first figure, then every label of the one that replaced it
+    expect(laidOut.slice(-3)).toEqual(texts(shared));
+    expect(laidOut.length).toBeLessThan(43);
   });
 
   it('the preparation stops between slices when asked, and lays out no more than the cache keeps', async () => {
-    const els = labelsOf(Array.from({ length: 200 }, (_, i) => `stop ${i}`));
-    let n = 0;
-    const counting: LabelEngine = { ...engine, layout: (l) => (n++, busy(1), engine.layout(l)) };
+    const scene = sceneOf(Array.from({ length: 200 }, (_, i) => `stop ${i}`));
+    const { e, laidOut } = recording(1);
     let stop = false;
     setTimeout(() => (stop = true), 30);
-    expect(await prepareLayouts(counting, els, () => stop)).toBe(false);
-    expect(n).toBeGreaterThan(0);
-    expect(n).toBeLessThan(200);
-    const many = labelsOf(Array.from({ length: REMEMBERED + 50 }, (_, i) => `many ${i}`));
-    n = 0;
-    const quick: LabelEngine = { ...engine, layout: () => (n++, engine.layout(many[0])) };
-    expect(await prepareLayouts(quick, many, () => false)).toBe(true);
+    expect(
+      await prepareLayouts(
+        e,
+        () => scene,
+        () => stop,
+      ),
+    ).toBe(false);
+    expect(laidOut.length).toBeGreaterThan(0);
+    expect(laidOut.length).toBeLessThan(200);
+    const many = sceneOf(Array.from({ length: REMEMBERED + 50 }, (_, i) => `many ${i}`));
+    let n = 0;
+    const quick: LabelEngine = { ...engine, layout: (l) => (n++, engine.layout({ ...l, tex: 'many' })) };
+    expect(
+      await prepareLayouts(
+        quick,
+        () => many,
+        () => false,
+      ),
+    ).toBe(true);
     expect(n).toBe(REMEMBERED);
   });
 
-  /** A FontFace whose load waits for `gate`, or fails when it is rejected. */
+  /** A FontFace whose load waits for `gate`. */
   function stubFonts(gate: Promise<void>) {
     vi.stubGlobal(
       'FontFace',
@@ -234,11 +281,12 @@ describe('the label engines installed after the first paint', () => {
     let open!: () => void;
     const fonts = stubFonts(new Promise<void>((r) => (open = r)));
     const used: boolean[] = [];
+    const scene = sceneOf(['$a+b$', 'table first']);
     const done = loadLabels(
       (e) => used.push(e.measured),
       measurer,
       fonts,
-      () => labelsOf(['$a+b$', 'table first']),
+      () => scene,
     );
     await vi.waitFor(() => expect(used).toEqual([false]));
     open();
@@ -250,12 +298,12 @@ describe('the label engines installed after the first paint', () => {
     const fonts = stubFonts(Promise.resolve());
     const used: boolean[] = [];
     // enough labels that the table's preparation takes more than one slice
-    const els = labelsOf(Array.from({ length: 3000 }, (_, i) => `$\\frac{${i}}{2}+\\sqrt{y_${i}}$ settle`));
+    const scene = sceneOf(Array.from({ length: 3000 }, (_, i) => `$\\frac{${i}}{2}+\\sqrt{y_${i}}$ settle`));
     await loadLabels(
       (e) => used.push(e.measured),
       measurer,
       fonts,
-      () => els,
+      () => scene,
     );
     expect(used).toEqual([true]);
   });
