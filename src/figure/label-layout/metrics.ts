@@ -39,7 +39,19 @@ export interface LabelMetrics {
   skew?(ch: string): number;
 }
 
-type Table = Map<string, Glyph>;
+/**
+ * A face's glyphs at one design: each character's index into the packed numbers, and the
+ * glyph objects made from them on first use (a label uses a few dozen of a face's hundreds).
+ */
+interface Table {
+  index: Map<string, number>;
+  glyphs: (Glyph | undefined)[];
+  m: readonly number[];
+  /** Numbers per glyph: 5 (text: advance, ink box) or 6 (math: and the italic correction). */
+  n: number;
+  /** The italic and slanted text faces, whose italic correction is the ink beyond the advance. */
+  sloped: boolean;
+}
 const tables = new Map<string, Table>();
 
 function table(key: string): Table | undefined {
@@ -49,25 +61,39 @@ function table(key: string): Table | undefined {
   const data = math ? MATH_FACES[key] : TEXT_FACES[key];
   if (!data) return undefined;
   const face = key.replace(/\d+$/, '');
-  const n = math ? 6 : 5;
-  t = new Map();
+  const index = new Map<string, number>();
   let i = 0;
-  for (const ch of data.chars) {
-    const m = data.m;
-    const k = i * n;
-    t.set(ch, {
-      width: m[k] / 1000,
-      left: m[k + 1] / 1000,
-      bottom: m[k + 2] / 1000,
-      right: m[k + 3] / 1000,
-      top: m[k + 4] / 1000,
-      // Text faces: the ink beyond the advance, which is what TeX's italic correction measures.
-      italic: n === 6 ? m[k + 5] / 1000 : face === 'it' || face === 'sl' ? Math.max(0, m[k + 3] - m[k]) / 1000 : 0,
-    });
-    i++;
-  }
+  for (const ch of data.chars) index.set(ch, i++);
+  t = {
+    index,
+    glyphs: new Array<Glyph | undefined>(i),
+    m: data.m,
+    n: math ? 6 : 5,
+    sloped: face === 'it' || face === 'sl',
+  };
   tables.set(key, t);
   return t;
+}
+
+/** The glyph of `ch` in table `t`, made once; undefined when the face has none. */
+function glyphIn(t: Table, ch: string): Glyph | undefined {
+  const i = t.index.get(ch);
+  if (i === undefined) return undefined;
+  let g = t.glyphs[i];
+  if (g) return g;
+  const m = t.m,
+    k = i * t.n;
+  g = {
+    width: m[k] / 1000,
+    left: m[k + 1] / 1000,
+    bottom: m[k + 2] / 1000,
+    right: m[k + 3] / 1000,
+    top: m[k + 4] / 1000,
+    // Text faces: the ink beyond the advance, which is what TeX's italic correction measures.
+    italic: t.n === 6 ? m[k + 5] / 1000 : t.sloped ? Math.max(0, m[k + 3] - m[k]) / 1000 : 0,
+  };
+  t.glyphs[i] = g;
+  return g;
 }
 
 /** Per face, its tables at the 10, 7 and 5 pt designs (null where Latin Modern has no such design), once built. */
@@ -117,7 +143,8 @@ export function designOf(size: number): 0 | 1 | 2 {
 export const builtinMetrics: LabelMetrics = {
   glyph(face, ch, size = 10) {
     const d = designsOf(face);
-    return d[designOf(size)]?.get(ch) ?? d[0]!.get(ch) ?? null;
+    const t = d[designOf(size)];
+    return (t && glyphIn(t, ch)) ?? glyphIn(d[0]!, ch) ?? null;
   },
   kern(face, left, right, size = 10) {
     const t = face === 'math' ? mathKernsOf(designOf(size)) : kernsOf(face);
@@ -140,5 +167,5 @@ function skews(): Map<string, number> {
 
 /** The characters of a face in the built-in model (what a browser measurement measures). */
 export function builtinCharacters(face: FaceId): string[] {
-  return [...table(face)!.keys()];
+  return [...table(face)!.index.keys()];
 }
