@@ -1,14 +1,17 @@
 // Labels in the editor: once the label engine has loaded (the page does it after its first
 // paint), the canvas draws each label's layout, and the hit box and selection outline are the
 // label's box placed as \LTX \RTX \CTX \TX and \rotateRTX place it.
-import { describe, expect, it } from 'vitest';
+import { afterEach, describe, expect, it, vi } from 'vitest';
 import { labelQuad, insideQuad } from '../../src/editor/hit.js';
-import { labelEngine } from '../../src/editor/label-engine.js';
+import { labelEngine, prepareLayouts } from '../../src/editor/label-engine.js';
+import { loadLabels, type LabelEngine } from '../../src/editor/labels.js';
+import { SLICE_MS } from '../../src/editor/yield-to-page.js';
+import { REMEMBERED } from '../../src/figure/label-layout/layout.js';
 import { canvasMetrics } from '../../src/editor/view/canvas-metrics.js';
 import { paintLabel } from '../../src/editor/view/paint-labels.js';
 import { builtinMetrics, layoutLabel } from '../../src/figure/label-layout/index.js';
 import { parse } from '../../src/tex/index.js';
-import type { SceneLabel } from '../../src/figure/scene.js';
+import type { Scene, SceneLabel } from '../../src/figure/scene.js';
 import { click, makeEditor } from './helpers.js';
 
 const CM = 72.27 / 2.54; // pt per cm
@@ -135,5 +138,173 @@ describe('labels in the editor', () => {
     expect(measured.glyph('rm', '\u4e00')).toBeNull();
     // the radical keeps TeX's place (hanging below the baseline)
     expect(measured.glyph('math', '√')).toEqual(builtinMetrics.glyph('math', '√'));
+  });
+});
+
+describe('the label engines installed after the first paint', () => {
+  /** A Scene of labels only. */
+  const sceneOf = (texts: string[]): Scene => ({
+    box: { x: 0, y: 0, width: 10, height: 10 },
+    unitBp: 28.35,
+    warnings: [],
+    elements: texts.map((tex, i) => ({
+      type: 'label',
+      x: i,
+      y: 0,
+      tex,
+      text: tex,
+      anchor: 'start',
+      baseline: 'middle',
+      rotate: 0,
+      item: i,
+      align: 'right',
+    })),
+  });
+  const texts = (s: Scene) => s.elements.map((e) => (e as SceneLabel).tex);
+  const busy = (ms: number) => {
+    const t = performance.now();
+    while (performance.now() - t < ms);
+  };
+  const measurer = {
+    font: '',
+    measureText: () => ({
+      width: 50,
+      actualBoundingBoxLeft: 0,
+      actualBoundingBoxRight: 50,
+      actualBoundingBoxAscent: 70,
+      actualBoundingBoxDescent: 0,
+    }),
+  };
+  /** `engine`, recording what it lays out, taking `ms` a label. */
+  const recording = (ms: number) => {
+    const laidOut: string[] = [];
+    const e: LabelEngine = {
+      ...engine,
+      layout: (l) => {
+        busy(ms);
+        laidOut.push(l.tex);
+        return engine.layout(l);
+      },
+    };
+    return { e, laidOut };
+  };
+  afterEach(() => {
+    vi.unstubAllGlobals();
+  });
+
+  it('a figure\u2019s labels are laid out in slices, the page running between them, before the engine is installed', async () => {
+    const scene = sceneOf(Array.from({ length: 40 }, (_, i) => `$x_{${i}}$ slice`));
+    const { e, laidOut } = recording(2);
+    // the page's turns: a timer chain that runs whenever the preparation yields, noting how
+    // many labels were laid out by then
+    const turns: number[] = [];
+    let running = true;
+    const tick = () => {
+      turns.push(laidOut.length);
+      if (running) setTimeout(tick, 0);
+    };
+    setTimeout(tick, 0);
+    expect(
+      await prepareLayouts(
+        e,
+        () => scene,
+        () => false,
+      ),
+    ).toBe(true);
+    running = false;
+    expect(laidOut).toEqual(texts(scene));
+    // 80 ms of work: the page had turns between, and no slice ran past SLICE_MS and one label
+    expect(turns.length).toBeGreaterThanOrEqual(4);
+    const perSlice = turns.map((n, k) => n - (turns[k - 1] ?? 0));
+    expect(Math.max(...perSlice)).toBeLessThanOrEqual(Math.floor(SLICE_MS / 2) + 1);
+    // what was prepared is what a paint gets: the same layout objects
+    for (const l of scene.elements as SceneLabel[]) expect(engine.layout(l)).toBe(engine.layout(l));
+  });
+
+  it('a figure that arrives during the preparation has its labels laid out before the engine is installed', async () => {
+    const first = sceneOf(Array.from({ length: 40 }, (_, i) => `first ${i}`));
+    const shared = sceneOf(['$y_1$ shared', 'two shared', '$\\frac a b$ shared']);
+    let now = first;
+    setTimeout(() => (now = shared), 15);
+    const { e, laidOut } = recording(1);
+    expect(
+      await prepareLayouts(
+        e,
+        () => now,
+        () => false,
+      ),
+    ).toBe(true);
+    // some of the first figure, then every label of the one that replaced it
+    expect(laidOut.slice(-3)).toEqual(texts(shared));
+    expect(laidOut.length).toBeLessThan(43);
+  });
+
+  it('the preparation stops between slices when asked, and lays out no more than the cache keeps', async () => {
+    const scene = sceneOf(Array.from({ length: 200 }, (_, i) => `stop ${i}`));
+    const { e, laidOut } = recording(1);
+    let stop = false;
+    setTimeout(() => (stop = true), 30);
+    expect(
+      await prepareLayouts(
+        e,
+        () => scene,
+        () => stop,
+      ),
+    ).toBe(false);
+    expect(laidOut.length).toBeGreaterThan(0);
+    expect(laidOut.length).toBeLessThan(200);
+    const many = sceneOf(Array.from({ length: REMEMBERED + 50 }, (_, i) => `many ${i}`));
+    let n = 0;
+    const quick: LabelEngine = { ...engine, layout: (l) => (n++, engine.layout({ ...l, tex: 'many' })) };
+    expect(
+      await prepareLayouts(
+        quick,
+        () => many,
+        () => false,
+      ),
+    ).toBe(true);
+    expect(n).toBe(REMEMBERED);
+  });
+
+  /** A FontFace whose load waits for `gate`. */
+  function stubFonts(gate: Promise<void>) {
+    vi.stubGlobal(
+      'FontFace',
+      class {
+        load = () => gate.then(() => this);
+      },
+    );
+    return { add: () => undefined } as unknown as FontFaceSet;
+  }
+
+  it('the built-in table\u2019s engine shows the labels while the web font loads, then the measured one', async () => {
+    let open!: () => void;
+    const fonts = stubFonts(new Promise<void>((r) => (open = r)));
+    const used: boolean[] = [];
+    const scene = sceneOf(['$a+b$', 'table first']);
+    const done = loadLabels(
+      (e) => used.push(e.measured),
+      measurer,
+      fonts,
+      () => scene,
+    );
+    await vi.waitFor(() => expect(used).toEqual([false]));
+    open();
+    await done;
+    expect(used).toEqual([false, true]);
+  });
+
+  it('when the web font settles while the table\u2019s layouts are prepared, only the measured engine is installed', async () => {
+    const fonts = stubFonts(Promise.resolve());
+    const used: boolean[] = [];
+    // enough labels that the table's preparation takes more than one slice
+    const scene = sceneOf(Array.from({ length: 3000 }, (_, i) => `$\\frac{${i}}{2}+\\sqrt{y_${i}}$ settle`));
+    await loadLabels(
+      (e) => used.push(e.measured),
+      measurer,
+      fonts,
+      () => scene,
+    );
+    expect(used).toEqual([true]);
   });
 });

@@ -1,0 +1,151 @@
+/**
+ * Opening the editor on a figure of 1,000 labels in a fresh page: what a user who comes back
+ * to a label-heavy figure (the page restores its autosave) waits for. The figure is the 1,000 labels of
+ * labels.bench.ts (the 50 of the comparison with TeX, 20 endings each) on a 20 x 50 grid,
+ * put in the page's storage as its autosave, the editor opened in a fresh Chromium each time. Printed, medians over the
+ * pages (ms from navigation start): the first paint (the labels as plain text), the first frame
+ * painted with each label engine the page installs (the built-in table's, then the web font's
+ * measured or tabled metrics), the main thread's CPU time until that last frame, and the long
+ * tasks (over 50 ms) before it: the longest, and their sum past 50 ms each (Total Blocking
+ * Time). Beside it, the same page opening a figure of 1,000 points and no labels; with
+ * `--against DIR`, the same cases on another checkout's site, alternating page by page.
+ * Run: npx tsx tests/bench/labels-open.bench.ts [pages] [--against DIR]
+ */
+import { existsSync } from 'node:fs';
+import { serialize, STORAGE_KEY } from '../../src/editor/persist.js';
+import { createFigure, defaultStyle, type Figure, type Item } from '../../src/index.js';
+import { CHROMIUM, launch } from '../e2e/browser.js';
+import { buildAndServe, LABELS } from './labels-page.js';
+import { fmt, median, printTable } from './measure.js';
+
+function figureOf(labels: readonly string[], points: number): Figure {
+  const style = defaultStyle();
+  const items: Item[] = [];
+  if (points > 0) {
+    const pts: number[] = [];
+    for (let k = 0; k < points; k++) pts.push((40 * k) / points, 12 + 10 * Math.sin(k / 10));
+    items.push({ type: 'spline', kind: 'natural', parameterization: 'uniform', points: pts, style });
+  }
+  // 20 columns of 2 cm, 50 rows of 0.5 cm: every label readable, none on another
+  labels.forEach((text, k) =>
+    items.push({ type: 'label', align: 'right', text, x: (k % 20) * 2, y: Math.floor(k / 20) * 0.5, style }),
+  );
+  return {
+    ...createFigure({
+      width: { value: 40, unit: 'PSunit' },
+      height: { value: 25, unit: 'PSunit' },
+      unit: { value: 1, unit: 'truecm' },
+      origin: [0, 0],
+    }),
+    items,
+  };
+}
+
+/** The autosave that the page restores on load: the figure, as the editor saves it. */
+const savedOf = (f: Figure) => serialize({ figure: f });
+
+/** What the page records (an init script): each label engine's first painted frame, the long tasks. */
+const RECORDER = () => {
+  const w = window as unknown as { benchOpen: { engines: [string, number][]; long: [number, number][] } };
+  w.benchOpen = { engines: [], long: [] };
+  new PerformanceObserver((l) => {
+    for (const e of l.getEntries()) w.benchOpen.long.push([e.startTime, e.duration]);
+  }).observe({ type: 'longtask', buffered: true });
+  new MutationObserver(() => {
+    const kind = document.documentElement.dataset.labels;
+    // the editor's frame was requested when the engine was set: this frame callback runs after it
+    if (kind) requestAnimationFrame(() => w.benchOpen.engines.push([kind, performance.now()]));
+    // the document, not its root: an init script runs before the root element exists
+  }).observe(document, { attributes: true, subtree: true, attributeFilter: ['data-labels'] });
+};
+
+interface Open {
+  firstPaint: number;
+  engines: Record<string, number>;
+  cpu: number;
+  longest: number;
+  blocking: number;
+}
+
+async function openOnce(url: string, saved: string): Promise<Open> {
+  const b = await launch();
+  const page = b.context.pages()[0] ?? (await b.context.newPage());
+  await page.addInitScript(RECORDER);
+  await page.addInitScript(({ key, saved }) => localStorage.setItem(key, saved), { key: STORAGE_KEY, saved });
+  const cdp = await page.context().newCDPSession(page);
+  await cdp.send('Performance.enable');
+  await page.goto(url);
+  await page.waitForFunction(
+    () => {
+      const o = (window as unknown as { benchOpen?: { engines: [string, number][] } }).benchOpen;
+      return o?.engines.some(([k]) => k === 'measured');
+    },
+    null,
+    { timeout: 120_000 },
+  );
+  const { metrics } = await cdp.send('Performance.getMetrics');
+  const rec = await page.evaluate(() => {
+    const o = (window as unknown as { benchOpen: { engines: [string, number][]; long: [number, number][] } }).benchOpen;
+    const fp = performance.getEntriesByName('first-contentful-paint')[0]?.startTime ?? NaN;
+    return { ...o, fp, now: performance.now() };
+  });
+  await b.close();
+  const end = rec.engines.find(([k]) => k === 'measured')![1];
+  const long = rec.long.filter(([start]) => start < end);
+  return {
+    firstPaint: rec.fp,
+    engines: Object.fromEntries(rec.engines),
+    // the main thread's CPU from launch to now, less nothing: the page did nothing after `end`
+    cpu: (metrics.find((m) => m.name === 'ThreadTime')?.value ?? NaN) * 1000,
+    longest: Math.max(0, ...long.map(([, d]) => d)),
+    blocking: long.reduce((s, [, d]) => s + Math.max(0, d - 50), 0),
+  };
+}
+
+if (!existsSync(CHROMIUM)) {
+  console.log(`labels-open skipped: Chromium not found at ${CHROMIUM}`);
+  process.exit(process.env.CI === 'true' ? 1 : 0);
+}
+const args = process.argv.slice(2);
+const against = args.includes('--against') ? args[args.indexOf('--against') + 1] : null;
+const PAGES = Number(args.find((a) => /^\d+$/.test(a)) ?? 5);
+// this checkout's site, and another checkout's to compare with (`--against DIR`)
+const sites = {
+  this: await buildAndServe(),
+  ...(against ? { [against]: await buildAndServe({ root: against }) } : {}),
+};
+const cases = {
+  '1,000 labels': savedOf(figureOf(LABELS, 0)),
+  '1,000 points, no labels': savedOf(figureOf([], 1000)),
+};
+const runs: Record<string, Open[]> = {};
+// the sites and cases alternate page by page, so that the machine's load falls on all alike
+for (let k = 0; k < PAGES; k++)
+  for (const [site, s] of Object.entries(sites))
+    for (const [name, saved] of Object.entries(cases))
+      (runs[`${name} (${site})`] ??= []).push(await openOnce(s.url, saved));
+for (const s of Object.values(sites)) await s.close();
+const med = (name: string, f: (o: Open) => number) => fmt(median(runs[name].map(f)), 1);
+printTable(
+  `Opening the editor in a fresh Chromium page on its autosave of a figure: ms from navigation start, medians over ${PAGES} pages`,
+  [
+    [
+      'figure (site)',
+      'first paint',
+      'table layout painted',
+      'measured layout painted',
+      'main thread CPU',
+      'longest task',
+      'blocking time',
+    ],
+    ...Object.keys(runs).map((name) => [
+      name,
+      med(name, (o) => o.firstPaint),
+      med(name, (o) => o.engines.table ?? NaN),
+      med(name, (o) => o.engines.measured),
+      med(name, (o) => o.cpu),
+      med(name, (o) => o.longest),
+      med(name, (o) => o.blocking),
+    ]),
+  ],
+);
