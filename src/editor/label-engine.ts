@@ -1,7 +1,8 @@
 /**
  * The part of the label machinery the page fetches after its first paint: the label layout
- * with its metrics table, the canvas metrics and the web font's metrics table, and the web font (KaTeX's Computer Modern faces,
- * SIL Open Font License, from the katex package; Vite copies the files beside the page).
+ * with its metrics table, the canvas metrics, the web font's metrics table, and the web font
+ * (KaTeX's Computer Modern faces, SIL Open Font License, from the katex package; Vite copies
+ * the files beside the page).
  */
 import { labelAlign } from '../figure/label-layout/geometry.js';
 import { cachedLayout, REMEMBERED } from '../figure/label-layout/layout.js';
