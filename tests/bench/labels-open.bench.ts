@@ -16,7 +16,7 @@ import { serialize, STORAGE_KEY } from '../../src/editor/persist.js';
 import { createFigure, defaultStyle, type Figure, type Item } from '../../src/index.js';
 import { CHROMIUM, launch } from '../e2e/browser.js';
 import { buildAndServe, LABELS } from './labels-page.js';
-import { fmt, median, printTable } from './measure.js';
+import { fmt, median, pageArgs, printTable } from './measure.js';
 
 function figureOf(labels: readonly string[], points: number): Figure {
   const style = defaultStyle();
@@ -106,9 +106,7 @@ if (!existsSync(CHROMIUM)) {
   console.log(`labels-open skipped: Chromium not found at ${CHROMIUM}`);
   process.exit(process.env.CI === 'true' ? 1 : 0);
 }
-const args = process.argv.slice(2);
-const against = args.includes('--against') ? args[args.indexOf('--against') + 1] : null;
-const PAGES = Number(args.find((a) => /^\d+$/.test(a)) ?? 5);
+const { pages: PAGES, against } = pageArgs(5);
 // this checkout's site, and another checkout's to compare with (`--against DIR`)
 const sites = {
   this: await buildAndServe(),

@@ -8,18 +8,16 @@
  * opening a figure of 1,000 labels waits for), the median of rounds 1-9 (V8 still optimising the
  * layout) and of the 21 after them, each with the main thread's CPU time; medians over the
  * pages. Also the cached layout (what a repaint of an unchanged figure costs).
- * Run alone: npx tsx tests/bench/labels.bench.ts [pages] [site]; with `site`, the `vite build`
- * output of another revision, its pages alternate with this tree's (the same load for both).
+ * Run alone: npx tsx tests/bench/labels.bench.ts [pages] [--against DIR]; with `--against`,
+ * another checkout's site is built and its pages alternate with this tree's (the same load for both).
  * Where the cold time goes: labels-profile.ts.
  */
 import { existsSync } from 'node:fs';
-import { resolve as resolvePath } from 'node:path';
 import { layoutLabel, cachedLayout } from '../../src/figure/label-layout/index.js';
 import { builtinMetrics } from '../../src/figure/label-layout/metrics.js';
 import { CHROMIUM } from '../e2e/browser.js';
-import { serveStatic } from '../e2e/server.js';
 import { buildAndServe, LABELS as labels, N, openLabelsPage, runRounds, type PageRuns } from './labels-page.js';
-import { compare, consume, fmt, median, printTable } from './measure.js';
+import { compare, consume, fmt, median, pageArgs, printTable } from './measure.js';
 
 // The baseline's advances: the built-in roman face's, for every character of the strings.
 const advances = new Map<string, number>();
@@ -85,14 +83,14 @@ if (!existsSync(CHROMIUM)) {
   console.log(`Chromium part skipped: Chromium not found at ${CHROMIUM}`);
   process.exit(process.env.CI === 'true' ? 1 : 0);
 }
-const PAGES = Number(process.argv[2] ?? 5),
-  ROUNDS = 30,
+const { pages: PAGES, against } = pageArgs(5);
+const ROUNDS = 30,
   COLD = 9;
-// a second site (another revision's `vite build` output) to compare with: its pages alternate with this one's
-const baseline = process.argv[3] ? await serveStatic(resolvePath(process.argv[3])) : null;
+// this tree's site, and another checkout's to compare with (`--against DIR`): their pages alternate
 const site = await buildAndServe();
+const baseline = against ? await buildAndServe({ root: against }) : null;
 const sites = [{ name: 'this tree', url: site.url, pages: [] as PageRuns[] }];
-if (baseline) sites.push({ name: `baseline (${process.argv[3]})`, url: baseline.url, pages: [] });
+if (baseline) sites.push({ name: `baseline (${against})`, url: baseline.url, pages: [] });
 for (let k = 0; k < PAGES; k++)
   for (const s of k % 2 ? [...sites].reverse() : sites) {
     const p = await openLabelsPage(s.url);

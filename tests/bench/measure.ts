@@ -184,3 +184,17 @@ export function printTable(title: string, rows: (string | number)[][]): void {
 export function fmt(x: number, digits = 1): string {
   return x >= 100 ? x.toFixed(0) : x.toFixed(digits);
 }
+
+/**
+ * The command line of a benchmark that runs fresh browser pages: `[pages] [--against DIR]`,
+ * the number of pages (`pages` when not given) and another checkout whose site is built and
+ * run beside this one's (null for none).
+ */
+export function pageArgs(pages: number): { pages: number; against: string | null } {
+  const args = process.argv.slice(2);
+  const at = args.indexOf('--against');
+  return {
+    pages: Number(args.find((a, i) => /^\d+$/.test(a) && i !== at + 1) ?? pages),
+    against: at >= 0 ? args[at + 1] : null,
+  };
+}
