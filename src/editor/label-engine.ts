@@ -71,29 +71,26 @@ export function labelEngine(metrics: LabelMetrics, measured: boolean): LabelEngi
 export async function prepareLayouts(engine: LabelEngine, scene: () => Scene, stop: () => boolean): Promise<boolean> {
   let s = scene(),
     i = 0,
-    done = 0;
-  let since = performance.now();
+    done = 0,
+    since = performance.now();
   for (;;) {
+    // a slice: the Scene's next labels, until SLICE_MS have passed
     const els = s.elements;
-    for (; i < els.length && done < REMEMBERED; i++) {
-      const el = els[i];
+    while (i < els.length && done < REMEMBERED && performance.now() - since < SLICE_MS) {
+      const el = els[i++];
       if (el.type !== 'label') continue;
-      if (performance.now() - since >= SLICE_MS) break;
       engine.layout(el);
       done++;
     }
-    const finished = i >= els.length || done >= REMEMBERED;
-    if (!finished || stop() || scene() !== s) {
-      await yieldToPage();
-      since = performance.now();
-    }
+    if ((i >= els.length || done >= REMEMBERED) && scene() === s) return !stop();
+    await yieldToPage();
+    since = performance.now();
     if (stop()) return false;
-    const now = scene();
-    if (now !== s) {
-      s = now;
+    if (scene() !== s) {
+      s = scene();
       i = 0;
       done = 0;
-    } else if (finished) return true;
+    }
   }
 }
 
