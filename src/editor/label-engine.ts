@@ -13,7 +13,7 @@ import { SLICE_MS, yieldToPage } from './yield-to-page.js';
 import { canvasMetrics, type TextMeasurer } from './view/canvas-metrics.js';
 import { WEB_FACES } from './view/label-faces.js';
 import { webFontMetrics } from './view/web-metrics.js';
-import { paintLayout } from './view/paint-layout.js';
+import { layoutOnCanvas, paintLayout } from './view/paint-layout.js';
 import mainRegular from 'katex/dist/fonts/KaTeX_Main-Regular.woff2?url';
 import mainItalic from 'katex/dist/fonts/KaTeX_Main-Italic.woff2?url';
 import mainBold from 'katex/dist/fonts/KaTeX_Main-Bold.woff2?url';
@@ -55,6 +55,7 @@ export function labelEngine(metrics: LabelMetrics, measured: boolean): LabelEngi
     layout,
     measured,
     paint: (ctx, scene, el, px) => paintLayout(ctx, scene, el, layout(el), px),
+    visible: (scene, el, cam, w, h, em) => layoutOnCanvas(scene, el, layout(el), cam, w, h, em),
   };
 }
 

@@ -4,6 +4,7 @@
  */
 import type { LabelLayout } from '../figure/label-layout/layout.js';
 import type { Scene, SceneLabel } from '../figure/scene.js';
+import type { Camera } from './coords.js';
 
 /** A label's layout (box, glyphs and rules, pt). */
 export type LabelLayoutOf = (l: SceneLabel) => LabelLayout;
@@ -13,6 +14,11 @@ export interface LabelEngine {
   layout: LabelLayoutOf;
   /** Paints a label; the context's transform has the label's point at the origin (device pixels), `px` device pixels per scene unit. */
   paint(ctx: CanvasRenderingContext2D, scene: Scene, el: SceneLabel, px: number): void;
+  /**
+   * Whether a label can put ink on a canvas of CSS size `w` x `h` seen through `cam` (`em`: the
+   * label font size in scene units): a zoomed-in view paints only the labels it shows.
+   */
+  visible(scene: Scene, el: SceneLabel, cam: Camera, w: number, h: number, em: number): boolean;
   /** Whether the layout comes from the faces measured in the page (else the built-in table). */
   measured: boolean;
 }

@@ -7,7 +7,8 @@
  * painted with each label engine the page installs (the built-in table's, then the web font's
  * measured or tabled metrics), the main thread's CPU time until that last frame, and the long
  * tasks (over 50 ms) before it: the longest, and their sum past 50 ms each (Total Blocking
- * Time). Beside it, the same page opening a figure of 1,000 points and no labels; with
+ * Time); then the page's own frame while the view pans and zooms, fitted and zoomed in. Beside
+ * it, the same page opening a figure of 1,000 points and no labels; with
  * `--against DIR`, the same cases on another checkout's site, alternating page by page.
  * Run: npx tsx tests/bench/labels-open.bench.ts [pages] [--against DIR]
  */
@@ -65,12 +66,43 @@ interface Open {
   cpu: number;
   longest: number;
   blocking: number;
+  /** Median ms of the page's own frame (`view.frame()`) while the view pans, and while it zooms: at the fitted zoom and at 4 times it. */
+  pan: number;
+  zoom: number;
+  pan4: number;
+  zoom4: number;
+}
+
+/** In the page: 40 frames of a pan and 40 of a zoom from `zoomBy` times the fitted zoom, each frame's ms, medians. */
+function moving(zoomBy: number): { pan: number; zoom: number } {
+  const { editor: ed, view } = window.pspictures!;
+  const fitted = ed.ui.camera,
+    cam = { ...fitted, zoom: fitted.zoom * zoomBy };
+  const med = (t: number[]) => t.sort((a, b) => a - b)[t.length >> 1];
+  const frames = (step: (f: number) => typeof cam) => {
+    const t: number[] = [];
+    for (let f = 0; f < 40; f++) {
+      ed.setCamera(step(f));
+      const t0 = performance.now();
+      view.frame();
+      t.push(performance.now() - t0);
+    }
+    return med(t);
+  };
+  const out = {
+    pan: frames((f) => ({ ...cam, x: cam.x + (f * 5) / cam.zoom })),
+    zoom: frames((f) => ({ ...cam, zoom: cam.zoom * (1 + f * 0.01) })),
+  };
+  ed.setCamera(fitted);
+  return out;
 }
 
 async function openOnce(url: string, saved: string): Promise<Open> {
   const b = await launch();
   const page = b.context.pages()[0] ?? (await b.context.newPage());
   await page.addInitScript(RECORDER);
+  // tsx names the functions it compiles through a helper: the page gets one that does nothing
+  await page.addInitScript('window.__name = (f) => f');
   await page.addInitScript(({ key, saved }) => localStorage.setItem(key, saved), { key: STORAGE_KEY, saved });
   const cdp = await page.context().newCDPSession(page);
   await cdp.send('Performance.enable');
@@ -89,6 +121,8 @@ async function openOnce(url: string, saved: string): Promise<Open> {
     const fp = performance.getEntriesByName('first-contentful-paint')[0]?.startTime ?? NaN;
     return { ...o, fp, now: performance.now() };
   });
+  const fit = await page.evaluate(moving, 1);
+  const in4 = await page.evaluate(moving, 4);
   await b.close();
   const end = rec.engines.find(([k]) => k === 'measured')![1];
   const long = rec.long.filter(([start]) => start < end);
@@ -99,6 +133,10 @@ async function openOnce(url: string, saved: string): Promise<Open> {
     cpu: (metrics.find((m) => m.name === 'ThreadTime')?.value ?? NaN) * 1000,
     longest: Math.max(0, ...long.map(([, d]) => d)),
     blocking: long.reduce((s, [, d]) => s + Math.max(0, d - 50), 0),
+    pan: fit.pan,
+    zoom: fit.zoom,
+    pan4: in4.pan,
+    zoom4: in4.zoom,
   };
 }
 
@@ -144,6 +182,19 @@ printTable(
       med(name, (o) => o.cpu),
       med(name, (o) => o.longest),
       med(name, (o) => o.blocking),
+    ]),
+  ],
+);
+printTable(
+  `Then, in the same pages: the page's own frame (view.frame()) while the view pans and while it zooms, at the fitted zoom and at 4 times it; ms, medians over 40 frames, then over ${PAGES} pages (a frame's budget: 16.7)`,
+  [
+    ['figure (site)', 'pan, fitted', 'zoom, fitted', 'pan, zoomed in 4x', 'zoom, zoomed in 4x'],
+    ...Object.keys(runs).map((name) => [
+      name,
+      med(name, (o) => o.pan),
+      med(name, (o) => o.zoom),
+      med(name, (o) => o.pan4),
+      med(name, (o) => o.zoom4),
     ]),
   ],
 );

@@ -8,7 +8,7 @@ import { loadLabels, type LabelEngine } from '../../src/editor/labels.js';
 import { SLICE_MS } from '../../src/editor/yield-to-page.js';
 import { REMEMBERED } from '../../src/figure/label-layout/layout.js';
 import { canvasMetrics } from '../../src/editor/view/canvas-metrics.js';
-import { paintLabel } from '../../src/editor/view/paint-labels.js';
+import { paintLabel, paintLabelRun } from '../../src/editor/view/paint-labels.js';
 import { builtinMetrics, layoutLabel } from '../../src/figure/label-layout/index.js';
 import { parse } from '../../src/tex/index.js';
 import type { Scene, SceneLabel } from '../../src/figure/scene.js';
@@ -111,6 +111,39 @@ describe('labels in the editor', () => {
     const t = calls[0].args;
     const p = ed.docToScreen(1, 1);
     expect([t[4], t[5]]).toEqual([p.x * 2, p.y * 2]);
+  });
+
+  it('a view that shows part of the figure paints only the labels it shows (and one whose box reaches in)', () => {
+    const far = Array.from({ length: 9 }, (_, i) => `\\RTX{$x_${i}$ far}{${40 + i} 30}`).join('');
+    // \LTX sets its box to the left of its point: the point is right of the view, the text in it
+    const { ed, els } = editorWith(`\\RTX{$a$ near}{1 1}${far}\\LTX{a label long enough to reach in}{12 3}`);
+    const painted: number[] = [];
+    const ctx = {
+      setTransform: (_a: number, _b: number, _c: number, _d: number, e: number) => painted.push(e),
+      rotate: () => {},
+      scale: () => {},
+      save: () => {},
+      restore: () => {},
+      transform: () => {},
+      measureText: () => ({ width: 0 }),
+      fillText: () => {},
+      fillRect: () => {},
+      font: '',
+      fillStyle: '',
+    } as unknown as CanvasRenderingContext2D;
+    const paintAt = (x: number, top: number) => {
+      painted.length = 0;
+      // 100 CSS px a unit: the 1000 x 700 view shows x from `x` to x + 10, y from top - 7 to top
+      paintLabelRun(ctx, ed.scene, els, 0, { x, y: top, zoom: 100 }, 1000, 700, 1, ed.labelEm, ed.labels);
+      return painted.map((e) => Math.round(e / 100 + x)); // each painted label's point, x in units
+    };
+    expect(paintAt(0, 7)).toEqual([1, 12]);
+    expect(paintAt(39, 33)).toEqual([40, 41, 42, 43, 44, 45, 46, 47, 48]);
+    // nothing in view: nothing painted; before the layout has loaded every label is its plain text
+    expect(paintAt(100, 100)).toEqual([]);
+    painted.length = 0;
+    paintLabelRun(ctx, ed.scene, els, 0, { x: 100, y: 100, zoom: 100 }, 1000, 700, 1, ed.labelEm, null);
+    expect(painted).toHaveLength(11);
   });
 
   it('metrics measured from the canvas, the table where it cannot measure', () => {

@@ -76,7 +76,9 @@ export function paintLabelRun(
   labels: LabelEngine | null,
 ): void {
   const paintAll = (c: CanvasRenderingContext2D | OffscreenCanvasRenderingContext2D) => {
-    for (const el of els) paintLabel(c as CanvasRenderingContext2D, scene, el, cam, dpr, em, labels);
+    for (const el of els)
+      if (!labels || labels.visible(scene, el, cam, w, h, em))
+        paintLabel(c as CanvasRenderingContext2D, scene, el, cam, dpr, em, labels);
   };
   if (!labels || els.length < 8 || typeof OffscreenCanvas === 'undefined') return paintAll(ctx);
   let runs = layers.get(ctx);

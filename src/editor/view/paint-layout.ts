@@ -7,6 +7,7 @@ import { UNKNOWN_COLOR } from '../../figure/label-layout/faces.js';
 import { labelFrame } from '../../figure/label-layout/geometry.js';
 import type { LabelLayout } from '../../figure/label-layout/layout.js';
 import type { Scene, SceneLabel } from '../../figure/scene.js';
+import type { Camera } from '../coords.js';
 import { builtinMetrics } from '../../figure/label-layout/metrics.js';
 import { canvasGlyph, FITTED } from './label-faces.js';
 
@@ -69,4 +70,39 @@ export function paintLayout(
     const h = Math.max(r.height * s, 0.75);
     ctx.fillRect((r.x + dx) * s, -(r.y + r.height + dy) * s, r.width * s, h);
   }
+}
+
+/**
+ * Whether label `el`'s `layout` can put ink on a canvas of CSS size `w` x `h`: its box (turned with
+ * it) on the screen, with a margin of an em (`em` scene units) for ink beyond the box (an italic's
+ * overhang, an accent). A zoomed-in view of a figure of many labels paints only those it shows.
+ */
+export function layoutOnCanvas(
+  scene: Scene,
+  el: SceneLabel,
+  layout: LabelLayout,
+  cam: Camera,
+  w: number,
+  h: number,
+  em: number,
+): boolean {
+  const q = labelFrame(el, layout, scene.unitBp).extent;
+  let x0 = Infinity,
+    x1 = -Infinity,
+    y0 = Infinity,
+    y1 = -Infinity;
+  for (let i = 0; i < 4; i++) {
+    const [x, y] = q[i];
+    x0 = Math.min(x0, x);
+    x1 = Math.max(x1, x);
+    y0 = Math.min(y0, y);
+    y1 = Math.max(y1, y);
+  }
+  // screen x = (x - cam.x) * zoom, screen y = (cam.y - y) * zoom
+  return (
+    (x1 + em - cam.x) * cam.zoom >= 0 &&
+    (x0 - em - cam.x) * cam.zoom <= w &&
+    (cam.y - y0 + em) * cam.zoom >= 0 &&
+    (cam.y - y1 - em) * cam.zoom <= h
+  );
 }
