@@ -25,6 +25,31 @@ function editorWith(labels: string) {
   return { ed, els };
 }
 
+/** A 2D context that records the transforms, texts (with their font) and rectangles it is given. */
+function recordingContext() {
+  const calls: { op: string; args: number[]; text?: string; font?: string }[] = [];
+  let font = '';
+  const ctx = {
+    setTransform: (...a: number[]) => calls.push({ op: 'setTransform', args: a }),
+    rotate: () => {},
+    scale: () => {},
+    save: () => {},
+    restore: () => {},
+    transform: () => {},
+    measureText: () => ({ width: 0 }),
+    fillText: (text: string, x: number, y: number) => calls.push({ op: 'fillText', args: [x, y], text, font }),
+    fillRect: (...a: number[]) => calls.push({ op: 'fillRect', args: a }),
+    set font(f: string) {
+      font = f;
+    },
+    get font() {
+      return font;
+    },
+    fillStyle: '',
+  } as unknown as CanvasRenderingContext2D;
+  return { calls, ctx };
+}
+
 const xs = (q: [number, number][]) => q.map((p) => p[0]);
 const ys = (q: [number, number][]) => q.map((p) => p[1]);
 
@@ -73,26 +98,7 @@ describe('labels in the editor', () => {
 
   it('the canvas draws the layout: each glyph at its place in device pixels, rules as rectangles', () => {
     const { ed, els } = editorWith('\\RTX{$\\frac{a}{b}$}{1 1}');
-    const calls: { op: string; args: number[]; text?: string; font?: string }[] = [];
-    let font = '';
-    const ctx = {
-      setTransform: (...a: number[]) => calls.push({ op: 'setTransform', args: a }),
-      rotate: () => {},
-      scale: () => {},
-      save: () => {},
-      restore: () => {},
-      transform: () => {},
-      measureText: () => ({ width: 0 }),
-      fillText: (text: string, x: number, y: number) => calls.push({ op: 'fillText', args: [x, y], text, font }),
-      fillRect: (...a: number[]) => calls.push({ op: 'fillRect', args: a }),
-      set font(f: string) {
-        font = f;
-      },
-      get font() {
-        return font;
-      },
-      fillStyle: '',
-    } as unknown as CanvasRenderingContext2D;
+    const { calls, ctx } = recordingContext();
     const cam = ed.ui.camera;
     paintLabel(ctx, ed.scene, els[0], cam, 2, ed.labelEm, ed.labels);
     const layout = layoutLabel('$\\frac{a}{b}$');
@@ -117,33 +123,22 @@ describe('labels in the editor', () => {
     const far = Array.from({ length: 9 }, (_, i) => `\\RTX{$x_${i}$ far}{${40 + i} 30}`).join('');
     // \LTX sets its box to the left of its point: the point is right of the view, the text in it
     const { ed, els } = editorWith(`\\RTX{$a$ near}{1 1}${far}\\LTX{a label long enough to reach in}{12 3}`);
-    const painted: number[] = [];
-    const ctx = {
-      setTransform: (_a: number, _b: number, _c: number, _d: number, e: number) => painted.push(e),
-      rotate: () => {},
-      scale: () => {},
-      save: () => {},
-      restore: () => {},
-      transform: () => {},
-      measureText: () => ({ width: 0 }),
-      fillText: () => {},
-      fillRect: () => {},
-      font: '',
-      fillStyle: '',
-    } as unknown as CanvasRenderingContext2D;
+    const { calls, ctx } = recordingContext();
+    // each painted label's point, x in units (paintLabel sets the transform once a label)
+    const painted = () => calls.filter((c) => c.op === 'setTransform').map((c) => c.args[4]);
     const paintAt = (x: number, top: number) => {
-      painted.length = 0;
+      calls.length = 0;
       // 100 CSS px a unit: the 1000 x 700 view shows x from `x` to x + 10, y from top - 7 to top
       paintLabelRun(ctx, ed.scene, els, 0, { x, y: top, zoom: 100 }, 1000, 700, 1, ed.labelEm, ed.labels);
-      return painted.map((e) => Math.round(e / 100 + x)); // each painted label's point, x in units
+      return painted().map((e) => Math.round(e / 100 + x));
     };
     expect(paintAt(0, 7)).toEqual([1, 12]);
     expect(paintAt(39, 33)).toEqual([40, 41, 42, 43, 44, 45, 46, 47, 48]);
     // nothing in view: nothing painted; before the layout has loaded every label is its plain text
     expect(paintAt(100, 100)).toEqual([]);
-    painted.length = 0;
+    calls.length = 0;
     paintLabelRun(ctx, ed.scene, els, 0, { x: 100, y: 100, zoom: 100 }, 1000, 700, 1, ed.labelEm, null);
-    expect(painted).toHaveLength(11);
+    expect(painted()).toHaveLength(11);
   });
 
   it('metrics measured from the canvas, the table where it cannot measure', () => {
