@@ -13,7 +13,8 @@ import { SLICE_MS, yieldToPage } from './yield-to-page.js';
 import { canvasMetrics, type TextMeasurer } from './view/canvas-metrics.js';
 import { WEB_FACES } from './view/label-faces.js';
 import { webFontMetrics } from './view/web-metrics.js';
-import { layoutOnCanvas, paintLayout } from './view/paint-layout.js';
+import { paintRun } from './view/label-layers.js';
+import { paintLayout } from './view/paint-layout.js';
 import mainRegular from 'katex/dist/fonts/KaTeX_Main-Regular.woff2?url';
 import mainItalic from 'katex/dist/fonts/KaTeX_Main-Italic.woff2?url';
 import mainBold from 'katex/dist/fonts/KaTeX_Main-Bold.woff2?url';
@@ -51,12 +52,14 @@ const URLS: Record<string, string> = {
 /** The labels laid out with `metrics` (cached per metrics, text and box) and painted from their layout. */
 export function labelEngine(metrics: LabelMetrics, measured: boolean): LabelEngine {
   const layout = (l: Parameters<LabelEngine['layout']>[0]) => cachedLayout(l.tex, labelAlign(l) === 'zero', metrics);
-  return {
+  const engine: LabelEngine = {
     layout,
     measured,
     paint: (ctx, scene, el, px) => paintLayout(ctx, scene, el, layout(el), px),
-    visible: (scene, el, cam, w, h, em) => layoutOnCanvas(scene, el, layout(el), cam, w, h, em),
+    paintRun: (ctx, scene, els, start, cam, w, h, dpr, em) =>
+      paintRun(engine, ctx, scene, els, start, cam, w, h, dpr, em),
   };
+  return engine;
 }
 
 /**

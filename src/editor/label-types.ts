@@ -15,10 +15,21 @@ export interface LabelEngine {
   /** Paints a label; the context's transform has the label's point at the origin (device pixels), `px` device pixels per scene unit. */
   paint(ctx: CanvasRenderingContext2D, scene: Scene, el: SceneLabel, px: number): void;
   /**
-   * Whether a label can put ink on a canvas of CSS size `w` x `h` seen through `cam` (`em`: the
-   * label font size in scene units): a zoomed-in view paints only the labels it shows.
+   * Paints the labels `els` (consecutive in the Scene, from element `start`) through `cam` onto a
+   * canvas of CSS size `w` x `h`, `dpr` device pixels to a CSS pixel, `em` the label font size in
+   * scene units; leaves the transform at device pixels.
    */
-  visible(scene: Scene, el: SceneLabel, cam: Camera, w: number, h: number, em: number): boolean;
+  paintRun(
+    ctx: CanvasRenderingContext2D,
+    scene: Scene,
+    els: readonly SceneLabel[],
+    start: number,
+    cam: Camera,
+    w: number,
+    h: number,
+    dpr: number,
+    em: number,
+  ): void;
   /** Whether the layout comes from the faces measured in the page (else the built-in table). */
   measured: boolean;
 }

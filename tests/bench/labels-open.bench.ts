@@ -71,10 +71,12 @@ interface Open {
   zoom: number;
   pan4: number;
   zoom4: number;
+  /** The slowest frame of the pan at the fitted zoom (the layer painted again when the pan leaves its margin). */
+  panMax: number;
 }
 
-/** In the page: 40 frames of a pan and 40 of a zoom from `zoomBy` times the fitted zoom, each frame's ms, medians. */
-function moving(zoomBy: number): { pan: number; zoom: number } {
+/** In the page: 40 frames of a pan and 40 of a zoom from `zoomBy` times the fitted zoom, each frame's ms: medians, and the pan's slowest. */
+function moving(zoomBy: number): { pan: number; zoom: number; panMax: number } {
   const { editor: ed, view } = window.pspictures!;
   const fitted = ed.ui.camera,
     cam = { ...fitted, zoom: fitted.zoom * zoomBy };
@@ -87,11 +89,13 @@ function moving(zoomBy: number): { pan: number; zoom: number } {
       view.frame();
       t.push(performance.now() - t0);
     }
-    return med(t);
+    return t;
   };
+  const pan = frames((f) => ({ ...cam, x: cam.x + (f * 5) / cam.zoom }));
   const out = {
-    pan: frames((f) => ({ ...cam, x: cam.x + (f * 5) / cam.zoom })),
-    zoom: frames((f) => ({ ...cam, zoom: cam.zoom * (1 + f * 0.01) })),
+    pan: med(pan),
+    zoom: med(frames((f) => ({ ...cam, zoom: cam.zoom * (1 + f * 0.01) }))),
+    panMax: Math.max(...pan),
   };
   ed.setCamera(fitted);
   return out;
@@ -137,6 +141,7 @@ async function openOnce(url: string, saved: string): Promise<Open> {
     zoom: fit.zoom,
     pan4: in4.pan,
     zoom4: in4.zoom,
+    panMax: fit.panMax,
   };
 }
 
@@ -186,12 +191,20 @@ printTable(
   ],
 );
 printTable(
-  `Then, in the same pages: the page's own frame (view.frame()) while the view pans and while it zooms, at the fitted zoom and at 4 times it; ms, medians over 40 frames, then over ${PAGES} pages (a frame's budget: 16.7)`,
+  `Then, in the same pages: the page's own frame (view.frame()) while the view pans 5 CSS px a frame and while it zooms 1% a frame, at the fitted zoom and at 4 times it; ms, medians over 40 frames (and the pan's slowest), then over ${PAGES} pages (a frame's budget: 16.7)`,
   [
-    ['figure (site)', 'pan, fitted', 'zoom, fitted', 'pan, zoomed in 4x', 'zoom, zoomed in 4x'],
+    [
+      'figure (site)',
+      'pan, fitted',
+      'slowest pan frame, fitted',
+      'zoom, fitted',
+      'pan, zoomed in 4x',
+      'zoom, zoomed in 4x',
+    ],
     ...Object.keys(runs).map((name) => [
       name,
       med(name, (o) => o.pan),
+      med(name, (o) => o.panMax),
       med(name, (o) => o.zoom),
       med(name, (o) => o.pan4),
       med(name, (o) => o.zoom4),

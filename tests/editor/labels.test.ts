@@ -39,6 +39,8 @@ function recordingContext() {
     measureText: () => ({ width: 0 }),
     fillText: (text: string, x: number, y: number) => calls.push({ op: 'fillText', args: [x, y], text, font }),
     fillRect: (...a: number[]) => calls.push({ op: 'fillRect', args: a }),
+    clearRect: () => {},
+    drawImage: (_img: unknown, x: number, y: number) => calls.push({ op: 'drawImage', args: [x, y] }),
     set font(f: string) {
       font = f;
     },
@@ -139,6 +141,61 @@ describe('labels in the editor', () => {
     calls.length = 0;
     paintLabelRun(ctx, ed.scene, els, 0, { x: 100, y: 100, zoom: 100 }, 1000, 700, 1, ed.labelEm, null);
     expect(painted()).toHaveLength(11);
+  });
+
+  it('a run of labels is painted once into a layer and copied, shifted while the view pans by whole pixels', () => {
+    const row = Array.from(
+      { length: 12 },
+      (_, i) => `\\RTX{$y_${i}$}{${1 + (i % 4) * 2} ${1 + Math.floor(i / 4)}}`,
+    ).join('');
+    const { ed, els } = editorWith(row);
+    const screen = recordingContext(),
+      layer = recordingContext();
+    const made: [number, number][] = [];
+    vi.stubGlobal(
+      'OffscreenCanvas',
+      class {
+        constructor(
+          public width: number,
+          public height: number,
+        ) {
+          made.push([width, height]);
+        }
+        getContext = () => layer.ctx;
+      },
+    );
+    try {
+      const frame = (cam: { x: number; y: number; zoom: number }) => {
+        screen.calls.length = 0;
+        layer.calls.length = 0;
+        paintLabelRun(screen.ctx, ed.scene, els, 0, cam, 1000, 700, 1, ed.labelEm, ed.labels);
+        const texts = (c: typeof screen.calls) => c.filter((k) => k.op === 'fillText').length;
+        return {
+          direct: texts(screen.calls),
+          layer: texts(layer.calls),
+          copies: screen.calls.filter((k) => k.op === 'drawImage').map((k) => k.args),
+        };
+      };
+      const cam = { x: 0, y: 7, zoom: 100 };
+      const glyphs = els.reduce((n, el) => n + ed.labels!.layout(el).glyphs.length, 0);
+      // first seen: painted directly; seen again: into a layer with a margin of 175 px (a quarter of 700)
+      expect(frame(cam)).toEqual({ direct: glyphs, layer: 0, copies: [] });
+      expect(frame(cam)).toEqual({ direct: 0, layer: glyphs, copies: [[-175, -175]] });
+      expect(made).toEqual([[1350, 1050]]);
+      // a pan by 10 px right and 4 px down: the same layer, shifted; nothing painted again
+      expect(frame({ ...cam, x: cam.x + 0.1, y: cam.y + 0.04 })).toEqual({
+        direct: 0,
+        layer: 0,
+        copies: [[-185, -171]],
+      });
+      // by a fraction of a pixel, or past the margin: the layer painted again at that camera
+      expect(frame({ ...cam, x: cam.x + 0.105 }).layer).toBe(glyphs);
+      expect(frame({ ...cam, x: cam.x + 3 }).layer).toBe(glyphs);
+      // a zoom: painted directly
+      expect(frame({ ...cam, zoom: 110 }).direct).toBe(glyphs);
+    } finally {
+      vi.unstubAllGlobals();
+    }
   });
 
   it('metrics measured from the canvas, the table where it cannot measure', () => {

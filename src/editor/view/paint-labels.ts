@@ -1,9 +1,7 @@
 /**
- * Labels on the canvas: drawn by the label engine (paint-layout.ts) once it has loaded after the
- * first paint; before, each label is its plain text in an italic serif at its point. A run of
- * labels that stays as it was from one frame to the next (while another item is dragged) is
- * drawn once into a layer of its own and that layer is reused: a figure's hundreds of labels
- * are hundreds of glyphs each frame otherwise.
+ * Labels on the canvas: drawn by the label engine (paint-layout.ts, and label-layers.ts for the
+ * layers of a figure's many labels) once it has loaded after the first paint; before, each
+ * label is its plain text in an italic serif at its point.
  */
 import type { Scene, SceneLabel } from '../../figure/scene.js';
 import type { Camera } from '../coords.js';
@@ -44,24 +42,10 @@ export function paintLabel(
   }
 }
 
-/** What a run of labels' pixels depend on: the engine, the view and the label elements themselves. */
-type RunKey = readonly unknown[];
-
-interface RunLayer {
-  key: RunKey;
-  /** The layer holds the run painted for `key` (else the key was only seen once). */
-  painted: boolean;
-  canvas: OffscreenCanvas | null;
-}
-
-const layers = new WeakMap<CanvasRenderingContext2D, Map<number, RunLayer>>();
-
-const sameKey = (a: RunKey, b: RunKey) => a.length === b.length && a.every((v, i) => v === b[i]);
-
 /**
- * Paints the labels `els` (consecutive in the Scene, from element `start`): directly, or from
- * their layer when the same run was seen unchanged in the frame before. `w`, `h` are the
- * canvas's CSS size. Leaves the transform at device pixels.
+ * Paints the labels `els` (consecutive in the Scene, from element `start`): with the label
+ * engine's runs and layers once it has loaded (label-layers.ts), else each as its plain text.
+ * `w`, `h` are the canvas's CSS size. Leaves the transform at device pixels.
  */
 export function paintLabelRun(
   ctx: CanvasRenderingContext2D,
@@ -75,32 +59,6 @@ export function paintLabelRun(
   em: number,
   labels: LabelEngine | null,
 ): void {
-  const paintAll = (c: CanvasRenderingContext2D | OffscreenCanvasRenderingContext2D) => {
-    for (const el of els)
-      if (!labels || labels.visible(scene, el, cam, w, h, em))
-        paintLabel(c as CanvasRenderingContext2D, scene, el, cam, dpr, em, labels);
-  };
-  if (!labels || els.length < 8 || typeof OffscreenCanvas === 'undefined') return paintAll(ctx);
-  let runs = layers.get(ctx);
-  if (!runs) layers.set(ctx, (runs = new Map()));
-  const key: RunKey = [labels, scene.unitBp, cam.x, cam.y, cam.zoom, w, h, dpr, ...els];
-  const run = runs.get(start);
-  if (!run || !sameKey(run.key, key)) {
-    // seen for the first time: painted directly (a pan or zoom changes the key every frame)
-    runs.set(start, { key, painted: false, canvas: run?.canvas ?? null });
-    return paintAll(ctx);
-  }
-  const W = Math.round(w * dpr),
-    H = Math.round(h * dpr);
-  if (!run.painted) {
-    if (!run.canvas || run.canvas.width !== W || run.canvas.height !== H) run.canvas = new OffscreenCanvas(W, H);
-    const lc = run.canvas.getContext('2d');
-    if (!lc) return paintAll(ctx);
-    lc.setTransform(1, 0, 0, 1, 0, 0);
-    lc.clearRect(0, 0, W, H);
-    paintAll(lc);
-    run.painted = true;
-  }
-  ctx.setTransform(1, 0, 0, 1, 0, 0);
-  ctx.drawImage(run.canvas!, 0, 0);
+  if (labels) return labels.paintRun(ctx, scene, els, start, cam, w, h, dpr, em);
+  for (const el of els) paintLabel(ctx, scene, el, cam, dpr, em, null);
 }
