@@ -198,4 +198,49 @@ describe.skipIf(!run)('labels in the editor (Chromium)', () => {
     expect(r.svg).toBe(toSVG(resolve(parse(tex).figures[0]), { precision: 5 }));
     expect(errors).toEqual([]);
   });
+
+  it('a pan by whole pixels copies the labels\u2019 layer shifted: the same pixels as painting them there afresh', async () => {
+    await page.waitForSelector('html[data-labels=measured]', { timeout: 30_000 });
+    const labels = Array.from(
+      { length: 12 },
+      (_, i) => `\\RTX{$x_${i}^2+\\frac{1}{${i + 2}}$}{${1 + (i % 4) * 1.4} ${0.5 + Math.floor(i / 4) * 0.9}}`,
+    );
+    const tex = `\\PSunit=1cm \\PSpicture{6\\PSunit}{3\\PSunit}${labels.join('')}\\endPSpicture`;
+    const r = await page.evaluate(async (tex) => {
+      const { editor: ed, view } = window.pspictures!;
+      const pixels = () => {
+        const c = view.figureCanvas;
+        return Array.from(c.getContext('2d')!.getImageData(0, 0, c.width, c.height).data);
+      };
+      ed.importTeX(tex);
+      ed.fit();
+      const cam = ed.ui.camera;
+      // 12 device pixels right and 7 up, at whatever device pixel ratio
+      const k = cam.zoom * devicePixelRatio;
+      const panned = { ...cam, x: cam.x - 12 / k, y: cam.y - 7 / k };
+      // the run seen twice at `cam` (the second time painted into its layer), then panned: a copy
+      view.frame();
+      ed.setCamera({ ...cam });
+      view.frame();
+      ed.setCamera(panned);
+      view.frame();
+      const copied = pixels();
+      // painted afresh at the panned camera: the zoom changed and back, so the run is new to the layer cache
+      ed.setCamera({ ...panned, zoom: cam.zoom * 1.5 });
+      view.frame();
+      ed.setCamera(panned);
+      view.frame();
+      const fresh = pixels();
+      let differ = 0,
+        ink = 0;
+      for (let i = 3; i < fresh.length; i += 4) {
+        if (fresh[i] > 0) ink++;
+        if (Math.abs(fresh[i] - copied[i]) > 0 || Math.abs(fresh[i - 3] - copied[i - 3]) > 0) differ++;
+      }
+      return { differ, ink };
+    }, tex);
+    expect(r.ink).toBeGreaterThan(1000);
+    expect(r.differ).toBe(0);
+    expect(errors).toEqual([]);
+  });
 });
