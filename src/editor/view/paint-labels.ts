@@ -5,7 +5,7 @@
  */
 import type { Scene, SceneLabel } from '../../figure/scene.js';
 import type { Camera } from '../coords.js';
-import type { LabelEngine } from '../labels.js';
+import type { LabelEngine } from '../label-types.js';
 
 export const LABEL_FONT = '"Latin Modern Roman", "CMU Serif", "Computer Modern", "Times New Roman", Times, serif';
 
