@@ -143,7 +143,7 @@ describe('labels in the editor', () => {
     expect(painted()).toHaveLength(11);
   });
 
-  it('a run of labels is painted once into a layer and copied, shifted while the view pans by whole pixels', () => {
+  it('a run of labels is painted once into a layer and copied, shifted while the view pans by whole pixels; by fractions, directly', () => {
     const row = Array.from(
       { length: 12 },
       (_, i) => `\\RTX{$y_${i}$}{${1 + (i % 4) * 2} ${1 + Math.floor(i / 4)}}`,
@@ -188,9 +188,12 @@ describe('labels in the editor', () => {
         layer: 0,
         copies: [[-185, -171]],
       });
-      // by a fraction of a pixel, or past the margin: the layer painted again at that camera
+      // by a fraction of a pixel: painted directly (a copy would blur); past the margin: the
+      // layer painted again at that camera
+      expect(frame({ ...cam, x: cam.x + 0.105 })).toEqual({ direct: glyphs, layer: 0, copies: [] });
       expect(frame({ ...cam, x: cam.x + 0.105 }).layer).toBe(glyphs);
-      expect(frame({ ...cam, x: cam.x + 3 }).layer).toBe(glyphs);
+      expect(frame({ ...cam, x: cam.x + 2.105 }).layer).toBe(glyphs);
+      expect(frame({ ...cam, x: cam.x + 2.115 })).toEqual({ direct: 0, layer: 0, copies: [[-176, -175]] });
       // a zoom: painted directly
       expect(frame({ ...cam, zoom: 110 }).direct).toBe(glyphs);
     } finally {

@@ -3,7 +3,8 @@
  * painted directly the first time; seen again with the same labels, zoom and canvas it is
  * painted once into a layer of its own, the view and a margin around it, and the layer is
  * reused: copied as it is while another item is dragged (the view still), copied shifted while
- * the view pans, until the pan leaves the margin. A figure's hundreds of labels are hundreds of
+ * the view pans by whole device pixels, until the pan leaves the margin (a pan by fractions of a
+ * pixel paints directly: a copy there would blur). A figure's hundreds of labels are hundreds of
  * glyphs each frame otherwise. A run painted directly paints only the labels the view shows.
  */
 import type { Scene, SceneLabel } from '../../figure/scene.js';
@@ -77,8 +78,13 @@ export function paintRun(
   const k = cam.zoom * dpr;
   let dx = (cam.x - run.cam.x) * k,
     dy = (run.cam.y - cam.y) * k;
+  if (!whole(dx) || !whole(dy)) {
+    // a pan by a fraction of a pixel (a trackpad, a finger): painted directly, as a run seen anew
+    Object.assign(run, { cam, painted: false });
+    return paintAll(ctx, cam, w, h);
+  }
   const m = run.margin;
-  if (!run.painted || !whole(dx) || !whole(dy) || Math.abs(dx) > m || Math.abs(dy) > m) {
+  if (!run.painted || Math.abs(dx) > m || Math.abs(dy) > m) {
     // the layer: the view and a quarter of its shorter side around it, at this camera
     const margin = Math.round(Math.min(W, H) / 4);
     const LW = W + 2 * margin,
