@@ -19,9 +19,7 @@ import { spawnSync } from 'node:child_process';
 import { readdirSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { CLOCK_VARIABLE, TUNED_VARIABLE } from './measure.js';
-
-const GLIBC_TUNABLES = 'GLIBC_TUNABLES';
+import { CLOCK_VARIABLE, GLIBC_TUNABLES, plainEnvironment, TUNED_VARIABLE } from './measure.js';
 
 /** glibc settings for the labelled tuned run only: keep freed memory, huge pages for big buffers. */
 const TUNED_ALLOCATOR: Record<string, string> = {
@@ -30,15 +28,6 @@ const TUNED_ALLOCATOR: Record<string, string> = {
   MALLOC_TOP_PAD_: String(2 ** 28),
   [GLIBC_TUNABLES]: 'glibc.malloc.hugetlb=1',
 };
-
-/** The caller's environment without allocator variables: the plain run's. */
-function plainEnvironment(): NodeJS.ProcessEnv {
-  const env = { ...process.env };
-  for (const name of Object.keys(env)) {
-    if (name.startsWith('MALLOC_') || [GLIBC_TUNABLES, TUNED_VARIABLE, CLOCK_VARIABLE].includes(name)) delete env[name];
-  }
-  return env;
-}
 
 function run(file: string, env: NodeJS.ProcessEnv): boolean {
   const r = spawnSync(process.execPath, ['--import', 'tsx', join(here, file)], { stdio: 'inherit', env });

@@ -18,7 +18,7 @@ import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { CHROMIUM, launch } from '../e2e/browser.js';
 import { LABELS } from './labels-page.js';
-import { fmt, median, printTable } from './measure.js';
+import { fmt, median, plainEnvironment, printTable } from './measure.js';
 
 const RUNS = Number(process.argv[2] ?? 7);
 const root = fileURLToPath(new URL('../..', import.meta.url));
@@ -66,8 +66,7 @@ const rest = globalThis.benchLayout(labels, 29).sort((a, b) => a - b)[14];
 console.log(JSON.stringify({ first, firstCpu: (c.user + c.system) / 1000, rest }));`,
 );
 const node = { first: [] as number[], firstCpu: [] as number[], rest: [] as number[] };
-const env = { ...process.env };
-for (const k of Object.keys(env)) if (k.startsWith('MALLOC_') || k === 'GLIBC_TUNABLES') delete env[k];
+const env = plainEnvironment();
 for (let k = 0; k < RUNS; k++) {
   const out = spawnSync(process.execPath, [script], { encoding: 'utf8', env });
   const r = JSON.parse(out.stdout) as { first: number; firstCpu: number; rest: number };

@@ -46,6 +46,17 @@ function cpuNow(): number {
 /** Set by `npm run bench -- --tuned` for its second, tuned run (index.ts). */
 export const TUNED_VARIABLE = 'PSPICTURES_BENCH_TUNED';
 
+export const GLIBC_TUNABLES = 'GLIBC_TUNABLES';
+
+/** The caller's environment without allocator variables or the bench runner's own: a plain process's. */
+export function plainEnvironment(): NodeJS.ProcessEnv {
+  const env = { ...process.env };
+  for (const name of Object.keys(env)) {
+    if (name.startsWith('MALLOC_') || [GLIBC_TUNABLES, TUNED_VARIABLE, CLOCK_VARIABLE].includes(name)) delete env[name];
+  }
+  return env;
+}
+
 /** The label a benchmark puts on its tables: the plain process, or the labelled tuned run. */
 export function runLabel(): string {
   const clock = defaultClock() === 'cpu' ? 'CPU time' : 'wall time';
