@@ -56,8 +56,7 @@ export function labelEngine(metrics: LabelMetrics, measured: boolean): LabelEngi
     layout,
     measured,
     paint: (ctx, scene, el, px) => paintLayout(ctx, scene, el, layout(el), px),
-    paintRun: (ctx, scene, els, start, cam, w, h, dpr, em) =>
-      paintRun(engine, ctx, scene, els, start, cam, w, h, dpr, em),
+    paintRun: (ctx, scene, els, start, view) => paintRun(engine, ctx, scene, els, start, view),
   };
   return engine;
 }

@@ -131,7 +131,14 @@ describe('labels in the editor', () => {
     const paintAt = (x: number, top: number) => {
       calls.length = 0;
       // 100 CSS px a unit: the 1000 x 700 view shows x from `x` to x + 10, y from top - 7 to top
-      paintLabelRun(ctx, ed.scene, els, 0, { x, y: top, zoom: 100 }, 1000, 700, 1, ed.labelEm, ed.labels);
+      paintLabelRun(
+        ctx,
+        ed.scene,
+        els,
+        0,
+        { cam: { x, y: top, zoom: 100 }, w: 1000, h: 700, dpr: 1, em: ed.labelEm },
+        ed.labels,
+      );
       return painted().map((e) => Math.round(e / 100 + x));
     };
     expect(paintAt(0, 7)).toEqual([1, 12]);
@@ -139,7 +146,14 @@ describe('labels in the editor', () => {
     // nothing in view: nothing painted; before the layout has loaded every label is its plain text
     expect(paintAt(100, 100)).toEqual([]);
     calls.length = 0;
-    paintLabelRun(ctx, ed.scene, els, 0, { x: 100, y: 100, zoom: 100 }, 1000, 700, 1, ed.labelEm, null);
+    paintLabelRun(
+      ctx,
+      ed.scene,
+      els,
+      0,
+      { cam: { x: 100, y: 100, zoom: 100 }, w: 1000, h: 700, dpr: 1, em: ed.labelEm },
+      null,
+    );
     expect(painted()).toHaveLength(11);
   });
 
@@ -168,7 +182,7 @@ describe('labels in the editor', () => {
       const frame = (cam: { x: number; y: number; zoom: number }) => {
         screen.calls.length = 0;
         layer.calls.length = 0;
-        paintLabelRun(screen.ctx, ed.scene, els, 0, cam, 1000, 700, 1, ed.labelEm, ed.labels);
+        paintLabelRun(screen.ctx, ed.scene, els, 0, { cam, w: 1000, h: 700, dpr: 1, em: ed.labelEm }, ed.labels);
         const texts = (c: typeof screen.calls) => c.filter((k) => k.op === 'fillText').length;
         return {
           direct: texts(screen.calls),

@@ -9,7 +9,7 @@
  */
 import type { Scene, SceneLabel } from '../../figure/scene.js';
 import type { Camera } from '../coords.js';
-import type { LabelEngine } from '../label-types.js';
+import type { LabelEngine, LabelView } from '../label-types.js';
 import { paintLabel } from './paint-labels.js';
 import { layoutOnCanvas } from './paint-layout.js';
 
@@ -35,9 +35,8 @@ const sameKey = (a: RunKey, b: RunKey) => a.length === b.length && a.every((v, i
 const whole = (v: number) => Math.abs(v - Math.round(v)) < 1e-6;
 
 /**
- * Paints the labels `els` (consecutive in the Scene, from element `start`) with `engine`:
- * directly, or from their layer. `w`, `h` are the canvas's CSS size, `dpr` device pixels to a
- * CSS pixel, `em` the label font size in scene units. Leaves the transform at device pixels.
+ * Paints the labels `els` (consecutive in the Scene, from element `start`) with `engine` as
+ * `view` shows them: directly, or from their layer. Leaves the transform at device pixels.
  */
 export function paintRun(
   engine: LabelEngine,
@@ -45,12 +44,9 @@ export function paintRun(
   scene: Scene,
   els: readonly SceneLabel[],
   start: number,
-  cam: Camera,
-  w: number,
-  h: number,
-  dpr: number,
-  em: number,
+  view: LabelView,
 ): void {
+  const { cam, w, h, dpr, em } = view;
   /** The run through camera `c` onto a canvas of CSS size `cw` x `ch`: the labels it shows. */
   const paintAll = (
     c: CanvasRenderingContext2D | OffscreenCanvasRenderingContext2D,

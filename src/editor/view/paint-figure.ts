@@ -259,7 +259,7 @@ export function paintFigure(
       // the run of labels from here, painted (or taken from its layer) in one go
       let j = i;
       while (j < els.length && els[j].type === 'label') j++;
-      paintLabelRun(ctx, scene, els.slice(i, j) as SceneLabel[], i, cam, w, h, dpr, em, labels);
+      paintLabelRun(ctx, scene, els.slice(i, j) as SceneLabel[], i, { cam, w, h, dpr, em }, labels);
       i = j - 1;
       sceneTransform(ctx, cam, dpr);
     }

@@ -5,7 +5,7 @@
  */
 import type { Scene, SceneLabel } from '../../figure/scene.js';
 import type { Camera } from '../coords.js';
-import type { LabelEngine } from '../label-types.js';
+import type { LabelEngine, LabelView } from '../label-types.js';
 
 export const LABEL_FONT = '"Latin Modern Roman", "CMU Serif", "Computer Modern", "Times New Roman", Times, serif';
 
@@ -43,22 +43,18 @@ export function paintLabel(
 }
 
 /**
- * Paints the labels `els` (consecutive in the Scene, from element `start`): with the label
- * engine's runs and layers once it has loaded (label-layers.ts), else each as its plain text.
- * `w`, `h` are the canvas's CSS size. Leaves the transform at device pixels.
+ * Paints the labels `els` (consecutive in the Scene, from element `start`) as `view` shows them:
+ * with the label engine's runs and layers once it has loaded (label-layers.ts), else each as
+ * its plain text. Leaves the transform at device pixels.
  */
 export function paintLabelRun(
   ctx: CanvasRenderingContext2D,
   scene: Scene,
   els: readonly SceneLabel[],
   start: number,
-  cam: Camera,
-  w: number,
-  h: number,
-  dpr: number,
-  em: number,
+  view: LabelView,
   labels: LabelEngine | null,
 ): void {
-  if (labels) return labels.paintRun(ctx, scene, els, start, cam, w, h, dpr, em);
-  for (const el of els) paintLabel(ctx, scene, el, cam, dpr, em, null);
+  if (labels) return labels.paintRun(ctx, scene, els, start, view);
+  for (const el of els) paintLabel(ctx, scene, el, view.cam, view.dpr, view.em, null);
 }
